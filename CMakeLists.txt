@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.25)
+project(nudge VERSION 0.1.0 DESCRIPTION "Design-error analysis for assembly paths" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NUDGE_BUILD_TESTS "Build the test suite" ON)
+
+include(cmake/NudgeDependencies.cmake)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Dependencies run one way: tools -> collision -> core.
+add_subdirectory(core)
+add_subdirectory(collision)
+add_subdirectory(tools)
+
+if(NUDGE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,4 @@
+# nudge_collision: Bullet (double-precision build) behind the interface core declares.
+file(GLOB NUDGE_COLLISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(nudge_collision STATIC ${NUDGE_COLLISION_SOURCES})
+target_link_libraries(nudge_collision PUBLIC nudge_core PRIVATE PkgConfig::BULLET_F64 Threads::Threads)

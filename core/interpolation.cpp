@@ -1,0 +1,48 @@
+#include "core/interpolation.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace nudge {
+
+Configuration Interpolate(const Configuration& a, const Configuration& b, double t,
+                          ObstacleInterpolation mode) {
+  assert(a.offsets.size() == b.offsets.size());
+  if (t <= 0.0) return a;
+  if (t >= 1.0) return b;
+  Configuration out;
+  out.robot.position = a.robot.position + t * (b.robot.position - a.robot.position);
+  out.robot.rotation = a.robot.rotation.slerp(t, b.robot.rotation).normalized();
+  if (mode == ObstacleInterpolation::kTeleport) {
+    out.offsets = b.offsets;
+  } else {
+    out.offsets.resize(a.offsets.size());
+    for (std::size_t i = 0; i < a.offsets.size(); ++i)
+      out.offsets[i] = a.offsets[i] + t * (b.offsets[i] - a.offsets[i]);
+  }
+  return out;
+}
+
+double MotionSweepBound(const Configuration& a, const Configuration& b, double robot_radius,
+                        ObstacleInterpolation mode) {
+  const double translation = (b.robot.position - a.robot.position).norm();
+  const double angle = a.robot.rotation.angularDistance(b.robot.rotation);
+  double sweep = translation + robot_radius * angle;
+  if (mode == ObstacleInterpolation::kLinear) {
+    double largest = 0.0;
+    for (std::size_t i = 0; i < a.offsets.size(); ++i)
+      largest = std::max(largest, (b.offsets[i] - a.offsets[i]).norm());
+    sweep += largest;
+  }
+  return sweep;
+}
+
+int MotionSteps(const Configuration& a, const Configuration& b, double robot_radius,
+                double resolution, ObstacleInterpolation mode) {
+  assert(resolution > 0.0);
+  const double sweep = MotionSweepBound(a, b, robot_radius, mode);
+  return std::max(1, static_cast<int>(std::ceil(sweep / resolution)));
+}
+
+}  // namespace nudge

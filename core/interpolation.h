@@ -1,0 +1,31 @@
+#pragma once
+// Interpolation between two configurations, and how finely a motion must be sampled.
+//
+// The robot moves linearly in position and spherically (slerp) in rotation. Active-part
+// offsets either jump to the target at the first step (teleportation, the paper's eq. 4:
+// h(c0, c1, 0) = c0, h(c0, c1, x) = c1 for x > 0) or move linearly (eq. 3).
+
+#include "core/configuration.h"
+#include "core/planner_options.h"
+
+namespace nudge {
+
+/// The configuration a fraction t in [0, 1] along the motion from a to b.
+/// a and b must have the same number of offsets.
+Configuration Interpolate(const Configuration& a, const Configuration& b, double t,
+                          ObstacleInterpolation mode);
+
+/// The largest distance any point of the robot travels from a to b, bounded by
+/// |translation| + robot_radius * rotation angle (robot_radius: the robot's bounding radius
+/// about its reference point). With linear obstacle interpolation the relative motion of
+/// each active part counts as well (the largest offset change is added), since what matters
+/// for a missed contact is how far robot and part move relative to each other.
+double MotionSweepBound(const Configuration& a, const Configuration& b, double robot_radius,
+                        ObstacleInterpolation mode);
+
+/// Number of equal steps from a to b so that between two checked configurations no point of
+/// the robot moves (relative to any part) more than `resolution`; at least 1.
+int MotionSteps(const Configuration& a, const Configuration& b, double robot_radius,
+                double resolution, ObstacleInterpolation mode);
+
+}  // namespace nudge

@@ -1,0 +1,45 @@
+#pragma once
+// Reads meshes through assimp, as the scene format specifies (../shared/SCENE-FORMAT.md,
+// "Meshes"): node hierarchy flattened with node transforms, a COLLADA Z_UP turned into
+// assimp's Y-up frame, no unit metadata applied (assimp's COLLADA unit factor in the root
+// node is undone), point and line primitives ignored, degenerate triangles dropped and
+// counted, triangles repeating another with the opposite winding merged.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/triangle_mesh.h"
+
+namespace nudge {
+
+/// What reading one mesh file found, for the log and `nudge check`.
+struct MeshLoadStats {
+  std::size_t faces_in_file = 0;           ///< every face assimp read, of any primitive type
+  std::size_t triangles_read = 0;          ///< triangle faces before cleaning
+  std::size_t non_triangle_primitives = 0; ///< points and lines, ignored for geometry
+  std::size_t degenerate_dropped = 0;      ///< zero-area triangles removed
+  std::size_t opposite_duplicates_merged = 0;  ///< triangles repeating another, reversed
+  std::size_t triangles_kept = 0;
+
+  MeshLoadStats& operator+=(const MeshLoadStats& other);
+};
+
+struct LoadedMesh {
+  TriangleMesh mesh;
+  MeshLoadStats stats;
+};
+
+/// Reads one mesh file. Throws InputError naming the file when it cannot be read, holds no
+/// triangle after cleaning, or has a non-finite coordinate.
+LoadedMesh LoadMeshFile(const std::filesystem::path& file);
+
+/// The robot reference point of OMPL.app's convention: the mean of all vertices of the
+/// file as assimp imports it with aiProcess_GenNormals | Triangulate |
+/// JoinIdenticalVertices | SortByPType | OptimizeGraph (line primitives' vertices
+/// included), in the same frame LoadMeshFile returns.
+Eigen::Vector3d OmplAppReferencePoint(const std::filesystem::path& file);
+
+}  // namespace nudge

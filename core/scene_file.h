@@ -1,0 +1,21 @@
+#pragma once
+// Reads a YAML scene, format version 1 (../shared/SCENE-FORMAT.md), exactly: every key,
+// unknown keys rejected, every error an InputError naming file, line and key
+// (`scene.yaml:14: parts[1].play: must be a non-negative number, got "-2"`).
+// Mesh paths are relative to the scene file; meshes are read with LoadMeshFile.
+
+#include <filesystem>
+#include <string>
+
+#include "core/scene.h"
+
+namespace nudge {
+
+Scene LoadSceneFile(const std::filesystem::path& file);
+
+/// Parses YAML text as if it were the file `file_name` in `base_dir` (mesh paths resolve
+/// against base_dir). LoadSceneFile reads the file and calls this.
+Scene ParseSceneYaml(const std::string& text, const std::string& file_name,
+                     const std::filesystem::path& base_dir);
+
+}  // namespace nudge

@@ -1,0 +1,50 @@
+#include "core/scene_loader.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/input_error.h"
+#include "core/ompl_cfg.h"
+#include "core/scene_file.h"
+
+namespace nudge {
+
+ActiveOverride ParseActiveOverride(const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size())
+    throw InputError("", std::nullopt, "--active",
+                     "expected NAME:PLAY (for example screw_b:2.5), got \"" + text + "\"");
+  ActiveOverride out;
+  out.name = text.substr(0, colon);
+  const std::string number = text.substr(colon + 1);
+  char* end = nullptr;
+  errno = 0;
+  out.play = std::strtod(number.c_str(), &end);
+  if (end != number.c_str() + number.size() || errno != 0 || !std::isfinite(out.play) ||
+      out.play < 0.0)
+    throw InputError("", std::nullopt, "--active",
+                     "play of \"" + out.name + "\" must be a finite number >= 0, got \"" +
+                         number + "\"");
+  return out;
+}
+
+void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overrides) {
+  for (const auto& o : overrides) {
+    const int index = scene.FindPart(o.name);
+    if (index < 0) {
+      std::string names;
+      for (const auto& part : scene.parts) names += (names.empty() ? "" : ", ") + part.name;
+      throw InputError(scene.source_file.string(), std::nullopt, "--active",
+                       "no part named \"" + o.name + "\" (parts: " + names + ")");
+    }
+    scene.parts[static_cast<std::size_t>(index)].play = o.play;
+  }
+}
+
+Scene LoadScene(const std::filesystem::path& file) {
+  if (file.extension() == ".cfg") return LoadOmplCfg(file);
+  return LoadSceneFile(file);
+}
+
+}  // namespace nudge

@@ -1,0 +1,99 @@
+#include "tools/nudge/check_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "core/input_error.h"
+#include "core/scene.h"
+#include "tools/nudge/exit_codes.h"
+#include "tools/nudge/scene_options.h"
+#include "tools/nudge/text_format.h"
+
+namespace nudge::cli {
+namespace {
+
+std::string MeshNote(const Body& body) {
+  std::ostringstream out;
+  const MeshLoadStats& s = body.stats;
+  out << s.triangles_kept << " triangles";
+  std::vector<std::string> notes;
+  if (s.degenerate_dropped) notes.push_back(std::to_string(s.degenerate_dropped) + " degenerate dropped");
+  if (s.opposite_duplicates_merged)
+    notes.push_back(std::to_string(s.opposite_duplicates_merged) + " reversed duplicates merged");
+  if (s.non_triangle_primitives)
+    notes.push_back(std::to_string(s.non_triangle_primitives) + " point/line primitives ignored");
+  if (!notes.empty()) {
+    out << " (";
+    for (std::size_t i = 0; i < notes.size(); ++i) out << (i ? ", " : "") << notes[i];
+    out << ")";
+  }
+  return out.str();
+}
+
+void PrintScene(const Scene& scene, std::ostream& out) {
+  const std::string u = UnitsName(scene.units);
+  const Robot& robot = scene.robot;
+  out << "scene " << scene.name << " (" << scene.source_file.string() << ")\n";
+  out << "units: " << (scene.units == Units::kUnspecified ? "unspecified (OMPL.app problem)" : u)
+      << "\n\n";
+
+  out << "robot " << robot.name << ": " << MeshNote(robot) << "\n";
+  for (const auto& f : robot.mesh_files) out << "  mesh   " << f.string() << "\n";
+  out << "  start  " << FormatPose(robot.start) << "\n";
+  out << "  goal   " << FormatPose(robot.goal) << "\n";
+  out << "  bounding radius " << FormatNumber(robot.BoundingRadius()) << " " << u
+      << " about its reference point\n\n";
+
+  const auto active = scene.ActivePartIndices();
+  out << "parts: " << scene.parts.size() << " (" << active.size() << " active)\n";
+  TextTable table({"part", "role", "play", "triangles", "world box min", "world box max"});
+  for (const Part& part : scene.parts) {
+    const Aabb box = part.WorldBounds();
+    table.AddRow({part.name, part.Active() ? "active" : "passive",
+                  part.Active() ? FormatNumber(part.play) : "-",
+                  std::to_string(part.mesh.TriangleCount()), FormatVector(box.min),
+                  FormatVector(box.max)});
+  }
+  table.Print(out, "  ");
+  for (const Part& part : scene.parts) {
+    const MeshLoadStats& s = part.stats;
+    if (s.degenerate_dropped || s.opposite_duplicates_merged || s.non_triangle_primitives)
+      out << "  " << part.name << ": " << MeshNote(part) << "\n";
+  }
+  out << "\n";
+
+  out << "bounds of the robot's reference point: " << FormatVector(scene.bounds.min) << " to "
+      << FormatVector(scene.bounds.max) << " " << u
+      << (scene.bounds.from_file ? " (from the file)"
+                                 : " (default: scene box at start and goal, enlarged by the "
+                                   "robot's bounding radius)")
+      << "\n";
+  const PlannerOptions& p = scene.planner;
+  out << "planner: time limit " << FormatNumber(p.time_limit_s) << " s, seed " << p.seed
+      << ", threads " << p.threads << ", obstacle sampler " << ToString(p.obstacle_sampler)
+      << ", obstacle weight " << FormatNumber(p.obstacle_weight) << ", interpolation "
+      << ToString(p.interpolation) << ", extend " << ToString(p.extend)
+      << (p.bidirectional ? ", bidirectional" : "") << "\n";
+}
+
+}  // namespace
+
+void CheckCommand::Register(CLI::App& app) {
+  command_ = app.add_subcommand(
+      "check", "Read a scene and describe it: parts, roles, plays, meshes, start, goal, bounds");
+  scene_.AddTo(*command_);
+}
+
+int CheckCommand::Run() const {
+  try {
+    const Scene scene = scene_.Load();
+    PrintScene(scene, std::cout);
+    return kExitOk;
+  } catch (const InputError& e) {
+    std::cerr << "nudge check: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace nudge::cli

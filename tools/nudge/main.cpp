@@ -1,0 +1,52 @@
+// nudge: finds why a part of an assembly cannot be mounted or removed, by letting suspect
+// parts (active obstacles) get out of the way within a play, and reporting which had to
+// move, where and by how much.
+
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "collision/bullet_self_check.h"
+#include "tools/nudge/check_command.h"
+#include "tools/nudge/exit_codes.h"
+
+int main(int argc, char** argv) {
+  using namespace nudge::cli;
+  CLI::App app{
+      "nudge: design-error analysis for assembly paths. Mark suspect parts active with a "
+      "play; nudge finds a path in which they get out of the way and reports which parts "
+      "had to move, in which direction and by how much.",
+      "nudge"};
+  app.set_version_flag("--version", std::string("nudge ") + NUDGE_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 ok, 1 not solved, 2 bad input, 3 invalid start or goal, "
+      "4 broken installation, 130 interrupted.\nRun 'nudge COMMAND --help' for a command's "
+      "options.");
+
+  CheckCommand check;
+  check.Register(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "nudge: " << e.what() << "\n";
+    std::cerr << "Run 'nudge --help' for usage.\n";
+    return kExitBadInput;
+  }
+
+  if (const std::string problem = nudge::collision::BulletBuildProblem(); !problem.empty()) {
+    std::cerr << "nudge: broken installation: " << problem << "\n";
+    return kExitInternal;
+  }
+
+  if (check.Chosen()) return check.Run();
+  return kExitBadInput;
+}
