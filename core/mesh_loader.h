@@ -4,6 +4,21 @@
 // assimp's Y-up frame, no unit metadata applied (assimp's COLLADA unit factor in the root
 // node is undone), point and line primitives ignored, degenerate triangles dropped and
 // counted, triangles repeating another with the opposite winding merged.
+//
+// Details of LoadMeshFile (core/mesh_loader.cpp documents the reasons):
+// - Every vertex coordinate is checked for finiteness right after assimp's import (before
+//   any post-processing step can merge or drop vertices) and again after the node
+//   transforms are applied; a non-finite one is an InputError naming file, mesh, face and
+//   vertex.
+// - Vertices are merged by exact equality of their transformed double coordinates
+//   (-0 == +0); only vertices that kept triangles use are returned.
+// - A triangle is degenerate when two of its corners are the same merged vertex or
+//   |(b - a) x (c - a)| <= 1e-12 * (longest edge)^2 (zero area up to double rounding).
+// - Two triangles on the same three merged vertices are duplicates: the first one read is
+//   kept; a later one with the opposite winding counts as opposite_duplicates_merged, one
+//   with the same winding as exact_duplicates_dropped.
+// - A node transform with negative determinant (a mirror) swaps two corners of its
+//   triangles, so closed meshes keep their outward orientation.
 
 #include <cstddef>
 #include <filesystem>
@@ -17,11 +32,14 @@ namespace nudge {
 
 /// What reading one mesh file found, for the log and `nudge check`.
 struct MeshLoadStats {
-  std::size_t faces_in_file = 0;           ///< every face assimp read, of any primitive type
-  std::size_t triangles_read = 0;          ///< triangle faces before cleaning
-  std::size_t non_triangle_primitives = 0; ///< points and lines, ignored for geometry
-  std::size_t degenerate_dropped = 0;      ///< zero-area triangles removed
+  /// Every face assimp read, of any primitive type, counted once per node that
+  /// instances its mesh; a polygon counts as one face.
+  std::size_t faces_in_file = 0;
+  std::size_t triangles_read = 0;           ///< triangles (polygons triangulated) before cleaning
+  std::size_t non_triangle_primitives = 0;  ///< points and lines, ignored for geometry
+  std::size_t degenerate_dropped = 0;       ///< zero-area triangles removed
   std::size_t opposite_duplicates_merged = 0;  ///< triangles repeating another, reversed
+  std::size_t exact_duplicates_dropped = 0;    ///< triangles repeating another, same winding
   std::size_t triangles_kept = 0;
 
   MeshLoadStats& operator+=(const MeshLoadStats& other);

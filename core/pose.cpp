@@ -51,13 +51,15 @@ Eigen::Quaterniond RotationFromWxyz(double w, double x, double y, double z) {
 
 Eigen::Vector3d RpyDegFromRotation(const Eigen::Quaterniond& rotation) {
   const Eigen::Matrix3d R = rotation.toRotationMatrix();
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  // atan2 of (sin, cos) keeps full precision near +-90 degrees of pitch, where asin does not.
+  const double cos_pitch = std::hypot(R(0, 0), R(1, 0));
+  const double pitch = std::atan2(-R(2, 0), cos_pitch);
   double roll = 0.0;
   double yaw = 0.0;
-  if (std::abs(R(2, 0)) < 1.0 - 1e-12) {
+  if (cos_pitch > 1e-12) {
     roll = std::atan2(R(2, 1), R(2, 2));
     yaw = std::atan2(R(1, 0), R(0, 0));
-  } else {  // gimbal lock: put everything into yaw
+  } else {  // gimbal lock: roll and yaw turn about the same axis; put it all into yaw
     yaw = std::atan2(-R(0, 1), R(1, 1));
   }
   return Eigen::Vector3d(roll, pitch, yaw) / kDegToRad;

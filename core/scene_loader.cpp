@@ -1,8 +1,9 @@
 #include "core/scene_loader.h"
 
-#include <cerrno>
+#include <cctype>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <system_error>
 
 #include "core/input_error.h"
 #include "core/ompl_cfg.h"
@@ -18,14 +19,15 @@ ActiveOverride ParseActiveOverride(const std::string& text) {
   ActiveOverride out;
   out.name = text.substr(0, colon);
   const std::string number = text.substr(colon + 1);
-  char* end = nullptr;
-  errno = 0;
-  out.play = std::strtod(number.c_str(), &end);
-  if (end != number.c_str() + number.size() || errno != 0 || !std::isfinite(out.play) ||
-      out.play < 0.0)
+  // from_chars: plain decimal or scientific notation only (no spaces, hex or "inf").
+  const auto [end, error] =
+      std::from_chars(number.data(), number.data() + number.size(), out.play);
+  if (error != std::errc() || end != number.data() + number.size() ||
+      !std::isfinite(out.play) || out.play < 0.0)
     throw InputError("", std::nullopt, "--active",
                      "play of \"" + out.name + "\" must be a finite number >= 0, got \"" +
                          number + "\"");
+  out.play = std::abs(out.play);  // "-0" is 0
   return out;
 }
 
@@ -43,7 +45,9 @@ void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overr
 }
 
 Scene LoadScene(const std::filesystem::path& file) {
-  if (file.extension() == ".cfg") return LoadOmplCfg(file);
+  std::string extension = file.extension().string();
+  for (char& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (extension == ".cfg") return LoadOmplCfg(file);
   return LoadSceneFile(file);
 }
 

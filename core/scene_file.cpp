@@ -1,0 +1,640 @@
+#include "core/scene_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/input_error.h"
+#include "core/mesh_loader.h"
+
+namespace nudge {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+using KeyList = std::span<const std::string_view>;
+
+constexpr std::array<std::string_view, 7> kSceneKeys = {"format", "name",   "units",  "robot",
+                                                        "parts",  "bounds", "planner"};
+constexpr std::array<std::string_view, 5> kRobotKeys = {"name", "mesh", "scale", "start", "goal"};
+constexpr std::array<std::string_view, 5> kPartKeys = {"name", "mesh", "scale", "pose", "play"};
+constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
+constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
+constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
+constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
+constexpr std::array<std::string_view, 13> kPlannerKeys = {
+    "time_limit_s",   "seed",      "threads",         "resolution",       "range",
+    "max_iterations", "goal_bias", "obstacle_weight", "obstacle_sampler", "robot_sampler",
+    "interpolation",  "extend",    "bidirectional"};
+
+std::string JoinNames(KeyList names) {
+  std::string out;
+  for (auto name : names) out.append(out.empty() ? "" : ", ").append(name);
+  return out;
+}
+
+/// Shortest text that reads back as the same double.
+std::string FormatNumber(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+template <typename Vector>
+std::string FormatList(const Vector& values) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    out.append(i == 0 ? "" : ", ").append(FormatNumber(values[i]));
+  return out + "]";
+}
+
+/// What a node holds, for "got ..." in messages.
+std::string Describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null:
+      return "an empty value";
+    case YAML::NodeType::Scalar: {
+      std::string text = node.Scalar();
+      if (text.size() > 60) text = text.substr(0, 57) + "...";
+      // yaml-cpp tags quoted (and block) scalars "!"; plain ones "?".
+      if (node.Tag() == "!") return "the quoted string \"" + text + "\"";
+      return "\"" + text + "\"";
+    }
+    case YAML::NodeType::Sequence:
+      if (node.size() == 0) return "an empty list";
+      if (node.size() == 1) return "a list of 1 item";
+      return "a list of " + std::to_string(node.size()) + " items";
+    case YAML::NodeType::Map:
+      return node.size() == 0 ? "an empty map" : "a map";
+  }
+  return "an unknown node";
+}
+
+std::optional<int> LineOf(const YAML::Node& node) {
+  const int line = node.Mark().line;
+  if (line < 0) return std::nullopt;
+  return line + 1;
+}
+
+/// A node with its place in the scene: the full key path and the 1-based line.
+struct Item {
+  YAML::Node node;
+  std::string path;
+  std::optional<int> line;
+};
+
+/// Plain scalars only: quoted strings and explicit string tags are not numbers.
+bool IsPlainScalar(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() != "!" && node.Tag() != "tag:yaml.org,2002:str";
+}
+
+enum class NumberText { kNumber, kNotFinite, kNotANumber };
+
+/// Reads YAML core-schema number text. .inf and .nan in any YAML spelling, and values
+/// that overflow a double, are kNotFinite.
+NumberText ParseNumber(std::string_view text, double& out) {
+  std::string_view magnitude = text;
+  if (!magnitude.empty() && (magnitude.front() == '+' || magnitude.front() == '-'))
+    magnitude.remove_prefix(1);
+  for (std::string_view special : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"})
+    if (magnitude == special) return NumberText::kNotFinite;
+  // from_chars takes a '-' but no '+'.
+  std::string_view digits = text;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  if (digits.empty() || digits.front() == '+' || (digits.front() == '-' && digits != text))
+    return NumberText::kNotANumber;
+  double value = 0.0;
+  const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), value,
+                                      std::chars_format::general);
+  if (result.ptr != digits.data() + digits.size()) return NumberText::kNotANumber;
+  if (result.ec == std::errc::result_out_of_range) {
+    // Overflow or underflow: strtod tells them apart (underflow gives a tiny or zero value).
+    value = std::strtod(std::string(digits).c_str(), nullptr);
+  } else if (result.ec != std::errc()) {
+    return NumberText::kNotANumber;
+  }
+  if (!std::isfinite(value)) return NumberText::kNotFinite;
+  out = value;
+  return NumberText::kNumber;
+}
+
+/// A body before its meshes are read: every key checked first, meshes loaded last.
+struct MeshRef {
+  Item item;
+  std::filesystem::path resolved;
+};
+
+struct BodySpec {
+  std::string name;
+  std::vector<MeshRef> meshes;
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  std::optional<Item> scale_item;
+};
+
+/// The entries of a YAML map, in file order, after checking that every key is a plain
+/// scalar given once.
+class MapView {
+ public:
+  struct Entry {
+    std::string key;
+    std::optional<int> key_line;
+    Item value;
+  };
+
+  explicit MapView(Item self) : self_(std::move(self)) {}
+
+  const Item& self() const { return self_; }
+  const Entry* Find(std::string_view key) const {
+    for (const Entry& entry : entries_)
+      if (entry.key == key) return &entry;
+    return nullptr;
+  }
+  std::optional<Item> Get(std::string_view key) const {
+    if (const Entry* entry = Find(key)) return entry->value;
+    return std::nullopt;
+  }
+  void Add(Entry entry) { entries_.push_back(std::move(entry)); }
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  Item self_;
+  std::vector<Entry> entries_;
+};
+
+std::string ChildPath(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+std::string IndexPath(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+class SceneReader {
+ public:
+  SceneReader(std::string file_name, std::filesystem::path base_dir)
+      : file_(std::move(file_name)), base_dir_(std::move(base_dir)) {}
+
+  Scene Read(const std::string& text);
+
+ private:
+  [[noreturn]] void Fail(const Item& item, const std::string& message) const {
+    throw InputError(file_, item.line, item.path, message);
+  }
+  [[noreturn]] void FailExpected(const Item& item, const std::string& expectation) const {
+    Fail(item, "must be " + expectation + ", got " + Describe(item.node));
+  }
+
+  MapView ReadMap(const Item& item, KeyList allowed, bool check_unknown = true) const;
+  void CheckUnknownKeys(const MapView& map, KeyList allowed) const;
+  Item Require(const MapView& map, std::string_view key) const;
+  std::vector<Item> Elements(const Item& item) const;
+
+  double ReadNumber(const Item& item, const std::string& expectation) const;
+  template <typename Predicate>
+  double ReadNumberWhere(const Item& item, const std::string& expectation, Predicate ok) const {
+    const double value = ReadNumber(item, expectation);
+    if (!ok(value)) FailExpected(item, expectation);
+    return value;
+  }
+  std::uint64_t ReadInteger(const Item& item, const std::string& expectation, std::uint64_t min,
+                            std::uint64_t max) const;
+  bool ReadBool(const Item& item) const;
+  std::string ReadString(const Item& item, const std::string& expectation) const;
+  Eigen::VectorXd ReadVector(const Item& item, int size, const std::string& names) const;
+  Eigen::Vector3d ReadVector3(const Item& item, const std::string& names) const {
+    return ReadVector(item, 3, names);
+  }
+  template <typename Enum>
+  Enum ReadEnum(const Item& item, std::optional<Enum> (*parse)(const std::string&),
+                const std::string& choices) const {
+    const std::string text = ReadString(item, "one of " + choices);
+    const std::optional<Enum> value = parse(text);
+    if (!value) FailExpected(item, "one of " + choices);
+    return *value;
+  }
+
+  Pose ReadPose(const Item& item) const;
+  Eigen::Quaterniond ReadRotation(const Item& item) const;
+  Eigen::Vector3d ReadScale(const Item& item) const;
+  std::vector<MeshRef> ReadMeshes(const Item& item) const;
+  std::string ReadName(const Item& item) const;
+  Bounds ReadBounds(const Item& item) const;
+  PlannerOptions ReadPlanner(const Item& item) const;
+
+  void LoadBody(const BodySpec& spec, Body& body) const;
+
+  std::string file_;
+  std::filesystem::path base_dir_;
+};
+
+MapView SceneReader::ReadMap(const Item& item, KeyList allowed, bool check_unknown) const {
+  if (!item.node.IsMap()) FailExpected(item, "a map with keys " + JoinNames(allowed));
+  MapView map(item);
+  for (auto it = item.node.begin(); it != item.node.end(); ++it) {
+    const YAML::Node key = it->first;
+    const YAML::Node value = it->second;
+    if (!key.IsScalar())
+      Fail(Item{key, item.path, LineOf(key)},
+           "keys must be plain names, got " + Describe(key) + " as a key");
+    const std::string name = key.Scalar();
+    Item child{value, ChildPath(item.path, name), LineOf(key)};
+    // An empty value's mark points at the next token; a non-empty one's at itself.
+    if (!value.IsNull() && LineOf(value)) child.line = LineOf(value);
+    if (const MapView::Entry* first = map.Find(name)) {
+      const std::string where =
+          first->key_line ? " (first given at line " + std::to_string(*first->key_line) + ")" : "";
+      Fail(Item{value, child.path, LineOf(key)}, "duplicate key" + where);
+    }
+    map.Add({name, LineOf(key), std::move(child)});
+  }
+  if (check_unknown) CheckUnknownKeys(map, allowed);
+  return map;
+}
+
+void SceneReader::CheckUnknownKeys(const MapView& map, KeyList allowed) const {
+  for (const MapView::Entry& entry : map.entries()) {
+    if (std::find(allowed.begin(), allowed.end(), entry.key) != allowed.end()) continue;
+    // Point at the key itself, not at its value.
+    Fail(Item{entry.value.node, entry.value.path, entry.key_line},
+         "unknown key \"" + entry.key + "\" (allowed: " + JoinNames(allowed) + ")");
+  }
+}
+
+Item SceneReader::Require(const MapView& map, std::string_view key) const {
+  if (auto item = map.Get(key)) return *item;
+  Fail(Item{map.self().node, ChildPath(map.self().path, key), map.self().line},
+       "required key is missing");
+}
+
+std::vector<Item> SceneReader::Elements(const Item& item) const {
+  std::vector<Item> out;
+  std::size_t index = 0;
+  for (auto it = item.node.begin(); it != item.node.end(); ++it) {
+    const YAML::Node element = *it;
+    Item child{element, IndexPath(item.path, index++), item.line};
+    if (!element.IsNull() && LineOf(element)) child.line = LineOf(element);
+    out.push_back(std::move(child));
+  }
+  return out;
+}
+
+double SceneReader::ReadNumber(const Item& item, const std::string& expectation) const {
+  if (!IsPlainScalar(item.node)) FailExpected(item, expectation);
+  double value = 0.0;
+  switch (ParseNumber(item.node.Scalar(), value)) {
+    case NumberText::kNumber:
+      return value;
+    case NumberText::kNotFinite:
+      FailExpected(item, "a finite number");
+    case NumberText::kNotANumber:
+      FailExpected(item, expectation);
+  }
+  FailExpected(item, expectation);
+}
+
+std::uint64_t SceneReader::ReadInteger(const Item& item, const std::string& expectation,
+                                       std::uint64_t min, std::uint64_t max) const {
+  if (!IsPlainScalar(item.node)) FailExpected(item, expectation);
+  std::string_view text = item.node.Scalar();
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty() ||
+      !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    FailExpected(item, expectation);
+  std::uint64_t value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec == std::errc::result_out_of_range || value > max)
+    FailExpected(item, expectation + " no larger than " + std::to_string(max));
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || value < min)
+    FailExpected(item, expectation);
+  return value;
+}
+
+bool SceneReader::ReadBool(const Item& item) const {
+  if (IsPlainScalar(item.node)) {
+    const std::string& text = item.node.Scalar();
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+  }
+  FailExpected(item, "true or false");
+}
+
+std::string SceneReader::ReadString(const Item& item, const std::string& expectation) const {
+  if (!item.node.IsScalar()) FailExpected(item, expectation);
+  return item.node.Scalar();
+}
+
+Eigen::VectorXd SceneReader::ReadVector(const Item& item, int size,
+                                        const std::string& names) const {
+  const std::string expectation = "a list of " + std::to_string(size) + " numbers " + names;
+  if (!item.node.IsSequence() || item.node.size() != static_cast<std::size_t>(size))
+    FailExpected(item, expectation);
+  Eigen::VectorXd out(size);
+  const std::vector<Item> elements = Elements(item);
+  for (int i = 0; i < size; ++i)
+    out[i] = ReadNumber(elements[static_cast<std::size_t>(i)], "a number");
+  return out;
+}
+
+Pose SceneReader::ReadPose(const Item& item) const {
+  const MapView map = ReadMap(item, kPoseKeys);
+  Pose pose;
+  if (const auto position = map.Get("position"))
+    pose.position = ReadVector3(*position, "[x, y, z]");
+  if (const auto rotation = map.Get("rotation")) pose.rotation = ReadRotation(*rotation);
+  return pose;
+}
+
+Eigen::Quaterniond SceneReader::ReadRotation(const Item& item) const {
+  const MapView map = ReadMap(item, kRotationKeys);
+  std::vector<std::string> given;
+  for (const MapView::Entry& entry : map.entries()) given.push_back(entry.key);
+  if (given.size() != 1) {
+    std::string got = "none";
+    if (!given.empty()) {
+      got = given.size() == 2 ? "both " : "";
+      for (std::size_t i = 0; i < given.size(); ++i)
+        got += (i == 0 ? "" : i + 1 == given.size() ? " and " : ", ") + given[i];
+    }
+    Fail(item, "must have exactly one of " + JoinNames(kRotationKeys) + ", got " + got);
+  }
+  if (const auto quaternion = map.Get("quaternion")) {
+    const Eigen::VectorXd q = ReadVector(*quaternion, 4, "[w, x, y, z]");
+    const double largest = q.cwiseAbs().maxCoeff();
+    if (largest == 0.0) Fail(*quaternion, "must not be the zero quaternion, got " + FormatList(q));
+    const Eigen::VectorXd s = q / largest;  // normalising s cannot underflow
+    return RotationFromWxyz(s[0], s[1], s[2], s[3]);
+  }
+  if (const auto rpy = map.Get("rpy_deg")) {
+    const Eigen::Vector3d r = ReadVector3(*rpy, "[roll, pitch, yaw]");
+    return RotationFromRpyDeg(r.x(), r.y(), r.z());
+  }
+  const Item axis_angle = *map.Get("axis_angle");
+  const MapView aa = ReadMap(axis_angle, kAxisAngleKeys);
+  const Item axis_item = Require(aa, "axis");
+  const Item angle_item = Require(aa, "angle_deg");
+  const Eigen::Vector3d axis = ReadVector3(axis_item, "[x, y, z]");
+  const double largest = axis.cwiseAbs().maxCoeff();
+  if (largest == 0.0) Fail(axis_item, "must be a non-zero vector, got " + FormatList(axis));
+  const double angle_deg = ReadNumber(angle_item, "a number (degrees)");
+  return RotationFromAxisAngle(axis / largest, angle_deg * kDegToRad);
+}
+
+Eigen::Vector3d SceneReader::ReadScale(const Item& item) const {
+  const std::string expectation = "a non-zero number or a list [sx, sy, sz] of non-zero numbers";
+  if (item.node.IsSequence()) {
+    if (item.node.size() != 3) FailExpected(item, expectation);
+    Eigen::Vector3d out;
+    const std::vector<Item> elements = Elements(item);
+    for (int i = 0; i < 3; ++i)
+      out[i] = ReadNumberWhere(elements[static_cast<std::size_t>(i)], "a non-zero number",
+                               [](double v) { return v != 0.0; });
+    return out;
+  }
+  if (!item.node.IsScalar()) FailExpected(item, expectation);
+  return Eigen::Vector3d::Constant(
+      ReadNumberWhere(item, expectation, [](double v) { return v != 0.0; }));
+}
+
+std::vector<MeshRef> SceneReader::ReadMeshes(const Item& item) const {
+  const std::string expectation = "a mesh file path or a non-empty list of them";
+  std::vector<Item> paths;
+  if (item.node.IsScalar()) {
+    paths.push_back(item);
+  } else if (item.node.IsSequence() && item.node.size() > 0) {
+    paths = Elements(item);
+  } else {
+    FailExpected(item, expectation);
+  }
+  std::vector<MeshRef> out;
+  for (const Item& path_item : paths) {
+    const std::string text = ReadString(path_item, "a mesh file path");
+    if (text.empty()) FailExpected(path_item, "a mesh file path");
+    const std::filesystem::path path(text);
+    out.push_back({path_item, path.is_absolute() ? path : base_dir_ / path});
+  }
+  return out;
+}
+
+std::string SceneReader::ReadName(const Item& item) const {
+  const std::string name = ReadString(item, "a non-empty name");
+  if (name.empty()) FailExpected(item, "a non-empty name");
+  return name;
+}
+
+Bounds SceneReader::ReadBounds(const Item& item) const {
+  const MapView map = ReadMap(item, kBoundsKeys);
+  const Item min_item = Require(map, "min");
+  const Item max_item = Require(map, "max");
+  Bounds bounds;
+  bounds.min = ReadVector3(min_item, "[x, y, z]");
+  bounds.max = ReadVector3(max_item, "[x, y, z]");
+  bounds.from_file = true;
+  static constexpr const char* kAxes[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    if (!(bounds.min[i] < bounds.max[i]))
+      Fail(item, "min must be less than max on every axis, got min " + FormatList(bounds.min) +
+                     " and max " + FormatList(bounds.max) + " (" + kAxes[i] + ": " +
+                     FormatNumber(bounds.min[i]) + " >= " + FormatNumber(bounds.max[i]) + ")");
+  return bounds;
+}
+
+PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
+  const MapView map = ReadMap(item, kPlannerKeys);
+  PlannerOptions o;
+  const auto positive = [](double v) { return v > 0.0; };
+  if (const auto v = map.Get("time_limit_s"))
+    o.time_limit_s = ReadNumberWhere(*v, "a positive number of seconds", positive);
+  if (const auto v = map.Get("seed"))
+    o.seed =
+        ReadInteger(*v, "a non-negative integer", 0, std::numeric_limits<std::uint64_t>::max());
+  if (const auto v = map.Get("threads"))
+    o.threads = static_cast<int>(ReadInteger(
+        *v, "an integer >= 1", 1, static_cast<std::uint64_t>(std::numeric_limits<int>::max())));
+  if (const auto v = map.Get("resolution"))
+    o.resolution = ReadNumberWhere(*v, "a positive number", positive);
+  if (const auto v = map.Get("range")) o.range = ReadNumberWhere(*v, "a positive number", positive);
+  if (const auto v = map.Get("max_iterations"))
+    o.max_iterations =
+        ReadInteger(*v, "an integer >= 1", 1, std::numeric_limits<std::uint64_t>::max());
+  if (const auto v = map.Get("goal_bias"))
+    o.goal_bias =
+        ReadNumberWhere(*v, "a number from 0 to 1", [](double b) { return b >= 0.0 && b <= 1.0; });
+  if (const auto v = map.Get("obstacle_weight"))
+    o.obstacle_weight = ReadNumberWhere(*v, "a positive number", positive);
+  if (const auto v = map.Get("obstacle_sampler"))
+    o.obstacle_sampler = ReadEnum(*v, &ParseObstacleSampler, ChoicesObstacleSampler());
+  if (const auto v = map.Get("robot_sampler"))
+    o.robot_sampler = ReadEnum(*v, &ParseRobotSampler, ChoicesRobotSampler());
+  if (const auto v = map.Get("interpolation"))
+    o.interpolation = ReadEnum(*v, &ParseObstacleInterpolation, ChoicesObstacleInterpolation());
+  if (const auto v = map.Get("extend"))
+    o.extend = ReadEnum(*v, &ParseExtendKind, ChoicesExtendKind());
+  if (const auto v = map.Get("bidirectional")) o.bidirectional = ReadBool(*v);
+  return o;
+}
+
+void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
+  body.name = spec.name;
+  for (const MeshRef& ref : spec.meshes) {
+    LoadedMesh loaded;
+    try {
+      loaded = LoadMeshFile(ref.resolved);
+    } catch (const InputError& e) {
+      const std::string message =
+          e.file().empty() ? ref.resolved.string() + ": " + e.what() : std::string(e.what());
+      Fail(ref.item, message);
+    }
+    body.mesh.Append(loaded.mesh);
+    body.mesh_files.push_back(ref.resolved);
+    body.stats += loaded.stats;
+  }
+  if (spec.scale != Eigen::Vector3d::Ones()) {
+    body.mesh.Scale(spec.scale);
+    for (const auto& v : body.mesh.vertices)
+      if (!v.allFinite())
+        Fail(*spec.scale_item, "scaling makes a coordinate of " + body.name +
+                                   "'s mesh non-finite, got " + FormatList(spec.scale));
+  }
+}
+
+Scene SceneReader::Read(const std::string& text) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    const std::optional<int> line =
+        e.mark.line >= 0 ? std::optional<int>(e.mark.line + 1) : std::nullopt;
+    throw InputError(file_, line, "", e.msg);
+  }
+  const std::string expected_scene = "a map with keys " + JoinNames(kSceneKeys);
+  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull()))
+    throw InputError(file_, std::nullopt, "",
+                     "the scene file is empty; expected " + expected_scene);
+  if (documents.size() > 1)
+    throw InputError(file_, LineOf(documents[1]), "",
+                     "holds " + std::to_string(documents.size()) +
+                         " YAML documents; a scene is a single document");
+  const Item root{documents[0], "", LineOf(documents[0])};
+  if (!root.node.IsMap())
+    throw InputError(file_, root.line, "",
+                     "a scene must be " + expected_scene + ", got " + Describe(root.node));
+
+  // The format version first: a file of another version gets that error, not one about
+  // a key this version does not know.
+  const MapView map = ReadMap(root, kSceneKeys, /*check_unknown=*/false);
+  const Item format = Require(map, "format");
+  if (!IsPlainScalar(format.node) || format.node.Scalar() != "1")
+    FailExpected(format, "1 (the only scene format version so far)");
+  CheckUnknownKeys(map, kSceneKeys);
+
+  Scene scene;
+  scene.source_file = file_;
+  scene.name = std::filesystem::path(file_).stem().string();
+  if (const auto name = map.Get("name")) scene.name = ReadName(*name);
+
+  const Item units = Require(map, "units");
+  const std::string units_text = ReadString(units, "one of mm | cm | m | in");
+  const std::optional<Units> parsed_units = ParseUnits(units_text);
+  if (!parsed_units) FailExpected(units, "one of mm | cm | m | in");
+  scene.units = *parsed_units;
+
+  // Robot.
+  const MapView robot = ReadMap(Require(map, "robot"), kRobotKeys);
+  BodySpec robot_spec;
+  robot_spec.name = "robot";
+  if (const auto name = robot.Get("name")) robot_spec.name = ReadName(*name);
+  robot_spec.meshes = ReadMeshes(Require(robot, "mesh"));
+  if (const auto scale = robot.Get("scale")) {
+    robot_spec.scale = ReadScale(*scale);
+    robot_spec.scale_item = *scale;
+  }
+  scene.robot.start = ReadPose(Require(robot, "start"));
+  scene.robot.goal = ReadPose(Require(robot, "goal"));
+
+  // Parts.
+  const Item parts = Require(map, "parts");
+  if (!parts.node.IsSequence() || parts.node.size() == 0)
+    FailExpected(parts, "a non-empty list of parts");
+  std::vector<BodySpec> part_specs;
+  std::vector<Item> part_name_items;
+  for (const Item& part_item : Elements(parts)) {
+    const MapView part = ReadMap(part_item, kPartKeys);
+    BodySpec spec;
+    const Item name_item = Require(part, "name");
+    spec.name = ReadName(name_item);
+    if (spec.name == robot_spec.name)
+      Fail(name_item,
+           "\"" + spec.name + "\" is the robot's name; every part needs a name of its own");
+    for (std::size_t i = 0; i < part_specs.size(); ++i)
+      if (part_specs[i].name == spec.name)
+        Fail(name_item, "duplicate part name \"" + spec.name + "\" (" + parts.path + "[" +
+                            std::to_string(i) + "] has it too)");
+    spec.meshes = ReadMeshes(Require(part, "mesh"));
+    if (const auto scale = part.Get("scale")) {
+      spec.scale = ReadScale(*scale);
+      spec.scale_item = *scale;
+    }
+    Part& out = scene.parts.emplace_back();
+    if (const auto pose = part.Get("pose")) out.pose = ReadPose(*pose);
+    if (const auto play = part.Get("play"))
+      out.play = ReadNumberWhere(*play, "a non-negative number", [](double v) { return v >= 0.0; });
+    part_specs.push_back(std::move(spec));
+    part_name_items.push_back(name_item);
+  }
+
+  std::optional<Bounds> bounds;
+  if (const auto item = map.Get("bounds")) bounds = ReadBounds(*item);
+  if (const auto item = map.Get("planner")) scene.planner = ReadPlanner(*item);
+
+  // Every key is valid: read the meshes.
+  LoadBody(robot_spec, scene.robot);
+  for (std::size_t i = 0; i < part_specs.size(); ++i) LoadBody(part_specs[i], scene.parts[i]);
+
+  scene.bounds = bounds ? *bounds : DefaultBounds(scene);
+  return scene;
+}
+
+}  // namespace
+
+Scene LoadSceneFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file.string(), std::nullopt, "", "cannot read scene file: it is a directory");
+  errno = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw InputError(file.string(), std::nullopt, "",
+                     std::string("cannot read scene file: ") +
+                         (error != 0 ? std::strerror(error) : "cannot open it"));
+  }
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad())
+    throw InputError(file.string(), std::nullopt, "", "cannot read scene file: read error");
+  return ParseSceneYaml(text, file.string(), file.parent_path());
+}
+
+Scene ParseSceneYaml(const std::string& text, const std::string& file_name,
+                     const std::filesystem::path& base_dir) {
+  return SceneReader(file_name, base_dir).Read(text);
+}
+
+}  // namespace nudge

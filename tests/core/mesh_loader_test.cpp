@@ -1,0 +1,350 @@
+// Tests of core/mesh_loader.cpp against hand-derived answers. The meshes are in
+// tests/data/meshes, written by make_meshes.py there; the octahedron below is written out
+// again here by hand so that the test does not trust the generator.
+
+#include "core/mesh_loader.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "core/input_error.h"
+
+namespace nudge {
+namespace {
+
+const std::filesystem::path kMeshes = std::filesystem::path(NUDGE_TEST_DATA_DIR) / "meshes";
+const std::filesystem::path kOmplApp = NUDGE_OMPLAPP_DIR;
+
+using Point = std::array<double, 3>;
+/// A triangle by its corner positions, rotated so the smallest corner comes first: equal
+/// for the same triangle whatever its index rotation, different for the opposite winding.
+using Triangle = std::array<Point, 3>;
+
+Triangle Canonical(Point a, Point b, Point c) {
+  Triangle t = {a, b, c};
+  const auto smallest = std::min_element(t.begin(), t.end()) - t.begin();
+  std::rotate(t.begin(), t.begin() + smallest, t.end());
+  return t;
+}
+
+std::multiset<Triangle> TriangleSet(const TriangleMesh& mesh) {
+  std::multiset<Triangle> out;
+  for (const auto& t : mesh.triangles) {
+    auto p = [&](int k) {
+      const Eigen::Vector3d& v = mesh.vertices[t[k]];
+      return Point{v.x(), v.y(), v.z()};
+    };
+    out.insert(Canonical(p(0), p(1), p(2)));
+  }
+  return out;
+}
+
+// The irregular octahedron every format holds: apexes along +x, -x, +y, -y, +z, -z,
+// coordinates binary fractions (exact in float), faces wound outwards.
+const std::array<Point, 6> kOctahedron = {{{2.5, 0.25, 0.75},
+                                           {-1.5, 0.5, 0.25},
+                                           {0.5, 3.0, 0.5},
+                                           {0.25, -2.0, 1.0},
+                                           {0.75, 0.5, 4.0},
+                                           {0.125, 0.25, -3.5}}};
+const std::array<std::array<int, 3>, 8> kOctahedronFaces = {
+    {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}}};
+
+std::multiset<Triangle> OctahedronSet(double x_sign = 1.0) {
+  std::multiset<Triangle> out;
+  for (const auto& f : kOctahedronFaces) {
+    auto p = [&](int k) {
+      Point q = kOctahedron[f[k]];
+      q[0] *= x_sign;
+      return q;
+    };
+    // A mirror image keeps outward faces only with two corners swapped.
+    if (x_sign > 0)
+      out.insert(Canonical(p(0), p(1), p(2)));
+    else
+      out.insert(Canonical(p(0), p(2), p(1)));
+  }
+  return out;
+}
+
+/// Signed volume enclosed by a closed mesh (positive when wound outwards).
+double SignedVolume(const TriangleMesh& mesh) {
+  double v = 0.0;
+  for (const auto& t : mesh.triangles)
+    v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
+  return v;
+}
+
+/// Runs f, expects an InputError naming `file`, returns its what().
+template <typename F>
+std::string ExpectInputError(const std::filesystem::path& file, F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), file.string());
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0u) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError for " << file;
+  return "";
+}
+
+class EveryFormat : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryFormat, LoadsTheOctahedron) {
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / GetParam());
+  EXPECT_EQ(TriangleSet(loaded.mesh), OctahedronSet());
+  EXPECT_EQ(loaded.mesh.vertices.size(), 6u) << "vertices merged by position";
+  EXPECT_EQ(loaded.stats.triangles_read, 8u);
+  EXPECT_EQ(loaded.stats.triangles_kept, 8u);
+  EXPECT_EQ(loaded.stats.degenerate_dropped, 0u);
+  EXPECT_EQ(loaded.stats.opposite_duplicates_merged, 0u);
+  EXPECT_EQ(loaded.stats.exact_duplicates_dropped, 0u);
+  EXPECT_NEAR(SignedVolume(loaded.mesh),
+              SignedVolume(LoadMeshFile(kMeshes / "octahedron.obj").mesh), 1e-12);
+  EXPECT_GT(SignedVolume(loaded.mesh), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(MeshLoader, EveryFormat,
+                         ::testing::Values("octahedron_ascii.stl", "octahedron_binary.stl",
+                                           "octahedron.obj", "octahedron.ply", "octahedron.dae",
+                                           "unit_only.dae"));
+
+TEST(MeshLoader, ColladaAppliesNodeTransformsAndUpAxisButNotTheUnit) {
+  // octahedron.dae: <unit meter="0.01">, Z_UP, a node translating by (10, 20, 30) holding
+  // one that scales by 2 and turns 90 degrees about z. A loaded point (a, b, c) is the
+  // file point ((-20 - c) / 2, (10 - a) / 2, (b - 30) / 2); e.g. the file's first vertex
+  // (-10.375, 3.75, -14.875) -> 2 Rz90: (-7.5, -20.75, -29.75) -> + (10, 20, 30):
+  // (2.5, -0.75, 0.25) -> Z_UP (x, z, -y): (2.5, 0.25, 0.75). With the unit applied it
+  // would be 0.01 times that.
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / "octahedron.dae");
+  EXPECT_EQ(TriangleSet(loaded.mesh), OctahedronSet());
+  const Aabb box = loaded.mesh.Bounds();
+  EXPECT_EQ(box.min, Eigen::Vector3d(-1.5, -2.0, -3.5));
+  EXPECT_EQ(box.max, Eigen::Vector3d(2.5, 3.0, 4.0));
+  // The file also holds two line segments: faces, but not geometry.
+  EXPECT_EQ(loaded.stats.faces_in_file, 10u);
+  EXPECT_EQ(loaded.stats.non_triangle_primitives, 2u);
+  EXPECT_EQ(loaded.stats.triangles_read, 8u);
+}
+
+TEST(MeshLoader, ColladaUnitAloneLeavesCoordinatesAsWritten) {
+  // unit_only.dae: the octahedron's own coordinates in inches (meter="0.0254"), Y_UP.
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / "unit_only.dae");
+  std::set<Point> vertices;
+  for (const auto& v : loaded.mesh.vertices) vertices.insert({v.x(), v.y(), v.z()});
+  EXPECT_EQ(vertices, std::set<Point>(kOctahedron.begin(), kOctahedron.end()));
+}
+
+TEST(MeshLoader, MirroringNodeKeepsOutwardWinding) {
+  // mirrored.dae: the octahedron under the node matrix diag(-1, 1, 1).
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / "mirrored.dae");
+  EXPECT_EQ(TriangleSet(loaded.mesh), OctahedronSet(-1.0));
+  EXPECT_NEAR(SignedVolume(loaded.mesh),
+              SignedVolume(LoadMeshFile(kMeshes / "octahedron.obj").mesh), 1e-12);
+}
+
+TEST(MeshLoader, PolygonsAreTriangulated) {
+  // quad.obj: one planar quad (0,0,0) (2,0,0) (2,1,0) (0,1,0); whichever diagonal assimp
+  // picks, two triangles of total area 2 on the four corners.
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / "quad.obj");
+  EXPECT_EQ(loaded.stats.faces_in_file, 1u);
+  EXPECT_EQ(loaded.stats.triangles_read, 2u);
+  ASSERT_EQ(loaded.mesh.TriangleCount(), 2u);
+  EXPECT_EQ(loaded.mesh.vertices.size(), 4u);
+  double area = 0.0;
+  for (const auto& t : loaded.mesh.triangles) {
+    const auto& v = loaded.mesh.vertices;
+    const Eigen::Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]);
+    EXPECT_GT(n.z(), 0.0) << "winding of the quad kept";
+    area += 0.5 * n.norm();
+  }
+  EXPECT_DOUBLE_EQ(area, 2.0);
+}
+
+TEST(MeshLoader, DegenerateTrianglesAreDroppedAndCounted) {
+  // degenerate.obj: a good triangle, a sliver 1e-6 high over a base of 2 (kept: relative
+  // area 2.5e-7, far above the 1e-12 threshold), and three degenerate ones: a repeated
+  // index, two corners at one position, three exactly collinear corners.
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / "degenerate.obj");
+  EXPECT_EQ(loaded.stats.triangles_read, 5u);
+  EXPECT_EQ(loaded.stats.degenerate_dropped, 3u);
+  EXPECT_EQ(loaded.stats.triangles_kept, 2u);
+  const std::multiset<Triangle> expected = {
+      Canonical({0, 0, 0}, {1, 0, 0}, {0, 1, 0}),
+      Canonical({0, 0, 0}, {1, 0, 0}, {2, static_cast<double>(1e-6f), 0})};
+  EXPECT_EQ(TriangleSet(loaded.mesh), expected);
+  EXPECT_EQ(loaded.mesh.vertices.size(), 4u) << "vertices only dropped triangles used are gone";
+}
+
+TEST(MeshLoader, OppositeWindingDuplicatesAreMerged) {
+  // duplicates.obj: the 8 octahedron faces, the same 8 reversed (as SketchUp exports every
+  // face), then two of them a third time with their first winding.
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / "duplicates.obj");
+  EXPECT_EQ(loaded.stats.triangles_read, 18u);
+  EXPECT_EQ(loaded.stats.opposite_duplicates_merged, 8u);
+  EXPECT_EQ(loaded.stats.exact_duplicates_dropped, 2u);
+  EXPECT_EQ(loaded.stats.triangles_kept, 8u);
+  EXPECT_EQ(TriangleSet(loaded.mesh), OctahedronSet()) << "the first winding read is kept";
+}
+
+TEST(MeshLoader, SignedZerosAreOneVertex) {
+  // signed_zero.obj: (0, 0, 0) and (-0, 0, -0) are the same point.
+  const LoadedMesh loaded = LoadMeshFile(kMeshes / "signed_zero.obj");
+  EXPECT_EQ(loaded.mesh.TriangleCount(), 2u);
+  EXPECT_EQ(loaded.mesh.vertices.size(), 4u);
+}
+
+TEST(MeshLoader, NonFiniteCoordinatesAreRejected) {
+  // Each file holds two triangles; the second one's middle corner is not finite, which is
+  // assimp's vertex 4 (STL and OBJ give each face corner its own vertex).
+  for (const char* name : {"nan_ascii.stl", "nan_binary.stl", "nan.obj", "inf.obj"}) {
+    SCOPED_TRACE(name);
+    const std::filesystem::path file = kMeshes / name;
+    const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
+    EXPECT_NE(what.find("non-finite vertex coordinate"), std::string::npos) << what;
+    EXPECT_NE(what.find("face 1, vertex 4"), std::string::npos) << what;
+    ExpectInputError(file, [&] { OmplAppReferencePoint(file); });
+  }
+}
+
+TEST(MeshLoader, CoordinatesThatOverflowUnderTheNodeTransformsAreRejected) {
+  // nested_overflow.dae: ten nested nodes each scaling by 1e35.
+  const std::filesystem::path file = kMeshes / "nested_overflow.dae";
+  const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
+  EXPECT_NE(what.find("not finite, under the transforms of node \"n9\""), std::string::npos)
+      << what;
+}
+
+TEST(MeshLoader, UnreadableOrEmptyFilesAreRejectedNamingTheFile) {
+  const struct {
+    const char* name;
+    const char* says;
+  } cases[] = {
+      {"empty.stl", "assimp cannot read"},      // 0 bytes
+      {"garbage.stl", "assimp cannot read"},    // 300 bytes of noise
+      {"truncated.stl", "assimp cannot read"},  // header says 8 facets, 5 follow
+      {"no_faces.obj", "no triangle"},          // vertices only
+      {"lines_only.obj", "no triangle"},        // a polyline
+      {"no_such_file.stl", "no such file"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::filesystem::path file = kMeshes / c.name;
+    const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
+    EXPECT_NE(what.find(c.says), std::string::npos) << what;
+  }
+  const std::string what = ExpectInputError(kMeshes, [&] { LoadMeshFile(kMeshes); });
+  EXPECT_NE(what.find("not a regular file"), std::string::npos) << what;
+}
+
+TEST(MeshLoader, LinePrimitivesCountAsFacesButNotGeometry) {
+  const std::filesystem::path file = kMeshes / "lines_only.obj";
+  try {
+    LoadMeshFile(file);
+    FAIL() << "a mesh of lines only holds no triangle";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("2 faces read: 0 triangles, 2 points or lines"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(MeshLoader, OmplAppReferencePointIsTheMeanOfImportedVertices) {
+  // octahedron.obj has no normals: aiProcess_GenNormals gives each face its own normal,
+  // so JoinIdenticalVertices keeps each corner of each face, and every apex, shared by 4
+  // faces, is counted 4 times: the mean of the 6 apexes.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Point& p : kOctahedron) mean += Eigen::Vector3d(p[0], p[1], p[2]) / 6.0;
+  EXPECT_LT((OmplAppReferencePoint(kMeshes / "octahedron.obj") - mean).norm(), 1e-12);
+  EXPECT_LT((OmplAppReferencePoint(kMeshes / "octahedron_binary.stl") - mean).norm(), 1e-12);
+
+  // octahedron.dae also holds the lines (apex 0, apex 1) and (apex 1, apex 2), a mesh of
+  // their own whose joined vertices are apexes 0, 1, 2: (4 * sum + p0 + p1 + p2) / 27, in
+  // the frame LoadMeshFile returns (up axis converted, unit undone).
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Point& p : kOctahedron) sum += Eigen::Vector3d(p[0], p[1], p[2]);
+  Eigen::Vector3d lines = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i)
+    lines += Eigen::Vector3d(kOctahedron[i][0], kOctahedron[i][1], kOctahedron[i][2]);
+  const Eigen::Vector3d expected = (4.0 * sum + lines) / 27.0;
+  EXPECT_LT((OmplAppReferencePoint(kMeshes / "octahedron.dae") - expected).norm(), 1e-12);
+}
+
+TEST(MeshLoader, StatsAdd) {
+  MeshLoadStats a{1, 2, 3, 4, 5, 6, 7};
+  const MeshLoadStats b{10, 20, 30, 40, 50, 60, 70};
+  a += b;
+  EXPECT_EQ(a.faces_in_file, 11u);
+  EXPECT_EQ(a.triangles_read, 22u);
+  EXPECT_EQ(a.non_triangle_primitives, 33u);
+  EXPECT_EQ(a.degenerate_dropped, 44u);
+  EXPECT_EQ(a.opposite_duplicates_merged, 55u);
+  EXPECT_EQ(a.exact_duplicates_dropped, 66u);
+  EXPECT_EQ(a.triangles_kept, 77u);
+}
+
+// --- OMPL.app meshes ---------------------------------------------------------------
+//
+// Expected counts: faces, triangles and lines are the sums of the count attributes of
+// the <triangles> and <lines> elements over the geometries each <node> instances (a
+// python script over the XML agreed with assimp); degenerate, duplicate and kept counts
+// come from a separate python implementation of the same rules on the XML coordinates.
+
+// clang-format off
+#define SKIP_WITHOUT_OMPLAPP()                                  \
+  if (!std::filesystem::is_directory(kOmplApp))                 \
+  GTEST_SKIP() << "OMPL.app problems not found at " << kOmplApp \
+               << " (NUDGE_OMPLAPP_DIR); skipping"
+// clang-format on
+
+TEST(MeshLoaderOmplApp, AlphaRobot) {
+  SKIP_WITHOUT_OMPLAPP();
+  const LoadedMesh loaded = LoadMeshFile(kOmplApp / "alpha_robot.dae");
+  EXPECT_EQ(loaded.stats.faces_in_file, 5576u);
+  EXPECT_EQ(loaded.stats.triangles_read, 2016u);
+  EXPECT_EQ(loaded.stats.non_triangle_primitives, 3560u);
+  EXPECT_EQ(loaded.stats.degenerate_dropped, 0u);
+  EXPECT_EQ(loaded.stats.opposite_duplicates_merged, 1008u);
+  EXPECT_EQ(loaded.stats.exact_duplicates_dropped, 0u);
+  EXPECT_EQ(loaded.stats.triangles_kept, 1008u);
+  EXPECT_EQ(loaded.mesh.vertices.size(), 792u);
+}
+
+TEST(MeshLoaderOmplApp, AlphaRobotReferencePoint) {
+  SKIP_WITHOUT_OMPLAPP();
+  // OMPL.app's convention, in assimp's Y-up frame (../shared/SCENE-FORMAT.md).
+  const Eigen::Vector3d c = OmplAppReferencePoint(kOmplApp / "alpha_robot.dae");
+  EXPECT_NEAR(c.x(), -21.9099, 1e-3);
+  EXPECT_NEAR(c.y(), -11.1070, 1e-3);
+  EXPECT_NEAR(c.z(), -14.1355, 1e-3);
+}
+
+TEST(MeshLoaderOmplApp, MeshesWithDegenerateAndInstancedFaces) {
+  SKIP_WITHOUT_OMPLAPP();
+  // cubicles_env.dae holds 16 degenerate triangles (all of zero area exactly).
+  const LoadedMesh cubicles = LoadMeshFile(kOmplApp / "cubicles_env.dae");
+  EXPECT_EQ(cubicles.stats.faces_in_file, 626u);
+  EXPECT_EQ(cubicles.stats.degenerate_dropped, 16u);
+  EXPECT_EQ(cubicles.stats.opposite_duplicates_merged, 305u);
+  EXPECT_EQ(cubicles.stats.triangles_kept, 305u);
+  // Twistycooler_env.dae instances some geometries more than once: 253 triangles in its
+  // geometries, 445 in the scene.
+  const LoadedMesh cooler = LoadMeshFile(kOmplApp / "Twistycooler_env.dae");
+  EXPECT_EQ(cooler.stats.faces_in_file, 447u);
+  EXPECT_EQ(cooler.stats.triangles_read, 445u);
+  EXPECT_EQ(cooler.stats.degenerate_dropped, 2u);
+  EXPECT_EQ(cooler.stats.opposite_duplicates_merged, 171u);
+  EXPECT_EQ(cooler.stats.triangles_kept, 272u);
+}
+
+}  // namespace
+}  // namespace nudge
