@@ -22,6 +22,26 @@ function(nudge_add_test_folder folder)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-nudge_add_test_folder(core nudge_core)
+# Core tests may use a real collision backend (planner tests on bundled scenes).
+nudge_add_test_folder(core nudge_core nudge_collision)
 nudge_add_test_folder(collision nudge_collision PkgConfig::BULLET_F64 fcl Threads::Threads)
 nudge_add_test_folder(tools nudge_core)
+if(TARGET nudge_tools_tests AND TARGET nudge)
+  add_dependencies(nudge_tools_tests nudge)  # the CLI tests run the executable
+endif()
+
+# The Bullet build trap: double headers linked against the float libraries link silently and
+# answer wrongly. This probe is built that way on purpose and must detect it.
+pkg_check_modules(BULLET_F32 QUIET bullet)
+if(BULLET_F32_FOUND)
+  add_executable(nudge_bullet_mismatch_probe
+    collision/bullet_mismatch_probe.cpp ${PROJECT_SOURCE_DIR}/collision/bullet_self_check.cpp)
+  target_include_directories(nudge_bullet_mismatch_probe PRIVATE
+    ${PROJECT_SOURCE_DIR} ${BULLET_F32_INCLUDE_DIRS})
+  target_compile_definitions(nudge_bullet_mismatch_probe PRIVATE BT_USE_DOUBLE_PRECISION)
+  target_link_directories(nudge_bullet_mismatch_probe PRIVATE ${BULLET_F32_LIBRARY_DIRS})
+  target_link_libraries(nudge_bullet_mismatch_probe PRIVATE BulletCollision LinearMath)
+  add_test(NAME bullet_mismatch_is_detected COMMAND nudge_bullet_mismatch_probe)
+  set_tests_properties(bullet_mismatch_is_detected PROPERTIES
+    PASS_REGULAR_EXPRESSION "mismatch detected")
+endif()
