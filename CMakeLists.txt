@@ -15,9 +15,12 @@ include(cmake/NudgeDependencies.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# Dependencies run one way: tools -> collision -> core.
+# Dependencies run one way: tools -> render, collision -> core.
 add_subdirectory(core)
 add_subdirectory(collision)
+if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
 add_subdirectory(tools)
 
 if(NUDGE_BUILD_TESTS)

@@ -14,13 +14,17 @@ namespace nudge::cli {
 namespace {
 
 std::string MeshNote(const Body& body) {
-  std::ostringstream out;
   const MeshLoadStats& s = body.stats;
+  std::ostringstream out;
   out << s.triangles_kept << " triangles";
   std::vector<std::string> notes;
+  if (s.triangles_read != s.triangles_kept)
+    notes.push_back(std::to_string(s.triangles_read) + " triangles in the file");
   if (s.degenerate_dropped) notes.push_back(std::to_string(s.degenerate_dropped) + " degenerate dropped");
   if (s.opposite_duplicates_merged)
     notes.push_back(std::to_string(s.opposite_duplicates_merged) + " reversed duplicates merged");
+  if (s.exact_duplicates_dropped)
+    notes.push_back(std::to_string(s.exact_duplicates_dropped) + " exact duplicates dropped");
   if (s.non_triangle_primitives)
     notes.push_back(std::to_string(s.non_triangle_primitives) + " point/line primitives ignored");
   if (!notes.empty()) {
@@ -58,7 +62,7 @@ void PrintScene(const Scene& scene, std::ostream& out) {
   table.Print(out, "  ");
   for (const Part& part : scene.parts) {
     const MeshLoadStats& s = part.stats;
-    if (s.degenerate_dropped || s.opposite_duplicates_merged || s.non_triangle_primitives)
+    if (s.triangles_read != s.triangles_kept || s.non_triangle_primitives)
       out << "  " << part.name << ": " << MeshNote(part) << "\n";
   }
   out << "\n";
