@@ -1,0 +1,98 @@
+#pragma once
+// Separating-axis tests between two tree boxes in different frames (Gottschalk's OBB test
+// as given in Ericson, Real-Time Collision Detection, 4.4.1): a robot node's box, placed
+// in the part frame once per query, against a part node's box. Near-parallel axes are made
+// conservative by adding 1e-12 to |R|.
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "collision/mesh_tree.h"
+
+namespace nudge::collision {
+
+/// X_PR: maps robot-frame points into the part frame, p_P = R p_R + t.
+struct RelativePose {
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+
+  RelativePose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation)
+      : R(rotation), t(translation) {}
+  Eigen::Vector3d Apply(const Eigen::Vector3d& p_R) const { return R * p_R + t; }
+  Eigen::Vector3d ApplyInverse(const Eigen::Vector3d& p_P) const { return R.transpose() * (p_P - t); }
+};
+
+/// A robot node's box placed in the part frame: axes (columns) and centre.
+struct PlacedBox {
+  Eigen::Matrix3d axes;
+  Eigen::Vector3d centre;
+};
+
+inline PlacedBox Place(const TreeNode& robot, const RelativePose& X) {
+  return PlacedBox{X.R * robot.axes, X.Apply(robot.box_centre)};
+}
+
+/// Box b (half extents `b`, axes R in a's frame, centre T in a's frame) against box a
+/// (half extents `a`, centred at the origin of its own frame): true when one of the 15
+/// axes separates them by more than `tolerance`.
+inline bool BoxesSeparated(const Eigen::Matrix3d& R, const Eigen::Vector3d& T,
+                           const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tolerance) {
+  const Eigen::Matrix3d A = R.cwiseAbs().array() + 1e-12;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(T[i]) > a[i] + b[0] * A(i, 0) + b[1] * A(i, 1) + b[2] * A(i, 2) + tolerance)
+      return true;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(T[0] * R(0, i) + T[1] * R(1, i) + T[2] * R(2, i)) >
+        a[0] * A(0, i) + a[1] * A(1, i) + a[2] * A(2, i) + b[i] + tolerance)
+      return true;
+  // Edge axes A_i x B_j; their length is <= 1, so adding the tolerance unscaled keeps the
+  // test conservative.
+  if (std::abs(T[2] * R(1, 0) - T[1] * R(2, 0)) >
+      a[1] * A(2, 0) + a[2] * A(1, 0) + b[1] * A(0, 2) + b[2] * A(0, 1) + tolerance) return true;
+  if (std::abs(T[2] * R(1, 1) - T[1] * R(2, 1)) >
+      a[1] * A(2, 1) + a[2] * A(1, 1) + b[0] * A(0, 2) + b[2] * A(0, 0) + tolerance) return true;
+  if (std::abs(T[2] * R(1, 2) - T[1] * R(2, 2)) >
+      a[1] * A(2, 2) + a[2] * A(1, 2) + b[0] * A(0, 1) + b[1] * A(0, 0) + tolerance) return true;
+  if (std::abs(T[0] * R(2, 0) - T[2] * R(0, 0)) >
+      a[0] * A(2, 0) + a[2] * A(0, 0) + b[1] * A(1, 2) + b[2] * A(1, 1) + tolerance) return true;
+  if (std::abs(T[0] * R(2, 1) - T[2] * R(0, 1)) >
+      a[0] * A(2, 1) + a[2] * A(0, 1) + b[0] * A(1, 2) + b[2] * A(1, 0) + tolerance) return true;
+  if (std::abs(T[0] * R(2, 2) - T[2] * R(0, 2)) >
+      a[0] * A(2, 2) + a[2] * A(0, 2) + b[0] * A(1, 1) + b[1] * A(1, 0) + tolerance) return true;
+  if (std::abs(T[1] * R(0, 0) - T[0] * R(1, 0)) >
+      a[0] * A(1, 0) + a[1] * A(0, 0) + b[1] * A(2, 2) + b[2] * A(2, 1) + tolerance) return true;
+  if (std::abs(T[1] * R(0, 1) - T[0] * R(1, 1)) >
+      a[0] * A(1, 1) + a[1] * A(0, 1) + b[0] * A(2, 2) + b[2] * A(2, 0) + tolerance) return true;
+  if (std::abs(T[1] * R(0, 2) - T[0] * R(1, 2)) >
+      a[0] * A(1, 2) + a[1] * A(0, 2) + b[0] * A(2, 1) + b[1] * A(2, 0) + tolerance) return true;
+  return false;
+}
+
+/// The largest gap along the 6 face axes (unit vectors) for the same arguments: when > 0,
+/// a lower bound on the distance between anything inside the two boxes.
+inline double BoxGap(const Eigen::Matrix3d& R, const Eigen::Vector3d& T, const Eigen::Vector3d& a,
+                     const Eigen::Vector3d& b) {
+  const Eigen::Matrix3d A = R.cwiseAbs();
+  double gap = -INFINITY;
+  for (int i = 0; i < 3; ++i)
+    gap = std::max(gap, std::abs(T[i]) - (a[i] + b[0] * A(i, 0) + b[1] * A(i, 1) + b[2] * A(i, 2)));
+  for (int i = 0; i < 3; ++i)
+    gap = std::max(gap, std::abs(T[0] * R(0, i) + T[1] * R(1, i) + T[2] * R(2, i)) -
+                            (a[0] * A(0, i) + a[1] * A(1, i) + a[2] * A(2, i) + b[i]));
+  return gap;
+}
+
+/// R and T of a placed robot box in the frame of a part node's box.
+inline void InPartBox(const PlacedBox& robot, const TreeNode& part, Eigen::Matrix3d& R,
+                      Eigen::Vector3d& T) {
+  if (part.aligned) {
+    R = robot.axes;
+    T = robot.centre - part.box_centre;
+  } else {
+    R.noalias() = part.axes.transpose() * robot.axes;
+    T.noalias() = part.axes.transpose() * (robot.centre - part.box_centre);
+  }
+}
+
+}  // namespace nudge::collision

@@ -1,0 +1,81 @@
+#pragma once
+// A body's triangles in its local frame with a bounding-volume tree over them, built once
+// and shared read-only by every checker cloned from the first (collision/bullet_checker.h).
+//
+// The tree is Bullet's btDbvt (leaves: the exact box of one triangle, no margin; built with
+// optimizeTopDown), copied into a flat array in depth-first order for traversal: node i's
+// first child is i + 1, its second `second_child`. Triangles repeated with either winding
+// (SketchUp exports hold every triangle twice) are kept once; zero-area ones are dropped.
+// Vertices are welded by exact position. Each node also gets an oriented box (principal
+// axes of its triangles' corners, or a leaf triangle's own frame) where that is smaller
+// than its axis-aligned box: tighter trees for bodies that are not axis-aligned.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/mesh_closure.h"
+#include "core/triangle_mesh.h"
+
+namespace nudge::collision {
+
+struct TreeNode {
+  Eigen::Vector3d centre;  ///< axis-aligned box centre, local frame
+  Eigen::Vector3d half;    ///< axis-aligned box half extents (>= 0)
+  /// The box the pair tests use: oriented (axes = columns, local frame) when that is
+  /// smaller than the axis-aligned box, else the axis-aligned box (aligned = true).
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d box_centre;
+  Eigen::Vector3d box_half;
+  bool aligned = true;
+  std::int32_t second_child = -1;  ///< internal node: index of the second child
+  std::int32_t triangle = -1;      ///< leaf: index into MeshTree::Triangles(); -1 when internal
+  bool Leaf() const { return triangle >= 0; }
+};
+
+class MeshTree {
+ public:
+  explicit MeshTree(const TriangleMesh& mesh, bool oriented_boxes = true);
+
+  const std::vector<TreeNode>& Nodes() const { return nodes_; }
+  const TreeNode& Root() const { return nodes_.front(); }
+  /// Welded vertices.
+  const std::vector<Eigen::Vector3d>& Vertices() const { return vertices_; }
+  /// Triangles as indices into Vertices().
+  const std::vector<std::array<std::uint32_t, 3>>& Triangles() const { return triangles_; }
+  /// Corner k of triangle t, stored next to the triangle's other corners.
+  const Eigen::Vector3d& Corner(std::size_t t, int k) const { return corners_[3 * t + k]; }
+  std::size_t TriangleCount() const { return triangles_.size(); }
+  std::size_t DuplicatesRemoved() const { return duplicates_removed_; }
+  std::size_t DegeneratesRemoved() const { return degenerates_removed_; }
+  const MeshClosure& Closure() const { return closure_; }
+  bool Closed() const { return closure_.closed; }
+  /// One vertex index per connected component (triangles connected through vertices).
+  const std::vector<std::uint32_t>& ComponentRepresentatives() const { return representatives_; }
+
+  /// Whether p (local frame) lies inside the solid a closed mesh bounds, by the parity of
+  /// ray crossings; rays that graze an edge or vertex are replaced by another direction.
+  /// A point on the surface counts as inside. Meaningless for open meshes.
+  bool ContainsPoint(const Eigen::Vector3d& p) const;
+
+ private:
+  /// Crossings of the ray p + s d, s > 0, or -1 when the ray grazes an edge, a vertex, or a
+  /// triangle's plane, or p lies on a triangle (-2).
+  void FitOrientedBoxes();
+  int CountCrossings(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;
+
+  std::vector<Eigen::Vector3d> vertices_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;
+  std::vector<Eigen::Vector3d> corners_;
+  std::vector<TreeNode> nodes_;
+  std::vector<std::uint32_t> representatives_;
+  MeshClosure closure_;
+  std::size_t duplicates_removed_ = 0;
+  std::size_t degenerates_removed_ = 0;
+  double scale_ = 1.0;  ///< size of the mesh, for relative tolerances
+};
+
+}  // namespace nudge::collision

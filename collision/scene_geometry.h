@@ -1,0 +1,50 @@
+#pragma once
+// The read-only geometry both backends share between a checker and its clones: a MeshTree
+// per body, each part's placement, and the relative poses a query needs.
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "collision/box_separation.h"
+#include "collision/mesh_tree.h"
+#include "core/configuration.h"
+#include "core/scene.h"
+
+namespace nudge::collision {
+
+struct PartPlacement {
+  Eigen::Matrix3d R_WP;            ///< rotation at the original pose
+  Eigen::Vector3d p_WP;            ///< position at the original pose
+  int slot = -1;                   ///< index into Configuration::offsets, -1 when passive
+  double play = 0.0;
+  Aabb world_box;                  ///< exact world box at the original pose
+};
+
+struct SceneGeometry {
+  explicit SceneGeometry(const Scene& scene);
+
+  MeshTree robot;
+  std::vector<MeshTree> parts;            ///< index-aligned with Scene::parts
+  std::vector<PartPlacement> placements;  ///< index-aligned with Scene::parts
+  double robot_radius = 0.0;
+
+  /// X_PR for part i at configuration c (the part displaced by its offset).
+  RelativePose RobotInPart(std::size_t i, const Configuration& c) const;
+  /// The part's world box at configuration c.
+  Aabb PartBox(std::size_t i, const Configuration& c) const;
+  /// A world box holding the robot at pose X_WR: the robot tree's root box under the pose,
+  /// cut by the ball of the robot's bounding radius.
+  Aabb RobotBox(const Pose& X_WR) const;
+};
+
+/// Whether a body lies inside a closed other one with no surface between them: a vertex of
+/// each connected component of the robot inside a closed part, or of the part inside a
+/// closed robot (MeshTree::ContainsPoint). Call only when the surfaces do not touch.
+bool OneInsideOther(const MeshTree& robot, const MeshTree& part, const RelativePose& X_PR);
+
+/// Whether two boxes are within `gap` of each other (touching boxes overlap).
+bool BoxesWithin(const Aabb& a, const Aabb& b, double gap);
+
+}  // namespace nudge::collision

@@ -1,0 +1,31 @@
+// nudge-bench: benchmarks of nudge's parts, one subcommand each (`collision` now; the
+// planner, analysis and render benchmarks are added beside it as their own commands).
+
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "collision/bullet_self_check.h"
+#include "tools/bench/collision_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"nudge-bench: benchmarks of nudge's collision layer, planners and reports", "nudge-bench"};
+  app.set_version_flag("--version", std::string("nudge-bench ") + NUDGE_VERSION);
+  app.require_subcommand(1);
+
+  nudge::bench::CollisionCommand collision;
+  collision.Register(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (const std::string problem = nudge::collision::BulletBuildProblem(); !problem.empty()) {
+    std::cerr << "nudge-bench: broken installation: " << problem << "\n";
+    return 4;
+  }
+  if (collision.Chosen()) return collision.Run();
+  return 2;
+}
