@@ -98,6 +98,67 @@ TEST(Cli, ActiveOverrideMakesAPartActive) {
   EXPECT_NE(run.out.find("(0 active)"), std::string::npos) << run.out;
 }
 
+// slot-tab with the robot's start moved; the meshes are the bundled ones.
+fs::path SlotTabWithStart(const std::string& position, const std::string& folder) {
+  const fs::path dir = fs::temp_directory_path() / folder;
+  fs::create_directories(dir);
+  const std::string meshes = Models() + "/slot-tab/meshes/";
+  std::ofstream(dir / "scene.yaml")
+      << "format: 1\nunits: mm\nrobot:\n  name: peg\n  mesh: " << meshes << "peg.stl\n"
+      << "  start: {position: " << position << "}\n  goal: {position: [0, 0, 60]}\n"
+      << "parts:\n  - {name: plate, mesh: " << meshes << "plate.stl}\n"
+      << "  - {name: tab, mesh: " << meshes << "tab.stl, play: 3}\n"
+      << "bounds: {min: [-15, -15, -70], max: [15, 15, 70]}\n";
+  return dir / "scene.yaml";
+}
+
+TEST(Cli, CheckSaysStartAndGoalAreFree) {
+  const Outcome run = RunNudge("check " + Models() + "/slot-tab/scene.yaml");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("start: free"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("goal: free"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("meshes: all closed"), std::string::npos) << run.out;
+}
+
+TEST(Cli, StartTouchingAPassivePartExitsThreeNamingIt) {
+  // The peg at x = 5 crosses the hole's +x edge (hole half-width 10.5, peg 10).
+  const fs::path scene = SlotTabWithStart("[5, 0, -30]", "nudge_cli_test_passive_start");
+  const Outcome run = RunNudge("check " + scene.string());
+  EXPECT_EQ(run.exit_code, 3) << run.out;
+  EXPECT_NE(run.out.find("start pose: the robot touches passive part \"plate\""),
+            std::string::npos)
+      << run.out;
+  fs::remove_all(scene.parent_path());
+}
+
+TEST(Cli, StartTouchingAnActivePartIsClearedWithinItsPlayOnly) {
+  // Centred in the hole the peg overlaps the tab by 2 mm: play 3 clears it, play 1 cannot.
+  const fs::path scene = SlotTabWithStart("[0, 0, 0]", "nudge_cli_test_active_start");
+  const Outcome cleared = RunNudge("check " + scene.string());
+  EXPECT_EQ(cleared.exit_code, 0) << cleared.out;
+  EXPECT_NE(cleared.out.find("start: touches active part tab; displacing it by"),
+            std::string::npos)
+      << cleared.out;
+  const Outcome blocked = RunNudge("check " + scene.string() + " --active tab:1");
+  EXPECT_EQ(blocked.exit_code, 3) << blocked.out;
+  EXPECT_NE(blocked.out.find("touches active part \"tab\" and no displacement within its "
+                             "play 1 was found to clear it"),
+            std::string::npos)
+      << blocked.out;
+  fs::remove_all(scene.parent_path());
+}
+
+TEST(Cli, CheckReportsOpenMeshesAndTakesTheFclBackend) {
+  const fs::path cfg = fs::path(NUDGE_OMPLAPP_DIR) / "Twistycool.cfg";
+  if (!fs::exists(cfg)) GTEST_SKIP() << "OMPL.app problems not found at " << NUDGE_OMPLAPP_DIR;
+  const Outcome run = RunNudge("check " + cfg.string() + " --collision fcl");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("open meshes (surface contact only"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("world ("), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("(fcl collision checks)"), std::string::npos) << run.out;
+  EXPECT_EQ(RunNudge("check " + cfg.string() + " --collision ode").exit_code, 2);
+}
+
 TEST(Cli, CheckReadsOmplAppProblems) {
   const fs::path cfg = fs::path(NUDGE_OMPLAPP_DIR) / "alpha-1.5.cfg";
   if (!fs::exists(cfg)) GTEST_SKIP() << "OMPL.app problems not found at " << NUDGE_OMPLAPP_DIR;

@@ -4,7 +4,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "collision/make_checker.h"
+#include "core/collision_checker.h"
 #include "core/input_error.h"
+#include "core/mesh_closure.h"
+#include "core/play_clearance.h"
 #include "core/scene.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/scene_options.h"
@@ -81,18 +85,97 @@ void PrintScene(const Scene& scene, std::ostream& out) {
       << (p.bidirectional ? ", bidirectional" : "") << "\n";
 }
 
+void PrintOpenMeshes(const Scene& scene, std::ostream& out) {
+  std::vector<std::string> open;
+  auto note = [&open](const Body& body) {
+    const MeshClosure closure = AnalyseClosure(body.mesh);
+    if (!closure.closed)
+      open.push_back(body.name + " (" + std::to_string(closure.boundary_edges) +
+                     " boundary edges)");
+  };
+  note(scene.robot);
+  for (const Part& part : scene.parts) note(part);
+  if (open.empty()) {
+    out << "meshes: all closed (solids: a body wholly inside another touches it)\n";
+    return;
+  }
+  out << "open meshes (surface contact only, a body inside them is not detected): ";
+  for (std::size_t i = 0; i < open.size(); ++i) out << (i ? ", " : "") << open[i];
+  out << "\n";
+}
+
+/// Checks one end of the task. Returns false when it is invalid (a passive part touched,
+/// or an active part that no displacement within its play was found to clear).
+bool CheckEnd(const char* which, const Pose& pose, const Scene& scene, CollisionChecker& checker,
+              std::ostream& out, std::string& error) {
+  Configuration c;
+  c.robot = pose;
+  c.offsets.assign(checker.ActivePartCount(), Eigen::Vector3d::Zero());
+  const ContactSet contacts = checker.Contacts(c);
+  if (contacts.Empty()) {
+    out << "  " << which << ": free\n";
+    return true;
+  }
+  bool valid = true;
+  for (std::size_t index : contacts.passive) {
+    out << "  " << which << ": touches passive part " << scene.parts[index].name << "\n";
+    if (error.empty())
+      error = std::string(which) + " pose: the robot touches passive part \"" +
+              scene.parts[index].name + "\"";
+    valid = false;
+  }
+  const std::string u = UnitsName(scene.units);
+  for (std::size_t index : contacts.active) {
+    const Part& part = scene.parts[index];
+    const PlayClearance clearance = FindClearingOffset(checker, scene, c, index);
+    out << "  " << which << ": touches active part " << part.name;
+    if (clearance.cleared) {
+      out << "; displacing it by " << FormatVector(clearance.offset) << " ("
+          << FormatNumber(clearance.offset.norm()) << " " << u << ", play "
+          << FormatNumber(part.play) << ") clears it\n";
+    } else {
+      out << "; none of " << clearance.offsets_tried
+          << " displacements tried within its play " << FormatNumber(part.play) << " " << u
+          << " clears it\n";
+      if (error.empty())
+        error = std::string(which) + " pose: the robot touches active part \"" + part.name +
+                "\" and no displacement within its play " + FormatNumber(part.play) +
+                " was found to clear it";
+      valid = false;
+    }
+  }
+  return valid;
+}
+
 }  // namespace
 
 void CheckCommand::Register(CLI::App& app) {
   command_ = app.add_subcommand(
       "check", "Read a scene and describe it: parts, roles, plays, meshes, start, goal, bounds");
   scene_.AddTo(*command_);
+  command_->add_option("--collision", backend_, "Collision backend: " + collision::ChoicesBackend())
+      ->capture_default_str();
 }
 
 int CheckCommand::Run() const {
   try {
+    const std::optional<collision::Backend> backend = collision::ParseBackend(backend_);
+    if (!backend)
+      throw InputError("", std::nullopt, "--collision",
+                       "expected " + collision::ChoicesBackend() + ", got \"" + backend_ + "\"");
     const Scene scene = scene_.Load();
     PrintScene(scene, std::cout);
+    PrintOpenMeshes(scene, std::cout);
+    const auto checker = collision::MakeChecker(scene, *backend);
+    std::cout << "\nstart and goal (" << checker->BackendName() << " collision checks):\n";
+    std::string error;
+    const bool start_ok = CheckEnd("start", scene.robot.start, scene, *checker, std::cout, error);
+    const bool goal_ok = CheckEnd("goal", scene.robot.goal, scene, *checker, std::cout, error);
+    std::cout.flush();
+    if (!start_ok || !goal_ok) {
+      std::cerr << "nudge check: " << scene.source_file.string() << ": " << error << "\n";
+      return kExitInvalidStartGoal;
+    }
     return kExitOk;
   } catch (const InputError& e) {
     std::cerr << "nudge check: " << e.what() << "\n";
