@@ -1,0 +1,98 @@
+#pragma once
+// The planner's Shoot step (the paper's sections II.C and III.A): where the tree is
+// pulled next.
+//
+// Sample() returns the goal with probability goal_bias; otherwise each object is drawn by
+// its sampler:
+// - robot position: uniform in the bounds (RobotSampler::kUniform), or uniform in the
+//   tree's enlarged neighbourhood (kNeighbourhood, below);
+// - robot rotation: always uniform (Haar) over SO(3) (Rng::UniformRotation); SO(3) is
+//   compact and has no limits that a neighbourhood would have to approximate;
+// - each active part's offset: uniform in its ball of radius play (ObstacleSampler::
+//   kUniform, section III.A), or uniform in the tree's enlarged neighbourhood intersected
+//   with the ball (kNeighbourhood, the naive baseline of section II).
+//
+// The enlarged neighbourhood (section III.A: "an enlarged local neighbourhood around the
+// existing roadmap ... allowed to grow quickly enough"): per axis of each object's
+// position DOFs, the interval [lo, hi] spanned by the tree's nodes is widened on both sides
+// by m = max(enlarge * (hi - lo), min_margin * range), range being the extent of the
+// DOF's limits (bounds max - min; 2 * play for an offset), and cut to the limits. A sample
+// is uniform in that box (for offsets, redrawn until it lies in the ball). The box grows
+// geometrically with the tree: nodes added in the margin widen [lo, hi], and the next box
+// is (1 + 2 enlarge) times as wide, until it reaches the limits, where this sampler equals
+// the uniform one. Since every free path out of the box crosses the margin, which has
+// positive measure, the neighbourhood keeps growing wherever the tree can grow.
+//
+// The sampler keeps the tree's box incrementally: pass the same tree's nodes on every call
+// (e.g. NearestNeighbors::Configurations()), in insertion order, only ever appended. A
+// shorter span than last time is taken as a new tree and the box is recomputed. For a
+// bidirectional planner use one sampler per tree.
+//
+// A sampler is not thread-safe (it caches the tree's box): each thread, and each tree,
+// owns one. Order of the draws (fixed, for reproducibility): one Uniform01 for the goal bias, then
+// the robot position (x, y, z), the rotation, then each offset in order.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/config_space.h"
+#include "core/configuration.h"
+#include "core/planner_options.h"
+#include "core/rng.h"
+
+namespace nudge {
+
+/// Shape of the enlarged neighbourhood (see the header comment).
+struct NeighbourhoodSettings {
+  double enlarge = 0.5;      ///< >= 0: margin as a fraction of the tree's extent per axis
+  double min_margin = 0.05;  ///< > 0: least margin as a fraction of the DOF's range
+};
+
+/// The box the neighbourhood samplers draw from (for tests and diagnostics).
+struct NeighbourhoodBox {
+  Eigen::Vector3d position_min, position_max;
+  std::vector<Eigen::Vector3d> offset_min, offset_max;  ///< per offset, before the ball cut
+};
+
+class StateSampler {
+ public:
+  /// Uses options.goal_bias (in [0, 1]), robot_sampler and obstacle_sampler; aborts on a
+  /// goal bias outside [0, 1] or invalid neighbourhood settings.
+  StateSampler(const ConfigSpace& space, const PlannerOptions& options,
+               NeighbourhoodSettings neighbourhood = {});
+
+  /// A shot: `goal` (returned as given) with probability goal_bias, else SampleSpace().
+  Configuration Sample(Rng& rng, std::span<const Configuration> tree, const Configuration& goal);
+  /// A configuration from the configured samplers, no goal bias. `tree` must be non-empty
+  /// when a neighbourhood sampler is configured (it is not read otherwise).
+  Configuration SampleSpace(Rng& rng, std::span<const Configuration> tree);
+  /// Uniform over the whole space: position uniform in the bounds, rotation uniform over
+  /// SO(3), each offset uniform in its ball.
+  Configuration SampleUniform(Rng& rng) const;
+
+  /// The neighbourhood box for this tree (updates the incremental box like SampleSpace);
+  /// tree must be non-empty.
+  NeighbourhoodBox Neighbourhood(std::span<const Configuration> tree);
+
+  const ConfigSpace& Space() const { return space_; }
+
+ private:
+  void UpdateTreeBox(std::span<const Configuration> tree);
+  bool UsesTree() const;
+
+  ConfigSpace space_;
+  double goal_bias_;
+  RobotSampler robot_sampler_;
+  ObstacleSampler obstacle_sampler_;
+  NeighbourhoodSettings neighbourhood_;
+
+  // Box spanned by the first seen_ nodes of the tree.
+  std::size_t seen_ = 0;
+  Eigen::Vector3d tree_position_min_, tree_position_max_;
+  std::vector<Eigen::Vector3d> tree_offset_min_, tree_offset_max_;
+};
+
+}  // namespace nudge
