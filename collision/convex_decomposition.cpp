@@ -1,0 +1,323 @@
+#include "collision/convex_decomposition.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <map>
+#include <numeric>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+namespace nudge::collision {
+namespace {
+
+using Eigen::Vector3d;
+
+struct Plane {
+  Vector3d n;  ///< unit, outward of the solid for a mesh face
+  double c = 0.0;
+  double Distance(const Vector3d& p) const { return n.dot(p) - c; }
+};
+
+struct Polygon {
+  std::vector<Vector3d> points;
+  Plane plane;
+};
+
+struct Face {
+  std::vector<Vector3d> points;  ///< counter-clockwise seen from outside the cell
+  Plane plane;
+};
+
+using Cell = std::vector<Face>;
+
+int Side(double d, double eps) { return d > eps ? 1 : (d < -eps ? -1 : 0); }
+
+/// Splits a polygon by a plane into its front (d >= 0) and back (d <= 0) parts.
+void Split(const std::vector<Vector3d>& points, const Plane& plane, double eps,
+           std::vector<Vector3d>* front, std::vector<Vector3d>* back,
+           std::vector<Vector3d>* on_plane) {
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3d& p = points[i];
+    const Vector3d& q = points[(i + 1) % n];
+    const double dp = plane.Distance(p), dq = plane.Distance(q);
+    const int sp = Side(dp, eps), sq = Side(dq, eps);
+    if (sp >= 0 && front) front->push_back(p);
+    if (sp <= 0 && back) back->push_back(p);
+    if (sp == 0 && on_plane) on_plane->push_back(p);
+    if ((sp > 0 && sq < 0) || (sp < 0 && sq > 0)) {
+      const Vector3d x = p + (q - p) * (dp / (dp - dq));
+      if (front) front->push_back(x);
+      if (back) back->push_back(x);
+      if (on_plane) on_plane->push_back(x);
+    }
+  }
+}
+
+double CellVolume(const Cell& cell) {
+  double v = 0.0;
+  for (const Face& f : cell)
+    for (std::size_t i = 1; i + 1 < f.points.size(); ++i)
+      v += f.points[0].dot(f.points[i].cross(f.points[i + 1]));
+  return v / 6.0;
+}
+
+/// The part of a convex cell on the back side of `plane` (d <= 0), with its cap.
+Cell Clip(const Cell& cell, const Plane& plane, double eps) {
+  Cell out;
+  std::vector<Vector3d> cut;
+  for (const Face& f : cell) {
+    Face g;
+    g.plane = f.plane;
+    Split(f.points, plane, eps, nullptr, &g.points, &cut);
+    if (g.points.size() >= 3) out.push_back(std::move(g));
+  }
+  // The cap: the cut points (a convex polygon in the plane), ordered about their centroid.
+  std::vector<Vector3d> unique;
+  for (const Vector3d& p : cut)
+    if (std::none_of(unique.begin(), unique.end(), [&](const Vector3d& q) { return (p - q).norm() <= 4 * eps; }))
+      unique.push_back(p);
+  if (unique.size() >= 3) {
+    Vector3d centre = Vector3d::Zero();
+    for (const Vector3d& p : unique) centre += p;
+    centre /= static_cast<double>(unique.size());
+    const Vector3d e1 = plane.n.unitOrthogonal();
+    const Vector3d e2 = plane.n.cross(e1);
+    std::sort(unique.begin(), unique.end(), [&](const Vector3d& a, const Vector3d& b) {
+      return std::atan2((a - centre).dot(e2), (a - centre).dot(e1)) <
+             std::atan2((b - centre).dot(e2), (b - centre).dot(e1));
+    });
+    out.push_back(Face{unique, plane});  // counter-clockwise about +n: outward of the back cell
+  }
+  if (out.size() < 4) out.clear();
+  return out;
+}
+
+Plane Flipped(const Plane& p) { return Plane{-p.n, -p.c}; }
+
+class Bsp {
+ public:
+  Bsp(double eps, double min_volume, int candidates, ConvexDecomposition& out)
+      : eps_(eps), min_volume_(min_volume), candidates_(candidates), out_(out) {}
+
+  void Build(std::vector<Polygon> polygons, const Cell& cell) {
+    if (cell.empty()) return;
+    const Plane splitter = polygons[ChooseSplitter(polygons)].plane;
+    std::vector<Polygon> front, back;
+    for (Polygon& poly : polygons) {
+      int nf = 0, nb = 0;
+      for (const Vector3d& p : poly.points) {
+        const int s = Side(splitter.Distance(p), eps_);
+        nf += s > 0;
+        nb += s < 0;
+      }
+      if (nf == 0 && nb == 0) continue;  // on the splitter: consumed here
+      if (nb == 0) {
+        front.push_back(std::move(poly));
+      } else if (nf == 0) {
+        back.push_back(std::move(poly));
+      } else {
+        Polygon f{{}, poly.plane}, b{{}, poly.plane};
+        Split(poly.points, splitter, eps_, &f.points, &b.points, nullptr);
+        if (f.points.size() >= 3) front.push_back(std::move(f));
+        if (b.points.size() >= 3) back.push_back(std::move(b));
+      }
+    }
+    polygons.clear();
+    polygons.shrink_to_fit();
+    // Front with no faces left: outside. Back with no faces left: inside.
+    if (!front.empty()) Build(std::move(front), Clip(cell, Flipped(splitter), eps_));
+    const Cell back_cell = Clip(cell, splitter, eps_);
+    if (!back.empty()) {
+      Build(std::move(back), back_cell);
+    } else {
+      Emit(back_cell);
+    }
+  }
+
+ private:
+  std::size_t ChooseSplitter(const std::vector<Polygon>& polygons) const {
+    const std::size_t n = polygons.size();
+    const std::size_t k = std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, candidates_)));
+    std::size_t best = 0;
+    long best_score = -1;
+    for (std::size_t c = 0; c < k; ++c) {
+      const std::size_t index = c * n / k;
+      const Plane& plane = polygons[index].plane;
+      long spans = 0, fronts = 0, backs = 0;
+      for (const Polygon& poly : polygons) {
+        int nf = 0, nb = 0;
+        for (const Vector3d& p : poly.points) {
+          const int s = Side(plane.Distance(p), eps_);
+          nf += s > 0;
+          nb += s < 0;
+        }
+        if (nf && nb) ++spans;
+        else if (nf) ++fronts;
+        else if (nb) ++backs;
+      }
+      const long score = 8 * spans + std::labs(fronts - backs);
+      if (best_score < 0 || score < best_score) {
+        best_score = score;
+        best = index;
+      }
+      if (spans == 0 && fronts == 0) break;  // a supporting plane: nothing better
+    }
+    return best;
+  }
+
+  void Emit(const Cell& cell) {
+    if (cell.empty()) return;
+    const double volume = CellVolume(cell);
+    if (volume <= min_volume_) return;  // a sliver of rounding width
+    std::vector<Vector3d> vertices;
+    std::vector<std::vector<int>> faces;
+    for (const Face& f : cell) {
+      std::vector<int> loop;
+      for (const Vector3d& p : f.points) {
+        int index = -1;
+        for (std::size_t i = 0; i < vertices.size(); ++i)
+          if ((vertices[i] - p).norm() <= 4 * eps_) {
+            index = static_cast<int>(i);
+            break;
+          }
+        if (index < 0) {
+          index = static_cast<int>(vertices.size());
+          vertices.push_back(p);
+        }
+        if (loop.empty() || loop.back() != index) loop.push_back(index);
+      }
+      if (loop.size() >= 2 && loop.front() == loop.back()) loop.pop_back();
+      if (loop.size() >= 3) faces.push_back(std::move(loop));
+    }
+    out_.pieces.push_back(MakeConvexPolytopeFromFaces(vertices, faces));
+    out_.volumes.push_back(volume);
+  }
+
+  double eps_;
+  double min_volume_;
+  int candidates_;
+  ConvexDecomposition& out_;
+};
+
+using Triangle = std::array<std::uint32_t, 3>;
+
+std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+}  // namespace
+
+bool PieceContains(const ConvexPolytope& piece, const Vector3d& p, double tolerance) {
+  for (const Vector3d& n : piece.face_normals)
+    if (n.dot(p) > piece.Support(n) + tolerance) return false;
+  return true;
+}
+
+ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const DecompositionOptions& options) {
+  ConvexDecomposition out;
+  // Weld by exact position, drop degenerate and repeated triangles (either winding).
+  std::map<std::array<double, 3>, std::uint32_t> index_of;
+  std::vector<Vector3d> vertices;
+  std::vector<std::uint32_t> remap(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Vector3d& v = mesh.vertices[i];
+    const auto [it, inserted] = index_of.try_emplace({v.x(), v.y(), v.z()}, static_cast<std::uint32_t>(vertices.size()));
+    if (inserted) vertices.push_back(v);
+    remap[i] = it->second;
+  }
+  std::vector<Triangle> triangles;
+  std::map<Triangle, int> seen;
+  for (const auto& t : mesh.triangles) {
+    const Triangle w = {remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
+    if ((vertices[w[1]] - vertices[w[0]]).cross(vertices[w[2]] - vertices[w[0]]).norm() <= 0.0) continue;
+    Triangle key = w;
+    std::sort(key.begin(), key.end());
+    if (!seen.emplace(key, 1).second) continue;
+    triangles.push_back(w);
+  }
+  if (triangles.empty()) return out;
+
+  // Connected components through shared vertices.
+  std::vector<std::uint32_t> parent(vertices.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const Triangle& t : triangles)
+    for (int k = 1; k < 3; ++k) parent[Find(parent, t[k])] = Find(parent, t[0]);
+  std::map<std::uint32_t, std::vector<Triangle>> components;
+  for (const Triangle& t : triangles) components[Find(parent, t[0])].push_back(t);
+  out.components = components.size();
+
+  for (auto& [root, tris] : components) {
+    (void)root;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    double volume6 = 0.0;
+    Aabb box;
+    for (const Triangle& t : tris) {
+      for (int k = 0; k < 3; ++k) {
+        ++directed[{t[k], t[(k + 1) % 3]}];
+        box.Extend(vertices[t[k]]);
+      }
+      volume6 += vertices[t[0]].dot(vertices[t[1]].cross(vertices[t[2]]));
+    }
+    bool oriented_closed = true;
+    for (const auto& [edge, count] : directed) {
+      const auto reverse = directed.find({edge.second, edge.first});
+      if (reverse == directed.end() || reverse->second != count) {
+        oriented_closed = false;
+        break;
+      }
+    }
+    const double size = std::max(box.Size().norm(), 1e-300);
+    if (!oriented_closed || std::abs(volume6) <= 1e-12 * size * size * size) {
+      ++out.open_components;
+      for (const Triangle& t : tris) {
+        out.pieces.push_back(MakeConvexPolytope({vertices[t[0]], vertices[t[1]], vertices[t[2]]}));
+        out.volumes.push_back(0.0);
+      }
+      continue;
+    }
+    if (volume6 < 0.0) {
+      ++out.flipped_components;
+      for (Triangle& t : tris) std::swap(t[1], t[2]);
+      volume6 = -volume6;
+    }
+    out.solid_volume += volume6 / 6.0;
+
+    std::vector<Polygon> polygons;
+    polygons.reserve(tris.size());
+    for (const Triangle& t : tris) {
+      const Vector3d& a = vertices[t[0]];
+      const Vector3d n = (vertices[t[1]] - a).cross(vertices[t[2]] - a).normalized();
+      polygons.push_back(Polygon{{a, vertices[t[1]], vertices[t[2]]}, Plane{n, n.dot(a)}});
+    }
+    // The starting cell: the component's box grown by 1 % of its size on every side.
+    const Vector3d lo = box.min.array() - 0.01 * size, hi = box.max.array() + 0.01 * size;
+    Cell cell;
+    const auto corner = [&](int i) {
+      return Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    };
+    // Faces counter-clockwise seen from outside.
+    const std::array<std::array<int, 4>, 6> box_faces = {{{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                                           {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}}};
+    const std::array<Vector3d, 6> normals = {-Vector3d::UnitX(), Vector3d::UnitX(), -Vector3d::UnitY(),
+                                             Vector3d::UnitY(), -Vector3d::UnitZ(), Vector3d::UnitZ()};
+    for (int f = 0; f < 6; ++f) {
+      Face face;
+      for (int i : box_faces[f]) face.points.push_back(corner(i));
+      face.plane = Plane{normals[f], normals[f].dot(face.points[0])};
+      cell.push_back(face);
+    }
+    const double eps = options.relative_epsilon * size;
+    Bsp bsp(eps, 1e-12 * size * size * size, options.splitter_candidates, out);
+    bsp.Build(std::move(polygons), cell);
+  }
+  return out;
+}
+
+}  // namespace nudge::collision

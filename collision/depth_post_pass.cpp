@@ -1,0 +1,227 @@
+#include "collision/depth_post_pass.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace nudge::collision {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool BoxesOverlap(const Aabb& a, const Aabb& b) {
+  return (a.min.array() < b.max.array()).all() && (b.min.array() < a.max.array()).all();
+}
+
+/// Whether box b moved by s u for some s in [0, s_max] overlaps box a (closed boxes).
+bool SweptBoxesMeet(const Aabb& a, const Aabb& b, const Vector3d& u, double s_max) {
+  double lo = 0.0, hi = s_max;
+  for (int k = 0; k < 3; ++k) {
+    // b.min + s u <= a.max and b.max + s u >= a.min.
+    const double uk = u[k];
+    if (uk == 0.0) {
+      if (b.min[k] > a.max[k] || b.max[k] < a.min[k]) return false;
+      continue;
+    }
+    double s1 = (a.max[k] - b.min[k]) / uk, s2 = (a.min[k] - b.max[k]) / uk;
+    if (uk < 0.0) std::swap(s1, s2);
+    hi = std::min(hi, s1);
+    lo = std::max(lo, s2);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
+struct Body {
+  std::vector<ConvexPolytope> pieces;
+  Aabb box;
+};
+
+Body Decompose(const TriangleMesh& mesh, const DecompositionOptions& options) {
+  Body body;
+  body.pieces = DecomposeConvex(mesh, options).pieces;
+  for (const ConvexPolytope& p : body.pieces) body.box.Extend(p.box);
+  return body;
+}
+
+class DepthPostPass final : public PenetrationDepthAnalyser {
+ public:
+  DepthPostPass(const Scene& scene, const CollisionChecker& checker, const PostPassOptions& options)
+      : PenetrationDepthAnalyser(scene), options_(options), checker_(checker.Clone()) {
+    robot_ = Decompose(scene.robot.mesh, options.decomposition);
+    parts_.resize(scene.parts.size());
+    poses_.resize(scene.parts.size());
+    for (const std::size_t i : ActiveParts()) {
+      parts_[i] = Decompose(scene.parts[i].mesh, options.decomposition);
+      poses_[i] = scene.parts[i].pose;
+    }
+    tolerance_ = checker_->ContactTolerance();
+    scene_size_ = SceneSize(scene);
+  }
+
+ private:
+  PartDepth DoDepth(const Configuration& c, std::size_t part_index, std::size_t slot,
+                    DepthDetail detail) override {
+    DepthOptions depth_options = options_.depth;
+    depth_options.run_epa = depth_options.run_epa && detail == DepthDetail::kFull;
+    PartDepth out;
+    const Body& part = parts_[part_index];
+    const Pose& X_WP = poses_[part_index];
+    const Matrix3d R_WP = X_WP.rotation.toRotationMatrix();
+    const Matrix3d R_PR = R_WP.transpose() * c.robot.rotation.toRotationMatrix();
+    const Vector3d p_PR = R_WP.transpose() * (c.robot.position - X_WP.position);
+
+    // The robot's pieces in the part's frame, with a cheap rejection on the whole body.
+    robot_in_part_.clear();
+    Aabb robot_box;
+    for (const ConvexPolytope& piece : robot_.pieces) {
+      robot_in_part_.push_back(piece.Transformed(R_PR, p_PR));
+      robot_box.Extend(robot_in_part_.back().box);
+    }
+    if (!BoxesOverlap(robot_box, part.box)) return out;
+
+    double lower = 0.0;
+    std::vector<Vector3d> candidates;
+    Vector3d single_direction = Vector3d::Zero();
+    double single_upper = 0.0;
+    for (const ConvexPolytope& a : robot_in_part_) {
+      if (!BoxesOverlap(a.box, part.box)) continue;
+      for (const ConvexPolytope& b : part.pieces) {
+        if (!BoxesOverlap(a.box, b.box)) continue;
+        const PairDepth d = PenetrationDepth(a, b, depth_options);
+        if (!d.penetrating) continue;
+        ++out.penetrating_pairs;
+        if (!d.certified) ++out.uncertified_pairs;
+        if (d.epa.status != EpaRecord::Status::kNotRun) {
+          out.epa_runs += d.epa.tries;
+          if (!Reliable(d.epa.status)) ++out.epa_unreliable;
+          if (!d.epa.raw_consistent) ++out.epa_inconsistent;
+          const double tol = kBulletEpaAccuracy + 1e-9 * scene_size_;
+          if (d.certified && std::abs(d.epa.raw_depth - d.lower) > tol) ++out.epa_corrected;
+          if (d.certified && !d.epa.agrees) ++out.epa_still_wrong;
+        }
+        lower = std::max(lower, d.lower);
+        if (d.direction.norm() > 0.5) candidates.push_back(d.direction);
+        single_direction = d.direction;
+        single_upper = d.upper;
+      }
+    }
+    if (out.penetrating_pairs == 0) return out;
+    out.lower = lower;
+
+    double upper = kInf;
+    Vector3d direction = Vector3d::Zero();
+    if (out.penetrating_pairs == 1 && robot_.pieces.size() == 1 && part.pieces.size() == 1) {
+      upper = single_upper;
+      direction = single_direction;
+    } else {
+      const Vector3d used = c.offsets[slot];
+      if (used.norm() > 0.0) candidates.push_back(R_WP.transpose() * used.normalized());
+      for (int k = 0; k < 3; ++k) {
+        candidates.push_back(Vector3d::Unit(k));
+        candidates.push_back(-Vector3d::Unit(k));
+      }
+      slabs_.clear();
+      slab_index_.assign(robot_in_part_.size() * part.pieces.size(), -1);
+      for (const Vector3d& u : candidates) {
+        const double s = ClearingLength(part, u, upper);
+        if (s < upper) {
+          upper = s;
+          direction = u;
+        }
+      }
+    }
+    out.upper = std::max(upper, lower);
+    out.escape_direction = R_WP * direction;
+    out.confirmed = false;  // not asked: kBracket
+    if (options_.confirm && detail == DepthDetail::kFull) Confirm(c, part_index, slot, out);
+    return out;
+  }
+
+  /// Smallest s >= 0 with the part moved by s u clear of every robot piece, or `cap` when
+  /// that is not below cap.
+  double ClearingLength(const Body& part, const Vector3d& u, double cap) {
+    intervals_.clear();
+    const std::size_t nb = part.pieces.size();
+    for (std::size_t ia = 0; ia < robot_in_part_.size(); ++ia)
+      for (std::size_t ib = 0; ib < nb; ++ib) {
+        const ConvexPolytope& a = robot_in_part_[ia];
+        const ConvexPolytope& b = part.pieces[ib];
+        if (!SweptBoxesMeet(a.box, b.box, u, cap)) continue;
+        // The pair's slabs, computed once per query and reused for every direction.
+        const std::size_t key = ia * nb + ib;
+        if (slab_index_[key] < 0) {
+          slab_index_[key] = static_cast<int>(slabs_.size());
+          slabs_.push_back(ComputeSlabs(a, b));
+        }
+        const OverlapInterval i = OverlapAlong(slabs_[static_cast<std::size_t>(slab_index_[key])], u);
+        if (!i.empty && i.hi > 0.0) intervals_.emplace_back(i.lo, i.hi);
+      }
+    std::sort(intervals_.begin(), intervals_.end());
+    double s = 0.0;
+    for (const auto& [lo, hi] : intervals_) {
+      if (lo >= s) break;  // s lies outside this and every later interval
+      s = std::max(s, hi);
+      if (s >= cap) return cap;
+    }
+    return s;
+  }
+
+  void Confirm(const Configuration& c, std::size_t part_index, std::size_t slot, PartDepth& out) {
+    const double delta = 4.0 * tolerance_ + 1e-12 * scene_size_;
+    Configuration moved = c;
+    const auto clear = [&](double s) {
+      moved.offsets[slot] = s * out.escape_direction;
+      return !checker_->TouchesPart(moved, part_index);
+    };
+    if (clear(out.upper + delta)) {
+      out.confirmed = true;
+      return;
+    }
+    // The pieces' answer does not clear the mesh: search along the direction with the
+    // exact query.
+    double lo = out.upper + delta, hi = 2.0 * lo;
+    while (!clear(hi)) {
+      lo = hi;
+      hi *= 2.0;
+      if (hi > 4.0 * scene_size_) {
+        out.confirmed = false;
+        return;
+      }
+    }
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (clear(mid) ? hi : lo) = mid;
+    }
+    out.upper = hi;
+    out.upper_from_checker = true;
+    out.confirmed = true;
+  }
+
+  PostPassOptions options_;
+  std::unique_ptr<CollisionChecker> checker_;
+  Body robot_;
+  std::vector<Body> parts_;  ///< index-aligned with Scene::parts (empty for passive parts)
+  std::vector<Pose> poses_;
+  double tolerance_ = 0.0;
+  double scene_size_ = 1.0;
+  std::vector<ConvexPolytope> robot_in_part_;            ///< scratch
+  std::vector<std::pair<double, double>> intervals_;     ///< scratch
+  std::vector<PairSlabs> slabs_;                         ///< scratch: per piece pair
+  std::vector<int> slab_index_;                          ///< pair -> slabs_ index, -1 if none
+};
+
+}  // namespace
+
+std::unique_ptr<PenetrationDepthAnalyser> MakePenetrationAnalyser(const Scene& scene,
+                                                                  const CollisionChecker& checker,
+                                                                  const PostPassOptions& options) {
+  return std::make_unique<DepthPostPass>(scene, checker, options);
+}
+
+}  // namespace nudge::collision

@@ -1,0 +1,52 @@
+#pragma once
+// The penetration-depth post-pass's per-configuration depth on Bullet (implements
+// core/penetration_analysis.h; AnalysePathPenetration there walks the path).
+//
+// The robot and every active part are decomposed once into convex pieces
+// (collision/convex_decomposition.h: exact, union = the solid). At a configuration the
+// robot's pieces are placed in the part's frame (the part at its original pose), piece
+// pairs whose boxes overlap get their exact pairwise depth with Bullet's EPA checked
+// against it (collision/penetration_depth.h), and:
+// - lower = the largest pairwise depth (each piece lies in its body, so clearing the body
+//   clears every pair);
+// - upper = the shortest translation found that clears every pair: for each candidate
+//   direction u (every penetrating pair's escape direction, the direction of the offset the
+//   path used there, and the part frame's six axis directions) the exact smallest s >= 0
+//   with B + s u clear of every robot piece (the union of the pairs' open overlap
+//   intervals along u, collision/penetration_depth.h OverlapAlong, stepped over from
+//   s = 0), minimised over the candidates. A convex robot and a convex part give one pair
+//   and lower == upper.
+// - the translation upper * u is confirmed with the collision checker's exact query
+//   (TouchesPart with the part displaced by (upper + 4 contact tolerances) u): `confirmed`.
+//   If it still touches (pieces and triangles disagree, e.g. a self-intersecting mesh),
+//   the checker itself is searched along u (doubling, then 40 bisections), and that clear
+//   length becomes `upper` (`upper_from_checker`).
+// DepthDetail::kBracket skips EPA and the confirmation (`confirmed` false: not checked).
+// With the used offset as a candidate, upper <= |used offset| wherever that offset clears
+// the part, so lower <= PD <= upper <= used displacement <= play on a valid path.
+
+#include <memory>
+
+#include "collision/convex_decomposition.h"
+#include "collision/penetration_depth.h"
+#include "core/collision_checker.h"
+#include "core/penetration_analysis.h"
+#include "core/scene.h"
+
+namespace nudge::collision {
+
+struct PostPassOptions {
+  DepthOptions depth;
+  DecompositionOptions decomposition;
+  /// Confirm each upper bound with the checker's exact query (and search with it when the
+  /// pieces' answer does not clear).
+  bool confirm = true;
+};
+
+/// An analyser for `scene`; `checker` (built from the same scene) is cloned for the
+/// confirmation queries. Decomposes the robot and every active part (once).
+std::unique_ptr<PenetrationDepthAnalyser> MakePenetrationAnalyser(const Scene& scene,
+                                                                  const CollisionChecker& checker,
+                                                                  const PostPassOptions& options = {});
+
+}  // namespace nudge::collision

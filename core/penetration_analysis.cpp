@@ -1,0 +1,144 @@
+#include "core/penetration_analysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/interpolation.h"
+
+namespace nudge {
+
+PenetrationDepthAnalyser::PenetrationDepthAnalyser(const Scene& scene)
+    : active_parts_(scene.ActivePartIndices()), part_count_(scene.parts.size()) {}
+
+PartDepth PenetrationDepthAnalyser::Depth(const Configuration& c, std::size_t part_index,
+                                          DepthDetail detail) {
+  if (c.offsets.size() != active_parts_.size()) {
+    std::fprintf(stderr, "PenetrationDepthAnalyser::Depth: %zu offsets for %zu active parts\n",
+                 c.offsets.size(), active_parts_.size());
+    std::abort();
+  }
+  const auto it = std::find(active_parts_.begin(), active_parts_.end(), part_index);
+  if (part_index >= part_count_ || it == active_parts_.end()) {
+    std::fprintf(stderr, "PenetrationDepthAnalyser::Depth: part %zu is not an active part\n", part_index);
+    std::abort();
+  }
+  if (std::abs(c.robot.rotation.norm() - 1.0) > 1e-9) {
+    std::fprintf(stderr, "PenetrationDepthAnalyser::Depth: non-unit quaternion\n");
+    std::abort();
+  }
+  return DoDepth(c, part_index, static_cast<std::size_t>(it - active_parts_.begin()), detail);
+}
+
+PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const Scene& scene,
+                                       const Path& path, ObstacleInterpolation mode,
+                                       double resolution, double tolerance) {
+  if (!(resolution > 0.0)) {
+    std::fprintf(stderr, "AnalysePathPenetration: resolution must be positive\n");
+    std::abort();
+  }
+  const auto start = std::chrono::steady_clock::now();
+  PathPenetration out;
+  out.resolution = resolution;
+  const std::vector<std::size_t>& active = analyser.ActiveParts();
+  for (const std::size_t i : active) {
+    PartPenetration p;
+    p.name = scene.parts[i].name;
+    p.part_index = i;
+    p.play = scene.parts[i].play;
+    out.parts.push_back(p);
+  }
+  const double radius = scene.robot.BoundingRadius();
+
+  std::vector<Configuration> at_max(active.size());
+  const auto analyse = [&](const Configuration& c, std::size_t segment, double t) {
+    ++out.samples;
+    for (std::size_t slot = 0; slot < active.size(); ++slot) {
+      PartPenetration& p = out.parts[slot];
+      const PartDepth d = analyser.Depth(c, active[slot], DepthDetail::kBracket);
+      const double used = c.offsets[slot].norm();
+      p.max_lower = std::max(p.max_lower, d.lower);
+      if (out.samples == 1 || d.upper > p.max_upper) {
+        p.max_upper = std::max(p.max_upper, d.upper);
+        p.at_path_index = segment;
+        p.at_fraction = t;
+        p.escape_direction = d.escape_direction;
+        p.used_displacement = used;
+        p.used_offset = c.offsets[slot];
+        at_max[slot] = c;
+      }
+      if (d.upper > 0.0) ++p.samples_penetrating;
+      if (d.lower > used + tolerance) ++p.samples_exceeding_used;
+      p.exact = p.exact && d.upper - d.lower <= 1e-9 * std::max(1.0, d.upper);
+      p.uncertified_pairs += static_cast<std::size_t>(d.uncertified_pairs);
+    }
+  };
+
+  if (!path.empty()) analyse(path.front(), 0, 0.0);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const int n = MotionSteps(path[i], path[i + 1], radius, resolution, mode);
+    for (int k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      analyse(k == n ? path[i + 1] : Interpolate(path[i], path[i + 1], t, mode), i, t);
+    }
+  }
+  // The full query at each part's maximum: EPA's record and the exact confirmation.
+  for (std::size_t slot = 0; slot < active.size() && !path.empty(); ++slot) {
+    PartPenetration& p = out.parts[slot];
+    if (p.max_upper <= 0.0) continue;
+    const PartDepth d = analyser.Depth(at_max[slot], active[slot], DepthDetail::kFull);
+    p.max_upper = std::max(p.max_upper, d.upper);
+    p.escape_direction = d.escape_direction;
+    p.exact = p.exact && d.upper - d.lower <= 1e-9 * std::max(1.0, d.upper);
+    p.confirmed = d.confirmed;
+    p.upper_from_checker = d.upper_from_checker;
+    p.epa_runs = static_cast<std::size_t>(d.epa_runs);
+    p.epa_unreliable = static_cast<std::size_t>(d.epa_unreliable);
+    p.epa_inconsistent = static_cast<std::size_t>(d.epa_inconsistent);
+    p.epa_corrected = static_cast<std::size_t>(d.epa_corrected);
+    p.epa_still_wrong = static_cast<std::size_t>(d.epa_still_wrong);
+  }
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+namespace {
+nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+}  // namespace
+
+nlohmann::json ToJson(const PartPenetration& p) {
+  return {
+      {"name", p.name},
+      {"play", p.play},
+      {"penetration_depth",
+       {{"max_lower", p.max_lower},
+        {"max_upper", p.max_upper},
+        {"at_path_index", p.at_path_index},
+        {"at_fraction", p.at_fraction},
+        {"escape_direction", Vec(p.escape_direction)},
+        {"used_displacement", p.used_displacement},
+        {"used_offset", Vec(p.used_offset)},
+        {"samples_penetrating", p.samples_penetrating},
+        {"samples_exceeding_used", p.samples_exceeding_used},
+        {"exact", p.exact},
+        {"confirmed", p.confirmed},
+        {"flags",
+         {{"upper_from_checker", p.upper_from_checker},
+          {"uncertified_pairs", p.uncertified_pairs},
+          {"epa_runs", p.epa_runs},
+          {"epa_unreliable", p.epa_unreliable},
+          {"epa_inconsistent", p.epa_inconsistent},
+          {"epa_corrected", p.epa_corrected},
+          {"epa_still_wrong", p.epa_still_wrong}}}}},
+  };
+}
+
+nlohmann::json ToJson(const PathPenetration& pass) {
+  nlohmann::json parts = nlohmann::json::array();
+  for (const PartPenetration& p : pass.parts) parts.push_back(ToJson(p));
+  return {{"samples", pass.samples}, {"resolution", pass.resolution}, {"time_s", pass.time_s},
+          {"parts", parts}};
+}
+
+}  // namespace nudge

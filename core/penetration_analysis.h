@@ -1,0 +1,143 @@
+#pragma once
+// The penetration-depth post-pass (issue 5): along a solution path, sampled as the
+// planner checks it, the translational penetration depth of the robot into each active
+// part at its original, undisplaced pose: how far the design would have to change for
+// this path to pass without the part moving. collision/ implements the per-configuration
+// depth (collision/depth_post_pass.h, Bullet's GJK/EPA checked by an exact test); no
+// Bullet type appears here.
+//
+// Depth of part p at configuration c: PD = min |t| over translations t of p (from its
+// original pose, the robot at c.robot) that leave p's interior clear of the robot's. It is
+// given as a bracket [lower, upper]: lower <= PD <= upper, equal when the computation is
+// exact (convex robot and part, or convex pieces that reach the same answer). Since the
+// path is free with part p at offset c.offsets[slot], PD <= |offset| there: the
+// displacement the path used bounds the depth, and the play bounds the displacement.
+//
+// Along a path: path[0], then on each segment i the poses t = k / n, k = 1..n, with
+// n = MotionSteps(path[i], path[i + 1], robot radius, resolution, mode): the poses
+// CheckMotion checks (offsets as the interpolation mode gives them: with teleportation
+// path[i + 1]'s for every t > 0). The maxima are over these samples: a bracket of the
+// largest sampled depth, located where the upper bound is largest. The sweep computes the
+// exact bracket only (DepthDetail::kBracket); at each part's located maximum the depth is
+// computed again with kFull: Bullet's EPA on every penetrating pair, validated against the
+// exact value (the flags count what it got wrong there), and the upper bound confirmed by
+// an exact collision query. Running EPA and the query at every sample cost 2 to 10 times
+// more (the EPA retries on flush faces dominate) for flags nobody reads away from the
+// maximum.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "core/configuration.h"
+#include "core/plan_result.h"
+#include "core/planner_options.h"
+#include "core/scene.h"
+
+namespace nudge {
+
+/// The depth of one active part at one configuration.
+struct PartDepth {
+  double lower = 0.0;
+  double upper = 0.0;
+  /// Unit world direction along which moving the part by `upper` clears it; zero when
+  /// the part is not penetrated.
+  Eigen::Vector3d escape_direction = Eigen::Vector3d::Zero();
+  /// An exact collision query (the checker's, at upper plus a few contact tolerances along
+  /// escape_direction) confirmed that the translation clears the part. True when the part
+  /// is not penetrated; false when not checked (DepthDetail::kBracket).
+  bool confirmed = true;
+  /// The pieces' translation did not clear the part in the exact query and `upper` comes
+  /// from a search along escape_direction with that query instead.
+  bool upper_from_checker = false;
+  int penetrating_pairs = 0;   ///< convex piece pairs (robot piece, part piece) overlapping
+  int uncertified_pairs = 0;   ///< pairs too large for the exact test (lower bound 0 there)
+  int epa_runs = 0;            ///< Bullet EPA runs, retries included
+  int epa_unreliable = 0;      ///< first runs that ended other than "accuracy reached"
+                               ///< (fell back, ran out of vertices, invalid hull, ...)
+  int epa_inconsistent = 0;    ///< first runs whose depth disagreed with their own normal
+  int epa_corrected = 0;       ///< pairs where EPA's raw depth was off the certified one
+  int epa_still_wrong = 0;     ///< pairs where even EPA's validated retries were off
+};
+
+/// How much of the work a depth query does: the exact bracket only (the sweep along a
+/// path), or also Bullet's EPA on every penetrating pair for the record and the
+/// confirmation of the upper bound by an exact collision query (kFull).
+enum class DepthDetail { kBracket, kFull };
+
+/// Computes PartDepth for a scene's active parts; one per thread (not thread-safe).
+class PenetrationDepthAnalyser {
+ public:
+  virtual ~PenetrationDepthAnalyser() = default;
+  PenetrationDepthAnalyser& operator=(const PenetrationDepthAnalyser&) = delete;
+
+  /// Depth of the robot at c.robot into active part `part_index` (an index into
+  /// Scene::parts) at its original pose. c.offsets must hold one offset per active part;
+  /// the part's offset there is tried as an escape direction.
+  PartDepth Depth(const Configuration& c, std::size_t part_index,
+                  DepthDetail detail = DepthDetail::kFull);
+  const std::vector<std::size_t>& ActiveParts() const { return active_parts_; }
+
+ protected:
+  explicit PenetrationDepthAnalyser(const Scene& scene);
+  PenetrationDepthAnalyser(const PenetrationDepthAnalyser&) = default;
+
+ private:
+  /// `slot`: the part's index into c.offsets.
+  virtual PartDepth DoDepth(const Configuration& c, std::size_t part_index, std::size_t slot,
+                            DepthDetail detail) = 0;
+
+  std::vector<std::size_t> active_parts_;
+  std::size_t part_count_ = 0;
+};
+
+/// One active part over a path.
+struct PartPenetration {
+  std::string name;
+  std::size_t part_index = 0;  ///< into Scene::parts
+  double play = 0.0;
+  double max_lower = 0.0;      ///< largest lower bound over the samples
+  double max_upper = 0.0;      ///< largest upper bound over the samples
+  std::size_t at_path_index = 0;  ///< segment of the sample with max_upper (0 for path[0])
+  double at_fraction = 0.0;    ///< its t on that segment (0: path[0], 1: path[index + 1])
+  Eigen::Vector3d escape_direction = Eigen::Vector3d::Zero();  ///< there
+  double used_displacement = 0.0;  ///< |offset| of the part there, as the path interpolates it
+  Eigen::Vector3d used_offset = Eigen::Vector3d::Zero();
+  std::size_t samples_penetrating = 0;
+  /// Samples where lower > used displacement (beyond the contact tolerance): the path was
+  /// not free there, or the depth is wrong. 0 on a valid path.
+  std::size_t samples_exceeding_used = 0;
+  bool exact = true;           ///< every sample's bracket closed (lower == upper)
+  bool confirmed = true;       ///< the upper bound at the maximum confirmed by the exact query
+  bool upper_from_checker = false;  ///< the exact query set the upper bound at the maximum
+  std::size_t uncertified_pairs = 0;  ///< over all samples
+  /// Bullet's EPA at the maximum (PartDepth's counters there).
+  std::size_t epa_runs = 0, epa_unreliable = 0, epa_inconsistent = 0, epa_corrected = 0,
+              epa_still_wrong = 0;
+};
+
+struct PathPenetration {
+  std::vector<PartPenetration> parts;  ///< Scene::ActivePartIndices() order
+  std::size_t samples = 0;             ///< configurations analysed
+  double resolution = 0.0;
+  double time_s = 0.0;                 ///< wall-clock time of the pass
+};
+
+/// The post-pass over `path` (see the header comment). The analyser must have been built
+/// from `scene`; every configuration needs one offset per active part. `tolerance`: how
+/// much lower may exceed the used displacement before a sample counts as exceeding it
+/// (scene units; the collision checker's contact tolerance is the natural choice).
+PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const Scene& scene,
+                                       const Path& path, ObstacleInterpolation mode,
+                                       double resolution, double tolerance = 0.0);
+
+/// parts[] entries for report.json: {name, play, penetration_depth: {max_lower, max_upper,
+/// at_path_index, at_fraction, used_displacement, escape_direction, exact, confirmed,
+/// flags: {...}}}.
+nlohmann::json ToJson(const PartPenetration& part);
+nlohmann::json ToJson(const PathPenetration& pass);
+
+}  // namespace nudge
