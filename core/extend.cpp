@@ -1,0 +1,155 @@
+#include "core/extend.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+#include <vector>
+
+#include "core/interpolation.h"
+
+namespace nudge {
+namespace {
+
+[[noreturn]] void Abort(const char* message) {
+  std::fprintf(stderr, "nudge: internal error: Extender: %s\n", message);
+  std::abort();
+}
+
+/// out = m(c0, c1, set) (eq. 5), reusing out's storage.
+void MergeInto(const Configuration& c0, const Configuration& c1, const ObjectSet& from_c1,
+               Configuration& out) {
+  out.robot = from_c1.robot ? c1.robot : c0.robot;
+  out.offsets.assign(c0.offsets.begin(), c0.offsets.end());
+  for (const std::size_t i : from_c1.offsets) out.offsets.at(i) = c1.offsets.at(i);
+}
+
+}  // namespace
+
+Extender::Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKind kind,
+                   double range, double resolution, bool translate_when_blocked)
+    : space_(space),
+      checker_(checker),
+      kind_(kind),
+      translate_when_blocked_(translate_when_blocked),
+      range_(range),
+      resolution_(resolution),
+      mode_(space.InterpolationMode()) {
+  if (!(range > 0.0) || !std::isfinite(range)) Abort("range must be finite and > 0");
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) Abort("resolution must be finite and > 0");
+  if (checker.ActivePartCount() != space.PartCount())
+    Abort("the checker and the space have different numbers of active parts");
+}
+
+MotionCheck Extender::CheckSegment(const Configuration& from, const Configuration& to) {
+  MotionCheck check = checker_.CheckMotion(from, to, mode_, resolution_);
+  ++counters_.motion_checks;
+  counters_.collision_checks += static_cast<std::uint64_t>(check.poses_checked);
+  return check;
+}
+
+void Extender::Steer(const Configuration& from, const Configuration& towards,
+                     Configuration& out) const {
+  const double d = space_.Distance(from, towards);
+  if (d <= range_) {
+    if (&out != &towards) out = towards;
+    return;
+  }
+  out = space_.Interpolate(from, towards, range_ / d);
+}
+
+std::optional<std::size_t> Extender::AddEdge(SearchTree& tree, std::size_t parent,
+                                             Configuration child, bool checked_as_edge) {
+  if (tree.Direction() == TreeDirection::kForward) {
+    if (checked_as_edge) return tree.Add(child, parent);
+    for (int cut = 0; cut <= kMaxCuts; ++cut) {
+      const MotionCheck check = CheckSegment(tree.At(parent), child);
+      if (check.free) return tree.Add(child, parent);
+      if (!(check.last_free_fraction > 0.0) || SameConfiguration(check.last_free, tree.At(parent)))
+        return std::nullopt;
+      child = check.last_free;
+    }
+    return std::nullopt;
+  }
+  // Backward: the path runs child -> [via] -> parent. The child's own pose is free (the
+  // caller's contract); CheckMotion checks every later pose, the parent included.
+  const std::vector<Configuration> segment = BackwardSegment(child, tree.At(parent), mode_);
+  const Configuration* from = &child;
+  for (const Configuration& to : segment) {
+    if (!CheckSegment(*from, to).free) return std::nullopt;
+    from = &to;
+  }
+  return tree.Add(child, parent);
+}
+
+std::optional<std::size_t> Extender::AddMotion(SearchTree& tree, std::size_t parent,
+                                               const Configuration& target,
+                                               const MotionCheck& check) {
+  if (check.free) return AddEdge(tree, parent, target, /*checked_as_edge=*/true);
+  if (!(check.last_free_fraction > 0.0) || SameConfiguration(check.last_free, tree.At(parent)))
+    return std::nullopt;
+  return AddEdge(tree, parent, check.last_free, /*checked_as_edge=*/false);
+}
+
+ExtendResult Extender::Extend(SearchTree& tree, std::size_t node, const Configuration& shot) {
+  ExtendResult result;
+  result.last = node;
+  const std::size_t size_before = tree.Size();
+
+  if (kind_ == ExtendKind::kStandard) {
+    Steer(tree.At(node), shot, target_);
+    if (SameConfiguration(target_, tree.At(node))) return result;
+    const MotionCheck check = CheckSegment(tree.At(node), target_);
+    if (const auto added = AddMotion(tree, node, target_, check)) result.last = *added;
+    result.added = static_cast<int>(tree.Size() - size_before);
+    return result;
+  }
+
+  // Algorithm 1, lines 2-7: the robot alone, towards m(node, shot, PT).
+  MergeInto(tree.At(node), shot, ObjectSet::Robot(), merged_);
+  Steer(tree.At(node), merged_, target_);
+  ContactSet contacts;
+  if (!SameConfiguration(target_, tree.At(node))) {
+    MotionCheck check = CheckSegment(tree.At(node), target_);
+    if (const auto added = AddMotion(tree, node, target_, check)) result.last = *added;
+    if (!check.free) contacts = std::move(check.contacts);
+  }
+
+  // SearchTuning::translate_when_blocked: stopped by a passive part, slide at the current
+  // rotation towards the shot's position; the obstacle step then aims there too.
+  const Configuration* aim = &shot;
+  if (translate_when_blocked_ && contacts.TouchesPassive() &&
+      !(tree.At(result.last).robot.rotation.coeffs() == shot.robot.rotation.coeffs())) {
+    const std::size_t from = result.last;
+    held_.robot.position = shot.robot.position;
+    held_.robot.rotation = tree.At(from).robot.rotation;
+    held_.offsets.assign(shot.offsets.begin(), shot.offsets.end());
+    aim = &held_;
+    MergeInto(tree.At(from), held_, ObjectSet::Robot(), merged_);
+    Steer(tree.At(from), merged_, target_);
+    contacts = ContactSet{};
+    if (!SameConfiguration(target_, tree.At(from))) {
+      MotionCheck check = CheckSegment(tree.At(from), target_);
+      if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
+      if (!check.free) contacts = std::move(check.contacts);
+    }
+  }
+
+  // Lines 8-14: the touched parts (Algorithm 2: with the robot), when every touched part is
+  // active, from the node reached, towards m(node, shot, L_C) or m(node, shot, L_C u PT).
+  if (contacts.OnlyActive()) {
+    const ObjectSet objects =
+        space_.ObjectsOfParts(contacts.active, kind_ == ExtendKind::kManhattanWithRobot);
+    const std::size_t from = result.last;
+    MergeInto(tree.At(from), *aim, objects, merged_);
+    Steer(tree.At(from), merged_, target_);
+    if (!SameConfiguration(target_, tree.At(from))) {
+      const MotionCheck check = CheckSegment(tree.At(from), target_);
+      if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
+    }
+  }
+  result.added = static_cast<int>(tree.Size() - size_before);
+  return result;
+}
+
+}  // namespace nudge

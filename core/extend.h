@@ -1,0 +1,117 @@
+#pragma once
+// The planner's Extend step (the paper's section II.C step 3 and section III.D), on the
+// motion check of the collision layer (CollisionChecker::CheckMotion, which returns the
+// last free configuration and the parts touched at the first contact).
+//
+// Three kinds (PlannerOptions::extend):
+// - kStandard: every DOF moves at once, from the node towards the shot.
+// - kManhattan (Algorithm 1, after the ML-RRT): first the robot alone, towards
+//   m(node, shot, PT); if that motion stopped at a contact that touches active parts only
+//   (L_C non-empty, L_C subset of SO), then from the node reached, the touched parts alone,
+//   towards m(node, shot, L_C).
+// - kManhattanWithRobot (Algorithm 2): the same, but the second motion moves the robot
+//   with the touched parts: towards m(node, shot, L_C u PT).
+// With SearchTuning::translate_when_blocked (core/search_tuning.h), a robot motion that
+// stopped at a passive part is followed by the robot's translation alone (rotation held)
+// towards the shot's position, and the obstacle step aims at that translated shot.
+// m is Merge() of core/config_space.h (eq. 5). Every motion is first cut to `range`
+// (ConfigSpace::Distance): a target farther than range is replaced by the configuration a
+// fraction range / distance along the interpolation (with teleportation its offsets are
+// the target's). A motion that reaches its target adds the target; one that stops at a
+// contact adds the last free configuration, when it differs from the node (the paper's
+// addEdge after expand): the tree then holds the motion up to the contact.
+//
+// Every edge added is valid as the path will traverse it, checked by CheckMotion in path
+// order (AddEdge): in a forward tree a motion that reached its target was checked exactly
+// as the edge, and an edge ending at the last free configuration of a longer motion is
+// re-checked on its own (a motion's poses depend on its length, so a sub-motion is a new
+// check; if it fails, which needs a contact between two poses of the first check, the
+// edge is cut again at its own last free configuration, up to kMaxCuts times). In a
+// backward tree the path runs child -> parent, through the via configuration of
+// core/search_tree.h, and those segments are checked before the child is added.
+//
+// An Extender owns no tree; it keeps a copy of the space and uses one checker (not
+// thread-safe: one Extender and one checker per thread).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+#include "core/collision_checker.h"
+#include "core/config_space.h"
+#include "core/configuration.h"
+#include "core/planner_options.h"
+#include "core/search_tree.h"
+#include "core/search_tuning.h"
+
+namespace nudge {
+
+/// Collision work done, for PlanCounters.
+struct ExtendCounters {
+  std::uint64_t collision_checks = 0;  ///< poses queried by the motion checks
+  std::uint64_t motion_checks = 0;     ///< CheckMotion calls
+};
+
+struct ExtendResult {
+  int added = 0;         ///< nodes added, the last `added` indices of the tree
+  std::size_t last = 0;  ///< the last node added, or the node extended when none was
+};
+
+class Extender {
+ public:
+  /// Most times an edge ending at a last free configuration is cut again (see above).
+  static constexpr int kMaxCuts = 4;
+
+  /// range > 0 in the metric's units; resolution > 0 in scene units (CheckMotion's);
+  /// aborts otherwise. The checker must have been built from the scene of `space`.
+  Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKind kind, double range,
+           double resolution, bool translate_when_blocked = false);
+
+  /// One extend step from node `node` of `tree` towards `shot` (a configuration of the
+  /// space, not a reference into `tree`, whose nodes move when it grows); adds 0 to 3
+  /// nodes (3: robot, translation, obstacles).
+  ExtendResult Extend(SearchTree& tree, std::size_t node, const Configuration& shot);
+
+  /// Adds `child` under `parent` if the edge is valid as the path traverses it (forward:
+  /// parent -> child; backward: child -> via -> parent), checking it unless
+  /// `checked_as_edge` says that CheckMotion(parent, child) already answered free (forward
+  /// trees only). A forward edge that fails is cut at its last free configuration (up to
+  /// kMaxCuts times). `child` must be collision-free. Returns the new node, or nullopt.
+  std::optional<std::size_t> AddEdge(SearchTree& tree, std::size_t parent, Configuration child,
+                                     bool checked_as_edge);
+
+  /// The path segment from -> to checked with CheckMotion at this extender's resolution and
+  /// the space's interpolation, counted.
+  MotionCheck CheckSegment(const Configuration& from, const Configuration& to);
+
+  /// `towards`, or the configuration `range` along the interpolation from `from` to it when
+  /// it is farther (ConfigSpace::Distance).
+  void Steer(const Configuration& from, const Configuration& towards, Configuration& out) const;
+
+  const ExtendCounters& Counters() const { return counters_; }
+  const ConfigSpace& Space() const { return space_; }
+  CollisionChecker& Checker() { return checker_; }
+  ExtendKind Kind() const { return kind_; }
+  double Range() const { return range_; }
+  double Resolution() const { return resolution_; }
+
+ private:
+  /// Adds the edge a motion from `parent` towards `target` (answer `check`) gives: the
+  /// target if it was reached, else the last free configuration if it differs from the
+  /// parent. Returns the new node.
+  std::optional<std::size_t> AddMotion(SearchTree& tree, std::size_t parent,
+                                       const Configuration& target, const MotionCheck& check);
+
+  ConfigSpace space_;
+  CollisionChecker& checker_;
+  ExtendKind kind_;
+  bool translate_when_blocked_;
+  double range_;
+  double resolution_;
+  ObstacleInterpolation mode_;
+  ExtendCounters counters_;
+  // Scratch buffers, reused across calls (their offset vectors keep their capacity).
+  Configuration merged_, target_, held_;
+};
+
+}  // namespace nudge

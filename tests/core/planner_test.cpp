@@ -1,0 +1,280 @@
+// Plan() (core/planner.h): the bundled scenes against their README ground truth, start
+// and goal validation, threads and reproducibility. Fixed seeds and iteration limits only.
+
+#include "core/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <numbers>
+
+#include "collision/make_checker.h"
+#include "core/rng.h"
+#include "core/search_tree.h"
+#include "core/scene_file.h"
+#include "tests/core/planner_test_scenes.h"
+
+namespace nudge {
+namespace {
+
+using planner_testing::At;
+using planner_testing::BoxPart;
+using planner_testing::CubeScene;
+using planner_testing::ExpectValidPath;
+using planner_testing::GateScene;
+using planner_testing::MaxDisplacement;
+
+PlanResult PlanWith(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
+                    std::uint64_t iterations, const ProgressCallback& progress = {},
+                    const SearchTuning& tuning = {}) {
+  const StopCondition stop(0.0, iterations);
+  return Plan(scene, options, checker, stop, progress, tuning);
+}
+
+void ExpectSamePath(const Path& a, const Path& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(SameConfiguration(a[i], b[i])) << "configuration " << i;
+}
+
+// How each bundled scene is planned in this test: which of the one-tree and bidirectional
+// searches (default options otherwise) solve it within the iteration budget with seed 1;
+// the budgets are about ten times what the searches took when the test was written, and
+// keep the file fast in Release. rotate-slot (a 90 deg turn within 2.9 deg through a slot,
+// plus the tab) is not solved by either search within minutes (a rotational narrow
+// passage: about 1 in 1600 uniformly drawn rotations fits it), so it has no budget here.
+struct SceneCase {
+  const char* name;
+  bool one_tree;
+  bool bidirectional;
+  std::uint64_t budget;
+};
+
+const SceneCase* FindCase(const std::string& name) {
+  static const SceneCase kCases[] = {
+      {"fig1-screws", true, true, 20000},   {"pins-1", true, true, 20000},
+      {"pins-2", true, true, 20000},        {"pins-4", true, true, 20000},
+      {"pins-8", true, true, 200000},       {"rotate-slot", false, false, 0},
+      {"slot-tab", false, true, 20000},
+  };
+  for (const SceneCase& c : kCases)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+TEST(PlannerTest, DefaultsFollowTheirDocumentedFormulas) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
+  const double r = scene.robot.BoundingRadius();
+  EXPECT_NEAR(r, 33.166248, 1e-6);
+  // min(R / 100, play / 10) = min(0.3317, 0.3)
+  EXPECT_DOUBLE_EQ(DefaultResolution(scene), 0.3);
+  const double diagonal = (scene.bounds.max - scene.bounds.min).norm();
+  EXPECT_DOUBLE_EQ(DefaultRange(scene), 0.2 * std::hypot(diagonal, std::numbers::pi * r));
+  const Scene fig1 = LoadSceneFile(planner_testing::ModelsDir() / "fig1-screws" / "scene.yaml");
+  EXPECT_NEAR(DefaultResolution(fig1), 31.622777 / 100.0, 1e-8);  // R / 100 < 5 / 10
+}
+
+// Every bundled scene is solved; the raw path is valid (every configuration in the space,
+// every segment free when re-checked in path order) and moves every part the README says
+// must move by at least its minimal play (within the resolution).
+TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
+  const auto scenes = planner_testing::BundledScenes();
+  ASSERT_FALSE(scenes.empty());
+  for (const std::string& name : scenes) {
+    SCOPED_TRACE(name);
+    const SceneCase* c = FindCase(name);
+    ASSERT_NE(c, nullptr) << "no test settings for bundled scene " << name;
+    const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / name / "scene.yaml");
+    const auto expected = planner_testing::ReadExpectedOutcome(planner_testing::ModelsDir() / name / "README.md");
+    ASSERT_EQ(expected.size(), scene.ActivePartIndices().size()) << "README table vs active parts";
+
+    const auto checker = collision::MakeBulletChecker(scene);
+    for (const bool bidirectional : {false, true}) {
+      if (!(bidirectional ? c->bidirectional : c->one_tree)) {
+        std::printf("  %-12s %-13s not tested (no budget: see SceneCase)\n", name.c_str(),
+                    bidirectional ? "bidirectional" : "one tree");
+        continue;
+      }
+      SCOPED_TRACE(bidirectional ? "bidirectional" : "one tree");
+      PlannerOptions options;
+      options.seed = 1;
+      options.bidirectional = bidirectional;
+      const PlanResult result = PlanWith(scene, options, *checker, c->budget);
+      ASSERT_EQ(result.status, PlanStatus::kSolved) << ToString(result.status) << " after "
+                                                    << result.counters.iterations << " iterations";
+      const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+      const double resolution = DefaultResolution(scene);
+      ExpectValidPath(result.path, scene, space, *checker, resolution);
+      for (const auto& part : expected) {
+        const int index = scene.FindPart(part.name);
+        ASSERT_GE(index, 0) << part.name;
+        const auto offset = space.OffsetIndexOfPart(static_cast<std::size_t>(index));
+        ASSERT_TRUE(offset.has_value()) << part.name << " is not active";
+        if (part.must_move)
+          EXPECT_GE(MaxDisplacement(result.path, *offset), part.minimal_play - resolution) << part.name;
+      }
+      std::printf("  %-12s %-13s solved: %llu iterations, %llu nodes, %llu collision checks, %zu configurations\n",
+                  name.c_str(), bidirectional ? "bidirectional" : "one tree",
+                  static_cast<unsigned long long>(result.counters.iterations),
+                  static_cast<unsigned long long>(result.counters.nodes),
+                  static_cast<unsigned long long>(result.counters.collision_checks), result.path.size());
+    }
+  }
+}
+
+// The paper's baseline works end to end through Plan() (it is far too slow for the bundled
+// scenes: see the benchmark); on the gate of tests/core/planner_test_scenes.h it solves.
+TEST(PlannerTest, TheNaiveAugmentedRrtSolvesTheGate) {
+  const Scene scene = GateScene();
+  PlannerOptions options = PlannerOptions::NaiveAugmentedRrt();
+  options.seed = 1;
+  const auto checker = collision::MakeBulletChecker(scene);
+  for (const SearchTuning& tuning : {SearchTuning::Paper(), SearchTuning{}}) {
+    const PlanResult result = PlanWith(scene, options, *checker, 20000, {}, tuning);
+    ASSERT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
+    const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+    ExpectValidPath(result.path, scene, space, *checker, DefaultResolution(scene));
+    EXPECT_GE(MaxDisplacement(result.path, 0), 0.1 - 1e-9);
+  }
+}
+
+TEST(PlannerTest, SameSeedOneThreadGivesTheSamePath) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-2" / "scene.yaml");
+  const auto checker = collision::MakeBulletChecker(scene);
+  PlannerOptions options;
+  options.seed = 5;
+  const PlanResult a = PlanWith(scene, options, *checker, 20000);
+  const PlanResult b = PlanWith(scene, options, *checker, 20000);
+  ASSERT_EQ(a.status, PlanStatus::kSolved);
+  ASSERT_EQ(b.status, PlanStatus::kSolved);
+  EXPECT_EQ(a.seed, 5u);
+  EXPECT_EQ(a.thread, 0);
+  ExpectSamePath(a.path, b.path);
+  EXPECT_EQ(a.counters.iterations, b.counters.iterations);
+  EXPECT_EQ(a.counters.nodes, b.counters.nodes);
+}
+
+// With two threads the winner's seed is DeriveSeed(seed, thread), and one thread with that
+// seed finds the same path; the counters add up both threads.
+TEST(PlannerTest, TheWinningThreadIsReproducedWithOneThread) {
+  for (const char* name : {"pins-2", "slot-tab"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / name / "scene.yaml");
+    const auto checker = collision::MakeBulletChecker(scene);
+    PlannerOptions options;
+    options.seed = 9;
+    options.threads = 2;
+    options.bidirectional = std::string(name) == "slot-tab";
+    const PlanResult multi = PlanWith(scene, options, *checker, 20000);
+    ASSERT_EQ(multi.status, PlanStatus::kSolved);
+    ASSERT_TRUE(multi.thread == 0 || multi.thread == 1);
+    EXPECT_EQ(multi.seed, DeriveSeed(9, static_cast<std::uint64_t>(multi.thread)));
+
+    PlannerOptions single = options;
+    single.threads = 1;
+    single.seed = multi.seed;
+    const PlanResult rerun = PlanWith(scene, single, *checker, 20000);
+    ASSERT_EQ(rerun.status, PlanStatus::kSolved);
+    EXPECT_EQ(rerun.seed, multi.seed);
+    ExpectSamePath(rerun.path, multi.path);
+    EXPECT_GE(multi.counters.iterations, rerun.counters.iterations);
+  }
+}
+
+TEST(PlannerTest, AStartOrGoalTouchingAPassivePartIsInvalidAndNamesIt) {
+  std::vector<Part> parts;
+  parts.push_back(BoxPart("bracket", {1, 1, 1}, {1.5, 0, 0}));
+  const Scene start_bad = CubeScene(At(0, 0, 0), At(0, 0, 6), parts, {-5, -5, -5}, {8, 8, 8});
+  auto checker = collision::MakeBulletChecker(start_bad);
+  const PlanResult r = PlanWith(start_bad, {}, *checker, 100);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidStart);
+  EXPECT_NE(r.message.find("start"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("passive part 'bracket'"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_EQ(r.counters.iterations, 0u);
+
+  const Scene goal_bad = CubeScene(At(0, 0, 6), At(0, 0, 0), parts, {-5, -5, -5}, {8, 8, 8});
+  checker = collision::MakeBulletChecker(goal_bad);
+  const PlanResult g = PlanWith(goal_bad, {}, *checker, 100);
+  EXPECT_EQ(g.status, PlanStatus::kInvalidGoal);
+  EXPECT_NE(g.message.find("goal"), std::string::npos) << g.message;
+  EXPECT_NE(g.message.find("'bracket'"), std::string::npos) << g.message;
+}
+
+TEST(PlannerTest, AStartOutsideTheBoundsIsInvalid) {
+  const Scene scene = CubeScene(At(9, 0, 0), At(0, 0, 0), {}, {-5, -5, -5}, {5, 5, 5});
+  const auto checker = collision::MakeBulletChecker(scene);
+  const PlanResult r = PlanWith(scene, {}, *checker, 100);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidStart);
+  EXPECT_NE(r.message.find("outside the bounds"), std::string::npos) << r.message;
+}
+
+// An active part touching the robot at the start is cleared by an offset within its play
+// (the path starts with it); one whose play cannot clear it makes the start invalid.
+TEST(PlannerTest, AnActivePartAtTheStartIsClearedOrNamed) {
+  std::vector<Part> parts;
+  parts.push_back(BoxPart("clip", {0.5, 0.5, 0.5}, {1.3, 0, 0}, 1.0));  // overlaps the cube by 0.2
+  const Scene scene = CubeScene(At(0, 0, 0), At(0, 0, 6), parts, {-5, -5, -5}, {8, 8, 8});
+  const auto checker = collision::MakeBulletChecker(scene);
+  const PlanResult r = PlanWith(scene, {}, *checker, 2000);
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.message;
+  const Eigen::Vector3d cleared = r.path.front().offsets[0];
+  EXPECT_GT(cleared.norm(), 0.0);
+  EXPECT_LE(cleared.norm(), 1.0 + 1e-12);
+  Configuration start = r.path.front();
+  EXPECT_FALSE(checker->InCollision(start));
+  const ConfigSpace space = ConfigSpace::FromScene(scene, {});
+  for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
+    EXPECT_TRUE(checker->CheckMotion(r.path[i], r.path[i + 1], space.InterpolationMode(),
+                                     DefaultResolution(scene)).free) << i;
+
+  std::vector<Part> stuck;
+  stuck.push_back(BoxPart("clip", {0.5, 0.5, 0.5}, {0, 0, 0}, 0.2));  // inside the cube
+  const Scene bad = CubeScene(At(0, 0, 0), At(0, 0, 6), stuck, {-5, -5, -5}, {8, 8, 8});
+  const auto bad_checker = collision::MakeBulletChecker(bad);
+  const PlanResult b = PlanWith(bad, {}, *bad_checker, 100);
+  EXPECT_EQ(b.status, PlanStatus::kInvalidStart);
+  EXPECT_NE(b.message.find("active part 'clip'"), std::string::npos) << b.message;
+}
+
+TEST(PlannerTest, StopsWithTheStopConditionsStatus) {
+  const Scene scene = GateScene(0.05);  // unsolvable: the tab needs 0.1
+  const auto checker = collision::MakeBulletChecker(scene);
+  for (const int threads : {1, 2}) {
+    PlannerOptions options;
+    options.threads = threads;
+    const PlanResult r = PlanWith(scene, options, *checker, 200);
+    EXPECT_EQ(r.status, PlanStatus::kTimeout);
+    EXPECT_EQ(r.counters.iterations, 200u * static_cast<unsigned>(threads));
+    EXPECT_TRUE(r.path.empty());
+    std::atomic<bool> interrupt{true};
+    const StopCondition stop(0.0, std::nullopt, std::nullopt, &interrupt);
+    EXPECT_EQ(Plan(scene, options, *checker, stop).status, PlanStatus::kInterrupted);
+  }
+}
+
+TEST(PlannerTest, ProgressReportsSaneCounters) {
+  const Scene scene = GateScene(0.05);
+  const auto checker = collision::MakeBulletChecker(scene);
+  std::mutex mutex;
+  std::vector<PlanProgress> seen;
+  PlannerOptions options;
+  options.threads = 2;
+  const PlanResult r = PlanWith(scene, options, *checker, 3000, [&](const PlanProgress& p) {
+    std::lock_guard<std::mutex> lock(mutex);
+    seen.push_back(p);
+  });
+  EXPECT_EQ(r.status, PlanStatus::kTimeout);
+  // Whether a report fell due depends on the clock; each one that did is consistent.
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_LE(seen[i].iterations, r.counters.iterations);
+    EXPECT_LE(seen[i].nodes, r.counters.nodes);
+    EXPECT_GE(seen[i].elapsed_s, 0.25 * static_cast<double>(i + 1) - 1e-9);
+    EXPECT_GT(seen[i].distance_to_goal, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace nudge

@@ -1,0 +1,73 @@
+#pragma once
+// `nudge-bench plan`: the paper's ablation (its Table I layout) on the bundled scenes.
+// Variants, each adding one enhancement to the previous one: the paper's (section III),
+// then the ones beyond it (core/search_tuning.h, PlannerOptions::bidirectional, threads):
+//   naive            PlannerOptions::NaiveAugmentedRrt() (section II)
+//   +uniform         obstacle DOFs sampled uniformly in their balls (III.A)
+//   +weights         obstacle weight 1e-3 (III.B)
+//   +teleport        teleportation, eq. (4) (III.C)
+//   +manhattan       Manhattan-like extend, Algorithm 1 (III.D.1)
+//   +alg2            Algorithm 2 (III.D.2): the paper's full planner
+//   +translate       SearchTuning::translate_when_blocked
+//   +goal-connect    SearchTuning::goal_connect (PlannerOptions{} with default tuning)
+//   bidirectional    a start and a goal tree
+//   2-threads        the same on 2 threads (first solution wins)
+// Every variant runs `runs` times with seeds DeriveSeed(seed, run) (the same seeds for
+// every variant and scene), each run stopped by a time limit. Per scene and variant the
+// table gives the success rate and the mean, median and standard deviation (n - 1) of
+// the search time over all runs, unsolved runs counted at the time they stopped (the time
+// limit), as the paper's Table I; the JSON has every run. It ends with the issue's
+// targets: the full planner's median against the naive one on pins-4, and
+// t(pins-8) / t(pins-1) for the full planner.
+//
+// Wiring (tools/bench/main.cpp): construct a PlanCommand, call Register(app) beside the
+// other commands, and `if (plan.Chosen()) return plan.Run();` after parsing.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace nudge::bench {
+
+struct PlanBenchOptions {
+  /// Scene files (.yaml or OMPL.app .cfg); empty: every models/*/scene.yaml of the source
+  /// tree (NUDGE_SOURCE_DIR at build time), sorted by name.
+  std::vector<std::string> scenes;
+  /// Variant names (see above); empty: all of them, in the order above.
+  std::vector<std::string> variants;
+  std::vector<std::string> active;  ///< --active NAME:PLAY overrides, applied to every scene
+  int runs = 10;
+  double time_limit_s = 10.0;       ///< per run
+  std::uint64_t seed = 1;
+  std::optional<double> resolution;  ///< unset: DefaultResolution of each scene
+  std::optional<double> range;       ///< unset: DefaultRange of each scene
+  std::string json;                  ///< file to write the JSON to; empty: none
+  bool quiet = false;                ///< no per-run lines on stderr
+};
+
+/// The variant names, in the order of the table.
+std::vector<std::string> PlanBenchVariants();
+
+/// Runs the benchmark, prints the table on stdout (and per-run lines on stderr unless
+/// quiet), writes the JSON. Returns 0, or 2 on bad input (an unknown variant, a scene
+/// that does not load: the message goes to stderr).
+int RunPlanBenchmark(const PlanBenchOptions& options);
+
+/// The `plan` subcommand: Register() adds it and its options to the app.
+class PlanCommand {
+ public:
+  void Register(CLI::App& app);
+  bool Chosen() const;
+  int Run() { return RunPlanBenchmark(options_); }
+
+ private:
+  CLI::App* command_ = nullptr;
+  PlanBenchOptions options_;
+  double resolution_ = 0.0;
+  double range_ = 0.0;
+};
+
+}  // namespace nudge::bench
