@@ -1,0 +1,114 @@
+#include "core/path_postprocess.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <utility>
+
+#include "core/rng.h"
+
+namespace nudge {
+namespace {
+
+bool Interrupted(const std::atomic<bool>* interrupt) {
+  return interrupt != nullptr && interrupt->load(std::memory_order_relaxed);
+}
+
+std::string Names(const ContactSet& contacts, const Scene& scene) {
+  std::string out;
+  auto add = [&](std::size_t part) {
+    if (!out.empty()) out += ", ";
+    out += part < scene.parts.size() ? scene.parts[part].name : "part #" + std::to_string(part);
+  };
+  for (std::size_t p : contacts.passive) add(p);
+  for (std::size_t p : contacts.active) add(p);
+  return out;
+}
+
+}  // namespace
+
+std::string DescribeDefect(const PathDefect& defect, const Scene& scene) {
+  switch (defect.kind) {
+    case PathDefect::Kind::kOutsideSpace:
+      return "configuration " + std::to_string(defect.index) +
+             " lies outside the bounds or an offset exceeds its play";
+    case PathDefect::Kind::kStartInCollision:
+      return "the first configuration touches " + Names(defect.contacts, scene);
+    case PathDefect::Kind::kSegmentInCollision: {
+      char t[32];
+      std::snprintf(t, sizeof t, "%.3g", defect.fraction);
+      return "segment " + std::to_string(defect.index) + " (configurations " +
+             std::to_string(defect.index) + " to " + std::to_string(defect.index + 1) +
+             ") touches " + Names(defect.contacts, scene) + " at t = " + t;
+    }
+  }
+  return "unknown defect";
+}
+
+PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& space,
+                                  const Scene& scene, const Path& raw, double resolution,
+                                  std::uint64_t seed, const PostProcessOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PostProcessResult out;
+  out.path = raw;
+  out.raw_waypoints = raw.size();
+  out.resolution = resolution;
+  out.verification_factor = std::max(1, options.verification_factor);
+  out.verification_resolution = resolution / out.verification_factor;
+  const std::atomic<bool>* interrupt = options.interrupt;
+  auto finish = [&]() {
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(out);
+  };
+  auto interrupted = [&]() {
+    out.interrupted = true;
+    out.verified = false;
+    out.failure = "interrupted during post-processing";
+    return finish();
+  };
+
+  if (raw.empty()) {
+    out.failure = "the path is empty";
+    return finish();
+  }
+  out.raw_verification = VerifyPath(checker, space, raw, resolution);
+  out.raw_valid = out.raw_verification.valid;
+  if (Interrupted(interrupt)) return interrupted();
+
+  if (out.raw_valid && options.shortcut) {
+    Rng rng(DeriveSeed(seed, kPostProcessStream));
+    out.shortcut = ShortcutPath(checker, space, out.path, resolution, rng, options.shortcut_options,
+                                interrupt);
+    if (Interrupted(interrupt)) return interrupted();
+  }
+  Path ceiling = out.path;
+  if (out.raw_valid && options.minimise) {
+    out.minimiser = MinimiseDisplacements(checker, space, out.path, resolution,
+                                          options.minimiser_options, interrupt);
+    if (Interrupted(interrupt)) return interrupted();
+  }
+
+  out.first_fine_verification = VerifyPath(checker, space, out.path, out.verification_resolution);
+  if (out.first_fine_verification.valid) {
+    out.repair.repaired = true;
+    out.repair.final_verification = out.first_fine_verification;
+  } else {
+    out.repair = RepairPath(checker, space, out.path, ceiling, out.verification_resolution,
+                            options.repair_options, interrupt);
+    if (Interrupted(interrupt)) return interrupted();
+  }
+  out.verified = out.repair.repaired;
+  if (!out.verified) {
+    const PathVerification& v = out.repair.final_verification;
+    char r[32];
+    std::snprintf(r, sizeof r, "%.6g", out.verification_resolution);
+    out.failure = "the path fails verification at " + std::to_string(out.verification_factor) +
+                  "x finer resolution (" + r + ")";
+    if (!v.defects.empty()) out.failure += ": " + DescribeDefect(v.defects.front(), scene);
+    if (v.defects.size() > 1) out.failure += " (and " + std::to_string(v.defects.size() - 1) + " more)";
+    out.failure += "; it could not be repaired";
+  }
+  return finish();
+}
+
+}  // namespace nudge

@@ -1,0 +1,183 @@
+#include "core/plan_report.h"
+
+#include <cmath>
+#include <utility>
+
+#include "core/config_space.h"
+#include "core/path_length.h"
+
+namespace nudge {
+namespace {
+
+using nlohmann::json;
+
+json Vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+std::string UnitsText(Units units) {
+  return units == Units::kUnspecified ? "unspecified" : UnitsName(units);
+}
+
+json PlannerJson(const PlannerOptions& o) {
+  json j;
+  j["time_limit_s"] = o.time_limit_s;
+  j["seed"] = o.seed;
+  j["threads"] = o.threads;
+  j["resolution"] = Optional(o.resolution);
+  j["range"] = Optional(o.range);
+  j["max_iterations"] = o.max_iterations ? json(*o.max_iterations) : json(nullptr);
+  j["goal_bias"] = o.goal_bias;
+  j["obstacle_weight"] = o.obstacle_weight;
+  j["obstacle_sampler"] = ToString(o.obstacle_sampler);
+  j["robot_sampler"] = ToString(o.robot_sampler);
+  j["interpolation"] = ToString(o.interpolation);
+  j["extend"] = ToString(o.extend);
+  j["bidirectional"] = o.bidirectional;
+  return j;
+}
+
+json PostProcessJson(const std::optional<PostProcessResult>& post) {
+  const PostProcessResult empty;
+  const PostProcessResult& p = post ? *post : empty;
+  json j;
+  j["ran"] = post.has_value();
+  j["time_s"] = p.time_s;
+  j["raw_waypoints"] = p.raw_waypoints;
+  j["raw_valid"] = p.raw_valid;
+  const ShortcutStats& s = p.shortcut;
+  j["shortcut"] = {{"attempts", s.attempts},
+                   {"accepted", s.accepted},
+                   {"carried", s.carried},
+                   {"waypoints_removed", s.waypoints_removed},
+                   {"waypoints_before", s.waypoints_before},
+                   {"waypoints_after", s.waypoints_after},
+                   {"length_before", s.length_before},
+                   {"length_after", s.length_after},
+                   {"motion_checks", s.motion_checks},
+                   {"poses_checked", s.poses_checked}};
+  const MinimiserStats& m = p.minimiser;
+  j["minimisation"] = {{"passes", m.passes},
+                       {"evaluations", m.evaluations},
+                       {"motion_checks", m.motion_checks},
+                       {"poses_checked", m.poses_checked},
+                       {"offsets_zeroed", m.offsets_zeroed},
+                       {"offsets_shrunk", m.offsets_shrunk},
+                       {"tolerance", m.tolerance}};
+  const RepairStats& r = p.repair;
+  j["verification"] = {{"factor", p.verification_factor},
+                       {"resolution", p.verification_resolution},
+                       {"passed", p.verified},
+                       {"failed_before_repair", p.first_fine_verification.defects.size()},
+                       {"rounds", r.rounds},
+                       {"segments_failed", r.segments_failed},
+                       {"segments_repaired", r.segments_repaired},
+                       {"offsets_regrown", r.offsets_regrown},
+                       {"jumps_delayed", r.jumps_delayed},
+                       {"waypoints_inserted", r.waypoints_inserted},
+                       {"motion_checks", p.first_fine_verification.motion_checks + r.motion_checks},
+                       {"failure", p.failure}};
+  return j;
+}
+
+json PathJson(const Path& path, const std::vector<std::string>& names) {
+  json out = json::array();
+  for (const Configuration& c : path) {
+    json offsets = json::object();
+    for (std::size_t q = 0; q < c.offsets.size() && q < names.size(); ++q)
+      offsets[names[q]] = Vector(c.offsets[q]);
+    const Eigen::Quaterniond& r = c.robot.rotation;
+    out.push_back({{"position", Vector(c.robot.position)},
+                   {"quaternion", json::array({r.w(), r.x(), r.y(), r.z()})},
+                   {"offsets", std::move(offsets)}});
+  }
+  return out;
+}
+
+json PartsJson(const std::vector<PartDisplacement>& parts) {
+  json out = json::array();
+  for (const PartDisplacement& d : parts) {
+    const double n = d.displacement_at_max.norm();
+    out.push_back({{"name", d.name},
+                   {"play", d.play},
+                   {"max_displacement", d.max_displacement},
+                   {"displacement_at_max", Vector(d.displacement_at_max)},
+                   {"direction", Vector(n > 0.0 ? Eigen::Vector3d(d.displacement_at_max / n)
+                                                : Eigen::Vector3d::Zero())},
+                   {"direction_text", DescribeDirection(d.displacement_at_max)},
+                   {"configuration_at_max", d.configuration_at_max},
+                   {"moved", d.moved}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> ActivePartNames(const Scene& scene) {
+  std::vector<std::string> out;
+  for (std::size_t i : scene.ActivePartIndices()) out.push_back(scene.parts[i].name);
+  return out;
+}
+
+std::string ReportStatus(PlanStatus search_status, const PostProcessResult* post) {
+  if (search_status != PlanStatus::kSolved) return ToString(search_status);
+  if (post == nullptr) return "unverified";
+  if (post->interrupted) return ToString(PlanStatus::kInterrupted);
+  return post->verified ? ToString(PlanStatus::kSolved) : "unverified";
+}
+
+PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
+                          const std::string& collision_backend, const PlanResult& result,
+                          std::optional<PostProcessResult> post) {
+  PlanReport r;
+  r.nudge_version = NUDGE_VERSION;
+  r.scene_file = scene.source_file.string();
+  r.scene_name = scene.name;
+  r.units = scene.units;
+  r.collision_backend = collision_backend;
+  r.status = ReportStatus(result.status, post ? &*post : nullptr);
+  r.message = result.message;
+  if (post && !post->verified && r.message.empty()) r.message = post->failure;
+  r.seed = result.seed;
+  r.run_seed = effective.seed;
+  r.thread = result.thread;
+  r.planner = effective;
+  r.counters = result.counters;
+  r.part_names = ActivePartNames(scene);
+  if (r.status == "solved" || r.status == "unverified")
+    r.path = post ? std::move(post->path) : result.path;
+  if (post) post->path.clear();
+  r.postprocess = std::move(post);
+  r.path_length = RobotPathLength(ConfigSpace::FromScene(scene, effective), r.path);
+  r.parts = SummariseDisplacements(scene, r.path, effective.resolution.value_or(0.0));
+  return r;
+}
+
+json ToJson(const PlanReport& r) {
+  json j;
+  j["nudge_version"] = r.nudge_version;
+  j["status"] = r.status;
+  j["message"] = r.message;
+  j["seed"] = r.seed;
+  j["run_seed"] = r.run_seed;
+  j["thread"] = r.thread;
+  j["scene"] = {{"file", r.scene_file}, {"name", r.scene_name}, {"units", UnitsText(r.units)}};
+  j["collision_backend"] = r.collision_backend;
+  j["planner"] = PlannerJson(r.planner);
+  j["time_s"] = r.counters.time_s;
+  j["iterations"] = r.counters.iterations;
+  j["nodes"] = r.counters.nodes;
+  j["collision_checks"] = r.counters.collision_checks;
+  j["motion_checks"] = r.counters.motion_checks;
+  j["postprocess"] = PostProcessJson(r.postprocess);
+  j["path_length"] = r.path_length;
+  j["waypoints"] = r.path.size();
+  j["path"] = PathJson(r.path, r.part_names);
+  j["parts"] = PartsJson(r.parts);
+  j["total_time_s"] = r.total_time_s;
+  return j;
+}
+
+std::string ReportJsonText(const PlanReport& report) { return ToJson(report).dump(2) + "\n"; }
+
+}  // namespace nudge

@@ -1,0 +1,136 @@
+// PostProcessPath end to end on synthetic scenes with hand-known answers: shortcut,
+// minimisation and re-verification at 10x together; determinism; refusal; interrupt.
+
+#include "core/path_postprocess.h"
+
+#include <gtest/gtest.h>
+
+#include "collision/make_checker.h"
+#include "core/config_space.h"
+#include "core/part_displacement.h"
+#include "core/path_length.h"
+#include "tests/core/box_scenes.h"
+
+namespace nudge {
+namespace {
+
+using testing::At;
+using testing::BoxPart;
+using testing::BoxScene;
+using testing::TabScene;
+using V = Eigen::Vector3d;
+
+constexpr double kResolution = 0.05;
+
+/// A raw path as a planner might return it: the robot along the z axis in uneven steps,
+/// the tab and the bystander at sampled offsets.
+Path RawTabPath() {
+  return {At(0, 0, -10, {V::Zero(), V::Zero()}),   At(0, 0, -7, {V(1.2, 2.0, -0.4), V(1, 1, 0)}),
+          At(0, 0, -1, {V(2.9, -0.2, 0.1), V(0, -1.5, 1)}), At(0, 0, 3, {V(0.7, 0.1, 2.8), V(0.2, 0, 0)}),
+          At(0, 0, 10, {V(2.0, 2.0, 0.0), V(-1, 0, 1)}), At(0, 0, 10, {V::Zero(), V::Zero()})};
+}
+
+TEST(PathPostprocess, TabPathEndsWithExactlyWhatTheTabMustMove) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  const Path raw = RawTabPath();
+  const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42);
+  EXPECT_TRUE(r.raw_valid);
+  ASSERT_TRUE(r.verified) << r.failure;
+  EXPECT_TRUE(r.failure.empty());
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_EQ(r.raw_waypoints, raw.size());
+  EXPECT_DOUBLE_EQ(r.verification_resolution, kResolution / 10);
+  EXPECT_LE(RobotPathLength(space, r.path), RobotPathLength(space, raw) + 1e-12);
+  EXPECT_LT(r.path.size(), raw.size()) << "collinear waypoints go";
+  EXPECT_TRUE(VerifyPath(*checker, space, r.path, kResolution / 10).valid);
+  EXPECT_TRUE(VerifyPath(*checker, space, r.path, kResolution).valid);
+
+  const auto parts = SummariseDisplacements(scene, r.path, kResolution);
+  EXPECT_GE(parts[0].max_displacement, 0.5);
+  EXPECT_LE(parts[0].max_displacement, 0.5 + kResolution);
+  EXPECT_TRUE(parts[0].moved);
+  EXPECT_EQ(DescribeDirection(parts[0].displacement_at_max), "+x");
+  EXPECT_EQ(parts[1].max_displacement, 0.0);
+  EXPECT_FALSE(parts[1].moved);
+  EXPECT_GT(r.minimiser.evaluations, 0u);
+  EXPECT_GT(r.time_s, 0.0);
+}
+
+TEST(PathPostprocess, SameSeedSameResult) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  const Path raw = {At(0, 0, -10, {V::Zero(), V::Zero()}), At(-0.3, 0.5, -6, {V(2.5, 0, 0), V(1, 0, 0)}),
+                    At(0.3, -0.5, -2, {V(2.5, 1, 0), V::Zero()}), At(-0.3, 0.5, 2, {V(2.5, 0, 1), V::Zero()}),
+                    At(0, 0, 10, {V(2.5, 0, 0), V::Zero()})};
+  const PostProcessResult a = PostProcessPath(*checker, space, scene, raw, kResolution, 5);
+  const PostProcessResult b = PostProcessPath(*checker, space, scene, raw, kResolution, 5);
+  ASSERT_TRUE(a.verified) << a.failure;
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].robot.position, b.path[i].robot.position);
+    EXPECT_EQ(a.path[i].offsets, b.path[i].offsets);
+  }
+  EXPECT_EQ(a.shortcut.attempts, b.shortcut.attempts);
+  EXPECT_EQ(a.minimiser.evaluations, b.minimiser.evaluations);
+}
+
+TEST(PathPostprocess, UnrepairablePathIsNotVerifiedAndTheFailureNamesThePart) {
+  // The thin wall of path_verifier_test.cpp with no room to go around it.
+  const Scene scene = BoxScene({0.1, 0.1, 0.1}, {BoxPart("wall", {4.4, -1, -1}, {4.6, 1, 1})},
+                               {-1, 0, 0}, {11, 0, 0});
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  const PostProcessResult r =
+      PostProcessPath(*checker, space, scene, {At(0, 0, 0, {}), At(10, 0, 0, {})}, 1.0, 1);
+  EXPECT_TRUE(r.raw_valid);
+  EXPECT_FALSE(r.verified);
+  EXPECT_FALSE(r.first_fine_verification.valid);
+  EXPECT_NE(r.failure.find("10x finer resolution"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("touches wall"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("could not be repaired"), std::string::npos) << r.failure;
+}
+
+TEST(PathPostprocess, InvalidRawPathSkipsShortcutAndMinimisation) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  // The tab is not moved: the robot's travel hits it.
+  const Path raw = {At(0, 0, -10, {V::Zero(), V::Zero()}), At(0, 0, -5, {V::Zero(), V(1, 0, 0)}),
+                    At(0, 0, 10, {V::Zero(), V::Zero()})};
+  const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 1);
+  EXPECT_FALSE(r.raw_valid);
+  EXPECT_EQ(r.shortcut.attempts, 0);
+  EXPECT_EQ(r.minimiser.evaluations, 0u);
+  EXPECT_FALSE(r.verified) << "no offset to re-grow, no detour around a tab across the travel";
+}
+
+TEST(PathPostprocess, InterruptStopsAndIsNotVerified) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  const std::atomic<bool> interrupt{true};
+  PostProcessOptions options;
+  options.interrupt = &interrupt;
+  const PostProcessResult r = PostProcessPath(*checker, space, scene, RawTabPath(), kResolution, 1, options);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_FALSE(r.verified);
+  EXPECT_EQ(r.minimiser.evaluations, 0u);
+}
+
+TEST(PathPostprocess, DescribeDefectNamesPartsAndPlaces) {
+  const Scene scene = TabScene();
+  PathDefect d;
+  d.kind = PathDefect::Kind::kSegmentInCollision;
+  d.index = 3;
+  d.fraction = 0.42;
+  d.contacts.active = {0, 1};
+  EXPECT_EQ(DescribeDefect(d, scene), "segment 3 (configurations 3 to 4) touches tab, bystander at t = 0.42");
+  d.kind = PathDefect::Kind::kStartInCollision;
+  EXPECT_EQ(DescribeDefect(d, scene), "the first configuration touches tab, bystander");
+}
+
+}  // namespace
+}  // namespace nudge

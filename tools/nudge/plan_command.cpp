@@ -1,0 +1,179 @@
+#include "tools/nudge/plan_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "collision/make_checker.h"
+#include "core/atomic_file.h"
+#include "core/config_space.h"
+#include "core/input_error.h"
+#include "core/path_csv.h"
+#include "core/path_postprocess.h"
+#include "core/plan_report.h"
+#include "core/planner.h"
+#include "core/stop_condition.h"
+#include "tools/nudge/exit_codes.h"
+#include "tools/nudge/interrupt.h"
+#include "tools/nudge/progress_line.h"
+#include "tools/nudge/text_format.h"
+
+namespace nudge::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+int ExitCodeOf(const std::string& status) {
+  if (status == "solved") return kExitOk;
+  if (status == "invalid_start" || status == "invalid_goal") return kExitInvalidStartGoal;
+  if (status == "interrupted") return kExitInterrupted;
+  return kExitNotSolved;  // timeout, node_limit, unverified
+}
+
+std::string Seconds(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, s < 10.0 ? "%.2f s" : "%.1f s", s);
+  return buffer;
+}
+
+/// Three significant digits: the displacement is known to about the resolution.
+std::string Length(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+std::string UnitsLabel(Units units) {
+  return units == Units::kUnspecified ? "units" : UnitsName(units);
+}
+
+void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
+  const std::string u = UnitsLabel(r.units);
+  const PlanCounters& c = r.counters;
+  auto count = [](std::uint64_t n, const char* noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+  };
+  const std::string search = count(c.iterations, "iteration") + ", " + count(c.nodes, "node");
+  const double post_s = r.postprocess ? r.postprocess->time_s : 0.0;
+  if (r.status == "solved") {
+    out << "solved in " << Seconds(r.total_time_s) << " (search " << Seconds(c.time_s) << ": "
+        << search << "; post-processing " << Seconds(post_s) << ")\n";
+  } else if (r.status == "unverified") {
+    out << "not solved: the search found a path in " << Seconds(c.time_s) << " (" << search
+        << "), but " << r.message << "\n";
+  } else if (r.status == "timeout" || r.status == "node_limit") {
+    out << "not solved within the limits (" << Seconds(c.time_s) << ", " << search << ")\n";
+  } else if (r.status == "interrupted") {
+    out << "interrupted after " << Seconds(r.total_time_s) << " (" << search << ")\n";
+  } else {
+    out << (r.status == "invalid_start" ? "invalid start" : "invalid goal") << ": " << r.message
+        << "\n";
+  }
+  if (!r.path.empty()) {
+    TextTable table({"part", "displacement", "play"});
+    for (const PartDisplacement& d : r.parts) {
+      const std::string what =
+          d.moved ? "moved " + Length(d.max_displacement) + " " + u + " towards " +
+                        DescribeDirection(d.displacement_at_max)
+                  : "did not move";
+      table.AddRow({d.name, what, FormatNumber(d.play) + " " + u});
+    }
+    if (!r.parts.empty()) table.Print(out, "  ");
+    if (r.parts.empty()) out << "  (no active parts)\n";
+  }
+  out << "report: " << (dir / "report.json").string() << ", path: " << (dir / "path.csv").string()
+      << " (" << r.path.size() << " configurations)\n";
+}
+
+}  // namespace
+
+void PlanCommand::Register(CLI::App& app) {
+  command_ = app.add_subcommand(
+      "plan",
+      "Plan a path in which the active parts get out of the way; write DIR/report.json and "
+      "DIR/path.csv and say which parts had to move, how far and where");
+  scene_.AddTo(*command_);
+  command_->add_option("-o,--output", output_dir_, "Folder for report.json and path.csv (created)")
+      ->type_name("DIR")
+      ->required();
+  planner_.AddTo(*command_);
+  command_->footer(
+      "Exit codes: 0 solved, 1 not solved (limits reached, or the path failed re-verification), "
+      "2 bad input, 3 invalid start or goal, 130 interrupted (Ctrl-C or SIGTERM: the report is "
+      "still written).");
+}
+
+int PlanCommand::Run() const {
+  const auto began = std::chrono::steady_clock::now();
+  // First, so that an early Ctrl-C still ends in a report rather than a dead process.
+  InterruptHandlers interrupt;
+
+  Scene scene;
+  try {
+    scene = scene_.Load();
+  } catch (const InputError& e) {
+    std::cerr << "nudge plan: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  PlannerOptions options = planner_.Apply(scene.planner);
+  if (!options.resolution) options.resolution = DefaultResolution(scene);
+  if (!options.range) options.range = DefaultRange(scene);
+
+  const fs::path dir(output_dir_);
+  {
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+      std::cerr << "nudge plan: --output: " << dir.string() << " exists and is not a folder\n";
+      return kExitBadInput;
+    }
+    fs::create_directories(dir, ec);
+    if (ec) {
+      std::cerr << "nudge plan: --output: cannot create " << dir.string() << ": " << ec.message()
+                << "\n";
+      return kExitBadInput;
+    }
+  }
+
+  const collision::Backend backend = planner_.Backend();
+  std::unique_ptr<CollisionChecker> checker = collision::MakeChecker(scene, backend);
+  const StopCondition stop(options.time_limit_s, options.max_iterations, std::nullopt,
+                           &interrupt.Flag());
+  ProgressLine progress(isatty(STDERR_FILENO) == 1, UnitsLabel(scene.units));
+  ProgressCallback on_progress;
+  if (progress.Enabled()) on_progress = [&progress](const PlanProgress& p) { progress.Update(p); };
+
+  const PlanResult result = Plan(scene, options, *checker, stop, on_progress);
+  std::optional<PostProcessResult> post;
+  if (result.status == PlanStatus::kSolved) {
+    progress.Show("post-processing: shortening the path, minimising displacements, verifying at 10x");
+    const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+    PostProcessOptions post_options;
+    post_options.interrupt = &interrupt.Flag();
+    post = PostProcessPath(*checker, space, scene, result.path, *options.resolution, result.seed,
+                           post_options);
+  }
+  progress.Clear();
+
+  PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), result,
+                                     std::move(post));
+  report.scene_file = scene_.scene_file;
+  report.total_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  try {
+    WriteFileAtomically(dir / "report.json", ReportJsonText(report));
+    WriteFileAtomically(dir / "path.csv", PathCsv(report.path, report.part_names));
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << "nudge plan: cannot write the report: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  PrintSummary(report, dir, std::cout);
+  return ExitCodeOf(report.status);
+}
+
+}  // namespace nudge::cli

@@ -1,0 +1,163 @@
+#include "tools/nudge/planner_flags.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace nudge::cli {
+namespace {
+
+/// A validator accepting the spellings `parse` knows, naming `choices` otherwise.
+template <typename Parse>
+CLI::Validator Choice(Parse parse, const std::string& choices) {
+  return CLI::Validator(
+      [parse, choices](std::string& text) -> std::string {
+        return parse(text) ? std::string() : "expected one of " + choices + ", got \"" + text + "\"";
+      },
+      "");
+}
+
+CLI::Validator Positive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !(v > 0.0) || !std::isfinite(v))
+          return "expected a finite number > 0, got \"" + text + "\"";
+        return {};
+      },
+      "> 0");
+}
+
+/// A number in [lo, hi] (finite), named in the message as `what`.
+CLI::Validator NumberIn(double lo, double hi, const std::string& what) {
+  return CLI::Validator(
+      [lo, hi, what](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v < lo || v > hi)
+          return "expected " + what + ", got \"" + text + "\"";
+        return {};
+      },
+      "");
+}
+
+/// A whole number >= least that fits 64 bits, in decimal digits only (no sign: strtoull
+/// would wrap "-3" around, and clamps overflow).
+CLI::Validator WholeNumber(std::uint64_t least) {
+  return CLI::Validator(
+      [least](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || ec != std::errc() || ptr != end || v < least)
+          return "expected a whole number >= " + std::to_string(least) + ", got \"" + text + "\"";
+        return {};
+      },
+      "");
+}
+
+}  // namespace
+
+void PlannerFlags::AddTo(CLI::App& command) {
+  time_limit_option_ =
+      command.add_option("--time-limit", time_limit_s_,
+                         "Stop the search after S seconds (0: no time limit; default: the "
+                         "scene's planner.time_limit_s, else 30)")
+          ->type_name("S")
+          ->check(NumberIn(0.0, std::numeric_limits<double>::max(), "a number of seconds >= 0"));
+  seed_option_ = command.add_option("--seed", seed_, "Random seed of the run (default: the scene's, else 1)")
+                     ->type_name("N")
+                     ->check(WholeNumber(0));
+  threads_option_ = command.add_option("--threads", threads_,
+                                       "Independent trees in parallel, the first solution wins "
+                                       "(seeds derived from --seed; the report names the winner's)")
+                        ->type_name("N")
+                        ->check(NumberIn(1, 256, "a whole number in [1, 256]"));
+  resolution_option_ = command.add_option("--resolution", resolution_,
+                                          "Largest motion of any robot point between two "
+                                          "collision-checked poses, scene units (default: from "
+                                          "the scene, see the README)")
+                           ->type_name("L")
+                           ->check(Positive());
+  range_option_ = command.add_option("--range", range_,
+                                     "Longest edge of one extend step, metric units (default: a "
+                                     "fifth of the space's extent)")
+                      ->type_name("R")
+                      ->check(Positive());
+  max_iterations_option_ =
+      command.add_option("--max-iterations", max_iterations_, "Stop the search after N iterations")
+          ->type_name("N")
+          ->check(WholeNumber(1));
+  goal_bias_option_ = command.add_option("--goal-bias", goal_bias_,
+                                         "Probability that a shot is the goal (default 0.05)")
+                          ->type_name("P")
+                          ->check(NumberIn(0.0, 1.0, "a probability in [0, 1]"));
+  obstacle_weight_option_ =
+      command.add_option("--obstacle-weight", obstacle_weight_,
+                         "Weight of the active parts' DOFs in the distance, relative to the "
+                         "robot's (default 1e-3; the paper's section III.B)")
+          ->type_name("W")
+          ->check(Positive());
+  obstacle_sampler_option_ =
+      command.add_option("--obstacle-sampler", obstacle_sampler_,
+                         "How active parts' offsets are shot (default uniform, section III.A)")
+          ->type_name(ChoicesObstacleSampler())
+          ->check(Choice(&ParseObstacleSampler, ChoicesObstacleSampler()));
+  robot_sampler_option_ =
+      command.add_option("--robot-sampler", robot_sampler_, "How the robot's position is shot (default uniform)")
+          ->type_name(ChoicesRobotSampler())
+          ->check(Choice(&ParseRobotSampler, ChoicesRobotSampler()));
+  interpolation_option_ =
+      command.add_option("--interpolation", interpolation_,
+                         "Active parts between two configurations: jump at the first step "
+                         "(teleport, section III.C) or move linearly (default teleport)")
+          ->type_name(ChoicesObstacleInterpolation())
+          ->check(Choice(&ParseObstacleInterpolation, ChoicesObstacleInterpolation()));
+  extend_option_ = command.add_option("--extend", extend_,
+                                      "Extend step: standard RRT, Manhattan-like (Algorithm 1) "
+                                      "or with the robot moving along (Algorithm 2, default)")
+                       ->type_name(ChoicesExtendKind())
+                       ->check(Choice(&ParseExtendKind, ChoicesExtendKind()));
+  bidirectional_option_ = command.add_flag("--bidirectional,!--no-bidirectional", bidirectional_,
+                                           "Grow a tree from the goal too (default off)");
+  command.add_flag("--naive", naive_,
+                                   "The paper's naive augmented RRT (section II): every "
+                                   "enhancement off; options given with it still apply");
+  command.add_option("--collision", collision_, "Collision backend (default bullet)")
+      ->type_name(collision::ChoicesBackend())
+      ->check(Choice(&collision::ParseBackend, collision::ChoicesBackend()));
+}
+
+PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
+  PlannerOptions o = base;
+  if (naive_) {
+    const PlannerOptions naive = PlannerOptions::NaiveAugmentedRrt();
+    o.obstacle_weight = naive.obstacle_weight;
+    o.obstacle_sampler = naive.obstacle_sampler;
+    o.robot_sampler = naive.robot_sampler;
+    o.interpolation = naive.interpolation;
+    o.extend = naive.extend;
+    o.bidirectional = naive.bidirectional;
+  }
+  if (Given(time_limit_option_)) o.time_limit_s = time_limit_s_;
+  if (Given(seed_option_)) o.seed = seed_;
+  if (Given(threads_option_)) o.threads = threads_;
+  if (Given(resolution_option_)) o.resolution = resolution_;
+  if (Given(range_option_)) o.range = range_;
+  if (Given(max_iterations_option_)) o.max_iterations = max_iterations_;
+  if (Given(goal_bias_option_)) o.goal_bias = goal_bias_;
+  if (Given(obstacle_weight_option_)) o.obstacle_weight = obstacle_weight_;
+  if (Given(obstacle_sampler_option_)) o.obstacle_sampler = *ParseObstacleSampler(obstacle_sampler_);
+  if (Given(robot_sampler_option_)) o.robot_sampler = *ParseRobotSampler(robot_sampler_);
+  if (Given(interpolation_option_)) o.interpolation = *ParseObstacleInterpolation(interpolation_);
+  if (Given(extend_option_)) o.extend = *ParseExtendKind(extend_);
+  if (Given(bidirectional_option_)) o.bidirectional = bidirectional_;
+  return o;
+}
+
+collision::Backend PlannerFlags::Backend() const {
+  return collision::ParseBackend(collision_).value_or(collision::Backend::kBullet);
+}
+
+}  // namespace nudge::cli
