@@ -10,6 +10,8 @@
 #include "collision/bullet_self_check.h"
 #include "tools/nudge/check_command.h"
 #include "tools/nudge/exit_codes.h"
+#include "tools/nudge/plan_command.h"
+#include "tools/nudge/render_command.h"
 
 int main(int argc, char** argv) {
   using namespace nudge::cli;
@@ -27,6 +29,10 @@ int main(int argc, char** argv) {
 
   CheckCommand check;
   check.Register(app);
+  PlanCommand plan;
+  plan.Register(app);
+  RenderCommand render;
+  render.Register(app);
 
   try {
     app.parse(argc, argv);
@@ -48,5 +54,7 @@ int main(int argc, char** argv) {
   }
 
   if (check.Chosen()) return check.Run();
+  if (plan.Chosen()) return plan.Run();
+  if (render.Chosen()) return render.Run();
   return kExitBadInput;
 }

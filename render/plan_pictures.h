@@ -1,0 +1,52 @@
+#pragma once
+// The pictures of one `nudge plan` run and its report page, written into the report
+// folder next to report.json:
+//   overview.png               the whole scene along the path (render/scene_views.h)
+//   closeup-NAME.png           per active part that moved, at its largest displacement
+//   displacement.png           the displacement chart (render/chart.h), when there is a
+//                              path and an active part
+//   report.html                the page (core/report_html.h) linking all of them
+// NAME is the part's name with every character outside [A-Za-z0-9._-] replaced by '_'
+// (and "-2", "-3", ... appended should two names collide). Every file is written
+// atomically (a temporary renamed into place).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/plan_report.h"
+#include "core/report_html.h"
+#include "core/scene.h"
+#include "render/png.h"
+#include "render/renderer.h"
+#include "render/scene_views.h"
+
+namespace nudge::render {
+
+struct PlanPictureOptions {
+  ViewOptions view;        ///< width and height are the pictures' size (1600 x 1200)
+  int samples = 4;         ///< anti-aliasing
+  PngOptions png;
+  bool charts = true;
+};
+
+/// Renders and writes the pictures and the chart for `report` (of a run on `scene`) into
+/// `dir` (which must exist); returns them in page order with their captions. Throws
+/// std::filesystem::filesystem_error when a file cannot be written.
+std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene& scene, const PlanReport& report,
+                                                 const std::filesystem::path& dir,
+                                                 const PlanPictureOptions& options = {});
+
+/// What `nudge plan` calls after writing report.json: WritePlanPictures with an OSMesa
+/// renderer, then dir/report.html. Returns the files written (pictures, then the page).
+/// Throws std::runtime_error when no renderer can be created and
+/// std::filesystem::filesystem_error when a file cannot be written; the caller decides
+/// whether that fails the run (report.json is already there).
+std::vector<std::filesystem::path> WritePlanReportPage(const Scene& scene, const PlanReport& report,
+                                                       const std::filesystem::path& dir,
+                                                       const PlanPictureOptions& options = {});
+
+/// A part name as a file-name fragment (see the header comment).
+std::string FileNameFragment(const std::string& name);
+
+}  // namespace nudge::render

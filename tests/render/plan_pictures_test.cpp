@@ -1,0 +1,97 @@
+#include "render/plan_pictures.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "core/part_displacement.h"
+#include "render/png.h"
+#include "tests/render/render_test_util.h"
+
+namespace nudge::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A report as `nudge plan` would make it for the slot-tab witness path.
+PlanReport WitnessReport(const Scene& scene) {
+  PlanReport r;
+  r.nudge_version = NUDGE_VERSION;
+  r.scene_file = "models/slot-tab/scene.yaml";
+  r.scene_name = scene.name;
+  r.units = scene.units;
+  r.collision_backend = "bullet";
+  r.status = "solved";
+  r.seed = r.run_seed = 1;
+  r.planner = scene.planner;
+  r.planner.resolution = 0.2;
+  r.path = test::SlotTabPath();
+  r.part_names = {"tab"};
+  r.parts = SummariseDisplacements(scene, r.path, 0.2);
+  return r;
+}
+
+TEST(FileNameFragment, ReplacesUnsafeCharacters) {
+  EXPECT_EQ(FileNameFragment("screw-B"), "screw-B");
+  EXPECT_EQ(FileNameFragment("a b/c<d>"), "a_b_c_d_");
+  EXPECT_EQ(FileNameFragment(""), "_");
+}
+
+TEST(WritePlanReportPage, SlotTabWritesPicturesChartAndPage) {
+  const Scene scene = test::SlotTab();
+  const PlanReport report = WitnessReport(scene);
+  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_pictures_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const auto files = WritePlanReportPage(scene, report, dir);
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(files[0], dir / "overview.png");
+  EXPECT_EQ(files[1], dir / "closeup-tab.png");
+  EXPECT_EQ(files[2], dir / "displacement.png");
+  EXPECT_EQ(files[3], dir / "report.html");
+  for (int i = 0; i < 2; ++i) {
+    const Image image = ReadPng(files[i]);
+    EXPECT_EQ(image.width, 1600);
+    EXPECT_EQ(image.height, 1200);
+  }
+  const std::string html = ReadText(dir / "report.html");
+  EXPECT_NE(html.find("tab must move 1.7 mm towards +x (play 3 mm)."), std::string::npos) << html;
+  EXPECT_NE(html.find("<img src=\"closeup-tab.png\""), std::string::npos);
+  EXPECT_NE(html.find("<img src=\"overview.png\""), std::string::npos);
+  // Keep a copy for people to look at.
+  const fs::path keep = fs::path(NUDGE_BINARY_DIR) / "render_test_output" / "slot_tab_report";
+  fs::create_directories(keep);
+  for (const auto& f : files) fs::copy_file(f, keep / f.filename(), fs::copy_options::overwrite_existing);
+  fs::remove_all(dir);
+}
+
+TEST(WritePlanPictures, UnsolvedRunGetsOnlyTheOverview) {
+  const Scene scene = test::SlotTab();
+  PlanReport report = WitnessReport(scene);
+  report.status = "timeout";
+  report.path.clear();
+  report.parts = SummariseDisplacements(scene, report.path, 0.2);
+  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_pictures_unsolved_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  PlanPictureOptions options;
+  options.view.width = 400;
+  options.view.height = 300;
+  const auto pictures = WritePlanPictures(test::SharedRenderer(), scene, report, dir, options);
+  ASSERT_EQ(pictures.size(), 1u);
+  EXPECT_EQ(pictures[0].file, "overview.png");
+  EXPECT_EQ(ReadPng(dir / "overview.png").width, 400);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace nudge::render

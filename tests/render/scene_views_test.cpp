@@ -1,0 +1,149 @@
+#include "render/scene_views.h"
+
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "core/part_displacement.h"
+#include "render/picture_view.h"
+#include "tests/render/render_test_util.h"
+
+namespace nudge::render {
+namespace {
+
+using test::Classify;
+using test::Role;
+using test::RoleAt;
+using test::RoleName;
+
+TEST(ConfigurationView, ProjectedCentreOfEachPartHasItsRoleColour) {
+  const Scene scene = test::ThreeBoxes();
+  Configuration c;
+  c.robot = scene.robot.start;
+  c.offsets = {Eigen::Vector3d::Zero()};
+  ViewOptions options;
+  const PictureView view = ConfigurationView(scene, c, "three boxes", options);
+  const Image image = test::SharedRenderer().Render(view.scene);
+  test::SaveForInspection(image, "three_boxes.png");
+  ASSERT_EQ(image.width, 1600);
+  ASSERT_EQ(image.height, 1200);
+  const Camera& cam = view.scene.camera;
+  EXPECT_EQ(RoleAt(image, cam.ToPixel(scene.robot.start.position, 1600, 1200)), Role::kRobot);
+  EXPECT_EQ(RoleAt(image, cam.ToPixel(scene.parts[0].pose.position, 1600, 1200)), Role::kActive);
+  EXPECT_EQ(RoleAt(image, cam.ToPixel(scene.parts[1].pose.position, 1600, 1200)), Role::kPassive);
+  // The corners of the image are background.
+  for (const auto& [x, y] : {std::pair{0, 0}, {1599, 0}, {0, 1199}, {1599, 1199}})
+    EXPECT_EQ(Classify(image.At(x, y)), Role::kBackground) << x << ", " << y;
+}
+
+TEST(OverviewView, SlotTabAlongTheWitnessPath) {
+  const Scene scene = test::SlotTab();
+  const Path path = test::SlotTabPath();
+  const auto parts = SummariseDisplacements(scene, path, 0.01);
+  ASSERT_EQ(parts.size(), 1u);
+  ASSERT_TRUE(parts[0].moved);
+  const PictureView view = OverviewView(scene, path, parts);
+  const Image image = RenderPicture(test::SharedRenderer(), view);
+  test::SaveForInspection(image, "slot_tab_overview.png");
+  EXPECT_EQ(image.width, 1600);
+}
+
+// Pixels of each role in an image.
+std::map<Role, int> RoleCounts(const Image& image) {
+  std::map<Role, int> n;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) ++n[Classify(image.At(x, y))];
+  return n;
+}
+
+// Every framed point projects inside the image, inside the framing margins.
+void ExpectFramed(const PictureView& view, int w, int h) {
+  const FrameMargins m;
+  for (const Eigen::Vector3d& p : view.framed_points_W) {
+    const Eigen::Vector3d q = view.scene.camera.ToPixel(p, w, h);
+    EXPECT_GE(q.x(), m.left * w - 1e-6);
+    EXPECT_LE(q.x(), (1 - m.right) * w + 1e-6);
+    EXPECT_GE(q.y(), m.top * h - 1e-6);
+    EXPECT_LE(q.y(), (1 - m.bottom) * h + 1e-6);
+  }
+}
+
+// No pixel of the image's outermost rows and columns has the colour of an opaque framed
+// thing (robot, active part): nothing of them is cut by the border.
+void ExpectBorderFree(const Image& image) {
+  for (int x = 0; x < image.width; ++x)
+    for (int y : {0, image.height - 1}) {
+      const Role r = Classify(image.At(x, y));
+      EXPECT_TRUE(r != Role::kRobot && r != Role::kActive) << x << ", " << y << ": " << RoleName(r);
+    }
+  for (int y = 0; y < image.height; ++y)
+    for (int x : {0, image.width - 1}) {
+      const Role r = Classify(image.At(x, y));
+      EXPECT_TRUE(r != Role::kRobot && r != Role::kActive) << x << ", " << y << ": " << RoleName(r);
+    }
+}
+
+TEST(CloseUpView, SlotTabShowsGhostAndDisplacedTabUnclipped) {
+  const Scene scene = test::SlotTab();
+  const Path path = test::SlotTabPath();
+  const auto parts = SummariseDisplacements(scene, path, 0.01);
+  const PictureView view =
+      CloseUpView(test::SharedRenderer(), scene, path, parts[0], ObstacleInterpolation::kTeleport);
+  const Image image = RenderPicture(test::SharedRenderer(), view);
+  test::SaveForInspection(image, "slot_tab_closeup.png");
+  // The robot is shown where it passes the tab: on segment 1-2, its centre at z = 0.
+  const BindingPose binding = FindBindingPose(scene, path, parts[0], ObstacleInterpolation::kTeleport);
+  EXPECT_NEAR(binding.robot.position.z(), 0.0, 120.0 / 64);
+  EXPECT_EQ(binding.where, "between configurations 1 and 2");
+  ExpectFramed(view, 1600, 1200);
+
+  // Without the overlay: the displaced tab, its ghost and the robot all have pixels, the
+  // centre of the displaced tab has the active colour.
+  const Image plain = test::SharedRenderer().Render(view.scene);
+  test::SaveForInspection(plain, "slot_tab_closeup_plain.png");
+  auto counts = RoleCounts(plain);
+  EXPECT_GT(counts[Role::kActive], 500);
+  EXPECT_GT(counts[Role::kActiveGhost], 500);
+  EXPECT_GT(counts[Role::kRobot], 5000);
+  ExpectBorderFree(plain);
+}
+
+TEST(CloseUpView, ThreeBoxesGhostAndDisplacedPartBothVisible) {
+  const Scene scene = test::ThreeBoxes();
+  Path path(2);
+  path[0].robot = scene.robot.start;
+  path[0].offsets = {Eigen::Vector3d::Zero()};
+  path[1].robot = scene.robot.goal;
+  path[1].offsets = {Eigen::Vector3d(0, -2.5, 1.0)};
+  const auto parts = SummariseDisplacements(scene, path, 0.01);
+  ASSERT_TRUE(parts[0].moved);
+  const PictureView view =
+      CloseUpView(test::SharedRenderer(), scene, path, parts[0], ObstacleInterpolation::kTeleport);
+  const Image plain = test::SharedRenderer().Render(view.scene);
+  test::SaveForInspection(RenderPicture(test::SharedRenderer(), view), "three_boxes_closeup.png");
+  // The ghost is drawn over the displaced part where they overlap; each still has many
+  // pixels of its own colour.
+  auto counts = RoleCounts(plain);
+  EXPECT_GT(counts[Role::kActive], 20000);
+  EXPECT_GT(counts[Role::kActiveGhost], 5000);
+  EXPECT_GT(counts[Role::kRobot], 20000);
+  ExpectFramed(view, 1600, 1200);
+  ExpectBorderFree(plain);
+}
+
+TEST(OverviewView, NothingFramedIsClipped) {
+  const Scene scene = test::SlotTab();
+  const Path path = test::SlotTabPath();
+  const PictureView view = OverviewView(scene, path, SummariseDisplacements(scene, path, 0.01));
+  ExpectFramed(view, 1600, 1200);
+  ExpectBorderFree(test::SharedRenderer().Render(view.scene));
+}
+
+TEST(DisplacementText, WordsAndUnits) {
+  EXPECT_EQ(DisplacementText(Eigen::Vector3d(1.6, 0, 0), Units::kMillimetre), "1.6 mm towards +x");
+  EXPECT_EQ(DisplacementText(Eigen::Vector3d(0, -0.0123, 0), Units::kUnspecified), "0.0123 units towards -y");
+  EXPECT_EQ(DisplacementText(Eigen::Vector3d::Zero(), Units::kMillimetre), "not displaced");
+}
+
+}  // namespace
+}  // namespace nudge::render
