@@ -19,6 +19,7 @@
 #include "core/plan_report.h"
 #include "core/planner.h"
 #include "core/stop_condition.h"
+#include "render/plan_pictures.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
 #include "tools/nudge/progress_line.h"
@@ -103,6 +104,8 @@ void PlanCommand::Register(CLI::App& app) {
       ->type_name("DIR")
       ->required();
   planner_.AddTo(*command_);
+  command_->add_flag("--no-pictures", no_pictures_,
+                     "Do not render the PNG pictures, the chart and report.html");
   command_->footer(
       "Exit codes: 0 solved, 1 not solved (limits reached, or the path failed re-verification), "
       "2 bad input, 3 invalid start or goal, 130 interrupted (Ctrl-C or SIGTERM: the report is "
@@ -173,6 +176,16 @@ int PlanCommand::Run() const {
     return kExitBadInput;
   }
   PrintSummary(report, dir, std::cout);
+  if (!no_pictures_ && !interrupt.Flag().load()) {
+    // The report is complete without them; a failure to render is said, not fatal.
+    try {
+      const auto files = render::WritePlanReportPage(scene, report, dir);
+      std::cout << "pictures: " << files.size() << " files, page: " << (dir / "report.html").string()
+                << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "nudge plan: pictures not written: " << e.what() << "\n";
+    }
+  }
   return ExitCodeOf(report.status);
 }
 

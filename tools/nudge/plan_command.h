@@ -34,6 +34,7 @@ class PlanCommand {
   SceneOptions scene_;
   PlannerFlags planner_;
   std::string output_dir_;
+  bool no_pictures_ = false;
 };
 
 }  // namespace nudge::cli
