@@ -1,5 +1,5 @@
-// nudge-bench: benchmarks of nudge's parts, one subcommand each (`collision` now; the
-// planner, analysis and render benchmarks are added beside it as their own commands).
+// nudge-bench: benchmarks of nudge's parts, one subcommand each: `collision`, `plan` (the
+// paper's ablation), `render`; the analysis benchmark is added beside them.
 
 #include <iostream>
 #include <string>
@@ -8,6 +8,8 @@
 
 #include "collision/bullet_self_check.h"
 #include "tools/bench/collision_command.h"
+#include "tools/bench/plan_benchmark.h"
+#include "tools/bench/render_benchmark.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"nudge-bench: benchmarks of nudge's collision layer, planners and reports", "nudge-bench"};
@@ -16,6 +18,10 @@ int main(int argc, char** argv) {
 
   nudge::bench::CollisionCommand collision;
   collision.Register(app);
+  nudge::bench::PlanCommand plan;
+  plan.Register(app);
+  nudge::bench::RenderCommand render;
+  render.Register(app);
 
   try {
     app.parse(argc, argv);
@@ -27,5 +33,7 @@ int main(int argc, char** argv) {
     return 4;
   }
   if (collision.Chosen()) return collision.Run();
+  if (plan.Chosen()) return plan.Run();
+  if (render.Chosen()) return render.Run();
   return 2;
 }
