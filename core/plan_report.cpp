@@ -34,6 +34,8 @@ json PlannerJson(const PlannerOptions& o) {
   j["interpolation"] = ToString(o.interpolation);
   j["extend"] = ToString(o.extend);
   j["bidirectional"] = o.bidirectional;
+  j["translate_when_blocked"] = o.translate_when_blocked;
+  j["goal_connect"] = o.goal_connect;
   return j;
 }
 

@@ -104,7 +104,7 @@ class ProgressHub {
   }
 
  private:
-  struct Slot {
+  struct alignas(64) Slot {  // one cache line per thread: no false sharing
     std::atomic<std::uint64_t> iterations{0}, nodes{0};
     std::atomic<double> distance{std::numeric_limits<double>::infinity()};
   };
@@ -142,8 +142,7 @@ double DefaultRange(const Scene& scene) {
 }
 
 PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
-                const StopCondition& stop, const ProgressCallback& progress,
-                const SearchTuning& tuning) {
+                const StopCondition& stop, const ProgressCallback& progress) {
   const auto began = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -192,6 +191,7 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
   std::atomic<bool> done{false};
   std::atomic<int> winner{-1};
   std::vector<SearchOutcome> outcomes(threads);
+  const SearchTuning tuning{options.translate_when_blocked, options.goal_connect};
   auto search = [&](std::size_t t) {
     RrtPlanner planner(space, options, *checkers[t], start, goal, range, resolution, seeds[t],
                        tuning);

@@ -75,10 +75,9 @@ double DefaultRange(const Scene& scene);
 /// Every segment of a returned path, checked with CheckMotion in path order at the
 /// planner's resolution and interpolation, is free (core/extend.h, core/rrt_planner.h).
 ///
-/// `tuning`: the enhancements beyond the paper (core/search_tuning.h), on by default;
-/// SearchTuning::Paper() turns them off (until PlannerOptions carries them).
+/// options.translate_when_blocked and options.goal_connect are the enhancements beyond
+/// the paper (core/search_tuning.h); PlannerOptions::NaiveAugmentedRrt() turns them off.
 PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
-                const StopCondition& stop, const ProgressCallback& progress = {},
-                const SearchTuning& tuning = {});
+                const StopCondition& stop, const ProgressCallback& progress = {});
 
 }  // namespace nudge

@@ -50,6 +50,8 @@ PlannerOptions PlannerOptions::NaiveAugmentedRrt() {
   o.interpolation = ObstacleInterpolation::kLinear;
   o.extend = ExtendKind::kStandard;
   o.bidirectional = false;
+  o.translate_when_blocked = false;
+  o.goal_connect = false;
   return o;
 }
 

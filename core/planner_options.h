@@ -34,6 +34,11 @@ struct PlannerOptions {
   ObstacleInterpolation interpolation = ObstacleInterpolation::kTeleport;
   ExtendKind extend = ExtendKind::kManhattanWithRobot;
   bool bidirectional = false;
+  /// Beyond the paper (core/search_tuning.h has the why): Manhattan extends slide the robot
+  /// at its current rotation when a passive part stops its motion; one tree connects every
+  /// new node greedily to the goal region. Both off in the paper's planner.
+  bool translate_when_blocked = true;
+  bool goal_connect = true;
 
   /// The paper's naive augmented RRT: every enhancement off.
   static PlannerOptions NaiveAugmentedRrt();

@@ -94,7 +94,9 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
                    {"robot sampler", ToString(p.robot_sampler)},
                    {"interpolation", ToString(p.interpolation)},
                    {"extend", ToString(p.extend)},
-                   {"bidirectional", p.bidirectional ? "yes" : "no"}};
+                   {"bidirectional", p.bidirectional ? "yes" : "no"},
+                   {"translate when blocked", p.translate_when_blocked ? "yes" : "no"},
+                   {"goal connect", p.goal_connect ? "yes" : "no"}};
   for (const PartDisplacement& d : r.parts)
     page.parts.push_back({d.name, d.play, d.max_displacement, d.displacement_at_max, d.moved});
   page.pictures = std::move(pictures);

@@ -39,10 +39,11 @@ constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
 constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
-constexpr std::array<std::string_view, 13> kPlannerKeys = {
-    "time_limit_s",   "seed",      "threads",         "resolution",       "range",
-    "max_iterations", "goal_bias", "obstacle_weight", "obstacle_sampler", "robot_sampler",
-    "interpolation",  "extend",    "bidirectional"};
+constexpr std::array<std::string_view, 15> kPlannerKeys = {
+    "time_limit_s",   "seed",          "threads",         "resolution",
+    "range",          "max_iterations", "goal_bias",      "obstacle_weight",
+    "obstacle_sampler", "robot_sampler", "interpolation", "extend",
+    "bidirectional",  "translate_when_blocked", "goal_connect"};
 
 std::string JoinNames(KeyList names) {
   std::string out;
@@ -488,6 +489,8 @@ PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
   if (const auto v = map.Get("extend"))
     o.extend = ReadEnum(*v, &ParseExtendKind, ChoicesExtendKind());
   if (const auto v = map.Get("bidirectional")) o.bidirectional = ReadBool(*v);
+  if (const auto v = map.Get("translate_when_blocked")) o.translate_when_blocked = ReadBool(*v);
+  if (const auto v = map.Get("goal_connect")) o.goal_connect = ReadBool(*v);
   return o;
 }
 

@@ -2,8 +2,9 @@
 // Enhancements of the tree search that go past the paper (issue 4: "this issue also goes
 // past it"; every enhancement switchable). Both are on by default; with both off the
 // search is exactly the paper's (sections II and III) with the extensions PlannerOptions
-// names (bidirectional, threads). PlannerOptions does not carry these switches yet; Plan()
-// takes them as a separate argument (core/planner.h).
+// names (bidirectional, threads). The switches live in PlannerOptions
+// (translate_when_blocked, goal_connect: YAML keys and --[no-]translate-when-blocked,
+// --[no-]goal-connect); Plan() hands them to the tree search as this struct.
 
 namespace nudge {
 

@@ -28,10 +28,9 @@ using planner_testing::GateScene;
 using planner_testing::MaxDisplacement;
 
 PlanResult PlanWith(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
-                    std::uint64_t iterations, const ProgressCallback& progress = {},
-                    const SearchTuning& tuning = {}) {
+                    std::uint64_t iterations, const ProgressCallback& progress = {}) {
   const StopCondition stop(0.0, iterations);
-  return Plan(scene, options, checker, stop, progress, tuning);
+  return Plan(scene, options, checker, stop, progress);
 }
 
 void ExpectSamePath(const Path& a, const Path& b) {
@@ -128,11 +127,12 @@ TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
 // scenes: see the benchmark); on the gate of tests/core/planner_test_scenes.h it solves.
 TEST(PlannerTest, TheNaiveAugmentedRrtSolvesTheGate) {
   const Scene scene = GateScene();
-  PlannerOptions options = PlannerOptions::NaiveAugmentedRrt();
-  options.seed = 1;
   const auto checker = collision::MakeBulletChecker(scene);
-  for (const SearchTuning& tuning : {SearchTuning::Paper(), SearchTuning{}}) {
-    const PlanResult result = PlanWith(scene, options, *checker, 20000, {}, tuning);
+  for (const bool tuned : {false, true}) {
+    PlannerOptions options = PlannerOptions::NaiveAugmentedRrt();
+    options.seed = 1;
+    options.translate_when_blocked = options.goal_connect = tuned;
+    const PlanResult result = PlanWith(scene, options, *checker, 20000, {});
     ASSERT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
     const ConfigSpace space = ConfigSpace::FromScene(scene, options);
     ExpectValidPath(result.path, scene, space, *checker, DefaultResolution(scene));

@@ -268,7 +268,7 @@ planner:
 )", 7, "planner.time_limit",
        "unknown key \"time_limit\" (allowed: time_limit_s, seed, threads, resolution, range, "
        "max_iterations, goal_bias, obstacle_weight, obstacle_sampler, robot_sampler, "
-       "interpolation, extend, bidirectional)"},
+       "interpolation, extend, bidirectional, translate_when_blocked, goal_connect)"},
 
       {"unknown_key_in_bounds", R"(format: 1
 units: mm
@@ -783,6 +783,8 @@ planner:
   interpolation: linear
   extend: standard
   bidirectional: true
+  translate_when_blocked: false
+  goal_connect: false
 )";
   const Scene scene = ParseSceneYaml(yaml, "dir/scene.yaml", dir.path());
 
@@ -856,6 +858,8 @@ planner:
   EXPECT_EQ(p.interpolation, ObstacleInterpolation::kLinear);
   EXPECT_EQ(p.extend, ExtendKind::kStandard);
   EXPECT_TRUE(p.bidirectional);
+  EXPECT_FALSE(p.translate_when_blocked);
+  EXPECT_FALSE(p.goal_connect);
 }
 
 TEST(SceneFileTest, RotationFormsAgreeWithHandComputedMatrices) {

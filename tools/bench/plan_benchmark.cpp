@@ -18,7 +18,6 @@
 #include "core/planner.h"
 #include "core/rng.h"
 #include "core/scene_loader.h"
-#include "core/search_tuning.h"
 #include "core/stop_condition.h"
 
 namespace nudge::bench {
@@ -43,12 +42,11 @@ std::vector<std::string> DefaultScenes() {
 
 struct Variant {
   PlannerOptions options;
-  SearchTuning tuning;
 };
 
 /// The settings of a variant, or nullopt for an unknown name.
 std::optional<Variant> FindVariant(const std::string& name) {
-  Variant v{PlannerOptions::NaiveAugmentedRrt(), SearchTuning::Paper()};
+  Variant v{PlannerOptions::NaiveAugmentedRrt()};
   PlannerOptions& o = v.options;
   if (name == "naive") return v;
   o.obstacle_sampler = ObstacleSampler::kUniform;
@@ -61,9 +59,9 @@ std::optional<Variant> FindVariant(const std::string& name) {
   if (name == "+manhattan") return v;
   o.extend = ExtendKind::kManhattanWithRobot;
   if (name == "+alg2") return v;
-  v.tuning.translate_when_blocked = true;
+  o.translate_when_blocked = true;
   if (name == "+translate") return v;
-  v.tuning.goal_connect = true;
+  o.goal_connect = true;
   if (name == "+goal-connect") return v;
   o.bidirectional = true;
   if (name == "bidirectional") return v;
@@ -201,7 +199,7 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
         const StopCondition stop(options.time_limit_s, std::nullopt);
         RunRecord rec;
         rec.seed = o.seed;
-        rec.result = Plan(scene, o, *checker, stop, {}, settings.tuning);
+        rec.result = Plan(scene, o, *checker, stop);
         if (!options.quiet)
           std::fprintf(stderr, "  %s %s run %d: %s %.3f s, %llu iterations, %llu nodes\n",
                        scene.name.c_str(), variant.c_str(), run, ToString(rec.result.status).c_str(),
@@ -228,8 +226,8 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
       nlohmann::json jv;
       jv["variant"] = variant;
       jv["planner"] = OptionsJson(o, resolution, range);
-      jv["planner"]["translate_when_blocked"] = settings.tuning.translate_when_blocked;
-      jv["planner"]["goal_connect"] = settings.tuning.goal_connect;
+      jv["planner"]["translate_when_blocked"] = o.translate_when_blocked;
+      jv["planner"]["goal_connect"] = o.goal_connect;
       jv["success_rate"] = s.success;
       jv["mean_s"] = s.mean;
       jv["median_s"] = s.median;

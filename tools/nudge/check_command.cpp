@@ -82,7 +82,9 @@ void PrintScene(const Scene& scene, std::ostream& out) {
       << ", threads " << p.threads << ", obstacle sampler " << ToString(p.obstacle_sampler)
       << ", obstacle weight " << FormatNumber(p.obstacle_weight) << ", interpolation "
       << ToString(p.interpolation) << ", extend " << ToString(p.extend)
-      << (p.bidirectional ? ", bidirectional" : "") << "\n";
+      << (p.bidirectional ? ", bidirectional" : "")
+      << (p.translate_when_blocked ? ", translate when blocked" : "")
+      << (p.goal_connect ? ", goal connect" : "") << "\n";
 }
 
 void PrintOpenMeshes(const Scene& scene, std::ostream& out) {

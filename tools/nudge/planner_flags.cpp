@@ -121,6 +121,14 @@ void PlannerFlags::AddTo(CLI::App& command) {
                        ->check(Choice(&ParseExtendKind, ChoicesExtendKind()));
   bidirectional_option_ = command.add_flag("--bidirectional,!--no-bidirectional", bidirectional_,
                                            "Grow a tree from the goal too (default off)");
+  translate_option_ =
+      command.add_flag("--translate-when-blocked,!--no-translate-when-blocked", translate_,
+                       "Manhattan extends: slide the robot at its rotation when a passive part "
+                       "stops it (default on; beyond the paper)");
+  goal_connect_option_ =
+      command.add_flag("--goal-connect,!--no-goal-connect", goal_connect_,
+                       "One tree: connect every new node greedily to the goal (default on; "
+                       "beyond the paper)");
   command.add_flag("--naive", naive_,
                                    "The paper's naive augmented RRT (section II): every "
                                    "enhancement off; options given with it still apply");
@@ -139,6 +147,8 @@ PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
     o.interpolation = naive.interpolation;
     o.extend = naive.extend;
     o.bidirectional = naive.bidirectional;
+    o.translate_when_blocked = naive.translate_when_blocked;
+    o.goal_connect = naive.goal_connect;
   }
   if (Given(time_limit_option_)) o.time_limit_s = time_limit_s_;
   if (Given(seed_option_)) o.seed = seed_;
@@ -153,6 +163,8 @@ PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
   if (Given(interpolation_option_)) o.interpolation = *ParseObstacleInterpolation(interpolation_);
   if (Given(extend_option_)) o.extend = *ParseExtendKind(extend_);
   if (Given(bidirectional_option_)) o.bidirectional = bidirectional_;
+  if (Given(translate_option_)) o.translate_when_blocked = translate_;
+  if (Given(goal_connect_option_)) o.goal_connect = goal_connect_;
   return o;
 }
 

@@ -6,6 +6,7 @@
 //   --goal-bias P, --obstacle-weight W, --obstacle-sampler uniform|neighbourhood,
 //   --robot-sampler uniform|neighbourhood, --interpolation teleport|linear,
 //   --extend standard|manhattan|manhattan-robot, --bidirectional / --no-bidirectional,
+//   --[no-]translate-when-blocked, --[no-]goal-connect (beyond the paper),
 //   --naive (the paper's naive augmented RRT), --collision bullet|fcl.
 // Precedence: PlannerOptions' defaults < the scene's `planner:` block < --naive (which sets
 // the enhancement settings of PlannerOptions::NaiveAugmentedRrt()) < each option given.
@@ -46,6 +47,8 @@ class PlannerFlags {
   std::string interpolation_;
   std::string extend_;
   bool bidirectional_ = false;
+  bool translate_ = true;
+  bool goal_connect_ = true;
   bool naive_ = false;
   std::string collision_ = "bullet";
 
@@ -62,6 +65,8 @@ class PlannerFlags {
   CLI::Option* interpolation_option_ = nullptr;
   CLI::Option* extend_option_ = nullptr;
   CLI::Option* bidirectional_option_ = nullptr;
+  CLI::Option* translate_option_ = nullptr;
+  CLI::Option* goal_connect_option_ = nullptr;
 };
 
 }  // namespace nudge::cli
