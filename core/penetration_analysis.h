@@ -94,6 +94,14 @@ class PenetrationDepthAnalyser {
   std::size_t part_count_ = 0;
 };
 
+/// The depth of one part at one sample of the post-pass, for charts along the path.
+struct DepthSample {
+  double at = 0.0;     ///< path position: segment index + t (0 = path[0], path.size()-1 = the end)
+  double lower = 0.0;  ///< the bracket there
+  double upper = 0.0;
+  double used = 0.0;   ///< |offset| of the part there, as the path interpolates it
+};
+
 /// One active part over a path.
 struct PartPenetration {
   std::string name;
@@ -117,6 +125,9 @@ struct PartPenetration {
   /// Bullet's EPA at the maximum (PartDepth's counters there).
   std::size_t epa_runs = 0, epa_unreliable = 0, epa_inconsistent = 0, epa_corrected = 0,
               epa_still_wrong = 0;
+  /// Every sample in path order (what the report's chart of depth, used displacement and
+  /// play along the path draws). Not written into report.json.
+  std::vector<DepthSample> profile;
 };
 
 struct PathPenetration {

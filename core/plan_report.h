@@ -24,6 +24,7 @@
 
 #include "core/part_displacement.h"
 #include "core/path_postprocess.h"
+#include "core/penetration_analysis.h"
 #include "core/plan_result.h"
 #include "core/planner_options.h"
 #include "core/scene.h"
@@ -50,6 +51,8 @@ struct PlanReport {
   std::vector<std::string> part_names;  ///< active parts, offset order
   std::vector<PartDisplacement> parts;  ///< one per active part
   double total_time_s = 0.0;       ///< set by the caller: the whole command
+  /// The penetration-depth post-pass over `path` (core/penetration_analysis.h), when it ran.
+  std::optional<PathPenetration> penetration;
 };
 
 /// The report of a run. `effective` holds the options the run used, with its resolution
