@@ -93,6 +93,21 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
   // How many steps ahead a clearance query tries to certify: a short reach keeps the
   // query close to a plain one; it doubles while the certificates come out whole.
   int reach = 8;
+  // With teleportation the parts are at `to`'s offsets from t -> 0+ on, while the robot is
+  // still at `from`'s pose: that pose is checked first (it is no pose t = k / n).
+  if (HasJumpPose(from, to, mode)) {
+    const Configuration jump = JumpPose(from, to);
+    ++out.poses_checked;
+    if (DoInCollision(jump)) {
+      out.free = false;
+      out.contact_fraction = 0.0;
+      out.contacts = DoContacts(jump);
+      if (out.contacts.Empty()) Abort("CheckMotion", "backend found a contact but no touched part");
+      out.last_free_fraction = 0.0;
+      out.last_free = from;
+      return out;
+    }
+  }
   int k = 1;
   while (k <= n) {
     const double t = static_cast<double>(k) / n;

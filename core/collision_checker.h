@@ -45,15 +45,20 @@ struct CheckerOptions {
 };
 
 /// The answer of a motion check from `from` to `to` sampled at t_k = k / steps,
-/// k = 1..steps (`from`, k = 0, is taken as free and not checked).
+/// k = 1..steps (`from`, k = 0, is taken as free and not checked). With teleportation the
+/// jump pose (core/interpolation.h: `from`'s robot pose with `to`'s offsets, the limit
+/// t -> 0+) is checked first when HasJumpPose() says it is a pose of its own; a contact
+/// there is reported at contact_fraction 0, with last_free = `from` (fraction 0).
 struct MotionCheck {
   bool free = true;                 ///< no checked pose touches anything
   double last_free_fraction = 1.0;  ///< t of the last free pose before the first contact
   Configuration last_free;          ///< the configuration at last_free_fraction
-  double contact_fraction = 1.0;    ///< t of the first pose in contact (1 when free)
+  double contact_fraction = 1.0;    ///< t of the first pose in contact (1 when free; 0: the jump pose)
   ContactSet contacts;              ///< every part touched at that pose (empty when free)
   int steps = 0;                    ///< poses on the motion (MotionSteps), excluding `from`
-  int poses_checked = 0;            ///< queries made; fewer than steps when poses were skipped
+                                    ///< and the jump pose
+  int poses_checked = 0;            ///< queries made (the jump pose included); fewer than
+                                    ///< steps + 1 when poses were skipped
 };
 
 class CollisionChecker {
@@ -68,8 +73,9 @@ class CollisionChecker {
   /// Whether the robot touches part `part_index` (an index into Scene::parts) at c.
   bool TouchesPart(const Configuration& c, std::size_t part_index);
   /// Checks the motion from `from` to `to` under `mode` (core/interpolation.h) at
-  /// MotionSteps(from, to, robot radius, resolution, mode) poses; between two checked
-  /// poses no robot point moves more than `resolution` (scene units) relative to a part.
+  /// MotionSteps(from, to, robot radius, resolution, mode) poses, and first at the jump pose
+  /// when there is one (MotionCheck); between two checked poses no robot point moves more
+  /// than `resolution` (scene units) relative to a part.
   MotionCheck CheckMotion(const Configuration& from, const Configuration& to,
                           ObstacleInterpolation mode, double resolution);
   /// A checker for another thread, sharing this one's read-only geometry.

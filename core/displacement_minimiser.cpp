@@ -32,11 +32,12 @@ class Minimiser {
   }
 
   /// One pass over the path; returns whether some offset changed by more than the tolerance.
-  bool Pass(const std::atomic<bool>* interrupt, bool with_seeds) {
+  bool Pass(const std::atomic<bool>* interrupt, const WorkBudget* budget, bool with_seeds) {
     bool changed = false;
     for (std::size_t j = 0; j < path_.size(); ++j) {
       for (std::size_t p = 0; p < space_.PartCount(); ++p) {
         if (Interrupted(interrupt)) return false;
+        if (budget && budget->Exhausted(stats_.motion_checks)) return false;
         changed |= MinimiseOne(j, p, with_seeds);
       }
     }
@@ -70,12 +71,16 @@ class Minimiser {
     return m.free;
   }
 
-  /// Segment i at exactly CheckMotion's poses, against one part only.
+  /// Segment i at exactly CheckMotion's poses (the jump pose included), against one part only.
   bool SegmentClearOfPart(std::size_t i, std::size_t part) {
     ++stats_.motion_checks;
     const Configuration& a = path_[i];
     const Configuration& b = path_[i + 1];
     const ObstacleInterpolation mode = space_.InterpolationMode();
+    if (HasJumpPose(a, b, mode)) {
+      ++stats_.poses_checked;
+      if (checker_.TouchesPart(JumpPose(a, b), part)) return false;
+    }
     const int n = MotionSteps(a, b, checker_.RobotRadius(), resolution_, mode);
     for (int k = 1; k <= n; ++k) {
       const double t = static_cast<double>(k) / n;
@@ -178,15 +183,17 @@ class Minimiser {
 
 MinimiserStats MinimiseDisplacements(CollisionChecker& checker, const ConfigSpace& space,
                                      Path& path, double resolution, const MinimiserOptions& options,
-                                     const std::atomic<bool>* interrupt) {
+                                     const std::atomic<bool>* interrupt,
+                                     const WorkBudget* budget) {
   MinimiserStats stats;
   stats.tolerance = options.tolerance > 0.0 ? options.tolerance : resolution / 20.0;
   if (path.empty() || space.PartCount() == 0) return stats;
   Minimiser minimiser(checker, space, path, resolution, stats.tolerance, stats);
   for (int pass = 0; pass < std::max(1, options.max_passes); ++pass) {
     if (Interrupted(interrupt)) break;
+    if (budget && budget->Exhausted(stats.motion_checks)) break;
     ++stats.passes;
-    if (!minimiser.Pass(interrupt, options.seeds && pass == 0)) break;
+    if (!minimiser.Pass(interrupt, budget, options.seeds && pass == 0)) break;
   }
   return stats;
 }

@@ -39,6 +39,7 @@
 #include "core/collision_checker.h"
 #include "core/config_space.h"
 #include "core/plan_result.h"
+#include "core/work_budget.h"
 
 namespace nudge {
 
@@ -62,10 +63,13 @@ struct MinimiserStats {
 /// Minimises the offsets of `path` in place (see the header comment). `path` must be
 /// valid at `resolution` (core/path_verifier.h) for the result to be; only offsets change,
 /// never the robot's poses or the number of configurations. Stops early, leaving a valid
-/// path, when `interrupt` is set.
+/// path, when `interrupt` is set or `budget` (may be null) is exhausted (asked before each
+/// (configuration, part), with this call's motion checks); offsets not reached by then keep
+/// their values, so the displacements are then upper bounds of what the path needs.
 MinimiserStats MinimiseDisplacements(CollisionChecker& checker, const ConfigSpace& space,
                                      Path& path, double resolution,
                                      const MinimiserOptions& options = {},
-                                     const std::atomic<bool>* interrupt = nullptr);
+                                     const std::atomic<bool>* interrupt = nullptr,
+                                     const WorkBudget* budget = nullptr);
 
 }  // namespace nudge

@@ -24,6 +24,20 @@ Configuration Interpolate(const Configuration& a, const Configuration& b, double
   return out;
 }
 
+Configuration JumpPose(const Configuration& a, const Configuration& b) {
+  assert(a.offsets.size() == b.offsets.size());
+  Configuration out;
+  out.robot = a.robot;
+  out.offsets = b.offsets;
+  return out;
+}
+
+bool HasJumpPose(const Configuration& a, const Configuration& b, ObstacleInterpolation mode) {
+  if (mode != ObstacleInterpolation::kTeleport || a.offsets == b.offsets) return false;
+  return !(a.robot.position == b.robot.position &&
+           a.robot.rotation.coeffs() == b.robot.rotation.coeffs());
+}
+
 double MotionSweepBound(const Configuration& a, const Configuration& b, double robot_radius,
                         ObstacleInterpolation mode) {
   const double translation = (b.robot.position - a.robot.position).norm();

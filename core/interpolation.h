@@ -4,6 +4,12 @@
 // The robot moves linearly in position and spherically (slerp) in rotation. Active-part
 // offsets either jump to the target at the first step (teleportation, the paper's eq. 4:
 // h(c0, c1, 0) = c0, h(c0, c1, x) = c1 for x > 0) or move linearly (eq. 3).
+//
+// The jump pose. With teleportation the offsets are b's for every t > 0, so the poses of a
+// motion a -> b include, as t -> 0+, the robot still at a's pose with b's offsets
+// (JumpPose). It is no pose t = k / n of the discretisation, so whoever checks a motion
+// discretely must check it on its own (CollisionChecker::CheckMotion does, first, when
+// HasJumpPose says it differs from a and from the pose t = 1 of a standing robot).
 
 #include "core/configuration.h"
 #include "core/planner_options.h"
@@ -14,6 +20,13 @@ namespace nudge {
 /// a and b must have the same number of offsets.
 Configuration Interpolate(const Configuration& a, const Configuration& b, double t,
                           ObstacleInterpolation mode);
+
+/// The limit of Interpolate(a, b, t, kTeleport) as t -> 0+: a's robot pose with b's offsets.
+Configuration JumpPose(const Configuration& a, const Configuration& b);
+
+/// Whether the motion a -> b under `mode` has a jump pose that no pose t = k / n, k >= 1,
+/// equals: teleportation, the offsets differ and the robot pose differs (value for value).
+bool HasJumpPose(const Configuration& a, const Configuration& b, ObstacleInterpolation mode);
 
 /// The largest distance any point of the robot travels from a to b, bounded by
 /// |translation| + robot_radius * rotation angle (robot_radius: the robot's bounding radius

@@ -27,6 +27,11 @@ std::string Names(const ContactSet& contacts, const Scene& scene) {
 
 }  // namespace
 
+PlanStatus FinalStatus(PlanStatus search_status, const PostProcessResult* post) {
+  if (search_status != PlanStatus::kSolved) return search_status;
+  return post == nullptr ? PlanStatus::kUnverified : post->status;
+}
+
 std::string DescribeDefect(const PathDefect& defect, const Scene& scene) {
   switch (defect.kind) {
     case PathDefect::Kind::kOutsideSpace:
@@ -56,8 +61,13 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
   out.verification_factor = std::max(1, options.verification_factor);
   out.verification_resolution = resolution / out.verification_factor;
   const std::atomic<bool>* interrupt = options.interrupt;
+  WorkBudget budget(interrupt, options.deadline, options.max_motion_checks);
   auto finish = [&]() {
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.cut_short = budget.CutShort();
+    out.status = out.interrupted ? PlanStatus::kInterrupted
+                 : out.verified  ? PlanStatus::kSolved
+                                 : PlanStatus::kUnverified;
     return std::move(out);
   };
   auto interrupted = [&]() {
@@ -71,20 +81,26 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
     out.failure = "the path is empty";
     return finish();
   }
+  const auto verify_began = std::chrono::steady_clock::now();
   out.raw_verification = VerifyPath(checker, space, raw, resolution);
   out.raw_valid = out.raw_verification.valid;
   if (Interrupted(interrupt)) return interrupted();
+  // The reserve for step 3: about `factor` times the poses step 0 checked.
+  budget.SetReserve(out.verification_factor *
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_began).count());
 
-  if (out.raw_valid && options.shortcut) {
+  if (out.raw_valid && options.shortcut && !budget.Exhausted()) {
     Rng rng(DeriveSeed(seed, kPostProcessStream));
     out.shortcut = ShortcutPath(checker, space, out.path, resolution, rng, options.shortcut_options,
-                                interrupt);
+                                interrupt, &budget);
+    budget.Charge(out.shortcut.motion_checks);
     if (Interrupted(interrupt)) return interrupted();
   }
   Path ceiling = out.path;
-  if (out.raw_valid && options.minimise) {
+  if (out.raw_valid && options.minimise && !budget.Exhausted()) {
     out.minimiser = MinimiseDisplacements(checker, space, out.path, resolution,
-                                          options.minimiser_options, interrupt);
+                                          options.minimiser_options, interrupt, &budget);
+    budget.Charge(out.minimiser.motion_checks);
     if (Interrupted(interrupt)) return interrupted();
   }
 

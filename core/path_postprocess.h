@@ -12,11 +12,24 @@
 // at the finer resolution finds no defect; otherwise `failure` says why, naming the first
 // defect (parts by name).
 //
-// Deterministic for a given input, seed and options. An interrupt stops every step at its
-// next check; the result is then `interrupted` and not verified.
+// Limits (core/work_budget.h). `deadline` is the run's: the time limit covers the search
+// and this post-processing. Steps 1 and 2 only improve a valid path, so they stop early
+// (`cut_short`; the path stays valid at r, shorter or with smaller displacements than the
+// raw one but not as short or as small as it would get) once the time left is less than
+// the reserve for step 3, factor times the time step 0 took (the fine verification checks
+// about factor times as many poses as step 0 on a path no longer than the raw one); or
+// once steps 1 and 2 together made `max_motion_checks` motion checks (deterministic, for
+// tests and reproducible runs). Step 3, verification and repair, always runs: a path is
+// reported only once verified at the finer resolution, so it may end past the deadline by
+// what step 3 takes beyond its reserve.
+//
+// Deterministic for a given input, seed and options (with a deadline: as long as it is
+// not reached). An interrupt stops every step at its next check; the result is then
+// `interrupted` and not verified.
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/collision_checker.h"
@@ -27,6 +40,7 @@
 #include "core/path_verifier.h"
 #include "core/plan_result.h"
 #include "core/scene.h"
+#include "core/work_budget.h"
 
 namespace nudge {
 
@@ -41,6 +55,10 @@ struct PostProcessOptions {
   MinimiserOptions minimiser_options;
   RepairOptions repair_options;
   const std::atomic<bool>* interrupt = nullptr;
+  /// The run's deadline (e.g. StopCondition::Deadline()); nullopt: none.
+  std::optional<WorkBudget::Clock::time_point> deadline;
+  /// Motion checks steps 1 and 2 may make together; nullopt: no such budget.
+  std::optional<std::uint64_t> max_motion_checks;
 };
 
 struct PostProcessResult {
@@ -48,6 +66,11 @@ struct PostProcessResult {
   bool raw_valid = false;      ///< the raw path passed verification at r
   bool verified = false;       ///< the final path passed verification at r / factor
   bool interrupted = false;
+  /// Steps 1 and 2 stopped early for the deadline or the check budget (the path is still
+  /// valid at r, and verified as always by step 3).
+  bool cut_short = false;
+  /// kSolved when verified, kInterrupted when interrupted, else kUnverified.
+  PlanStatus status = PlanStatus::kUnverified;
   std::string failure;         ///< why not verified; empty when verified
   double resolution = 0.0;               ///< r
   double verification_resolution = 0.0;  ///< r / factor
@@ -67,6 +90,12 @@ struct PostProcessResult {
 PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& space,
                                   const Scene& scene, const Path& raw, double resolution,
                                   std::uint64_t seed, const PostProcessOptions& options = {});
+
+/// The status of a run whose search ended with `search_status` and whose path, when
+/// solved, was post-processed into `post` (null: not post-processed): the search's status
+/// when it did not solve, else post->status, or kUnverified without post-processing.
+/// ToString() of it is report.json's status.
+PlanStatus FinalStatus(PlanStatus search_status, const PostProcessResult* post);
 
 /// One line describing a defect ("segment 3 (configurations 3 to 4) touches housing, tab
 /// at t = 0.42"), parts named from the scene.

@@ -5,10 +5,10 @@
 // A path valid at the planner's resolution r can still touch a part between two checked
 // poses; at r / 10 such a segment fails. Each failing segment i, first contact at fraction
 // t with parts C, is repaired by the first of these that works (r_f: the fine resolution):
-//   1. with teleportation, when C holds active parts only, a delayed jump. The robot at
-//      path[i]'s pose with path[i + 1]'s offsets is the limit of the segment's poses as
-//      t -> 0+, but CheckMotion never checks it exactly (its first pose is t = 1 / n), so
-//      a segment can touch there at a finer resolution only. A waypoint is inserted at
+//   1. with teleportation, when C holds active parts only, a delayed jump. The parts
+//      take path[i + 1]'s offsets from t -> 0+ on (CheckMotion checks that jump pose,
+//      core/interpolation.h), so they can touch the robot at the segment's first poses,
+//      before it has left them (seen at a finer resolution only). A waypoint is inserted at
 //      fraction s (2, 4, 8, ... times t, at least two fine steps, below 1) with the parts
 //      of C still at path[i]'s offsets: they jump further on, where the robot has left.
 //      It moves no part further, so it is tried first;

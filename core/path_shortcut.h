@@ -30,6 +30,7 @@
 #include "core/config_space.h"
 #include "core/plan_result.h"
 #include "core/rng.h"
+#include "core/work_budget.h"
 
 namespace nudge {
 
@@ -56,9 +57,11 @@ struct ShortcutStats {
 };
 
 /// Shortens `path` in place (see the header comment). Stops early, leaving a valid path,
-/// when `interrupt` is set.
+/// when `interrupt` is set or `budget` (may be null) is exhausted (asked before each random
+/// attempt and each waypoint of the removal pass, with this call's motion checks).
 ShortcutStats ShortcutPath(CollisionChecker& checker, const ConfigSpace& space, Path& path,
                            double resolution, Rng& rng, const ShortcutOptions& options = {},
-                           const std::atomic<bool>* interrupt = nullptr);
+                           const std::atomic<bool>* interrupt = nullptr,
+                           const WorkBudget* budget = nullptr);
 
 }  // namespace nudge

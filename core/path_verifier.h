@@ -7,7 +7,9 @@
 // - the robot touches nothing at the first configuration (CollisionChecker::InCollision),
 // - every segment i, path[i] to path[i + 1], is free under the space's interpolation mode
 //   at resolution r (CollisionChecker::CheckMotion, which checks the poses t = k / n,
-//   k = 1..n, so every configuration after the first is checked as a segment's end).
+//   k = 1..n, and with teleportation the jump pose, path[i]'s robot pose with
+//   path[i + 1]'s offsets, core/interpolation.h; so every configuration after the first is
+//   checked as a segment's end).
 // This is what the planner guarantees of its raw path at its resolution; before a path is
 // reported it is verified again at ten times finer resolution (core/path_postprocess.h),
 // where a discretely checked path can still collide (OMPL's checking let 9 of 87 solved
@@ -33,7 +35,7 @@ struct PathDefect {
   };
   Kind kind = Kind::kSegmentInCollision;
   std::size_t index = 0;
-  double fraction = 0.0;  ///< t in (0, 1] of the first pose in contact (segments only)
+  double fraction = 0.0;  ///< t in [0, 1] of the first pose in contact (segments only; 0: the jump pose)
   ContactSet contacts;    ///< parts touched there (empty for kOutsideSpace)
 };
 

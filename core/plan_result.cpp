@@ -10,6 +10,7 @@ std::string ToString(PlanStatus status) {
     case PlanStatus::kInvalidGoal: return "invalid_goal";
     case PlanStatus::kInterrupted: return "interrupted";
     case PlanStatus::kNodeLimit: return "node_limit";
+    case PlanStatus::kUnverified: return "unverified";
   }
   return "unknown";
 }

@@ -18,10 +18,14 @@ enum class PlanStatus {
   kInvalidGoal,
   kInterrupted,    ///< stopped from outside (Ctrl-C, SIGTERM)
   kNodeLimit,      ///< the tree reached the node limit
+  /// The search found a path but it did not pass the final verification at the finer
+  /// resolution (core/path_postprocess.h), or was not post-processed: not solved. The
+  /// search itself never returns it; post-processing does (FinalStatus()).
+  kUnverified,
 };
 
 /// The report's spelling: "solved", "timeout", "invalid_start", "invalid_goal",
-/// "interrupted", "node_limit".
+/// "interrupted", "node_limit", "unverified".
 std::string ToString(PlanStatus status);
 
 /// A path: configurations in order from start to goal. Segment i goes from path[i] to

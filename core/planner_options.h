@@ -26,6 +26,9 @@ struct PlannerOptions {
   std::optional<double> range;
   /// Stops after this many iterations (tests stop planners this way); nullopt: no limit.
   std::optional<std::uint64_t> max_iterations;
+  /// Stops when a search's trees hold this many nodes (status kNodeLimit): bounds memory.
+  /// Checked before each iteration, per thread; nullopt: no limit.
+  std::optional<std::uint64_t> max_nodes;
   double goal_bias = 0.05;
   /// Weight of each obstacle DOF relative to the robot's translation DOFs (eq. 2).
   double obstacle_weight = 1e-3;

@@ -189,6 +189,8 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop, const std::atomic<bool>
     if (const auto status = stop.Check(iterations, NodeCount())) return finish(*status);
     if (options_.max_iterations && iterations >= *options_.max_iterations)
       return finish(PlanStatus::kTimeout);
+    if (options_.max_nodes && NodeCount() >= *options_.max_nodes)
+      return finish(PlanStatus::kNodeLimit);
     const std::size_t a = options_.bidirectional ? iterations % 2 : 0;
     ++iterations;
 

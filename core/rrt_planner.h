@@ -77,7 +77,8 @@ using SearchObserver = std::function<void(const SearchSnapshot&)>;
 /// The result of one search (PlanResult without the seed, thread and message).
 struct SearchOutcome {
   /// kSolved; kTimeout / kNodeLimit / kInterrupted from the stop condition (or
-  /// options.max_iterations); kInterrupted also when the cancel flag was raised.
+  /// options.max_iterations / options.max_nodes); kInterrupted also when the cancel flag
+  /// was raised.
   PlanStatus status = PlanStatus::kTimeout;
   Path path;               ///< start to goal when solved
   PlanCounters counters;   ///< time_s: this search's wall-clock time
@@ -92,7 +93,9 @@ class RrtPlanner {
              const Configuration& start, const Configuration& goal, double range,
              double resolution, std::uint64_t seed, const SearchTuning& tuning = {});
 
-  /// Searches until solved, `stop` says so, options.max_iterations is reached or `cancel`
+  /// Searches until solved, `stop` says so, options.max_iterations or options.max_nodes
+  /// (kNodeLimit; checked before each iteration, which adds at most a few hundred nodes) is
+  /// reached or `cancel`
   /// (may be null) becomes true. Iterations and nodes given to `stop` are this search's.
   /// Call once.
   SearchOutcome Run(const StopCondition& stop, const std::atomic<bool>* cancel = nullptr,

@@ -39,9 +39,9 @@ constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
 constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
-constexpr std::array<std::string_view, 15> kPlannerKeys = {
+constexpr std::array<std::string_view, 16> kPlannerKeys = {
     "time_limit_s",   "seed",          "threads",         "resolution",
-    "range",          "max_iterations", "goal_bias",      "obstacle_weight",
+    "range",          "max_iterations", "max_nodes",      "goal_bias",      "obstacle_weight",
     "obstacle_sampler", "robot_sampler", "interpolation", "extend",
     "bidirectional",  "translate_when_blocked", "goal_connect"};
 
@@ -475,6 +475,8 @@ PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
   if (const auto v = map.Get("max_iterations"))
     o.max_iterations =
         ReadInteger(*v, "an integer >= 1", 1, std::numeric_limits<std::uint64_t>::max());
+  if (const auto v = map.Get("max_nodes"))
+    o.max_nodes = ReadInteger(*v, "an integer >= 1", 1, std::numeric_limits<std::uint64_t>::max());
   if (const auto v = map.Get("goal_bias"))
     o.goal_bias =
         ReadNumberWhere(*v, "a number from 0 to 1", [](double b) { return b >= 0.0 && b <= 1.0; });

@@ -24,6 +24,9 @@ class StopCondition {
   /// The status to stop with, or nullopt to go on.
   std::optional<PlanStatus> Check(std::uint64_t iterations, std::uint64_t nodes) const;
   double ElapsedSeconds() const;
+  /// When the time limit runs out (nullopt: no time limit); the post-processing of the
+  /// run's path ends by it too (core/path_postprocess.h, PostProcessOptions::deadline).
+  std::optional<Clock::time_point> Deadline() const { return deadline_; }
   const std::atomic<bool>* Interrupt() const { return interrupt_; }
 
  private:

@@ -15,6 +15,11 @@ namespace {
 using testing::SphereChecker;
 using testing::SphereScene;
 
+bool SameConfigurationValues(const Configuration& a, const Configuration& b) {
+  return a.robot.position == b.robot.position &&
+         a.robot.rotation.coeffs() == b.robot.rotation.coeffs() && a.offsets == b.offsets;
+}
+
 Configuration At(double x, double y = 0, double z = 0, std::vector<Eigen::Vector3d> offsets = {}) {
   Configuration c;
   c.robot.position = {x, y, z};
@@ -78,13 +83,62 @@ TEST(CollisionChecker, TeleportedOffsetsApplyFromTheFirstPose) {
   const Configuration from = At(0, 0, 0, {Eigen::Vector3d::Zero()});
   const Configuration to = At(0, 1, 0, {Eigen::Vector3d(-4.9, 0, 0)});
   const MotionCheck m = checker.CheckMotion(from, to, ObstacleInterpolation::kTeleport, 0.1);
-  // The ball is at x = 0.1 from the first pose on: centres 0.1 apart, contact at k = 1.
+  // The ball is at x = 0.1 from t -> 0+ on: centres 0.1 apart already at the jump pose
+  // (the robot still at `from`), so the contact is reported there, at fraction 0.
   EXPECT_FALSE(m.free);
-  EXPECT_NEAR(m.contact_fraction, 0.1, 1e-12);
+  EXPECT_EQ(m.contact_fraction, 0.0);
   EXPECT_EQ(m.last_free_fraction, 0.0);
   EXPECT_EQ(m.last_free.offsets[0], Eigen::Vector3d::Zero());  // `from` itself
   EXPECT_EQ(m.contacts.active, (std::vector<std::size_t>{0}));
   EXPECT_TRUE(m.contacts.OnlyActive());
+}
+
+// The jump pose (the robot still at `from`, the parts at `to`'s offsets) is a pose of the
+// teleported motion that no t = k / n equals: here it is the only one in contact. The
+// robot (radius 1) leaves x = 0 towards x = -5; the active ball (radius 1, at x = 3, play
+// 2) jumps to x = 1.8: 1.8 from the robot's start (touching, 1.8 < 2), but already 2.3
+// from its first discrete pose x = -0.5 (resolution 0.5).
+TEST(CollisionChecker, TheJumpPoseOfATeleportedMotionIsChecked) {
+  const Scene scene = SphereScene(1.0, {{{3, 0, 0}, 1.0}}, {2.0});
+  for (bool clearance : {false, true}) {
+    SCOPED_TRACE(clearance ? "with clearance" : "plain");
+    SphereChecker checker(scene, {}, clearance);
+    const Configuration from = At(0, 0, 0, {Eigen::Vector3d::Zero()});
+    const Configuration to = At(-5, 0, 0, {Eigen::Vector3d(-1.2, 0, 0)});
+    ASSERT_TRUE(HasJumpPose(from, to, ObstacleInterpolation::kTeleport));
+    const Configuration jump = JumpPose(from, to);
+    EXPECT_EQ(jump.robot.position, from.robot.position);
+    EXPECT_EQ(jump.offsets[0], to.offsets[0]);
+    ASSERT_TRUE(checker.InCollision(jump));
+    // Every pose t = k / 10 is free: the robot moves away faster than the ball is near.
+    for (int k = 1; k <= 10; ++k)
+      ASSERT_FALSE(checker.InCollision(Interpolate(from, to, k / 10.0, ObstacleInterpolation::kTeleport))) << k;
+
+    const MotionCheck m = checker.CheckMotion(from, to, ObstacleInterpolation::kTeleport, 0.5);
+    EXPECT_EQ(m.steps, 10);
+    EXPECT_FALSE(m.free);
+    EXPECT_EQ(m.contact_fraction, 0.0);
+    EXPECT_EQ(m.last_free_fraction, 0.0);
+    EXPECT_TRUE(SameConfigurationValues(m.last_free, from));
+    EXPECT_EQ(m.contacts.active, (std::vector<std::size_t>{0}));
+    EXPECT_EQ(m.poses_checked, 1);
+
+    // Linear interpolation has no jump pose: the ball slides out with the robot leaving.
+    EXPECT_FALSE(HasJumpPose(from, to, ObstacleInterpolation::kLinear));
+    EXPECT_TRUE(checker.CheckMotion(from, to, ObstacleInterpolation::kLinear, 0.5).free);
+    // Nor does a teleported motion whose offsets stay, or whose robot stands still (its
+    // pose t = 1 is the jump pose).
+    Configuration stay = to;
+    stay.offsets = from.offsets;
+    EXPECT_FALSE(HasJumpPose(from, stay, ObstacleInterpolation::kTeleport));
+    Configuration still = from;
+    still.offsets = to.offsets;
+    EXPECT_FALSE(HasJumpPose(from, still, ObstacleInterpolation::kTeleport));
+    const MotionCheck s = checker.CheckMotion(from, still, ObstacleInterpolation::kTeleport, 0.5);
+    EXPECT_FALSE(s.free);
+    EXPECT_EQ(s.contact_fraction, 1.0);
+    EXPECT_EQ(s.poses_checked, 1);
+  }
 }
 
 TEST(CollisionChecker, ContactToleranceDefaultsToABillionthOfTheSceneSize) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "collision/make_checker.h"
 #include "core/config_space.h"
 #include "core/part_displacement.h"
@@ -105,6 +107,7 @@ TEST(PathPostprocess, InvalidRawPathSkipsShortcutAndMinimisation) {
   EXPECT_EQ(r.shortcut.attempts, 0);
   EXPECT_EQ(r.minimiser.evaluations, 0u);
   EXPECT_FALSE(r.verified) << "no offset to re-grow, no detour around a tab across the travel";
+  EXPECT_EQ(r.status, PlanStatus::kUnverified);
 }
 
 TEST(PathPostprocess, InterruptStopsAndIsNotVerified) {
@@ -118,6 +121,85 @@ TEST(PathPostprocess, InterruptStopsAndIsNotVerified) {
   EXPECT_TRUE(r.interrupted);
   EXPECT_FALSE(r.verified);
   EXPECT_EQ(r.minimiser.evaluations, 0u);
+  EXPECT_EQ(r.status, PlanStatus::kInterrupted);
+}
+
+// The budget (core/work_budget.h) cuts shortcutting and minimisation short, never the
+// verification: with no motion checks to spend neither runs and the raw path is verified
+// as it is; with a small budget they stop once it is spent (the path stays valid, and is
+// verified); a budget never reached changes nothing. Deterministic: checks, not time.
+TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  const Path raw = RawTabPath();
+  const PostProcessResult full = PostProcessPath(*checker, space, scene, raw, kResolution, 7);
+  ASSERT_TRUE(full.verified) << full.failure;
+  EXPECT_FALSE(full.cut_short);
+  EXPECT_EQ(full.status, PlanStatus::kSolved);
+  const std::uint64_t spent = full.shortcut.motion_checks + full.minimiser.motion_checks;
+  ASSERT_GT(spent, 20u);
+
+  PostProcessOptions none;
+  none.max_motion_checks = 0;
+  const PostProcessResult zero = PostProcessPath(*checker, space, scene, raw, kResolution, 7, none);
+  EXPECT_TRUE(zero.cut_short);
+  EXPECT_EQ(zero.shortcut.attempts, 0);
+  EXPECT_EQ(zero.minimiser.evaluations, 0u);
+  ASSERT_TRUE(zero.verified) << zero.failure;
+  EXPECT_EQ(zero.status, PlanStatus::kSolved);
+  EXPECT_GT(zero.first_fine_verification.motion_checks, 0u) << "verification still ran";
+  EXPECT_TRUE(VerifyPath(*checker, space, zero.path, kResolution / 10).valid);
+
+  PostProcessOptions some;
+  some.max_motion_checks = spent / 4;
+  const PostProcessResult cut = PostProcessPath(*checker, space, scene, raw, kResolution, 7, some);
+  EXPECT_TRUE(cut.cut_short);
+  ASSERT_TRUE(cut.verified) << cut.failure;
+  EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution).valid);
+  EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution / 10).valid);
+  // Each step asks before each attempt, so the budget is overrun by one attempt at most.
+  EXPECT_LT(cut.shortcut.motion_checks + cut.minimiser.motion_checks, spent);
+  EXPECT_LE(RobotPathLength(space, cut.path), RobotPathLength(space, raw) + 1e-12);
+
+  PostProcessOptions plenty;
+  plenty.max_motion_checks = spent * 10;
+  const PostProcessResult same = PostProcessPath(*checker, space, scene, raw, kResolution, 7, plenty);
+  EXPECT_FALSE(same.cut_short);
+  ASSERT_EQ(same.path.size(), full.path.size());
+  for (std::size_t i = 0; i < same.path.size(); ++i) {
+    EXPECT_EQ(same.path[i].robot.position, full.path[i].robot.position) << i;
+    EXPECT_EQ(same.path[i].offsets, full.path[i].offsets) << i;
+  }
+}
+
+// A deadline already past: the same as an exhausted check budget (shortcutting and
+// minimisation skipped, verification run). No clock is waited on.
+TEST(PathPostprocess, APastDeadlineStillVerifies) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  PostProcessOptions options;
+  options.deadline = WorkBudget::Clock::now() - std::chrono::seconds(1);
+  const PostProcessResult r = PostProcessPath(*checker, space, scene, RawTabPath(), kResolution, 7, options);
+  EXPECT_TRUE(r.cut_short);
+  EXPECT_EQ(r.shortcut.attempts, 0);
+  EXPECT_EQ(r.minimiser.evaluations, 0u);
+  EXPECT_TRUE(r.verified) << r.failure;
+  EXPECT_EQ(r.status, PlanStatus::kSolved);
+}
+
+TEST(PathPostprocess, FinalStatusCombinesSearchAndPostProcessing) {
+  PostProcessResult post;
+  post.status = PlanStatus::kSolved;
+  EXPECT_EQ(FinalStatus(PlanStatus::kTimeout, &post), PlanStatus::kTimeout);
+  EXPECT_EQ(FinalStatus(PlanStatus::kNodeLimit, nullptr), PlanStatus::kNodeLimit);
+  EXPECT_EQ(FinalStatus(PlanStatus::kSolved, nullptr), PlanStatus::kUnverified);
+  EXPECT_EQ(FinalStatus(PlanStatus::kSolved, &post), PlanStatus::kSolved);
+  post.status = PlanStatus::kUnverified;
+  EXPECT_EQ(ToString(FinalStatus(PlanStatus::kSolved, &post)), "unverified");
+  post.status = PlanStatus::kInterrupted;
+  EXPECT_EQ(ToString(FinalStatus(PlanStatus::kSolved, &post)), "interrupted");
 }
 
 TEST(PathPostprocess, DescribeDefectNamesPartsAndPlaces) {

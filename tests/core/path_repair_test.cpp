@@ -103,18 +103,22 @@ TEST(PathRepair, DelaysAJumpThatTheFirstCheckedPoseSteppedOver) {
   // The robot cube of tests/core/box_scenes.h's tab scene starts at z = 1.3, its bottom
   // (z = 0.3) below the tab's top (0.5), the tab pushed clear (1, 0, 0); it rises to
   // z = 10 where the tab is back at 0. With teleportation the tab is at 0 for every
-  // t > 0: at t -> 0+ the robot still overlaps it. At r = 0.5 the first checked pose
-  // (z = 1.78) has left; at r = 0.05 the pose z = 1.35 has not. No offset of the goal can
-  // grow (it is 0, as before minimisation); letting the tab jump once the robot is above
-  // z = 1.5 repairs it.
+  // t > 0: at t -> 0+ (the jump pose) the robot still overlaps it. The verification
+  // checks the jump pose at every resolution (before it did, the path passed at r = 0.5,
+  // whose first pose z = 1.78 has left, and failed only at r = 0.05, whose pose z = 1.35
+  // has not). No offset of the goal can grow (it is 0, as before minimisation); letting
+  // the tab jump once the robot is above z = 1.5 repairs it.
   const Scene scene = testing::TabScene();
   const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
   const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
   Path path = {At(0, 0, 1.3, {V(1, 0, 0), V::Zero()}), At(0, 0, 10, {V::Zero(), V::Zero()})};
-  ASSERT_TRUE(VerifyPath(*checker, space, path, 0.5).valid);
+  const PathVerification coarse = VerifyPath(*checker, space, path, 0.5);
+  ASSERT_FALSE(coarse.valid);
+  EXPECT_EQ(coarse.defects.at(0).fraction, 0.0) << "at the jump pose";
+  EXPECT_EQ(coarse.defects.at(0).contacts.active, (std::vector<std::size_t>{0}));
   const PathVerification fine = VerifyPath(*checker, space, path, 0.05);
   ASSERT_FALSE(fine.valid);
-  EXPECT_LT(fine.defects.at(0).fraction, 0.01);
+  EXPECT_EQ(fine.defects.at(0).fraction, 0.0);
   Path ceiling = path;
   const RepairStats stats = RepairPath(*checker, space, path, ceiling, 0.05);
   EXPECT_TRUE(stats.repaired);
@@ -126,6 +130,7 @@ TEST(PathRepair, DelaysAJumpThatTheFirstCheckedPoseSteppedOver) {
   EXPECT_LT(path[1].robot.position.z(), 10.0);
   EXPECT_EQ(path[1].robot.position.head<2>(), Eigen::Vector2d::Zero()) << "on the segment";
   EXPECT_TRUE(VerifyPath(*checker, space, path, 0.05).valid);
+  EXPECT_TRUE(VerifyPath(*checker, space, path, 0.5).valid);
 }
 
 }  // namespace

@@ -255,6 +255,27 @@ TEST(PlannerTest, StopsWithTheStopConditionsStatus) {
   }
 }
 
+// PlannerOptions::max_nodes stops each search with kNodeLimit once its trees hold that
+// many nodes (checked before each iteration: one iteration adds a few nodes at most here,
+// at most a few hundred in a greedy connection).
+TEST(PlannerTest, TheNodeLimitStopsWithItsOwnStatus) {
+  const Scene scene = GateScene(0.05);  // unsolvable: the tab needs 0.1
+  const auto checker = collision::MakeBulletChecker(scene);
+  for (const bool bidirectional : {false, true}) {
+    SCOPED_TRACE(bidirectional ? "bidirectional" : "one tree");
+    PlannerOptions options;
+    options.bidirectional = bidirectional;
+    options.max_nodes = 40;
+    const PlanResult r = PlanWith(scene, options, *checker, 100000);
+    EXPECT_EQ(r.status, PlanStatus::kNodeLimit) << ToString(r.status);
+    EXPECT_EQ(ToString(r.status), "node_limit");
+    EXPECT_GE(r.counters.nodes, 40u);
+    EXPECT_LT(r.counters.nodes, 40u + 800u);
+    EXPECT_LT(r.counters.iterations, 100000u);
+    EXPECT_TRUE(r.path.empty());
+  }
+}
+
 TEST(PlannerTest, ProgressReportsSaneCounters) {
   const Scene scene = GateScene(0.05);
   const auto checker = collision::MakeBulletChecker(scene);

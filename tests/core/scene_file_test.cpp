@@ -267,7 +267,7 @@ planner:
   time_limit: 5
 )", 7, "planner.time_limit",
        "unknown key \"time_limit\" (allowed: time_limit_s, seed, threads, resolution, range, "
-       "max_iterations, goal_bias, obstacle_weight, obstacle_sampler, robot_sampler, "
+       "max_iterations, max_nodes, goal_bias, obstacle_weight, obstacle_sampler, robot_sampler, "
        "interpolation, extend, bidirectional, translate_when_blocked, goal_connect)"},
 
       {"unknown_key_in_bounds", R"(format: 1
@@ -595,6 +595,27 @@ parts: [{name: frame, mesh: frame.stl}]
 planner: {goal_bias: 1.5}
 )", 5, "planner.goal_bias", "must be a number from 0 to 1, got \"1.5\""},
 
+      {"max_nodes_zero", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+planner: {max_nodes: 0}
+)", 5, "planner.max_nodes", "must be an integer >= 1, got \"0\""},
+
+      {"obstacle_weight_infinite", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+planner: {obstacle_weight: .inf}
+)", 5, "planner.obstacle_weight", "must be a finite number, got \".inf\""},
+
+      {"goal_bias_nan", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+planner: {goal_bias: .nan}
+)", 5, "planner.goal_bias", "must be a finite number, got \".nan\""},
+
       {"bidirectional_yes", R"(format: 1
 units: mm
 robot: {mesh: peg.stl, start: {}, goal: {}}
@@ -776,6 +797,7 @@ planner:
   resolution: 0.25
   range: 4
   max_iterations: 1000
+  max_nodes: 5000
   goal_bias: 0.2
   obstacle_weight: 0.5
   obstacle_sampler: neighbourhood
@@ -851,6 +873,7 @@ planner:
   EXPECT_EQ(p.resolution, std::optional<double>(0.25));
   EXPECT_EQ(p.range, std::optional<double>(4.0));
   EXPECT_EQ(p.max_iterations, std::optional<std::uint64_t>(1000));
+  EXPECT_EQ(p.max_nodes, std::optional<std::uint64_t>(5000));
   EXPECT_EQ(p.goal_bias, 0.2);
   EXPECT_EQ(p.obstacle_weight, 0.5);
   EXPECT_EQ(p.obstacle_sampler, ObstacleSampler::kNeighbourhood);
@@ -956,6 +979,7 @@ planner: {seed: 7, bidirectional: False}
   EXPECT_EQ(scene.planner.interpolation, defaults.interpolation);
   EXPECT_EQ(scene.planner.extend, defaults.extend);
   EXPECT_EQ(scene.planner.max_iterations, std::nullopt);
+  EXPECT_EQ(scene.planner.max_nodes, std::nullopt);
   EXPECT_EQ(scene.planner.range, std::nullopt);
   EXPECT_EQ(scene.name, "p");
 }

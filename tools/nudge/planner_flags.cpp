@@ -89,6 +89,12 @@ void PlannerFlags::AddTo(CLI::App& command) {
       command.add_option("--max-iterations", max_iterations_, "Stop the search after N iterations")
           ->type_name("N")
           ->check(WholeNumber(1));
+  max_nodes_option_ =
+      command.add_option("--max-nodes", max_nodes_,
+                         "Stop the search when its trees hold N nodes (status node_limit, exit "
+                         "code 1): bounds memory")
+          ->type_name("N")
+          ->check(WholeNumber(1));
   goal_bias_option_ = command.add_option("--goal-bias", goal_bias_,
                                          "Probability that a shot is the goal (default 0.05)")
                           ->type_name("P")
@@ -156,6 +162,7 @@ PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
   if (Given(resolution_option_)) o.resolution = resolution_;
   if (Given(range_option_)) o.range = range_;
   if (Given(max_iterations_option_)) o.max_iterations = max_iterations_;
+  if (Given(max_nodes_option_)) o.max_nodes = max_nodes_;
   if (Given(goal_bias_option_)) o.goal_bias = goal_bias_;
   if (Given(obstacle_weight_option_)) o.obstacle_weight = obstacle_weight_;
   if (Given(obstacle_sampler_option_)) o.obstacle_sampler = *ParseObstacleSampler(obstacle_sampler_);

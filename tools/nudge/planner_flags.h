@@ -3,6 +3,7 @@
 // and the collision backend, shared by every subcommand that plans. One option per
 // setting and per enhancement of the paper:
 //   --time-limit S, --seed N, --threads N, --resolution L, --range R, --max-iterations N,
+//   --max-nodes N,
 //   --goal-bias P, --obstacle-weight W, --obstacle-sampler uniform|neighbourhood,
 //   --robot-sampler uniform|neighbourhood, --interpolation teleport|linear,
 //   --extend standard|manhattan|manhattan-robot, --bidirectional / --no-bidirectional,
@@ -40,6 +41,7 @@ class PlannerFlags {
   double resolution_ = 0.0;
   double range_ = 0.0;
   std::uint64_t max_iterations_ = 0;
+  std::uint64_t max_nodes_ = 0;
   double goal_bias_ = 0.0;
   double obstacle_weight_ = 0.0;
   std::string obstacle_sampler_;
@@ -58,6 +60,7 @@ class PlannerFlags {
   CLI::Option* resolution_option_ = nullptr;
   CLI::Option* range_option_ = nullptr;
   CLI::Option* max_iterations_option_ = nullptr;
+  CLI::Option* max_nodes_option_ = nullptr;
   CLI::Option* goal_bias_option_ = nullptr;
   CLI::Option* obstacle_weight_option_ = nullptr;
   CLI::Option* obstacle_sampler_option_ = nullptr;
