@@ -52,6 +52,18 @@ Image RenderChart(const ChartSpec& spec, ChartLayout* layout_out) {
       y_max = std::max(y_max, s.y[i]);
     }
   }
+  for (const ChartBand& b : spec.bands) {
+    if (b.x.size() != b.lower.size() || b.x.size() != b.upper.size())
+      throw std::invalid_argument("chart band " + b.name + ": x, lower and upper differ in length");
+    for (std::size_t i = 0; i < b.x.size(); ++i) {
+      if (!std::isfinite(b.x[i]) || !std::isfinite(b.lower[i]) || !std::isfinite(b.upper[i]))
+        throw std::invalid_argument("chart band " + b.name + ": non-finite value");
+      x_min = std::min(x_min, b.x[i]);
+      x_max = std::max(x_max, b.x[i]);
+      y_min = std::min(y_min, b.lower[i]);
+      y_max = std::max(y_max, b.upper[i]);
+    }
+  }
   if (x_min > x_max) x_min = 0, x_max = 1;
   if (x_max - x_min <= 0) x_max = x_min + 1;
   if (y_max <= y_min) y_max = y_min + 1;
@@ -66,7 +78,38 @@ Image RenderChart(const ChartSpec& spec, ChartLayout* layout_out) {
     CairoCanvas canvas(image);
     cairo_t* cr = canvas.get();
     const double s = spec.height / 700.0;
-    const double left = 95 * s, right = 30 * s, top = 70 * s, bottom = 80 * s;
+    // Legend entries laid out first: the strip's height sets the plot's top.
+    struct Entry {
+      std::string name;
+      Colour colour;
+      bool band = false, dashed = false;
+      double x = 0;
+      int row = 0;
+    };
+    std::vector<Entry> entries;
+    for (const ChartBand& b : spec.bands) entries.push_back({b.name, b.colour, true, false});
+    for (const ChartSeries& series : spec.series) entries.push_back({series.name, series.colour, false, series.dashed});
+    const double left = 95 * s, right = 30 * s, bottom = 80 * s;
+    {
+      UseSans(cr, 16 * s);
+      const double room = spec.width - left - right;
+      double x = 0;
+      int row = 0;
+      for (Entry& en : entries) {
+        cairo_text_extents_t te;
+        cairo_text_extents(cr, en.name.c_str(), &te);
+        const double w = 38 * s + te.x_advance + 28 * s;
+        if (x > 0 && x + w > room) {
+          x = 0;
+          ++row;
+        }
+        en.x = x;
+        en.row = row;
+        x += w;
+      }
+    }
+    const int legend_rows = entries.empty() ? 0 : entries.back().row + 1;
+    const double top = 70 * s + legend_rows * 26 * s;
     layout.plot_x = left;
     layout.plot_y = top;
     layout.plot_w = spec.width - left - right;
@@ -129,6 +172,15 @@ Image RenderChart(const ChartSpec& spec, ChartLayout* layout_out) {
     cairo_save(cr);
     cairo_rectangle(cr, left, top, layout.plot_w, layout.plot_h);
     cairo_clip(cr);
+    for (const ChartBand& band : spec.bands) {
+      if (band.x.empty()) continue;
+      cairo_move_to(cr, px(band.x[0]), py(band.upper[0]));
+      for (std::size_t i = 1; i < band.x.size(); ++i) cairo_line_to(cr, px(band.x[i]), py(band.upper[i]));
+      for (std::size_t i = band.x.size(); i-- > 0;) cairo_line_to(cr, px(band.x[i]), py(band.lower[i]));
+      cairo_close_path(cr);
+      SetColour(cr, band.colour);
+      cairo_fill(cr);
+    }
     for (const ChartSeries& series : spec.series) {
       if (series.x.empty()) continue;
       SetColour(cr, series.colour);
@@ -150,37 +202,29 @@ Image RenderChart(const ChartSpec& spec, ChartLayout* layout_out) {
     }
     cairo_restore(cr);
 
-    // Legend, top right inside the plot.
-    if (!spec.series.empty()) {
-      UseSans(cr, 16 * s);
-      double w = 0;
-      for (const ChartSeries& series : spec.series) {
-        cairo_text_extents(cr, series.name.c_str(), &e);
-        w = std::max(w, e.x_advance);
-      }
-      const double row = 24 * s, bw = w + 60 * s, bh = row * spec.series.size() + 12 * s;
-      const double bx = left + layout.plot_w - bw - 10 * s, by = top + 10 * s;
-      cairo_rectangle(cr, bx, by, bw, bh);
-      cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
-      cairo_fill_preserve(cr);
-      cairo_set_source_rgb(cr, 0.6, 0.6, 0.62);
-      cairo_set_line_width(cr, 1.0 * s);
-      cairo_stroke(cr);
-      for (std::size_t i = 0; i < spec.series.size(); ++i) {
-        const ChartSeries& series = spec.series[i];
-        const double y = by + 6 * s + row * (i + 0.5);
-        SetColour(cr, series.colour);
+    // Legend: a strip between the title and the plot, entries left to right (bands
+    // first), wrapped to the plot's width, so it never covers a curve.
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const Entry& en = entries[i];
+      const double x0 = left + en.x, y = 40 * s + 30 * s + en.row * 26 * s;
+      if (en.band) {
+        cairo_rectangle(cr, x0, y - 7 * s, 30 * s, 14 * s);
+        SetColour(cr, en.colour);
+        cairo_fill(cr);
+      } else {
+        SetColour(cr, en.colour);
         cairo_set_line_width(cr, 3.0 * s);
         const double dash[] = {10 * s, 6 * s};
-        cairo_set_dash(cr, dash, series.dashed ? 2 : 0, 0);
-        cairo_move_to(cr, bx + 10 * s, y);
-        cairo_line_to(cr, bx + 40 * s, y);
+        cairo_set_dash(cr, dash, en.dashed ? 2 : 0, 0);
+        cairo_move_to(cr, x0, y);
+        cairo_line_to(cr, x0 + 30 * s, y);
         cairo_stroke(cr);
         cairo_set_dash(cr, dash, 0, 0);
-        SetColour(cr, Palette::kText);
-        cairo_move_to(cr, bx + 48 * s, y + 6 * s);
-        cairo_show_text(cr, series.name.c_str());
       }
+      SetColour(cr, Palette::kText);
+      UseSans(cr, 16 * s);
+      cairo_move_to(cr, x0 + 38 * s, y + 6 * s);
+      cairo_show_text(cr, en.name.c_str());
     }
   }
   if (layout_out) *layout_out = layout;
@@ -214,13 +258,45 @@ ChartSpec DisplacementChart(const Scene& scene, const Path& path, ObstacleInterp
   return spec;
 }
 
+PenetrationSeries SeriesFromProfile(const PartPenetration& part, const Path& path) {
+  PenetrationSeries out;
+  out.part = part.name;
+  out.play = part.play;
+  const std::vector<double> s = TravelledDistance(path);
+  for (const DepthSample& d : part.profile) {
+    double x = 0.0;
+    if (!s.empty()) {
+      const double at = std::clamp(d.at, 0.0, static_cast<double>(s.size() - 1));
+      const std::size_t i = std::min(static_cast<std::size_t>(at), s.size() - 1);
+      const double t = at - static_cast<double>(i);
+      x = i + 1 < s.size() ? s[i] + t * (s[i + 1] - s[i]) : s[i];
+    }
+    out.x.push_back(x);
+    out.depth_lower.push_back(d.lower);
+    out.depth_upper.push_back(d.upper);
+    out.used_displacement.push_back(d.used);
+  }
+  return out;
+}
+
 ChartSpec PenetrationChart(const PenetrationSeries& series, Units units) {
   ChartSpec spec;
   const std::string u = UnitsName(units);
-  spec.title = series.part + ": penetration depth, used displacement and play";
+  spec.title = series.part + ": penetration depth at its own pose, used displacement and play";
   spec.x_label = "distance travelled by the robot's reference point (" + u + ")";
   spec.y_label = "length (" + u + ")";
-  spec.series.push_back({"penetration depth", SeriesColour(4), series.x, series.depth, false, false});
+  bool closed = series.depth_lower.size() == series.depth_upper.size();
+  for (std::size_t i = 0; closed && i < series.depth_lower.size(); ++i)
+    closed = series.depth_upper[i] - series.depth_lower[i] <= 1e-12 * (1.0 + std::abs(series.depth_upper[i]));
+  const Colour depth = SeriesColour(4);
+  if (closed) {
+    spec.series.push_back({"penetration depth", depth, series.x, series.depth_upper, false, false});
+  } else {
+    spec.bands.push_back({"penetration depth (between its bounds)", depth.WithAlpha(0.25), series.x,
+                          series.depth_lower, series.depth_upper});
+    spec.series.push_back({"depth, upper bound", depth, series.x, series.depth_upper, false, false});
+    spec.series.push_back({"depth, lower bound", depth.WithAlpha(0.7), series.x, series.depth_lower, false, true});
+  }
   spec.series.push_back({"used displacement", SeriesColour(0), series.x, series.used_displacement, false, false});
   ChartSeries play{"play", SeriesColour(5), {}, {}, false, true};
   if (!series.x.empty()) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/penetration_analysis.h"
 #include "core/plan_result.h"
 #include "core/planner_options.h"
 #include "core/scene.h"
@@ -26,10 +27,20 @@ struct ChartSeries {
   bool dashed = false;
 };
 
+/// A filled band between two curves over the same x (a bracket [lower, upper]).
+struct ChartBand {
+  std::string name;
+  Colour colour;  ///< the fill; drawn translucent (colour.a is used as given)
+  std::vector<double> x;  ///< increasing
+  std::vector<double> lower;
+  std::vector<double> upper;  ///< >= lower, same length as x
+};
+
 struct ChartSpec {
   std::string title;
   std::string x_label;
   std::string y_label;
+  std::vector<ChartBand> bands;  ///< drawn under the series
   std::vector<ChartSeries> series;
   int width = 1200;
   int height = 700;
@@ -41,10 +52,10 @@ struct ChartLayout {
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  ///< the axes' ranges
 };
 
-/// White background, axes with 1-2-5 ticks (y from 0 or below), the series, a legend at
-/// the top right of the plot, the title above. A chart with no points shows empty axes.
-/// Throws std::invalid_argument on a series whose x and y differ in length, a non-finite
-/// value, or a size outside [200, 8000].
+/// White background, axes with 1-2-5 ticks (y from 0 or below), the bands, the series, the
+/// title at the top and under it a legend strip (bands, then series) above the plot. A chart with
+/// no points shows empty axes. Throws std::invalid_argument on a series or band whose
+/// vectors differ in length, a non-finite value, or a size outside [200, 8000].
 Image RenderChart(const ChartSpec& spec, ChartLayout* layout = nullptr);
 
 /// The colours of successive series (orange, blue, green, purple, ...).
@@ -58,12 +69,20 @@ ChartSpec DisplacementChart(const Scene& scene, const Path& path, ObstacleInterp
 struct PenetrationSeries {
   std::string part;
   std::vector<double> x;                  ///< distance travelled by the reference point
-  std::vector<double> depth;              ///< penetration depth without displacement
+  std::vector<double> depth_lower;        ///< penetration depth without displacement: the
+  std::vector<double> depth_upper;        ///< bracket [lower, upper] at each sample
   std::vector<double> used_displacement;  ///< |offset| the path uses there
   double play = 0.0;
 };
 
-/// Depth, used displacement and play (a dashed constant) on one chart.
+/// The series of one part's PartPenetration::profile (core/penetration_analysis.h) along
+/// `path`: each sample's path position `at` (segment + t) mapped to the distance the
+/// robot's reference point has travelled there (linear within a segment).
+PenetrationSeries SeriesFromProfile(const PartPenetration& part, const Path& path);
+
+/// Depth, used displacement and play (a dashed constant) on one chart. Where the depth's
+/// bracket is not closed (lower < upper somewhere) it is drawn as a band between the
+/// bounds with both bounds as lines; otherwise as one line.
 ChartSpec PenetrationChart(const PenetrationSeries& series, Units units);
 
 /// Cumulative distance of the reference point over the path's configurations (0 first).

@@ -45,6 +45,7 @@ namespace nudge::render {
   X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                 \
   X(PFNGLUNIFORM4FPROC, Uniform4f)                               \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                               \
+  X(PFNGLUNIFORM3FPROC, Uniform3f)                               \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                   \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                   \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)             \

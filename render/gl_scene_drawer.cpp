@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <unordered_map>
 #include <map>
 #include <utility>
 #include <vector>
@@ -19,11 +21,21 @@ namespace {
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+uniform mat4 model;
 uniform mat4 model_view;
 uniform mat4 projection;
+uniform vec3 section_min;
+uniform vec3 section_max;
 out vec3 n_V;
 out vec3 p_V;
 void main() {
+  vec3 p_W = (model * vec4(position, 1.0)).xyz;
+  gl_ClipDistance[0] = p_W.x - section_min.x;
+  gl_ClipDistance[1] = p_W.y - section_min.y;
+  gl_ClipDistance[2] = p_W.z - section_min.z;
+  gl_ClipDistance[3] = section_max.x - p_W.x;
+  gl_ClipDistance[4] = section_max.y - p_W.y;
+  gl_ClipDistance[5] = section_max.z - p_W.z;
   vec4 p = model_view * vec4(position, 1.0);
   p_V = p.xyz;
   n_V = mat3(model_view) * normal;  // rigid poses: no inverse transpose needed
@@ -119,13 +131,99 @@ void FreeTarget(const GlApi& gl, Target& t) {
   gl.DeleteFramebuffers(1, &t.fbo);
 }
 
+// A mesh's identity for the upload cache: a hash of its whole content (every vertex
+// coordinate's bits and every index) with its sizes, and how it is shaded.
+struct MeshKey {
+  std::uint64_t hash = 0;
+  std::size_t vertices = 0, triangles = 0;
+  Shading shading = Shading::kFlat;
+  double crease = 0.0;  // 0 for flat shading
+  bool operator==(const MeshKey& o) const {
+    return hash == o.hash && vertices == o.vertices && triangles == o.triangles && shading == o.shading &&
+           crease == o.crease;
+  }
+};
+
+struct MeshKeyHash {
+  std::size_t operator()(const MeshKey& k) const { return static_cast<std::size_t>(k.hash); }
+};
+
+std::uint64_t Mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdull;
+}
+
+MeshKey KeyOf(const TriangleMesh& mesh, Shading shading, double crease) {
+  MeshKey k;
+  k.vertices = mesh.vertices.size();
+  k.triangles = mesh.triangles.size();
+  k.shading = shading;
+  k.crease = shading == Shading::kSmooth ? crease : 0.0;
+  std::uint64_t h = 0x243f6a8885a308d3ull;
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    for (int i = 0; i < 3; ++i) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v[i], sizeof bits);
+      h = Mix(h, bits);
+    }
+  for (const auto& t : mesh.triangles)
+    h = Mix(h, (static_cast<std::uint64_t>(t[0]) << 32 | t[1]) ^ (static_cast<std::uint64_t>(t[2]) << 17));
+  k.hash = h;
+  return k;
+}
+
+// Uploaded meshes stay on the GPU side up to this many bytes of vertex data (least
+// recently used ones go first).
+constexpr std::size_t kCacheBytes = std::size_t{384} << 20;
+
 }  // namespace
 
 struct GlSceneDrawer::Impl {
   GlApi gl;
   GLuint program = 0;
-  GLint u_model_view = -1, u_projection = -1, u_colour = -1, u_ortho = -1;
+  GLint u_model = -1, u_model_view = -1, u_projection = -1, u_colour = -1, u_ortho = -1, u_section_min = -1,
+        u_section_max = -1;
+
+  struct CachedMesh {
+    Buffer buffer;
+    std::size_t bytes = 0;
+    std::uint64_t last_use = 0;
+  };
+  std::unordered_map<MeshKey, CachedMesh, MeshKeyHash> cache;
+  std::size_t cache_bytes = 0;
+  std::uint64_t draw_count = 0;
+  // The framebuffers of the last draw, reused while the size and samples stay the same.
+  Target draw_target, resolve_target;
+  int target_width = 0, target_height = 0, target_samples = 0;
+
   Image Draw(const RenderScene& scene, int width, int height, int samples);
+  Buffer Upload(const std::vector<float>& data) const;
+  void FreeBuffer(Buffer& b) const {
+    gl.DeleteBuffers(1, &b.vbo);
+    gl.DeleteVertexArrays(1, &b.vao);
+  }
+  void ReleaseMeshes() {
+    for (auto& [key, entry] : cache) FreeBuffer(entry.buffer);
+    cache.clear();
+    cache_bytes = 0;
+  }
+  void ReleaseTargets() {
+    if (target_samples > 1) FreeTarget(gl, resolve_target);
+    if (target_samples > 0) FreeTarget(gl, draw_target);
+    target_width = target_height = target_samples = 0;
+  }
+  void Evict() {
+    while (cache_bytes > kCacheBytes) {
+      auto oldest = cache.end();
+      for (auto it = cache.begin(); it != cache.end(); ++it)
+        if (it->second.last_use < draw_count && (oldest == cache.end() || it->second.last_use < oldest->second.last_use))
+          oldest = it;
+      if (oldest == cache.end()) return;  // everything is in use by this draw
+      FreeBuffer(oldest->second.buffer);
+      cache_bytes -= oldest->second.bytes;
+      cache.erase(oldest);
+    }
+  }
   std::string Text(GLenum name) const {
     const GLubyte* s = gl.GetString(name);
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
@@ -136,6 +234,21 @@ struct GlSceneDrawer::Impl {
     return v;
   }
 };
+
+Buffer GlSceneDrawer::Impl::Upload(const std::vector<float>& data) const {
+  Buffer b;
+  gl.GenVertexArrays(1, &b.vao);
+  gl.BindVertexArray(b.vao);
+  gl.GenBuffers(1, &b.vbo);
+  gl.BindBuffer(GL_ARRAY_BUFFER, b.vbo);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  gl.EnableVertexAttribArray(1);
+  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<const void*>(3 * sizeof(float)));
+  b.vertices = static_cast<GLsizei>(data.size() / 6);
+  return b;
+}
 
 GlSceneDrawer::GlSceneDrawer(GetProcFunction get_proc) : impl_(std::make_unique<Impl>()) {
   if (const std::string missing = LoadGlApi(get_proc, &impl_->gl); !missing.empty())
@@ -157,13 +270,23 @@ GlSceneDrawer::GlSceneDrawer(GetProcFunction get_proc) : impl_(std::make_unique<
   }
   gl_.DeleteShader(vs);
   gl_.DeleteShader(fs);
+  impl_->u_model = gl_.GetUniformLocation(program_, "model");
   impl_->u_model_view = gl_.GetUniformLocation(program_, "model_view");
+  impl_->u_section_min = gl_.GetUniformLocation(program_, "section_min");
+  impl_->u_section_max = gl_.GetUniformLocation(program_, "section_max");
   impl_->u_projection = gl_.GetUniformLocation(program_, "projection");
   impl_->u_colour = gl_.GetUniformLocation(program_, "colour");
   impl_->u_ortho = gl_.GetUniformLocation(program_, "ortho");
 }
 
-GlSceneDrawer::~GlSceneDrawer() { impl_->gl.DeleteProgram(impl_->program); }
+GlSceneDrawer::~GlSceneDrawer() {
+  impl_->ReleaseMeshes();
+  impl_->ReleaseTargets();
+  impl_->gl.DeleteProgram(impl_->program);
+}
+
+void GlSceneDrawer::ReleaseMeshes() { impl_->ReleaseMeshes(); }
+std::size_t GlSceneDrawer::CachedMeshes() const { return impl_->cache.size(); }
 
 Image GlSceneDrawer::Draw(const RenderScene& scene, int width, int height, int samples) {
   return impl_->Draw(scene, width, height, samples);
@@ -181,23 +304,30 @@ Image GlSceneDrawer::Impl::Draw(const RenderScene& scene, int width, int height,
   const Camera& camera = scene.camera;
   const Eigen::Vector3d forward = camera.Forward();
 
-  // Upload each (mesh, shading) pair once; arrows and tubes get a buffer each.
+  ++draw_count;
+  // Meshes come from the cache (uploaded on first use); arrows and tubes get a buffer
+  // each, freed after the draw.
   std::vector<Buffer> buffers;
+  std::vector<bool> temporary;
   const auto upload = [&](const std::vector<float>& data) {
-    Buffer b;
-    gl_.GenVertexArrays(1, &b.vao);
-    gl_.BindVertexArray(b.vao);
-    gl_.GenBuffers(1, &b.vbo);
-    gl_.BindBuffer(GL_ARRAY_BUFFER, b.vbo);
-    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
-                   GL_STATIC_DRAW);
-    gl_.EnableVertexAttribArray(0);
-    gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    gl_.EnableVertexAttribArray(1);
-    gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                            reinterpret_cast<const void*>(3 * sizeof(float)));
-    b.vertices = static_cast<GLsizei>(data.size() / 6);
-    buffers.push_back(b);
+    buffers.push_back(Upload(data));
+    temporary.push_back(true);
+    return buffers.size() - 1;
+  };
+  const auto cached = [&](const TriangleMesh& mesh, Shading shading) {
+    const MeshKey key = KeyOf(mesh, shading, scene.crease_angle_deg);
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+      const std::vector<float> data = ShadedVertices(mesh, shading, scene.crease_angle_deg);
+      CachedMesh entry;
+      entry.buffer = Upload(data);
+      entry.bytes = data.size() * sizeof(float);
+      cache_bytes += entry.bytes;
+      it = cache.emplace(key, entry).first;
+    }
+    it->second.last_use = draw_count;
+    buffers.push_back(it->second.buffer);
+    temporary.push_back(false);
     return buffers.size() - 1;
   };
 
@@ -213,14 +343,13 @@ Image GlSceneDrawer::Impl::Draw(const RenderScene& scene, int width, int height,
     (top ? on_top : colour.a < 1.0 ? translucent : opaque).push_back(item);
   };
 
-  std::map<std::pair<std::size_t, Shading>, std::size_t> uploaded;
+  std::map<std::pair<std::size_t, Shading>, std::size_t> used;
   for (const RenderObject& o : scene.objects) {
     const TriangleMesh& mesh = scene.meshes[o.mesh];
-    if (mesh.Empty()) continue;
+    if (mesh.Empty() || o.colour.a <= 0.0) continue;
     const auto key = std::make_pair(o.mesh, o.shading);
-    auto it = uploaded.find(key);
-    if (it == uploaded.end())
-      it = uploaded.emplace(key, upload(ShadedVertices(mesh, o.shading, scene.crease_angle_deg))).first;
+    auto it = used.find(key);
+    if (it == used.end()) it = used.emplace(key, cached(mesh, o.shading)).first;
     add(it->second, o.pose, WorldBounds(mesh, o.pose), o.colour, o.on_top);
   }
   for (const Arrow& a : scene.arrows) {
@@ -238,8 +367,14 @@ Image GlSceneDrawer::Impl::Draw(const RenderScene& scene, int width, int height,
   GLint max_samples = 1;
   gl_.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
-  Target draw = MakeTarget(gl_, width, height, samples);
-  Target resolve = samples > 1 ? MakeTarget(gl_, width, height, 1) : draw;
+  if (width != target_width || height != target_height || samples != target_samples) {
+    ReleaseTargets();
+    draw_target = MakeTarget(gl_, width, height, samples);
+    resolve_target = samples > 1 ? MakeTarget(gl_, width, height, 1) : draw_target;
+    target_width = width, target_height = height, target_samples = samples;
+  }
+  const Target& draw = draw_target;
+  const Target& resolve = resolve_target;
 
   gl_.BindFramebuffer(GL_FRAMEBUFFER, draw.fbo);
   gl_.Viewport(0, 0, width, height);
@@ -256,8 +391,24 @@ Image GlSceneDrawer::Impl::Draw(const RenderScene& scene, int width, int height,
   ToFloat(camera.ProjectionMatrix(static_cast<double>(width) / height), m);
   gl_.UniformMatrix4fv(u_projection_, 1, GL_FALSE, m);
   gl_.Uniform1i(u_ortho_, camera.projection == Projection::kOrthographic ? 1 : 0);
+  const Aabb section = scene.section ? *scene.section : Aabb{};
+  for (int i = 0; i < 6; ++i) {
+    if (scene.section) gl_.Enable(GL_CLIP_DISTANCE0 + i);
+    else gl_.Disable(GL_CLIP_DISTANCE0 + i);
+  }
+  // Without a section the planes sit far outside everything (and are disabled too).
+  const float lo[3] = {scene.section ? static_cast<float>(section.min.x()) : -3e38f,
+                       scene.section ? static_cast<float>(section.min.y()) : -3e38f,
+                       scene.section ? static_cast<float>(section.min.z()) : -3e38f};
+  const float hi[3] = {scene.section ? static_cast<float>(section.max.x()) : 3e38f,
+                       scene.section ? static_cast<float>(section.max.y()) : 3e38f,
+                       scene.section ? static_cast<float>(section.max.z()) : 3e38f};
+  gl_.Uniform3f(u_section_min, lo[0], lo[1], lo[2]);
+  gl_.Uniform3f(u_section_max, hi[0], hi[1], hi[2]);
   const Eigen::Matrix4d view = camera.ViewMatrix();
   const auto draw_item = [&](const DrawItem& item) {
+    ToFloat(item.model, m);
+    gl_.UniformMatrix4fv(u_model, 1, GL_FALSE, m);
     ToFloat(view * item.model, m);
     gl_.UniformMatrix4fv(u_model_view_, 1, GL_FALSE, m);
     gl_.Uniform4f(u_colour_, static_cast<float>(item.colour.r), static_cast<float>(item.colour.g),
@@ -326,12 +477,9 @@ Image GlSceneDrawer::Impl::Draw(const RenderScene& scene, int width, int height,
   if (const GLenum error = gl_.GetError(); error != GL_NO_ERROR) Die("GL error " + std::to_string(error));
 
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (samples > 1) FreeTarget(gl_, resolve);
-  FreeTarget(gl_, draw);
-  for (Buffer& b : buffers) {
-    gl_.DeleteBuffers(1, &b.vbo);
-    gl_.DeleteVertexArrays(1, &b.vao);
-  }
+  for (std::size_t i = 0; i < buffers.size(); ++i)
+    if (temporary[i]) FreeBuffer(buffers[i]);
+  Evict();
   return image;
 }
 

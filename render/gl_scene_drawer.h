@@ -40,6 +40,11 @@ class GlSceneDrawer {
   /// MaxSamples()).
   Image Draw(const RenderScene& scene, int width, int height, int samples);
 
+  /// Meshes are uploaded once and kept, keyed by their content and shading, for later
+  /// draws (up to a few hundred MB, least recently used dropped first); this drops them.
+  void ReleaseMeshes();
+  std::size_t CachedMeshes() const;
+
   std::string Renderer() const;  ///< GL_RENDERER
   std::string Version() const;   ///< GL_VERSION
   int MaxImageSize() const;      ///< GL_MAX_RENDERBUFFER_SIZE, at most 16384

@@ -55,6 +55,10 @@ class OsmesaRenderer final : public Renderer {
   std::string DoDescription() const override { return description_; }
   int DoMaxImageSize() const override { return max_size_; }
   int DoMaxSamples() const override { return max_samples_; }
+  void DoReleaseCachedMeshes() override {
+    MakeCurrent();
+    drawer_->ReleaseMeshes();
+  }
 
   OSMesaContext context_ = nullptr;
   unsigned char pixel_[4] = {0, 0, 0, 0};

@@ -139,8 +139,70 @@ OverlayLayout DrawOverlay(Image& image, const Overlay& overlay, const Camera& ca
     layout.scale_bar_pixels = px;
   }
 
+  // Axis triad, above the scale bar: each world axis as the camera sees it, a short line
+  // from a common origin (an axis pointing at or away from the viewer is a dot or ring).
+  if (overlay.axes) {
+    const double len = 46.0 * s, ox = w - 32.0 * s - 80.0 * s, oy = h - 100.0 * s - len;
+    const Eigen::Vector3d right = camera.Right(), up = camera.TrueUp(), forward = camera.Forward();
+    UseSans(cr, 17.0 * s, true);
+    cairo_set_line_width(cr, 2.5 * s);
+    const char* names[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(i);
+      const double dx = axis.dot(right) * len, dy = -axis.dot(up) * len;
+      cairo_set_source_rgb(cr, 0.25, 0.25, 0.28);
+      const double planar = std::hypot(dx, dy);
+      if (planar > 0.2 * len) {
+        cairo_move_to(cr, ox, oy);
+        cairo_line_to(cr, ox + dx, oy + dy);
+        cairo_stroke(cr);
+        // Arrow head.
+        const double ux = dx / planar, uy = dy / planar, hs = 7.0 * s;
+        cairo_move_to(cr, ox + dx, oy + dy);
+        cairo_line_to(cr, ox + dx - hs * ux - 0.6 * hs * uy, oy + dy - hs * uy + 0.6 * hs * ux);
+        cairo_line_to(cr, ox + dx - hs * ux + 0.6 * hs * uy, oy + dy - hs * uy - 0.6 * hs * ux);
+        cairo_close_path(cr);
+        cairo_fill(cr);
+      }
+      const std::string text = std::string("+") + names[i];
+      const double tw = TextWidth(cr, text);
+      if (planar > 0.2 * len) {
+        cairo_move_to(cr, ox + dx * 1.35 - tw / 2, oy + dy * 1.35 + 6.0 * s);
+      } else {
+        // Along the view: a ring at the origin, with a dot when the axis points at the
+        // viewer and a cross when away; the name opposite the other two axes.
+        cairo_new_path(cr);  // no line from where the last text ended
+        cairo_arc(cr, ox, oy, 7.0 * s, 0, 2 * 3.14159265358979);
+        cairo_stroke(cr);
+        if (axis.dot(forward) < 0) {
+          cairo_new_path(cr);
+          cairo_arc(cr, ox, oy, 2.5 * s, 0, 2 * 3.14159265358979);
+          cairo_fill(cr);
+        } else {
+          cairo_move_to(cr, ox - 5 * s, oy - 5 * s);
+          cairo_line_to(cr, ox + 5 * s, oy + 5 * s);
+          cairo_move_to(cr, ox + 5 * s, oy - 5 * s);
+          cairo_line_to(cr, ox - 5 * s, oy + 5 * s);
+          cairo_stroke(cr);
+        }
+        double mx = 0, my = 0;
+        for (int j = 0; j < 3; ++j)
+          if (j != i) {
+            mx += Eigen::Vector3d::Unit(j).dot(right);
+            my -= Eigen::Vector3d::Unit(j).dot(up);
+          }
+        const double m = std::hypot(mx, my);
+        const double lx = m > 1e-9 ? -mx / m : -0.7, ly = m > 1e-9 ? -my / m : 0.7;
+        cairo_move_to(cr, ox + lx * 24.0 * s - tw / 2, oy + ly * 24.0 * s + 6.0 * s);
+      }
+      cairo_show_text(cr, text.c_str());
+    }
+    layout.axes = {ox - len * 1.6, oy - len * 1.6, len * 3.2, len * 3.2};
+  }
+
   // Labels.
   std::vector<Box> taken;
+  if (layout.axes.w > 0) taken.push_back(layout.axes);
   if (!overlay.title.empty() || !overlay.subtitle.empty()) {
     UseSans(cr, 30.0 * s, true);
     double tw = TextWidth(cr, overlay.title);

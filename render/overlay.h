@@ -4,7 +4,7 @@
 // role colours and a scale bar in scene units.
 //
 // Layout: the title at the top left; the legend in the bottom-left corner and the scale
-// bar in the bottom-right one, both inside the bottom band FrameMargins keeps free of
+// bar (with the axis triad above it) in the bottom-right one, both inside the bottom band FrameMargins keeps free of
 // framed geometry; each label in a white box near its anchor's projection, joined to it
 // by a leader line, placed where it overlaps no earlier label and stays inside the image
 // (when no place is free it takes the first candidate inside the image).
@@ -39,6 +39,9 @@ struct Overlay {
   std::vector<Label> labels;
   std::vector<LegendEntry> legend;
   bool scale_bar = true;
+  /// A small triad of the world axes (+x, +y, +z as the camera sees them) above the scale
+  /// bar, so that directions in words ("towards +x") can be read off the picture.
+  bool axes = false;
   std::string units = "units";  ///< written after the scale bar's length
   /// World-space groups of points (e.g. an arrow's ends) whose projected box labels
   /// must not cover.
@@ -52,6 +55,7 @@ struct OverlayLayout {
   };
   Box legend;
   Box scale_bar;
+  Box axes;
   double scale_bar_length = 0.0;  ///< in scene units
   double scale_bar_pixels = 0.0;
   std::vector<Box> labels;

@@ -1,5 +1,8 @@
 #include "render/plan_pictures.h"
 
+#include <algorithm>
+#include <future>
+#include <map>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -18,6 +21,43 @@ std::string FileNameFragment(const std::string& name) {
   return out.empty() ? "_" : out;
 }
 
+namespace {
+
+// PNG encoding (zlib) costs more than rendering a picture: each picture is encoded and
+// written on a thread of its own while the next one renders, at most two at a time.
+class PngWriter {
+ public:
+  explicit PngWriter(PngOptions options) : options_(options) {}
+  ~PngWriter() {
+    for (auto& f : pending_)
+      if (f.valid()) f.wait();
+  }
+  void Write(std::filesystem::path file, Image image) {
+    if (pending_.size() >= 2) {
+      pending_.front().get();  // rethrows a failed write
+      pending_.erase(pending_.begin());
+    }
+    pending_.push_back(std::async(std::launch::async, [file = std::move(file), image = std::move(image), this] {
+      WritePng(file, image, options_);
+    }));
+  }
+  void Finish() {
+    for (auto& f : pending_) f.get();
+    pending_.clear();
+  }
+
+ private:
+  PngOptions options_;
+  std::vector<std::future<void>> pending_;
+};
+
+bool AnyDepth(const PartPenetration& p) {
+  return std::any_of(p.profile.begin(), p.profile.end(),
+                     [](const DepthSample& d) { return d.upper > 0.0 || d.used > 0.0; });
+}
+
+}  // namespace
+
 std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene& scene, const PlanReport& report,
                                                  const std::filesystem::path& dir,
                                                  const PlanPictureOptions& options) {
@@ -27,38 +67,57 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
   settings.height = options.view.height;
   settings.samples = options.samples;
   const std::string u = UnitsName(scene.units);
+  PngWriter writer(options.png);
 
   {
     const PictureView view = OverviewView(scene, report.path, report.parts, options.view);
-    WritePng(dir / "overview.png", RenderPicture(renderer, view, settings), options.png);
+    writer.Write(dir / "overview.png", RenderPicture(renderer, view, settings));
     out.push_back({"overview.png", report.path.empty()
                                        ? "The scene with the robot at start (opaque) and goal (translucent)."
                                        : "The whole scene along the path: the robot at start (opaque) and at poses "
-                                         "along the path (translucent), the trace of its reference point, and the "
-                                         "largest displacement of each moved part (arrows lengthened to be visible)."});
+                                         "along the path (translucent), the trace of its reference point, and red "
+                                         "arrows where the moved parts have to go (drawn longer than the move)."});
   }
   std::set<std::string> used;
+  std::map<std::size_t, std::string> fragment;  // part index -> file-name fragment
+  const auto fragment_of = [&](std::size_t part_index, const std::string& name) {
+    auto it = fragment.find(part_index);
+    if (it != fragment.end()) return it->second;
+    std::string f = FileNameFragment(name);
+    for (int k = 2; used.count(f); ++k) f = FileNameFragment(name) + "-" + std::to_string(k);
+    used.insert(f);
+    return fragment[part_index] = f;
+  };
   for (const PartDisplacement& d : report.parts) {
     if (!d.moved || report.path.empty()) continue;
-    std::string name = FileNameFragment(d.name);
-    for (int k = 2; used.count(name); ++k) name = FileNameFragment(d.name) + "-" + std::to_string(k);
-    used.insert(name);
-    const std::string file = "closeup-" + name + ".png";
+    const std::string file = "closeup-" + fragment_of(d.part_index, d.name) + ".png";
     const PictureView view = CloseUpView(renderer, scene, report.path, d, report.planner.interpolation, options.view);
-    WritePng(dir / file, RenderPicture(renderer, view, settings), options.png);
-    out.push_back({file, d.name + " at its largest displacement, " + FormatLength(d.max_displacement) + " " + u +
-                             " towards " + DescribeDirection(d.displacement_at_max) +
-                             ": the original pose translucent, the displaced part opaque, the robot where it "
-                             "needs the displacement."});
+    writer.Write(dir / file, RenderPicture(renderer, view, settings));
+    out.push_back({file, d.name + " has to move " + FormatLength(d.max_displacement) + " " + u + " towards " +
+                             DescribeDirection(d.displacement_at_max) +
+                             ": as designed (faint orange), where it has to be (solid orange, the red arrow "
+                             "between them) and the robot where it needs the room."});
   }
   if (options.charts && !report.path.empty() && !report.parts.empty()) {
     const ChartSpec spec = DisplacementChart(scene, report.path, report.planner.interpolation);
-    WritePng(dir / "displacement.png", RenderChart(spec), options.png);
+    writer.Write(dir / "displacement.png", RenderChart(spec));
     out.push_back({"displacement.png", "Displacement of each active part along the path" +
                                            std::string(report.planner.interpolation == ObstacleInterpolation::kTeleport
                                                            ? " (teleportation: each segment holds its end's offsets)."
                                                            : ".")});
   }
+  if (options.charts && report.penetration && !report.path.empty()) {
+    for (const PartPenetration& p : report.penetration->parts) {
+      if (p.profile.empty() || !AnyDepth(p)) continue;
+      const std::string file = "depth-" + fragment_of(p.part_index, p.name) + ".png";
+      writer.Write(dir / file, RenderChart(PenetrationChart(SeriesFromProfile(p, report.path), scene.units)));
+      out.push_back({file, p.name + " along the path: how deep the robot would reach into it at its designed "
+                                    "pose (penetration depth" +
+                               std::string(p.exact ? "" : ", between its lower and upper bound") +
+                               "), the displacement the path uses, and its play."});
+    }
+  }
+  writer.Finish();
   return out;
 }
 

@@ -5,10 +5,15 @@
 //   closeup-NAME.png           per active part that moved, at its largest displacement
 //   displacement.png           the displacement chart (render/chart.h), when there is a
 //                              path and an active part
+//   depth-NAME.png             per active part, when the penetration-depth post-pass ran
+//                              (report.penetration) and the part's profile is not all
+//                              zero: depth (band between its bounds), used displacement
+//                              and play along the path (render/chart.h)
 //   report.html                the page (core/report_html.h) linking all of them
 // NAME is the part's name with every character outside [A-Za-z0-9._-] replaced by '_'
-// (and "-2", "-3", ... appended should two names collide). Every file is written
-// atomically (a temporary renamed into place).
+// (and "-2", "-3", ... appended should two names collide; a part keeps its fragment for
+// both its files). Every file is written atomically (a temporary renamed into place); the
+// PNG encoding runs on up to two threads beside the rendering.
 
 #include <filesystem>
 #include <string>

@@ -9,6 +9,7 @@
 // never hides what is behind it.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ struct RenderScene {
   std::vector<Polyline> polylines;
   Camera camera;
   Colour background = {1.0, 1.0, 1.0, 1.0};
+  /// When set, a section box: only what lies inside this world box is drawn, objects cut
+  /// open at its faces (a close-up shows a long channel only around the part it is
+  /// about). Must not be empty.
+  std::optional<Aabb> section;
   double crease_angle_deg = 30.0;  ///< for Shading::kSmooth
 
   /// Adds a mesh, returns its index.

@@ -30,6 +30,8 @@ void CheckScene(const RenderScene& scene) {
   if (c.projection == Projection::kPerspective && !(c.vertical_fov_deg > 0.0 && c.vertical_fov_deg < 180.0))
     throw std::invalid_argument("camera: vertical_fov_deg must lie in (0, 180)");
   CheckColour(scene.background, "background");
+  if (scene.section && (scene.section->Empty() || !Finite(scene.section->min) || !Finite(scene.section->max)))
+    throw std::invalid_argument("section: the box must be finite and not empty");
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const RenderObject& o = scene.objects[i];
     const std::string what = "objects[" + std::to_string(i) + "]";

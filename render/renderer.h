@@ -5,7 +5,16 @@
 // render/osmesa_renderer.h); an EGL-surfaceless backend would be a second
 // RenderBackend value and a second subclass, callers unchanged.
 //
-// A Renderer owns its GL context; it is not thread-safe (one per thread).
+// A Renderer owns its GL context; it is not thread-safe (one per thread). It keeps the
+// meshes it has drawn on its side (keyed by their content and shading, a few hundred MB
+// at most, least recently used dropped first), so the pictures of one report, drawn with
+// one Renderer, tessellate and upload each mesh once.
+//
+// A second backend (EGL surfaceless) plugs in as: a RenderBackend value, a subclass like
+// render/osmesa_renderer.cpp that creates and binds its context (eglGetDisplay on the
+// surfaceless platform, eglCreateContext for GL 3.3 core, eglMakeCurrent with no
+// surface) and hands its GetProcAddress to the same GlSceneDrawer, and a case in
+// MakeRenderer. Callers, which take a Renderer& or call MakeRenderer(), do not change.
 
 #include <memory>
 #include <string>
@@ -38,6 +47,8 @@ class Renderer {
   /// "OSMesa: llvmpipe (LLVM 15.0.6, 256 bits), OpenGL 4.5 (Core Profile) Mesa 22.3.6".
   std::string Description() const { return DoDescription(); }
   int MaxImageSize() const { return DoMaxImageSize(); }
+  /// Drops the meshes kept from earlier renders (the next render uploads again).
+  void ReleaseCachedMeshes() { DoReleaseCachedMeshes(); }
   int MaxSamples() const { return DoMaxSamples(); }
 
  protected:
@@ -48,6 +59,7 @@ class Renderer {
   virtual std::string DoDescription() const = 0;
   virtual int DoMaxImageSize() const = 0;
   virtual int DoMaxSamples() const = 0;
+  virtual void DoReleaseCachedMeshes() = 0;
 };
 
 enum class RenderBackend { kOsmesa };

@@ -7,6 +7,9 @@
 
 #include "core/interpolation.h"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
 namespace nudge::render {
 namespace {
 
@@ -72,6 +75,8 @@ void AddObject(RenderScene& rs, std::size_t mesh, const Pose& pose, const Colour
 
 // Passive parts in a close-up are context only: fainter than in the overview.
 constexpr Colour kPassiveContext = Palette::kPassive.WithAlpha(0.25);
+// Active parts other than the one a close-up is about: a paler orange, opaque.
+constexpr Colour kOtherActive{1.0, 0.78, 0.55, 1.0};
 
 Pose Displaced(const Part& part, const Eigen::Vector3d& offset) {
   Pose p = part.pose;
@@ -167,16 +172,76 @@ std::vector<Pose> PosesAlong(const Path& path, int count) {
   return out;
 }
 
-// Probe rendering for the close-up's view direction: the share of a part's pixels that
-// stay visible with the opaque things of the picture in place.
-int CountPixels(const Image& image, int channel) {
-  int n = 0;
-  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-    const int v = image.rgba[i + channel];
-    const int o1 = image.rgba[i + (channel + 1) % 3], o2 = image.rgba[i + (channel + 2) % 3];
-    if (v > 40 && v > 2 * std::max(o1, o2)) ++n;
+// The close-up's candidate view directions (camera forward vectors, unit): the 26
+// directions of a cube's faces, edges and corners, face-on and end-on to the part's
+// principal axes, and each of these turned to lie at right angles to the displacement
+// (side-on to the arrow). Near-duplicates dropped.
+std::vector<Eigen::Vector3d> CandidateViews(const TriangleMesh& mesh, const Pose& pose, const Eigen::Vector3d& u_d) {
+  std::vector<Eigen::Vector3d> base;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x != 0 || y != 0 || z != 0) base.push_back(Eigen::Vector3d(x, y, z).normalized());
+  if (mesh.vertices.size() >= 3) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& v : mesh.vertices) mean += v;
+    mean /= static_cast<double>(mesh.vertices.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const Eigen::Vector3d& v : mesh.vertices) cov += (v - mean) * (v - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(cov);
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d axis = pose.rotation * eigen.eigenvectors().col(i).normalized();
+      if (axis.allFinite()) {
+        base.push_back(axis);
+        base.push_back(-axis);
+      }
+    }
   }
+  std::vector<Eigen::Vector3d> all = base;
+  if (u_d.norm() > 0.0)
+    for (const Eigen::Vector3d& v : base) {
+      const Eigen::Vector3d p = v - v.dot(u_d) * u_d;
+      if (p.norm() > 0.2) all.push_back(p.normalized());
+    }
+  std::vector<Eigen::Vector3d> out;
+  for (const Eigen::Vector3d& v : all)
+    if (std::none_of(out.begin(), out.end(), [&](const Eigen::Vector3d& o) { return o.dot(v) > 0.995; }))
+      out.push_back(v);
+  return out;
+}
+
+// What a probe render of a close-up candidate shows: pixels of the displaced part (red),
+// of the robot (blue), and the red pixels next to a blue one (where they meet).
+struct ProbeCounts {
+  int part = 0, robot = 0, contact = 0;
+};
+
+ProbeCounts CountProbe(const Image& image) {
+  const auto kind = [&](int x, int y) {
+    const Rgba8 c = image.At(x, y);
+    if (c.r > 60 && c.r > c.g + 40 && c.r > c.b + 40) return 1;  // part
+    if (c.b > 60 && c.b > c.r + 40 && c.b > c.g + 40) return 2;  // robot
+    return 0;
+  };
+  ProbeCounts n;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const int k = kind(x, y);
+      if (k == 2) ++n.robot;
+      if (k != 1) continue;
+      ++n.part;
+      bool touches = false;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx >= 0 && yy >= 0 && xx < image.width && yy < image.height && kind(xx, yy) == 2) touches = true;
+      }
+      if (touches) ++n.contact;
+    }
   return n;
+}
+
+bool Intersects(const Aabb& a, const Aabb& b) {
+  return !a.Empty() && !b.Empty() && (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
 }
 
 }  // namespace
@@ -239,11 +304,12 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
   v.overlay.title = scene.name + ": overview";
   v.overlay.subtitle = path.empty() ? "start and goal of the robot (no path)"
                                     : std::to_string(path.size()) + " configurations from start to goal" +
-                                          (any_arrow ? "; arrows: largest displacement of each moved part, "
-                                                       "lengthened to be visible"
+                                          (any_arrow ? "; red arrows: where each moved part has to go (drawn longer "
+                                                       "than the move, see the labels)"
                                                      : "");
   v.overlay.legend = Legend(scene, false, any_arrow, path.size() >= 2, true);
   v.overlay.units = UnitsText(scene.units);
+  v.overlay.axes = true;
   return v;
 }
 
@@ -303,98 +369,144 @@ PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path
   const Part& focus = scene.parts[part.part_index];
   const Eigen::Vector3d d = c.offsets[focus_q];
   const Pose displaced = Displaced(focus, d);
+  const Aabb ghost_box = WorldBounds(focus.mesh, focus.pose);
+  const Aabb displaced_box = WorldBounds(focus.mesh, displaced);
 
   std::vector<Eigen::Vector3d> framed;
-  Append(framed, Corners(WorldBounds(focus.mesh, focus.pose)));
-  Append(framed, Corners(WorldBounds(focus.mesh, displaced)));
+  Append(framed, Corners(ghost_box));
+  Append(framed, Corners(displaced_box));
   Append(framed, Corners(WorldBounds(scene.robot.mesh, c.robot)));
   const double size = Diagonal(framed);
 
-  // The opaque things that can hide the part: the robot and the other active parts.
-  const auto add_occluders = [&](RenderScene& target, const Colour& colour) {
-    AddObject(target, meshes.robot, c.robot, colour, Shading::kFlat);
-    for (std::size_t q = 0; q < active.size(); ++q)
-      if (static_cast<int>(q) != focus_q)
-        AddObject(target, meshes.parts[active[q]], Displaced(scene.parts[active[q]], c.offsets[q]), colour, Shading::kFlat);
-  };
+  // The section box: what the close-up is about with room around it. Everything is cut
+  // to it, so a long channel or a far part does not fill the picture.
+  Aabb section;
+  for (const Eigen::Vector3d& p : framed) section.Extend(p);
+  section.min -= Eigen::Vector3d::Constant(0.1 * size);
+  section.max += Eigen::Vector3d::Constant(0.1 * size);
+  rs.section = section;
+  // The other active parts that reach into it, at c's offsets.
+  std::vector<std::size_t> near_active;
+  for (std::size_t q = 0; q < active.size(); ++q)
+    if (static_cast<int>(q) != focus_q &&
+        Intersects(WorldBounds(scene.parts[active[q]].mesh, Displaced(scene.parts[active[q]], c.offsets[q])), section))
+      near_active.push_back(q);
 
-  // Choose the view direction with probe renders.
-  const Eigen::Vector3d iso = -options.overview_from.normalized();
-  const Eigen::Vector3d u_d = d.norm() > 0.0 ? Eigen::Vector3d(d.normalized()) : Eigen::Vector3d::Zero();
-  RenderSettings probe_settings;
-  probe_settings.width = 128;
-  probe_settings.height = std::max(8, 128 * options.height / std::max(1, options.width));
-  probe_settings.samples = 1;
-  ViewOptions probe_options = options;
-  probe_options.width = probe_settings.width;
-  probe_options.height = probe_settings.height;
-  Aabb everything = WorldBounds(scene.robot.mesh, c.robot);
-  for (const Part& p : scene.parts) {
-    everything.Extend(p.WorldBounds());
-    everything.Extend(WorldBounds(p.mesh, Displaced(p, d)));
+  // The arrow: from the ghost's centre along d; at its true length when that is long
+  // enough to see, otherwise lengthened up to the displaced part's far side (so that it
+  // still ends on the part) or 12% of the view.
+  const double n_d = d.norm();
+  const Eigen::Vector3d u_d = n_d > 0.0 ? Eigen::Vector3d(d / n_d) : Eigen::Vector3d::Zero();
+  double arrow_length = n_d;
+  if (n_d > 0.0 && n_d < 0.06 * size) {
+    const Eigen::Vector3d half = 0.5 * ghost_box.Size();
+    const double reach = std::abs(u_d.x()) * half.x() + std::abs(u_d.y()) * half.y() + std::abs(u_d.z()) * half.z();
+    arrow_length = std::max(n_d, std::min(0.12 * size, n_d + reach));
   }
-  Eigen::Vector3d best_view = iso;
-  double best_score = -std::numeric_limits<double>::infinity();
-  for (int x = -1; x <= 1; ++x)
-    for (int y = -1; y <= 1; ++y)
-      for (int z = -1; z <= 1; ++z) {
-        if (x == 0 && y == 0 && z == 0) continue;
-        const Eigen::Vector3d view = Eigen::Vector3d(x, y, z).normalized();
-        RenderScene probe;
-        probe.meshes = rs.meshes;
-        probe.background = {1, 1, 1, 1};
-        probe.camera = Frame(framed, view, probe_options, everything);
-        RenderScene solo = probe;
-        AddObject(solo, meshes.parts[part.part_index], displaced, {1, 0, 0, 1}, Shading::kFlat);
-        const int solo_px = CountPixels(renderer.Render(solo, probe_settings), 0);
-        add_occluders(probe, {0, 0, 1, 1});
-        AddObject(probe, meshes.parts[part.part_index], displaced, {1, 0, 0, 1}, Shading::kFlat);
-        const int red = CountPixels(renderer.Render(probe, probe_settings), 0);
-        // Behind a translucent passive part a pixel counts half.
-        for (std::size_t i = 0; i < scene.parts.size(); ++i)
-          if (!scene.parts[i].Active()) AddObject(probe, meshes.parts[i], scene.parts[i].pose, {0, 0, 1, 1}, Shading::kFlat);
-        const int red_clear = CountPixels(renderer.Render(probe, probe_settings), 0);
-        const double seen = 0.5 * (red + red_clear) / std::max(solo_px, 1);
-        // Visible, the displacement across the view, and oblique rather than along an axis
-        // (which shows boxes as flat rectangles), from above rather than below, the
-        // overview's direction breaking ties.
-        const int axes = (x != 0) + (y != 0) + (z != 0);
-        const double score = seen * (1.0 - 0.6 * std::abs(view.dot(u_d))) + 0.08 * (axes - 1) +
-                             0.1 * view.dot(iso) + (view.z() < 0.0 ? 0.1 : 0.0);
-        if (score > best_score + 1e-12) {
-          best_score = score;
-          best_view = view;
-        }
+  const Eigen::Vector3d from = ghost_box.Centre();
+  const Eigen::Vector3d tip = from + u_d * arrow_length;
+
+  // Choose the view direction: rank the candidates by how side-on they see the arrow,
+  // from above and obliquely; probe-render the best few (96 pixels wide, one sample, the
+  // meshes already on the renderer's side) and keep the one that shows most of the
+  // displaced part, of the robot and of where they meet.
+  struct Candidate {
+    Eigen::Vector3d view;
+    double prior = 0.0;
+  };
+  std::vector<Candidate> candidates;
+  for (const Eigen::Vector3d& view : CandidateViews(focus.mesh, focus.pose, u_d)) {
+    const double side_on = n_d > 0.0 ? std::sqrt(std::max(0.0, 1.0 - std::pow(view.dot(u_d), 2))) : 1.0;
+    if (n_d > 0.0 && side_on < 0.85) continue;  // the arrow would be seen foreshortened
+    const double oblique = 1.0 - view.cwiseAbs().maxCoeff();  // 0 along an axis, 0.42 at a corner
+    const double from_above = view.z() < -0.1 ? 1.0 : view.z() <= 0.1 ? 0.5 : 0.0;
+    candidates.push_back({view, 1.0 * side_on + 0.25 * oblique + 0.15 * from_above});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.prior > b.prior; });
+  if (candidates.size() > 12) candidates.resize(12);
+  Eigen::Vector3d best_view = -options.overview_from.normalized();
+  if (!candidates.empty()) {
+    RenderScene probe;
+    probe.meshes = rs.meshes;
+    probe.background = {1, 1, 1, 1};
+    probe.section = section;
+    AddObject(probe, meshes.robot, c.robot, {0, 0, 1, 1}, Shading::kFlat);
+    for (std::size_t q : near_active)
+      AddObject(probe, meshes.parts[active[q]], Displaced(scene.parts[active[q]], c.offsets[q]), {0, 1, 0, 1},
+                Shading::kFlat);
+    AddObject(probe, meshes.parts[part.part_index], displaced, {1, 0, 0, 1}, Shading::kFlat);
+    RenderSettings probe_settings;
+    probe_settings.width = 96;
+    probe_settings.height = std::max(8, 96 * options.height / std::max(1, options.width));
+    probe_settings.samples = 1;
+    ViewOptions probe_options = options;
+    probe_options.width = probe_settings.width;
+    probe_options.height = probe_settings.height;
+    std::vector<ProbeCounts> counts;
+    ProbeCounts most;
+    for (const Candidate& candidate : candidates) {
+      probe.camera = Frame(framed, candidate.view, probe_options, section);
+      counts.push_back(CountProbe(renderer.Render(probe, probe_settings)));
+      most.part = std::max(most.part, counts.back().part);
+      most.robot = std::max(most.robot, counts.back().robot);
+      most.contact = std::max(most.contact, counts.back().contact);
+    }
+    double best_score = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const auto share = [](int n, int of) { return of > 0 ? static_cast<double>(n) / of : 0.0; };
+      const double score = candidates[k].prior + 0.8 * share(counts[k].part, most.part) +
+                           0.3 * share(counts[k].robot, most.robot) + 0.5 * share(counts[k].contact, most.contact);
+      if (score > best_score + 1e-12) {
+        best_score = score;
+        best_view = candidates[k].view;
       }
+    }
+  }
 
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const Part& p = scene.parts[i];
-    if (!p.Active()) AddObject(rs, meshes.parts[i], p.pose, kPassiveContext, options.shading);
+    if (!p.Active() && Intersects(p.WorldBounds(), section))
+      AddObject(rs, meshes.parts[i], p.pose, kPassiveContext, options.shading);
   }
-  for (std::size_t q = 0; q < active.size(); ++q)
-    AddObject(rs, meshes.parts[active[q]], Displaced(scene.parts[active[q]], c.offsets[q]), Palette::kActive,
+  AddObject(rs, meshes.parts[part.part_index], displaced, Palette::kActive, options.shading);
+  for (std::size_t q : near_active)
+    AddObject(rs, meshes.parts[active[q]], Displaced(scene.parts[active[q]], c.offsets[q]), kOtherActive,
               options.shading);
-  if (d.norm() > 0.0)
-    AddObject(rs, meshes.parts[part.part_index], focus.pose, Palette::kActiveGhost, options.shading, true);
+  if (n_d > 0.0) AddObject(rs, meshes.parts[part.part_index], focus.pose, Palette::kActiveGhost, options.shading, true);
   AddObject(rs, meshes.robot, c.robot, Palette::kRobot, options.shading);
-  const Eigen::Vector3d from = WorldBounds(focus.mesh, focus.pose).Centre();
-  if (d.norm() > 0.0) rs.arrows.push_back(DisplacementArrow(from, d, 0.12 * size, 0.008 * size));
-  for (const Arrow& a : rs.arrows) v.overlay.keep_clear_W.push_back({a.from, a.to});
+  if (n_d > 0.0) {
+    Arrow a;
+    a.from = from;
+    a.to = tip;
+    a.colour = Palette::kArrow;
+    a.radius = std::min(0.006 * size, 0.08 * arrow_length);
+    a.on_top = true;
+    rs.arrows.push_back(a);
+    v.overlay.keep_clear_W.push_back({a.from, a.to});
+    Append(framed, {a.from, a.to});
+  }
   v.framed_points_W = framed;
-  rs.camera = Frame(framed, best_view, options, everything);
+  rs.camera = Frame(framed, best_view, options, section);
 
+  const std::string u = UnitsText(scene.units);
+  if (n_d > 0.0)
+    v.overlay.labels.push_back({tip, DisplacementText(d, scene.units),
+                                arrow_length > n_d * 1.001 ? "arrow drawn longer than the move" : "",
+                                Palette::kArrow});
   v.overlay.labels.push_back({LabelAnchor(focus.mesh, displaced), focus.name,
-                              "moved " + DisplacementText(d, scene.units) + " (play " + Number(focus.play) + " " +
-                                  UnitsText(scene.units) + ")",
-                              Palette::kActive});
+                              "where it has to be (play " + Number(focus.play) + " " + u + ")", Palette::kActive});
   v.overlay.labels.push_back({LabelAnchor(scene.robot.mesh, c.robot), scene.robot.name,
-                              "robot " + (binding.where.rfind("between", 0) == 0 ? "" : std::string("at ")) + binding.where + " (path: 0 to " + std::to_string(path.size() - 1) + ")",
+                              "robot, " + binding.where + " of 0 to " + std::to_string(path.size() - 1),
                               Palette::kRobot});
-  v.overlay.title = scene.name + ": " + focus.name + " at its largest displacement";
-  v.overlay.subtitle = focus.name + " must move " + DisplacementText(d, scene.units) +
-                       " for the robot to pass; the arrow is at least 12% of the view long";
-  v.overlay.legend = Legend(scene, d.norm() > 0.0, d.norm() > 0.0, false, false);
-  v.overlay.units = UnitsText(scene.units);
+  v.overlay.title = scene.name + ": " + focus.name + " has to move " + DisplacementText(d, scene.units);
+  v.overlay.subtitle = "so that " + scene.robot.name + " can pass (play " + Number(focus.play) + " " + u +
+                       "); faint orange: " + focus.name + " as designed, solid orange: where it has to be";
+  v.overlay.legend = Legend(scene, n_d > 0.0, n_d > 0.0, false, false);
+  if (!near_active.empty()) v.overlay.legend.insert(v.overlay.legend.end() - (n_d > 0.0 ? 2 : 1),
+                                                     LegendEntry{kOtherActive, "other active part"});
+  v.overlay.units = u;
+  v.overlay.axes = true;
   return v;
 }
 
@@ -456,6 +568,7 @@ PictureView ConfigurationView(const Scene& scene, const Configuration& configura
   v.overlay.title = title;
   v.overlay.legend = Legend(scene, any_displaced, any_displaced, false, false);
   v.overlay.units = UnitsText(scene.units);
+  v.overlay.axes = true;
   return v;
 }
 

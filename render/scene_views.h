@@ -47,17 +47,23 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
                          const ViewOptions& options = {});
 
 /// The close-up of one active part at the configuration of its largest displacement
-/// (path[part.configuration_at_max] = c): every active part at c's offsets, the part's
-/// ghost and arrow, and the robot where it needs that displacement: on the motion that
-/// holds c's offsets (with teleportation the segment into c, with linear interpolation
-/// the segments on either side), the robot pose (64 steps a segment) whose world box is
-/// closest to the part's centre, or c's own pose on a one-configuration path. Framed on the
-/// part at both poses and on the robot there. The view direction is chosen among the 26 directions of a cube's faces, edges
-/// and corners so that the displaced part is as visible as possible (not hidden by the
-/// robot or other active parts; behind translucent passive parts counts half), the
-/// displacement lies across the view, and the view is oblique and from above (probe
-/// renders at 128 pixels wide with `renderer`). The ghost is drawn over everything
-/// (on_top), so it stays visible where it overlaps the robot.
+/// (path[part.configuration_at_max] = c): the part displaced there (orange), its ghost at
+/// the designed pose (translucent orange, drawn over everything), the red arrow from the
+/// ghost's centre along the displacement (true length when that is at least 6% of the
+/// view, else lengthened up to the displaced part's far side or 12% of the view, and
+/// labelled "arrow drawn longer than the move"), the robot where it needs that
+/// displacement: on the motion that holds c's offsets (with teleportation the segment into
+/// c, with linear interpolation the segments on either side), the robot pose (64 steps a
+/// segment) whose world box is closest to the part's centre, or c's own pose on a
+/// one-configuration path. Framed on the part at both poses and on the robot there; a
+/// section box 10% of that size larger on every side cuts everything else (passive parts
+/// faint grey, other active parts that reach into it pale orange). The view direction:
+/// among the cube's 26 directions, the part's principal axes and those turned at right
+/// angles to the displacement, the ones that see the arrow at least 85% side-on, ranked
+/// by side-on, oblique and from above; the best 12 are probe-rendered with `renderer`
+/// (96 pixels wide, one sample) and the one showing most of the displaced part, of the
+/// robot and of where they meet wins. Labels: the arrow (length and direction in words),
+/// the part, the robot; an axis triad.
 PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path, const PartDisplacement& part,
                         ObstacleInterpolation interpolation, const ViewOptions& options = {});
 

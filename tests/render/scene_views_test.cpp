@@ -131,6 +131,52 @@ TEST(CloseUpView, ThreeBoxesGhostAndDisplacedPartBothVisible) {
   ExpectBorderFree(plain);
 }
 
+TEST(CloseUpView, ArrowSeenSideOnFarActivePartLeftOutArrowLabelled) {
+  Scene scene = test::ThreeBoxes();
+  Part far = scene.parts[0];
+  far.name = "far";
+  far.pose.position = {0, 0, 400};
+  scene.parts.push_back(far);  // a second active part, far from the first
+  scene.bounds = DefaultBounds(scene);
+  Path path(2);
+  path[0].robot = scene.robot.start;
+  path[0].offsets = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  path[1].robot = scene.robot.goal;
+  path[1].offsets = {Eigen::Vector3d(0, -2.5, 0), Eigen::Vector3d::Zero()};
+  const auto parts = SummariseDisplacements(scene, path, 0.01);
+  ASSERT_TRUE(parts[0].moved);
+  const PictureView view =
+      CloseUpView(test::SharedRenderer(), scene, path, parts[0], ObstacleInterpolation::kTeleport);
+  // The displacement is along -y: the view sees it at least 85% side-on.
+  EXPECT_LE(std::abs(view.scene.camera.Forward().y()), std::sqrt(1 - 0.85 * 0.85) + 1e-9);
+  // The far part (mesh 3: robot, active, passive, far) is not drawn; a section box is set.
+  ASSERT_TRUE(view.scene.section.has_value());
+  for (const RenderObject& o : view.scene.objects) EXPECT_NE(o.mesh, 3u);
+  // One arrow from the ghost's centre towards -y, ending no nearer than the true length
+  // and no further than the displaced part's far side (2.5 + 5).
+  ASSERT_EQ(view.scene.arrows.size(), 1u);
+  const Arrow& a = view.scene.arrows[0];
+  EXPECT_NEAR(a.from.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(a.to.x(), 0.0, 1e-9);
+  EXPECT_NEAR(a.to.z(), 0.0, 1e-9);
+  EXPECT_LE(a.to.y(), -2.5 + 1e-9);
+  EXPECT_GE(a.to.y(), -7.5 - 1e-9);
+  ASSERT_FALSE(view.overlay.labels.empty());
+  EXPECT_EQ(view.overlay.labels[0].text, "2.5 mm towards -y");
+  EXPECT_TRUE(view.overlay.axes);
+  // In the picture: the arrow's middle is red (drawn over everything), the displaced
+  // part's centre orange.
+  const Image plain = test::SharedRenderer().Render(view.scene);
+  test::SaveForInspection(RenderPicture(test::SharedRenderer(), view), "three_boxes_far_closeup.png");
+  const Camera& cam = view.scene.camera;
+  const Rgba8 mid = plain.At(static_cast<int>(cam.ToPixel(0.5 * (a.from + a.to), 1600, 1200).x()),
+                             static_cast<int>(cam.ToPixel(0.5 * (a.from + a.to), 1600, 1200).y()));
+  EXPECT_GT(mid.r, 2 * mid.g) << int(mid.r) << " " << int(mid.g) << " " << int(mid.b);
+  EXPECT_GT(mid.r, 2 * mid.b);
+  ExpectFramed(view, 1600, 1200);
+  ExpectBorderFree(plain);
+}
+
 TEST(OverviewView, NothingFramedIsClipped) {
   const Scene scene = test::SlotTab();
   const Path path = test::SlotTabPath();

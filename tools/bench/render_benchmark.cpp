@@ -103,12 +103,19 @@ int MillionTriangles(render::Renderer& renderer, const RenderBenchOptions& o) {
   std::vector<double> times;
   Image image;
   for (int k = 0; k < std::max(1, o.repeats) + 1; ++k) {
+    renderer.ReleaseCachedMeshes();  // each timed render tessellates and uploads again
     const auto t0 = Clock::now();
     image = renderer.Render(scene, settings);
     times.push_back(Since(t0));
   }
   const double first = times.front();
   times.erase(times.begin());
+  std::vector<double> cached;
+  for (int k = 0; k < std::max(1, o.repeats); ++k) {
+    const auto t0 = Clock::now();
+    image = renderer.Render(scene, settings);
+    cached.push_back(Since(t0));
+  }
   const auto t0 = Clock::now();
   const std::string png = EncodePng(image);
   const double png_s = Since(t0);
@@ -116,6 +123,8 @@ int MillionTriangles(render::Renderer& renderer, const RenderBenchOptions& o) {
   std::printf("  first render %.3f s; median of %zu renders %.3f s (min %.3f, max %.3f); target < 2 s: %s\n", first,
               times.size(), median, *std::min_element(times.begin(), times.end()),
               *std::max_element(times.begin(), times.end()), median < 2.0 ? "met" : "MISSED");
+  std::printf("  with the meshes kept on the renderer's side (later pictures of a report): median %.3f s\n",
+              Median(cached));
   std::printf("  PNG encoding %.3f s (%zu bytes)\n", png_s, png.size());
   if (!o.output_dir.empty()) {
     fs::create_directories(o.output_dir);
