@@ -37,6 +37,17 @@ bool SweptBoxesMeet(const Aabb& a, const Aabb& b, const Vector3d& u, double s_ma
   return true;
 }
 
+/// A box holding `box` under x -> R x + p (conservative: the box of the rotated box).
+Aabb BoxUnder(const Aabb& box, const Matrix3d& R, const Vector3d& p) {
+  Aabb out;
+  if (box.Empty()) return out;
+  const Vector3d centre = R * box.Centre() + p;
+  const Vector3d half = R.cwiseAbs() * (0.5 * box.Size());
+  out.min = centre - half;
+  out.max = centre + half;
+  return out;
+}
+
 struct Body {
   std::vector<ConvexPolytope> pieces;
   Aabb box;
@@ -76,20 +87,27 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
     const Matrix3d R_PR = R_WP.transpose() * c.robot.rotation.toRotationMatrix();
     const Vector3d p_PR = R_WP.transpose() * (c.robot.position - X_WP.position);
 
-    // The robot's pieces in the part's frame, with a cheap rejection on the whole body.
-    robot_in_part_.clear();
-    Aabb robot_box;
-    for (const ConvexPolytope& piece : robot_.pieces) {
-      robot_in_part_.push_back(piece.Transformed(R_PR, p_PR));
-      robot_box.Extend(robot_in_part_.back().box);
-    }
-    if (!BoxesOverlap(robot_box, part.box)) return out;
+    // A cheap rejection on the whole body first (most samples of a path are far from most
+    // parts): the robot's box moved into the part's frame, 8 corners' worth of work.
+    if (!BoxesOverlap(BoxUnder(robot_.box, R_PR, p_PR), part.box)) return out;
+    // The robot's pieces in the part's frame, placed lazily: each piece's conservative box
+    // (its box under the motion) first, the piece itself only where that box reaches the
+    // part (or, in ClearingLength, the part's swept box).
+    R_PR_ = R_PR;
+    p_PR_ = p_PR;
+    robot_boxes_.resize(robot_.pieces.size());
+    robot_in_part_.resize(robot_.pieces.size());
+    placed_.assign(robot_.pieces.size(), 0);
+    for (std::size_t ia = 0; ia < robot_.pieces.size(); ++ia)
+      robot_boxes_[ia] = BoxUnder(robot_.pieces[ia].box, R_PR, p_PR);
 
     double lower = 0.0;
     std::vector<Vector3d> candidates;
     Vector3d single_direction = Vector3d::Zero();
     double single_upper = 0.0;
-    for (const ConvexPolytope& a : robot_in_part_) {
+    for (std::size_t ia = 0; ia < robot_.pieces.size(); ++ia) {
+      if (!BoxesOverlap(robot_boxes_[ia], part.box)) continue;
+      const ConvexPolytope& a = Placed(ia);
       if (!BoxesOverlap(a.box, part.box)) continue;
       for (const ConvexPolytope& b : part.pieces) {
         if (!BoxesOverlap(a.box, b.box)) continue;
@@ -150,8 +168,9 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
     const std::size_t nb = part.pieces.size();
     for (std::size_t ia = 0; ia < robot_in_part_.size(); ++ia)
       for (std::size_t ib = 0; ib < nb; ++ib) {
-        const ConvexPolytope& a = robot_in_part_[ia];
         const ConvexPolytope& b = part.pieces[ib];
+        if (!SweptBoxesMeet(robot_boxes_[ia], b.box, u, cap)) continue;
+        const ConvexPolytope& a = Placed(ia);
         if (!SweptBoxesMeet(a.box, b.box, u, cap)) continue;
         // The pair's slabs, computed once per query and reused for every direction.
         const std::size_t key = ia * nb + ib;
@@ -170,6 +189,15 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
       if (s >= cap) return cap;
     }
     return s;
+  }
+
+  /// Robot piece `ia` in the part's frame of the current query (placed on first use).
+  const ConvexPolytope& Placed(std::size_t ia) {
+    if (!placed_[ia]) {
+      robot_in_part_[ia] = robot_.pieces[ia].Transformed(R_PR_, p_PR_);
+      placed_[ia] = 1;
+    }
+    return robot_in_part_[ia];
   }
 
   void Confirm(const Configuration& c, std::size_t part_index, std::size_t slot, PartDepth& out) {
@@ -210,7 +238,11 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
   std::vector<Pose> poses_;
   double tolerance_ = 0.0;
   double scene_size_ = 1.0;
-  std::vector<ConvexPolytope> robot_in_part_;            ///< scratch
+  std::vector<ConvexPolytope> robot_in_part_;            ///< scratch: placed pieces
+  std::vector<Aabb> robot_boxes_;                        ///< scratch: their conservative boxes
+  std::vector<char> placed_;                             ///< scratch: robot_in_part_[i] valid
+  Matrix3d R_PR_ = Matrix3d::Identity();                 ///< the current query's placement
+  Vector3d p_PR_ = Vector3d::Zero();
   std::vector<std::pair<double, double>> intervals_;     ///< scratch
   std::vector<PairSlabs> slabs_;                         ///< scratch: per piece pair
   std::vector<int> slab_index_;                          ///< pair -> slabs_ index, -1 if none

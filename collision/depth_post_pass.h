@@ -21,6 +21,12 @@
 //   If it still touches (pieces and triangles disagree, e.g. a self-intersecting mesh),
 //   the checker itself is searched along u (doubling, then 40 bisections), and that clear
 //   length becomes `upper` (`upper_from_checker`).
+// Cost: most samples of a path are far from most parts, so each query first compares the
+// robot's box moved into the part's frame (8 corners' worth) with the part's box and stops
+// there; the robot's pieces are then placed lazily, only those whose moved box reaches the
+// part (or, in the clearing search, the part's swept box). Measured on pins-4 (5 paths,
+// 1569 configurations each, best of 3): 0.67 -> 0.41 us per configuration, identical
+// answers.
 // DepthDetail::kBracket skips EPA and the confirmation (`confirmed` false: not checked).
 // With the used offset as a candidate, upper <= |used offset| wherever that offset clears
 // the part, so lower <= PD <= upper <= used displacement <= play on a valid path.

@@ -41,6 +41,7 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
   const auto start = std::chrono::steady_clock::now();
   PathPenetration out;
   out.resolution = resolution;
+  out.tolerance = tolerance;
   const std::vector<std::size_t>& active = analyser.ActiveParts();
   for (const std::size_t i : active) {
     PartPenetration p;
@@ -54,6 +55,7 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
   std::vector<Configuration> at_max(active.size());
   const auto analyse = [&](const Configuration& c, std::size_t segment, double t) {
     ++out.samples;
+    const double at = static_cast<double>(segment) + t;
     for (std::size_t slot = 0; slot < active.size(); ++slot) {
       PartPenetration& p = out.parts[slot];
       const PartDepth d = analyser.Depth(c, active[slot], DepthDetail::kBracket);
@@ -70,6 +72,9 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
       }
       if (d.upper > 0.0) ++p.samples_penetrating;
       if (d.lower > used + tolerance) ++p.samples_exceeding_used;
+      p.max_used = std::max(p.max_used, used);
+      if (used > p.play + tolerance + 1e-9 * p.play) ++p.samples_exceeding_play;
+      p.profile.push_back({at, d.lower, d.upper, used});
       p.exact = p.exact && d.upper - d.lower <= 1e-9 * std::max(1.0, d.upper);
       p.uncertified_pairs += static_cast<std::size_t>(d.uncertified_pairs);
     }
@@ -99,6 +104,9 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
     p.epa_corrected = static_cast<std::size_t>(d.epa_corrected);
     p.epa_still_wrong = static_cast<std::size_t>(d.epa_still_wrong);
   }
+  for (PartPenetration& p : out.parts)
+    p.bound_holds = p.samples_exceeding_used == 0 && p.samples_exceeding_play == 0 &&
+                    p.max_lower <= p.max_upper + tolerance;
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
@@ -108,11 +116,11 @@ nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x
 }  // namespace
 
 nlohmann::json ToJson(const PartPenetration& p) {
-  return {
-      {"name", p.name},
-      {"play", p.play},
-      {"penetration_depth",
-       {{"max_lower", p.max_lower},
+  return {{"name", p.name}, {"play", p.play}, {"penetration_depth", PenetrationDepthJson(p)}};
+}
+
+nlohmann::json PenetrationDepthJson(const PartPenetration& p) {
+  return {{"max_lower", p.max_lower},
         {"max_upper", p.max_upper},
         {"at_path_index", p.at_path_index},
         {"at_fraction", p.at_fraction},
@@ -121,6 +129,9 @@ nlohmann::json ToJson(const PartPenetration& p) {
         {"used_offset", Vec(p.used_offset)},
         {"samples_penetrating", p.samples_penetrating},
         {"samples_exceeding_used", p.samples_exceeding_used},
+        {"max_used", p.max_used},
+        {"samples_exceeding_play", p.samples_exceeding_play},
+        {"bound_holds", p.bound_holds},
         {"exact", p.exact},
         {"confirmed", p.confirmed},
         {"flags",
@@ -130,15 +141,14 @@ nlohmann::json ToJson(const PartPenetration& p) {
           {"epa_unreliable", p.epa_unreliable},
           {"epa_inconsistent", p.epa_inconsistent},
           {"epa_corrected", p.epa_corrected},
-          {"epa_still_wrong", p.epa_still_wrong}}}}},
-  };
+          {"epa_still_wrong", p.epa_still_wrong}}}};
 }
 
 nlohmann::json ToJson(const PathPenetration& pass) {
   nlohmann::json parts = nlohmann::json::array();
   for (const PartPenetration& p : pass.parts) parts.push_back(ToJson(p));
-  return {{"samples", pass.samples}, {"resolution", pass.resolution}, {"time_s", pass.time_s},
-          {"parts", parts}};
+  return {{"samples", pass.samples}, {"resolution", pass.resolution},
+          {"tolerance", pass.tolerance}, {"time_s", pass.time_s}, {"parts", parts}};
 }
 
 }  // namespace nudge

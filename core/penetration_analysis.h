@@ -118,6 +118,13 @@ struct PartPenetration {
   /// Samples where lower > used displacement (beyond the contact tolerance): the path was
   /// not free there, or the depth is wrong. 0 on a valid path.
   std::size_t samples_exceeding_used = 0;
+  /// Largest |offset| of the part over the samples, and samples where it exceeds the play
+  /// (beyond the tolerance): 0 on a path of the space.
+  double max_used = 0.0;
+  std::size_t samples_exceeding_play = 0;
+  /// PD <= used displacement <= play held at every sample, within the tolerance: no sample
+  /// exceeds either bound (lower <= |offset| there, |offset| <= play).
+  bool bound_holds = true;
   bool exact = true;           ///< every sample's bracket closed (lower == upper)
   bool confirmed = true;       ///< the upper bound at the maximum confirmed by the exact query
   bool upper_from_checker = false;  ///< the exact query set the upper bound at the maximum
@@ -134,6 +141,7 @@ struct PathPenetration {
   std::vector<PartPenetration> parts;  ///< Scene::ActivePartIndices() order
   std::size_t samples = 0;             ///< configurations analysed
   double resolution = 0.0;
+  double tolerance = 0.0;              ///< of the bound checks (scene units)
   double time_s = 0.0;                 ///< wall-clock time of the pass
 };
 
@@ -145,10 +153,13 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
                                        const Path& path, ObstacleInterpolation mode,
                                        double resolution, double tolerance = 0.0);
 
-/// parts[] entries for report.json: {name, play, penetration_depth: {max_lower, max_upper,
-/// at_path_index, at_fraction, used_displacement, escape_direction, exact, confirmed,
-/// flags: {...}}}.
+/// parts[] entries for report.json: {name, play, penetration_depth: PenetrationDepthJson}.
 nlohmann::json ToJson(const PartPenetration& part);
+/// The object under parts[].penetration_depth: {max_lower, max_upper, at_path_index,
+/// at_fraction, escape_direction, used_displacement, used_offset, max_used,
+/// samples_penetrating, samples_exceeding_used, samples_exceeding_play, bound_holds, exact,
+/// confirmed, flags: {...}}.
+nlohmann::json PenetrationDepthJson(const PartPenetration& part);
 nlohmann::json ToJson(const PathPenetration& pass);
 
 }  // namespace nudge

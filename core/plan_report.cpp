@@ -27,6 +27,7 @@ json PlannerJson(const PlannerOptions& o) {
   j["resolution"] = Optional(o.resolution);
   j["range"] = Optional(o.range);
   j["max_iterations"] = o.max_iterations ? json(*o.max_iterations) : json(nullptr);
+  j["max_nodes"] = o.max_nodes ? json(*o.max_nodes) : json(nullptr);
   j["goal_bias"] = o.goal_bias;
   j["obstacle_weight"] = o.obstacle_weight;
   j["obstacle_sampler"] = ToString(o.obstacle_sampler);
@@ -96,10 +97,17 @@ json PathJson(const Path& path, const std::vector<std::string>& names) {
   return out;
 }
 
-json PartsJson(const std::vector<PartDisplacement>& parts) {
+json PartsJson(const PlanReport& r) {
   json out = json::array();
-  for (const PartDisplacement& d : parts) {
+  for (std::size_t q = 0; q < r.parts.size(); ++q) {
+    const PartDisplacement& d = r.parts[q];
     const double n = d.displacement_at_max.norm();
+    json pd = nullptr;
+    if (r.penetration)
+      for (const PartPenetration& p : r.penetration->parts)
+        if (p.part_index == d.part_index) pd = PenetrationDepthJson(p);
+    const std::optional<PartNecessity> necessity = q < r.necessity.size() ? r.necessity[q] : std::nullopt;
+    const std::optional<double> min_play = q < r.min_play.size() ? r.min_play[q] : std::nullopt;
     out.push_back({{"name", d.name},
                    {"play", d.play},
                    {"max_displacement", d.max_displacement},
@@ -108,7 +116,11 @@ json PartsJson(const std::vector<PartDisplacement>& parts) {
                                                 : Eigen::Vector3d::Zero())},
                    {"direction_text", DescribeDirection(d.displacement_at_max)},
                    {"configuration_at_max", d.configuration_at_max},
-                   {"moved", d.moved}});
+                   {"moved", d.moved},
+                   {"penetration_depth", pd},
+                   {"needed", necessity ? json(necessity->needed ? "needed" : "not_needed") : json(nullptr)},
+                   {"necessity", necessity ? ToJson(*necessity) : json(nullptr)},
+                   {"min_play", min_play ? json(*min_play) : json(nullptr)}});
   }
   return out;
 }
@@ -175,7 +187,14 @@ json ToJson(const PlanReport& r) {
   j["path_length"] = r.path_length;
   j["waypoints"] = r.path.size();
   j["path"] = PathJson(r.path, r.part_names);
-  j["parts"] = PartsJson(r.parts);
+  j["parts"] = PartsJson(r);
+  j["penetration_depth"] =
+      r.penetration ? json{{"ran", true},
+                           {"samples", r.penetration->samples},
+                           {"resolution", r.penetration->resolution},
+                           {"tolerance", r.penetration->tolerance},
+                           {"time_s", r.penetration->time_s}}
+                    : json{{"ran", false}};
   j["total_time_s"] = r.total_time_s;
   return j;
 }

@@ -13,7 +13,7 @@
 // An interrupt during post-processing makes it "interrupted".
 //
 // Timing fields (differ between identical runs): "time_s", "postprocess.time_s",
-// "total_time_s". Everything else is a function of the scene, the options and the seed.
+// "penetration_depth.time_s", "total_time_s". Everything else is a function of the scene, the options and the seed.
 
 #include <cstdint>
 #include <optional>
@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/part_displacement.h"
+#include "core/part_necessity.h"
 #include "core/path_postprocess.h"
 #include "core/penetration_analysis.h"
 #include "core/plan_result.h"
@@ -51,8 +52,16 @@ struct PlanReport {
   std::vector<std::string> part_names;  ///< active parts, offset order
   std::vector<PartDisplacement> parts;  ///< one per active part
   double total_time_s = 0.0;       ///< set by the caller: the whole command
-  /// The penetration-depth post-pass over `path` (core/penetration_analysis.h), when it ran.
+  /// The penetration-depth post-pass over `path` (core/penetration_analysis.h), when it ran:
+  /// parts[].penetration_depth (null when it did not run; PenetrationDepthJson).
   std::optional<PathPenetration> penetration;
+  /// parts[].needed (core/part_necessity.h: "needed" | "not_needed" plus the evidence under
+  /// parts[].necessity), when the necessity test ran (`nudge plan --needed`); empty or one
+  /// per active part. Null otherwise.
+  std::vector<std::optional<PartNecessity>> necessity;
+  /// parts[].min_play when a minimal-play search computed it (`nudge min-play`); empty or
+  /// one per active part. Null otherwise.
+  std::vector<std::optional<double>> min_play;
 };
 
 /// The report of a run. `effective` holds the options the run used, with its resolution

@@ -1,5 +1,6 @@
 #include "core/report_html.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -97,9 +98,88 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
                    {"bidirectional", p.bidirectional ? "yes" : "no"},
                    {"translate when blocked", p.translate_when_blocked ? "yes" : "no"},
                    {"goal connect", p.goal_connect ? "yes" : "no"}};
-  for (const PartDisplacement& d : r.parts)
-    page.parts.push_back({d.name, d.play, d.max_displacement, d.displacement_at_max, d.moved});
+  for (std::size_t q = 0; q < r.parts.size(); ++q) {
+    const PartDisplacement& d = r.parts[q];
+    ReportPagePart part;
+    part.name = d.name;
+    part.play = d.play;
+    part.max_displacement = d.max_displacement;
+    part.displacement_at_max = d.displacement_at_max;
+    part.moved = d.moved;
+    if (q < r.min_play.size()) part.min_play = r.min_play[q];
+    if (q < r.necessity.size() && r.necessity[q]) {
+      part.needed = r.necessity[q]->needed;
+      part.needed_trials = r.necessity[q]->trials;
+      part.needed_time_s = r.necessity[q]->time_s;
+    }
+    if (r.penetration)
+      for (const PartPenetration& p : r.penetration->parts)
+        if (p.part_index == d.part_index) {
+          part.has_depth = true;
+          part.depth_lower = p.max_lower;
+          part.depth_upper = p.max_upper;
+          part.depth_used = p.used_displacement;
+          part.depth_bound_holds = p.bound_holds;
+        }
+    page.parts.push_back(part);
+  }
+  if (r.penetration)
+    page.summary.push_back({"penetration-depth post-pass",
+                            std::to_string(r.penetration->samples) + " configurations, " +
+                                Seconds(r.penetration->time_s)});
   page.pictures = std::move(pictures);
+  return page;
+}
+
+ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
+                           const MinPlaySettings& settings, const std::string& status) {
+  ReportPage page;
+  page.scene_name = scene.name;
+  page.scene_file = scene.source_file.string();
+  page.nudge_version = NUDGE_VERSION;
+  page.units = scene.units;
+  bool all = !result.parts.empty();
+  for (const PlaySearch& s : result.parts) all = all && s.min_play.has_value();
+  page.status = status == "complete" && all ? "solved" : status;
+  page.has_path = all;
+  if (status == "interrupted") page.message = "Interrupted: what was found until then.";
+  if (status == "time_limit") page.message = "The total time limit ended the search: what was found until then.";
+  page.summary = {{"total time", Seconds(result.time_s)},
+                  {"run seed", std::to_string(result.run_seed)},
+                  {"trials per level", std::to_string(settings.level.trials)},
+                  {"search time per trial", Seconds(result.trial_time_s)},
+                  {"precision", Number(100.0 * settings.precision) + " % (at least " +
+                                    FormatLength(settings.precision_floor) + " " + UnitsName(scene.units) + ")"}};
+  if (result.common && result.common->min_play)
+    page.summary.push_back({"common play scale",
+                            "every play times " + FormatLength(*result.common->min_play) + " (found by " +
+                                result.common->best_source + ")"});
+  for (std::size_t q = 0; q < result.part_names.size(); ++q) {
+    ReportPagePart part;
+    part.name = result.part_names[q];
+    part.play = result.plays[q];
+    const PlaySearch* s = q < result.parts.size() ? &result.parts[q] : nullptr;
+    if (s != nullptr) {
+      part.min_play = s->min_play;
+      if (s->necessity && !s->necessity->interrupted) {
+        part.needed = s->necessity->needed;
+        part.needed_trials = s->necessity->trials;
+        part.needed_time_s = s->necessity->time_s;
+      }
+      const int bs = s->best_scene.FindPart(part.name);
+      for (const PartDisplacement& d : s->displacements)
+        if (bs >= 0 && d.part_index == static_cast<std::size_t>(bs)) {
+          part.max_displacement = d.max_displacement;
+          part.displacement_at_max = d.displacement_at_max;
+          part.moved = d.moved;
+        }
+      page.summary.push_back({part.name + " search",
+                              std::to_string(s->levels.size()) + " levels, " + Seconds(s->time_s) +
+                                  (s->best_source.empty() ? "" : ", best answer from " + s->best_source)});
+    }
+    page.parts.push_back(part);
+  }
+  page.notes.push_back(FailureDisclaimer(result, settings));
   return page;
 }
 
@@ -107,8 +187,29 @@ std::string PartSentence(const ReportPagePart& part, Units units, const std::str
   const std::string u = UnitsName(units);
   const std::string how = FormatLength(part.max_displacement) + " " + u + " towards " + Direction(part.displacement_at_max);
   const std::string play = " (play " + FormatLength(part.play) + " " + u + ")";
-  if (status == "solved")
-    return part.moved ? part.name + " must move " + how + play + "." : part.name + " need not move.";
+  if (status == "solved") {
+    std::string out;
+    if (part.needed && !*part.needed) {
+      out = part.name + " need not move: a path exists with it fixed in place.";
+    } else if (part.moved) {
+      out = part.name + " must move " + how + play;
+      if (part.min_play) out += "; it needs a play of at least " + FormatLength(*part.min_play) + " " + u;
+      out += ".";
+    } else {
+      out = part.name + " need not move.";
+    }
+    if (part.needed && *part.needed)
+      out += " Fixed in place, it blocked every one of " + std::to_string(part.needed_trials) + " searches (" +
+             Seconds(part.needed_time_s) + " in all; evidence, not proof).";
+    if (part.has_depth && part.depth_upper > 0.0) {
+      out += " Without moving, the robot would penetrate it by " + FormatLength(part.depth_lower);
+      if (part.depth_upper - part.depth_lower > 1e-9 * std::max(1.0, part.depth_upper))
+        out += " to " + FormatLength(part.depth_upper);
+      out += " " + u + " (the path moved it " + FormatLength(part.depth_used) + " " + u + " there" +
+             (part.depth_bound_holds ? "" : "; the bound depth <= displacement <= play does NOT hold") + ").";
+    }
+    return out;
+  }
   if (status == "unverified")
     return part.moved ? "The unverified path moves " + part.name + " " + how + play + "."
                       : "The unverified path does not move " + part.name + ".";
@@ -148,6 +249,7 @@ std::string ReportHtml(const ReportPage& page) {
       o << "<li>" << HtmlEscape(PartSentence(part, page.units, page.has_path ? page.status : "none")) << "</li>\n";
     o << "</ul>\n";
   }
+  for (const std::string& note : page.notes) o << "<p>" << HtmlEscape(note) << "</p>\n";
 
   if (!page.pictures.empty()) {
     o << "<h2>Pictures</h2>\n";

@@ -10,6 +10,7 @@
 // they say what the unverified path used; with no path they say nothing can be concluded.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -17,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "core/min_play_search.h"
 #include "core/plan_report.h"
 #include "core/units.h"
 
@@ -33,6 +35,18 @@ struct ReportPagePart {
   double max_displacement = 0.0;
   Eigen::Vector3d displacement_at_max = Eigen::Vector3d::Zero();
   bool moved = false;
+  /// From `nudge min-play`: the smallest play that succeeded.
+  std::optional<double> min_play;
+  /// From the necessity test (--needed, min-play): with the evidence of a "needed".
+  std::optional<bool> needed;
+  int needed_trials = 0;
+  double needed_time_s = 0.0;
+  /// From the penetration-depth post-pass, when it ran.
+  bool has_depth = false;
+  double depth_lower = 0.0;
+  double depth_upper = 0.0;
+  double depth_used = 0.0;  ///< the displacement the path used at the deepest sample
+  bool depth_bound_holds = true;
 };
 
 struct ReportPage {
@@ -49,12 +63,21 @@ struct ReportPage {
   std::vector<std::pair<std::string, std::string>> settings;
   std::vector<ReportPagePart> parts;
   std::vector<ReportPagePicture> pictures;
+  /// Paragraphs after the sentences (e.g. min-play's "a failure is not a proof").
+  std::vector<std::string> notes;
 };
 
 /// The page's data from a plan report (pictures added by the caller).
 ReportPage MakeReportPage(const PlanReport& report, std::vector<ReportPagePicture> pictures = {});
 
-/// The sentence for one part, e.g. "tab must move 1.6 mm towards +x (play 3 mm).".
+/// The page of a `nudge min-play` run: per part the displacement its best path needed,
+/// its minimal play and the necessity verdict; the disclaimer about failures as a note.
+ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
+                           const MinPlaySettings& settings, const std::string& status);
+
+/// The sentences for one part, e.g. "tab must move 1.6 mm towards +x (play 3 mm); it needs
+/// a play of at least 1.5 mm.", followed (when known) by the necessity verdict with its
+/// evidence and the penetration depth at the part's own pose.
 std::string PartSentence(const ReportPagePart& part, Units units, const std::string& status);
 
 /// The whole page.

@@ -6,7 +6,43 @@ namespace nudge {
 namespace {
 
 ReportPagePart Part(const std::string& name, double play, Eigen::Vector3d d, bool moved) {
-  return {name, play, d.norm(), d, moved};
+  ReportPagePart p;
+  p.name = name;
+  p.play = play;
+  p.max_displacement = d.norm();
+  p.displacement_at_max = d;
+  p.moved = moved;
+  return p;
+}
+
+// The sentences with what min-play, the necessity test and the depth post-pass add.
+TEST(PartSentence, SaysMinimalPlayNecessityAndDepth) {
+  ReportPagePart b = Part("screw-B", 5, {2.1, 0, 0}, true);
+  b.min_play = 1.5902;
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
+            "screw-B must move 2.1 mm towards +x (play 5 mm); it needs a play of at least 1.59 mm.");
+  b.needed = true;
+  b.needed_trials = 3;
+  b.needed_time_s = 1.5;
+  b.has_depth = true;
+  b.depth_lower = b.depth_upper = 1.69;
+  b.depth_used = 1.79;
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
+            "screw-B must move 2.1 mm towards +x (play 5 mm); it needs a play of at least 1.59 mm. "
+            "Fixed in place, it blocked every one of 3 searches (1.500 s in all; evidence, not proof). "
+            "Without moving, the robot would penetrate it by 1.69 mm (the path moved it 1.79 mm there).");
+  b.depth_upper = 1.8;
+  b.depth_bound_holds = false;
+  b.needed.reset();
+  b.min_play.reset();
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
+            "screw-B must move 2.1 mm towards +x (play 5 mm). Without moving, the robot would penetrate "
+            "it by 1.69 to 1.8 mm (the path moved it 1.79 mm there; the bound depth <= displacement <= "
+            "play does NOT hold).");
+  ReportPagePart a = Part("screw-A", 5, {0.4, 0, 0}, true);
+  a.needed = false;
+  EXPECT_EQ(PartSentence(a, Units::kMillimetre, "solved"),
+            "screw-A need not move: a path exists with it fixed in place.");
 }
 
 TEST(PartSentence, SaysWhatToChange) {
@@ -78,6 +114,91 @@ TEST(ReportHtml, NoPathNoClaims) {
   const std::string html = ReportHtml(MakeReportPage(r));
   EXPECT_NE(html.find("No path was found, so nothing can be said about tab."), std::string::npos);
   EXPECT_EQ(html.find("need not move"), std::string::npos);
+}
+
+// A report's depth and necessity reach the page's sentences.
+TEST(ReportHtml, PlanPageCarriesDepthAndNecessity) {
+  PlanReport r;
+  r.scene_name = "s";
+  r.units = Units::kMillimetre;
+  r.status = "solved";
+  r.path.resize(3);
+  PartDisplacement b;
+  b.name = "screw-B";
+  b.part_index = 2;
+  b.play = 5;
+  b.max_displacement = 1.7;
+  b.displacement_at_max = {1.7, 0, 0};
+  b.moved = true;
+  r.parts = {b};
+  PathPenetration pass;
+  PartPenetration p;
+  p.name = "screw-B";
+  p.part_index = 2;
+  p.max_lower = p.max_upper = 1.6;
+  p.used_displacement = 1.7;
+  pass.parts = {p};
+  pass.samples = 10;
+  r.penetration = pass;
+  PartNecessity n;
+  n.needed = true;
+  n.trials = 3;
+  n.time_s = 2.0;
+  r.necessity = {n};
+  const std::string html = ReportHtml(MakeReportPage(r));
+  EXPECT_NE(html.find("screw-B must move 1.7 mm towards +x (play 5 mm). Fixed in place, it blocked every one of 3 "
+                      "searches (2.000 s in all; evidence, not proof). Without moving, the robot would penetrate it "
+                      "by 1.6 mm (the path moved it 1.7 mm there)."),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("penetration-depth post-pass"), std::string::npos);
+}
+
+// The min-play page: per part the minimal play and verdict, the disclaimer as a note.
+TEST(ReportHtml, MinPlayPage) {
+  Scene scene;
+  scene.name = "fig1";
+  scene.units = Units::kMillimetre;
+  MinPlayResult m;
+  m.part_names = {"screw-A", "screw-B"};
+  m.plays = {5, 5};
+  m.trial_time_s = 0.5;
+  PlaySearch a;
+  a.name = "screw-A";
+  a.min_play = 0.0;
+  a.best_source = "necessity_test";
+  a.necessity = PartNecessity{};
+  a.necessity->needed = false;
+  a.necessity->trials = 1;
+  a.necessity->successes = 1;
+  PlaySearch b;
+  b.name = "screw-B";
+  b.min_play = 1.6;
+  b.best_source = "local_optimisation";
+  b.necessity = PartNecessity{};
+  b.necessity->needed = true;
+  b.necessity->trials = 3;
+  b.necessity->time_s = 1.5;
+  nudge::Part part_b;
+  part_b.name = "screw-B";
+  part_b.play = 5;
+  b.best_scene.parts = {part_b};
+  PartDisplacement d;
+  d.name = "screw-B";
+  d.part_index = 0;
+  d.max_displacement = 1.6;
+  d.displacement_at_max = {1.6, 0, 0};
+  d.moved = true;
+  b.displacements = {d};
+  m.parts = {a, b};
+  MinPlaySettings settings;
+  const std::string html = ReportHtml(MakeMinPlayPage(scene, m, settings, "complete"));
+  EXPECT_NE(html.find("screw-A need not move: a path exists with it fixed in place."), std::string::npos) << html;
+  EXPECT_NE(html.find("screw-B must move 1.6 mm towards +x (play 5 mm); it needs a play of at least 1.6 mm. Fixed "
+                      "in place, it blocked every one of 3 searches"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("is not a proof that no path exists"), std::string::npos);
 }
 
 }  // namespace

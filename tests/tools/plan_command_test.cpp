@@ -79,6 +79,7 @@ json WithoutTimings(json j) {
   j.erase("time_s");
   j.erase("total_time_s");
   j["postprocess"].erase("time_s");
+  j["penetration_depth"].erase("time_s");
   return j;
 }
 
@@ -156,7 +157,54 @@ TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
       EXPECT_LE(d, resolution) << name << ": " << part_name << " need not move";
       EXPECT_FALSE(part["moved"].get<bool>()) << name << ": " << part_name;
     }
+    // The penetration-depth post-pass (on by default): PD <= used displacement <= play at
+    // every sample, and along a path through the binding cut the depth reaches the
+    // minimal play (the README's infimum bounds max PD over any path from below; the
+    // samples are a resolution apart).
+    ASSERT_TRUE(part["penetration_depth"].is_object()) << name << ": " << part_name;
+    const json& pd = part["penetration_depth"];
+    EXPECT_TRUE(pd["bound_holds"].get<bool>()) << name << ": " << part_name << " " << pd.dump();
+    EXPECT_EQ(pd["samples_exceeding_used"], 0) << name << ": " << part_name;
+    EXPECT_EQ(pd["samples_exceeding_play"], 0) << name << ": " << part_name;
+    EXPECT_LE(pd["max_lower"].get<double>(), pd["max_upper"].get<double>() + 1e-12);
+    EXPECT_LE(pd["max_used"].get<double>(), part["play"].get<double>() * (1 + 1e-9));
+    EXPECT_LE(pd["max_used"].get<double>(), d + 1e-12) << "the samples' offsets are the path's";
+    if (t.must_move)
+      EXPECT_GE(pd["max_upper"].get<double>(), t.minimal_play - resolution) << name << ": " << part_name;
+    EXPECT_TRUE(part["needed"].is_null()) << "without --needed";
+    EXPECT_TRUE(part["min_play"].is_null());
   }
+  EXPECT_TRUE(report["penetration_depth"]["ran"].get<bool>());
+  fs::remove_all(dir);
+}
+
+// --no-penetration-depth: parts[].penetration_depth null; --needed fills parts[].needed.
+TEST(PlanCommand, PenetrationDepthOffAndNecessityOn) {
+  const fs::path dir = Scratch("pd_needed");
+  const Outcome off = RunNudge("plan " + SceneFile("fig1-screws") + " -o " + (dir / "a").string() +
+                                   " --seed 1 --max-iterations 20000 --time-limit 0 --no-penetration-depth --no-pictures",
+                               dir);
+  ASSERT_EQ(off.exit_code, 0) << off.out << off.err;
+  const json a = ReadReport(dir / "a");
+  EXPECT_FALSE(a["penetration_depth"]["ran"].get<bool>());
+  for (const json& p : a["parts"]) EXPECT_TRUE(p["penetration_depth"].is_null());
+  const Outcome on = RunNudge("plan " + SceneFile("fig1-screws") + " -o " + (dir / "b").string() +
+                                  " --seed 1 --max-iterations 4000 --time-limit 0 --needed --trials 2 --no-pictures",
+                              dir);
+  ASSERT_EQ(on.exit_code, 0) << on.out << on.err;
+  const json b = ReadReport(dir / "b");
+  for (const json& p : b["parts"]) {
+    if (p["name"] == "screw-B") {
+      EXPECT_EQ(p["needed"], "needed");
+      EXPECT_EQ(p["necessity"]["trials"], 2);
+      EXPECT_EQ(p["necessity"]["successes"], 0);
+    } else {
+      EXPECT_EQ(p["needed"], "not_needed");
+      EXPECT_GE(p["necessity"]["successes"].get<int>(), 1);
+    }
+    EXPECT_TRUE(p["min_play"].is_null());
+  }
+  EXPECT_NE(on.out.find("screw-B is needed"), std::string::npos) << on.out;
   fs::remove_all(dir);
 }
 

@@ -1,5 +1,6 @@
 #include "tools/nudge/plan_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -10,11 +11,13 @@
 
 #include <unistd.h>
 
+#include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
 #include "core/atomic_file.h"
 #include "core/config_space.h"
 #include "core/input_error.h"
 #include "core/path_csv.h"
+#include "core/part_necessity.h"
 #include "core/path_postprocess.h"
 #include "core/plan_report.h"
 #include "core/planner.h"
@@ -88,6 +91,22 @@ void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
     if (!r.parts.empty()) table.Print(out, "  ");
     if (r.parts.empty()) out << "  (no active parts)\n";
   }
+  if (r.penetration) {
+    for (const PartPenetration& p : r.penetration->parts) {
+      if (p.max_upper <= 0.0) continue;
+      out << "  penetration depth of " << p.name << " at its own pose: " << Length(p.max_lower);
+      if (p.max_upper - p.max_lower > 1e-9 * std::max(1.0, p.max_upper)) out << " to " << Length(p.max_upper);
+      out << " " << u << " (the path used " << Length(p.used_displacement) << " " << u << " there; "
+          << (p.bound_holds ? "depth <= used <= play holds" : "BOUND VIOLATED: depth > used or used > play")
+          << ")\n";
+    }
+  }
+  for (std::size_t q = 0; q < r.necessity.size() && q < r.parts.size(); ++q) {
+    if (!r.necessity[q]) continue;
+    const PartNecessity& n = *r.necessity[q];
+    out << "  " << r.parts[q].name << (n.needed ? " is needed" : " is not needed") << ": fixed in place, "
+        << n.successes << " of " << n.trials << " trials found a path (" << Seconds(n.time_s) << ")\n";
+  }
   out << "report: " << (dir / "report.json").string() << ", path: " << (dir / "path.csv").string()
       << " (" << r.path.size() << " configurations)\n";
 }
@@ -106,6 +125,17 @@ void PlanCommand::Register(CLI::App& app) {
   planner_.AddTo(*command_);
   command_->add_flag("--no-pictures", no_pictures_,
                      "Do not render the PNG pictures, the chart and report.html");
+  command_->add_flag("--no-penetration-depth", no_penetration_depth_,
+                     "Skip the penetration-depth post-pass (exact depth of the robot into each "
+                     "active part at its own pose along the path; parts[].penetration_depth is "
+                     "then null)");
+  command_->add_flag("--needed", needed_,
+                     "Also test which parts must move: each active part fixed (play 0) with the "
+                     "others kept, --trials searches with the planner's limits each "
+                     "(parts[].needed; null without this flag)");
+  command_->add_option("--trials", trials_, "Trials per part of the --needed test")
+      ->check(CLI::Range(1, 1000))
+      ->default_val(3);
   command_->footer(
       "Exit codes: 0 solved, 1 not solved (limits reached, or the path failed re-verification), "
       "2 bad input, 3 invalid start or goal, 130 interrupted (Ctrl-C or SIGTERM: the report is "
@@ -161,10 +191,33 @@ int PlanCommand::Run() const {
     post = PostProcessPath(*checker, space, scene, result.path, *options.resolution, result.seed,
                            post_options);
   }
-  progress.Clear();
-
   PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), result,
                                      std::move(post));
+  if (!no_penetration_depth_ && !report.path.empty() && !interrupt.Flag().load()) {
+    progress.Show("penetration depth along the path");
+    const std::unique_ptr<PenetrationDepthAnalyser> analyser =
+        collision::MakePenetrationAnalyser(scene, *checker);
+    report.penetration = AnalysePathPenetration(*analyser, scene, report.path, options.interpolation,
+                                                *options.resolution, checker->ContactTolerance());
+  }
+  if (needed_ && report.status == "solved" && !interrupt.Flag().load()) {
+    LevelSettings level;
+    level.trials = trials_;
+    level.trial_time_s = options.time_limit_s;
+    level.trial_iterations = options.max_iterations;
+    level.interrupt = &interrupt.Flag();
+    const CheckerFactory factory = [backend](const Scene& s) { return collision::MakeChecker(s, backend); };
+    const std::size_t n = report.parts.size();
+    report.necessity.assign(n, std::nullopt);
+    for (std::size_t q = 0; q < n && !interrupt.Flag().load(); ++q) {
+      progress.Show("necessity test: " + report.parts[q].name + " fixed");
+      const PartNecessity verdict =
+          TestNecessity(scene, q, options, factory, level, static_cast<std::uint64_t>(0x100 + q) << 16);
+      if (!verdict.interrupted) report.necessity[q] = verdict;
+    }
+    if (interrupt.Flag().load()) report.status = "interrupted";
+  }
+  progress.Clear();
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

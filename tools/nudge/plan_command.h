@@ -6,6 +6,13 @@
 // temporary name renamed into place, and prints a short summary on stdout: the status,
 // the time, which parts moved by how much in which direction, where the report is.
 //
+// By default the penetration-depth post-pass (core/penetration_analysis.h) runs on the
+// solved path and fills parts[].penetration_depth (--no-penetration-depth skips it). With
+// --needed each active part is also tested for necessity (core/part_necessity.h: fixed in
+// place, --trials R searches with the planner's limits and seeds derived from the run
+// seed) and parts[].needed is filled; without it parts[].needed is null. parts[].min_play
+// is always null here (`nudge min-play` computes it).
+//
 // Exit codes (tools/nudge/exit_codes.h): 0 solved; 1 not solved (time or iteration limit,
 // or a path that failed the re-verification); 2 bad input (scene or option: nothing is
 // written, DIR is not created); 3 invalid start or goal (the report is written with that
@@ -35,6 +42,9 @@ class PlanCommand {
   PlannerFlags planner_;
   std::string output_dir_;
   bool no_pictures_ = false;
+  bool no_penetration_depth_ = false;
+  bool needed_ = false;
+  int trials_ = 3;
 };
 
 }  // namespace nudge::cli

@@ -1,0 +1,282 @@
+#include "core/local_optimiser.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <Eigen/Geometry>
+
+#include "core/displacement_minimiser.h"
+#include "core/interpolation.h"
+#include "core/path_repair.h"
+#include "core/path_verifier.h"
+
+namespace nudge {
+namespace {
+
+using Eigen::Vector3d;
+
+bool Stopped(const std::atomic<bool>* interrupt) { return interrupt != nullptr && interrupt->load(); }
+
+/// Splits segments longer than `max_length` (robot distance) into equal pieces; the new
+/// configurations are the interpolation's (with teleportation they carry the segment's
+/// end offsets, so the continuous motion is unchanged).
+Path Densify(const ConfigSpace& space, const Path& path, double max_length) {
+  if (path.size() < 2) return path;
+  Path out;
+  out.push_back(path.front());
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double d = space.RobotDistance(path[i], path[i + 1]);
+    const int pieces = std::clamp(static_cast<int>(std::ceil(d / max_length)), 1, 64);
+    for (int k = 1; k < pieces; ++k)
+      out.push_back(space.Interpolate(path[i], path[i + 1], static_cast<double>(k) / pieces));
+    out.push_back(path[i + 1]);
+  }
+  return out;
+}
+
+struct Binding {
+  std::size_t slot = 0;
+  std::size_t index = 0;
+  double length = 0.0;  ///< |offset| there
+};
+
+Binding FindBinding(const Path& path, const std::vector<double>& weights) {
+  Binding b;
+  double best = -1.0;
+  for (std::size_t j = 0; j < path.size(); ++j)
+    for (std::size_t q = 0; q < weights.size() && q < path[j].offsets.size(); ++q) {
+      const double v = weights[q] * path[j].offsets[q].norm();
+      if (v > best) {
+        best = v;
+        b = {q, j, path[j].offsets[q].norm()};
+      }
+    }
+  return b;
+}
+
+class Optimiser {
+ public:
+  Optimiser(CollisionChecker& checker, const ConfigSpace& space, double resolution,
+            PenetrationDepthAnalyser* analyser, LocalOptimiserResult& result)
+      : checker_(checker), space_(space), resolution_(resolution), analyser_(analyser),
+        result_(result) {}
+
+  bool SegmentsFree(const Path& path, std::size_t first, std::size_t last) {
+    if (path.size() < 2) return true;
+    last = std::min(last, path.size() - 2);
+    for (std::size_t s = first; s <= last; ++s) {
+      ++result_.motion_checks;
+      if (!checker_.CheckMotion(path[s], path[s + 1], space_.InterpolationMode(), resolution_).free)
+        return false;
+    }
+    return true;
+  }
+
+  /// Moves path[lo..hi] rigidly by the candidate moves until segments [first, last] are free.
+  bool MoveRun(Path& path, std::size_t lo, std::size_t hi, std::size_t first, std::size_t last,
+               const Vector3d& escape, const Vector3d& offset_direction, double saved,
+               bool& used_escape) {
+    std::vector<Vector3d> translations;
+    if (escape.norm() > 0.5) translations.push_back(-escape);
+    if (offset_direction.norm() > 0.5) translations.push_back(-offset_direction);
+    for (int k = 0; k < 3; ++k) {
+      translations.push_back(Vector3d::Unit(k));
+      translations.push_back(-Vector3d::Unit(k));
+    }
+    const double radius = std::max(space_.RobotRadius(), 1e-12);
+    const Path original = path;
+    for (const double factor : {1.0, 2.0, 0.5}) {
+      const double length = factor * saved;
+      for (std::size_t m = 0; m < translations.size() + 6; ++m) {
+        for (std::size_t j = lo; j <= hi; ++j) {
+          Configuration& c = path[j];
+          c = original[j];
+          if (m < translations.size()) {
+            c.robot.position += length * translations[m];
+          } else {
+            const std::size_t axis = (m - translations.size()) / 2;
+            const double sign = (m - translations.size()) % 2 == 0 ? 1.0 : -1.0;
+            c.robot.rotation =
+                (Eigen::AngleAxisd(sign * length / radius, Vector3d::Unit(static_cast<int>(axis))) *
+                 c.robot.rotation).normalized();
+          }
+        }
+        bool inside = true;
+        for (std::size_t j = lo; j <= hi && inside; ++j) inside = space_.Satisfies(path[j]);
+        if (inside && SegmentsFree(path, first, last)) {
+          used_escape = m == 0 && escape.norm() > 0.5;
+          return true;
+        }
+      }
+    }
+    for (std::size_t j = lo; j <= hi; ++j) path[j] = original[j];
+    return false;
+  }
+
+  /// One round; returns whether it lowered the binding offset.
+  bool Round(Path& path, const std::vector<double>& weights, double eta) {
+    const Binding b = FindBinding(path, weights);
+    const double saved = eta * b.length;
+    const double target = b.length - saved;
+    Path trial = path;
+    std::vector<std::size_t> clamped;
+    for (std::size_t j = 0; j < trial.size(); ++j) {
+      Vector3d& o = trial[j].offsets[b.slot];
+      const double n = o.norm();
+      if (n > target) {
+        o *= target / n;
+        clamped.push_back(j);
+      }
+    }
+    if (clamped.empty()) return false;
+    const std::size_t n = trial.size();
+    const bool teleport = space_.InterpolationMode() == ObstacleInterpolation::kTeleport;
+    Vector3d escape = Vector3d::Zero();
+    if (analyser_ != nullptr) {
+      const std::size_t part = analyser_->ActiveParts()[b.slot];
+      escape = analyser_->Depth(path[b.index], part, DepthDetail::kBracket).escape_direction;
+    }
+    const Vector3d offset_direction =
+        b.length > 0.0 ? Vector3d(path[b.index].offsets[b.slot] / b.length) : Vector3d::Zero();
+    int moves = 0, escape_moves = 0;
+    // Runs of consecutive clamped configurations.
+    for (std::size_t r = 0; r < clamped.size();) {
+      std::size_t e = r;
+      while (e + 1 < clamped.size() && clamped[e + 1] == clamped[e] + 1) ++e;
+      const std::size_t ja = clamped[r], jb = clamped[e];
+      r = e + 1;
+      if (ja == 0 && trial.size() > 0 && checker_.InCollision(trial[0])) return false;
+      // Segments the clamp changes: ja - 1 .. jb (teleportation), ja - 1 .. jb (+1 linear).
+      const std::size_t seg_first = ja > 0 ? ja - 1 : 0;
+      const std::size_t seg_last = teleport ? (jb > 0 ? jb - 1 : 0) : jb;
+      if (jb == 0 || SegmentsFree(trial, seg_first, seg_last)) continue;
+      bool fixed = false;
+      for (const std::size_t widen : {std::size_t{0}, std::size_t{1}, std::size_t{3}, n}) {
+        if (fixed) break;
+        const std::size_t lo = std::max<std::size_t>(1, ja > widen ? ja - widen : 0);
+        const std::size_t hi = std::min(n - 2, jb + widen);
+        if (n < 3 || lo > hi) break;
+        const std::size_t first = std::min(lo, seg_first + 1) - 1;
+        const std::size_t last = std::max(hi, seg_last);
+        bool used_escape = false;
+        if (MoveRun(trial, lo, hi, first, last, escape, offset_direction, saved, used_escape)) {
+          fixed = true;
+          ++moves;
+          if (used_escape) ++escape_moves;
+        }
+      }
+      if (!fixed) return false;
+    }
+    // Runs may share neighbours: the whole path must still be free.
+    const PathVerification v = VerifyPath(checker_, space_, trial, resolution_);
+    result_.motion_checks += v.motion_checks;
+    if (!v.valid) return false;
+    path = std::move(trial);
+    result_.robot_moves += moves;
+    result_.escape_moves += escape_moves;
+    return true;
+  }
+
+ private:
+  CollisionChecker& checker_;
+  const ConfigSpace& space_;
+  double resolution_;
+  PenetrationDepthAnalyser* analyser_;
+  LocalOptimiserResult& result_;
+};
+
+}  // namespace
+
+double PlayObjective(const Path& path, const std::vector<double>& weights) {
+  double j = 0.0;
+  for (const Configuration& c : path)
+    for (std::size_t q = 0; q < weights.size() && q < c.offsets.size(); ++q)
+      j = std::max(j, weights[q] * c.offsets[q].norm());
+  return j;
+}
+
+LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const ConfigSpace& space,
+                                         const Path& path, double resolution,
+                                         const std::vector<double>& weights,
+                                         PenetrationDepthAnalyser* analyser,
+                                         const LocalOptimiserOptions& options) {
+  if (!(resolution > 0.0) || weights.size() != space.PartCount() || options.verification_factor < 1) {
+    std::fprintf(stderr, "OptimisePlayLocally: bad resolution, weights or verification factor\n");
+    std::abort();
+  }
+  const auto began = std::chrono::steady_clock::now();
+  LocalOptimiserResult result;
+  result.path = path;
+  result.objective_before = PlayObjective(path, weights);
+  result.objective_after = result.objective_before;
+  result.verified = true;  // the caller's claim for the input
+  if (path.size() < 2 || space.PartCount() == 0) return result;
+  const double tolerance = options.tolerance > 0.0 ? options.tolerance : resolution / 100.0;
+  const double fine = resolution / options.verification_factor;
+
+  Path current = path;
+  {
+    Path dense = Densify(space, path, std::max(0.25 * space.RobotRadius(), 20.0 * resolution));
+    if (dense.size() > path.size()) {
+      const PathVerification v = VerifyPath(checker, space, dense, resolution);
+      result.motion_checks += v.motion_checks;
+      if (v.valid) {
+        current = std::move(dense);
+        result.densified = true;
+      }
+    }
+  }
+  MinimiserOptions minimiser;
+  minimiser.tolerance = tolerance;
+  const auto minimise = [&](Path& p) {
+    const MinimiserStats s = MinimiseDisplacements(checker, space, p, resolution, minimiser, options.interrupt);
+    result.motion_checks += s.motion_checks;
+  };
+  minimise(current);
+
+  std::vector<Path> accepted{current};
+  Optimiser optimiser(checker, space, resolution, analyser, result);
+  double eta = 0.25;
+  while (result.rounds < options.max_rounds && !Stopped(options.interrupt)) {
+    const Binding b = FindBinding(current, weights);
+    if (weights[b.slot] <= 0.0 || b.length <= 0.0 || eta * b.length < tolerance) break;
+    ++result.rounds;
+    if (optimiser.Round(current, weights, eta)) {
+      ++result.rounds_accepted;
+      minimise(current);
+      accepted.push_back(current);
+      eta = std::min(0.5, eta * 1.5);
+    } else {
+      eta *= 0.5;
+    }
+  }
+
+  // The finer verification, from the best accepted path backwards.
+  for (auto it = accepted.rbegin(); it != accepted.rend(); ++it) {
+    if (PlayObjective(*it, weights) >= result.objective_before) break;
+    const PathVerification v = VerifyPath(checker, space, *it, fine);
+    result.motion_checks += v.motion_checks;
+    Path candidate = *it;
+    bool valid = v.valid;
+    if (!valid) {
+      // Touches between the checked poses: grow the offsets back a few fine steps where
+      // they do (core/path_repair.h), the accepted path itself as the ceiling.
+      Path ceiling = candidate;
+      const RepairStats repair = RepairPath(checker, space, candidate, ceiling, fine, {}, options.interrupt);
+      result.motion_checks += repair.motion_checks;
+      valid = repair.repaired;
+    }
+    if (valid && PlayObjective(candidate, weights) < result.objective_before) {
+      result.path = std::move(candidate);
+      result.objective_after = PlayObjective(result.path, weights);
+      break;
+    }
+  }
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return result;
+}
+
+}  // namespace nudge

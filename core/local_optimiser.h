@@ -1,0 +1,79 @@
+#pragma once
+// Local optimisation of a path towards a smaller play (the complement of the RRT near the
+// minimal play, where the free passage narrows to play - minimal play and the search slows
+// down sharply; used by core/min_play_search.h). Starting from a verified path found at a
+// larger play, it lowers the objective
+//   J(path) = max over configurations j and active parts q of weight_q |offset_jq|
+// (weight 1 for one part: its displacement; weight 1 / play_q for all parts: the common
+// play scale the path needs) while keeping the path valid:
+//   1. the path is densified (segments longer than a quarter of the robot's bounding
+//      radius, and at least 20 resolutions, are split; kept only if it still verifies)
+//      so that robot moves stay local, then its offsets are minimised
+//      (core/displacement_minimiser.h);
+//   2. a round takes the (part q, configuration) pair that sets J, clamps every offset of
+//      q longer than (1 - eta) times that to that length, and, for each run of clamped
+//      configurations (alone, then with 1 and 3 neighbours each side, then every interior
+//      configuration), tries to move the
+//      robot's poses there rigidly: first against the penetration-depth escape direction of
+//      q at the binding configuration (the part would escape along u, so the robot moves
+//      along -u; core/penetration_analysis.h), then against the offset's own direction,
+//      then along +-x, +-y, +-z and by rotations about the world axes through the robot's
+//      reference point, each by 1, 2 and 0.5 times the length saved. A move is accepted
+//      when every segment it changes is free at the planner's resolution (CheckMotion);
+//      the round is accepted when every run found one. Accepted rounds are followed by a
+//      new minimisation and let eta grow (x1.5, at most 0.5); a failed round halves eta.
+//      It stops when eta times the binding offset is below the tolerance, after
+//      max_rounds, or on interrupt;
+//   3. the result is re-verified at resolution / verification_factor; if it fails there
+//      (a touch between the poses checked at the resolution), its offsets are grown back
+//      where it touches (core/path_repair.h, the path itself as the ceiling); if that
+//      fails too, the next best accepted path is tried, down to the input itself (which
+//      the caller verified).
+// Start and goal poses never move. Deterministic: no random draws.
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "core/collision_checker.h"
+#include "core/config_space.h"
+#include "core/penetration_analysis.h"
+#include "core/plan_result.h"
+
+namespace nudge {
+
+struct LocalOptimiserOptions {
+  int max_rounds = 200;
+  /// Smallest length saved per round, scene units; <= 0: resolution / 100.
+  double tolerance = 0.0;
+  int verification_factor = 10;
+  const std::atomic<bool>* interrupt = nullptr;
+};
+
+struct LocalOptimiserResult {
+  Path path;                    ///< verified at the finer resolution (see the header comment)
+  double objective_before = 0.0;  ///< J of the input path
+  double objective_after = 0.0;   ///< J of `path`
+  int rounds = 0;
+  int rounds_accepted = 0;
+  int robot_moves = 0;          ///< accepted rigid moves of runs of robot poses
+  int escape_moves = 0;         ///< of which along the penetration-depth escape direction
+  std::uint64_t motion_checks = 0;
+  bool densified = false;
+  bool verified = false;        ///< `path` passed the finer verification
+  double time_s = 0.0;
+};
+
+/// J of a path (see the header comment); `weights` has one entry per active part.
+double PlayObjective(const Path& path, const std::vector<double>& weights);
+
+/// Optimises `path` (valid and verified at resolution / verification_factor for the result
+/// to be meaningful). `checker` and `space` must come from the scene the path belongs to;
+/// `analyser` (may be null) from a scene with the same active parts in the same order.
+LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const ConfigSpace& space,
+                                         const Path& path, double resolution,
+                                         const std::vector<double>& weights,
+                                         PenetrationDepthAnalyser* analyser,
+                                         const LocalOptimiserOptions& options = {});
+
+}  // namespace nudge

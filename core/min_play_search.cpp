@@ -1,0 +1,321 @@
+#include "core/min_play_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "core/config_space.h"
+#include "core/local_optimiser.h"
+
+namespace nudge {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+bool Interrupted(const MinPlaySettings& s) { return s.level.interrupt != nullptr && s.level.interrupt->load(); }
+
+class Searcher {
+ public:
+  Searcher(const Scene& scene, const PlannerOptions& options, const CheckerFactory& make_checker,
+           const MinPlaySettings& settings, PenetrationDepthAnalyser* analyser, MinPlayResult& result)
+      : scene_(scene), options_(options), make_checker_(make_checker), settings_(settings),
+        analyser_(analyser), result_(result), began_(Clock::now()), level_settings_(settings.level) {}
+
+  bool OutOfTime() const { return settings_.time_limit_s > 0.0 && Since(began_) >= settings_.time_limit_s; }
+  LevelSettings& Level() { return level_settings_; }
+
+  /// One search (see the header comment). `plays_of` maps a level to every part's play;
+  /// `weights` give the objective whose value is the level a path needs.
+  void Run(PlaySearch& search, double start, std::optional<double> known_failed,
+           const std::function<std::vector<double>(double)>& plays_of,
+           const std::vector<double>& weights, std::uint64_t search_index, double floor,
+           const std::function<void(const PlaySearch&)>& after_start = {}) {
+    const auto t0 = Clock::now();
+    search.start_level = start;
+    search.largest_failed = known_failed;
+    double lo = known_failed.value_or(0.0);
+    std::optional<double> hi;
+    std::vector<double> failed;
+    std::uint64_t level_number = 0;
+    const auto try_level = [&](double level) -> bool {
+      if (OutOfTime()) {
+        search.out_of_time = true;
+        return false;
+      }
+      const std::uint64_t stream = (search_index << 16) + level_number++;
+      LevelOutcome outcome = RunPlayLevel(scene_, plays_of(level), options_, make_checker_, level_settings_, stream);
+      LevelRecord rec;
+      rec.level = level;
+      rec.plays = outcome.plays;
+      rec.trials = static_cast<int>(outcome.trials.size());
+      rec.successes = outcome.successes;
+      rec.iterations = outcome.iterations;
+      rec.trial_records = outcome.trials;
+      rec.time_s = outcome.time_s;
+      if (outcome.interrupted && !outcome.Solved()) {
+        search.interrupted = true;
+        search.levels.push_back(std::move(rec));
+        return false;
+      }
+      if (outcome.Solved()) {
+        const double planner_level = std::min(level, PlayObjective(outcome.path, weights));
+        rec.achieved_planner = planner_level;
+        Path best = outcome.path;
+        double best_level = planner_level;
+        std::string source = "planner";
+        if (settings_.local_optimisation && !Interrupted(settings_)) {
+          std::unique_ptr<CollisionChecker> checker = make_checker_(outcome.scene);
+          const ConfigSpace space = ConfigSpace::FromScene(outcome.scene, options_);
+          LocalOptimiserOptions lo_options;
+          lo_options.interrupt = settings_.level.interrupt;
+          const LocalOptimiserResult local = OptimisePlayLocally(
+              *checker, space, outcome.path, *options_.resolution, weights, analyser_, lo_options);
+          rec.local_time_s = local.time_s;
+          rec.achieved_local = local.objective_after;
+          if (local.objective_after < best_level) {
+            best_level = local.objective_after;
+            best = local.path;
+            source = "local_optimisation";
+          }
+        }
+        if (!hi || best_level < *hi) {
+          hi = best_level;
+          search.min_play = best_level;
+          search.best_source = source;
+          search.best_scene = outcome.scene;
+          search.best_path = std::move(best);
+        }
+      } else {
+        failed.push_back(level);
+      }
+      // lo: the largest failed level below the smallest success (an RRT can fail above the
+      // minimal play; a success below a failed level refutes that failure as a bound).
+      lo = known_failed.value_or(0.0);
+      search.largest_failed = known_failed;
+      for (const double f : failed)
+        if (!hi || f < *hi) {
+          lo = std::max(lo, f);
+          search.largest_failed = std::max(search.largest_failed.value_or(f), f);
+        }
+      search.levels.push_back(std::move(rec));
+      return true;
+    };
+
+    const bool started = try_level(start);
+    if (after_start) after_start(search);
+    if (started && hi) {
+      while (!search.interrupted) {
+        search.precision = std::max(settings_.precision * *hi, floor);
+        if (*hi - lo <= search.precision) {
+          search.converged = true;
+          break;
+        }
+        if (!try_level(0.5 * (lo + *hi))) break;
+      }
+    }
+    if (hi) search.displacements = SummariseDisplacements(search.best_scene, search.best_path, *options_.resolution);
+    search.time_s = Since(t0);
+  }
+
+  void Finish() {
+    result_.time_s = Since(began_);
+    const auto flag = [&](const PlaySearch& s) {
+      result_.interrupted = result_.interrupted || s.interrupted;
+      result_.out_of_time = result_.out_of_time || s.out_of_time;
+    };
+    if (result_.common) flag(*result_.common);
+    for (const PlaySearch& s : result_.parts) flag(s);
+    result_.interrupted = result_.interrupted || Interrupted(settings_);
+  }
+
+ private:
+  const Scene& scene_;
+  const PlannerOptions& options_;
+  const CheckerFactory& make_checker_;
+  const MinPlaySettings& settings_;
+  PenetrationDepthAnalyser* analyser_;
+  MinPlayResult& result_;
+  Clock::time_point began_;
+  LevelSettings level_settings_;
+};
+
+std::string Number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", v);
+  return buffer;
+}
+
+nlohmann::json OptionalJson(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& options,
+                                const CheckerFactory& make_checker, const MinPlaySettings& settings,
+                                PenetrationDepthAnalyser* analyser) {
+  if (!options.resolution) {
+    std::fprintf(stderr, "SearchMinimalPlay: the options' resolution must be set\n");
+    std::abort();
+  }
+  MinPlayResult result;
+  result.run_seed = options.seed;
+  result.plays = ActivePlays(scene);
+  for (const std::size_t i : scene.ActivePartIndices()) result.part_names.push_back(scene.parts[i].name);
+  const std::size_t n = result.plays.size();
+  Searcher searcher(scene, options, make_checker, settings, analyser, result);
+
+  // The first level runs with the planner's own time limit; the adaptive budget follows.
+  const bool adaptive = !(settings.level.trial_time_s > 0.0);
+  if (adaptive) searcher.Level().trial_time_s = options.time_limit_s;
+  const auto adapt = [&](const PlaySearch& s) {
+    if (!adaptive) return;
+    double slowest = 0.0;
+    for (const LevelRecord& l : s.levels)
+      if (l.successes > 0)
+        for (const TrialRecord& t : l.trial_records) slowest = std::max(slowest, t.time_s);
+    double budget = std::max(settings.min_trial_time_s, 20.0 * slowest);
+    if (options.time_limit_s > 0.0) budget = std::min(budget, options.time_limit_s);
+    searcher.Level().trial_time_s = budget;
+  };
+
+  if (n > 0 && settings.common) {
+    PlaySearch common;
+    common.name = "common";
+    std::vector<double> weights(n);
+    for (std::size_t q = 0; q < n; ++q) weights[q] = 1.0 / result.plays[q];
+    const auto plays_of = [&](double s) {
+      std::vector<double> p = result.plays;
+      for (double& v : p) v *= s;
+      return p;
+    };
+    // The adaptive per-trial budget is set from the start level's successful trials.
+    // The floor in scale units: the resolution relative to the largest play.
+    const double largest = *std::max_element(result.plays.begin(), result.plays.end());
+    searcher.Run(common, 1.0, std::nullopt, plays_of, weights, 1, settings.precision_floor / largest, adapt);
+    result.common = std::move(common);
+  } else if (adaptive) {
+    searcher.Level().trial_time_s = std::max(settings.min_trial_time_s, std::min(options.time_limit_s, 10.0));
+  }
+  result.trial_time_s = searcher.Level().trial_time_s;
+
+  if (settings.per_part) {
+    for (std::size_t q = 0; q < n && !Interrupted(settings); ++q) {
+      PlaySearch s;
+      s.name = result.part_names[q];
+      s.slot = q;
+      const auto t0 = Clock::now();
+      if (searcher.OutOfTime()) {
+        s.out_of_time = true;
+        result.parts.push_back(std::move(s));
+        continue;
+      }
+      LevelOutcome fixed;
+      s.necessity = TestNecessity(scene, q, options, make_checker, searcher.Level(),
+                                  (static_cast<std::uint64_t>(0x100 + q) << 16), &fixed);
+      LevelRecord rec;
+      rec.level = 0.0;
+      rec.plays = fixed.plays;
+      rec.trials = static_cast<int>(fixed.trials.size());
+      rec.successes = fixed.successes;
+      rec.time_s = fixed.time_s;
+      rec.iterations = fixed.iterations;
+      rec.trial_records = fixed.trials;
+      if (fixed.Solved()) rec.achieved_planner = 0.0;
+      s.levels.push_back(rec);
+      if (s.necessity->interrupted) {
+        s.interrupted = true;
+      } else if (!s.necessity->needed) {
+        s.min_play = 0.0;
+        s.best_source = "necessity_test";
+        s.best_scene = fixed.scene;
+        s.best_path = std::move(fixed.path);
+        s.converged = true;
+        s.displacements = SummariseDisplacements(s.best_scene, s.best_path, *options.resolution);
+      } else {
+        std::vector<double> weights(n, 0.0);
+        weights[q] = 1.0;
+        const auto plays_of = [&](double p) {
+          std::vector<double> v = result.plays;
+          v[q] = p;
+          return v;
+        };
+        PlaySearch b;
+        searcher.Run(b, result.plays[q], 0.0, plays_of, weights, 0x200 + q, settings.precision_floor);
+        for (LevelRecord& l : b.levels) s.levels.push_back(std::move(l));
+        s.start_level = b.start_level;
+        s.min_play = b.min_play;
+        s.largest_failed = b.largest_failed;
+        s.best_source = b.best_source;
+        s.precision = b.precision;
+        s.converged = b.converged;
+        s.out_of_time = b.out_of_time;
+        s.interrupted = b.interrupted;
+        s.best_scene = std::move(b.best_scene);
+        s.best_path = std::move(b.best_path);
+        s.displacements = std::move(b.displacements);
+      }
+      s.time_s = Since(t0);
+      result.parts.push_back(std::move(s));
+    }
+  }
+  searcher.Finish();
+  return result;
+}
+
+std::string FailureDisclaimer(const MinPlayResult& result, const MinPlaySettings& settings) {
+  std::string budget = std::to_string(settings.level.trials) + " trial" + (settings.level.trials == 1 ? "" : "s");
+  budget += " of at most " + Number(result.trial_time_s) + " s search";
+  if (settings.level.trial_iterations) budget += " and " + std::to_string(*settings.level.trial_iterations) + " iterations";
+  budget += " each";
+  return "A play level that failed is not a proof that no path exists there: an RRT cannot prove "
+         "the absence of a path. Each failed level got " + budget +
+         " (per level: trials, time and iterations are listed under levels).";
+}
+
+nlohmann::json ToJson(const PlaySearch& s) {
+  nlohmann::json levels = nlohmann::json::array();
+  for (const LevelRecord& l : s.levels) {
+    nlohmann::json trials = nlohmann::json::array();
+    for (const TrialRecord& t : l.trial_records)
+      trials.push_back({{"seed", t.seed}, {"status", t.status}, {"time_s", t.time_s}, {"iterations", t.iterations}});
+    levels.push_back({{"level", l.level},
+                      {"plays", l.plays},
+                      {"trials", l.trials},
+                      {"successes", l.successes},
+                      {"success_rate", l.trials > 0 ? static_cast<double>(l.successes) / l.trials : 0.0},
+                      {"time_s", l.time_s},
+                      {"time_per_trial_s", l.trials > 0 ? l.time_s / l.trials : 0.0},
+                      {"iterations", l.iterations},
+                      {"achieved_planner", OptionalJson(l.achieved_planner)},
+                      {"achieved_local", OptionalJson(l.achieved_local)},
+                      {"local_optimisation_time_s", l.local_time_s},
+                      {"trial_runs", trials}});
+  }
+  nlohmann::json displacements = nlohmann::json::array();
+  for (const PartDisplacement& d : s.displacements)
+    displacements.push_back({{"name", d.name},
+                             {"max_displacement", d.max_displacement},
+                             {"displacement_at_max", Vec(d.displacement_at_max)},
+                             {"direction_text", DescribeDirection(d.displacement_at_max)},
+                             {"moved", d.moved}});
+  return {{"name", s.name},
+          {"start_level", s.start_level},
+          {"min_play", OptionalJson(s.min_play)},
+          {"largest_failed", OptionalJson(s.largest_failed)},
+          {"best_source", s.best_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.best_source)},
+          {"precision", s.precision},
+          {"converged", s.converged},
+          {"out_of_time", s.out_of_time},
+          {"interrupted", s.interrupted},
+          {"time_s", s.time_s},
+          {"levels", levels},
+          {"best_path_waypoints", s.best_path.size()},
+          {"displacements", displacements}};
+}
+
+}  // namespace nudge

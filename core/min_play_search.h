@@ -1,0 +1,119 @@
+#pragma once
+// The paper's decreasing-play procedure (section IV: "start with a high play, solve, reduce
+// the play and solve again"), automated: `nudge min-play`.
+//
+// Searches, in this order:
+//   1. common: every active part's play scaled by one factor s (level = s; s = 1 is the
+//      scene's plays). Its answer is the smallest s that succeeded; per part s * play.
+//   2. per part q: q's play lowered (level = q's play, scene units), every other part
+//      keeping the scene's play. First the necessity test (core/part_necessity.h: level 0,
+//      the part fixed): a path there means not_needed and min_play 0; otherwise level 0 is
+//      the first level that failed.
+// Each search: the start level (s = 1, or the part's play) with R trials
+// (core/play_level.h). Then bisection between lo (the largest level that failed in every
+// trial below hi; 0 before any: the RRT may fail above the minimal play, and a success
+// below a failed level refutes it) and hi (the smallest level that succeeded), until
+// hi - lo <= max(precision * hi, precision_floor) or the time limit, each level with R
+// trials and seeds DeriveSeed(run_seed, stream, trial), stream = (search << 16) + level
+// number. Every successful level's path is also optimised locally
+// (core/local_optimiser.h), which can lower hi below the level that was tried: the
+// smallest play the path needs is max |offset| (common: max |offset_q| / play_q), and
+// that path is valid at any play at least that large. Each search says whether its best
+// answer came from the planner ("planner": the level's own path after the usual
+// post-processing) or from the local optimisation ("local_optimisation").
+//
+// A level that failed is not a proof that no path exists there (an RRT cannot prove the
+// absence of a path); each level records its trials, time and iterations as the evidence.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/part_displacement.h"
+#include "core/part_necessity.h"
+#include "core/penetration_analysis.h"
+#include "core/play_level.h"
+
+namespace nudge {
+
+struct MinPlaySettings {
+  LevelSettings level;          ///< trials, per-trial budget, interrupt
+  /// Per-trial search time when level.trial_time_s <= 0: adaptive, 20 times the slowest
+  /// successful trial of the common search's start level, at least min_trial_time_s and at
+  /// most the planner's time limit.
+  double min_trial_time_s = 0.5;
+  double precision = 0.02;      ///< relative bracket width to stop at
+  /// Absolute, scene units (the command passes the resolution); the common search uses it
+  /// divided by the largest play.
+  double precision_floor = 0.0;
+  double time_limit_s = 0.0;    ///< whole run (<= 0: none); checked before each level
+  bool local_optimisation = true;
+  bool common = true;
+  bool per_part = true;
+};
+
+struct LevelRecord {
+  double level = 0.0;           ///< s (common) or the part's play
+  std::vector<double> plays;    ///< every active part's play there
+  int trials = 0;
+  int successes = 0;
+  double time_s = 0.0;
+  std::uint64_t iterations = 0;
+  std::vector<TrialRecord> trial_records;
+  /// Solved: what the level's path needs (planner), and after local optimisation.
+  std::optional<double> achieved_planner;
+  std::optional<double> achieved_local;
+  double local_time_s = 0.0;
+};
+
+struct PlaySearch {
+  std::string name;             ///< "common" or the part's name
+  std::optional<std::size_t> slot;  ///< the part's offset index (per-part searches)
+  double start_level = 0.0;
+  std::vector<LevelRecord> levels;  ///< in the order tried
+  std::optional<double> min_play;       ///< smallest level that succeeded (hi)
+  std::optional<double> largest_failed; ///< largest level that failed in every trial (lo)
+  std::string best_source;      ///< "planner", "local_optimisation", "necessity_test" or ""
+  double precision = 0.0;       ///< the absolute bracket width it stopped at or aimed for
+  bool converged = false;       ///< hi - lo reached the precision
+  bool out_of_time = false;
+  bool interrupted = false;
+  Scene best_scene;             ///< the scene of the best path (plays of its level)
+  Path best_path;               ///< verified; empty when nothing succeeded
+  std::vector<PartDisplacement> displacements;  ///< of the best path, per active part of best_scene
+  std::optional<PartNecessity> necessity;       ///< per-part searches
+  double time_s = 0.0;
+};
+
+struct MinPlayResult {
+  std::optional<PlaySearch> common;
+  std::vector<PlaySearch> parts;  ///< per active part, offset order (when per_part)
+  std::vector<std::string> part_names;
+  std::vector<double> plays;      ///< the scene's
+  std::uint64_t run_seed = 0;
+  double trial_time_s = 0.0;      ///< the per-trial search time used after the start level
+  bool interrupted = false;
+  bool out_of_time = false;
+  double time_s = 0.0;
+};
+
+/// Runs the searches (see the header comment). `options` must have its resolution set
+/// (it stays fixed over all levels). `analyser` (may be null) is built from `scene` and
+/// guides the local optimisation.
+MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& options,
+                                const CheckerFactory& make_checker, const MinPlaySettings& settings,
+                                PenetrationDepthAnalyser* analyser = nullptr);
+
+/// The sentence every min-play report carries about failures, with the search they got.
+std::string FailureDisclaimer(const MinPlayResult& result, const MinPlaySettings& settings);
+
+/// JSON of one search: {name, start_level, min_play, largest_failed, best_source, precision,
+/// converged, out_of_time, interrupted, time_s, levels: [{level, plays, trials, successes,
+/// success_rate, time_s, time_per_trial_s, iterations, achieved_planner, achieved_local}],
+/// displacements: [{name, max_displacement, displacement_at_max, direction_text, moved}]}.
+nlohmann::json ToJson(const PlaySearch& search);
+
+}  // namespace nudge

@@ -1,0 +1,42 @@
+#include "core/part_necessity.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace nudge {
+
+PartNecessity TestNecessity(const Scene& scene, std::size_t slot, const PlannerOptions& options,
+                            const CheckerFactory& make_checker, const LevelSettings& settings,
+                            std::uint64_t stream, LevelOutcome* level_out) {
+  std::vector<double> plays = ActivePlays(scene);
+  if (slot >= plays.size()) {
+    std::fprintf(stderr, "TestNecessity: offset index %zu of %zu\n", slot, plays.size());
+    std::abort();
+  }
+  plays[slot] = 0.0;
+  LevelOutcome level = RunPlayLevel(scene, plays, options, make_checker, settings, stream);
+  PartNecessity n;
+  n.needed = !level.Solved();
+  n.trials = static_cast<int>(level.trials.size());
+  n.successes = level.successes;
+  n.time_s = level.time_s;
+  n.iterations = level.iterations;
+  n.trial_time_s = settings.trial_time_s > 0.0 ? settings.trial_time_s : 0.0;
+  n.trial_iterations = settings.trial_iterations;
+  n.interrupted = level.interrupted && !level.Solved();
+  if (level_out != nullptr) *level_out = std::move(level);
+  return n;
+}
+
+nlohmann::json ToJson(const PartNecessity& n) {
+  return {{"verdict", n.needed ? "needed" : "not_needed"},
+          {"trials", n.trials},
+          {"successes", n.successes},
+          {"time_s", n.time_s},
+          {"iterations", n.iterations},
+          {"trial_time_s", n.trial_time_s},
+          {"trial_iterations", n.trial_iterations ? nlohmann::json(*n.trial_iterations) : nlohmann::json(nullptr)},
+          {"interrupted", n.interrupted}};
+}
+
+}  // namespace nudge

@@ -1,0 +1,91 @@
+#include "core/play_level.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/config_space.h"
+#include "core/path_postprocess.h"
+#include "core/plan_report.h"
+#include "core/planner.h"
+#include "core/rng.h"
+#include "core/stop_condition.h"
+
+namespace nudge {
+
+Scene SceneWithPlays(const Scene& scene, const std::vector<double>& plays) {
+  const std::vector<std::size_t> active = scene.ActivePartIndices();
+  if (plays.size() != active.size()) {
+    std::fprintf(stderr, "SceneWithPlays: %zu plays for %zu active parts\n", plays.size(), active.size());
+    std::abort();
+  }
+  Scene out = scene;
+  for (std::size_t q = 0; q < active.size(); ++q) {
+    if (!(plays[q] >= 0.0)) {
+      std::fprintf(stderr, "SceneWithPlays: negative play\n");
+      std::abort();
+    }
+    out.parts[active[q]].play = plays[q];
+  }
+  return out;
+}
+
+std::vector<double> ActivePlays(const Scene& scene) {
+  std::vector<double> out;
+  for (const std::size_t i : scene.ActivePartIndices()) out.push_back(scene.parts[i].play);
+  return out;
+}
+
+LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
+                          const PlannerOptions& options, const CheckerFactory& make_checker,
+                          const LevelSettings& settings, std::uint64_t stream) {
+  const auto began = std::chrono::steady_clock::now();
+  LevelOutcome out;
+  out.plays = plays;
+  out.scene = SceneWithPlays(scene, plays);
+  PlannerOptions o = options;
+  o.time_limit_s = settings.trial_time_s;
+  o.max_iterations = settings.trial_iterations;
+  if (!o.resolution) o.resolution = DefaultResolution(scene);  // the original scene's
+  if (!o.range) o.range = DefaultRange(scene);
+  std::unique_ptr<CollisionChecker> checker = make_checker(out.scene);
+  const ConfigSpace space = ConfigSpace::FromScene(out.scene, o);
+  for (int r = 0; r < settings.trials; ++r) {
+    if (settings.interrupt && settings.interrupt->load()) {
+      out.interrupted = true;
+      break;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    o.seed = DeriveSeed(options.seed, stream, static_cast<std::uint64_t>(r));
+    const StopCondition stop(o.time_limit_s, o.max_iterations, std::nullopt, settings.interrupt);
+    const PlanResult result = Plan(out.scene, o, *checker, stop);
+    std::optional<PostProcessResult> post;
+    if (result.status == PlanStatus::kSolved) {
+      PostProcessOptions post_options;
+      post_options.interrupt = settings.interrupt;
+      post = PostProcessPath(*checker, space, out.scene, result.path, *o.resolution, result.seed,
+                             post_options);
+    }
+    TrialRecord t;
+    t.seed = o.seed;
+    t.status = ReportStatus(result.status, post ? &*post : nullptr);
+    t.iterations = result.counters.iterations;
+    t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.iterations += t.iterations;
+    out.trials.push_back(t);
+    if (t.status == "interrupted") {
+      out.interrupted = true;
+      break;
+    }
+    if (t.status == "solved") {
+      ++out.successes;
+      out.path = std::move(post->path);
+      out.path_seed = result.seed;
+      break;
+    }
+  }
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return out;
+}
+
+}  // namespace nudge

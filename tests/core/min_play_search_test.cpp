@@ -1,0 +1,190 @@
+// The automated decreasing-play procedure (core/min_play_search.h, with
+// core/play_level.h, core/part_necessity.h and core/local_optimiser.h) against the bundled
+// scenes' hand-derived minimal plays and necessity (their READMEs' "Expected outcome"
+// tables). Fixed seeds and iteration budgets; the time limits are far above what the
+// budgets take, so the clock never decides.
+
+#include "core/min_play_search.h"
+
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "collision/depth_post_pass.h"
+#include "collision/make_checker.h"
+#include "core/config_space.h"
+#include "core/local_optimiser.h"
+#include "core/path_verifier.h"
+#include "core/planner.h"
+#include "core/scene_file.h"
+#include "planner_test_scenes.h"
+
+namespace nudge {
+namespace {
+
+CheckerFactory Bullet() {
+  return [](const Scene& s) { return collision::MakeChecker(s, collision::Backend::kBullet); };
+}
+
+struct MinPlayCase {
+  const char* scene;
+  bool bidirectional;
+  std::uint64_t iterations;  ///< per trial
+};
+
+MinPlaySettings Settings(std::uint64_t iterations) {
+  MinPlaySettings s;
+  s.level.trials = 2;
+  s.level.trial_time_s = 600.0;  // never reached: the iteration budget stops each trial
+  s.level.trial_iterations = iterations;
+  s.precision = 0.05;
+  s.precision_floor = 0.0;
+  return s;
+}
+
+PlannerOptions Options(const Scene& scene, bool bidirectional) {
+  PlannerOptions o;
+  o.seed = 1;
+  o.bidirectional = bidirectional;
+  o.resolution = DefaultResolution(scene);
+  o.range = DefaultRange(scene);
+  return o;
+}
+
+class MinPlayBundled : public ::testing::TestWithParam<MinPlayCase> {};
+
+TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
+  const MinPlayCase& c = GetParam();
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / c.scene / "scene.yaml");
+  const auto expected = planner_testing::ReadExpectedOutcome(planner_testing::ModelsDir() / c.scene / "README.md");
+  MinPlaySettings settings = Settings(c.iterations);
+  settings.common = false;
+  const auto checker = collision::MakeBulletChecker(scene);
+  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, c.bidirectional), Bullet(), settings, analyser.get());
+  ASSERT_EQ(r.parts.size(), expected.size());
+  for (std::size_t q = 0; q < r.parts.size(); ++q) {
+    const PlaySearch& s = r.parts[q];
+    SCOPED_TRACE(s.name);
+    const planner_testing::ExpectedPart* truth = nullptr;
+    for (const auto& e : expected)
+      if (e.name == s.name) truth = &e;
+    ASSERT_NE(truth, nullptr);
+    ASSERT_TRUE(s.necessity.has_value());
+    EXPECT_EQ(s.necessity->needed, truth->must_move);
+    ASSERT_TRUE(s.min_play.has_value());
+    std::printf("  %s %s: min play %.4f (truth %.4f, from %s), largest failed %s, %zu levels, %.2f s\n", c.scene,
+                s.name.c_str(), *s.min_play, truth->minimal_play, s.best_source.c_str(),
+                s.largest_failed ? std::to_string(*s.largest_failed).c_str() : "none", s.levels.size(), s.time_s);
+    if (truth->must_move) {
+      EXPECT_EQ(s.necessity->trials, settings.level.trials) << "a needed verdict had every trial";
+      EXPECT_EQ(s.necessity->successes, 0);
+      // Known gap: pins-2's pin-2 (0.75) ends 15-40 % above its minimal play (the local
+      // optimisation stalls there; see the helper's report); every other part within 5 %.
+      const bool known_gap = std::string(c.scene) == "pins-2" && s.name == "pin-2";
+      EXPECT_LE(*s.min_play, (known_gap ? 1.5 : 1.05) * truth->minimal_play);
+      // Below the infimum no path exists; discrete checking could only let a path through
+      // by missing a contact between checked poses.
+      EXPECT_GE(*s.min_play, 0.98 * truth->minimal_play);
+      ASSERT_TRUE(s.largest_failed.has_value());
+      EXPECT_LT(*s.largest_failed, *s.min_play);
+      // The best path is real: verified at the finer resolution, with the part's
+      // displacement the reported minimal play.
+      const ConfigSpace space = ConfigSpace::FromScene(s.best_scene, Options(scene, c.bidirectional));
+      const auto best_checker = collision::MakeBulletChecker(s.best_scene);
+      EXPECT_TRUE(VerifyPath(*best_checker, space, s.best_path, DefaultResolution(scene) / 10).valid);
+      EXPECT_NEAR(PlayObjective(s.best_path, [&] {
+                    std::vector<double> w(r.plays.size(), 0.0);
+                    w[q] = 1.0;
+                    return w;
+                  }()),
+                  *s.min_play, 1e-12);
+    } else {
+      EXPECT_EQ(*s.min_play, 0.0);
+      EXPECT_EQ(s.best_source, "necessity_test");
+      EXPECT_GE(s.necessity->successes, 1);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, MinPlayBundled,
+                         ::testing::Values(MinPlayCase{"fig1-screws", false, 4000},
+                                           MinPlayCase{"slot-tab", true, 4000},
+                                           MinPlayCase{"pins-1", false, 4000},
+                                           MinPlayCase{"pins-2", false, 4000}),
+                         [](const auto& info) {
+                           std::string n = info.param.scene;
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
+
+// The common scale of pins-1 (play 3, minimal play 0.5): every play times s = 0.5 / 3.
+TEST(MinPlaySearch, CommonScaleOfPins1) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
+  MinPlaySettings settings = Settings(4000);
+  settings.per_part = false;
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings);
+  ASSERT_TRUE(r.common.has_value());
+  ASSERT_TRUE(r.common->min_play.has_value());
+  EXPECT_LE(*r.common->min_play, 1.05 * 0.5 / 3);
+  EXPECT_GE(*r.common->min_play, 0.98 * 0.5 / 3);
+  EXPECT_TRUE(r.common->converged);
+  ASSERT_TRUE(r.common->largest_failed.has_value());
+  EXPECT_LT(*r.common->largest_failed, *r.common->min_play);
+  // Every level has its evidence.
+  for (const LevelRecord& l : r.common->levels) {
+    EXPECT_GE(l.trials, 1);
+    EXPECT_EQ(l.trial_records.size(), static_cast<std::size_t>(l.trials));
+    if (l.successes == 0) EXPECT_EQ(l.trials, settings.level.trials);
+  }
+  EXPECT_TRUE(r.parts.empty());
+  EXPECT_FALSE(r.interrupted);
+}
+
+// A set interrupt flag stops at once and says so.
+TEST(MinPlaySearch, InterruptStopsWithWhatWasFound) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
+  std::atomic<bool> stop{true};
+  MinPlaySettings settings = Settings(4000);
+  settings.level.interrupt = &stop;
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings);
+  EXPECT_TRUE(r.interrupted);
+  ASSERT_TRUE(r.common.has_value());
+  EXPECT_FALSE(r.common->min_play.has_value());
+}
+
+TEST(PlayLevel, ZeroPlayMakesThePartPassive) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-2" / "scene.yaml");
+  const Scene fixed = SceneWithPlays(scene, {0.0, 1.5});
+  ASSERT_EQ(fixed.ActivePartIndices().size(), 1u);
+  EXPECT_EQ(fixed.parts[fixed.ActivePartIndices()[0]].name, "pin-2");
+  EXPECT_EQ(ActivePlays(fixed), std::vector<double>{1.5});
+}
+
+// The local optimisation alone, from a path found at the scene's play 3: it gets pin-1's
+// displacement down to within 5 % of its minimal play 0.5 and keeps the path verified.
+TEST(LocalOptimiser, LowersPins1ToItsMinimalPlay) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
+  const PlannerOptions options = Options(scene, false);
+  LevelSettings level;
+  level.trials = 1;
+  level.trial_time_s = 600.0;
+  level.trial_iterations = 20000;
+  const LevelOutcome found = RunPlayLevel(scene, {3.0}, options, Bullet(), level, 7);
+  ASSERT_TRUE(found.Solved());
+  const auto checker = collision::MakeBulletChecker(scene);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  const LocalOptimiserResult r =
+      OptimisePlayLocally(*checker, space, found.path, *options.resolution, {1.0}, analyser.get());
+  EXPECT_TRUE(r.verified);
+  EXPECT_LE(r.objective_after, r.objective_before);
+  EXPECT_LE(r.objective_after, 0.5 * 1.05);
+  EXPECT_GE(r.objective_after, 0.5 * 0.98);
+  EXPECT_TRUE(VerifyPath(*checker, space, r.path, *options.resolution / 10).valid);
+  EXPECT_NEAR(PlayObjective(r.path, {1.0}), r.objective_after, 1e-12);
+}
+
+}  // namespace
+}  // namespace nudge

@@ -1,0 +1,161 @@
+// End-to-end tests of `nudge min-play`: the built executable on bundled scenes with fixed
+// seeds and iteration budgets (--trial-time far above what the budgets take), checked
+// against the scene READMEs' minimal plays and necessity, and its interrupt path.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string Nudge() { return std::string(NUDGE_BINARY_DIR) + "/tools/nudge"; }
+std::string SceneFile(const std::string& name) {
+  return (fs::path(NUDGE_SOURCE_DIR) / "models" / name / "scene.yaml").string();
+}
+
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("nudge_min_play_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int RunNudge(const std::string& args, const fs::path& scratch, std::string* out_text = nullptr) {
+  const fs::path out = scratch / "stdout.txt";
+  const std::string command = Nudge() + " " + args + " >" + out.string() + " 2>" + (scratch / "stderr.txt").string();
+  const int status = std::system(command.c_str());
+  if (out_text) *out_text = ReadText(out) + ReadText(scratch / "stderr.txt");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// fig1-screws: screw-B needed with minimal play 1.590170 (README), screw-A not needed.
+TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
+  const fs::path dir = Scratch("fig1");
+  const fs::path out = dir / "out";
+  std::string text;
+  const int code = RunNudge("min-play " + SceneFile("fig1-screws") + " -o " + out.string() +
+                           " --seed 1 --max-iterations 4000 --trial-time 600 --trials 2 --precision 0.05",
+                       dir, &text);
+  ASSERT_EQ(code, 0) << text;
+  const json r = json::parse(ReadText(out / "report.json"));
+  EXPECT_EQ(r["command"], "min-play");
+  EXPECT_EQ(r["status"], "complete");
+  EXPECT_EQ(r["seed"], 1);
+  EXPECT_EQ(r["settings"]["trials"], 2);
+  EXPECT_EQ(r["settings"]["trial_iterations"], 4000);
+  EXPECT_NE(r["note"].get<std::string>().find("not a proof"), std::string::npos);
+  ASSERT_EQ(r["parts"].size(), 2u);
+  for (const json& p : r["parts"]) {
+    if (p["name"] == "screw-B") {
+      EXPECT_EQ(p["needed"], "needed");
+      EXPECT_EQ(p["necessity"]["trials"], 2);
+      EXPECT_EQ(p["necessity"]["successes"], 0);
+      const double m = p["min_play"].get<double>();
+      EXPECT_LE(m, 1.05 * 1.590170);
+      EXPECT_GE(m, 0.98 * 1.590170);
+      EXPECT_LT(p["largest_failed"].get<double>(), m);
+      EXPECT_TRUE(p["best_source"] == "planner" || p["best_source"] == "local_optimisation");
+      EXPECT_NEAR(p["displacement"]["max_displacement"].get<double>(), m, 1e-9);
+      EXPECT_TRUE(p["moved"].get<bool>());
+      EXPECT_TRUE(fs::exists(out / p["path_file"].get<std::string>()));
+      for (const json& l : p["search"]["levels"]) {
+        EXPECT_GE(l["trials"].get<int>(), 1);
+        if (l["successes"] == 0) EXPECT_EQ(l["trials"], 2) << "a failed level got every trial";
+      }
+    } else {
+      EXPECT_EQ(p["name"], "screw-A");
+      EXPECT_EQ(p["needed"], "not_needed");
+      EXPECT_EQ(p["min_play"].get<double>(), 0.0);
+      EXPECT_EQ(p["best_source"], "necessity_test");
+    }
+  }
+  ASSERT_TRUE(r["common"].is_object());
+  // Common scale: every play (5) times s; screw-B binds: s = 1.590170 / 5.
+  EXPECT_LE(r["common"]["min_play"].get<double>(), 1.05 * 1.590170 / 5);
+  EXPECT_TRUE(fs::exists(out / "path.csv"));
+  const std::string html = ReadText(out / "report.html");
+  EXPECT_NE(html.find("screw-A need not move"), std::string::npos);
+  EXPECT_NE(html.find("screw-B must move"), std::string::npos);
+  EXPECT_NE(html.find("it needs a play of at least"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  fs::remove_all(dir);
+}
+
+TEST(MinPlayCommand, BadInputIsExitTwo) {
+  const fs::path dir = Scratch("bad");
+  EXPECT_EQ(RunNudge("min-play " + SceneFile("pins-1") + " -o " + (dir / "o").string() + " --trials 0", dir), 2);
+  EXPECT_EQ(RunNudge("min-play " + SceneFile("pins-1") + " -o " + (dir / "o").string() + " --precision 2", dir), 2);
+  EXPECT_EQ(RunNudge("min-play " + (dir / "missing.yaml").string() + " -o " + (dir / "o").string(), dir), 2);
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  fs::remove_all(dir);
+}
+
+// SIGTERM during the search: exit 130, a complete report marked interrupted.
+TEST(MinPlayCommand, SigtermWritesAnInterruptedReport) {
+  const fs::path dir = Scratch("sigterm");
+  const fs::path out = dir / "out";
+  const std::string binary = Nudge();
+  // slot-tab with one tree: the start level's trials run long.
+  std::vector<std::string> args = {binary, "min-play", SceneFile("slot-tab"), "-o", out.string(), "--trial-time", "600"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string out_file = (dir / "stdout.txt").string();
+  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  for (int i = 0; i < 600 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(fs::exists(out));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int status = 0;
+  pid_t waited = 0;
+  for (int i = 0; i < 600 && waited == 0; ++i) {
+    waited = waitpid(pid, &status, WNOHANG);
+    if (waited == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (waited == 0) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "nudge min-play did not stop within a minute of SIGTERM";
+  }
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << ReadText(out_file);
+  const json r = json::parse(ReadText(out / "report.json"));
+  EXPECT_EQ(r["status"], "interrupted");
+  EXPECT_TRUE(r["interrupted"].get<bool>());
+  fs::remove_all(dir);
+}
+
+}  // namespace

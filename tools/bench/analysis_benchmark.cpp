@@ -1,0 +1,164 @@
+#include "tools/bench/analysis_benchmark.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "collision/depth_post_pass.h"
+#include "collision/make_checker.h"
+#include "core/config_space.h"
+#include "core/input_error.h"
+#include "core/min_play_search.h"
+#include "core/path_postprocess.h"
+#include "core/penetration_analysis.h"
+#include "core/planner.h"
+#include "core/rng.h"
+#include "core/scene_loader.h"
+#include "core/stop_condition.h"
+#include "tools/bench/run_statistics.h"
+
+namespace nudge::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path ModelsDir() { return fs::path(__FILE__).parent_path().parent_path().parent_path() / "models"; }
+
+std::vector<std::string> DefaultScenes() {
+  std::vector<std::string> out;
+  if (!fs::exists(ModelsDir())) return out;
+  for (const auto& e : fs::directory_iterator(ModelsDir()))
+    if (fs::exists(e.path() / "scene.yaml") && e.path().filename() != "rotate-slot")
+      out.push_back((e.path() / "scene.yaml").string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string Fixed(double v, int digits = 3) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
+  const std::vector<std::string> files = o.scenes.empty() ? DefaultScenes() : o.scenes;
+  std::vector<Scene> scenes;
+  for (const std::string& f : files) {
+    try {
+      scenes.push_back(LoadScene(f));
+    } catch (const InputError& e) {
+      std::cerr << "nudge-bench analysis: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  const auto factory = [](const Scene& s) { return collision::MakeChecker(s, collision::Backend::kBullet); };
+
+  std::cout << "## Penetration-depth post-pass (medians over " << o.runs << " runs)\n\n"
+            << "| scene | solved | planning (s) | post-pass (s) | configurations | per configuration (us) | share of planning | target <= 10 % |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const Scene& scene : scenes) {
+    PlannerOptions options = scene.planner;
+    options.resolution = DefaultResolution(scene);
+    options.range = DefaultRange(scene);
+    const auto checker = factory(scene);
+    const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+    const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+    std::vector<double> planning, pass, samples, per_config, share;
+    int solved = 0;
+    for (int r = 0; r < o.runs; ++r) {
+      options.seed = DeriveSeed(o.seed, static_cast<std::uint64_t>(r));
+      const StopCondition stop(options.time_limit_s, std::nullopt);
+      const PlanResult result = Plan(scene, options, *checker, stop);
+      if (result.status != PlanStatus::kSolved) continue;
+      const PostProcessResult post =
+          PostProcessPath(*checker, space, scene, result.path, *options.resolution, result.seed);
+      if (!post.verified) continue;
+      ++solved;
+      const double plan_s = result.counters.time_s + post.time_s;
+      const PathPenetration p = AnalysePathPenetration(*analyser, scene, post.path, options.interpolation,
+                                                       *options.resolution, checker->ContactTolerance());
+      planning.push_back(plan_s);
+      pass.push_back(p.time_s);
+      samples.push_back(static_cast<double>(p.samples));
+      per_config.push_back(p.samples > 0 ? 1e6 * p.time_s / p.samples : 0.0);
+      share.push_back(plan_s > 0.0 ? p.time_s / plan_s : 0.0);
+      if (!o.quiet)
+        std::fprintf(stderr, "  %s run %d: planning %.4f s, post-pass %.4f s (%zu configurations)\n",
+                     scene.name.c_str(), r, plan_s, p.time_s, p.samples);
+    }
+    if (solved == 0) {
+      std::cout << "| " << scene.name << " | 0/" << o.runs << " | - | - | - | - | - | - |\n";
+      continue;
+    }
+    const double s = Median(share);
+    std::cout << "| " << scene.name << " | " << solved << "/" << o.runs << " | " << Fixed(Median(planning), 4)
+              << " | " << Fixed(Median(pass), 4) << " | " << Fixed(Median(samples), 0) << " | "
+              << Fixed(Median(per_config), 1) << " | " << Fixed(100.0 * s, 1) << " % | "
+              << (s <= 0.10 ? "PASS" : "FAIL") << " |\n";
+  }
+
+  if (o.min_play_runs <= 0) return 0;
+  std::cout << "\n## min-play to " << Fixed(100.0 * o.precision, 0) << " % precision (" << o.trials
+            << " trials per level, " << o.min_play_runs << " runs)\n\n"
+            << "| scene | median (s) | min (s) | max (s) | common scale | per part (min play / needed) | target |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const Scene& scene : scenes) {
+    PlannerOptions options = scene.planner;
+    options.resolution = DefaultResolution(scene);
+    options.range = DefaultRange(scene);
+    std::vector<double> times;
+    std::string common, parts;
+    bool complete = true;
+    for (int r = 0; r < o.min_play_runs; ++r) {
+      options.seed = DeriveSeed(o.seed, static_cast<std::uint64_t>(1000 + r));
+      MinPlaySettings settings;
+      settings.level.trials = o.trials;
+      settings.precision = o.precision;
+      settings.precision_floor = *options.resolution;
+      settings.time_limit_s = o.min_play_time_limit_s;
+      const auto checker = factory(scene);
+      const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+      const MinPlayResult m = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
+      times.push_back(m.time_s);
+      complete = complete && !m.out_of_time;
+      if (r == 0) {
+        common = m.common && m.common->min_play ? Fixed(*m.common->min_play, 4) : "none";
+        for (const PlaySearch& s : m.parts) {
+          if (!parts.empty()) parts += ", ";
+          parts += s.name + " " + (s.min_play ? Fixed(*s.min_play, 3) : std::string("none")) + " / " +
+                   (s.necessity ? (s.necessity->needed ? "needed" : "not needed") : "-");
+        }
+      }
+      if (!o.quiet) std::fprintf(stderr, "  min-play %s run %d: %.2f s\n", scene.name.c_str(), r, m.time_s);
+    }
+    const double med = Median(times);
+    const bool has_target = scene.name == "pins-4";
+    std::cout << "| " << scene.name << " | " << Fixed(med, 2) << (complete ? "" : " (time limit)") << " | "
+              << Fixed(*std::min_element(times.begin(), times.end()), 2) << " | "
+              << Fixed(*std::max_element(times.begin(), times.end()), 2) << " | " << common << " | " << parts
+              << " | " << (has_target ? (med <= 60.0 ? "PASS (<= 60 s)" : "FAIL (> 60 s)") : "-") << " |\n";
+  }
+  return 0;
+}
+
+void AnalysisCommand::Register(CLI::App& app) {
+  command_ = app.add_subcommand("analysis",
+                                "Time of min-play and of the penetration-depth post-pass on the bundled scenes");
+  command_->add_option("scenes", options_.scenes, "Scene files (default: the bundled scenes but rotate-slot)");
+  command_->add_option("--runs", options_.runs, "Post-pass runs per scene")->check(CLI::Range(1, 1000));
+  command_->add_option("--min-play-runs", options_.min_play_runs, "min-play runs per scene (0: skip)")
+      ->check(CLI::Range(0, 100));
+  command_->add_option("--precision", options_.precision, "min-play's relative precision")
+      ->check(CLI::Range(1e-4, 1.0));
+  command_->add_option("--trials", options_.trials, "min-play's trials per level")->check(CLI::Range(1, 100));
+  command_->add_option("--time-limit", options_.min_play_time_limit_s, "Limit of one min-play run (s)")
+      ->check(CLI::PositiveNumber);
+  command_->add_option("--seed", options_.seed, "Run seed");
+  command_->add_flag("--quiet", options_.quiet, "No per-run lines on stderr");
+}
+
+}  // namespace nudge::bench

@@ -1,0 +1,50 @@
+#pragma once
+// `nudge-bench analysis`: the cost of issue 5's analyses on the bundled scenes.
+// - Penetration-depth post-pass: per run r (seed DeriveSeed(seed, r)) the scene is planned
+//   and post-processed as `nudge plan` does, then AnalysePathPenetration runs on the path.
+//   Reported: medians over the runs of the planning time (search + post-processing), the
+//   post-pass time, configurations analysed, time per configuration, and the pass's share
+//   of the planning time, against the target (share <= 10 %).
+// - min-play: SearchMinimalPlay (core/min_play_search.h) with --precision (default 0.05),
+//   --trials (default 3), the adaptive per-trial budget, seeds DeriveSeed(seed, 1000 + r),
+//   --min-play-runs times per scene: median, min and max wall-clock time, the common
+//   scale and per-part minimal plays found, against the target (pins-4 <= 60 s).
+// Scenes: the arguments, or every models/*/scene.yaml except rotate-slot (not solved by
+// the planner yet: it would only measure time limits). Markdown tables on stdout.
+//
+// Wiring (tools/bench/main.cpp): construct an AnalysisCommand, Register(app), and
+// `if (analysis.Chosen()) return analysis.Run();` after parsing.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace nudge::bench {
+
+struct AnalysisBenchOptions {
+  std::vector<std::string> scenes;
+  int runs = 5;                 ///< post-pass runs per scene
+  int min_play_runs = 3;        ///< min-play runs per scene (0: skip min-play)
+  double precision = 0.05;
+  int trials = 3;
+  double min_play_time_limit_s = 300.0;  ///< per min-play run
+  std::uint64_t seed = 1;
+  bool quiet = false;
+};
+
+int RunAnalysisBenchmark(const AnalysisBenchOptions& options);
+
+class AnalysisCommand {
+ public:
+  void Register(CLI::App& app);
+  bool Chosen() const { return command_ != nullptr && command_->parsed(); }
+  int Run() { return RunAnalysisBenchmark(options_); }
+
+ private:
+  CLI::App* command_ = nullptr;
+  AnalysisBenchOptions options_;
+};
+
+}  // namespace nudge::bench

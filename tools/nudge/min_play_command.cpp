@@ -1,0 +1,247 @@
+#include "tools/nudge/min_play_command.h"
+
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <system_error>
+
+#include "collision/depth_post_pass.h"
+#include "collision/make_checker.h"
+#include "core/atomic_file.h"
+#include "core/input_error.h"
+#include "core/min_play_search.h"
+#include "core/path_csv.h"
+#include "core/plan_report.h"
+#include "core/planner.h"
+#include "core/report_html.h"
+#include "tools/nudge/exit_codes.h"
+#include "tools/nudge/interrupt.h"
+#include "tools/nudge/text_format.h"
+
+namespace nudge::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+std::string Status(const MinPlayResult& r) {
+  if (r.interrupted) return "interrupted";
+  if (r.out_of_time) return "time_limit";
+  return "complete";
+}
+
+std::string PathFileOf(const std::string& part) {
+  std::string safe;
+  for (char c : part) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return "path-" + safe + ".csv";
+}
+
+json ReportJson(const Scene& scene, const std::string& scene_file, const PlannerOptions& options,
+                const std::string& backend, const MinPlayResult& r, const MinPlaySettings& settings,
+                bool trial_time_adaptive) {
+  PlanReport shell;
+  shell.planner = options;
+  json j;
+  j["nudge_version"] = NUDGE_VERSION;
+  j["command"] = "min-play";
+  j["status"] = Status(r);
+  j["scene"] = {{"file", scene_file},
+                {"name", scene.name},
+                {"units", scene.units == Units::kUnspecified ? "unspecified" : UnitsName(scene.units)}};
+  j["collision_backend"] = backend;
+  j["seed"] = r.run_seed;
+  j["settings"] = {{"trials", settings.level.trials},
+                   {"precision", settings.precision},
+                   {"precision_floor", settings.precision_floor},
+                   {"trial_time_s", r.trial_time_s},
+                   {"trial_time_adaptive", trial_time_adaptive},
+                   {"trial_iterations", settings.level.trial_iterations ? json(*settings.level.trial_iterations) : json(nullptr)},
+                   {"time_limit_s", settings.time_limit_s > 0.0 ? json(settings.time_limit_s) : json(nullptr)},
+                   {"local_optimisation", settings.local_optimisation},
+                   {"planner", ToJson(shell)["planner"]}};
+  j["note"] = FailureDisclaimer(r, settings);
+  if (r.common) {
+    json c = ToJson(*r.common);
+    json plays = json::array();
+    if (r.common->min_play)
+      for (double p : r.plays) plays.push_back(p * *r.common->min_play);
+    c["plays_at_min"] = plays;
+    c["path_file"] = r.common->best_path.empty() ? json(nullptr) : json("path.csv");
+    j["common"] = c;
+  } else {
+    j["common"] = nullptr;
+  }
+  json parts = json::array();
+  for (std::size_t q = 0; q < r.part_names.size(); ++q) {
+    json p;
+    p["name"] = r.part_names[q];
+    p["play"] = r.plays[q];
+    const PlaySearch* s = q < r.parts.size() ? &r.parts[q] : nullptr;
+    p["min_play"] = s ? Optional(s->min_play) : json(nullptr);
+    p["largest_failed"] = s ? Optional(s->largest_failed) : json(nullptr);
+    const bool verdict = s && s->necessity && !s->necessity->interrupted;
+    p["needed"] = verdict ? json(s->necessity->needed ? "needed" : "not_needed") : json(nullptr);
+    p["necessity"] = verdict ? ToJson(*s->necessity) : json(nullptr);
+    p["best_source"] = s && !s->best_source.empty() ? json(s->best_source) : json(nullptr);
+    // The displacement the part's best path needed, and whether it moved there.
+    json displacement = nullptr;
+    if (s && !s->best_path.empty()) {
+      const int index = s->best_scene.FindPart(r.part_names[q]);
+      for (const PartDisplacement& d : s->displacements)
+        if (index >= 0 && d.part_index == static_cast<std::size_t>(index))
+          displacement = {{"max_displacement", d.max_displacement},
+                          {"displacement_at_max", Vec(d.displacement_at_max)},
+                          {"direction_text", DescribeDirection(d.displacement_at_max)}};
+    }
+    p["displacement"] = displacement;
+    // moved: as nudge plan says it, on the common search's best path.
+    json moved = nullptr;
+    if (r.common && !r.common->best_path.empty() && q < r.common->displacements.size())
+      moved = r.common->displacements[q].moved;
+    p["moved"] = moved;
+    p["path_file"] = s && !s->best_path.empty() ? json(PathFileOf(r.part_names[q])) : json(nullptr);
+    p["search"] = s ? ToJson(*s) : json(nullptr);
+    parts.push_back(p);
+  }
+  j["parts"] = parts;
+  j["out_of_time"] = r.out_of_time;
+  j["interrupted"] = r.interrupted;
+  j["time_s"] = r.time_s;
+  return j;
+}
+
+std::vector<std::string> NamesOf(const Scene& scene) { return ActivePartNames(scene); }
+
+}  // namespace
+
+void MinPlayCommand::Register(CLI::App& app) {
+  command_ = app.add_subcommand(
+      "min-play",
+      "Find the smallest play with which a path exists (common scale, then per part) and which "
+      "parts must move at all; write DIR/report.json, DIR/path.csv and DIR/report.html");
+  scene_.AddTo(*command_);
+  command_->add_option("-o,--output", output_dir_, "Folder for the report and paths (created)")
+      ->type_name("DIR")
+      ->required();
+  planner_.AddTo(*command_);
+  command_->add_option("--trials", trials_, "Planner trials per play level (seeds derived from --seed)")
+      ->check(CLI::Range(1, 1000))
+      ->default_val(3);
+  command_->add_option("--precision", precision_,
+                       "Stop the bisection when the bracket is below this fraction of the "
+                       "smallest play that succeeded (at least the planner's resolution)")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->default_val(0.02);
+  command_->add_option("--trial-time", trial_time_s_,
+                       "Search time per trial in seconds (default: adaptive, 20x the slowest "
+                       "successful trial at the scene's plays, 0.5 s to the scene's time limit)")
+      ->check(CLI::PositiveNumber);
+  command_->add_flag("--no-local-optimisation", no_local_,
+                     "Use the planner's paths only (no local optimisation of the paths found)");
+  command_->footer(
+      "Here --time-limit is the limit of the whole run (default none), --trial-time that of "
+      "one search. Exit codes: 0 every part got a minimal play, 1 not for every part (or the "
+      "time limit ended the run), 2 bad input, 130 interrupted (the report is still written).");
+}
+
+int MinPlayCommand::Run() const {
+  InterruptHandlers interrupt;
+  Scene scene;
+  try {
+    scene = scene_.Load();
+  } catch (const InputError& e) {
+    std::cerr << "nudge min-play: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  PlannerOptions options = planner_.Apply(scene.planner);
+  const CLI::Option* total = command_->get_option("--time-limit");
+  const double total_limit = total != nullptr && total->count() > 0 ? options.time_limit_s : 0.0;
+  options.time_limit_s = scene.planner.time_limit_s;  // the cap of one trial
+  if (!options.resolution) options.resolution = DefaultResolution(scene);
+  if (!options.range) options.range = DefaultRange(scene);
+
+  const fs::path dir(output_dir_);
+  {
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+      std::cerr << "nudge min-play: --output: " << dir.string() << " exists and is not a folder\n";
+      return kExitBadInput;
+    }
+    fs::create_directories(dir, ec);
+    if (ec) {
+      std::cerr << "nudge min-play: --output: cannot create " << dir.string() << ": " << ec.message() << "\n";
+      return kExitBadInput;
+    }
+  }
+
+  const collision::Backend backend = planner_.Backend();
+  const CheckerFactory factory = [backend](const Scene& s) { return collision::MakeChecker(s, backend); };
+  MinPlaySettings settings;
+  settings.level.trials = trials_;
+  settings.level.trial_time_s = trial_time_s_;
+  settings.level.trial_iterations = options.max_iterations;
+  settings.level.interrupt = &interrupt.Flag();
+  settings.precision = precision_;
+  settings.precision_floor = *options.resolution;
+  settings.time_limit_s = total_limit;
+  settings.local_optimisation = !no_local_;
+
+  std::unique_ptr<CollisionChecker> checker = factory(scene);
+  std::unique_ptr<PenetrationDepthAnalyser> analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  const MinPlayResult result = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
+  const std::string status = Status(result);
+
+  try {
+    WriteFileAtomically(dir / "report.json",
+                        ReportJson(scene, scene_.scene_file, options, collision::ToString(backend), result,
+                                   settings, !(trial_time_s_ > 0.0))
+                                .dump(2) + "\n");
+    if (result.common && !result.common->best_path.empty())
+      WriteFileAtomically(dir / "path.csv", PathCsv(result.common->best_path, NamesOf(result.common->best_scene)));
+    for (const PlaySearch& s : result.parts)
+      if (!s.best_path.empty())
+        WriteFileAtomically(dir / PathFileOf(s.name), PathCsv(s.best_path, NamesOf(s.best_scene)));
+    ReportPage page = MakeMinPlayPage(scene, result, settings, status);
+    page.scene_file = scene_.scene_file;
+    WriteFileAtomically(dir / "report.html", ReportHtml(page));
+  } catch (const fs::filesystem_error& e) {
+    std::cerr << "nudge min-play: cannot write the report: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  const std::string u = scene.units == Units::kUnspecified ? "units" : UnitsName(scene.units);
+  std::cout << "min-play " << status << " in " << FormatNumber(result.time_s) << " s\n";
+  if (result.common) {
+    std::cout << "  common play scale: ";
+    if (result.common->min_play)
+      std::cout << FormatLength(*result.common->min_play) << " (from " << result.common->best_source << ")";
+    else
+      std::cout << "none found";
+    std::cout << ", largest failed " << (result.common->largest_failed ? FormatLength(*result.common->largest_failed) : "none")
+              << "\n";
+  }
+  TextTable table({"part", "min play", "largest failed", "needed", "play", "best from"});
+  bool all = !result.parts.empty() || result.part_names.empty();
+  for (std::size_t q = 0; q < result.parts.size(); ++q) {
+    const PlaySearch& s = result.parts[q];
+    all = all && s.min_play.has_value();
+    const std::string needed = s.necessity && !s.necessity->interrupted
+                                   ? (s.necessity->needed ? "needed" : "not needed")
+                                   : "-";
+    table.AddRow({s.name, s.min_play ? FormatLength(*s.min_play) + " " + u : "none",
+                  s.largest_failed ? FormatLength(*s.largest_failed) + " " + u : "-", needed,
+                  FormatNumber(result.plays[q]) + " " + u, s.best_source.empty() ? "-" : s.best_source});
+  }
+  if (!result.parts.empty()) table.Print(std::cout, "  ");
+  std::cout << "  " << FailureDisclaimer(result, settings) << "\n";
+  std::cout << "report: " << (dir / "report.json").string() << ", page: " << (dir / "report.html").string() << "\n";
+  if (status == "interrupted") return kExitInterrupted;
+  return all && status == "complete" ? kExitOk : kExitNotSolved;
+}
+
+}  // namespace nudge::cli
