@@ -9,7 +9,12 @@ endif()
 file(GLOB NUDGE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(NUDGE_BENCH_SOURCES)
   find_package(fcl 0.7 REQUIRED)
+  include(${PROJECT_SOURCE_DIR}/cmake/NudgeOmpl.cmake)  # OMPL: the benchmark's comparison only
   add_executable(nudge-bench ${NUDGE_BENCH_SOURCES})
   target_link_libraries(nudge-bench PRIVATE nudge_render nudge_collision nudge_core CLI11::CLI11 fcl
-                        PkgConfig::BULLET_F64 Threads::Threads)
+                        nudge::ompl PkgConfig::BULLET_F64 Threads::Threads)
+  # Where `nudge-bench ompl` looks for the OMPL.app problems by default (--omplapp-dir).
+  set(NUDGE_BENCH_OMPLAPP_DIR "${PROJECT_SOURCE_DIR}/../shared/models/omplapp" CACHE PATH
+      "Folder of the OMPL.app problems nudge-bench ompl runs by default")
+  target_compile_definitions(nudge-bench PRIVATE NUDGE_BENCH_OMPLAPP_DIR="${NUDGE_BENCH_OMPLAPP_DIR}")
 endif()

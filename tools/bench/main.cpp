@@ -1,5 +1,6 @@
 // nudge-bench: benchmarks of nudge's parts, one subcommand each: `collision`, `plan` (the
-// paper's ablation), `render`; the analysis benchmark is added beside them.
+// paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect); the analysis benchmark is
+// added beside them.
 
 #include <iostream>
 #include <string>
@@ -7,9 +8,12 @@
 #include <CLI/CLI.hpp>
 
 #include "collision/bullet_self_check.h"
+#include "tools/bench/analysis_benchmark.h"
 #include "tools/bench/collision_command.h"
+#include "tools/bench/ompl_benchmark.h"
 #include "tools/bench/plan_benchmark.h"
 #include "tools/bench/render_benchmark.h"
+#include "tools/bench/study_benchmark.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"nudge-bench: benchmarks of nudge's collision layer, planners and reports", "nudge-bench"};
@@ -22,6 +26,13 @@ int main(int argc, char** argv) {
   plan.Register(app);
   nudge::bench::RenderCommand render;
   render.Register(app);
+  nudge::bench::StudyBenchCommand study;
+  study.Register(app);
+  nudge::bench::OmplCommand ompl;
+  ompl.Register(app);
+
+  nudge::bench::AnalysisCommand analysis;
+  analysis.Register(app);
 
   try {
     app.parse(argc, argv);
@@ -35,5 +46,8 @@ int main(int argc, char** argv) {
   if (collision.Chosen()) return collision.Run();
   if (plan.Chosen()) return plan.Run();
   if (render.Chosen()) return render.Run();
+  if (study.Chosen()) return study.Run();
+  if (ompl.Chosen()) return ompl.Run();
+  if (analysis.Chosen()) return analysis.Run();
   return 2;
 }

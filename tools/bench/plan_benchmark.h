@@ -12,13 +12,29 @@
 //   +goal-connect    SearchTuning::goal_connect (PlannerOptions{} with default tuning)
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
-// Every variant runs `runs` times with seeds DeriveSeed(seed, run) (the same seeds for
-// every variant and scene), each run stopped by a time limit. Per scene and variant the
-// table gives the success rate and the mean, median and standard deviation (n - 1) of
-// the search time over all runs, unsolved runs counted at the time they stopped (the time
-// limit), as the paper's Table I; the JSON has every run. It ends with the issue's
-// targets: the full planner's median against the naive one on pins-4, and
-// t(pins-8) / t(pins-1) for the full planner.
+// "+goal-connect" is PlannerOptions{} (the `nudge plan` defaults). Every variant runs
+// `runs` times with seeds DeriveSeed(seed, run) (the same seeds for every variant and
+// scene), each run stopped by the time limit.
+//
+// Output (stdout, Markdown tables):
+// - Table I layout: one row per scene (Model, Play), per variant the columns Success
+//   (solved/runs), Mean, Median, Std. Dev. of the search time (PlanCounters::time_s) over
+//   all runs, unsolved runs counted at the time they stopped; a mean or median that is only
+//   a lower bound because of timeouts is printed ">= x" (tools/bench/run_statistics.h).
+// - Speed-up against the naive baseline run in the same process: median(naive) /
+//   median(variant) per scene, ">= x" when naive's median hit the time limit (a lower
+//   bound), "<= x" when the variant's did, "n/a" when both did.
+// - Counters per scene and variant: median iterations, nodes, collision checks, the mean
+//   time per collision check (total search time / total checks), the median process CPU
+//   time of a run and total CPU / total wall-clock time (below 1 per thread: the machine
+//   was busy with other work, and the wall-clock times overstate the planner's work).
+// - The targets where the scenes ran: naive / full >= 10 on pins-4, and the pins-k
+//   scaling t(pins-8) / t(pins-1) <= 8, each with PASS / FAIL (a miss does not change the
+//   exit code).
+// Scaling mode (`--scaling pins`): the scenes are models/pins-{1,2,4,8}, the variants
+// (default: +goal-connect and bidirectional) as given; it prints median time per k and
+// t(8) / t(1) against the target.
+// The JSON (--json FILE) has every run (seed, status, time, counters) and the summaries.
 //
 // Wiring (tools/bench/main.cpp): construct a PlanCommand, call Register(app) beside the
 // other commands, and `if (plan.Chosen()) return plan.Run();` after parsing.
@@ -46,6 +62,8 @@ struct PlanBenchOptions {
   std::optional<double> range;       ///< unset: DefaultRange of each scene
   std::string json;                  ///< file to write the JSON to; empty: none
   bool quiet = false;                ///< no per-run lines on stderr
+  /// "pins": the pins-k scaling mode (scenes models/pins-{1,2,4,8}); empty: the ablation.
+  std::string scaling;
 };
 
 /// The variant names, in the order of the table.
