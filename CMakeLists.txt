@@ -12,6 +12,7 @@ endif()
 option(NUDGE_BUILD_TESTS "Build the test suite" ON)
 
 include(cmake/NudgeDependencies.cmake)
+include(cmake/NudgeSanitizers.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -22,6 +23,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(tools)
+if(NUDGE_SANITIZE AND TARGET nudge-bench)
+  # The sanitizer build (tools/sanitize) is for the test suite and the fuzzers only.
+  set_target_properties(nudge-bench PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
 if(NUDGE_BUILD_TESTS)
   enable_testing()

@@ -33,6 +33,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -144,7 +145,10 @@ void CheckStructure(const aiScene& scene, const std::filesystem::path& file) {
       Fail(file, MeshLabel(scene, i) + " has no vertex or face array");
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices > 0 && face.mIndices == nullptr)
+      if (face.mNumIndices == 0)
+        Fail(file, MeshLabel(scene, i) + ", face " + std::to_string(f) +
+                       " has no vertex (the file is truncated or corrupt)");
+      if (face.mIndices == nullptr)
         Fail(file, MeshLabel(scene, i) + ", face " + std::to_string(f) + " has no index array");
       for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= mesh.mNumVertices)
@@ -159,6 +163,25 @@ void CheckStructure(const aiScene& scene, const std::filesystem::path& file) {
                      MeshLabel(scene, i) + FaceUsing(mesh, v) + ", vertex " + std::to_string(v) +
                      " (0-based, as assimp numbers them)");
     }
+  }
+}
+
+/// Sets each mesh's mPrimitiveTypes from its faces. Readers of truncated files leave it
+/// claiming polygons that are not there (an ASCII PLY or OFF cut short), and assimp's
+/// Triangulate step, which trusts the flag, then fails an internal assertion that aborts
+/// the process (Debian builds assimp with its assertions on).
+void RecomputePrimitiveTypes(aiScene& scene) {
+  for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+    aiMesh& mesh = *scene.mMeshes[i];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const unsigned n = mesh.mFaces[f].mNumIndices;
+      types |= n == 1   ? aiPrimitiveType_POINT
+               : n == 2 ? aiPrimitiveType_LINE
+               : n == 3 ? aiPrimitiveType_TRIANGLE
+                        : aiPrimitiveType_POLYGON;
+    }
+    mesh.mPrimitiveTypes = types;
   }
 }
 
@@ -184,6 +207,25 @@ void ForEachMeshInstance(const aiScene& scene, Visit&& visit) {
   }
 }
 
+/// assimp 5.2's PLY reader never returns on an ASCII PLY whose header has no `end_header`
+/// line (found by tests/fuzz/mesh_loader_fuzz: a 196-byte file kept `nudge check` busy
+/// for minutes). A file that starts like a PLY must have one; it is searched for in
+/// chunks (a real header ends within its first few hundred bytes).
+void CheckPlyHeaderEnds(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char magic[3] = {};
+  if (!in.read(magic, 3) || std::string(magic, 3) != "ply") return;
+  const std::string marker = "end_header";
+  std::string window;
+  std::vector<char> chunk(1 << 16);
+  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+    window.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (window.find(marker) != std::string::npos) return;
+    window.erase(0, window.size() - std::min(window.size(), marker.size()));
+  }
+  Fail(file, "PLY header has no end_header line (the file is truncated or corrupt)");
+}
+
 /// Reads the file into `importer`, checks coordinates, undoes the COLLADA unit, then
 /// applies `post_flags`. Counts the faces as the file holds them into stats when given.
 const aiScene& ImportScene(Assimp::Importer& importer, const std::filesystem::path& file,
@@ -196,12 +238,14 @@ const aiScene& ImportScene(Assimp::Importer& importer, const std::filesystem::pa
   // No aiProcess_ValidateDataStructure: it rejects files assimp reads by default (an OBJ
   // object of vertices only, a mesh with no faces); CheckStructure tests what this file
   // relies on instead.
+  CheckPlyHeaderEnds(file);
   const aiScene* scene = importer.ReadFile(file.string(), 0u);
   if (scene == nullptr)
     Fail(file, std::string("assimp cannot read this mesh: ") + importer.GetErrorString());
   if (scene->mRootNode == nullptr) Fail(file, "assimp read no node hierarchy from this mesh");
   CheckStructure(*scene, file);
   // The importer owns the scene and lets post-processing steps edit it; so does this.
+  RecomputePrimitiveTypes(*const_cast<aiScene*>(scene));
   if (IsCollada(*scene, file)) UndoColladaUnit(*const_cast<aiScene*>(scene), file);
   if (stats != nullptr)
     ForEachMeshInstance(*scene, [&](unsigned m, const aiNode&, const Eigen::Matrix4d&) {
@@ -337,64 +381,75 @@ LoadedMesh LoadMeshFile(const std::filesystem::path& file) {
 
   std::vector<Eigen::Vector3d> vertices;  // merged, possibly unused by kept triangles
   std::vector<std::array<std::uint32_t, 3>>& kept = out.mesh.triangles;
-  // A closed triangle mesh has about half as many vertices as triangles; soups (STL) more.
-  IndexTable vertex_table(corner_estimate / 6);
-  IndexTable triangle_table(corner_estimate / 3);
-  vertices.reserve(corner_estimate / 6);
-  kept.reserve(corner_estimate / 3);
-  const auto vertex_hash = [&](std::uint32_t i) { return HashPoint(vertices[i]); };
-  const auto triangle_hash = [&](std::uint32_t i) {
-    return HashTriangle(CanonicalTriangle(kept[i]).first);
-  };
-
-  std::vector<std::uint32_t> local_to_global;
-  ForEachMeshInstance(scene, [&](unsigned m, const aiNode& node, const Eigen::Matrix4d& transform) {
-    const aiMesh& mesh = *scene.mMeshes[m];
-    const bool mirrored = transform.block<3, 3>(0, 0).determinant() < 0.0;
-    local_to_global.assign(mesh.mNumVertices, kUnassigned);
-    auto global = [&](unsigned v) -> std::uint32_t {
-      std::uint32_t& g = local_to_global[v];
-      if (g != kUnassigned) return g;
-      const Eigen::Vector3d p = Transformed(transform, mesh.mVertices[v], scene, m, v, node, file);
-      if (vertices.size() >= kUnassigned - 1) Fail(file, "too many vertices (over 2^32)");
-      const auto [index, inserted] = vertex_table.FindOrInsert(
-          HashPoint(p), static_cast<std::uint32_t>(vertices.size()),
-          [&](std::uint32_t i) { return vertices[i] == p; }, vertex_hash);
-      if (inserted) vertices.push_back(p);
-      g = index;
-      return g;
+  {  // The hash tables and the per-mesh index map live only while assimp's scene does.
+    // A closed triangle mesh has about half as many vertices as triangles; soups (STL) more.
+    IndexTable vertex_table(corner_estimate / 6);
+    IndexTable triangle_table(corner_estimate / 3);
+    vertices.reserve(corner_estimate / 6);
+    kept.reserve(corner_estimate / 3);
+    const auto vertex_hash = [&](std::uint32_t i) { return HashPoint(vertices[i]); };
+    const auto triangle_hash = [&](std::uint32_t i) {
+      return HashTriangle(CanonicalTriangle(kept[i]).first);
     };
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-      const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) {
-        // Triangulate leaves only points (1) and lines (2); anything else is not geometry.
-        ++stats.non_triangle_primitives;
-        continue;
+
+    std::vector<std::uint32_t> local_to_global;
+    ForEachMeshInstance(scene, [&](unsigned m, const aiNode& node,
+                                   const Eigen::Matrix4d& transform) {
+      const aiMesh& mesh = *scene.mMeshes[m];
+      const bool mirrored = transform.block<3, 3>(0, 0).determinant() < 0.0;
+      local_to_global.assign(mesh.mNumVertices, kUnassigned);
+      auto global = [&](unsigned v) -> std::uint32_t {
+        std::uint32_t& g = local_to_global[v];
+        if (g != kUnassigned) return g;
+        const Eigen::Vector3d p =
+            Transformed(transform, mesh.mVertices[v], scene, m, v, node, file);
+        if (vertices.size() >= kUnassigned - 1) Fail(file, "too many vertices (over 2^32)");
+        const auto [index, inserted] = vertex_table.FindOrInsert(
+            HashPoint(p), static_cast<std::uint32_t>(vertices.size()),
+            [&](std::uint32_t i) { return vertices[i] == p; }, vertex_hash);
+        if (inserted) vertices.push_back(p);
+        g = index;
+        return g;
+      };
+      for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+        const aiFace& face = mesh.mFaces[f];
+        if (face.mNumIndices != 3) {
+          // Triangulate leaves only points (1) and lines (2); anything else is not geometry.
+          ++stats.non_triangle_primitives;
+          continue;
+        }
+        ++stats.triangles_read;
+        std::array<std::uint32_t, 3> t = {global(face.mIndices[0]), global(face.mIndices[1]),
+                                          global(face.mIndices[2])};
+        if (mirrored) std::swap(t[1], t[2]);
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+            IsDegenerate(vertices[t[0]], vertices[t[1]], vertices[t[2]])) {
+          ++stats.degenerate_dropped;
+          continue;
+        }
+        // Not a structured binding: the lambda below captures key (clang 14 cannot).
+        const std::pair<TriangleKey, bool> canonical = CanonicalTriangle(t);
+        const TriangleKey key = canonical.first;
+        const bool odd = canonical.second;
+        const auto [index, inserted] = triangle_table.FindOrInsert(
+            HashTriangle(key), static_cast<std::uint32_t>(kept.size()),
+            [&](std::uint32_t i) { return CanonicalTriangle(kept[i]).first == key; },
+            triangle_hash);
+        if (!inserted) {
+          if (CanonicalTriangle(kept[index]).second != odd)
+            ++stats.opposite_duplicates_merged;
+          else
+            ++stats.exact_duplicates_dropped;
+          continue;
+        }
+        if (kept.size() >= kUnassigned - 1) Fail(file, "too many triangles (over 2^32)");
+        kept.push_back(t);
       }
-      ++stats.triangles_read;
-      std::array<std::uint32_t, 3> t = {global(face.mIndices[0]), global(face.mIndices[1]),
-                                        global(face.mIndices[2])};
-      if (mirrored) std::swap(t[1], t[2]);
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
-          IsDegenerate(vertices[t[0]], vertices[t[1]], vertices[t[2]])) {
-        ++stats.degenerate_dropped;
-        continue;
-      }
-      const auto [key, odd] = CanonicalTriangle(t);
-      const auto [index, inserted] = triangle_table.FindOrInsert(
-          HashTriangle(key), static_cast<std::uint32_t>(kept.size()),
-          [&](std::uint32_t i) { return CanonicalTriangle(kept[i]).first == key; }, triangle_hash);
-      if (!inserted) {
-        if (CanonicalTriangle(kept[index]).second != odd)
-          ++stats.opposite_duplicates_merged;
-        else
-          ++stats.exact_duplicates_dropped;
-        continue;
-      }
-      if (kept.size() >= kUnassigned - 1) Fail(file, "too many triangles (over 2^32)");
-      kept.push_back(t);
-    }
-  });
+    });
+  }
+  // Done with assimp's copy (vertices, normals, faces: about 120 bytes a triangle for an
+  // STL) before the kept vertices are copied out below, so the two never coexist.
+  importer.FreeScene();
 
   stats.triangles_kept = out.mesh.triangles.size();
   if (out.mesh.triangles.empty()) {

@@ -31,6 +31,10 @@ if(TARGET nudge_tools_tests AND TARGET nudge)
   add_dependencies(nudge_tools_tests nudge)  # the CLI tests run the executable
 endif()
 
+# Fuzz targets: their corpora replay as ordinary tests in every build; the libFuzzer
+# executables themselves are built only with NUDGE_FUZZ=ON (cmake/NudgeSanitizers.cmake).
+add_subdirectory(fuzz)
+
 # The Bullet build trap: double headers linked against the float libraries link silently and
 # answer wrongly. This probe is built that way on purpose and must detect it.
 pkg_check_modules(BULLET_F32 QUIET bullet)

@@ -3,7 +3,9 @@
 // lives, the first such signal sets a flag that the planner's StopCondition (and the
 // post-processing) read, so the run ends with status "interrupted" and its report is still
 // written. A second signal while the flag is set gets the default action (the process
-// dies at once), so a stuck run can always be killed.
+// dies at once), so a stuck run can always be killed. The command then exits 130
+// (kExitInterrupted) for SIGINT and SIGTERM alike (tools/nudge/exit_codes.h says why);
+// Signal() tells which one arrived, for a message.
 //
 // The handler only stores to a lock-free std::atomic<bool> and an
 // std::sig_atomic_t, and (for the second signal) calls signal() and raise(), all

@@ -10,8 +10,10 @@
 #include "collision/bullet_self_check.h"
 #include "tools/nudge/check_command.h"
 #include "tools/nudge/exit_codes.h"
+#include "tools/nudge/min_play_command.h"
 #include "tools/nudge/plan_command.h"
 #include "tools/nudge/render_command.h"
+#include "tools/nudge/study_command.h"
 
 int main(int argc, char** argv) {
   using namespace nudge::cli;
@@ -33,6 +35,10 @@ int main(int argc, char** argv) {
   plan.Register(app);
   RenderCommand render;
   render.Register(app);
+  StudyCommand study;
+  study.Register(app);
+  MinPlayCommand min_play;
+  min_play.Register(app);
 
   try {
     app.parse(argc, argv);
@@ -56,5 +62,7 @@ int main(int argc, char** argv) {
   if (check.Chosen()) return check.Run();
   if (plan.Chosen()) return plan.Run();
   if (render.Chosen()) return render.Run();
+  if (study.Chosen()) return study.Run();
+  if (min_play.Chosen()) return min_play.Run();
   return kExitBadInput;
 }

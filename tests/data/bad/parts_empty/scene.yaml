@@ -1,0 +1,18 @@
+format: 1
+name: bad-input-base
+units: mm
+robot:
+  name: peg
+  mesh: ../_meshes/box.obj
+  start:
+    position: [0, 0, -5]
+    rotation: {rpy_deg: [0, 0, 0]}
+  goal:
+    position: [0, 0, 5]
+parts: []
+bounds:
+  min: [-10, -10, -10]
+  max: [10, 10, 10]
+planner:
+  time_limit_s: 1
+  seed: 1

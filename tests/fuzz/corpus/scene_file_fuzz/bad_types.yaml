@@ -1,0 +1,4 @@
+format: one
+units: [mm]
+robot: 3
+parts: {}
