@@ -63,6 +63,7 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
     if (result.status == PlanStatus::kSolved) {
       PostProcessOptions post_options;
       post_options.interrupt = settings.interrupt;
+      post_options.deadline = stop.Deadline();
       post = PostProcessPath(*checker, space, out.scene, result.path, *o.resolution, result.seed,
                              post_options);
     }

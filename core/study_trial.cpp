@@ -62,6 +62,7 @@ StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& op
     const ConfigSpace space = ConfigSpace::FromScene(play_scene, options);
     PostProcessOptions post_options;
     post_options.interrupt = interrupt;
+    post_options.deadline = stop.Deadline();
     post = PostProcessPath(checker, space, play_scene, result.path, *options.resolution, result.seed,
                            post_options);
   }

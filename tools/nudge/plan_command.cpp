@@ -188,6 +188,7 @@ int PlanCommand::Run() const {
     const ConfigSpace space = ConfigSpace::FromScene(scene, options);
     PostProcessOptions post_options;
     post_options.interrupt = &interrupt.Flag();
+    post_options.deadline = stop.Deadline();
     post = PostProcessPath(*checker, space, scene, result.path, *options.resolution, result.seed,
                            post_options);
   }
