@@ -281,8 +281,21 @@ void SceneReader::CheckUnknownKeys(const MapView& map, KeyList allowed) const {
 
 Item SceneReader::Require(const MapView& map, std::string_view key) const {
   if (auto item = map.Get(key)) return *item;
+  // A quote left open runs on over the following lines, so their keys vanish into its
+  // text: say so rather than only that the key is missing.
+  std::string hint;
+  const std::string swallowed = std::string(key) + ":";
+  for (const MapView::Entry& entry : map.entries()) {
+    const YAML::Node& node = entry.value.node;
+    if (node.IsScalar() && node.Scalar().find(swallowed) != std::string::npos) {
+      hint = " (the value of \"" + entry.key + "\"" +
+             (entry.key_line ? " at line " + std::to_string(*entry.key_line) : "") +
+             " contains \"" + swallowed + "\": is a closing quote missing?)";
+      break;
+    }
+  }
   Fail(Item{map.self().node, ChildPath(map.self().path, key), map.self().line},
-       "required key is missing");
+       "required key is missing" + hint);
 }
 
 std::vector<Item> SceneReader::Elements(const Item& item) const {

@@ -100,6 +100,8 @@ std::string SummaryJson(const StudySpec& spec, const StudySummary& summary) {
   }
   json j;
   j["study"] = ToJson(spec);
+  // "partial": an interrupted run or one shard's folder; resume or merge completes it.
+  j["status"] = summary.trials >= summary.expected_trials ? "complete" : "partial";
   j["expected_trials"] = summary.expected_trials;
   j["trials"] = summary.trials;
   j["statistics"] =

@@ -93,6 +93,13 @@ TEST(StudyAggregate, CellsByHand) {
   const nlohmann::json j = nlohmann::json::parse(SummaryJson(spec, s));
   EXPECT_EQ(j["cells"].size(), 4u);
   EXPECT_EQ(j["cells"][0]["statuses"]["timeout"], 1);
+  EXPECT_EQ(j["status"], "partial");  // 4 of 12 trials: an interrupted run or one shard
+
+  std::vector<StudyTrialRecord> all;
+  for (double play : spec.grid.plays)
+    for (const std::string& variant : spec.grid.variants)
+      for (int run = 0; run < spec.grid.runs; ++run) all.push_back(Trial(play, variant, run, 1.0, true, 1, 1));
+  EXPECT_EQ(nlohmann::json::parse(SummaryJson(spec, SummariseStudy(spec, all)))["status"], "complete");
 }
 
 }  // namespace

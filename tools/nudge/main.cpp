@@ -40,6 +40,21 @@ int main(int argc, char** argv) {
   MinPlayCommand min_play;
   min_play.Register(app);
 
+  // CLI11 reports a mistyped command as "A subcommand is required"; name the word instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+      found = found || command->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + command->get_name();
+    }
+    if (!found) {
+      std::cerr << "nudge: unknown command \"" << argv[1] << "\" (commands: " << known
+                << ")\nRun 'nudge --help' for usage.\n";
+      return kExitBadInput;
+    }
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

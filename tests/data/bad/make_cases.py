@@ -134,9 +134,11 @@ case("yaml_binary_garbage", "random bytes in a .yaml file",
      {"scene.yaml": bytes((i * 151 + 7) % 256 for i in range(600))}, scene_runs(),
      "{dir}/scene.yaml")
 # yaml-cpp reads an unclosed double-quoted string to the end of the file (the whole rest
-# of the scene becomes the name), so the error is about the keys that went missing.
+# of the scene becomes the name), so the keys that follow go missing: the message says
+# which value swallowed them.
 scene_case("yaml_unterminated_string", "a quoted string that never ends",
-           edit("name: bad-input-base", 'name: "bad-input-base'), "{dir}/scene.yaml:1:")
+           edit("name: bad-input-base", 'name: "bad-input-base'),
+           'is a closing quote missing?')
 
 # --- the scene file: missing, unknown and mistyped keys -------------------------------
 scene_case("format_missing", "no format key", edit("format: 1\n", ""), "{dir}/scene.yaml:1: format:")
@@ -326,10 +328,8 @@ case("cfg_empty", "an empty .cfg", {"problem.cfg": ""},
 GOOD = "{models}/slot-tab/scene.yaml"
 case("cli_unknown_option", "an option nudge does not have", {},
      ["check %s --frobnicate" % GOOD, "plan %s -o {out} --frobnicate" % GOOD], "--frobnicate")
-# CLI11 reports the missing subcommand rather than the unknown word (see the report of
-# issue 8: tools/nudge/main.cpp should name "frobnicate").
 case("cli_unknown_command", "a subcommand nudge does not have", {}, ["frobnicate %s" % GOOD],
-     "subcommand")
+     'unknown command "frobnicate" (commands: check, plan')
 case("cli_active_without_play", "--active NAME without :PLAY", {},
      ["check %s --active tab" % GOOD, "plan %s -o {out} --active tab" % GOOD],
      "--active: expected NAME:PLAY")
