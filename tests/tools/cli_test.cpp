@@ -1,13 +1,12 @@
 // End-to-end tests of the `nudge` executable: what a user types and sees.
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
+#include "tests/tools/nudge_process.h"
 
 namespace {
 
@@ -19,16 +18,8 @@ struct Outcome {
 };
 
 Outcome RunNudge(const std::string& args) {
-  const std::string command =
-      std::string(NUDGE_BINARY_DIR) + "/tools/nudge " + args + " 2>&1";
-  Outcome run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  const nudge::test::RunResult run = nudge::test::RunNudge(args, nudge::test::FreshScratch("cli"));
+  return {run.exit_code, run.out + run.err};
 }
 
 std::string Models() { return std::string(NUDGE_SOURCE_DIR) + "/models"; }

@@ -1,7 +1,6 @@
 #pragma once
 // Runs the `nudge` executable of this build (NUDGE_BINARY_DIR/tools/nudge) as a child
-// process for the reliability tests (bad_input_test, signal_test, limits_test,
-// determinism_test): arguments as a vector (no shell), stdout and stderr captured to files,
+// process for the tests in tests/tools: arguments as a vector (no shell), stdout and stderr captured to files,
 // a timeout after which the child is killed and the run marked as a hang, and the
 // difference between exiting (an exit code) and dying (a signal) kept apart, so a crash can
 // never pass for an error exit. Header-only (inline) because all tests/tools/*_test.cpp
@@ -151,6 +150,15 @@ inline RunResult RunNudgeArgs(const std::vector<std::string>& args, const fs::pa
                               double timeout_s = 120.0) {
   NudgeProcess process(args, scratch);
   return process.Wait(timeout_s);
+}
+
+/// Runs nudge with `words` split at spaces (test arguments, paths included, hold none).
+inline RunResult RunNudge(const std::string& words, const fs::path& scratch,
+                          double timeout_s = 600.0) {
+  std::vector<std::string> args;
+  std::istringstream in(words);
+  for (std::string word; in >> word;) args.push_back(word);
+  return RunNudgeArgs(args, scratch, timeout_s);
 }
 
 /// Every regular file under `dir` (relative path -> bytes): a folder's exact contents.

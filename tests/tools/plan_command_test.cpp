@@ -26,6 +26,8 @@
 
 extern char** environ;
 
+#include "tests/tools/nudge_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -53,24 +55,10 @@ fs::path Scratch(const std::string& name) {
   return dir;
 }
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-/// Runs nudge with `args` (shell words), stdout and stderr to files (not a terminal).
-Outcome RunNudge(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt";
-  const fs::path err = scratch / "stderr.txt";
-  const std::string command = Nudge() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(command.c_str());
-  Outcome run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = ReadText(out);
-  run.err = ReadText(err);
-  return run;
-}
+// nudge with space-separated words, stdout and stderr to files in the scratch folder (not
+// a terminal).
+using Outcome = nudge::test::RunResult;
+using nudge::test::RunNudge;
 
 json ReadReport(const fs::path& dir) { return json::parse(ReadText(dir / "report.json")); }
 

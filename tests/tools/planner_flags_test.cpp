@@ -4,9 +4,7 @@
 // never an abort later in the planner; --max-nodes stops the search with status
 // node_limit (exit code 1). Iteration limits and fixed seeds only.
 
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +13,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "tests/tools/nudge_process.h"
 
 namespace {
 
@@ -34,23 +34,8 @@ fs::path Scratch(const std::string& name) {
   return dir;
 }
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-Outcome RunNudge(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt";
-  const fs::path err = scratch / "stderr.txt";
-  const std::string command = std::string(NUDGE_BINARY_DIR) + "/tools/nudge " + args + " >" +
-                              out.string() + " 2>" + err.string();
-  const int status = std::system(command.c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = ReadText(out);
-  r.err = ReadText(err);
-  return r;
-}
+using Outcome = nudge::test::RunResult;
+using nudge::test::RunNudge;
 
 std::string Scene(const std::string& name) {
   return (fs::path(NUDGE_SOURCE_DIR) / "models" / name / "scene.yaml").string();
