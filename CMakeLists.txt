@@ -13,8 +13,13 @@ option(NUDGE_BUILD_TESTS "Build the test suite" ON)
 
 include(cmake/NudgeDependencies.cmake)
 include(cmake/NudgeSanitizers.cmake)
+include(cmake/NudgeUnity.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-adds: a*b+c rounds twice, as core/rng.h assumes, with every compiler
+# (GCC does this in ISO mode already; clang contracts by default where FMA is available),
+# so the same seed gives the same samples and paths with GCC and clang.
+add_compile_options(-ffp-contract=off)
 
 # Dependencies run one way: tools -> render, collision -> core.
 add_subdirectory(core)

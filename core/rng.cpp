@@ -55,8 +55,14 @@ Eigen::Vector2d Rng::UniformOnCircle() {
 Eigen::Vector3d Rng::UniformInBall(double radius) {
   assert(radius >= 0.0);
   for (;;) {
-    const Eigen::Vector3d p(2.0 * Uniform01() - 1.0, 2.0 * Uniform01() - 1.0,
-                            2.0 * Uniform01() - 1.0);
+    // One draw per statement: the arguments of a single constructor call are evaluated in
+    // an unspecified order (GCC went right to left, clang left to right, so the same seed
+    // gave different points). z is drawn first, then y, then x: the order GCC builds have
+    // always used, so seeds recorded with them keep their samples and paths.
+    const double z = 2.0 * Uniform01() - 1.0;
+    const double y = 2.0 * Uniform01() - 1.0;
+    const double x = 2.0 * Uniform01() - 1.0;
+    const Eigen::Vector3d p(x, y, z);
     if (p.squaredNorm() <= 1.0) return radius * p;
   }
 }

@@ -9,6 +9,7 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 file(GLOB NUDGE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(nudge_render STATIC ${NUDGE_RENDER_SOURCES})
+nudge_unity(nudge_render)
 target_link_libraries(nudge_render
   PUBLIC nudge_core
   PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO PkgConfig::FONTCONFIG PkgConfig::SPNG)

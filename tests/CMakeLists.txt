@@ -13,6 +13,7 @@ function(nudge_add_test_folder folder)
   endif()
   set(target nudge_${folder}_tests)
   add_executable(${target} ${sources})
+  nudge_unity(${target})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     NUDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

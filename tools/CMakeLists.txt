@@ -3,6 +3,7 @@
 file(GLOB NUDGE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nudge/*.cpp)
 if(NUDGE_CLI_SOURCES)
   add_executable(nudge ${NUDGE_CLI_SOURCES})
+  nudge_unity(nudge)
   target_link_libraries(nudge PRIVATE nudge_render nudge_collision nudge_core CLI11::CLI11)
 endif()
 
@@ -11,6 +12,7 @@ if(NUDGE_BENCH_SOURCES)
   find_package(fcl 0.7 REQUIRED)
   include(${PROJECT_SOURCE_DIR}/cmake/NudgeOmpl.cmake)  # OMPL: the benchmark's comparison only
   add_executable(nudge-bench ${NUDGE_BENCH_SOURCES})
+  nudge_unity(nudge-bench)
   target_link_libraries(nudge-bench PRIVATE nudge_render nudge_collision nudge_core CLI11::CLI11 fcl
                         nudge::ompl PkgConfig::BULLET_F64 Threads::Threads)
   # Where `nudge-bench ompl` looks for the OMPL.app problems by default (--omplapp-dir).

@@ -61,6 +61,34 @@ TEST(RngTest, Uniform01IsTheTop53BitsOfTheEngine) {
     EXPECT_EQ(rng.Uniform01(), static_cast<double>(reference() >> 11) / 9007199254740992.0);
 }
 
+// The same seed gives the same numbers with every compiler: each draw is its own statement
+// (the arguments of one call are evaluated in an unspecified order, and GCC and clang
+// differ). UniformInBall draws z, then y, then x; the values are those of GCC builds since
+// the first release, recomputed here from the reference engine and also written out.
+TEST(RngTest, UniformInBallDrawsZThenYThenXWithEveryCompiler) {
+  std::mt19937_64 reference(1);
+  const auto next = [&] { return 2.0 * (static_cast<double>(reference() >> 11) * 0x1.0p-53) - 1.0; };
+  double x = 0.0, y = 0.0, z = 0.0;
+  int tries = 0;
+  do {  // the rejection loop of UniformInBall: cube points until one lies in the ball
+    z = next();
+    y = next();
+    x = next();
+    ++tries;
+  } while (x * x + y * y + z * z > 1.0);
+  EXPECT_EQ(tries, 3);  // seed 1 rejects its first two cube points
+  Rng rng(1);
+  const Eigen::Vector3d p = rng.UniformInBall(1.0);
+  EXPECT_EQ(p, Eigen::Vector3d(x, y, z));
+  EXPECT_EQ(p, Eigen::Vector3d(0.13969429740419326, -0.85114991985766664, -0.0584957350195352));
+  EXPECT_EQ(rng.UniformInBall(1.0),
+            Eigen::Vector3d(0.11235779824475989, -0.82109361271069115, 0.27046243662747216));
+  rng.UniformInBall(1.0);
+  const Eigen::Quaterniond q = rng.UniformRotation();
+  EXPECT_EQ(q.coeffs(), Eigen::Vector4d(0.71412007727712057, -0.49015772136426661,
+                                        -0.49675797866534432, -0.054858308842241674));  // x y z w
+}
+
 TEST(RngTest, SameSeedSameSequence) {
   Rng a(7), b(7), c(8);
   bool differs = false;
