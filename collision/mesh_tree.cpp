@@ -10,8 +10,6 @@
 
 #include <Eigen/Eigenvalues>
 
-#include <BulletCollision/BroadphaseCollision/btDbvt.h>
-
 namespace nudge::collision {
 namespace {
 
@@ -22,8 +20,6 @@ std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t i) {
   }
   return i;
 }
-
-btVector3 Bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 
 // Fixed ray directions for the parity test, none parallel to a coordinate plane.
 const std::array<Eigen::Vector3d, 8>& RayDirections() {
@@ -103,42 +99,173 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes) {
   for (const auto& t : triangles_)
     if (roots.insert(Find(parent, t[0])).second) representatives_.push_back(t[0]);
 
-  // Bullet builds the tree; it is then flattened.
-  btDbvt dbvt;
-  for (std::size_t i = 0; i < triangles_.size(); ++i) {
-    const Eigen::Vector3d a = Corner(i, 0), b = Corner(i, 1), c = Corner(i, 2);
-    const btDbvtVolume box =
-        btDbvtVolume::FromMM(Bt(a.cwiseMin(b).cwiseMin(c)), Bt(a.cwiseMax(b).cwiseMax(c)));
-    dbvt.insert(box, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+  BuildTree();
+  if (oriented_boxes) FitOrientedBoxes();
+}
+
+namespace {
+
+/// A node of the tree while it is built (children by index; leaves are triangles 0..n-1).
+struct BuildNode {
+  Eigen::Vector3d lo, hi;
+  std::array<std::int32_t, 2> child{-1, -1};
+  std::int32_t triangle = -1;
+};
+
+/// Bullet's btDbvt measure of a box for bottom-up merging: volume plus the sum of edges.
+double BoxSize(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  const Eigen::Vector3d e = hi - lo;
+  return e.prod() + e.sum();
+}
+
+// Ranges of at most this many triangles are merged bottom up, as in btDbvt.
+constexpr std::size_t kBottomUpBelow = 128;
+
+}  // namespace
+
+void MeshTree::BuildTree() {
+  const std::size_t n = triangles_.size();
+  std::vector<BuildNode> build(n);
+  std::vector<Eigen::Vector3d> mid(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    build[t].lo = Corner(t, 0).cwiseMin(Corner(t, 1)).cwiseMin(Corner(t, 2));
+    build[t].hi = Corner(t, 0).cwiseMax(Corner(t, 1)).cwiseMax(Corner(t, 2));
+    build[t].triangle = static_cast<std::int32_t>(t);
+    mid[t] = 0.5 * (build[t].lo + build[t].hi);
   }
-  dbvt.optimizeTopDown();
-  nodes_.reserve(2 * triangles_.size());
-  // Depth first: (bullet node, index of the parent whose second_child is this node or -1).
-  std::vector<std::pair<const btDbvtNode*, std::int32_t>> stack{{dbvt.m_root, -1}};
+  build.reserve(2 * n);
+  const auto merge = [&build](std::int32_t a, std::int32_t b) {
+    BuildNode node;
+    node.lo = build[static_cast<std::size_t>(a)].lo.cwiseMin(build[static_cast<std::size_t>(b)].lo);
+    node.hi = build[static_cast<std::size_t>(a)].hi.cwiseMax(build[static_cast<std::size_t>(b)].hi);
+    node.child = {a, b};
+    build.push_back(node);
+    return static_cast<std::int32_t>(build.size() - 1);
+  };
+  // Greedy bottom-up: merge the pair whose union is smallest until one node is left (what
+  // btDbvt does, there in k^3); each node keeps its best partner, so it takes k^2 here.
+  const auto bottom_up = [&](std::vector<std::int32_t> ids) {
+    const auto cost = [&build](std::int32_t x, std::int32_t y) {
+      const BuildNode& a = build[static_cast<std::size_t>(x)];
+      const BuildNode& b = build[static_cast<std::size_t>(y)];
+      return BoxSize(a.lo.cwiseMin(b.lo), a.hi.cwiseMax(b.hi));
+    };
+    std::vector<std::size_t> partner(ids.size());
+    std::vector<double> best(ids.size(), INFINITY);
+    const auto refresh = [&](std::size_t i) {
+      best[i] = INFINITY;
+      for (std::size_t j = 0; j < ids.size(); ++j)
+        if (j != i && cost(ids[i], ids[j]) < best[i]) {
+          best[i] = cost(ids[i], ids[j]);
+          partner[i] = j;
+        }
+    };
+    for (std::size_t i = 0; i < ids.size(); ++i) refresh(i);
+    while (ids.size() > 1) {
+      const std::size_t i = static_cast<std::size_t>(std::min_element(best.begin(), best.end()) - best.begin());
+      const std::size_t j = partner[i];
+      const std::size_t lo = std::min(i, j), hi = std::max(i, j);
+      ids[lo] = merge(ids[i], ids[j]);
+      ids.erase(ids.begin() + static_cast<std::ptrdiff_t>(hi));
+      best.erase(best.begin() + static_cast<std::ptrdiff_t>(hi));
+      partner.erase(partner.begin() + static_cast<std::ptrdiff_t>(hi));
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        if (k == lo) continue;
+        if (partner[k] == lo || partner[k] == hi) {
+          refresh(k);  // its partner was merged away
+          continue;
+        }
+        if (partner[k] > hi) --partner[k];
+        const double c = cost(ids[k], ids[lo]);
+        if (c < best[k]) {
+          best[k] = c;
+          partner[k] = lo;
+        }
+      }
+      if (ids.size() > 1) refresh(lo);
+    }
+    return ids.front();
+  };
+  std::vector<std::int32_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  // Top down: split a range at the centre of its box along the axis that divides the
+  // triangles' centres most evenly (btDbvt's top-down rule); stable_partition keeps the
+  // tree independent of the standard library. When no axis leaves 1/256 of the triangles
+  // on each side (btDbvt takes any split; this bounds the depth), the median along the
+  // longest side of the centres instead.
+  const auto top_down = [&](auto&& self, std::size_t begin, std::size_t end) -> std::int32_t {
+    const std::size_t count = end - begin;
+    if (count <= kBottomUpBelow)
+      return bottom_up(std::vector<std::int32_t>(order.begin() + static_cast<std::ptrdiff_t>(begin),
+                                                 order.begin() + static_cast<std::ptrdiff_t>(end)));
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    Eigen::Vector3d mid_lo = lo, mid_hi = hi;
+    for (std::size_t k = begin; k < end; ++k) {
+      const auto t = static_cast<std::size_t>(order[k]);
+      lo = lo.cwiseMin(build[t].lo);
+      hi = hi.cwiseMax(build[t].hi);
+      mid_lo = mid_lo.cwiseMin(mid[t]);
+      mid_hi = mid_hi.cwiseMax(mid[t]);
+    }
+    const Eigen::Vector3d org = 0.5 * (lo + hi);
+    std::array<std::size_t, 3> above{0, 0, 0};
+    for (std::size_t k = begin; k < end; ++k)
+      for (int a = 0; a < 3; ++a) above[a] += mid[static_cast<std::size_t>(order[k])][a] > org[a] ? 1 : 0;
+    int axis = -1;
+    std::size_t best_smaller = 0;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t smaller = std::min(above[a], count - above[a]);
+      if (smaller > best_smaller) {
+        best_smaller = smaller;
+        axis = a;
+      }
+    }
+    const auto first = order.begin() + static_cast<std::ptrdiff_t>(begin);
+    const auto last = order.begin() + static_cast<std::ptrdiff_t>(end);
+    std::size_t half = 0;
+    if (axis >= 0 && best_smaller >= std::max<std::size_t>(1, count / 256)) {
+      const auto split = std::stable_partition(
+          first, last, [&](std::int32_t t) { return !(mid[static_cast<std::size_t>(t)][axis] > org[axis]); });
+      half = begin + static_cast<std::size_t>(split - first);
+    } else {
+      (mid_hi - mid_lo).maxCoeff(&axis);
+      half = begin + count / 2;
+      std::nth_element(first, order.begin() + static_cast<std::ptrdiff_t>(half), last,
+                       [&](std::int32_t a, std::int32_t b) {
+                         const double ma = mid[static_cast<std::size_t>(a)][axis];
+                         const double mb = mid[static_cast<std::size_t>(b)][axis];
+                         return ma < mb || (ma == mb && a < b);
+                       });
+    }
+    const std::int32_t a = self(self, begin, half);
+    const std::int32_t b = self(self, half, end);
+    return merge(a, b);
+  };
+  const std::int32_t root = top_down(top_down, 0, n);
+
+  // Flatten depth first: (build node, index of the node whose second child it is, or -1).
+  nodes_.reserve(2 * n - 1);
+  std::vector<std::pair<std::int32_t, std::int32_t>> stack{{root, -1}};
   while (!stack.empty()) {
-    const auto [n, parent_index] = stack.back();
+    const auto [b, parent] = stack.back();
     stack.pop_back();
+    const BuildNode& from = build[static_cast<std::size_t>(b)];
     const auto index = static_cast<std::int32_t>(nodes_.size());
-    if (parent_index >= 0) nodes_[static_cast<std::size_t>(parent_index)].second_child = index;
+    if (parent >= 0) nodes_[static_cast<std::size_t>(parent)].second_child = index;
     TreeNode node;
-    const btVector3 mi = n->volume.Mins(), mx = n->volume.Maxs();
-    const Eigen::Vector3d lo_n(mi.x(), mi.y(), mi.z()), hi_n(mx.x(), mx.y(), mx.z());
-    node.centre = 0.5 * (lo_n + hi_n);
-    node.half = (0.5 * (hi_n - lo_n)).cwiseMax(0.0);
+    node.centre = 0.5 * (from.lo + from.hi);
+    node.half = (0.5 * (from.hi - from.lo)).cwiseMax(0.0);
     // The half extents are rounded up so that the box still holds its corners exactly.
     node.half += node.half.cwiseAbs() * 1e-15 + node.centre.cwiseAbs() * 1e-15;
     node.box_centre = node.centre;
     node.box_half = node.half;
-    if (n->isleaf()) {
-      node.triangle = static_cast<std::int32_t>(reinterpret_cast<std::intptr_t>(n->data));
-      nodes_.push_back(node);
-    } else {
-      nodes_.push_back(node);
-      stack.push_back({n->childs[1], index});  // popped after the first child's subtree
-      stack.push_back({n->childs[0], -1});
+    node.triangle = from.triangle;
+    nodes_.push_back(node);
+    if (from.triangle < 0) {
+      stack.push_back({from.child[1], index});  // popped after the first child's subtree
+      stack.push_back({from.child[0], -1});
     }
   }
-  if (oriented_boxes) FitOrientedBoxes();
 }
 
 void MeshTree::FitOrientedBoxes() {

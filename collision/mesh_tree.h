@@ -2,9 +2,12 @@
 // A body's triangles in its local frame with a bounding-volume tree over them, built once
 // and shared read-only by every checker cloned from the first (collision/bullet_checker.h).
 //
-// The tree is Bullet's btDbvt (leaves: the exact box of one triangle, no margin; built with
-// optimizeTopDown), copied into a flat array in depth-first order for traversal: node i's
-// first child is i + 1, its second `second_child`. Triangles repeated with either winding
+// The tree (leaves: the exact box of one triangle, no margin) is built like Bullet's btDbvt
+// (top-down splits at the box centre, greedy bottom-up merges in ranges of at most 128
+// triangles) but in O(n log n): btDbvt's incremental inserts and cubic bottom-up merges
+// took 25 s for a million triangles. It is stored as a flat array in depth-first order for
+// traversal: node i's first child is i + 1, its second `second_child`.
+// Triangles repeated with either winding
 // (SketchUp exports hold every triangle twice) are kept once; zero-area ones are dropped.
 // Vertices are welded by exact position. Each node also gets an oriented box (principal
 // axes of its triangles' corners, or a leaf triangle's own frame) where that is smaller
@@ -62,9 +65,11 @@ class MeshTree {
   bool ContainsPoint(const Eigen::Vector3d& p) const;
 
  private:
+  /// nodes_ from triangles_ and corners_ (see the top of this file).
+  void BuildTree();
+  void FitOrientedBoxes();
   /// Crossings of the ray p + s d, s > 0, or -1 when the ray grazes an edge, a vertex, or a
   /// triangle's plane, or p lies on a triangle (-2).
-  void FitOrientedBoxes();
   int CountCrossings(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;
 
   std::vector<Eigen::Vector3d> vertices_;

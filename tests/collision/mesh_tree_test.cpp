@@ -1,0 +1,109 @@
+// MeshTree: the tree's invariants (every triangle in exactly one leaf, every box holding its
+// subtree, a balanced depth), welding and the removal of repeats and degenerate
+// triangles, counted by hand, and point containment on a closed box.
+
+#include "collision/mesh_tree.h"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace nudge::collision {
+namespace {
+
+/// A grid of n x n unit squares in the plane z = 0.5 * sin(x + y) (2 n^2 triangles), each
+/// square's two triangles sharing vertices with its neighbours.
+TriangleMesh WavyGrid(int n) {
+  TriangleMesh m;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) m.vertices.emplace_back(i, j, 0.5 * std::sin(0.3 * (i + j)));
+  const auto v = [n](int i, int j) { return static_cast<std::uint32_t>(i * (n + 1) + j); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      m.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
+      m.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
+    }
+  return m;
+}
+
+/// Subtree of node i: the nodes [i, end) in depth-first order; returns end and checks that
+/// every corner below lies in node i's boxes (axis-aligned and the one the tests use).
+std::size_t CheckSubtree(const MeshTree& tree, std::size_t i, int depth, int& max_depth,
+                         std::vector<int>& leaf_count) {
+  const TreeNode& node = tree.Nodes()[i];
+  max_depth = std::max(max_depth, depth);
+  std::size_t end = i + 1;
+  if (node.Leaf()) {
+    ++leaf_count.at(static_cast<std::size_t>(node.triangle));
+  } else {
+    EXPECT_EQ(node.triangle, -1);
+    const std::size_t first_end = CheckSubtree(tree, i + 1, depth + 1, max_depth, leaf_count);
+    EXPECT_EQ(static_cast<std::size_t>(node.second_child), first_end) << "node " << i;
+    end = CheckSubtree(tree, first_end, depth + 1, max_depth, leaf_count);
+  }
+  for (std::size_t j = i; j < end; ++j) {
+    const TreeNode& below = tree.Nodes()[j];
+    if (!below.Leaf()) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d p = tree.Corner(static_cast<std::size_t>(below.triangle), k);
+      EXPECT_TRUE(((p - node.centre).cwiseAbs().array() <= node.half.array()).all()) << "node " << i;
+      const Eigen::Vector3d q = node.axes.transpose() * (p - node.box_centre);
+      EXPECT_TRUE((q.cwiseAbs().array() <= node.box_half.array()).all()) << "node " << i;
+    }
+  }
+  return end;
+}
+
+TEST(MeshTree, EveryTriangleInOneLeafAndEveryBoxHoldsItsSubtree) {
+  for (int n : {1, 3, 10, 40}) {
+    const TriangleMesh mesh = WavyGrid(n);
+    const MeshTree tree(mesh);
+    const std::size_t triangles = mesh.triangles.size();
+    ASSERT_EQ(tree.TriangleCount(), triangles);
+    EXPECT_EQ(tree.Vertices().size(), static_cast<std::size_t>((n + 1) * (n + 1)));
+    EXPECT_EQ(tree.Nodes().size(), 2 * triangles - 1);
+    std::vector<int> leaf_count(triangles, 0);
+    int max_depth = 0;
+    EXPECT_EQ(CheckSubtree(tree, 0, 0, max_depth, leaf_count), tree.Nodes().size());
+    for (std::size_t t = 0; t < triangles; ++t) EXPECT_EQ(leaf_count[t], 1) << "triangle " << t;
+    // Centre splits of an even grid halve it; the bottom-up ranges (128 triangles) add a few levels.
+    const int log2n = static_cast<int>(std::ceil(std::log2(static_cast<double>(triangles))));
+    EXPECT_GE(max_depth, log2n);
+    EXPECT_LE(max_depth, 2 * log2n + 4) << triangles << " triangles";
+  }
+}
+
+TEST(MeshTree, RepeatsAndDegenerateTrianglesAreDroppedAndCounted) {
+  TriangleMesh mesh = WavyGrid(2);  // 8 triangles
+  mesh.triangles.push_back(mesh.triangles[0]);                                  // repeat
+  const auto t = mesh.triangles[1];
+  mesh.triangles.push_back({t[0], t[2], t[1]});                                 // opposite winding
+  mesh.triangles.push_back({t[0], t[0], t[1]});                                 // two corners equal
+  mesh.vertices.push_back(mesh.vertices[0]);                                    // a copy, welded
+  mesh.triangles.push_back({t[0], static_cast<std::uint32_t>(mesh.vertices.size() - 1), t[1]});
+  const MeshTree tree(mesh);
+  EXPECT_EQ(tree.TriangleCount(), 8u);
+  EXPECT_EQ(tree.DuplicatesRemoved(), 2u);
+  EXPECT_EQ(tree.DegeneratesRemoved(), 2u);
+  EXPECT_EQ(tree.Vertices().size(), 9u);
+}
+
+TEST(MeshTree, ContainsPointOfAClosedBox) {
+  TriangleMesh box;
+  for (int i = 0; i < 8; ++i) box.vertices.emplace_back(i & 1 ? 2.0 : -2.0, i & 2 ? 1.0 : -1.0, i & 4 ? 3.0 : -3.0);
+  box.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const MeshTree tree(box);
+  ASSERT_TRUE(tree.Closed());
+  EXPECT_TRUE(tree.ContainsPoint({0, 0, 0}));
+  EXPECT_TRUE(tree.ContainsPoint({1.9, -0.9, 2.9}));
+  EXPECT_TRUE(tree.ContainsPoint({2.0, 0.0, 0.0}));  // on the surface counts as inside
+  EXPECT_FALSE(tree.ContainsPoint({2.1, 0, 0}));
+  EXPECT_FALSE(tree.ContainsPoint({0, 0, -3.5}));
+  EXPECT_FALSE(tree.ContainsPoint({5, 5, 5}));
+}
+
+}  // namespace
+}  // namespace nudge::collision
