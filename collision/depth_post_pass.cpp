@@ -90,16 +90,7 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
     // A cheap rejection on the whole body first (most samples of a path are far from most
     // parts): the robot's box moved into the part's frame, 8 corners' worth of work.
     if (!BoxesOverlap(BoxUnder(robot_.box, R_PR, p_PR), part.box)) return out;
-    // The robot's pieces in the part's frame, placed lazily: each piece's conservative box
-    // (its box under the motion) first, the piece itself only where that box reaches the
-    // part (or, in ClearingLength, the part's swept box).
-    R_PR_ = R_PR;
-    p_PR_ = p_PR;
-    robot_boxes_.resize(robot_.pieces.size());
-    robot_in_part_.resize(robot_.pieces.size());
-    placed_.assign(robot_.pieces.size(), 0);
-    for (std::size_t ia = 0; ia < robot_.pieces.size(); ++ia)
-      robot_boxes_[ia] = BoxUnder(robot_.pieces[ia].box, R_PR, p_PR);
+    PlaceRobot(R_PR, p_PR);
 
     double lower = 0.0;
     std::vector<Vector3d> candidates;
@@ -159,6 +150,38 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
     out.confirmed = false;  // not asked: kBracket
     if (options_.confirm && detail == DepthDetail::kFull) Confirm(c, part_index, slot, out);
     return out;
+  }
+
+  /// The robot's pieces in the part's frame, placed lazily: each piece's conservative box
+  /// (its box under the motion) first, the piece itself only where that box reaches the
+  /// part (or, in ClearingLength, the part's swept box).
+  void PlaceRobot(const Matrix3d& R_PR, const Vector3d& p_PR) {
+    R_PR_ = R_PR;
+    p_PR_ = p_PR;
+    robot_boxes_.resize(robot_.pieces.size());
+    robot_in_part_.resize(robot_.pieces.size());
+    placed_.assign(robot_.pieces.size(), 0);
+    for (std::size_t ia = 0; ia < robot_.pieces.size(); ++ia)
+      robot_boxes_[ia] = BoxUnder(robot_.pieces[ia].box, R_PR, p_PR);
+  }
+
+  /// The part displaced by its offset is the part at its pose with the robot moved by
+  /// minus the offset (a translation): the robot is placed at c.robot.position - offset.
+  double DoClearingAlong(const Configuration& c, std::size_t part_index, std::size_t slot,
+                         const Vector3d& u, double cap) override {
+    const Body& part = parts_[part_index];
+    const Pose& X_WP = poses_[part_index];
+    const Matrix3d R_WP = X_WP.rotation.toRotationMatrix();
+    const Matrix3d R_PR = R_WP.transpose() * c.robot.rotation.toRotationMatrix();
+    const Vector3d p_PR = R_WP.transpose() * (c.robot.position - c.offsets[slot] - X_WP.position);
+    const Vector3d u_P = R_WP.transpose() * u;
+    // Nothing to clear unless some robot piece's box meets the part's box swept along u.
+    const Aabb robot_box = BoxUnder(robot_.box, R_PR, p_PR);
+    if (!SweptBoxesMeet(robot_box, part.box, u_P, 0.0)) return 0.0;
+    PlaceRobot(R_PR, p_PR);
+    slabs_.clear();
+    slab_index_.assign(robot_in_part_.size() * part.pieces.size(), -1);
+    return ClearingLength(part, u_P, cap);
   }
 
   /// Smallest s >= 0 with the part moved by s u clear of every robot piece, or `cap` when

@@ -59,10 +59,11 @@ Binding FindBinding(const Path& path, const std::vector<double>& weights) {
 
 class Optimiser {
  public:
-  Optimiser(CollisionChecker& checker, const ConfigSpace& space, double resolution,
-            PenetrationDepthAnalyser* analyser, LocalOptimiserResult& result)
-      : checker_(checker), space_(space), resolution_(resolution), analyser_(analyser),
-        result_(result) {}
+  Optimiser(CollisionChecker& checker, const ConfigSpace& space, double resolution, double fine,
+            PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt,
+            LocalOptimiserResult& result)
+      : checker_(checker), space_(space), resolution_(resolution), fine_(fine), analyser_(analyser),
+        interrupt_(interrupt), result_(result) {}
 
   bool SegmentsFree(const Path& path, std::size_t first, std::size_t last) {
     if (path.size() < 2) return true;
@@ -73,6 +74,120 @@ class Optimiser {
         return false;
     }
     return true;
+  }
+
+  /// Pushes robot poses of `path` off the active parts they touch, at resolution `check`,
+  /// until every segment is free (see the header comment, step 2). `directions` are the
+  /// parts' escape directions to try (unit, world; the robot moves against them). Only
+  /// path[0] and path.back() never move. Returns false, leaving `path` partly changed,
+  /// when a pose touches a passive part, no direction gives a free pose, or the budget of
+  /// pushes ran out.
+  bool Push(Path& path, const std::vector<Vector3d>& directions, double check, int budget) {
+    if (analyser_ == nullptr) return false;
+    const ObstacleInterpolation mode = space_.InterpolationMode();
+    const double margin = 0.25 * check;
+    const double cap = 4.0 * space_.RobotRadius();
+    std::size_t i = 0;
+    while (i + 1 < path.size()) {
+      if (Stopped(interrupt_)) return false;
+      ++result_.motion_checks;
+      const MotionCheck m = checker_.CheckMotion(path[i], path[i + 1], mode, check);
+      if (m.free) {
+        ++i;
+        continue;
+      }
+      if (--budget < 0 || !m.contacts.OnlyActive()) return false;
+      const double t = m.contact_fraction;
+      // The configuration to move: path[i] for the jump pose (the robot still there with
+      // path[i + 1]'s offsets), path[i + 1] for the end, else a new one at the contact.
+      const bool jump = t <= 0.0;
+      const Configuration contact = jump ? JumpPose(path[i], path[i + 1]) : space_.Interpolate(path[i], path[i + 1], t);
+      std::size_t k = jump ? i : i + 1;
+      const bool insert = !jump && t < 1.0;
+      if (k == 0 || (!insert && k + 1 == path.size())) return false;
+      // Candidates: the round's directions, then per touched part its own offset's direction
+      // (and its offsets' on the neighbouring configurations) and the depth's escape
+      // direction there, then the six axis directions; none nearly along the motion
+      // (pushing the robot back along its way only moves the contact a little further on).
+      std::vector<Vector3d> candidates = directions;
+      Vector3d step = path[i + 1].robot.position - path[i].robot.position;
+      if (step.norm() > 0.0) step.normalize();
+      const Vector3d travel = Travel(path, i);
+      for (const std::size_t part : m.contacts.active) {
+        const std::size_t slot = SlotOf(part);
+        const Vector3d o = contact.offsets[slot];
+        if (o.norm() > 0.0) candidates.push_back(o.normalized());
+        for (std::size_t j = i; j <= i + 2 && j < path.size(); ++j)
+          if (path[j].offsets[slot].norm() > 0.0) candidates.push_back(path[j].offsets[slot].normalized());
+        Configuration shifted = contact;
+        shifted.robot.position -= o;
+        const Vector3d e = analyser_->Depth(shifted, part, DepthDetail::kBracket).escape_direction;
+        if (e.norm() > 0.5) candidates.push_back(e.normalized());
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        candidates.push_back(Vector3d::Unit(axis));
+        candidates.push_back(-Vector3d::Unit(axis));
+      }
+      // With one part touched, its offset there may also turn to the candidate direction
+      // (same length: the objective does not grow), so that the robot's push adds to it;
+      // not at the jump pose, whose offsets are the next configuration's.
+      const bool redirect = !jump && m.contacts.active.size() == 1;
+      const std::size_t redirect_slot = redirect ? SlotOf(m.contacts.active.front()) : 0;
+      bool pushed = false;
+      double best = cap;
+      Configuration chosen;
+      {
+        for (const Vector3d& u : candidates) {
+          if (std::abs(u.dot(travel)) >= 0.5 || std::abs(u.dot(step)) >= 0.5) continue;
+          for (int variant = 0; variant < (redirect ? 2 : 1); ++variant) {
+            Configuration from = contact;
+            if (variant == 1) {
+              const double length = from.offsets[redirect_slot].norm();
+              if (!(length > 0.0) || (from.offsets[redirect_slot] / length - u).norm() < 1e-9) continue;
+              from.offsets[redirect_slot] = length * u;
+            }
+            double s = 0.0;
+            for (const std::size_t part : m.contacts.active) s = std::max(s, analyser_->ClearingAlong(from, part, u, cap));
+            if (!(s < cap) || s + margin >= best) continue;
+            Configuration moved = jump ? path[i] : from;
+            moved.robot.position -= (s + margin) * u;
+            if (!space_.Satisfies(moved) || checker_.InCollision(moved)) continue;
+            if (jump && checker_.InCollision(JumpPose(moved, path[i + 1]))) continue;
+            best = s + margin;
+            chosen = std::move(moved);
+            pushed = true;
+          }
+        }
+      }
+      if (!pushed) return false;
+      ++result_.pushes;
+      if (insert) {
+        path.insert(path.begin() + static_cast<std::ptrdiff_t>(k), std::move(chosen));
+      } else {
+        path[k] = std::move(chosen);
+      }
+      i = k - 1;
+    }
+    return true;
+  }
+
+  /// The robot's direction of travel about segment i: over the configurations around it
+  /// that span at least a quarter of the robot's bounding radius (pushes make short
+  /// zig-zags whose own direction says little about where the path goes); zero if none.
+  Vector3d Travel(const Path& path, std::size_t i) const {
+    std::size_t a = i, b = i + 1;
+    const double span = 0.25 * space_.RobotRadius();
+    while ((path[b].robot.position - path[a].robot.position).norm() < span && (a > 0 || b + 1 < path.size())) {
+      if (a > 0) --a;
+      if (b + 1 < path.size()) ++b;
+    }
+    const Vector3d d = path[b].robot.position - path[a].robot.position;
+    return d.norm() > 0.0 ? Vector3d(d.normalized()) : Vector3d::Zero();
+  }
+
+  std::size_t SlotOf(std::size_t part) const {
+    const std::vector<std::size_t>& active = analyser_->ActiveParts();
+    return static_cast<std::size_t>(std::find(active.begin(), active.end(), part) - active.begin());
   }
 
   /// Moves path[lo..hi] rigidly by the candidate moves until segments [first, last] are free.
@@ -117,7 +232,7 @@ class Optimiser {
   }
 
   /// One round; returns whether it lowered the binding offset.
-  bool Round(Path& path, const std::vector<double>& weights, double eta) {
+  bool Round(Path& path, const std::vector<double>& weights, double eta, std::size_t max_size) {
     const Binding b = FindBinding(path, weights);
     const double saved = eta * b.length;
     const double target = b.length - saved;
@@ -132,6 +247,23 @@ class Optimiser {
       }
     }
     if (clamped.empty()) return false;
+    // First the pushes along the contact normals, checked at the fine resolution.
+    if (analyser_ != nullptr) {
+      std::vector<Vector3d> directions;
+      if (b.length > 0.0) directions.push_back(path[b.index].offsets[b.slot] / b.length);
+      Configuration shifted = trial[b.index];
+      shifted.robot.position -= shifted.offsets[b.slot];
+      const PartDepth d = analyser_->Depth(shifted, analyser_->ActiveParts()[b.slot], DepthDetail::kBracket);
+      if (d.escape_direction.norm() > 0.5) directions.push_back(d.escape_direction.normalized());
+      Path pushed = trial;
+      const int budget = static_cast<int>(max_size > trial.size() ? max_size - trial.size() : 0);
+      if (Push(pushed, directions, fine_, budget) && pushed.size() <= max_size) {
+        path = std::move(pushed);
+        ++result_.push_rounds;
+        return true;
+      }
+      if (Stopped(interrupt_)) return false;
+    }
     const std::size_t n = trial.size();
     const bool teleport = space_.InterpolationMode() == ObstacleInterpolation::kTeleport;
     Vector3d escape = Vector3d::Zero();
@@ -184,7 +316,9 @@ class Optimiser {
   CollisionChecker& checker_;
   const ConfigSpace& space_;
   double resolution_;
+  double fine_;
   PenetrationDepthAnalyser* analyser_;
+  const std::atomic<bool>* interrupt_;
   LocalOptimiserResult& result_;
 };
 
@@ -238,13 +372,14 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   minimise(current);
 
   std::vector<Path> accepted{current};
-  Optimiser optimiser(checker, space, resolution, analyser, result);
+  Optimiser optimiser(checker, space, resolution, fine, analyser, options.interrupt, result);
+  const std::size_t max_size = 4 * current.size() + 256;
   double eta = 0.25;
   while (result.rounds < options.max_rounds && !Stopped(options.interrupt)) {
     const Binding b = FindBinding(current, weights);
     if (weights[b.slot] <= 0.0 || b.length <= 0.0 || eta * b.length < tolerance) break;
     ++result.rounds;
-    if (optimiser.Round(current, weights, eta)) {
+    if (optimiser.Round(current, weights, eta, max_size)) {
       ++result.rounds_accepted;
       minimise(current);
       accepted.push_back(current);
@@ -261,6 +396,19 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
     result.motion_checks += v.motion_checks;
     Path candidate = *it;
     bool valid = v.valid;
+    if (!valid && analyser != nullptr) {
+      // Touches between the poses checked at the resolution: push the robot off them
+      // first (it keeps the offsets), at the fine resolution.
+      Path pushed = candidate;
+      if (optimiser.Push(pushed, {}, fine, static_cast<int>(max_size)) && pushed.size() <= max_size) {
+        const PathVerification again = VerifyPath(checker, space, pushed, fine);
+        result.motion_checks += again.motion_checks;
+        if (again.valid) {
+          candidate = std::move(pushed);
+          valid = true;
+        }
+      }
+    }
     if (!valid) {
       // Touches between the checked poses: grow the offsets back a few fine steps where
       // they do (core/path_repair.h), the accepted path itself as the ceiling.

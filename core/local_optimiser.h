@@ -10,13 +10,33 @@
 //      radius, and at least 20 resolutions, are split; kept only if it still verifies)
 //      so that robot moves stay local, then its offsets are minimised
 //      (core/displacement_minimiser.h);
-//   2. a round takes the (part q, configuration) pair that sets J, clamps every offset of
-//      q longer than (1 - eta) times that to that length, and, for each run of clamped
+//   2. a round takes the (part q, configuration) pair that sets J and clamps every offset
+//      of q longer than (1 - eta) times that to that length. Then, with a penetration-depth
+//      analyser (core/penetration_analysis.h), robot poses are pushed off the parts along
+//      the contact normal: the path is checked segment by segment at the fine resolution
+//      (resolution / verification_factor); at the first pose in contact with active parts
+//      only (a passive part or a moved start or goal ends the push: the round fails), a
+//      configuration is inserted there (the path is re-densified where it moved; at t = 1
+//      the configuration itself, at the jump pose path[i] is moved) and its robot position
+//      moved by -(s + resolution / (4 verification_factor)) u, s the exact length the parts
+//      touched must move along the unit direction u to clear the robot there
+//      (PenetrationDepthAnalyser::ClearingAlong), for the u with the smallest s whose pose
+//      is free and inside the bounds among: the binding offset's direction and the depth's
+//      escape direction at the binding configuration; per part touched its offset's
+//      direction there and on the neighbouring configurations, and the depth's escape
+//      direction; the six axis directions. Directions within 60 degrees of the robot's
+//      travel there (over the configurations about the segment spanning a quarter of its
+//      bounding radius) are skipped (pushing the robot back along its way only moves the contact a
+//      little further on, a push per fine step). With one part touched, its offset at the inserted configuration
+//      may also turn to u, same length, the push adding to it. The segment before the
+//      moved pose is checked again, and so on to the end; at most 4 n + 256 configurations
+//      (n: after densification). When the push fails, or without an analyser, the older
+//      rigid moves: for each run of clamped
 //      configurations (alone, then with 1 and 3 neighbours each side, then every interior
-//      configuration), tries to move the
-//      robot's poses there rigidly: first against the penetration-depth escape direction of
+//      configuration), the robot's poses there move rigidly:
+//      first against the penetration-depth escape direction of
 //      q at the binding configuration (the part would escape along u, so the robot moves
-//      along -u; core/penetration_analysis.h), then against the offset's own direction,
+//      along -u), then against the offset's own direction,
 //      then along +-x, +-y, +-z and by rotations about the world axes through the robot's
 //      reference point, each by 1, 2 and 0.5 times the length saved. A move is accepted
 //      when every segment it changes is free at the planner's resolution (CheckMotion);
@@ -25,7 +45,8 @@
 //      It stops when eta times the binding offset is below the tolerance, after
 //      max_rounds, or on interrupt;
 //   3. the result is re-verified at resolution / verification_factor; if it fails there
-//      (a touch between the poses checked at the resolution), its offsets are grown back
+//      (a touch between the poses checked at the resolution), the robot is pushed off the
+//      touches as in 2 (no clamp); if that fails too, its offsets are grown back
 //      where it touches (core/path_repair.h, the path itself as the ceiling); if that
 //      fails too, the next best accepted path is tried, down to the input itself (which
 //      the caller verified).
@@ -58,6 +79,8 @@ struct LocalOptimiserResult {
   int rounds_accepted = 0;
   int robot_moves = 0;          ///< accepted rigid moves of runs of robot poses
   int escape_moves = 0;         ///< of which along the penetration-depth escape direction
+  int push_rounds = 0;          ///< rounds accepted by pushing robot poses off the contacts
+  int pushes = 0;               ///< robot poses pushed (inserted or moved) by them
   std::uint64_t motion_checks = 0;
   bool densified = false;
   bool verified = false;        ///< `path` passed the finer verification

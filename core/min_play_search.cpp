@@ -41,13 +41,18 @@ class Searcher {
     std::optional<double> hi;
     std::vector<double> failed;
     std::uint64_t level_number = 0;
+    bool probe_below = false;  // the last level's success came from the local optimisation
     const auto try_level = [&](double level) -> bool {
       if (OutOfTime()) {
         search.out_of_time = true;
         return false;
       }
       const std::uint64_t stream = (search_index << 16) + level_number++;
-      LevelOutcome outcome = RunPlayLevel(scene_, plays_of(level), options_, make_checker_, level_settings_, stream);
+      const std::vector<double> plays = plays_of(level);
+      const bool reuse = scene_plays_outcome_ && plays == result_.plays;
+      LevelOutcome outcome =
+          reuse ? *scene_plays_outcome_ : RunPlayLevel(scene_, plays, options_, make_checker_, level_settings_, stream);
+      if (!reuse && plays == result_.plays && !outcome.interrupted) scene_plays_outcome_ = outcome;
       LevelRecord rec;
       rec.level = level;
       rec.plays = outcome.plays;
@@ -55,12 +60,14 @@ class Searcher {
       rec.successes = outcome.successes;
       rec.iterations = outcome.iterations;
       rec.trial_records = outcome.trials;
-      rec.time_s = outcome.time_s;
+      rec.time_s = reuse ? 0.0 : outcome.time_s;
+      rec.reused = reuse;
       if (outcome.interrupted && !outcome.Solved()) {
         search.interrupted = true;
         search.levels.push_back(std::move(rec));
         return false;
       }
+      probe_below = false;
       if (outcome.Solved()) {
         const double planner_level = std::min(level, PlayObjective(outcome.path, weights));
         rec.achieved_planner = planner_level;
@@ -83,6 +90,7 @@ class Searcher {
           }
         }
         if (!hi || best_level < *hi) {
+          probe_below = source == "local_optimisation";
           hi = best_level;
           search.min_play = best_level;
           search.best_source = source;
@@ -114,7 +122,11 @@ class Searcher {
           search.converged = true;
           break;
         }
-        if (!try_level(0.5 * (lo + *hi))) break;
+        // Bisection; after a local optimum, the level just below it (its failure closes
+        // the bracket at once, where bisection from lo would spend several failed levels).
+        double next = 0.5 * (lo + *hi);
+        if (probe_below) next = std::max(next, *hi - 0.999 * search.precision);
+        if (!try_level(next)) break;
       }
     }
     if (hi) search.displacements = SummariseDisplacements(search.best_scene, search.best_path, *options_.resolution);
@@ -141,6 +153,7 @@ class Searcher {
   MinPlayResult& result_;
   Clock::time_point began_;
   LevelSettings level_settings_;
+  std::optional<LevelOutcome> scene_plays_outcome_;  ///< the level at the scene's plays
 };
 
 std::string Number(double v) {
@@ -175,12 +188,19 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
   const auto adapt = [&](const PlaySearch& s) {
     if (!adaptive) return;
     double slowest = 0.0;
+    std::uint64_t most = 0;
     for (const LevelRecord& l : s.levels)
       if (l.successes > 0)
-        for (const TrialRecord& t : l.trial_records) slowest = std::max(slowest, t.time_s);
+        for (const TrialRecord& t : l.trial_records)
+          if (t.status == "solved") {
+            slowest = std::max(slowest, t.search_time_s);
+            most = std::max(most, t.iterations);
+          }
     double budget = std::max(settings.min_trial_time_s, 20.0 * slowest);
     if (options.time_limit_s > 0.0) budget = std::min(budget, options.time_limit_s);
     searcher.Level().trial_time_s = budget;
+    if (!settings.level.trial_iterations && most > 0)
+      searcher.Level().trial_iterations = std::max(settings.min_trial_iterations, 20 * most);
   };
 
   if (n > 0 && settings.common) {
@@ -202,6 +222,7 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
     searcher.Level().trial_time_s = std::max(settings.min_trial_time_s, std::min(options.time_limit_s, 10.0));
   }
   result.trial_time_s = searcher.Level().trial_time_s;
+  result.trial_iterations = searcher.Level().trial_iterations;
 
   if (settings.per_part) {
     for (std::size_t q = 0; q < n && !Interrupted(settings); ++q) {
@@ -270,7 +291,7 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
 std::string FailureDisclaimer(const MinPlayResult& result, const MinPlaySettings& settings) {
   std::string budget = std::to_string(settings.level.trials) + " trial" + (settings.level.trials == 1 ? "" : "s");
   budget += " of at most " + Number(result.trial_time_s) + " s search";
-  if (settings.level.trial_iterations) budget += " and " + std::to_string(*settings.level.trial_iterations) + " iterations";
+  if (result.trial_iterations) budget += " and " + std::to_string(*result.trial_iterations) + " iterations";
   budget += " each";
   return "A play level that failed is not a proof that no path exists there: an RRT cannot prove "
          "the absence of a path. Each failed level got " + budget +
@@ -282,7 +303,11 @@ nlohmann::json ToJson(const PlaySearch& s) {
   for (const LevelRecord& l : s.levels) {
     nlohmann::json trials = nlohmann::json::array();
     for (const TrialRecord& t : l.trial_records)
-      trials.push_back({{"seed", t.seed}, {"status", t.status}, {"time_s", t.time_s}, {"iterations", t.iterations}});
+      trials.push_back({{"seed", t.seed},
+                        {"status", t.status},
+                        {"time_s", t.time_s},
+                        {"search_time_s", t.search_time_s},
+                        {"iterations", t.iterations}});
     levels.push_back({{"level", l.level},
                       {"plays", l.plays},
                       {"trials", l.trials},
@@ -294,6 +319,7 @@ nlohmann::json ToJson(const PlaySearch& s) {
                       {"achieved_planner", OptionalJson(l.achieved_planner)},
                       {"achieved_local", OptionalJson(l.achieved_local)},
                       {"local_optimisation_time_s", l.local_time_s},
+                      {"reused", l.reused},
                       {"trial_runs", trials}});
   }
   nlohmann::json displacements = nlohmann::json::array();

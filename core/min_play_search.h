@@ -10,10 +10,14 @@
 //      the part fixed): a path there means not_needed and min_play 0; otherwise level 0 is
 //      the first level that failed.
 // Each search: the start level (s = 1, or the part's play) with R trials
-// (core/play_level.h). Then bisection between lo (the largest level that failed in every
+// (core/play_level.h; a per-part search's start level has the scene's plays, as the common
+// search's has: that outcome is reused, LevelRecord::reused). Then bisection between lo (the largest level that failed in every
 // trial below hi; 0 before any: the RRT may fail above the minimal play, and a success
 // below a failed level refutes it) and hi (the smallest level that succeeded), until
-// hi - lo <= max(precision * hi, precision_floor) or the time limit, each level with R
+// hi - lo <= max(precision * hi, precision_floor) or the time limit (the next level is the
+// midpoint, except right after a level whose answer came from the local optimisation: then
+// hi minus just under that bracket width, the level just below the local optimum, whose
+// failure closes the bracket at once), each level with R
 // trials and seeds DeriveSeed(run_seed, stream, trial), stream = (search << 16) + level
 // number. Every successful level's path is also optimised locally
 // (core/local_optimiser.h), which can lower hi below the level that was tried: the
@@ -41,10 +45,14 @@ namespace nudge {
 
 struct MinPlaySettings {
   LevelSettings level;          ///< trials, per-trial budget, interrupt
-  /// Per-trial search time when level.trial_time_s <= 0: adaptive, 20 times the slowest
-  /// successful trial of the common search's start level, at least min_trial_time_s and at
-  /// most the planner's time limit.
+  /// Per-trial budget when level.trial_time_s <= 0: adaptive, from the successful trials
+  /// of the common search's start level: 20 times the slowest one's search time (at least
+  /// min_trial_time_s, at most the planner's time limit) and, unless
+  /// level.trial_iterations is set, 20 times the most iterations one took (at least
+  /// min_trial_iterations). A trial stops at whichever comes first; the iteration budget
+  /// keeps the search each failed level got the same on a loaded machine.
   double min_trial_time_s = 0.5;
+  std::uint64_t min_trial_iterations = 2000;
   double precision = 0.02;      ///< relative bracket width to stop at
   /// Absolute, scene units (the command passes the resolution); the common search uses it
   /// divided by the largest play.
@@ -63,6 +71,9 @@ struct LevelRecord {
   double time_s = 0.0;
   std::uint64_t iterations = 0;
   std::vector<TrialRecord> trial_records;
+  /// The outcome of an earlier level with the same plays, not planned again: a per-part
+  /// search's start level (the scene's plays) is the common search's start level.
+  bool reused = false;
   /// Solved: what the level's path needs (planner), and after local optimisation.
   std::optional<double> achieved_planner;
   std::optional<double> achieved_local;
@@ -95,6 +106,7 @@ struct MinPlayResult {
   std::vector<double> plays;      ///< the scene's
   std::uint64_t run_seed = 0;
   double trial_time_s = 0.0;      ///< the per-trial search time used after the start level
+  std::optional<std::uint64_t> trial_iterations;  ///< and the per-trial iterations (nullopt: none)
   bool interrupted = false;
   bool out_of_time = false;
   double time_s = 0.0;

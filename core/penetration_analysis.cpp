@@ -12,23 +12,38 @@ namespace nudge {
 PenetrationDepthAnalyser::PenetrationDepthAnalyser(const Scene& scene)
     : active_parts_(scene.ActivePartIndices()), part_count_(scene.parts.size()) {}
 
-PartDepth PenetrationDepthAnalyser::Depth(const Configuration& c, std::size_t part_index,
-                                          DepthDetail detail) {
+std::size_t PenetrationDepthAnalyser::CheckedSlot(const Configuration& c, std::size_t part_index,
+                                                  const char* what) const {
   if (c.offsets.size() != active_parts_.size()) {
-    std::fprintf(stderr, "PenetrationDepthAnalyser::Depth: %zu offsets for %zu active parts\n",
+    std::fprintf(stderr, "PenetrationDepthAnalyser::%s: %zu offsets for %zu active parts\n", what,
                  c.offsets.size(), active_parts_.size());
     std::abort();
   }
   const auto it = std::find(active_parts_.begin(), active_parts_.end(), part_index);
   if (part_index >= part_count_ || it == active_parts_.end()) {
-    std::fprintf(stderr, "PenetrationDepthAnalyser::Depth: part %zu is not an active part\n", part_index);
+    std::fprintf(stderr, "PenetrationDepthAnalyser::%s: part %zu is not an active part\n", what, part_index);
     std::abort();
   }
   if (std::abs(c.robot.rotation.norm() - 1.0) > 1e-9) {
-    std::fprintf(stderr, "PenetrationDepthAnalyser::Depth: non-unit quaternion\n");
+    std::fprintf(stderr, "PenetrationDepthAnalyser::%s: non-unit quaternion\n", what);
     std::abort();
   }
-  return DoDepth(c, part_index, static_cast<std::size_t>(it - active_parts_.begin()), detail);
+  return static_cast<std::size_t>(it - active_parts_.begin());
+}
+
+PartDepth PenetrationDepthAnalyser::Depth(const Configuration& c, std::size_t part_index,
+                                          DepthDetail detail) {
+  return DoDepth(c, part_index, CheckedSlot(c, part_index, "Depth"), detail);
+}
+
+double PenetrationDepthAnalyser::ClearingAlong(const Configuration& c, std::size_t part_index,
+                                               const Eigen::Vector3d& u, double cap) {
+  const std::size_t slot = CheckedSlot(c, part_index, "ClearingAlong");
+  if (!(std::abs(u.norm() - 1.0) < 1e-9) || !(cap >= 0.0)) {
+    std::fprintf(stderr, "PenetrationDepthAnalyser::ClearingAlong: u must be a unit vector, cap >= 0\n");
+    std::abort();
+  }
+  return DoClearingAlong(c, part_index, slot, u, cap);
 }
 
 PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const Scene& scene,
@@ -82,6 +97,9 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
 
   if (!path.empty()) analyse(path.front(), 0, 0.0);
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    // The jump pose first, as CheckMotion checks it: the robot still at path[i], the parts
+    // already at path[i + 1]'s offsets (t = 0+).
+    if (HasJumpPose(path[i], path[i + 1], mode)) analyse(JumpPose(path[i], path[i + 1]), i, 0.0);
     const int n = MotionSteps(path[i], path[i + 1], radius, resolution, mode);
     for (int k = 1; k <= n; ++k) {
       const double t = static_cast<double>(k) / n;

@@ -13,10 +13,15 @@
 // path is free with part p at offset c.offsets[slot], PD <= |offset| there: the
 // displacement the path used bounds the depth, and the play bounds the displacement.
 //
-// Along a path: path[0], then on each segment i the poses t = k / n, k = 1..n, with
-// n = MotionSteps(path[i], path[i + 1], robot radius, resolution, mode): the poses
-// CheckMotion checks (offsets as the interpolation mode gives them: with teleportation
-// path[i + 1]'s for every t > 0). The maxima are over these samples: a bracket of the
+// Along a path: path[0], then on each segment i the poses CheckMotion checks: first the
+// jump pose when the segment has one (core/interpolation.h HasJumpPose: with teleportation
+// the robot still at path[i]'s pose and the parts already at path[i + 1]'s offsets, the
+// limit t -> 0+; sampled at t = 0 of segment i), then the poses t = k / n, k = 1..n, with
+// n = MotionSteps(path[i], path[i + 1], robot radius, resolution, mode) (offsets as the
+// interpolation mode gives them: with teleportation path[i + 1]'s for every t > 0). The
+// jump pose adds no robot pose (its depth is path[i]'s), but it pairs that depth with
+// path[i + 1]'s offsets: without it a path whose parts jump away too early, touching the
+// robot only there, would pass the bound check below. The maxima are over these samples: a bracket of the
 // largest sampled depth, located where the upper bound is largest. The sweep computes the
 // exact bracket only (DepthDetail::kBracket); at each part's located maximum the depth is
 // computed again with kFull: Bullet's EPA on every penetrating pair, validated against the
@@ -79,6 +84,15 @@ class PenetrationDepthAnalyser {
   /// the part's offset there is tried as an escape direction.
   PartDepth Depth(const Configuration& c, std::size_t part_index,
                   DepthDetail detail = DepthDetail::kFull);
+  /// The exact smallest s >= 0 such that active part `part_index`, displaced by
+  /// c.offsets[its slot] + s u (u: a unit world direction), leaves the robot at c.robot clear
+  /// (interiors disjoint; the convex pieces' answer, no contact tolerance), or `cap` when
+  /// that is not below cap. 0 when the displaced part does not penetrate the robot. Moving
+  /// the robot by -s u instead clears the part just the same (a translation of either).
+  /// Used by the local optimisation (core/local_optimiser.h) to push robot poses off a part
+  /// along a chosen direction.
+  double ClearingAlong(const Configuration& c, std::size_t part_index, const Eigen::Vector3d& u,
+                       double cap);
   const std::vector<std::size_t>& ActiveParts() const { return active_parts_; }
 
  protected:
@@ -89,6 +103,9 @@ class PenetrationDepthAnalyser {
   /// `slot`: the part's index into c.offsets.
   virtual PartDepth DoDepth(const Configuration& c, std::size_t part_index, std::size_t slot,
                             DepthDetail detail) = 0;
+  virtual double DoClearingAlong(const Configuration& c, std::size_t part_index, std::size_t slot,
+                                 const Eigen::Vector3d& u, double cap) = 0;
+  std::size_t CheckedSlot(const Configuration& c, std::size_t part_index, const char* what) const;
 
   std::vector<std::size_t> active_parts_;
   std::size_t part_count_ = 0;
@@ -110,7 +127,9 @@ struct PartPenetration {
   double max_lower = 0.0;      ///< largest lower bound over the samples
   double max_upper = 0.0;      ///< largest upper bound over the samples
   std::size_t at_path_index = 0;  ///< segment of the sample with max_upper (0 for path[0])
-  double at_fraction = 0.0;    ///< its t on that segment (0: path[0], 1: path[index + 1])
+  /// Its t on that segment (1: path[index + 1]; 0: path[0] when index is 0, or the
+  /// segment's jump pose, which comes after the pose t = 1 of the segment before).
+  double at_fraction = 0.0;
   Eigen::Vector3d escape_direction = Eigen::Vector3d::Zero();  ///< there
   double used_displacement = 0.0;  ///< |offset| of the part there, as the path interpolates it
   Eigen::Vector3d used_offset = Eigen::Vector3d::Zero();

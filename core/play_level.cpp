@@ -4,11 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/config_space.h"
-#include "core/path_postprocess.h"
-#include "core/plan_report.h"
 #include "core/planner.h"
 #include "core/rng.h"
+#include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
 
 namespace nudge {
@@ -49,7 +47,6 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
   if (!o.resolution) o.resolution = DefaultResolution(scene);  // the original scene's
   if (!o.range) o.range = DefaultRange(scene);
   std::unique_ptr<CollisionChecker> checker = make_checker(out.scene);
-  const ConfigSpace space = ConfigSpace::FromScene(out.scene, o);
   for (int r = 0; r < settings.trials; ++r) {
     if (settings.interrupt && settings.interrupt->load()) {
       out.interrupted = true;
@@ -58,19 +55,14 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
     const auto t0 = std::chrono::steady_clock::now();
     o.seed = DeriveSeed(options.seed, stream, static_cast<std::uint64_t>(r));
     const StopCondition stop(o.time_limit_s, o.max_iterations, std::nullopt, settings.interrupt);
-    const PlanResult result = Plan(out.scene, o, *checker, stop);
-    std::optional<PostProcessResult> post;
-    if (result.status == PlanStatus::kSolved) {
-      PostProcessOptions post_options;
-      post_options.interrupt = settings.interrupt;
-      post_options.deadline = stop.Deadline();
-      post = PostProcessPath(*checker, space, out.scene, result.path, *o.resolution, result.seed,
-                             post_options);
-    }
+    SolveSettings solve;
+    solve.interrupt = settings.interrupt;
+    SolveOutcome solved = SolveAndAnalyse(out.scene, o, *checker, stop, solve);
     TrialRecord t;
     t.seed = o.seed;
-    t.status = ReportStatus(result.status, post ? &*post : nullptr);
-    t.iterations = result.counters.iterations;
+    t.status = solved.report.status;
+    t.iterations = solved.report.counters.iterations;
+    t.search_time_s = solved.report.counters.time_s;
     t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.iterations += t.iterations;
     out.trials.push_back(t);
@@ -80,8 +72,8 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
     }
     if (t.status == "solved") {
       ++out.successes;
-      out.path = std::move(post->path);
-      out.path_seed = result.seed;
+      out.path = std::move(solved.report.path);
+      out.path_seed = solved.report.seed;
       break;
     }
   }

@@ -45,6 +45,7 @@ struct TrialRecord {
   std::uint64_t seed = 0;
   std::string status;            ///< the plan report's status ("solved", "timeout", ...)
   double time_s = 0.0;           ///< search plus post-processing
+  double search_time_s = 0.0;    ///< the search alone
   std::uint64_t iterations = 0;
 };
 

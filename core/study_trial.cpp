@@ -4,11 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/config_space.h"
-#include "core/path_postprocess.h"
-#include "core/plan_report.h"
 #include "core/planner.h"
 #include "core/planner_variants.h"
+#include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
 
 namespace nudge {
@@ -56,29 +54,23 @@ StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& op
   r.range = *options.range;
 
   const StopCondition stop(options.time_limit_s, options.max_iterations, std::nullopt, interrupt);
-  const PlanResult result = Plan(play_scene, options, checker, stop);
-  std::optional<PostProcessResult> post;
-  if (result.status == PlanStatus::kSolved) {
-    const ConfigSpace space = ConfigSpace::FromScene(play_scene, options);
-    PostProcessOptions post_options;
-    post_options.interrupt = interrupt;
-    post_options.deadline = stop.Deadline();
-    post = PostProcessPath(checker, space, play_scene, result.path, *options.resolution, result.seed,
-                           post_options);
-  }
-  const double post_s = post ? post->time_s : 0.0;
-  const PlanReport report = MakePlanReport(play_scene, options, checker.BackendName(), result, std::move(post));
+  SolveSettings solve;
+  solve.interrupt = interrupt;
+  solve.depth_pass = DepthPass::kVerifiedPath;
+  solve.analyser = analyser;
+  const SolveOutcome outcome = SolveAndAnalyse(play_scene, options, checker, stop, solve);
+  const PlanReport& report = outcome.report;
 
   r.status = report.status;
-  r.search_status = ToString(result.status);
-  r.iterations = result.counters.iterations;
-  r.nodes = result.counters.nodes;
-  r.collision_checks = result.counters.collision_checks;
-  r.motion_checks = result.counters.motion_checks;
-  r.time_s = result.counters.time_s;
-  r.postprocess_s = post_s;
-  r.winner_seed = result.seed;
-  r.winner_thread = result.thread;
+  r.search_status = ToString(outcome.search_status);
+  r.iterations = report.counters.iterations;
+  r.nodes = report.counters.nodes;
+  r.collision_checks = report.counters.collision_checks;
+  r.motion_checks = report.counters.motion_checks;
+  r.time_s = report.counters.time_s;
+  r.postprocess_s = report.postprocess ? report.postprocess->time_s : 0.0;
+  r.winner_seed = report.seed;
+  r.winner_thread = report.thread;
   r.message = report.message;
   if (r.Solved()) {
     r.path_configurations = report.path.size();
@@ -92,18 +84,15 @@ StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& op
     p.moved = r.Solved() && d.moved;
     r.parts.push_back(std::move(p));
   }
-  PenetrationDepthAnalyser* pd = nullptr;
-  if (r.Solved() && analyser && !(interrupt != nullptr && interrupt->load())) pd = analyser();
-  if (r.Solved() && pd != nullptr && !(interrupt != nullptr && interrupt->load())) {
-    const PathPenetration pass = AnalysePathPenetration(*pd, play_scene, report.path, options.interpolation,
-                                                        *options.resolution, checker.ContactTolerance());
+  if (report.penetration) {
+    const PathPenetration& pass = *report.penetration;
     r.penetration_s = pass.time_s;
     for (std::size_t i = 0; i < pass.parts.size() && i < r.parts.size(); ++i) {
       r.parts[i].pd_lower = pass.parts[i].max_lower;
       r.parts[i].pd_upper = pass.parts[i].max_upper;
       r.parts[i].pd_exact = pass.parts[i].exact;
     }
-  } else if (r.Solved() && analyser && interrupt != nullptr && interrupt->load()) {
+  } else if (outcome.depth_pass_interrupted) {
     r.status = "interrupted";  // the post-pass did not run: not a complete trial
   }
   r.total_s = std::chrono::duration<double>(Clock::now() - began).count();

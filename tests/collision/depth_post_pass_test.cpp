@@ -246,3 +246,50 @@ TEST(DepthPostPass, NonConvexPartBracketHolds) {
 
 }  // namespace
 }  // namespace nudge::collision
+
+namespace nudge::collision {
+namespace {
+
+// The jump pose (core/interpolation.h) is sampled as CheckMotion checks it. pins-1's block
+// at the README's binding pose (-0.9, 0, 100) penetrates pin-1 by 0.6 along +x; with pin-1
+// at 0.7 there it is free. The block then leaves the pin along +z in one step (40 mm at a
+// resolution of 50), but pin-1 jumps back to 0 at once: the robot, still at the binding
+// pose, touches it at the jump pose only. The post-pass must see that pose: depth 0.6 with
+// a used displacement of 0, the bound broken.
+TEST(DepthPostPass, SamplesTheJumpPoseOfATeleportedMotion) {
+  const fs::path dir = fs::path(NUDGE_SOURCE_DIR) / "models" / "pins-1";
+  const Scene scene = LoadSceneFile(dir / "scene.yaml");
+  const auto checker = MakeBulletChecker(scene);
+  const auto analyser = MakePenetrationAnalyser(scene, *checker);
+  ASSERT_EQ(scene.ActivePartIndices().size(), 1u);
+  Configuration a, b;
+  a.robot.position = Vector3d(-0.9, 0.0, 100.0);
+  a.offsets = {Vector3d(0.7, 0.0, 0.0)};
+  b.robot.position = Vector3d(-0.9, 0.0, 140.0);
+  b.offsets = {Vector3d::Zero()};
+  const double resolution = 50.0;
+  const ObstacleInterpolation mode = ObstacleInterpolation::kTeleport;
+  ASSERT_FALSE(checker->InCollision(a));
+  ASSERT_FALSE(checker->InCollision(b));
+  const MotionCheck m = checker->CheckMotion(a, b, mode, resolution);
+  ASSERT_EQ(m.steps, 1);
+  ASSERT_FALSE(m.free);
+  ASSERT_EQ(m.contact_fraction, 0.0) << "the contact is at the jump pose only";
+
+  const double tolerance = 4.0 * checker->ContactTolerance();
+  const PathPenetration pass = AnalysePathPenetration(*analyser, scene, {a, b}, mode, resolution, tolerance);
+  EXPECT_EQ(pass.samples, 3u) << "path[0], the jump pose, t = 1";
+  const PartPenetration& p = pass.parts.at(0);
+  EXPECT_NEAR(p.max_lower, 0.6, 1e-6);
+  EXPECT_EQ(p.samples_exceeding_used, 1u);
+  EXPECT_FALSE(p.bound_holds);
+
+  // Linear interpolation has no jump pose (one step: 40 + 0.7 < 50): path[0] and t = 1.
+  const PathPenetration linear =
+      AnalysePathPenetration(*analyser, scene, {a, b}, ObstacleInterpolation::kLinear, resolution, tolerance);
+  EXPECT_EQ(linear.samples, 2u);
+  EXPECT_EQ(linear.parts.at(0).samples_exceeding_used, 0u);
+}
+
+}  // namespace
+}  // namespace nudge::collision

@@ -79,10 +79,7 @@ TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
     if (truth->must_move) {
       EXPECT_EQ(s.necessity->trials, settings.level.trials) << "a needed verdict had every trial";
       EXPECT_EQ(s.necessity->successes, 0);
-      // Known gap: pins-2's pin-2 (0.75) ends 15-40 % above its minimal play (the local
-      // optimisation stalls there; see the helper's report); every other part within 5 %.
-      const bool known_gap = std::string(c.scene) == "pins-2" && s.name == "pin-2";
-      EXPECT_LE(*s.min_play, (known_gap ? 1.5 : 1.05) * truth->minimal_play);
+      EXPECT_LE(*s.min_play, 1.05 * truth->minimal_play);
       // Below the infimum no path exists; discrete checking could only let a path through
       // by missing a contact between checked poses.
       EXPECT_GE(*s.min_play, 0.98 * truth->minimal_play);

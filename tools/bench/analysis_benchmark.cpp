@@ -2,20 +2,24 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
-#include "core/config_space.h"
 #include "core/input_error.h"
 #include "core/min_play_search.h"
-#include "core/path_postprocess.h"
 #include "core/penetration_analysis.h"
 #include "core/planner.h"
 #include "core/rng.h"
 #include "core/scene_loader.h"
+#include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
 #include "tools/bench/run_statistics.h"
 
@@ -30,10 +34,45 @@ std::vector<std::string> DefaultScenes() {
   std::vector<std::string> out;
   if (!fs::exists(ModelsDir())) return out;
   for (const auto& e : fs::directory_iterator(ModelsDir()))
-    if (fs::exists(e.path() / "scene.yaml") && e.path().filename() != "rotate-slot")
-      out.push_back((e.path() / "scene.yaml").string());
+    if (fs::exists(e.path() / "scene.yaml")) out.push_back((e.path() / "scene.yaml").string());
   std::sort(out.begin(), out.end());
   return out;
+}
+
+/// The hand-derived minimal plays of a bundled scene: its README's "Expected outcome"
+/// table (| part | must move | minimal play | ... |), next to the scene file; empty when
+/// there is none.
+std::map<std::string, double> ReadmeMinimalPlays(const fs::path& scene_file) {
+  std::map<std::string, double> out;
+  std::ifstream in(scene_file.parent_path() / "README.md");
+  std::string line;
+  bool in_section = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) {
+      in_section = line == "## Expected outcome";
+      continue;
+    }
+    if (!in_section || line.rfind("| ", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line.substr(1));
+    std::string cell;
+    while (std::getline(row, cell, '|')) {
+      const auto b = cell.find_first_not_of(' ');
+      const auto e = cell.find_last_not_of(' ');
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    if (cells.size() < 3 || (cells[1] != "yes" && cells[1] != "no")) continue;
+    try {
+      out[cells[0]] = std::stod(cells[2]);
+    } catch (const std::exception&) {
+    }
+  }
+  return out;
+}
+
+/// Whether `found` is within 5 % of `truth` (absolute 1e-9 for a truth of 0).
+bool Within5Percent(double found, double truth) {
+  return std::abs(found - truth) <= std::max(0.05 * truth, 1e-9);
 }
 
 std::string Fixed(double v, int digits = 3) {
@@ -60,27 +99,28 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
   std::cout << "## Penetration-depth post-pass (medians over " << o.runs << " runs)\n\n"
             << "| scene | solved | planning (s) | post-pass (s) | configurations | per configuration (us) | share of planning | target <= 10 % |\n"
             << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const Scene& scene : scenes) {
+  std::vector<char> plannable(scenes.size(), 0);
+  for (std::size_t si = 0; si < scenes.size(); ++si) {
+    const Scene& scene = scenes[si];
     PlannerOptions options = scene.planner;
     options.resolution = DefaultResolution(scene);
     options.range = DefaultRange(scene);
     const auto checker = factory(scene);
     const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
-    const ConfigSpace space = ConfigSpace::FromScene(scene, options);
     std::vector<double> planning, pass, samples, per_config, share;
     int solved = 0;
     for (int r = 0; r < o.runs; ++r) {
       options.seed = DeriveSeed(o.seed, static_cast<std::uint64_t>(r));
       const StopCondition stop(options.time_limit_s, std::nullopt);
-      const PlanResult result = Plan(scene, options, *checker, stop);
-      if (result.status != PlanStatus::kSolved) continue;
-      const PostProcessResult post =
-          PostProcessPath(*checker, space, scene, result.path, *options.resolution, result.seed);
-      if (!post.verified) continue;
+      // Planned, post-processed and analysed as `nudge plan` does.
+      SolveSettings solve;
+      solve.depth_pass = DepthPass::kVerifiedPath;
+      solve.analyser = [&analyser]() { return analyser.get(); };
+      const SolveOutcome outcome = SolveAndAnalyse(scene, options, *checker, stop, solve);
+      if (!outcome.report.penetration) continue;
       ++solved;
-      const double plan_s = result.counters.time_s + post.time_s;
-      const PathPenetration p = AnalysePathPenetration(*analyser, scene, post.path, options.interpolation,
-                                                       *options.resolution, checker->ContactTolerance());
+      const PathPenetration& p = *outcome.report.penetration;
+      const double plan_s = outcome.report.counters.time_s + outcome.report.postprocess->time_s;
       planning.push_back(plan_s);
       pass.push_back(p.time_s);
       samples.push_back(static_cast<double>(p.samples));
@@ -90,6 +130,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
         std::fprintf(stderr, "  %s run %d: planning %.4f s, post-pass %.4f s (%zu configurations)\n",
                      scene.name.c_str(), r, plan_s, p.time_s, p.samples);
     }
+    plannable[si] = solved > 0;
     if (solved == 0) {
       std::cout << "| " << scene.name << " | 0/" << o.runs << " | - | - | - | - | - | - |\n";
       continue;
@@ -104,9 +145,26 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
   if (o.min_play_runs <= 0) return 0;
   std::cout << "\n## min-play to " << Fixed(100.0 * o.precision, 0) << " % precision (" << o.trials
             << " trials per level, " << o.min_play_runs << " runs)\n\n"
-            << "| scene | median (s) | min (s) | max (s) | common scale | per part (min play / needed) | target |\n"
-            << "| --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const Scene& scene : scenes) {
+            << "| scene | median (s) | min (s) | max (s) | common scale (truth) | per part: min play (README truth) / needed | all within 5 % | target |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (std::size_t si = 0; si < scenes.size(); ++si) {
+    const Scene& scene = scenes[si];
+    if (!plannable[si]) {
+      std::cout << "| " << scene.name << " | - | - | - | - | not run: the planner solved none of the post-pass runs | - | - |\n";
+      continue;
+    }
+    const std::map<std::string, double> truth = ReadmeMinimalPlays(files[si]);
+    // The common scale's truth: every part needs its minimal play, so s = max minimal / play.
+    std::optional<double> common_truth;
+    for (const std::size_t i : scene.ActivePartIndices()) {
+      const auto t = truth.find(scene.parts[i].name);
+      if (t == truth.end()) {
+        common_truth.reset();
+        break;
+      }
+      common_truth = std::max(common_truth.value_or(0.0), t->second / scene.parts[i].play);
+    }
+    bool all_within = !truth.empty();
     PlannerOptions options = scene.planner;
     options.resolution = DefaultResolution(scene);
     options.range = DefaultRange(scene);
@@ -127,10 +185,16 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       complete = complete && !m.out_of_time;
       if (r == 0) {
         common = m.common && m.common->min_play ? Fixed(*m.common->min_play, 4) : "none";
+        if (common_truth) common += " (" + Fixed(*common_truth, 4) + ")";
+        all_within = all_within && common_truth && m.common && m.common->min_play &&
+                     Within5Percent(*m.common->min_play, *common_truth);
         for (const PlaySearch& s : m.parts) {
           if (!parts.empty()) parts += ", ";
-          parts += s.name + " " + (s.min_play ? Fixed(*s.min_play, 3) : std::string("none")) + " / " +
-                   (s.necessity ? (s.necessity->needed ? "needed" : "not needed") : "-");
+          const auto t = truth.find(s.name);
+          parts += s.name + " " + (s.min_play ? Fixed(*s.min_play, 3) : std::string("none"));
+          if (t != truth.end()) parts += " (" + Fixed(t->second, 3) + ")";
+          parts += std::string(" / ") + (s.necessity ? (s.necessity->needed ? "needed" : "not needed") : "-");
+          all_within = all_within && t != truth.end() && s.min_play && Within5Percent(*s.min_play, t->second);
         }
       }
       if (!o.quiet) std::fprintf(stderr, "  min-play %s run %d: %.2f s\n", scene.name.c_str(), r, m.time_s);
@@ -140,7 +204,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
     std::cout << "| " << scene.name << " | " << Fixed(med, 2) << (complete ? "" : " (time limit)") << " | "
               << Fixed(*std::min_element(times.begin(), times.end()), 2) << " | "
               << Fixed(*std::max_element(times.begin(), times.end()), 2) << " | " << common << " | " << parts
-              << " | " << (has_target ? (med <= 60.0 ? "PASS (<= 60 s)" : "FAIL (> 60 s)") : "-") << " |\n";
+              << " | " << (truth.empty() ? "-" : all_within ? "yes" : "NO") << " | " << (has_target ? (med <= 60.0 ? "PASS (<= 60 s)" : "FAIL (> 60 s)") : "-") << " |\n";
   }
   return 0;
 }

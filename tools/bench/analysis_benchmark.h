@@ -1,16 +1,20 @@
 #pragma once
 // `nudge-bench analysis`: the cost of issue 5's analyses on the bundled scenes.
-// - Penetration-depth post-pass: per run r (seed DeriveSeed(seed, r)) the scene is planned
-//   and post-processed as `nudge plan` does, then AnalysePathPenetration runs on the path.
+// - Penetration-depth post-pass: per run r (seed DeriveSeed(seed, r)) the scene is planned,
+//   post-processed and analysed as `nudge plan` does (core/solve_and_analyse.h), on
+//   verified paths.
 //   Reported: medians over the runs of the planning time (search + post-processing), the
 //   post-pass time, configurations analysed, time per configuration, and the pass's share
 //   of the planning time, against the target (share <= 10 %).
 // - min-play: SearchMinimalPlay (core/min_play_search.h) with --precision (default 0.05),
 //   --trials (default 3), the adaptive per-trial budget, seeds DeriveSeed(seed, 1000 + r),
 //   --min-play-runs times per scene: median, min and max wall-clock time, the common
-//   scale and per-part minimal plays found, against the target (pins-4 <= 60 s).
-// Scenes: the arguments, or every models/*/scene.yaml except rotate-slot (not solved by
-// the planner yet: it would only measure time limits). Markdown tables on stdout.
+//   scale and per-part minimal plays found (first run) next to the hand-derived truth of
+//   the scene's README ("Expected outcome"; the common scale's truth is the largest
+//   minimal play / play) and whether every one is within 5 % of it, against the target
+//   (pins-4 <= 60 s). A scene none of whose post-pass runs was solved gets no min-play run
+//   (it would only measure time limits).
+// Scenes: the arguments, or every models/*/scene.yaml. Markdown tables on stdout.
 //
 // Wiring (tools/bench/main.cpp): construct an AnalysisCommand, Register(app), and
 // `if (analysis.Chosen()) return analysis.Run();` after parsing.

@@ -60,7 +60,7 @@ json ReportJson(const Scene& scene, const std::string& scene_file, const Planner
                    {"precision_floor", settings.precision_floor},
                    {"trial_time_s", r.trial_time_s},
                    {"trial_time_adaptive", trial_time_adaptive},
-                   {"trial_iterations", settings.level.trial_iterations ? json(*settings.level.trial_iterations) : json(nullptr)},
+                   {"trial_iterations", r.trial_iterations ? json(*r.trial_iterations) : json(nullptr)},
                    {"time_limit_s", settings.time_limit_s > 0.0 ? json(settings.time_limit_s) : json(nullptr)},
                    {"local_optimisation", settings.local_optimisation},
                    {"planner", ToJson(shell)["planner"]}};
@@ -139,7 +139,8 @@ void MinPlayCommand::Register(CLI::App& app) {
       ->default_val(0.02);
   command_->add_option("--trial-time", trial_time_s_,
                        "Search time per trial in seconds (default: adaptive, 20x the slowest "
-                       "successful trial at the scene's plays, 0.5 s to the scene's time limit)")
+                       "successful search at the scene's plays, 0.5 s to the scene's time limit, "
+                       "and 20x its iterations, at least 2000, unless --max-iterations is given)")
       ->check(CLI::PositiveNumber);
   command_->add_flag("--no-local-optimisation", no_local_,
                      "Use the planner's paths only (no local optimisation of the paths found)");

@@ -18,9 +18,9 @@
 #include "core/input_error.h"
 #include "core/path_csv.h"
 #include "core/part_necessity.h"
-#include "core/path_postprocess.h"
 #include "core/plan_report.h"
 #include "core/planner.h"
+#include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
 #include "render/plan_pictures.h"
 #include "tools/nudge/exit_codes.h"
@@ -181,26 +181,17 @@ int PlanCommand::Run() const {
   ProgressCallback on_progress;
   if (progress.Enabled()) on_progress = [&progress](const PlanProgress& p) { progress.Update(p); };
 
-  const PlanResult result = Plan(scene, options, *checker, stop, on_progress);
-  std::optional<PostProcessResult> post;
-  if (result.status == PlanStatus::kSolved) {
-    progress.Show("post-processing: shortening the path, minimising displacements, verifying at 10x");
-    const ConfigSpace space = ConfigSpace::FromScene(scene, options);
-    PostProcessOptions post_options;
-    post_options.interrupt = &interrupt.Flag();
-    post_options.deadline = stop.Deadline();
-    post = PostProcessPath(*checker, space, scene, result.path, *options.resolution, result.seed,
-                           post_options);
-  }
-  PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), result,
-                                     std::move(post));
-  if (!no_penetration_depth_ && !report.path.empty() && !interrupt.Flag().load()) {
-    progress.Show("penetration depth along the path");
-    const std::unique_ptr<PenetrationDepthAnalyser> analyser =
-        collision::MakePenetrationAnalyser(scene, *checker);
-    report.penetration = AnalysePathPenetration(*analyser, scene, report.path, options.interpolation,
-                                                *options.resolution, checker->ContactTolerance());
-  }
+  std::unique_ptr<PenetrationDepthAnalyser> analyser;
+  SolveSettings solve;
+  solve.interrupt = &interrupt.Flag();
+  solve.depth_pass = no_penetration_depth_ ? DepthPass::kOff : DepthPass::kReportedPath;
+  solve.analyser = [&]() {
+    analyser = collision::MakePenetrationAnalyser(scene, *checker);
+    return analyser.get();
+  };
+  solve.on_progress = on_progress;
+  solve.on_step = [&progress](const std::string& step) { progress.Show(step); };
+  PlanReport report = SolveAndAnalyse(scene, options, *checker, stop, solve).report;
   if (needed_ && report.status == "solved" && !interrupt.Flag().load()) {
     LevelSettings level;
     level.trials = trials_;

@@ -1,0 +1,58 @@
+#include "core/solve_and_analyse.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <utility>
+
+#include "core/config_space.h"
+#include "core/path_postprocess.h"
+
+namespace nudge {
+
+SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
+                             const StopCondition& stop, const SolveSettings& settings) {
+  if (!options.resolution) {
+    std::fprintf(stderr, "SolveAndAnalyse: the options' resolution must be set\n");
+    std::abort();
+  }
+  const auto interrupted = [&] { return settings.interrupt != nullptr && settings.interrupt->load(); };
+  const auto step = [&](const char* what) {
+    if (settings.on_step) settings.on_step(what);
+  };
+  SolveOutcome out;
+  const PlanResult result = Plan(scene, options, checker, stop, settings.on_progress);
+  out.search_status = result.status;
+  std::optional<PostProcessResult> post;
+  if (result.status == PlanStatus::kSolved) {
+    step("post-processing: shortening the path, minimising displacements, verifying at 10x");
+    const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+    PostProcessOptions post_options;
+    post_options.interrupt = settings.interrupt;
+    post_options.deadline = stop.Deadline();
+    post = PostProcessPath(checker, space, scene, result.path, *options.resolution, result.seed, post_options);
+  }
+  out.report = MakePlanReport(scene, options, checker.BackendName(), result, std::move(post));
+
+  const PlanReport& r = out.report;
+  const bool due = settings.depth_pass == DepthPass::kReportedPath
+                       ? !r.path.empty()
+                       : settings.depth_pass == DepthPass::kVerifiedPath && r.status == "solved";
+  if (!due || !settings.analyser) return out;
+  if (interrupted()) {
+    out.depth_pass_interrupted = true;
+    return out;
+  }
+  step("penetration depth along the path");
+  PenetrationDepthAnalyser* analyser = settings.analyser();
+  if (analyser == nullptr) return out;
+  if (interrupted()) {
+    out.depth_pass_interrupted = true;
+    return out;
+  }
+  out.report.penetration = AnalysePathPenetration(*analyser, scene, out.report.path, options.interpolation,
+                                                  *options.resolution, checker.ContactTolerance());
+  return out;
+}
+
+}  // namespace nudge
