@@ -1,5 +1,6 @@
 #include "core/extend.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,11 +28,13 @@ void MergeInto(const Configuration& c0, const Configuration& c1, const ObjectSet
 }  // namespace
 
 Extender::Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKind kind,
-                   double range, double resolution, bool translate_when_blocked)
+                   double range, double resolution, bool translate_when_blocked,
+                   std::vector<Eigen::Vector3d> push_centres)
     : space_(space),
       checker_(checker),
       kind_(kind),
       translate_when_blocked_(translate_when_blocked),
+      push_centres_(std::move(push_centres)),
       range_(range),
       resolution_(resolution),
       mode_(space.InterpolationMode()) {
@@ -39,6 +42,71 @@ Extender::Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKi
   if (!(resolution > 0.0) || !std::isfinite(resolution)) Abort("resolution must be finite and > 0");
   if (checker.ActivePartCount() != space.PartCount())
     Abort("the checker and the space have different numbers of active parts");
+  if (!push_centres_.empty() && push_centres_.size() != space.PartCount())
+    Abort("push centres must be empty or one per active part");
+}
+
+void Extender::Push(SearchTree& tree, const Configuration& aim,
+                    const std::vector<std::size_t>& parts, bool with_robot, ExtendResult& result) {
+  const std::size_t from = result.last;
+  const Configuration& node = tree.At(from);
+  pushed_.robot = with_robot ? aim.robot : node.robot;
+  pushed_.offsets.assign(node.offsets.begin(), node.offsets.end());
+  Eigen::Vector3d motion = aim.robot.position - node.robot.position;
+  const double motion_norm = motion.norm();
+  if (motion_norm > 0.0) motion /= motion_norm;
+  bool changed = false;
+  Eigen::Vector3d slide = Eigen::Vector3d::Zero();  // sum of the unit push directions
+  for (const std::size_t part : parts) {
+    const std::optional<std::size_t> i = space_.OffsetIndexOfPart(part);
+    if (!i) Abort("a touched active part has no offset");
+    Eigen::Vector3d away = push_centres_[*i] - node.robot.position;
+    if (motion_norm > 0.0) {
+      const Eigen::Vector3d across = away - away.dot(motion) * motion;
+      if (across.norm() > 1e-9 * (1.0 + away.norm())) away = across;
+    }
+    const double n = away.norm();
+    if (!(n > 0.0)) continue;
+    pushed_.offsets[*i] = (space_.Play(*i) / n) * away;
+    slide += away / n;
+    changed = true;
+  }
+  if (!changed) return;
+  Steer(node, pushed_, target_);
+  if (SameConfiguration(target_, tree.At(from))) return;
+  const MotionCheck check = CheckSegment(tree.At(from), target_);
+  if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
+  if (!check.contacts.OnlyActive() || !(slide.norm() > 0.0)) return;
+  // Pushed by their whole play, the parts still block: slide the robot away from them
+  // (rotation and offsets held: the node reached is free with its own offsets, while the
+  // pushed ones still touch the robot there) until something stops it; then onward.
+  const std::size_t at = result.last;
+  Configuration slid = tree.At(at);
+  slid.robot.position -= (space_.RobotRadius() > 0.0 ? space_.RobotRadius() : range_) * slide.normalized();
+  slid = space_.Clamp(slid);
+  Steer(tree.At(at), slid, target_);
+  if (SameConfiguration(target_, tree.At(at))) return;
+  const MotionCheck along = CheckSegment(tree.At(at), target_);
+  const std::optional<std::size_t> slid_node = AddMotion(tree, at, target_, along);
+  if (!slid_node) return;
+  result.last = *slid_node;
+  // Continue past the parts from the slid node, keeping the lateral offset the slide found
+  // (aim's pose shifted by the slide's displacement across the motion), the parts still
+  // pushed: aiming back at aim's own position would pull the robot back into them.
+  Eigen::Vector3d shift = tree.At(*slid_node).robot.position - tree.At(at).robot.position;
+  if (motion_norm > 0.0) shift -= shift.dot(motion) * motion;
+  // A translation only (rotation held, as in the slide): with a rotation still to come,
+  // the slide's offset says nothing about where the turned robot fits.
+  if (!(shift.norm() > 0.0) || !with_robot) return;
+  Configuration onward;
+  onward.robot.position = aim.robot.position + shift;
+  onward.robot.rotation = tree.At(*slid_node).robot.rotation;
+  onward.offsets = pushed_.offsets;
+  onward = space_.Clamp(onward);
+  Steer(tree.At(*slid_node), onward, target_);
+  if (SameConfiguration(target_, tree.At(*slid_node))) return;
+  const MotionCheck onward_check = CheckSegment(tree.At(*slid_node), target_);
+  if (const auto added = AddMotion(tree, *slid_node, target_, onward_check)) result.last = *added;
 }
 
 MotionCheck Extender::CheckSegment(const Configuration& from, const Configuration& to) {
@@ -144,8 +212,15 @@ ExtendResult Extender::Extend(SearchTree& tree, std::size_t node, const Configur
     MergeInto(tree.At(from), *aim, objects, merged_);
     Steer(tree.At(from), merged_, target_);
     if (!SameConfiguration(target_, tree.At(from))) {
-      const MotionCheck check = CheckSegment(tree.At(from), target_);
+      MotionCheck check = CheckSegment(tree.At(from), target_);
       if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
+      // SearchTuning::push_away: the drawn offsets did not clear the robot.
+      if (!push_centres_.empty() && check.contacts.OnlyActive()) {
+        std::vector<std::size_t> parts = contacts.active;
+        for (const std::size_t p : check.contacts.active)
+          if (std::find(parts.begin(), parts.end(), p) == parts.end()) parts.push_back(p);
+        Push(tree, *aim, parts, objects.robot, result);
+      }
     }
   }
   result.added = static_cast<int>(tree.Size() - size_before);

@@ -13,7 +13,12 @@
 //   with the touched parts: towards m(node, shot, L_C u PT).
 // With SearchTuning::translate_when_blocked (core/search_tuning.h), a robot motion that
 // stopped at a passive part is followed by the robot's translation alone (rotation held)
-// towards the shot's position, and the obstacle step aims at that translated shot.
+// towards the shot's position, and the obstacle step aims at that translated shot. With
+// SearchTuning::push_away (push centres given), an obstacle step stopped again by active
+// parts only is followed by one from the node reached with the touched parts pushed away
+// from the robot by their whole play, and, if they still block, by a slide of the robot away
+// from them and a motion onward from the slid node at the slide's lateral offset
+// (core/search_tuning.h).
 // m is Merge() of core/config_space.h (eq. 5). Every motion is first cut to `range`
 // (ConfigSpace::Distance): a target farther than range is replaced by the configuration a
 // fraction range / distance along the interpolation (with teleportation its offsets are
@@ -36,6 +41,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "core/collision_checker.h"
 #include "core/config_space.h"
@@ -64,12 +72,16 @@ class Extender {
 
   /// range > 0 in the metric's units; resolution > 0 in scene units (CheckMotion's);
   /// aborts otherwise. The checker must have been built from the scene of `space`.
+  /// push_centres: SearchTuning::push_centres when push_away is on (one per active part),
+  /// else empty (no push); any other length aborts.
   Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKind kind, double range,
-           double resolution, bool translate_when_blocked = false);
+           double resolution, bool translate_when_blocked = false,
+           std::vector<Eigen::Vector3d> push_centres = {});
 
   /// One extend step from node `node` of `tree` towards `shot` (a configuration of the
   /// space, not a reference into `tree`, whose nodes move when it grows); adds 0 to 3
-  /// nodes (3: robot, translation, obstacles).
+  /// nodes (6 with the tuning: robot, translation, obstacles, pushed obstacles, slide,
+  /// onward).
   ExtendResult Extend(SearchTree& tree, std::size_t node, const Configuration& shot);
 
   /// Adds `child` under `parent` if the edge is valid as the path traverses it (forward:
@@ -101,17 +113,23 @@ class Extender {
   /// parent. Returns the new node.
   std::optional<std::size_t> AddMotion(SearchTree& tree, std::size_t parent,
                                        const Configuration& target, const MotionCheck& check);
+  /// SearchTuning::push_away from node result.last: the touched parts (`parts`, scene
+  /// indices) at play * u, the robot (with_robot) towards aim's pose; then the slide and
+  /// (with_robot) the onward motion at the slide's lateral offset.
+  void Push(SearchTree& tree, const Configuration& aim, const std::vector<std::size_t>& parts,
+            bool with_robot, ExtendResult& result);
 
   ConfigSpace space_;
   CollisionChecker& checker_;
   ExtendKind kind_;
   bool translate_when_blocked_;
+  std::vector<Eigen::Vector3d> push_centres_;
   double range_;
   double resolution_;
   ObstacleInterpolation mode_;
   ExtendCounters counters_;
   // Scratch buffers, reused across calls (their offset vectors keep their capacity).
-  Configuration merged_, target_, held_;
+  Configuration merged_, target_, held_, pushed_;
 };
 
 }  // namespace nudge

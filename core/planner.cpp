@@ -191,7 +191,13 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
   std::atomic<bool> done{false};
   std::atomic<int> winner{-1};
   std::vector<SearchOutcome> outcomes(threads);
-  const SearchTuning tuning{options.translate_when_blocked, options.goal_connect};
+  SearchTuning tuning{options.translate_when_blocked, options.goal_connect, options.push_away, {}};
+  if (options.push_away)
+    for (const std::size_t part : scene.ActivePartIndices()) {
+      const Aabb box = scene.parts[part].WorldBounds();
+      tuning.push_centres.push_back(box.Empty() ? scene.parts[part].pose.position
+                                                : Eigen::Vector3d(0.5 * (box.min + box.max)));
+    }
   auto search = [&](std::size_t t) {
     RrtPlanner planner(space, options, *checkers[t], start, goal, range, resolution, seeds[t],
                        tuning);

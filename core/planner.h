@@ -75,8 +75,11 @@ double DefaultRange(const Scene& scene);
 /// Every segment of a returned path, checked with CheckMotion in path order at the
 /// planner's resolution and interpolation, is free (core/extend.h, core/rrt_planner.h).
 ///
-/// options.translate_when_blocked and options.goal_connect are the enhancements beyond
-/// the paper (core/search_tuning.h); PlannerOptions::NaiveAugmentedRrt() turns them off.
+/// options.translate_when_blocked, options.goal_connect and options.push_away are the
+/// enhancements of the search beyond the paper (core/search_tuning.h; push_away's part
+/// centres are the centres of the active parts' world bounding boxes at rest), and
+/// options.rotation_sampler the Shoot step's (core/rotation_sampler.h);
+/// PlannerOptions::NaiveAugmentedRrt() turns them off.
 PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
                 const StopCondition& stop, const ProgressCallback& progress = {});
 

@@ -12,6 +12,9 @@ namespace nudge {
 
 enum class ObstacleSampler { kUniform, kNeighbourhood };
 enum class RobotSampler { kUniform, kNeighbourhood };
+/// How the robot's rotation is shot: uniform over SO(3), or the mixture of
+/// core/rotation_sampler.h (uniform plus rotations near the assembly-aligned set).
+enum class RotationSampler { kUniform, kAligned };
 enum class ObstacleInterpolation { kTeleport, kLinear };
 enum class ExtendKind { kStandard, kManhattan, kManhattanWithRobot };
 
@@ -42,6 +45,14 @@ struct PlannerOptions {
   /// new node greedily to the goal region. Both off in the paper's planner.
   bool translate_when_blocked = true;
   bool goal_connect = true;
+  /// Beyond the paper (core/rotation_sampler.h has the why): half the shots' rotations are
+  /// the start's or goal's rotation turned by a rotation of the cube about the world axes
+  /// (exactly, or perturbed by up to 3 deg), half uniform. Uniform in the paper's planner.
+  RotationSampler rotation_sampler = RotationSampler::kAligned;
+  /// Beyond the paper (core/search_tuning.h has the why): a Manhattan extend's obstacle step
+  /// that the drawn offsets do not clear is retried with the touched parts pushed away from
+  /// the robot by their whole play. Off in the paper's planner.
+  bool push_away = true;
 
   /// The paper's naive augmented RRT: every enhancement off.
   static PlannerOptions NaiveAugmentedRrt();
@@ -50,15 +61,18 @@ struct PlannerOptions {
 // Spellings used by the YAML block, the CLI and the report.
 std::string ToString(ObstacleSampler v);
 std::string ToString(RobotSampler v);
+std::string ToString(RotationSampler v);
 std::string ToString(ObstacleInterpolation v);
 std::string ToString(ExtendKind v);
 std::optional<ObstacleSampler> ParseObstacleSampler(const std::string& s);
 std::optional<RobotSampler> ParseRobotSampler(const std::string& s);
+std::optional<RotationSampler> ParseRotationSampler(const std::string& s);
 std::optional<ObstacleInterpolation> ParseObstacleInterpolation(const std::string& s);
 std::optional<ExtendKind> ParseExtendKind(const std::string& s);
 /// The accepted spellings of each enum, for error messages ("uniform | neighbourhood").
 std::string ChoicesObstacleSampler();
 std::string ChoicesRobotSampler();
+std::string ChoicesRotationSampler();
 std::string ChoicesObstacleInterpolation();
 std::string ChoicesExtendKind();
 

@@ -4,7 +4,8 @@ namespace nudge {
 
 std::vector<std::string> PlannerVariantNames() {
   return {"naive",  "+uniform",   "+weights",     "+teleport",     "+manhattan",
-          "+alg2",  "+translate", "+goal-connect", "bidirectional", "2-threads"};
+          "+alg2",  "+translate", "+goal-connect", "+aligned",     "+push",  "bidirectional",
+          "2-threads"};
 }
 
 std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
@@ -24,6 +25,10 @@ std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
   if (name == "+translate") return o;
   o.goal_connect = true;
   if (name == "+goal-connect") return o;
+  o.rotation_sampler = RotationSampler::kAligned;
+  if (name == "+aligned") return o;
+  o.push_away = true;
+  if (name == "+push") return o;
   o.bidirectional = true;
   if (name == "bidirectional") return o;
   o.threads = 2;
@@ -43,6 +48,8 @@ std::optional<PlannerOptions> ApplyPlannerVariant(const std::string& name, const
   o.bidirectional = v->bidirectional;
   o.translate_when_blocked = v->translate_when_blocked;
   o.goal_connect = v->goal_connect;
+  o.rotation_sampler = v->rotation_sampler;
+  o.push_away = v->push_away;
   o.threads = v->threads;
   return o;
 }

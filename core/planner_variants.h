@@ -9,13 +9,15 @@
 //   +manhattan       Manhattan-like extend, Algorithm 1 (III.D.1)
 //   +alg2            Algorithm 2 (III.D.2): the paper's full planner
 //   +translate       SearchTuning::translate_when_blocked
-//   +goal-connect    SearchTuning::goal_connect (PlannerOptions{}'s enhancement settings)
+//   +goal-connect    SearchTuning::goal_connect
+//   +aligned         PlannerOptions::rotation_sampler kAligned (core/rotation_sampler.h)
+//   +push            SearchTuning::push_away (PlannerOptions{}'s enhancement settings)
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
 //
 // A variant fixes the enhancement settings only (the "variant fields": obstacle_sampler,
 // robot_sampler, obstacle_weight, interpolation, extend, bidirectional,
-// translate_when_blocked, goal_connect, threads); time limit, seed, iteration limit,
+// translate_when_blocked, goal_connect, rotation_sampler, push_away, threads); time limit, seed, iteration limit,
 // resolution, range and goal bias are the caller's.
 
 #include <optional>

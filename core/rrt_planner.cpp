@@ -1,6 +1,7 @@
 #include "core/rrt_planner.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +12,10 @@ namespace {
 /// Most extend steps of one greedy connection (each adds at least one node; a safety net,
 /// the loop normally ends at a contact or at x).
 constexpr int kMaxConnectSteps = 256;
+
+std::vector<Eigen::Vector3d> PushCentres(const SearchTuning& tuning) {
+  return tuning.push_away ? tuning.push_centres : std::vector<Eigen::Vector3d>{};
+}
 
 PlannerOptions SamplerOptions(const PlannerOptions& options) {
   PlannerOptions o = options;
@@ -31,7 +36,8 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
       goal_(goal),
       range_(range),
       rng_(seed),
-      extender_(space, checker, options.extend, range, resolution, tuning.translate_when_blocked) {
+      extender_(space, checker, options.extend, range, resolution, tuning.translate_when_blocked,
+                PushCentres(tuning)) {
   if (!space_.Satisfies(start_) || !space_.Satisfies(goal_)) {
     std::fprintf(stderr, "nudge: internal error: RrtPlanner: start or goal outside the space\n");
     std::abort();
@@ -42,11 +48,13 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
     std::abort();
   }
   const PlannerOptions sampler_options = SamplerOptions(options);
+  // The aligned rotation sampler's references (core/rotation_sampler.h).
+  const std::array<Eigen::Quaterniond, 2> references{start_.robot.rotation, goal_.robot.rotation};
   trees_.emplace_back(space_, TreeDirection::kForward, start_);
-  samplers_.emplace_back(space_, sampler_options);
+  samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
   if (options.bidirectional) {
     trees_.emplace_back(space_, TreeDirection::kBackward, goal_);
-    samplers_.emplace_back(space_, sampler_options);
+    samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
   }
   distance_to_goal_ = space_.RobotDistance(start_, goal_);
 }

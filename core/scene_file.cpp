@@ -39,11 +39,12 @@ constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
 constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
-constexpr std::array<std::string_view, 16> kPlannerKeys = {
+constexpr std::array<std::string_view, 18> kPlannerKeys = {
     "time_limit_s",   "seed",          "threads",         "resolution",
     "range",          "max_iterations", "max_nodes",      "goal_bias",      "obstacle_weight",
     "obstacle_sampler", "robot_sampler", "interpolation", "extend",
-    "bidirectional",  "translate_when_blocked", "goal_connect"};
+    "bidirectional",  "translate_when_blocked", "goal_connect", "rotation_sampler",
+    "push_away"};
 
 std::string JoinNames(KeyList names) {
   std::string out;
@@ -506,6 +507,9 @@ PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
   if (const auto v = map.Get("bidirectional")) o.bidirectional = ReadBool(*v);
   if (const auto v = map.Get("translate_when_blocked")) o.translate_when_blocked = ReadBool(*v);
   if (const auto v = map.Get("goal_connect")) o.goal_connect = ReadBool(*v);
+  if (const auto v = map.Get("rotation_sampler"))
+    o.rotation_sampler = ReadEnum(*v, &ParseRotationSampler, ChoicesRotationSampler());
+  if (const auto v = map.Get("push_away")) o.push_away = ReadBool(*v);
   return o;
 }
 

@@ -1,10 +1,16 @@
 #pragma once
 // Enhancements of the tree search that go past the paper (issue 4: "this issue also goes
-// past it"; every enhancement switchable). Both are on by default; with both off the
+// past it"; every enhancement switchable). All are on by default; with all off the
 // search is exactly the paper's (sections II and III) with the extensions PlannerOptions
 // names (bidirectional, threads). The switches live in PlannerOptions
-// (translate_when_blocked, goal_connect: YAML keys and --[no-]translate-when-blocked,
-// --[no-]goal-connect); Plan() hands them to the tree search as this struct.
+// (translate_when_blocked, goal_connect, push_away: YAML keys and
+// --[no-]translate-when-blocked, --[no-]goal-connect, --[no-]push-away); Plan() hands them
+// to the tree search as this struct. (The rotation sampler, the other enhancement beyond
+// the paper, belongs to the Shoot step: core/rotation_sampler.h.)
+
+#include <vector>
+
+#include <Eigen/Core>
 
 namespace nudge {
 
@@ -27,9 +33,37 @@ struct SearchTuning {
   /// the entrance blocks (turned, but nearer), so the aligned nodes behind it never get
   /// their turn; connecting every new node gives each one its goal attempt.
   bool goal_connect = true;
+  /// Manhattan extends, the obstacle step (Algorithm 1/2 lines 8-14): when the motion
+  /// towards the shot's offsets is stopped again by active parts only (the drawn offsets
+  /// did not clear the robot), one more motion is tried from the node reached, with each
+  /// part touched (first or then) pushed away from the robot by its whole play: offset
+  /// play * u, u the unit vector from the robot's reference point to the part's centre
+  /// (push_centres) with its component along the robot's motion (the aimed position minus
+  /// the node's) removed; and when that motion too is stopped by active parts only (at the
+  /// end of their play they still block), the robot slides from the node reached away from
+  /// them (minus the sum of those unit vectors, up to its bounding radius, clamped to the
+  /// bounds, rotation and offsets held) until something stops it, and then (Algorithm 2
+  /// only) goes on from the slid node, the parts pushed and the rotation held, towards the
+  /// aimed position shifted by the slide's displacement across the motion: it keeps the
+  /// lateral offset the slide found instead of aiming back at the aimed position, which
+  /// pulled the robot back into the parts (pins-8: 18,000 collision checks against pins-1's
+  /// 674); later extends aim at the exact goal again. Only a fallback: the paper's step runs first,
+  /// unchanged. Why: a
+  /// part that binds needs an offset of nearly its whole play in one direction, which a
+  /// uniform draw in the ball rarely gives (pin-8 of pins-8 needs 2.25 of 3 mm towards its
+  /// wall, about 4 % of the ball; rotate-slot's tab 1 to 2 of 2 mm, under 5 %); every
+  /// greedy connection (goal_connect) stops at the first part its one draw does not clear,
+  /// so a run down a channel of k parts succeeded with probability p^k. Pushed out of the
+  /// way, the part clears whenever the robot keeps a little to the other side (pin-7 and
+  /// pin-8 need the robot off the channel's axis: the slide), and the displacement
+  /// minimisation afterwards shrinks the offsets to what the path needs.
+  bool push_away = true;
+  /// The world centre (of the bounding box at rest) of each active part, in offset order;
+  /// push_away acts only when this has one entry per active part (Plan() fills it).
+  std::vector<Eigen::Vector3d> push_centres;
 
-  /// Both off: the paper's search.
-  static SearchTuning Paper() { return SearchTuning{false, false}; }
+  /// All off: the paper's search.
+  static SearchTuning Paper() { return SearchTuning{false, false, false, {}}; }
 };
 
 }  // namespace nudge

@@ -23,15 +23,21 @@ void Enlarge(double lo, double hi, double limit_lo, double limit_hi,
   if (out_lo > out_hi) std::swap(out_lo, out_hi);  // only if the tree left the limits
 }
 
+const Eigen::Quaterniond kIdentity = Eigen::Quaterniond::Identity();
+
 }  // namespace
 
 StateSampler::StateSampler(const ConfigSpace& space, const PlannerOptions& options,
-                           NeighbourhoodSettings neighbourhood)
+                           NeighbourhoodSettings neighbourhood,
+                           std::span<const Eigen::Quaterniond> reference_rotations)
     : space_(space),
       goal_bias_(options.goal_bias),
       robot_sampler_(options.robot_sampler),
       obstacle_sampler_(options.obstacle_sampler),
-      neighbourhood_(neighbourhood) {
+      neighbourhood_(neighbourhood),
+      rotations_(options.rotation_sampler,
+                 reference_rotations.empty() ? std::span<const Eigen::Quaterniond>(&kIdentity, 1)
+                                             : reference_rotations) {
   if (!(goal_bias_ >= 0.0 && goal_bias_ <= 1.0))
     Abort("StateSampler: goal_bias must be in [0, 1], got " + std::to_string(goal_bias_));
   if (!(neighbourhood_.enlarge >= 0.0) || !(neighbourhood_.min_margin > 0.0) ||
@@ -97,14 +103,22 @@ Configuration StateSampler::Sample(Rng& rng, std::span<const Configuration> tree
 }
 
 Configuration StateSampler::SampleSpace(Rng& rng, std::span<const Configuration> tree) {
-  if (!UsesTree()) return SampleUniform(rng);
+  if (!UsesTree()) {
+    Configuration q;
+    for (int a = 0; a < 3; ++a)
+      q.robot.position[a] = rng.Uniform(space_.BoundsMin()[a], space_.BoundsMax()[a]);
+    q.robot.rotation = rotations_.Sample(rng);
+    q.offsets.resize(space_.PartCount());
+    for (std::size_t i = 0; i < q.offsets.size(); ++i) q.offsets[i] = rng.UniformInBall(space_.Play(i));
+    return q;
+  }
   const NeighbourhoodBox box = Neighbourhood(tree);
   Configuration q;
   const bool robot_local = robot_sampler_ == RobotSampler::kNeighbourhood;
   const Eigen::Vector3d& lo = robot_local ? box.position_min : space_.BoundsMin();
   const Eigen::Vector3d& hi = robot_local ? box.position_max : space_.BoundsMax();
   for (int a = 0; a < 3; ++a) q.robot.position[a] = rng.Uniform(lo[a], hi[a]);
-  q.robot.rotation = rng.UniformRotation();
+  q.robot.rotation = rotations_.Sample(rng);
   q.offsets.resize(space_.PartCount());
   for (std::size_t i = 0; i < q.offsets.size(); ++i) {
     const double play = space_.Play(i);

@@ -6,8 +6,11 @@
 // its sampler:
 // - robot position: uniform in the bounds (RobotSampler::kUniform), or uniform in the
 //   tree's enlarged neighbourhood (kNeighbourhood, below);
-// - robot rotation: always uniform (Haar) over SO(3) (Rng::UniformRotation); SO(3) is
-//   compact and has no limits that a neighbourhood would have to approximate;
+// - robot rotation: by PlannerOptions::rotation_sampler (core/rotation_sampler.h): uniform
+//   (Haar) over SO(3) (kUniform; SO(3) is compact and has no limits that a neighbourhood
+//   would have to approximate), or the mixture with the assembly-aligned rotations of the
+//   reference rotations given to the constructor (kAligned; the planner passes the robot's
+//   start and goal rotations; none given: the identity);
 // - each active part's offset: uniform in its ball of radius play (ObstacleSampler::
 //   kUniform, section III.A), or uniform in the tree's enlarged neighbourhood intersected
 //   with the ball (kNeighbourhood, the naive baseline of section II).
@@ -30,7 +33,8 @@
 //
 // A sampler is not thread-safe (it caches the tree's box): each thread, and each tree,
 // owns one. Order of the draws (fixed, for reproducibility): one Uniform01 for the goal bias, then
-// the robot position (x, y, z), the rotation, then each offset in order.
+// the robot position (x, y, z), the rotation (AlignedRotationSampler::Sample's draws), then
+// each offset in order. SampleUniform() draws the rotation uniformly whatever the setting.
 
 #include <cstddef>
 #include <span>
@@ -42,6 +46,7 @@
 #include "core/configuration.h"
 #include "core/planner_options.h"
 #include "core/rng.h"
+#include "core/rotation_sampler.h"
 
 namespace nudge {
 
@@ -59,10 +64,13 @@ struct NeighbourhoodBox {
 
 class StateSampler {
  public:
-  /// Uses options.goal_bias (in [0, 1]), robot_sampler and obstacle_sampler; aborts on a
-  /// goal bias outside [0, 1] or invalid neighbourhood settings.
+  /// Uses options.goal_bias (in [0, 1]), robot_sampler, rotation_sampler and
+  /// obstacle_sampler; aborts on a goal bias outside [0, 1] or invalid neighbourhood
+  /// settings. `reference_rotations` are the aligned sampler's references (unit
+  /// quaternions; empty: the identity).
   StateSampler(const ConfigSpace& space, const PlannerOptions& options,
-               NeighbourhoodSettings neighbourhood = {});
+               NeighbourhoodSettings neighbourhood = {},
+               std::span<const Eigen::Quaterniond> reference_rotations = {});
 
   /// A shot: `goal` (returned as given) with probability goal_bias, else SampleSpace().
   Configuration Sample(Rng& rng, std::span<const Configuration> tree, const Configuration& goal);
@@ -72,6 +80,9 @@ class StateSampler {
   /// Uniform over the whole space: position uniform in the bounds, rotation uniform over
   /// SO(3), each offset uniform in its ball.
   Configuration SampleUniform(Rng& rng) const;
+  /// A rotation from the configured rotation sampler.
+  Eigen::Quaterniond SampleRotation(Rng& rng) const { return rotations_.Sample(rng); }
+  const AlignedRotationSampler& Rotations() const { return rotations_; }
 
   /// The neighbourhood box for this tree (updates the incremental box like SampleSpace);
   /// tree must be non-empty.
@@ -88,6 +99,7 @@ class StateSampler {
   RobotSampler robot_sampler_;
   ObstacleSampler obstacle_sampler_;
   NeighbourhoodSettings neighbourhood_;
+  AlignedRotationSampler rotations_;
 
   // Box spanned by the first seen_ nodes of the tree.
   std::size_t seen_ = 0;

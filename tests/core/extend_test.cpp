@@ -244,5 +244,62 @@ TEST(ExtendTest, ABlockedRobotMotionIsFollowedByItsTranslationWhenTuned) {
   }
 }
 
+// SearchTuning::push_away: a pin (the box x in [4.5, 5.5], y in [0.1, 3.1], |z| <= 1.5)
+// intrudes 0.9 into the cube's path along +x; the shot leaves it at offset 0, so Algorithm
+// 2's step cannot move. Pushed away by its play (1) along +y (from the robot's reference
+// point to the pin's centre (5, 1.6, 0), across the motion), it spans y >= 1.1 and the
+// robot reaches the shot. With play 0.5 it still intrudes 0.4: the robot then slides along
+// -y (offsets held) until a passive wall at y <= -1.5 stops it (y = -0.5 less one
+// resolution step), where the pushed pin (y >= 0.6) would clear it, and goes on from
+// there, the pin still pushed and the slide's y held, to (10, y_slid, 0): past the pin.
+TEST(ExtendTest, PushAwayClearsABindingPartOrSlidesTheRobotPastIt) {
+  for (const double play : {1.0, 0.5}) {
+    SCOPED_TRACE(play);
+    std::vector<Part> parts;
+    parts.push_back(BoxPart("pin", {0.5, 1.5, 1.5}, {5.0, 1.6, 0.0}, play));
+    parts.push_back(BoxPart("wall", {8.0, 1.0, 2.0}, {5.0, -2.5, 0.0}));
+    Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), std::move(parts), {-2, -1, -1}, {12, 1, 1}));
+    const Configuration shot = Robot(f.space, 10);
+    for (const bool push : {false, true}) {
+      SCOPED_TRACE(push ? "push" : "paper");
+      std::vector<Eigen::Vector3d> centres;
+      if (push) centres.push_back(Eigen::Vector3d(5.0, 1.6, 0.0));
+      Extender extender(f.space, *f.checker, ExtendKind::kManhattanWithRobot, kRange, kResolution,
+                        false, centres);
+      SearchTree tree(f.space, TreeDirection::kForward, Robot(f.space, 0));
+      const ExtendResult r = extender.Extend(tree, 0, shot);
+      EXPECT_NEAR(tree.At(1).robot.position.x(), 3.49, 1e-9);  // the robot alone, up to the pin
+      if (!push) {
+        EXPECT_EQ(r.added, 1);
+        continue;
+      }
+      ASSERT_EQ(r.added, play == 1.0 ? 2 : 3);
+      const Configuration last = tree.At(r.last);
+      EXPECT_FALSE(f.checker->InCollision(last));
+      if (play == 1.0) {
+        EXPECT_NEAR((last.offsets[0] - Eigen::Vector3d(0, play, 0)).norm(), 0.0, 1e-12);
+        EXPECT_EQ(last.robot.position, shot.robot.position);
+        continue;
+      }
+      const Configuration& slid = tree.At(2);
+      EXPECT_EQ(tree.Parent(2), 1u);
+      EXPECT_EQ(slid.offsets[0], Eigen::Vector3d::Zero());
+      EXPECT_NEAR(slid.robot.position.x(), 3.49, 1e-9);
+      EXPECT_NEAR(slid.robot.position.y(), -0.49, 0.011);
+      EXPECT_LT(slid.robot.position.y(), -0.48);
+      Configuration pushed = slid;
+      pushed.offsets[0] = Eigen::Vector3d(0, play, 0);
+      EXPECT_FALSE(f.checker->InCollision(pushed));
+      // Then onward from the slid node, keeping its lateral offset and the pushed pin: to
+      // the shot's position shifted by the slide, (10, y_slid, 0), past the pin.
+      EXPECT_EQ(r.last, 3u);
+      EXPECT_EQ(tree.Parent(3), 2u);
+      EXPECT_NEAR((last.offsets[0] - Eigen::Vector3d(0, play, 0)).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(last.robot.position.x(), 10.0, 1e-9);
+      EXPECT_NEAR(last.robot.position.y(), slid.robot.position.y(), 1e-12);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace nudge

@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "collision/make_checker.h"
+#include "core/path_postprocess.h"
 #include "core/rng.h"
 #include "core/search_tree.h"
 #include "core/scene_file.h"
@@ -42,8 +43,8 @@ void ExpectSamePath(const Path& a, const Path& b) {
 // searches (default options otherwise) solve it within the iteration budget with seed 1;
 // the budgets are about ten times what the searches took when the test was written, and
 // keep the file fast in Release. rotate-slot (a 90 deg turn within 2.9 deg through a slot,
-// plus the tab) is not solved by either search within minutes (a rotational narrow
-// passage: about 1 in 1600 uniformly drawn rotations fits it), so it has no budget here.
+// plus the tab) is solved thanks to the aligned rotation sampler and push-away
+// (core/rotation_sampler.h, core/search_tuning.h); uniform rotations alone almost never fit.
 struct SceneCase {
   const char* name;
   bool one_tree;
@@ -55,7 +56,7 @@ const SceneCase* FindCase(const std::string& name) {
   static const SceneCase kCases[] = {
       {"fig1-screws", true, true, 20000},   {"pins-1", true, true, 20000},
       {"pins-2", true, true, 20000},        {"pins-4", true, true, 20000},
-      {"pins-8", true, true, 200000},       {"rotate-slot", false, false, 0},
+      {"pins-8", true, true, 200000},       {"rotate-slot", true, false, 100000},
       {"slot-tab", false, true, 20000},
   };
   for (const SceneCase& c : kCases)
@@ -125,6 +126,61 @@ TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
 
 // The paper's baseline works end to end through Plan() (it is far too slow for the bundled
 // scenes: see the benchmark); on the gate of tests/core/planner_test_scenes.h it solves.
+// rotate-slot against its README (models/rotate-slot/README.md): after post-processing
+// (shortcutting, displacement minimisation, verification at 10x finer resolution), where the
+// plate's reference point crosses the wall's mid-plane z = 0 it is turned 90 deg about z
+// (modulo 180 deg) to within 2.88 deg: the horizontal projection of its 40 mm side (local x)
+// makes at most that angle with y, plus what the resolution r lets through (a section
+// 6 cos psi + 40 sin psi up to 8 + 2 r wide: 3.456 deg at r = 0.2); the tab moved at least its
+// minimal play (within r), the clip, which need not move, not at all (within r).
+TEST(PlannerTest, RotateSlotTurnsThePlateInTheSlotAndMovesOnlyTheTab) {
+  const std::string name = "rotate-slot";
+  const SceneCase* c = FindCase(name);
+  ASSERT_NE(c, nullptr);
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / name / "scene.yaml");
+  const auto expected = planner_testing::ReadExpectedOutcome(planner_testing::ModelsDir() / name / "README.md");
+  ASSERT_EQ(expected.size(), 2u);
+  const auto checker = collision::MakeBulletChecker(scene);
+  PlannerOptions options;
+  options.seed = 1;
+  options.bidirectional = !c->one_tree;
+  const PlanResult result = PlanWith(scene, options, *checker, c->budget);
+  ASSERT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
+  const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+  const double r = DefaultResolution(scene);
+  const PostProcessResult post = PostProcessPath(*checker, space, scene, result.path, r, result.seed);
+  ASSERT_TRUE(post.verified) << post.failure;
+  ExpectValidPath(post.path, scene, space, *checker, r);
+
+  // The largest yaw error the resolution admits: 6 cos psi + 40 sin psi = 8 + 2 r.
+  double psi_max = 0.0;
+  while (6.0 * std::cos(psi_max) + 40.0 * std::sin(psi_max) < 8.0 + 2.0 * r) psi_max += 1e-6;
+  EXPECT_NEAR(psi_max * 180.0 / std::numbers::pi, 3.456, 0.001);
+  int crossings = 0;
+  for (std::size_t i = 0; i + 1 < post.path.size(); ++i) {
+    const double za = post.path[i].robot.position.z();
+    const double zb = post.path[i + 1].robot.position.z();
+    if (!((za <= 0.0 && zb > 0.0) || (za >= 0.0 && zb < 0.0))) continue;
+    ++crossings;
+    const Configuration q = space.Interpolate(post.path[i], post.path[i + 1], -za / (zb - za));
+    EXPECT_NEAR(q.robot.position.z(), 0.0, 1e-9);
+    const Eigen::Vector3d side = q.robot.rotation * Eigen::Vector3d::UnitX();
+    const double yaw = std::atan2(std::abs(side.x()), std::abs(side.y()));
+    EXPECT_LE(yaw, psi_max) << "segment " << i << ": the 40 mm side is " << yaw * 180.0 / std::numbers::pi
+                            << " deg from y";
+  }
+  EXPECT_GE(crossings, 1);
+  for (const auto& part : expected) {
+    const auto offset = space.OffsetIndexOfPart(static_cast<std::size_t>(scene.FindPart(part.name)));
+    ASSERT_TRUE(offset.has_value()) << part.name;
+    const double moved = MaxDisplacement(post.path, *offset);
+    if (part.must_move)
+      EXPECT_GE(moved, part.minimal_play - r) << part.name;
+    else
+      EXPECT_LE(moved, r) << part.name << " need not move";
+  }
+}
+
 TEST(PlannerTest, TheNaiveAugmentedRrtSolvesTheGate) {
   const Scene scene = GateScene();
   const auto checker = collision::MakeBulletChecker(scene);

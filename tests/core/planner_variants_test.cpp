@@ -9,7 +9,7 @@ namespace {
 
 TEST(PlannerVariants, EachAddsOneEnhancement) {
   const std::vector<std::string> names = PlannerVariantNames();
-  ASSERT_EQ(names.size(), 10u);
+  ASSERT_EQ(names.size(), 12u);
   const PlannerOptions naive = *FindPlannerVariant("naive");
   EXPECT_EQ(naive.extend, ExtendKind::kStandard);
   EXPECT_EQ(naive.interpolation, ObstacleInterpolation::kLinear);
@@ -23,8 +23,15 @@ TEST(PlannerVariants, EachAddsOneEnhancement) {
   EXPECT_FALSE(FindPlannerVariant("+alg2")->translate_when_blocked);
   EXPECT_TRUE(FindPlannerVariant("+translate")->translate_when_blocked);
   EXPECT_FALSE(FindPlannerVariant("+translate")->goal_connect);
-  // +goal-connect is PlannerOptions{}'s enhancement settings.
-  const PlannerOptions full = *FindPlannerVariant("+goal-connect");
+  EXPECT_TRUE(FindPlannerVariant("+goal-connect")->goal_connect);
+  EXPECT_EQ(FindPlannerVariant("+goal-connect")->rotation_sampler, RotationSampler::kUniform);
+  EXPECT_EQ(naive.rotation_sampler, RotationSampler::kUniform);
+  EXPECT_FALSE(naive.push_away);
+  EXPECT_EQ(FindPlannerVariant("+aligned")->rotation_sampler, RotationSampler::kAligned);
+  EXPECT_FALSE(FindPlannerVariant("+aligned")->push_away);
+  EXPECT_TRUE(FindPlannerVariant("+push")->push_away);
+  // +push is PlannerOptions{}'s enhancement settings.
+  const PlannerOptions full = *FindPlannerVariant("+push");
   const PlannerOptions defaults;
   EXPECT_EQ(full.extend, defaults.extend);
   EXPECT_EQ(full.interpolation, defaults.interpolation);
@@ -32,6 +39,8 @@ TEST(PlannerVariants, EachAddsOneEnhancement) {
   EXPECT_EQ(full.obstacle_sampler, defaults.obstacle_sampler);
   EXPECT_EQ(full.translate_when_blocked, defaults.translate_when_blocked);
   EXPECT_EQ(full.goal_connect, defaults.goal_connect);
+  EXPECT_EQ(full.rotation_sampler, defaults.rotation_sampler);
+  EXPECT_EQ(full.push_away, defaults.push_away);
   EXPECT_EQ(full.bidirectional, defaults.bidirectional);
   EXPECT_TRUE(FindPlannerVariant("bidirectional")->bidirectional);
   EXPECT_EQ(FindPlannerVariant("bidirectional")->threads, 1);

@@ -268,7 +268,8 @@ planner:
 )", 7, "planner.time_limit",
        "unknown key \"time_limit\" (allowed: time_limit_s, seed, threads, resolution, range, "
        "max_iterations, max_nodes, goal_bias, obstacle_weight, obstacle_sampler, robot_sampler, "
-       "interpolation, extend, bidirectional, translate_when_blocked, goal_connect)"},
+       "interpolation, extend, bidirectional, translate_when_blocked, goal_connect, "
+       "rotation_sampler, push_away)"},
 
       {"unknown_key_in_bounds", R"(format: 1
 units: mm
@@ -557,6 +558,20 @@ parts: [{name: frame, mesh: frame.stl}]
 planner: {obstacle_sampler: gaussian}
 )", 5, "planner.obstacle_sampler", "must be one of uniform | neighbourhood, got \"gaussian\""},
 
+      {"bad_rotation_sampler", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+planner: {rotation_sampler: axis}
+)", 5, "planner.rotation_sampler", "must be one of uniform | aligned, got \"axis\""},
+
+      {"bad_push_away", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+planner: {push_away: sometimes}
+)", 5, "planner.push_away", "must be true or false, got \"sometimes\""},
+
       {"non_integer_seed", R"(format: 1
 units: mm
 robot: {mesh: peg.stl, start: {}, goal: {}}
@@ -807,6 +822,8 @@ planner:
   bidirectional: true
   translate_when_blocked: false
   goal_connect: false
+  rotation_sampler: uniform
+  push_away: false
 )";
   const Scene scene = ParseSceneYaml(yaml, "dir/scene.yaml", dir.path());
 
@@ -883,6 +900,8 @@ planner:
   EXPECT_TRUE(p.bidirectional);
   EXPECT_FALSE(p.translate_when_blocked);
   EXPECT_FALSE(p.goal_connect);
+  EXPECT_EQ(p.rotation_sampler, RotationSampler::kUniform);
+  EXPECT_FALSE(p.push_away);
 }
 
 TEST(SceneFileTest, RotationFormsAgreeWithHandComputedMatrices) {

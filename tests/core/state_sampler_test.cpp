@@ -241,5 +241,36 @@ TEST(StateSamplerDeathTest, NeighbourhoodNeedsATree) {
   EXPECT_DEATH(StateSampler(space, bad), "goal_bias");
 }
 
+// PlannerOptions::rotation_sampler: kAligned draws the aligned rotations of the references
+// given (here 30 deg about z: the 24 cube rotations composed with it), exactly in a quarter
+// of the shots (core/rotation_sampler.h: half aligned, half of those exact); kUniform never
+// (a uniform rotation equals one of 24 with probability 0).
+TEST(StateSamplerTest, TheAlignedRotationSamplerUsesTheReferences) {
+  const ConfigSpace space = Space();
+  const Eigen::Quaterniond ref(Eigen::AngleAxisd(30.0 * std::acos(-1.0) / 180.0, Eigen::Vector3d::UnitZ()));
+  const std::vector<Eigen::Quaterniond> refs{ref};
+  for (const RotationSampler kind : {RotationSampler::kUniform, RotationSampler::kAligned}) {
+    PlannerOptions o = Options(RobotSampler::kUniform, ObstacleSampler::kUniform);
+    o.rotation_sampler = kind;
+    StateSampler sampler(space, o, {}, refs);
+    ASSERT_EQ(sampler.Rotations().AlignedSet().size(), kind == RotationSampler::kAligned ? 24u : 0u);
+    const AlignedRotationSampler aligned(RotationSampler::kAligned, refs);
+    Rng rng(5);
+    std::vector<Configuration> tree{Node(space, {0, 1, 20})};
+    int exact = 0;
+    const int n = 8000;
+    for (int i = 0; i < n; ++i) {
+      const Configuration q = sampler.SampleSpace(rng, tree);
+      ASSERT_TRUE(space.Satisfies(q));
+      for (const Eigen::Quaterniond& a : aligned.AlignedSet())
+        if (ConfigSpace::RotationAngle(q.robot.rotation, a) < 1e-12) ++exact;
+    }
+    if (kind == RotationSampler::kUniform)
+      EXPECT_EQ(exact, 0);
+    else
+      EXPECT_NEAR(exact, n / 4, 200);  // sd 39
+  }
+}
+
 }  // namespace
 }  // namespace nudge

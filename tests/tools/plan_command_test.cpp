@@ -115,9 +115,6 @@ class PlanBundledScene : public ::testing::TestWithParam<BundledCase> {};
 
 TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
   const std::string& name = GetParam().scene;
-  if (name == "rotate-slot")
-    GTEST_SKIP() << "rotate-slot (a 90 deg turn within 2.9 deg through a slot) is not solved "
-                    "by the planner within 100000 iterations yet; see tests/core/planner_test.cpp";
   const fs::path dir = Scratch("bundled_" + name);
   const fs::path out = dir / "out";
   const Outcome run = RunNudge("plan " + SceneFile(name) + " -o " + out.string() +
@@ -157,8 +154,9 @@ TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
     EXPECT_LE(pd["max_lower"].get<double>(), pd["max_upper"].get<double>() + 1e-12);
     EXPECT_LE(pd["max_used"].get<double>(), part["play"].get<double>() * (1 + 1e-9));
     EXPECT_LE(pd["max_used"].get<double>(), d + 1e-12) << "the samples' offsets are the path's";
-    if (t.must_move)
+    if (t.must_move) {
       EXPECT_GE(pd["max_upper"].get<double>(), t.minimal_play - resolution) << name << ": " << part_name;
+    }
     EXPECT_TRUE(part["needed"].is_null()) << "without --needed";
     EXPECT_TRUE(part["min_play"].is_null());
   }
@@ -201,7 +199,7 @@ INSTANTIATE_TEST_SUITE_P(Models, PlanBundledScene,
                                            BundledCase{"pins-2", ""}, BundledCase{"pins-4", ""},
                                            BundledCase{"pins-8", ""},
                                            BundledCase{"slot-tab", "--bidirectional"},
-                                           BundledCase{"rotate-slot", "--bidirectional"}),
+                                           BundledCase{"rotate-slot", ""}),
                          [](const auto& info) {
                            std::string n = info.param.scene;
                            for (char& c : n)
@@ -240,8 +238,14 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
   EXPECT_EQ(report["planner"]["seed"], 1);
   EXPECT_EQ(report["planner"]["time_limit_s"], 60.0) << "the scene's planner block";
   EXPECT_EQ(report["planner"]["max_iterations"], 100000);
-  EXPECT_GT(report["iterations"].get<std::uint64_t>(), 0u);
-  EXPECT_GT(report["nodes"].get<std::uint64_t>(), 0u);
+  // The greedy connection from the start may solve it before the first iteration (push
+  // away): the counters only need to agree with the summary line and the budget.
+  EXPECT_LE(report["iterations"].get<std::uint64_t>(), 100000u);
+  EXPECT_NE(run.out.find(std::to_string(report["iterations"].get<std::uint64_t>()) + " iterations, " +
+                         std::to_string(report["nodes"].get<std::uint64_t>()) + " nodes"),
+            std::string::npos)
+      << run.out;
+  EXPECT_GE(report["nodes"].get<std::uint64_t>(), 2u) << "at least the start and the goal";
   EXPECT_GT(report["collision_checks"].get<std::uint64_t>(), 0u);
 
   // path.csv holds the report's path, bit for bit.

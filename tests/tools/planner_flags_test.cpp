@@ -95,7 +95,7 @@ TEST(PlannerFlags, BoundaryValuesAreAccepted) {
 TEST(PlannerFlags, MaxNodesStopsWithNodeLimit) {
   const fs::path dir = Scratch("max_nodes");
   const fs::path out = dir / "out";
-  const Outcome r = RunNudge("plan " + Scene("pins-2") + " -o " + out.string() +
+  const Outcome r = RunNudge("plan " + Scene("rotate-slot") + " -o " + out.string() +
                             " --no-pictures --seed 1 --max-iterations 100000 --time-limit 0 --max-nodes 5",
                         dir);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;

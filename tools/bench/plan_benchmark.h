@@ -9,10 +9,13 @@
 //   +manhattan       Manhattan-like extend, Algorithm 1 (III.D.1)
 //   +alg2            Algorithm 2 (III.D.2): the paper's full planner
 //   +translate       SearchTuning::translate_when_blocked
-//   +goal-connect    SearchTuning::goal_connect (PlannerOptions{} with default tuning)
+//   +goal-connect    SearchTuning::goal_connect
+//   +aligned         PlannerOptions::rotation_sampler kAligned (core/rotation_sampler.h)
+//   +push            SearchTuning::push_away
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
-// "+goal-connect" is PlannerOptions{} (the `nudge plan` defaults). Every variant runs
+// (core/planner_variants.h defines them.) "+push" is PlannerOptions{} (the `nudge plan`
+// defaults). Every variant runs
 // `runs` times with seeds DeriveSeed(seed, run) (the same seeds for every variant and
 // scene), each run stopped by the time limit.
 //
@@ -32,7 +35,7 @@
 //   scaling t(pins-8) / t(pins-1) <= 8, each with PASS / FAIL (a miss does not change the
 //   exit code).
 // Scaling mode (`--scaling pins`): the scenes are models/pins-{1,2,4,8}, the variants
-// (default: +goal-connect and bidirectional) as given; it prints median time per k and
+// (default: +push and bidirectional) as given; it prints median time per k and
 // t(8) / t(1) against the target.
 // The JSON (--json FILE) has every run (seed, status, time, counters) and the summaries.
 //

@@ -135,6 +135,18 @@ void PlannerFlags::AddTo(CLI::App& command) {
       command.add_flag("--goal-connect,!--no-goal-connect", goal_connect_,
                        "One tree: connect every new node greedily to the goal (default on; "
                        "beyond the paper)");
+  rotation_sampler_option_ =
+      command.add_option("--rotation-sampler", rotation_sampler_,
+                         "How the robot's rotation is shot: uniform over SO(3), or aligned (half "
+                         "the shots near the start's or goal's rotation turned by quarter turns "
+                         "about the world axes; default aligned; beyond the paper)")
+          ->type_name(ChoicesRotationSampler())
+          ->check(Choice(&ParseRotationSampler, ChoicesRotationSampler()));
+  push_away_option_ =
+      command.add_flag("--push-away,!--no-push-away", push_away_,
+                       "Manhattan extends: when the drawn offsets do not clear the robot, push "
+                       "the touched parts away from it by their whole play (default on; beyond "
+                       "the paper)");
   command.add_flag("--naive", naive_,
                                    "The paper's naive augmented RRT (section II): every "
                                    "enhancement off; options given with it still apply");
@@ -155,6 +167,8 @@ PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
     o.bidirectional = naive.bidirectional;
     o.translate_when_blocked = naive.translate_when_blocked;
     o.goal_connect = naive.goal_connect;
+    o.rotation_sampler = naive.rotation_sampler;
+    o.push_away = naive.push_away;
   }
   if (Given(time_limit_option_)) o.time_limit_s = time_limit_s_;
   if (Given(seed_option_)) o.seed = seed_;
@@ -172,6 +186,8 @@ PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
   if (Given(bidirectional_option_)) o.bidirectional = bidirectional_;
   if (Given(translate_option_)) o.translate_when_blocked = translate_;
   if (Given(goal_connect_option_)) o.goal_connect = goal_connect_;
+  if (Given(rotation_sampler_option_)) o.rotation_sampler = *ParseRotationSampler(rotation_sampler_);
+  if (Given(push_away_option_)) o.push_away = push_away_;
   return o;
 }
 

@@ -7,7 +7,8 @@
 //   --goal-bias P, --obstacle-weight W, --obstacle-sampler uniform|neighbourhood,
 //   --robot-sampler uniform|neighbourhood, --interpolation teleport|linear,
 //   --extend standard|manhattan|manhattan-robot, --bidirectional / --no-bidirectional,
-//   --[no-]translate-when-blocked, --[no-]goal-connect (beyond the paper),
+//   --[no-]translate-when-blocked, --[no-]goal-connect, --rotation-sampler uniform|aligned,
+//   --[no-]push-away (beyond the paper),
 //   --naive (the paper's naive augmented RRT), --collision bullet|fcl.
 // Precedence: PlannerOptions' defaults < the scene's `planner:` block < --naive (which sets
 // the enhancement settings of PlannerOptions::NaiveAugmentedRrt()) < each option given.
@@ -51,6 +52,8 @@ class PlannerFlags {
   bool bidirectional_ = false;
   bool translate_ = true;
   bool goal_connect_ = true;
+  std::string rotation_sampler_;
+  bool push_away_ = true;
   bool naive_ = false;
   std::string collision_ = "bullet";
 
@@ -70,6 +73,8 @@ class PlannerFlags {
   CLI::Option* bidirectional_option_ = nullptr;
   CLI::Option* translate_option_ = nullptr;
   CLI::Option* goal_connect_option_ = nullptr;
+  CLI::Option* rotation_sampler_option_ = nullptr;
+  CLI::Option* push_away_option_ = nullptr;
 };
 
 }  // namespace nudge::cli
