@@ -5,6 +5,7 @@
 
 #include "core/config_space.h"
 #include "core/path_length.h"
+#include "core/planner_options_json.h"
 
 namespace nudge {
 namespace {
@@ -13,31 +14,8 @@ using nlohmann::json;
 
 json Vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
 std::string UnitsText(Units units) {
   return units == Units::kUnspecified ? "unspecified" : UnitsName(units);
-}
-
-json PlannerJson(const PlannerOptions& o) {
-  json j;
-  j["time_limit_s"] = o.time_limit_s;
-  j["seed"] = o.seed;
-  j["threads"] = o.threads;
-  j["resolution"] = Optional(o.resolution);
-  j["range"] = Optional(o.range);
-  j["max_iterations"] = o.max_iterations ? json(*o.max_iterations) : json(nullptr);
-  j["max_nodes"] = o.max_nodes ? json(*o.max_nodes) : json(nullptr);
-  j["goal_bias"] = o.goal_bias;
-  j["obstacle_weight"] = o.obstacle_weight;
-  j["obstacle_sampler"] = ToString(o.obstacle_sampler);
-  j["robot_sampler"] = ToString(o.robot_sampler);
-  j["interpolation"] = ToString(o.interpolation);
-  j["extend"] = ToString(o.extend);
-  j["bidirectional"] = o.bidirectional;
-  j["translate_when_blocked"] = o.translate_when_blocked;
-  j["goal_connect"] = o.goal_connect;
-  return j;
 }
 
 json PostProcessJson(const std::optional<PostProcessResult>& post) {
@@ -177,7 +155,7 @@ json ToJson(const PlanReport& r) {
   j["thread"] = r.thread;
   j["scene"] = {{"file", r.scene_file}, {"name", r.scene_name}, {"units", UnitsText(r.units)}};
   j["collision_backend"] = r.collision_backend;
-  j["planner"] = PlannerJson(r.planner);
+  j["planner"] = PlannerOptionsJson(r.planner);
   j["time_s"] = r.counters.time_s;
   j["iterations"] = r.counters.iterations;
   j["nodes"] = r.counters.nodes;

@@ -97,7 +97,9 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
                    {"extend", ToString(p.extend)},
                    {"bidirectional", p.bidirectional ? "yes" : "no"},
                    {"translate when blocked", p.translate_when_blocked ? "yes" : "no"},
-                   {"goal connect", p.goal_connect ? "yes" : "no"}};
+                   {"goal connect", p.goal_connect ? "yes" : "no"},
+                   {"rotation sampler", ToString(p.rotation_sampler)},
+                   {"push away", p.push_away ? "yes" : "no"}};
   for (std::size_t q = 0; q < r.parts.size(); ++q) {
     const PartDisplacement& d = r.parts[q];
     ReportPagePart part;

@@ -100,6 +100,8 @@ std::string OmplLogText(const StudySpec& spec, const std::vector<StudyTrialRecor
           {"bidirectional", o.bidirectional ? "1" : "0"},
           {"translate_when_blocked", o.translate_when_blocked ? "1" : "0"},
           {"goal_connect", o.goal_connect ? "1" : "0"},
+          {"rotation_sampler", ToString(o.rotation_sampler)},
+          {"push_away", o.push_away ? "1" : "0"},
           {"threads", std::to_string(o.threads)},
           {"goal_bias", Real(o.goal_bias)},
       };

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "core/input_error.h"
+#include "core/planner_options_json.h"
 
 namespace nudge {
 namespace {
@@ -19,7 +20,10 @@ json Arguments(const StudySpec& s) {
   j["seed"] = s.grid.seed;
   j["shard"] = ToString(s.shard);
   j["collision"] = s.collision;
-  j["planner"] = ToJson(s.planner);
+  // The study's --seed is the grid's; each trial's planner seed is derived from it.
+  json planner = PlannerOptionsJson(s.planner);
+  planner.erase("seed");
+  j["planner"] = std::move(planner);
   return j;
 }
 
@@ -53,6 +57,9 @@ std::string OptionOf(const std::string& key) {
       {"planner.bidirectional", "--bidirectional"},
       {"planner.translate_when_blocked", "--translate-when-blocked"},
       {"planner.goal_connect", "--goal-connect"},
+      {"planner.rotation_sampler", "--rotation-sampler"},
+      {"planner.push_away", "--push-away"},
+      {"planner.max_nodes", "--max-nodes"},
       {"planner.threads", "--threads"},
   };
   const auto it = names.find(key);
@@ -88,49 +95,6 @@ void Compare(const json& a, const json& b, const std::string& prefix, std::vecto
 }
 
 }  // namespace
-
-json ToJson(const PlannerOptions& o) {
-  json j;
-  j["time_limit_s"] = o.time_limit_s;
-  j["max_iterations"] = o.max_iterations ? json(*o.max_iterations) : json(nullptr);
-  j["resolution"] = o.resolution ? json(*o.resolution) : json(nullptr);
-  j["range"] = o.range ? json(*o.range) : json(nullptr);
-  j["goal_bias"] = o.goal_bias;
-  j["obstacle_weight"] = o.obstacle_weight;
-  j["obstacle_sampler"] = ToString(o.obstacle_sampler);
-  j["robot_sampler"] = ToString(o.robot_sampler);
-  j["interpolation"] = ToString(o.interpolation);
-  j["extend"] = ToString(o.extend);
-  j["bidirectional"] = o.bidirectional;
-  j["translate_when_blocked"] = o.translate_when_blocked;
-  j["goal_connect"] = o.goal_connect;
-  j["threads"] = o.threads;
-  return j;
-}
-
-PlannerOptions PlannerOptionsFromJson(const json& j) {
-  PlannerOptions o;
-  o.time_limit_s = j.at("time_limit_s").get<double>();
-  if (!j.at("max_iterations").is_null()) o.max_iterations = j.at("max_iterations").get<std::uint64_t>();
-  if (!j.at("resolution").is_null()) o.resolution = j.at("resolution").get<double>();
-  if (!j.at("range").is_null()) o.range = j.at("range").get<double>();
-  o.goal_bias = j.at("goal_bias").get<double>();
-  o.obstacle_weight = j.at("obstacle_weight").get<double>();
-  auto parse = [&](const char* key, auto parser) {
-    const auto v = parser(j.at(key).get<std::string>());
-    if (!v) throw std::invalid_argument(std::string("bad planner.") + key);
-    return *v;
-  };
-  o.obstacle_sampler = parse("obstacle_sampler", &ParseObstacleSampler);
-  o.robot_sampler = parse("robot_sampler", &ParseRobotSampler);
-  o.interpolation = parse("interpolation", &ParseObstacleInterpolation);
-  o.extend = parse("extend", &ParseExtendKind);
-  o.bidirectional = j.at("bidirectional").get<bool>();
-  o.translate_when_blocked = j.at("translate_when_blocked").get<bool>();
-  o.goal_connect = j.at("goal_connect").get<bool>();
-  o.threads = j.at("threads").get<int>();
-  return o;
-}
 
 json ToJson(const StudySpec& s) {
   json j;

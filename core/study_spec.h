@@ -60,7 +60,5 @@ StudySpec StudySpecFromJson(const nlohmann::json& j, const std::string& file);
 /// (`a` first). With ignore_shard, --shard is not compared (merging shards).
 std::vector<std::string> SpecDifferences(const StudySpec& a, const StudySpec& b, bool ignore_shard);
 
-nlohmann::json ToJson(const PlannerOptions& options);
-PlannerOptions PlannerOptionsFromJson(const nlohmann::json& j);
 
 }  // namespace nudge

@@ -16,6 +16,8 @@
 #include "collision/make_checker.h"
 #include "core/input_error.h"
 #include "core/planner.h"
+#include "core/planner_options_json.h"
+#include "core/planner_variants.h"
 #include "core/rng.h"
 #include "core/scene_loader.h"
 #include "core/stop_condition.h"
@@ -39,36 +41,6 @@ std::vector<std::string> DefaultScenes() {
       out.push_back((entry.path() / "scene.yaml").string());
   std::sort(out.begin(), out.end());
   return out;
-}
-
-struct Variant {
-  PlannerOptions options;
-};
-
-/// The settings of a variant, or nullopt for an unknown name.
-std::optional<Variant> FindVariant(const std::string& name) {
-  Variant v{PlannerOptions::NaiveAugmentedRrt()};
-  PlannerOptions& o = v.options;
-  if (name == "naive") return v;
-  o.obstacle_sampler = ObstacleSampler::kUniform;
-  if (name == "+uniform") return v;
-  o.obstacle_weight = PlannerOptions{}.obstacle_weight;
-  if (name == "+weights") return v;
-  o.interpolation = ObstacleInterpolation::kTeleport;
-  if (name == "+teleport") return v;
-  o.extend = ExtendKind::kManhattan;
-  if (name == "+manhattan") return v;
-  o.extend = ExtendKind::kManhattanWithRobot;
-  if (name == "+alg2") return v;
-  o.translate_when_blocked = true;
-  if (name == "+translate") return v;
-  o.goal_connect = true;
-  if (name == "+goal-connect") return v;
-  o.bidirectional = true;
-  if (name == "bidirectional") return v;
-  o.threads = 2;
-  if (name == "2-threads") return v;
-  return std::nullopt;
 }
 
 struct RunRecord {
@@ -138,16 +110,9 @@ std::string PlayText(const Scene& scene) {
   return s.str();
 }
 
+/// The variant's settings (the shared spelling), with the resolution and range it ran at.
 nlohmann::json OptionsJson(const PlannerOptions& o, double resolution, double range) {
-  nlohmann::json j;
-  j["obstacle_sampler"] = ToString(o.obstacle_sampler);
-  j["robot_sampler"] = ToString(o.robot_sampler);
-  j["obstacle_weight"] = o.obstacle_weight;
-  j["interpolation"] = ToString(o.interpolation);
-  j["extend"] = ToString(o.extend);
-  j["bidirectional"] = o.bidirectional;
-  j["threads"] = o.threads;
-  j["goal_bias"] = o.goal_bias;
+  nlohmann::json j = PlannerOptionsJson(o);
   j["resolution"] = resolution;
   j["range"] = range;
   return j;
@@ -155,10 +120,7 @@ nlohmann::json OptionsJson(const PlannerOptions& o, double resolution, double ra
 
 }  // namespace
 
-std::vector<std::string> PlanBenchVariants() {
-  return {"naive",      "+uniform",      "+weights",      "+teleport", "+manhattan",
-          "+alg2",      "+translate",    "+goal-connect", "bidirectional", "2-threads"};
-}
+std::vector<std::string> PlanBenchVariants() { return PlannerVariantNames(); }
 
 int RunPlanBenchmark(const PlanBenchOptions& options) {
   std::vector<std::string> variants = options.variants;
@@ -171,11 +133,11 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     if (files.empty())
       for (const int k : {1, 2, 4, 8})
         files.push_back((DefaultModelsDir() / ("pins-" + std::to_string(k)) / "scene.yaml").string());
-    if (variants.empty()) variants = {"+goal-connect", "bidirectional"};
+    if (variants.empty()) variants = {"+push", "bidirectional"};
   }
   if (variants.empty()) variants = PlanBenchVariants();
   for (const std::string& v : variants)
-    if (!FindVariant(v)) {
+    if (!FindPlannerVariant(v)) {
       std::cerr << "nudge-bench plan: unknown variant '" << v << "' (choices:";
       for (const std::string& c : PlanBenchVariants()) std::cerr << " " << c;
       std::cerr << ")\n";
@@ -224,8 +186,7 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     jscene["active_parts"] = scene.ActivePartIndices().size();
     jscene["variants"] = nlohmann::json::array();
     for (const std::string& variant : variants) {
-      const Variant settings = *FindVariant(variant);
-      PlannerOptions o = settings.options;
+      PlannerOptions o = *FindPlannerVariant(variant);
       o.resolution = resolution;
       o.range = range;
       o.time_limit_s = options.time_limit_s;
@@ -254,8 +215,6 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
       nlohmann::json jv;
       jv["variant"] = variant;
       jv["planner"] = OptionsJson(o, resolution, range);
-      jv["planner"]["translate_when_blocked"] = o.translate_when_blocked;
-      jv["planner"]["goal_connect"] = o.goal_connect;
       jv["success_rate"] = s.success_rate;
       jv["solved"] = s.solved;
       jv["mean_s"] = s.mean_s;
@@ -405,8 +364,7 @@ void PlanCommand::Register(CLI::App& app) {
   command_->add_option("scenes", options_.scenes,
                        "Scene files (.yaml or OMPL.app .cfg); default: every bundled scene");
   command_->add_option("--variant", options_.variants,
-                       "Variants to run (repeatable): naive +uniform +weights +teleport +manhattan "
-                       "+alg2 +translate +goal-connect bidirectional 2-threads; default: all")
+                       "Variants to run (repeatable): " + PlannerVariantChoices() + "; default: all")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command_->add_option("--active", options_.active, "Mark a part active: NAME:PLAY (repeatable)")
@@ -423,7 +381,7 @@ void PlanCommand::Register(CLI::App& app) {
   command_->add_option("--json", options_.json, "Write the results as JSON to this file");
   command_->add_flag("--quiet", options_.quiet, "No per-run lines on stderr");
   command_->add_option("--scaling", options_.scaling,
-                       "pins: the pins-k scaling (models/pins-{1,2,4,8}; variants default +goal-connect "
+                       "pins: the pins-k scaling (models/pins-{1,2,4,8}; variants default +push "
                        "and bidirectional), median per k and t(8)/t(1) against the target <= 8")
       ->check(CLI::IsMember({"pins"}));
   command_->callback([this] {

@@ -84,7 +84,8 @@ void PrintScene(const Scene& scene, std::ostream& out) {
       << ToString(p.interpolation) << ", extend " << ToString(p.extend)
       << (p.bidirectional ? ", bidirectional" : "")
       << (p.translate_when_blocked ? ", translate when blocked" : "")
-      << (p.goal_connect ? ", goal connect" : "") << "\n";
+      << (p.goal_connect ? ", goal connect" : "") << ", rotation sampler "
+      << ToString(p.rotation_sampler) << (p.push_away ? ", push away" : "") << "\n";
 }
 
 void PrintOpenMeshes(const Scene& scene, std::ostream& out) {
