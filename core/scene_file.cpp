@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -537,7 +538,45 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
   }
 }
 
+/// yaml-cpp 0.7 loops forever on a document whose first token is ',' (found by the fuzzer:
+/// ",):" never returns). Such a document is invalid YAML anyway (a ',' only separates the
+/// entries of a flow collection), so it is refused before yaml-cpp sees it. Returns the
+/// 1-based line of the offending ',', if any.
+std::optional<int> DocumentStartingWithComma(const std::string& text) {
+  int line = 1;
+  bool at_document_start = true;  // nothing but blanks and comments since the start
+  std::size_t i = 0;
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;  // byte order mark
+  for (bool line_start = true; i < text.size(); ++i) {
+    const char c = text[i];
+    if (line_start && text.compare(i, 3, "---") == 0 &&
+        (i + 3 == text.size() || std::isspace(static_cast<unsigned char>(text[i + 3])))) {
+      at_document_start = true;  // a new document: the rest of this line belongs to it
+      i += 2;
+      line_start = false;
+      continue;
+    }
+    line_start = c == '\n';
+    if (c == '\n') {
+      ++line;
+      continue;
+    }
+    if (!at_document_start || c == ' ' || c == '\t' || c == '\r') continue;
+    if (c == '#' || c == '%') {  // a comment or a directive: skip to the end of the line
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == ',') return line;
+    at_document_start = false;
+  }
+  return std::nullopt;
+}
+
 Scene SceneReader::Read(const std::string& text) {
+  if (const std::optional<int> line = DocumentStartingWithComma(text))
+    throw InputError(file_, line, "",
+                     "a ',' cannot start a YAML document (it only separates the entries of a "
+                     "[list] or {map})");
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

@@ -1097,5 +1097,21 @@ planner: {threads: two}
             "late.yaml:5: planner.threads: must be an integer >= 1, got \"two\"");
 }
 
+// yaml-cpp 0.7 never returns from a document that starts with ',' (found by the fuzzer).
+TEST(SceneFile, ADocumentStartingWithACommaIsRefusedNotHung) {
+  for (const auto& [text, line] : std::vector<std::pair<std::string, int>>{
+           {",):", 1}, {"\n,", 2}, {"# comment\n  , a", 2}, {"format: 1\n---\n,", 3}, {"--- ,", 1}}) {
+    try {
+      ParseSceneYaml(text, "scene.yaml", ".");
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:" + std::to_string(line) + ": a ',' cannot start", 0), 0u)
+          << e.what();
+    }
+  }
+  // A ',' anywhere else is yaml-cpp's to judge.
+  EXPECT_THROW(ParseSceneYaml("format: 1\n,", "scene.yaml", "."), InputError);
+}
+
 }  // namespace
 }  // namespace nudge
