@@ -538,45 +538,52 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
   }
 }
 
-/// yaml-cpp 0.7 loops forever on a document whose first token is ',' (found by the fuzzer:
-/// ",):" never returns). Such a document is invalid YAML anyway (a ',' only separates the
-/// entries of a flow collection), so it is refused before yaml-cpp sees it. Returns the
-/// 1-based line of the offending ',', if any.
-std::optional<int> DocumentStartingWithComma(const std::string& text) {
-  int line = 1;
-  bool at_document_start = true;  // nothing but blanks and comments since the start
-  std::size_t i = 0;
-  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) i = 3;  // byte order mark
-  for (bool line_start = true; i < text.size(); ++i) {
+/// yaml-cpp 0.7 loops forever on a ',' that begins a line outside any [list] or {map}
+/// (found by the fuzzer: ",):" and "  g: [0]\n,parts:" never return). In block context a
+/// plain value cannot start with ',' (it only separates the entries of a flow
+/// collection), so such a line is refused before yaml-cpp sees it. (A continuation line of
+/// a multi-line value starting with ',' is refused too: scene files have none.) Quotes and
+/// comments are skipped. Returns the 1-based line of the offending ',', if any.
+std::optional<int> LineStartingWithComma(const std::string& text) {
+  int line = 1, flow_depth = 0;
+  char quote = 0;               // the open quote, or 0
+  bool line_start = true;       // only blanks so far on this line
+  char previous = '\n';
+  for (std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0; i < text.size(); ++i) {
     const char c = text[i];
-    if (line_start && text.compare(i, 3, "---") == 0 &&
-        (i + 3 == text.size() || std::isspace(static_cast<unsigned char>(text[i + 3])))) {
-      at_document_start = true;  // a new document: the rest of this line belongs to it
-      i += 2;
-      line_start = false;
-      continue;
-    }
-    line_start = c == '\n';
     if (c == '\n') {
       ++line;
+      line_start = true;
+      previous = c;
       continue;
     }
-    if (!at_document_start || c == ' ' || c == '\t' || c == '\r') continue;
-    if (c == '#' || c == '%') {  // a comment or a directive: skip to the end of the line
+    const bool blank = c == ' ' || c == '\t' || c == '\r';
+    if (quote != 0) {
+      if (c == quote) quote = 0;  // '' inside '...' reopens at once: harmless here
+      else if (c == '\\' && quote == '"') ++i;
+    } else if (line_start && !blank && c == ',' && flow_depth == 0) {
+      return line;
+    } else if (c == '#' && (std::isspace(static_cast<unsigned char>(previous)) || line_start)) {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
-      continue;
+    } else if ((c == '"' || c == '\'') &&
+               (line_start || std::strchr(" \t[{,:-?", previous) != nullptr)) {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      ++flow_depth;
+    } else if ((c == ']' || c == '}') && flow_depth > 0) {
+      --flow_depth;
     }
-    if (c == ',') return line;
-    at_document_start = false;
+    if (!blank) line_start = false;
+    previous = c;
   }
   return std::nullopt;
 }
 
 Scene SceneReader::Read(const std::string& text) {
-  if (const std::optional<int> line = DocumentStartingWithComma(text))
+  if (const std::optional<int> line = LineStartingWithComma(text))
     throw InputError(file_, line, "",
-                     "a ',' cannot start a YAML document (it only separates the entries of a "
-                     "[list] or {map})");
+                     "a ',' cannot start a line outside a [list] or {map} (it only separates "
+                     "their entries)");
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

@@ -1097,20 +1097,30 @@ planner: {threads: two}
             "late.yaml:5: planner.threads: must be an integer >= 1, got \"two\"");
 }
 
-// yaml-cpp 0.7 never returns from a document that starts with ',' (found by the fuzzer).
-TEST(SceneFile, ADocumentStartingWithACommaIsRefusedNotHung) {
+// yaml-cpp 0.7 never returns from a line that starts with ',' outside a flow collection
+// (found by the fuzzer).
+TEST(SceneFile, ALineStartingWithACommaIsRefusedNotHung) {
   for (const auto& [text, line] : std::vector<std::pair<std::string, int>>{
-           {",):", 1}, {"\n,", 2}, {"# comment\n  , a", 2}, {"format: 1\n---\n,", 3}, {"--- ,", 1}}) {
+           {",):", 1},
+           {"\n,", 2},
+           {"# comment\n  , a", 2},
+           {"format: 1\n---\n,", 3},
+           {"#\n  g: [0, 0+, 5]\n,parts:\n", 3},
+           {"a: 'x\n, y'\nb: [1,\n  2]\n, c", 5}}) {
     try {
       ParseSceneYaml(text, "scene.yaml", ".");
       ADD_FAILURE() << "no error for " << text;
     } catch (const InputError& e) {
-      EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:" + std::to_string(line) + ": a ',' cannot start", 0), 0u)
+      EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:" + std::to_string(line) + ": a ',' cannot start a line", 0), 0u)
           << e.what();
     }
   }
-  // A ',' anywhere else is yaml-cpp's to judge.
-  EXPECT_THROW(ParseSceneYaml("format: 1\n,", "scene.yaml", "."), InputError);
+  // Commas inside quotes and flow collections, and inside values, are left to yaml-cpp.
+  try {
+    ParseSceneYaml("name: 'a\n, b'\nx: [1\n  , 2]\ny: a, b\n", "scene.yaml", ".");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("cannot start a line"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,4 @@
+#
+  g: [0, 0+, 5]
+,parts:
+  - namú≈ frammesh:: [ 
