@@ -154,11 +154,14 @@ void MeshTree::BuildTree() {
     std::vector<double> best(ids.size(), INFINITY);
     const auto refresh = [&](std::size_t i) {
       best[i] = INFINITY;
-      for (std::size_t j = 0; j < ids.size(); ++j)
-        if (j != i && cost(ids[i], ids[j]) < best[i]) {
-          best[i] = cost(ids[i], ids[j]);
+      for (std::size_t j = 0; j < ids.size(); ++j) {
+        if (j == i) continue;
+        const double c = cost(ids[i], ids[j]);
+        if (c < best[i]) {
+          best[i] = c;
           partner[i] = j;
         }
+      }
     };
     for (std::size_t i = 0; i < ids.size(); ++i) refresh(i);
     while (ids.size() > 1) {

@@ -72,11 +72,8 @@ void Extender::Push(SearchTree& tree, const Configuration& aim,
     changed = true;
   }
   if (!changed) return;
-  Steer(node, pushed_, target_);
-  if (SameConfiguration(target_, tree.At(from))) return;
-  const MotionCheck check = CheckSegment(tree.At(from), target_);
-  if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
-  if (!check.contacts.OnlyActive() || !(slide.norm() > 0.0)) return;
+  const std::optional<MotionCheck> check = Move(tree, from, pushed_, result);
+  if (!check || !check->contacts.OnlyActive() || !(slide.norm() > 0.0)) return;
   // Pushed by their whole play, the parts still block: slide the robot away from them
   // (rotation and offsets held: the node reached is free with its own offsets, while the
   // pushed ones still touch the robot there) until something stops it; then onward.
@@ -84,29 +81,30 @@ void Extender::Push(SearchTree& tree, const Configuration& aim,
   Configuration slid = tree.At(at);
   slid.robot.position -= (space_.RobotRadius() > 0.0 ? space_.RobotRadius() : range_) * slide.normalized();
   slid = space_.Clamp(slid);
-  Steer(tree.At(at), slid, target_);
-  if (SameConfiguration(target_, tree.At(at))) return;
-  const MotionCheck along = CheckSegment(tree.At(at), target_);
-  const std::optional<std::size_t> slid_node = AddMotion(tree, at, target_, along);
-  if (!slid_node) return;
-  result.last = *slid_node;
+  if (!Move(tree, at, slid, result) || result.last == at) return;
+  const std::size_t slid_node = result.last;
   // Continue past the parts from the slid node, keeping the lateral offset the slide found
   // (aim's pose shifted by the slide's displacement across the motion), the parts still
   // pushed: aiming back at aim's own position would pull the robot back into them.
-  Eigen::Vector3d shift = tree.At(*slid_node).robot.position - tree.At(at).robot.position;
+  Eigen::Vector3d shift = tree.At(slid_node).robot.position - tree.At(at).robot.position;
   if (motion_norm > 0.0) shift -= shift.dot(motion) * motion;
   // A translation only (rotation held, as in the slide): with a rotation still to come,
   // the slide's offset says nothing about where the turned robot fits.
   if (!(shift.norm() > 0.0) || !with_robot) return;
   Configuration onward;
   onward.robot.position = aim.robot.position + shift;
-  onward.robot.rotation = tree.At(*slid_node).robot.rotation;
+  onward.robot.rotation = tree.At(slid_node).robot.rotation;
   onward.offsets = pushed_.offsets;
-  onward = space_.Clamp(onward);
-  Steer(tree.At(*slid_node), onward, target_);
-  if (SameConfiguration(target_, tree.At(*slid_node))) return;
-  const MotionCheck onward_check = CheckSegment(tree.At(*slid_node), target_);
-  if (const auto added = AddMotion(tree, *slid_node, target_, onward_check)) result.last = *added;
+  Move(tree, slid_node, space_.Clamp(onward), result);
+}
+
+std::optional<MotionCheck> Extender::Move(SearchTree& tree, std::size_t from,
+                                          const Configuration& towards, ExtendResult& result) {
+  Steer(tree.At(from), towards, target_);
+  if (SameConfiguration(target_, tree.At(from))) return std::nullopt;
+  MotionCheck check = CheckSegment(tree.At(from), target_);
+  if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
+  return check;
 }
 
 MotionCheck Extender::CheckSegment(const Configuration& from, const Configuration& to) {
@@ -165,23 +163,16 @@ ExtendResult Extender::Extend(SearchTree& tree, std::size_t node, const Configur
   const std::size_t size_before = tree.Size();
 
   if (kind_ == ExtendKind::kStandard) {
-    Steer(tree.At(node), shot, target_);
-    if (SameConfiguration(target_, tree.At(node))) return result;
-    const MotionCheck check = CheckSegment(tree.At(node), target_);
-    if (const auto added = AddMotion(tree, node, target_, check)) result.last = *added;
+    Move(tree, node, shot, result);
     result.added = static_cast<int>(tree.Size() - size_before);
     return result;
   }
 
   // Algorithm 1, lines 2-7: the robot alone, towards m(node, shot, PT).
   MergeInto(tree.At(node), shot, ObjectSet::Robot(), merged_);
-  Steer(tree.At(node), merged_, target_);
   ContactSet contacts;
-  if (!SameConfiguration(target_, tree.At(node))) {
-    MotionCheck check = CheckSegment(tree.At(node), target_);
-    if (const auto added = AddMotion(tree, node, target_, check)) result.last = *added;
-    if (!check.free) contacts = std::move(check.contacts);
-  }
+  if (std::optional<MotionCheck> check = Move(tree, node, merged_, result); check && !check->free)
+    contacts = std::move(check->contacts);
 
   // SearchTuning::translate_when_blocked: stopped by a passive part, slide at the current
   // rotation towards the shot's position; the obstacle step then aims there too.
@@ -194,13 +185,9 @@ ExtendResult Extender::Extend(SearchTree& tree, std::size_t node, const Configur
     held_.offsets.assign(shot.offsets.begin(), shot.offsets.end());
     aim = &held_;
     MergeInto(tree.At(from), held_, ObjectSet::Robot(), merged_);
-    Steer(tree.At(from), merged_, target_);
     contacts = ContactSet{};
-    if (!SameConfiguration(target_, tree.At(from))) {
-      MotionCheck check = CheckSegment(tree.At(from), target_);
-      if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
-      if (!check.free) contacts = std::move(check.contacts);
-    }
+    if (std::optional<MotionCheck> check = Move(tree, from, merged_, result); check && !check->free)
+      contacts = std::move(check->contacts);
   }
 
   // Lines 8-14: the touched parts (Algorithm 2: with the robot), when every touched part is
@@ -210,17 +197,13 @@ ExtendResult Extender::Extend(SearchTree& tree, std::size_t node, const Configur
         space_.ObjectsOfParts(contacts.active, kind_ == ExtendKind::kManhattanWithRobot);
     const std::size_t from = result.last;
     MergeInto(tree.At(from), *aim, objects, merged_);
-    Steer(tree.At(from), merged_, target_);
-    if (!SameConfiguration(target_, tree.At(from))) {
-      MotionCheck check = CheckSegment(tree.At(from), target_);
-      if (const auto added = AddMotion(tree, from, target_, check)) result.last = *added;
-      // SearchTuning::push_away: the drawn offsets did not clear the robot.
-      if (!push_centres_.empty() && check.contacts.OnlyActive()) {
-        std::vector<std::size_t> parts = contacts.active;
-        for (const std::size_t p : check.contacts.active)
-          if (std::find(parts.begin(), parts.end(), p) == parts.end()) parts.push_back(p);
-        Push(tree, *aim, parts, objects.robot, result);
-      }
+    const std::optional<MotionCheck> check = Move(tree, from, merged_, result);
+    // SearchTuning::push_away: the drawn offsets did not clear the robot.
+    if (check && !push_centres_.empty() && check->contacts.OnlyActive()) {
+      std::vector<std::size_t> parts = contacts.active;
+      for (const std::size_t p : check->contacts.active)
+        if (std::find(parts.begin(), parts.end(), p) == parts.end()) parts.push_back(p);
+      Push(tree, *aim, parts, objects.robot, result);
     }
   }
   result.added = static_cast<int>(tree.Size() - size_before);

@@ -113,6 +113,11 @@ class Extender {
   /// parent. Returns the new node.
   std::optional<std::size_t> AddMotion(SearchTree& tree, std::size_t parent,
                                        const Configuration& target, const MotionCheck& check);
+  /// Steers from node `from` towards `towards` (cut to range), checks the motion and adds
+  /// what of it is free (AddMotion); result.last becomes the node added. Returns the check,
+  /// or nullopt when the steered target is `from` itself (nothing to move).
+  std::optional<MotionCheck> Move(SearchTree& tree, std::size_t from, const Configuration& towards,
+                                  ExtendResult& result);
   /// SearchTuning::push_away from node result.last: the touched parts (`parts`, scene
   /// indices) at play * u, the robot (with_robot) towards aim's pose; then the slide and
   /// (with_robot) the onward motion at the slide's lateral offset.

@@ -103,15 +103,7 @@ Configuration StateSampler::Sample(Rng& rng, std::span<const Configuration> tree
 }
 
 Configuration StateSampler::SampleSpace(Rng& rng, std::span<const Configuration> tree) {
-  if (!UsesTree()) {
-    Configuration q;
-    for (int a = 0; a < 3; ++a)
-      q.robot.position[a] = rng.Uniform(space_.BoundsMin()[a], space_.BoundsMax()[a]);
-    q.robot.rotation = rotations_.Sample(rng);
-    q.offsets.resize(space_.PartCount());
-    for (std::size_t i = 0; i < q.offsets.size(); ++i) q.offsets[i] = rng.UniformInBall(space_.Play(i));
-    return q;
-  }
+  if (!UsesTree()) return SampleWhole(rng, /*configured_rotation=*/true);
   const NeighbourhoodBox box = Neighbourhood(tree);
   Configuration q;
   const bool robot_local = robot_sampler_ == RobotSampler::kNeighbourhood;
@@ -145,11 +137,13 @@ Configuration StateSampler::SampleSpace(Rng& rng, std::span<const Configuration>
   return q;
 }
 
-Configuration StateSampler::SampleUniform(Rng& rng) const {
+Configuration StateSampler::SampleUniform(Rng& rng) const { return SampleWhole(rng, false); }
+
+Configuration StateSampler::SampleWhole(Rng& rng, bool configured_rotation) const {
   Configuration q;
   for (int a = 0; a < 3; ++a)
     q.robot.position[a] = rng.Uniform(space_.BoundsMin()[a], space_.BoundsMax()[a]);
-  q.robot.rotation = rng.UniformRotation();
+  q.robot.rotation = configured_rotation ? rotations_.Sample(rng) : rng.UniformRotation();
   q.offsets.resize(space_.PartCount());
   for (std::size_t i = 0; i < q.offsets.size(); ++i) q.offsets[i] = rng.UniformInBall(space_.Play(i));
   return q;

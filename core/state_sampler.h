@@ -80,8 +80,6 @@ class StateSampler {
   /// Uniform over the whole space: position uniform in the bounds, rotation uniform over
   /// SO(3), each offset uniform in its ball.
   Configuration SampleUniform(Rng& rng) const;
-  /// A rotation from the configured rotation sampler.
-  Eigen::Quaterniond SampleRotation(Rng& rng) const { return rotations_.Sample(rng); }
   const AlignedRotationSampler& Rotations() const { return rotations_; }
 
   /// The neighbourhood box for this tree (updates the incremental box like SampleSpace);
@@ -93,6 +91,9 @@ class StateSampler {
  private:
   void UpdateTreeBox(std::span<const Configuration> tree);
   bool UsesTree() const;
+  /// Position uniform in the bounds, rotation from the rotation sampler (configured_rotation)
+  /// or uniform, each offset uniform in its ball: the draws in the order the header gives.
+  Configuration SampleWhole(Rng& rng, bool configured_rotation) const;
 
   ConfigSpace space_;
   double goal_bias_;

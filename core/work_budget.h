@@ -39,8 +39,6 @@ class WorkBudget {
   /// interrupt), at least once.
   bool CutShort() const { return cut_short_; }
 
-  std::uint64_t Charged() const { return charged_; }
-
  private:
   const std::atomic<bool>* interrupt_;
   std::optional<Clock::time_point> deadline_;

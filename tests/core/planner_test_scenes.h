@@ -18,6 +18,7 @@
 #include "core/configuration.h"
 #include "core/plan_result.h"
 #include "core/scene.h"
+#include "tools/bench/expected_outcome.h"
 
 namespace nudge::planner_testing {
 
@@ -85,37 +86,9 @@ inline Scene GateScene(double tab_play = 1.5) {
   return CubeScene(At(0, 0, -4), At(0, 0, 4), std::move(parts), {-0.4, -0.4, -5}, {0.4, 0.4, 5});
 }
 
-/// The ground truth of a bundled scene's README ("## Expected outcome" table).
-struct ExpectedPart {
-  std::string name;
-  bool must_move = false;
-  double minimal_play = 0.0;
-};
-
-inline std::vector<ExpectedPart> ReadExpectedOutcome(const std::filesystem::path& readme) {
-  std::ifstream in(readme);
-  std::vector<ExpectedPart> out;
-  std::string line;
-  bool in_section = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("## ", 0) == 0) {
-      in_section = line == "## Expected outcome";
-      continue;
-    }
-    if (!in_section || line.rfind("| ", 0) != 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line.substr(1));
-    std::string cell;
-    while (std::getline(row, cell, '|')) {
-      const auto b = cell.find_first_not_of(' ');
-      const auto e = cell.find_last_not_of(' ');
-      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
-    if (cells.size() < 3 || (cells[1] != "yes" && cells[1] != "no")) continue;
-    out.push_back({cells[0], cells[1] == "yes", std::stod(cells[2])});
-  }
-  return out;
-}
+// The ground truth of a bundled scene's README (tools/bench/expected_outcome.h).
+using nudge::ExpectedPart;
+using nudge::ReadExpectedOutcome;
 
 inline std::filesystem::path ModelsDir() { return std::filesystem::path(NUDGE_SOURCE_DIR) / "models"; }
 

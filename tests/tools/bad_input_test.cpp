@@ -138,9 +138,12 @@ TEST_P(BadInput, ExitsWithItsCodeAndMessageAndLeavesNothing) {
         for (const std::string& message : messages)
           EXPECT_NE(r.err.find(message), std::string::npos) << "the message is not on stderr";
         EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << "stderr:\n" << r.err;
-        if (variant == 0) EXPECT_FALSE(fs::exists(out)) << "the output folder was created";
-        if (variant == 1)
+        if (variant == 0) {
+          EXPECT_FALSE(fs::exists(out)) << "the output folder was created";
+        }
+        if (variant == 1) {
           EXPECT_EQ(FolderSnapshot(out), before) << "the existing report folder changed";
+        }
       }
     }
   }

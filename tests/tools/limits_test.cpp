@@ -40,26 +40,18 @@
 namespace {
 
 namespace fs = std::filesystem;
+using nudge::test::BundledScene;
+using nudge::test::TestTimeFactor;
 using json = nlohmann::json;
 using nudge::test::FreshScratch;
 using nudge::test::ReadFileText;
 using nudge::test::RunNudgeArgs;
 using nudge::test::RunResult;
 
-std::string Model(const std::string& name) {
-  return std::string(NUDGE_SOURCE_DIR) + "/models/" + name + "/scene.yaml";
-}
-
-double TimeFactor() {
-  const char* f = std::getenv("NUDGE_TEST_TIME_FACTOR");
-  const double v = f ? std::atof(f) : 1.0;
-  return v >= 1.0 ? v : 1.0;
-}
-
 TEST(Limits, TimeLimitIsHonouredWithinFivePercent) {
   const fs::path dir = FreshScratch("limit_time");
   // No solution (the tab made passive), so only the clock can stop the search.
-  const RunResult r = RunNudgeArgs({"plan", Model("slot-tab"), "--active", "tab:0", "--time-limit",
+  const RunResult r = RunNudgeArgs({"plan", BundledScene("slot-tab"), "--active", "tab:0", "--time-limit",
                                     "1", "--no-pictures", "-o", (dir / "out").string()},
                                    dir, 120.0);
   ASSERT_TRUE(r.exited) << r.Describe();
@@ -68,13 +60,13 @@ TEST(Limits, TimeLimitIsHonouredWithinFivePercent) {
   EXPECT_EQ(report["status"], "timeout");
   const double search_s = report["time_s"];
   const double total_s = report["total_time_s"];
-  const double allowed = 1.0 * 1.05 + 0.25 * TimeFactor();
+  const double allowed = 1.0 * 1.05 + 0.25 * TestTimeFactor();
   std::printf("--time-limit 1: search %.3f s, total %.3f s (allowed %.3f s)\n", search_s, total_s,
               allowed);
   EXPECT_GE(search_s, 1.0) << "stopped before the limit";
   EXPECT_LE(search_s, allowed);
   // The report's total also covers reading the scene and writing the report.
-  EXPECT_LE(total_s, allowed + 0.5 * TimeFactor());
+  EXPECT_LE(total_s, allowed + 0.5 * TestTimeFactor());
   fs::remove_all(dir);
 }
 
@@ -85,7 +77,7 @@ TEST(Limits, MaxNodesStopsTheSearchWithItsOwnStatus) {
     GTEST_SKIP() << "`nudge plan` has no --max-nodes option in this build yet; this test "
                     "runs once it has";
   const RunResult r = RunNudgeArgs(
-      {"plan", Model("slot-tab"), "--active", "tab:0", "--time-limit", "0", "--max-nodes", "300",
+      {"plan", BundledScene("slot-tab"), "--active", "tab:0", "--time-limit", "0", "--max-nodes", "300",
        "--threads", "1", "--seed", "1", "--no-pictures", "-o", (dir / "out").string()},
       dir, 300.0);
   ASSERT_TRUE(r.exited) << r.Describe();

@@ -22,48 +22,34 @@
 
 extern char** environ;
 
+#include "tests/tools/nudge_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using nudge::test::BundledScene;
+using nudge::test::FreshScratch;
+using nudge::test::NudgeBinary;
+using nudge::test::ReadFileText;
 using nlohmann::json;
 
-std::string Nudge() { return std::string(NUDGE_BINARY_DIR) + "/tools/nudge"; }
-std::string SceneFile(const std::string& name) {
-  return (fs::path(NUDGE_SOURCE_DIR) / "models" / name / "scene.yaml").string();
-}
-
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("nudge_min_play_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
+/// nudge's exit code (-1 when it died or hung); its stdout and stderr in *out_text.
 int RunNudge(const std::string& args, const fs::path& scratch, std::string* out_text = nullptr) {
-  const fs::path out = scratch / "stdout.txt";
-  const std::string command = Nudge() + " " + args + " >" + out.string() + " 2>" + (scratch / "stderr.txt").string();
-  const int status = std::system(command.c_str());
-  if (out_text) *out_text = ReadText(out) + ReadText(scratch / "stderr.txt");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const nudge::test::RunResult run = nudge::test::RunNudge(args, scratch);
+  if (out_text) *out_text = run.out + run.err;
+  return run.exit_code;
 }
 
 // fig1-screws: screw-B needed with minimal play 1.590170 (README), screw-A not needed.
 TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
-  const fs::path dir = Scratch("fig1");
+  const fs::path dir = FreshScratch("fig1");
   const fs::path out = dir / "out";
   std::string text;
-  const int code = RunNudge("min-play " + SceneFile("fig1-screws") + " -o " + out.string() +
+  const int code = RunNudge("min-play " + BundledScene("fig1-screws") + " -o " + out.string() +
                            " --seed 1 --max-iterations 4000 --trial-time 600 --trials 2 --precision 0.05",
                        dir, &text);
   ASSERT_EQ(code, 0) << text;
-  const json r = json::parse(ReadText(out / "report.json"));
+  const json r = json::parse(ReadFileText(out / "report.json"));
   EXPECT_EQ(r["command"], "min-play");
   EXPECT_EQ(r["status"], "complete");
   EXPECT_EQ(r["seed"], 1);
@@ -86,7 +72,9 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
       EXPECT_TRUE(fs::exists(out / p["path_file"].get<std::string>()));
       for (const json& l : p["search"]["levels"]) {
         EXPECT_GE(l["trials"].get<int>(), 1);
-        if (l["successes"] == 0) EXPECT_EQ(l["trials"], 2) << "a failed level got every trial";
+        if (l["successes"] == 0) {
+          EXPECT_EQ(l["trials"], 2) << "a failed level got every trial";
+        }
       }
     } else {
       EXPECT_EQ(p["name"], "screw-A");
@@ -99,7 +87,7 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
   // Common scale: every play (5) times s; screw-B binds: s = 1.590170 / 5.
   EXPECT_LE(r["common"]["min_play"].get<double>(), 1.05 * 1.590170 / 5);
   EXPECT_TRUE(fs::exists(out / "path.csv"));
-  const std::string html = ReadText(out / "report.html");
+  const std::string html = ReadFileText(out / "report.html");
   EXPECT_NE(html.find("screw-A need not move"), std::string::npos);
   EXPECT_NE(html.find("screw-B must move"), std::string::npos);
   EXPECT_NE(html.find("it needs a play of at least"), std::string::npos);
@@ -109,9 +97,9 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
 }
 
 TEST(MinPlayCommand, BadInputIsExitTwo) {
-  const fs::path dir = Scratch("bad");
-  EXPECT_EQ(RunNudge("min-play " + SceneFile("pins-1") + " -o " + (dir / "o").string() + " --trials 0", dir), 2);
-  EXPECT_EQ(RunNudge("min-play " + SceneFile("pins-1") + " -o " + (dir / "o").string() + " --precision 2", dir), 2);
+  const fs::path dir = FreshScratch("bad");
+  EXPECT_EQ(RunNudge("min-play " + BundledScene("pins-1") + " -o " + (dir / "o").string() + " --trials 0", dir), 2);
+  EXPECT_EQ(RunNudge("min-play " + BundledScene("pins-1") + " -o " + (dir / "o").string() + " --precision 2", dir), 2);
   EXPECT_EQ(RunNudge("min-play " + (dir / "missing.yaml").string() + " -o " + (dir / "o").string(), dir), 2);
   EXPECT_FALSE(fs::exists(dir / "o"));
   fs::remove_all(dir);
@@ -119,11 +107,11 @@ TEST(MinPlayCommand, BadInputIsExitTwo) {
 
 // SIGTERM during the search: exit 130, a complete report marked interrupted.
 TEST(MinPlayCommand, SigtermWritesAnInterruptedReport) {
-  const fs::path dir = Scratch("sigterm");
+  const fs::path dir = FreshScratch("sigterm");
   const fs::path out = dir / "out";
-  const std::string binary = Nudge();
+  const std::string binary = NudgeBinary();
   // slot-tab with one tree: the start level's trials run long.
-  std::vector<std::string> args = {binary, "min-play", SceneFile("slot-tab"), "-o", out.string(), "--trial-time", "600"};
+  std::vector<std::string> args = {binary, "min-play", BundledScene("slot-tab"), "-o", out.string(), "--trial-time", "600"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -151,8 +139,8 @@ TEST(MinPlayCommand, SigtermWritesAnInterruptedReport) {
     FAIL() << "nudge min-play did not stop within a minute of SIGTERM";
   }
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130) << ReadText(out_file);
-  const json r = json::parse(ReadText(out / "report.json"));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << ReadFileText(out_file);
+  const json r = json::parse(ReadFileText(out / "report.json"));
   EXPECT_EQ(r["status"], "interrupted");
   EXPECT_TRUE(r["interrupted"].get<bool>());
   fs::remove_all(dir);

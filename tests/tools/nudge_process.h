@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -32,6 +33,21 @@ namespace fs = std::filesystem;
 
 inline std::string NudgeBinary() { return std::string(NUDGE_BINARY_DIR) + "/tools/nudge"; }
 
+inline fs::path ModelsDir() { return fs::path(NUDGE_SOURCE_DIR) / "models"; }
+
+/// The scene file of bundled model `name` (models/NAME/scene.yaml).
+inline std::string BundledScene(const std::string& name) {
+  return (ModelsDir() / name / "scene.yaml").string();
+}
+
+/// Wall-clock allowances of the limit and signal tests are multiplied by this
+/// (NUDGE_TEST_TIME_FACTOR, at least 1; tools/sanitize sets 3 for its slower build).
+inline double TestTimeFactor() {
+  const char* f = std::getenv("NUDGE_TEST_TIME_FACTOR");
+  const double v = f ? std::atof(f) : 1.0;
+  return v >= 1.0 ? v : 1.0;
+}
+
 inline std::string ReadFileText(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -40,7 +56,7 @@ inline std::string ReadFileText(const fs::path& file) {
 /// A fresh, empty folder under the system temp folder, unique to this process and tag.
 inline fs::path FreshScratch(const std::string& tag) {
   const fs::path dir =
-      fs::temp_directory_path() / ("nudge_reliability_" + std::to_string(getpid())) / tag;
+      fs::temp_directory_path() / ("nudge_tools_test_" + std::to_string(getpid())) / tag;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -27,40 +27,27 @@
 extern char** environ;
 
 #include "tests/tools/nudge_process.h"
+#include "tools/bench/expected_outcome.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using nudge::test::BundledScene;
+using nudge::test::FreshScratch;
+using nudge::test::ModelsDir;
+using nudge::test::NudgeBinary;
+using nudge::test::ReadFileText;
 using nlohmann::json;
 
 const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab", "pins-1", "pins-2",
                                           "pins-4",      "pins-8",   "rotate-slot"};
-
-std::string Nudge() { return std::string(NUDGE_BINARY_DIR) + "/tools/nudge"; }
-fs::path Models() { return fs::path(NUDGE_SOURCE_DIR) / "models"; }
-std::string SceneFile(const std::string& name) { return (Models() / name / "scene.yaml").string(); }
-
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-/// A fresh folder for one test's output (removed first).
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // nudge with space-separated words, stdout and stderr to files in the scratch folder (not
 // a terminal).
 using Outcome = nudge::test::RunResult;
 using nudge::test::RunNudge;
 
-json ReadReport(const fs::path& dir) { return json::parse(ReadText(dir / "report.json")); }
+json ReadReport(const fs::path& dir) { return json::parse(ReadFileText(dir / "report.json")); }
 
 /// The report without the fields that differ between identical runs.
 json WithoutTimings(json j) {
@@ -69,36 +56,6 @@ json WithoutTimings(json j) {
   j["postprocess"].erase("time_s");
   j["penetration_depth"].erase("time_s");
   return j;
-}
-
-struct Truth {
-  bool must_move = false;
-  double minimal_play = 0.0;
-};
-
-/// The "Expected outcome" table of a bundled scene's README: part -> must move, minimal play.
-std::map<std::string, Truth> GroundTruth(const std::string& scene) {
-  std::istringstream in(ReadText(Models() / scene / "README.md"));
-  std::map<std::string, Truth> out;
-  std::string line;
-  bool in_section = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("## ", 0) == 0) in_section = line == "## Expected outcome";
-    if (!in_section || line.rfind("| ", 0) != 0 || line.rfind("| part", 0) == 0 ||
-        line.rfind("| ---", 0) == 0)
-      continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line.substr(1));
-    std::string cell;
-    while (std::getline(row, cell, '|')) {
-      const auto b = cell.find_first_not_of(' ');
-      const auto e = cell.find_last_not_of(' ');
-      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
-    if (cells.size() < 3) continue;
-    out[cells[0]] = Truth{cells[1] == "yes", std::stod(cells[2])};
-  }
-  return out;
 }
 
 /// A bundled scene and the options it is planned with: the defaults, except slot-tab with
@@ -115,9 +72,9 @@ class PlanBundledScene : public ::testing::TestWithParam<BundledCase> {};
 
 TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
   const std::string& name = GetParam().scene;
-  const fs::path dir = Scratch("bundled_" + name);
+  const fs::path dir = FreshScratch("bundled_" + name);
   const fs::path out = dir / "out";
-  const Outcome run = RunNudge("plan " + SceneFile(name) + " -o " + out.string() +
+  const Outcome run = RunNudge("plan " + BundledScene(name) + " -o " + out.string() +
                                    " --seed 1 --max-iterations 100000 --time-limit 0 " +
                                    GetParam().options,
                                dir);
@@ -128,12 +85,13 @@ TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
   EXPECT_EQ(report["status"], "solved") << name;
   EXPECT_TRUE(report["postprocess"]["verification"]["passed"].get<bool>()) << name;
   const double resolution = report["planner"]["resolution"].get<double>();
-  const auto truth = GroundTruth(name);
+  const auto truth = nudge::ReadExpectedOutcome(ModelsDir() / name / "README.md");
   ASSERT_EQ(truth.size(), report["parts"].size()) << name << ": the README lists every active part";
   for (const json& part : report["parts"]) {
     const std::string part_name = part["name"];
-    ASSERT_TRUE(truth.count(part_name)) << name << ": " << part_name;
-    const Truth& t = truth.at(part_name);
+    const nudge::ExpectedPart* expected = nudge::FindExpected(truth, part_name);
+    ASSERT_NE(expected, nullptr) << name << ": " << part_name;
+    const nudge::ExpectedPart& t = *expected;
     const double d = part["max_displacement"].get<double>();
     if (t.must_move) {
       EXPECT_GE(d, t.minimal_play) << name << ": " << part_name << " must move at least its minimal play";
@@ -166,15 +124,15 @@ TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
 
 // --no-penetration-depth: parts[].penetration_depth null; --needed fills parts[].needed.
 TEST(PlanCommand, PenetrationDepthOffAndNecessityOn) {
-  const fs::path dir = Scratch("pd_needed");
-  const Outcome off = RunNudge("plan " + SceneFile("fig1-screws") + " -o " + (dir / "a").string() +
+  const fs::path dir = FreshScratch("pd_needed");
+  const Outcome off = RunNudge("plan " + BundledScene("fig1-screws") + " -o " + (dir / "a").string() +
                                    " --seed 1 --max-iterations 20000 --time-limit 0 --no-penetration-depth --no-pictures",
                                dir);
   ASSERT_EQ(off.exit_code, 0) << off.out << off.err;
   const json a = ReadReport(dir / "a");
   EXPECT_FALSE(a["penetration_depth"]["ran"].get<bool>());
   for (const json& p : a["parts"]) EXPECT_TRUE(p["penetration_depth"].is_null());
-  const Outcome on = RunNudge("plan " + SceneFile("fig1-screws") + " -o " + (dir / "b").string() +
+  const Outcome on = RunNudge("plan " + BundledScene("fig1-screws") + " -o " + (dir / "b").string() +
                                   " --seed 1 --max-iterations 4000 --time-limit 0 --needed --trials 2 --no-pictures",
                               dir);
   ASSERT_EQ(on.exit_code, 0) << on.out << on.err;
@@ -209,7 +167,7 @@ INSTANTIATE_TEST_SUITE_P(Models, PlanBundledScene,
 
 TEST(PlanCommand, EveryBundledSceneHasACase) {
   std::vector<std::string> found;
-  for (const auto& entry : fs::directory_iterator(Models()))
+  for (const auto& entry : fs::directory_iterator(ModelsDir()))
     if (fs::exists(entry.path() / "scene.yaml")) found.push_back(entry.path().filename().string());
   std::sort(found.begin(), found.end());
   std::vector<std::string> listed = kScenes;
@@ -218,9 +176,9 @@ TEST(PlanCommand, EveryBundledSceneHasACase) {
 }
 
 TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
-  const fs::path dir = Scratch("fig1");
+  const fs::path dir = FreshScratch("fig1");
   const fs::path out = dir / "out";
-  const Outcome run = RunNudge("plan " + SceneFile("fig1-screws") + " -o " + out.string() +
+  const Outcome run = RunNudge("plan " + BundledScene("fig1-screws") + " -o " + out.string() +
                                " --seed 1 --max-iterations 100000",
                            dir);
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
@@ -232,7 +190,7 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
   const json report = ReadReport(out);
   EXPECT_EQ(report["scene"]["name"], "fig1-screws");
   EXPECT_EQ(report["scene"]["units"], "mm");
-  EXPECT_EQ(report["scene"]["file"], SceneFile("fig1-screws"));
+  EXPECT_EQ(report["scene"]["file"], BundledScene("fig1-screws"));
   EXPECT_EQ(report["collision_backend"], "bullet");
   EXPECT_EQ(report["seed"], 1);
   EXPECT_EQ(report["planner"]["seed"], 1);
@@ -272,23 +230,23 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
 }
 
 TEST(PlanCommand, SameSeedOneThreadGivesTheSameReport) {
-  const fs::path dir = Scratch("repeat");
+  const fs::path dir = FreshScratch("repeat");
   std::vector<json> reports;
   for (const char* sub : {"a", "b"}) {
-    const Outcome run = RunNudge("plan " + SceneFile("fig1-screws") + " -o " + (dir / sub).string() +
+    const Outcome run = RunNudge("plan " + BundledScene("fig1-screws") + " -o " + (dir / sub).string() +
                                  " --seed 1 --threads 1 --max-iterations 100000",
                              dir);
     ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
     reports.push_back(ReadReport(dir / sub));
   }
   EXPECT_EQ(WithoutTimings(reports[0]), WithoutTimings(reports[1]));
-  EXPECT_EQ(ReadText(dir / "a" / "path.csv"), ReadText(dir / "b" / "path.csv"));
+  EXPECT_EQ(ReadFileText(dir / "a" / "path.csv"), ReadFileText(dir / "b" / "path.csv"));
   fs::remove_all(dir);
 }
 
 TEST(PlanCommand, WinningThreadsSeedReproducesThePathWithOneThread) {
-  const fs::path dir = Scratch("threads");
-  const Outcome two = RunNudge("plan " + SceneFile("pins-2") + " -o " + (dir / "two").string() +
+  const fs::path dir = FreshScratch("threads");
+  const Outcome two = RunNudge("plan " + BundledScene("pins-2") + " -o " + (dir / "two").string() +
                                " --seed 3 --threads 2 --max-iterations 100000",
                            dir);
   ASSERT_EQ(two.exit_code, 0) << two.out << two.err;
@@ -296,7 +254,7 @@ TEST(PlanCommand, WinningThreadsSeedReproducesThePathWithOneThread) {
   EXPECT_EQ(a["planner"]["threads"], 2);
   EXPECT_EQ(a["run_seed"], 3);
   const std::uint64_t seed = a["seed"];
-  const Outcome one = RunNudge("plan " + SceneFile("pins-2") + " -o " + (dir / "one").string() +
+  const Outcome one = RunNudge("plan " + BundledScene("pins-2") + " -o " + (dir / "one").string() +
                                " --seed " + std::to_string(seed) + " --threads 1 --max-iterations 100000",
                            dir);
   ASSERT_EQ(one.exit_code, 0) << one.out << one.err;
@@ -309,8 +267,8 @@ TEST(PlanCommand, WinningThreadsSeedReproducesThePathWithOneThread) {
 
 TEST(PlanCommand, IterationLimitIsExitOneWithATimeoutReport) {
   // slot-tab with its tab made passive has no solution: the peg cannot pass.
-  const fs::path dir = Scratch("limit");
-  const Outcome run = RunNudge("plan " + SceneFile("slot-tab") + " --active tab:0 -o " + (dir / "out").string() +
+  const fs::path dir = FreshScratch("limit");
+  const Outcome run = RunNudge("plan " + BundledScene("slot-tab") + " --active tab:0 -o " + (dir / "out").string() +
                                " --max-iterations 50",
                            dir);
   EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
@@ -321,14 +279,14 @@ TEST(PlanCommand, IterationLimitIsExitOneWithATimeoutReport) {
   EXPECT_TRUE(report["parts"].empty()) << "no active part left";
   EXPECT_EQ(report["postprocess"]["ran"], false);
   EXPECT_NE(run.out.find("not solved"), std::string::npos) << run.out;
-  EXPECT_EQ(ReadText(dir / "out" / "path.csv"), "index,x,y,z,qw,qx,qy,qz\n");
+  EXPECT_EQ(ReadFileText(dir / "out" / "path.csv"), "index,x,y,z,qw,qx,qy,qz\n");
   fs::remove_all(dir);
 }
 
 TEST(PlanCommand, InvalidStartIsExitThreeWithAReport) {
   // fig1-screws with the pentagon's start pushed down through the housing's floor.
-  const fs::path dir = Scratch("invalid_start");
-  const fs::path meshes = Models() / "fig1-screws" / "meshes";
+  const fs::path dir = FreshScratch("invalid_start");
+  const fs::path meshes = ModelsDir() / "fig1-screws" / "meshes";
   std::ofstream(dir / "scene.yaml") << "format: 1\nname: sunk\nunits: mm\nrobot:\n  name: pentagon\n"
                                     << "  mesh: " << (meshes / "pentagon.stl").string() << "\n"
                                     << "  start:\n    position: [0.5, 0, -15]\n"
@@ -350,9 +308,9 @@ TEST(PlanCommand, InvalidStartIsExitThreeWithAReport) {
 }
 
 TEST(PlanCommand, BadInputIsExitTwoAndCreatesNothing) {
-  const fs::path dir = Scratch("bad_input");
+  const fs::path dir = FreshScratch("bad_input");
   const fs::path out = dir / "never";
-  const std::string scene = SceneFile("slot-tab");
+  const std::string scene = BundledScene("slot-tab");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"--extend sideways", "--extend"},
       {"--threads 0", "--threads"},
@@ -399,8 +357,8 @@ TEST(PlanCommand, BadInputIsExitTwoAndCreatesNothing) {
 }
 
 TEST(PlanCommand, NaiveAndSwitchesAndSceneBlockPrecedence) {
-  const fs::path dir = Scratch("naive");
-  const std::string scene = SceneFile("fig1-screws");
+  const fs::path dir = FreshScratch("naive");
+  const std::string scene = BundledScene("fig1-screws");
   const Outcome naive = RunNudge("plan " + scene + " -o " + (dir / "a").string() + " --naive --max-iterations 1", dir);
   EXPECT_EQ(naive.exit_code, 1) << naive.out << naive.err;
   const json a = ReadReport(dir / "a")["planner"];
@@ -448,10 +406,10 @@ TEST(PlanCommand, NaiveAndSwitchesAndSceneBlockPrecedence) {
 /// signal handlers are installed and the scene is read), sends `signal_number`, and
 /// checks the exit code and the report.
 void InterruptRun(int signal_number, const std::string& tag) {
-  const fs::path dir = Scratch(tag);
+  const fs::path dir = FreshScratch(tag);
   const fs::path out = dir / "out";
-  const std::string scene = SceneFile("slot-tab");
-  const std::string binary = Nudge();
+  const std::string scene = BundledScene("slot-tab");
+  const std::string binary = NudgeBinary();
   std::vector<std::string> args = {binary, "plan", scene, "--active", "tab:0", "-o", out.string(),
                                    "--time-limit", "600"};
   std::vector<char*> argv;
@@ -486,7 +444,7 @@ void InterruptRun(int signal_number, const std::string& tag) {
   }
   ASSERT_EQ(waited, pid);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal instead of exiting";
-  EXPECT_EQ(WEXITSTATUS(status), 130) << ReadText(out_file) << ReadText(err_file);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << ReadFileText(out_file) << ReadFileText(err_file);
   const json report = ReadReport(out);  // complete: it parses
   EXPECT_EQ(report["status"], "interrupted");
   EXPECT_TRUE(report["path"].empty());
@@ -495,7 +453,7 @@ void InterruptRun(int signal_number, const std::string& tag) {
   EXPECT_TRUE(fs::exists(out / "path.csv"));
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "temporary left: " << e.path();
-  EXPECT_NE(ReadText(out_file).find("interrupted"), std::string::npos) << ReadText(out_file);
+  EXPECT_NE(ReadFileText(out_file).find("interrupted"), std::string::npos) << ReadFileText(out_file);
   fs::remove_all(dir);
 }
 
@@ -505,13 +463,13 @@ TEST(PlanCommand, SigtermWritesAnInterruptedReport) { InterruptRun(SIGTERM, "sig
 TEST(PlanCommand, ProgressLineOnATerminalOnly) {
   // util-linux's script(1) gives the command a pseudo-terminal.
   if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) not found";
-  const fs::path dir = Scratch("tty");
-  const std::string command = "script -qec \"" + Nudge() + " plan " + SceneFile("slot-tab") +
+  const fs::path dir = FreshScratch("tty");
+  const std::string command = "script -qec \"" + NudgeBinary() + " plan " + BundledScene("slot-tab") +
                               " --active tab:0 -o " + (dir / "out").string() +
                               " --time-limit 2\" /dev/null > " + (dir / "tty.txt").string();
   const int status = std::system(command.c_str());
   EXPECT_TRUE(WIFEXITED(status));
-  const std::string text = ReadText(dir / "tty.txt");
+  const std::string text = ReadFileText(dir / "tty.txt");
   EXPECT_NE(text.find("\rsearching: "), std::string::npos) << text;
   EXPECT_NE(text.find(" iterations, "), std::string::npos) << text;
   EXPECT_NE(text.find(" nodes, "), std::string::npos) << text;
@@ -522,7 +480,7 @@ TEST(PlanCommand, ProgressLineOnATerminalOnly) {
 }
 
 TEST(PlanCommand, HelpListsEveryOption) {
-  const fs::path dir = Scratch("help");
+  const fs::path dir = FreshScratch("help");
   const Outcome run = RunNudge("plan --help", dir);
   EXPECT_EQ(run.exit_code, 0);
   for (const char* option : {"--output", "--time-limit", "--seed", "--threads", "--resolution",

@@ -19,27 +19,12 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-fs::path Scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("nudge_planner_flags_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using nudge::test::BundledScene;
+using nudge::test::FreshScratch;
+using nudge::test::ReadFileText;
 
 using Outcome = nudge::test::RunResult;
 using nudge::test::RunNudge;
-
-std::string Scene(const std::string& name) {
-  return (fs::path(NUDGE_SOURCE_DIR) / "models" / name / "scene.yaml").string();
-}
 
 struct BadFlag {
   std::string option;
@@ -59,13 +44,13 @@ TEST(PlannerFlags, BadNumbersAreParseErrorsNamingTheOption) {
       {"--max-iterations", "inf"},   {"--max-nodes", "0"},          {"--max-nodes", "-5"},
       {"--max-nodes", "1e3"},        {"--max-nodes", "nan"},
   };
-  const fs::path dir = Scratch("bad");
+  const fs::path dir = FreshScratch("bad");
   for (const BadFlag& c : cases) {
     SCOPED_TRACE(c.option + " " + c.value);
     const fs::path out = dir / "out";
     fs::remove_all(out);
     // "--option=value": a value starting with '-' is not taken for an option.
-    const Outcome r = RunNudge("plan " + Scene("pins-1") + " -o " + out.string() + " --max-iterations 10 " +
+    const Outcome r = RunNudge("plan " + BundledScene("pins-1") + " -o " + out.string() + " --max-iterations 10 " +
                               c.option + "=" + c.value,
                           dir);
     EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
@@ -76,12 +61,12 @@ TEST(PlannerFlags, BadNumbersAreParseErrorsNamingTheOption) {
 }
 
 TEST(PlannerFlags, BoundaryValuesAreAccepted) {
-  const fs::path dir = Scratch("edges");
+  const fs::path dir = FreshScratch("edges");
   const fs::path out = dir / "out";
   // Goal bias 0 and 1 are probabilities; a tiny positive weight is a weight.
   for (const std::string flags : {"--goal-bias 0", "--goal-bias 1", "--obstacle-weight 1e-12"}) {
     SCOPED_TRACE(flags);
-    const Outcome r = RunNudge("plan " + Scene("pins-1") + " -o " + out.string() +
+    const Outcome r = RunNudge("plan " + BundledScene("pins-1") + " -o " + out.string() +
                               " --no-pictures --seed 1 --max-iterations 2000 --time-limit 0 " + flags,
                           dir);
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.out << r.err;
@@ -93,13 +78,13 @@ TEST(PlannerFlags, BoundaryValuesAreAccepted) {
 // pins-2 is not solved by its first few nodes: with --max-nodes 5 the search stops with
 // node_limit, written to the report and given the exit code of an unsolved run.
 TEST(PlannerFlags, MaxNodesStopsWithNodeLimit) {
-  const fs::path dir = Scratch("max_nodes");
+  const fs::path dir = FreshScratch("max_nodes");
   const fs::path out = dir / "out";
-  const Outcome r = RunNudge("plan " + Scene("rotate-slot") + " -o " + out.string() +
+  const Outcome r = RunNudge("plan " + BundledScene("rotate-slot") + " -o " + out.string() +
                             " --no-pictures --seed 1 --max-iterations 100000 --time-limit 0 --max-nodes 5",
                         dir);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  const nlohmann::json report = nlohmann::json::parse(ReadText(out / "report.json"));
+  const nlohmann::json report = nlohmann::json::parse(ReadFileText(out / "report.json"));
   EXPECT_EQ(report["status"], "node_limit");
   EXPECT_EQ(report["planner"]["max_nodes"], 5);
   EXPECT_GE(report["nodes"].get<int>(), 5);

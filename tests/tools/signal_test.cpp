@@ -29,21 +29,13 @@
 namespace {
 
 namespace fs = std::filesystem;
+using nudge::test::BundledScene;
+using nudge::test::TestTimeFactor;
 using json = nlohmann::json;
 using nudge::test::FreshScratch;
 using nudge::test::NudgeProcess;
 using nudge::test::ReadFileText;
 using nudge::test::RunResult;
-
-std::string Model(const std::string& name) {
-  return std::string(NUDGE_SOURCE_DIR) + "/models/" + name + "/scene.yaml";
-}
-
-double TimeFactor() {
-  const char* f = std::getenv("NUDGE_TEST_TIME_FACTOR");
-  const double v = f ? std::atof(f) : 1.0;
-  return v >= 1.0 ? v : 1.0;
-}
 
 /// A run of a command that cannot end by itself within minutes, and what its complete,
 /// interrupted report looks like.
@@ -60,7 +52,7 @@ void StatusIsInterrupted(const json& report, const std::string&) {
 }
 
 std::vector<LongRun> LongRuns() {
-  const std::string scene = Model("slot-tab");
+  const std::string scene = BundledScene("slot-tab");
   return {
       // slot-tab with its tab made passive has no solution: only the clock could stop it.
       {"plan",
@@ -143,7 +135,7 @@ TEST_P(Interrupt, StopsWithinASecondWithACompleteInterruptedReport) {
                "\nstdout:\n" + r.out + "\nstderr:\n" + r.err);
   ASSERT_TRUE(r.exited) << r.Describe();
   EXPECT_EQ(r.exit_code, 130) << "130 for SIGINT and SIGTERM alike (tools/nudge/exit_codes.h)";
-  const double allowed = (1.0 + 0.5) * TimeFactor();
+  const double allowed = (1.0 + 0.5) * TestTimeFactor();
   EXPECT_LE(stop_s, allowed) << "took " << stop_s << " s from the signal to the exit";
   std::printf("nudge %s stopped %.3f s after signal %d\n", run_.command.c_str(), stop_s,
               signal_number);
@@ -183,7 +175,7 @@ TEST(InterruptIntoAnExistingReport, OldFilesAreWhollyOldOrWhollyNew) {
   const fs::path out = dir / "out";
   // An earlier, complete report: pins-1 solved with a fixed seed and iteration budget.
   const RunResult first = nudge::test::RunNudgeArgs(
-      {"plan", Model("pins-1"), "-o", out.string(), "--seed", "1", "--threads", "1",
+      {"plan", BundledScene("pins-1"), "-o", out.string(), "--seed", "1", "--threads", "1",
        "--max-iterations", "20000", "--time-limit", "0", "--no-pictures"},
       dir, 300.0);
   ASSERT_TRUE(first.exited && first.exit_code == 0) << first.Describe() << first.out << first.err;

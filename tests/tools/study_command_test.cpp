@@ -26,33 +26,20 @@
 
 extern char** environ;
 
+#include "tests/tools/nudge_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using nudge::test::BundledScene;
+using nudge::test::FreshScratch;
+using nudge::test::NudgeBinary;
+using nudge::test::ReadFileText;
 using nlohmann::json;
-
-std::string Nudge() { return std::string(NUDGE_BINARY_DIR) + "/tools/nudge"; }
-std::string Scene(const std::string& name) {
-  return (fs::path(NUDGE_SOURCE_DIR) / "models" / name / "scene.yaml").string();
-}
-
-fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("nudge_study_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string ReadText(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Starts nudge with `args`, stdout and stderr into files in `scratch`.
 pid_t Start(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::vector<std::string> all = {Nudge()};
+  std::vector<std::string> all = {NudgeBinary()};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (std::string& a : all) argv.push_back(a.data());
@@ -84,13 +71,13 @@ struct Outcome {
 Outcome RunNudge(const std::vector<std::string>& args, const fs::path& scratch) {
   Outcome o;
   o.exit_code = Wait(Start(args, scratch));
-  o.out = ReadText(scratch / "stdout.txt");
-  o.err = ReadText(scratch / "stderr.txt");
+  o.out = ReadFileText(scratch / "stdout.txt");
+  o.err = ReadFileText(scratch / "stderr.txt");
   return o;
 }
 
 std::size_t CompleteLines(const fs::path& file) {
-  const std::string t = ReadText(file);
+  const std::string t = ReadFileText(file);
   return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
 }
 
@@ -108,7 +95,7 @@ bool WaitForLines(const fs::path& file, std::size_t n, pid_t pid) {
 /// trials.jsonl by (play, variant, run), timing removed; every line must parse.
 std::map<std::string, json> Trials(const fs::path& dir) {
   std::map<std::string, json> out;
-  std::istringstream in(ReadText(dir / "trials.jsonl"));
+  std::istringstream in(ReadFileText(dir / "trials.jsonl"));
   std::string line;
   while (std::getline(in, line)) {
     json j = json::parse(line);
@@ -122,7 +109,7 @@ std::map<std::string, json> Trials(const fs::path& dir) {
 /// The study every test runs: 2 plays x 2 variants x 3 runs on pins-1.
 std::vector<std::string> StudyArgs(const fs::path& dir, std::vector<std::string> extra = {},
                                    const std::string& runs = "3", const std::string& iterations = "400") {
-  std::vector<std::string> a = {"study",       Scene("pins-1"), "--plays",   "2,1.5", "--variants", "configured,+alg2",
+  std::vector<std::string> a = {"study",       BundledScene("pins-1"), "--plays",   "2,1.5", "--variants", "configured,+alg2",
                                 "--runs",      runs,            "--seed",    "3",     "--time-limit", "0",
                                 "--max-iterations", iterations, "--no-charts", "-o",  dir.string()};
   a.insert(a.end(), extra.begin(), extra.end());
@@ -130,7 +117,7 @@ std::vector<std::string> StudyArgs(const fs::path& dir, std::vector<std::string>
 }
 
 TEST(StudyCommand, BadArgumentsNameTheOption) {
-  const fs::path s = Scratch("bad");
+  const fs::path s = FreshScratch("bad");
   const std::string out = (s / "out").string();
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--shard", "0/2"}, "--shard"},        {{"--shard", "3/2"}, "--shard"},
@@ -139,34 +126,34 @@ TEST(StudyCommand, BadArgumentsNameTheOption) {
       {{"--variants", "fast"}, "--variants"}, {{"--runs", "0"}, "--runs"},
   };
   for (const auto& [extra, option] : cases) {
-    std::vector<std::string> args = {"study", Scene("pins-1"), "-o", out};
+    std::vector<std::string> args = {"study", BundledScene("pins-1"), "-o", out};
     if (extra[0].rfind("--plays", 0) != 0) args.insert(args.end(), {"--plays", "2"});
     args.insert(args.end(), extra.begin(), extra.end());
     const Outcome o = RunNudge(args, s);
     EXPECT_EQ(o.exit_code, 2) << extra[0] << " " << (extra.size() > 1 ? extra[1] : "") << "\n" << o.err;
     EXPECT_NE(o.err.find(option), std::string::npos) << o.err;
   }
-  const Outcome missing = RunNudge({"study", Scene("pins-1"), "-o", out}, s);
+  const Outcome missing = RunNudge({"study", BundledScene("pins-1"), "-o", out}, s);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("--plays"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(s / "out" / "trials.jsonl"));
 }
 
 TEST(StudyCommand, KilledResumedShardedAndMergedAllGiveTheSameTrials) {
-  const fs::path s = Scratch("main");
+  const fs::path s = FreshScratch("main");
   const fs::path whole = s / "whole";
   const Outcome u = RunNudge(StudyArgs(whole, {"--ompl-log", (s / "ompl.log").string()}), s);
   ASSERT_EQ(u.exit_code, 0) << u.out << u.err;
   const auto reference = Trials(whole);
   ASSERT_EQ(reference.size(), 12u);
   for (const char* f : {"study.json", "summary.csv", "summary.json", "table.md"}) EXPECT_TRUE(fs::exists(whole / f)) << f;
-  EXPECT_NE(ReadText(s / "ompl.log").find("nudge_+alg2_play1.5\n"), std::string::npos);
-  EXPECT_NE(ReadText(whole / "table.md").find("| Model | Play (mm) | configured | +alg2 |"), std::string::npos);
+  EXPECT_NE(ReadFileText(s / "ompl.log").find("nudge_+alg2_play1.5\n"), std::string::npos);
+  EXPECT_NE(ReadFileText(whole / "table.md").find("| Model | Play (mm) | configured | +alg2 |"), std::string::npos);
 
   // SIGKILL after a few lines, then the same command again.
   const fs::path killed = s / "killed";
   const pid_t pid = Start(StudyArgs(killed), s);
-  ASSERT_TRUE(WaitForLines(killed / "trials.jsonl", 3, pid)) << ReadText(s / "stderr.txt");
+  ASSERT_TRUE(WaitForLines(killed / "trials.jsonl", 3, pid)) << ReadFileText(s / "stderr.txt");
   kill(pid, SIGKILL);
   EXPECT_EQ(Wait(pid), 128 + SIGKILL);
   const std::size_t before = Trials(killed).size();
@@ -189,7 +176,7 @@ TEST(StudyCommand, KilledResumedShardedAndMergedAllGiveTheSameTrials) {
   const Outcome m = RunNudge({"study", "merge", a.string(), b.string(), "-o", merged.string(), "--no-charts"}, s);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(Trials(merged), reference);
-  EXPECT_EQ(ReadText(merged / "table.md"), ReadText(merged / "table.md"));
+  EXPECT_EQ(ReadFileText(merged / "table.md"), ReadFileText(merged / "table.md"));
   // A folder of another study does not merge.
   const fs::path foreign = s / "foreign";
   ASSERT_EQ(RunNudge(StudyArgs(foreign, {}, "1"), s).exit_code, 0);
@@ -199,23 +186,23 @@ TEST(StudyCommand, KilledResumedShardedAndMergedAllGiveTheSameTrials) {
 }
 
 TEST(StudyCommand, SigintStopsKeepingCompleteLines) {
-  const fs::path s = Scratch("sigint");
+  const fs::path s = FreshScratch("sigint");
   const fs::path dir = s / "study";
   const pid_t pid = Start(StudyArgs(dir, {}, "6", "3000"), s);
-  ASSERT_TRUE(WaitForLines(dir / "trials.jsonl", 1, pid)) << ReadText(s / "stderr.txt");
+  ASSERT_TRUE(WaitForLines(dir / "trials.jsonl", 1, pid)) << ReadFileText(s / "stderr.txt");
   const auto sent = std::chrono::steady_clock::now();
   kill(pid, SIGINT);
   const int code = Wait(pid);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
-  ASSERT_EQ(code, 130) << ReadText(s / "stderr.txt");
+  ASSERT_EQ(code, 130) << ReadFileText(s / "stderr.txt");
   EXPECT_LT(took, 2.0);
-  const std::string text = ReadText(dir / "trials.jsonl");
+  const std::string text = ReadFileText(dir / "trials.jsonl");
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
   const auto trials = Trials(dir);
   for (const auto& [key, t] : trials) EXPECT_NE(t["status"], "interrupted") << key;
   EXPECT_TRUE(fs::exists(dir / "summary.csv"));
-  const json summary = json::parse(ReadText(dir / "summary.json"));
+  const json summary = json::parse(ReadFileText(dir / "summary.json"));
   EXPECT_EQ(summary["trials"].get<std::size_t>(), trials.size());
 }
 

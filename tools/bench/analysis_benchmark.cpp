@@ -5,11 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
@@ -21,6 +19,7 @@
 #include "core/scene_loader.h"
 #include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
+#include "tools/bench/expected_outcome.h"
 #include "tools/bench/run_statistics.h"
 
 namespace nudge::bench {
@@ -39,34 +38,11 @@ std::vector<std::string> DefaultScenes() {
   return out;
 }
 
-/// The hand-derived minimal plays of a bundled scene: its README's "Expected outcome"
-/// table (| part | must move | minimal play | ... |), next to the scene file; empty when
-/// there is none.
+/// The hand-derived minimal plays of a bundled scene, by part (empty without a README).
 std::map<std::string, double> ReadmeMinimalPlays(const fs::path& scene_file) {
   std::map<std::string, double> out;
-  std::ifstream in(scene_file.parent_path() / "README.md");
-  std::string line;
-  bool in_section = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("## ", 0) == 0) {
-      in_section = line == "## Expected outcome";
-      continue;
-    }
-    if (!in_section || line.rfind("| ", 0) != 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line.substr(1));
-    std::string cell;
-    while (std::getline(row, cell, '|')) {
-      const auto b = cell.find_first_not_of(' ');
-      const auto e = cell.find_last_not_of(' ');
-      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
-    if (cells.size() < 3 || (cells[1] != "yes" && cells[1] != "no")) continue;
-    try {
-      out[cells[0]] = std::stod(cells[2]);
-    } catch (const std::exception&) {
-    }
-  }
+  for (const ExpectedPart& row : ReadExpectedOutcome(scene_file.parent_path() / "README.md"))
+    out[row.name] = row.minimal_play;
   return out;
 }
 

@@ -11,12 +11,11 @@
 #include <unistd.h>
 
 #include "collision/make_checker.h"
-#include "core/config_space.h"
 #include "core/input_error.h"
-#include "core/path_postprocess.h"
 #include "core/plan_report.h"
 #include "core/planner.h"
 #include "core/scene_loader.h"
+#include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
 #include "render/plan_pictures.h"
 #include "render/png.h"
@@ -156,12 +155,9 @@ int PlanShare(const RenderBenchOptions& o) {
     const auto t0 = Clock::now();
     std::unique_ptr<CollisionChecker> checker = collision::MakeChecker(scene, collision::Backend::kBullet);
     const StopCondition stop(options.time_limit_s, options.max_iterations, std::nullopt, nullptr);
-    const PlanResult result = Plan(scene, options, *checker, stop);
-    std::optional<PostProcessResult> post;
-    if (result.status == PlanStatus::kSolved)
-      post = PostProcessPath(*checker, ConfigSpace::FromScene(scene, options), scene, result.path, *options.resolution,
-                             result.seed);
-    PlanReport report = MakePlanReport(scene, options, "bullet", result, std::move(post));
+    // The search and post-processing as `nudge plan` runs them (the depth pass is left out:
+    // this compares the pictures with the planning).
+    const PlanReport report = SolveAndAnalyse(scene, options, *checker, stop, SolveSettings{}).report;
     const double plan_s = Since(t0);
     const fs::path scene_dir = dir / scene.name;
     fs::create_directories(scene_dir);
