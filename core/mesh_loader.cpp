@@ -21,6 +21,11 @@
 // repeated points, while a sliver whose height is 1e-12 of its length or more (well
 // below float precision of the input) is kept.
 //
+// Isolation: assimp 5.2 crashes on some damaged files (the mesh fuzz target finds them),
+// so LoadMeshFile and OmplAppReferencePoint read in a child process (core/isolated_call.h)
+// and get the result back as raw bytes; a crash or a reader stuck past a generous limit is
+// an InputError naming the file. Without isolation (the fuzz targets) they read here.
+//
 // Linear time: vertices are merged and triangles de-duplicated with open-addressing hash
 // tables of indices (no allocation per element); each vertex of a mesh instance is
 // transformed once, when a triangle first uses it.
@@ -33,9 +38,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -50,6 +59,7 @@
 #include <assimp/scene.h>
 
 #include "core/input_error.h"
+#include "core/isolated_call.h"
 
 namespace nudge {
 
@@ -365,9 +375,7 @@ bool IsDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eige
   return ab.cross(ac).norm() <= kDegenerateRelativeArea * longest2;
 }
 
-}  // namespace
-
-LoadedMesh LoadMeshFile(const std::filesystem::path& file) {
+LoadedMesh LoadHere(const std::filesystem::path& file) {
   LoadedMesh out;
   MeshLoadStats& stats = out.stats;
   Assimp::Importer importer;
@@ -473,7 +481,7 @@ LoadedMesh LoadMeshFile(const std::filesystem::path& file) {
   return out;
 }
 
-Eigen::Vector3d OmplAppReferencePoint(const std::filesystem::path& file) {
+Eigen::Vector3d ReferencePointHere(const std::filesystem::path& file) {
   Assimp::Importer importer;
   const aiScene& scene =
       ImportScene(importer, file,
@@ -490,6 +498,112 @@ Eigen::Vector3d OmplAppReferencePoint(const std::filesystem::path& file) {
   });
   if (count == 0) Fail(file, "mesh holds no vertex, so it has no OMPL.app reference point");
   return sum / static_cast<double>(count);
+}
+
+// What crosses the pipe from the isolated reader: the raw bytes of the counts and arrays
+// (same process image on both sides, so no byte order or layout question).
+template <typename T>
+void AppendRaw(std::string& out, const T* data, std::size_t count) {
+  out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+template <typename T>
+void ReadRaw(const std::string& in, std::size_t& at, T* data, std::size_t count) {
+  const std::size_t bytes = count * sizeof(T);
+  if (in.size() - at < bytes) throw std::runtime_error("mesh loader: truncated answer");
+  std::memcpy(static_cast<void*>(data), in.data() + at, bytes);
+  at += bytes;
+}
+
+std::string Serialise(const LoadedMesh& loaded) {
+  const MeshLoadStats& s = loaded.stats;
+  const std::uint64_t header[] = {s.faces_in_file,
+                                  s.triangles_read,
+                                  s.non_triangle_primitives,
+                                  s.degenerate_dropped,
+                                  s.opposite_duplicates_merged,
+                                  s.exact_duplicates_dropped,
+                                  s.triangles_kept,
+                                  loaded.mesh.vertices.size(),
+                                  loaded.mesh.triangles.size()};
+  std::string out;
+  out.reserve(sizeof header + loaded.mesh.vertices.size() * 3 * sizeof(double) +
+              loaded.mesh.triangles.size() * 3 * sizeof(std::uint32_t));
+  AppendRaw(out, header, std::size(header));
+  for (const Eigen::Vector3d& v : loaded.mesh.vertices) AppendRaw(out, v.data(), 3);
+  AppendRaw(out, loaded.mesh.triangles.data(), loaded.mesh.triangles.size());
+  return out;
+}
+
+LoadedMesh Deserialise(const std::string& in) {
+  std::uint64_t header[9];
+  std::size_t at = 0;
+  ReadRaw(in, at, header, std::size(header));
+  LoadedMesh loaded;
+  MeshLoadStats& s = loaded.stats;
+  s.faces_in_file = header[0];
+  s.triangles_read = header[1];
+  s.non_triangle_primitives = header[2];
+  s.degenerate_dropped = header[3];
+  s.opposite_duplicates_merged = header[4];
+  s.exact_duplicates_dropped = header[5];
+  s.triangles_kept = header[6];
+  loaded.mesh.vertices.resize(header[7]);
+  for (Eigen::Vector3d& v : loaded.mesh.vertices) ReadRaw(in, at, v.data(), 3);
+  loaded.mesh.triangles.resize(header[8]);
+  ReadRaw(in, at, loaded.mesh.triangles.data(), loaded.mesh.triangles.size());
+  if (at != in.size()) throw std::runtime_error("mesh loader: answer longer than expected");
+  return loaded;
+}
+
+/// The wall-clock limit for reading one mesh in the isolated reader: generous (a clean
+/// 50 MB STL of a million triangles reads in about 8 s here), so only a reader that is
+/// stuck hits it.
+double ReadTimeLimit(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  return 60.0 + 2.0 * (ec ? 0.0 : static_cast<double>(bytes) / 1e6);
+}
+
+/// Runs `read` in a child process (core/isolated_call.h) and turns a crash or a stuck
+/// reader into an InputError naming the file.
+std::string ReadIsolated(const std::filesystem::path& file,
+                         const std::function<std::string()>& read) {
+  const IsolatedOutcome outcome = RunIsolated(read, ReadTimeLimit(file));
+  switch (outcome.status) {
+    case IsolatedOutcome::Status::kFinished:
+      return outcome.result;
+    case IsolatedOutcome::Status::kCrashed:
+      Fail(file, "assimp crashed reading this mesh (" + DescribeFailure(outcome) +
+                     "): the file is damaged, or is a variant of its format assimp cannot "
+                     "read; export it again (STL, OBJ or PLY) and retry");
+    case IsolatedOutcome::Status::kTimedOut:
+      Fail(file, "assimp did not finish reading this mesh (" + DescribeFailure(outcome) +
+                     "): the file is damaged, or is a variant of its format assimp cannot "
+                     "read; export it again (STL, OBJ or PLY) and retry");
+  }
+  Fail(file, "unknown outcome of the isolated mesh reader");
+}
+
+}  // namespace
+
+LoadedMesh LoadMeshFile(const std::filesystem::path& file) {
+  if (!ParserIsolationEnabled()) return LoadHere(file);
+  return Deserialise(ReadIsolated(file, [&] { return Serialise(LoadHere(file)); }));
+}
+
+Eigen::Vector3d OmplAppReferencePoint(const std::filesystem::path& file) {
+  if (!ParserIsolationEnabled()) return ReferencePointHere(file);
+  const std::string answer = ReadIsolated(file, [&] {
+    const Eigen::Vector3d p = ReferencePointHere(file);
+    std::string out;
+    AppendRaw(out, p.data(), 3);
+    return out;
+  });
+  Eigen::Vector3d p;
+  std::size_t at = 0;
+  ReadRaw(answer, at, p.data(), 3);
+  return p;
 }
 
 }  // namespace nudge

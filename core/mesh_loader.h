@@ -19,6 +19,9 @@
 //   with the same winding as exact_duplicates_dropped.
 // - A node transform with negative determinant (a mirror) swaps two corners of its
 //   triangles, so closed meshes keep their outward orientation.
+// - assimp runs in a child process (core/isolated_call.h, unless isolation is off): a file
+//   that crashes it, or keeps it reading for over 60 s plus 2 s per MB, is an InputError
+//   naming the file, and nudge goes on.
 
 #include <cstddef>
 #include <filesystem>
@@ -50,8 +53,8 @@ struct LoadedMesh {
   MeshLoadStats stats;
 };
 
-/// Reads one mesh file. Throws InputError naming the file when it cannot be read, holds no
-/// triangle after cleaning, or has a non-finite coordinate.
+/// Reads one mesh file. Throws InputError naming the file when it cannot be read (or
+/// crashes the reader), holds no triangle after cleaning, or has a non-finite coordinate.
 LoadedMesh LoadMeshFile(const std::filesystem::path& file);
 
 /// The robot reference point of OMPL.app's convention: the mean of all vertices of the

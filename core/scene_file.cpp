@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "core/isolated_call.h"
 #include "core/mesh_loader.h"
 
 namespace nudge {
@@ -538,6 +539,32 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
   }
 }
 
+/// yaml-cpp 0.7 loops forever on more malformed input than the ',' lines below (runs of
+/// anchors and quotes: the fuzz target keeps finding them) and could crash, so the text is
+/// first parsed in a child process with a time limit (core/isolated_call.h): 10 s, plus 1 s
+/// per 100 kB, for what takes milliseconds. Only text that parser finishes on is parsed in
+/// this process. A YAML syntax error is left to that second parse, which reports its line.
+void CheckYamlParserFinishes(const std::string& file, const std::string& text) {
+  if (!ParserIsolationEnabled()) return;
+  const IsolatedOutcome outcome = RunIsolated(
+      [&] {
+        try {
+          YAML::LoadAll(text);
+        } catch (const YAML::Exception&) {
+        }
+        return std::string();
+      },
+      10.0 + static_cast<double>(text.size()) / 1e5);
+  if (outcome.status == IsolatedOutcome::Status::kFinished) return;
+  const std::string what =
+      outcome.status == IsolatedOutcome::Status::kTimedOut ? "did not finish" : "crashed";
+  throw InputError(file, std::nullopt, "",
+                   "the YAML parser (yaml-cpp) " + what + " on this file (" +
+                       DescribeFailure(outcome) +
+                       "): it is not well-formed YAML; check its quotes, anchors (&name), "
+                       "aliases (*name) and brackets");
+}
+
 /// yaml-cpp 0.7 loops forever on a ',' that begins a line outside any [list] or {map}
 /// (found by the fuzzer: ",):" and "  g: [0]\n,parts:" never return). In block context a
 /// plain value cannot start with ',' (it only separates the entries of a flow
@@ -584,6 +611,7 @@ Scene SceneReader::Read(const std::string& text) {
     throw InputError(file_, line, "",
                      "a ',' cannot start a line outside a [list] or {map} (it only separates "
                      "their entries)");
+  CheckYamlParserFinishes(file_, text);
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
+#include "core/isolated_call.h"
 
 namespace nudge {
 namespace {
@@ -117,6 +118,53 @@ INSTANTIATE_TEST_SUITE_P(MeshLoader, EveryFormat,
                          ::testing::Values("octahedron_ascii.stl", "octahedron_binary.stl",
                                            "octahedron.obj", "octahedron.ply", "octahedron.dae",
                                            "unit_only.dae"));
+
+// LoadMeshFile reads in a child process (core/isolated_call.h); the mesh, counts and
+// errors that come back are exactly those of a read in this process.
+TEST(MeshLoader, IsolatedReadGivesExactlyWhatAReadHereGives) {
+  struct Isolation {
+    ~Isolation() { SetParserIsolation(true); }
+  } restore;
+  for (const char* name : {"octahedron_binary.stl", "octahedron.dae", "mirrored.dae",
+                           "duplicates.obj", "degenerate.obj", "signed_zero.obj"}) {
+    const std::filesystem::path file = kMeshes / name;
+    SetParserIsolation(true);
+    const LoadedMesh isolated = LoadMeshFile(file);
+    const Eigen::Vector3d isolated_reference = OmplAppReferencePoint(file);
+    SetParserIsolation(false);
+    const LoadedMesh here = LoadMeshFile(file);
+    EXPECT_EQ(isolated.mesh.vertices, here.mesh.vertices) << name;
+    EXPECT_EQ(isolated.mesh.triangles, here.mesh.triangles) << name;
+    EXPECT_EQ(isolated.stats.faces_in_file, here.stats.faces_in_file) << name;
+    EXPECT_EQ(isolated.stats.triangles_read, here.stats.triangles_read) << name;
+    EXPECT_EQ(isolated.stats.non_triangle_primitives, here.stats.non_triangle_primitives);
+    EXPECT_EQ(isolated.stats.degenerate_dropped, here.stats.degenerate_dropped) << name;
+    EXPECT_EQ(isolated.stats.opposite_duplicates_merged, here.stats.opposite_duplicates_merged);
+    EXPECT_EQ(isolated.stats.exact_duplicates_dropped, here.stats.exact_duplicates_dropped);
+    EXPECT_EQ(isolated.stats.triangles_kept, here.stats.triangles_kept) << name;
+    EXPECT_EQ(isolated_reference, OmplAppReferencePoint(file)) << name;
+    EXPECT_GT(here.mesh.triangles.size(), 0u) << name;
+  }
+  const std::filesystem::path missing = kMeshes / "no_such_mesh.stl";
+  SetParserIsolation(true);
+  const std::string isolated_error = ExpectInputError(missing, [&] { LoadMeshFile(missing); });
+  SetParserIsolation(false);
+  EXPECT_EQ(isolated_error, ExpectInputError(missing, [&] { LoadMeshFile(missing); }));
+}
+
+// assimp 5.2 never finishes this 228-byte PLY (a mangled ASCII header and body; found
+// by the mesh fuzz target): the isolated reader is killed at its limit and the file named.
+TEST(MeshLoader, AFileAssimpNeverFinishesIsAnInputErrorAtTheLimit) {
+  struct Scale {
+    Scale() { SetIsolationTimeScale(0.01); }  // 60 s -> 0.6 s
+    ~Scale() { SetIsolationTimeScale(1.0); }
+  } scale;
+  const std::filesystem::path file = kMeshes / "assimp_hangs.ply";
+  const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
+  EXPECT_NE(what.find("assimp did not finish reading this mesh (no answer within 0.6"),
+            std::string::npos)
+      << what;
+}
 
 TEST(MeshLoader, ColladaAppliesNodeTransformsAndUpAxisButNotTheUnit) {
   // octahedron.dae: <unit meter="0.01">, Z_UP, a node translating by (10, 20, 30) holding

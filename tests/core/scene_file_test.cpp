@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
+#include "core/isolated_call.h"
 #include "core/scene.h"
 
 namespace nudge {
@@ -1121,6 +1123,31 @@ TEST(SceneFile, ALineStartingWithACommaIsRefusedNotHung) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).find("cannot start a line"), std::string::npos) << e.what();
   }
+}
+
+// yaml-cpp 0.7 loops forever on other malformed input too (anchors, quotes; the fuzzer's
+// finds are in tests/data/yaml_hangs): the YAML is first parsed in a child process with a
+// time limit, so nudge refuses such a file instead of hanging.
+TEST(SceneFile, InputTheYamlParserHangsOnIsRefusedWhenTheLimitPasses) {
+  struct ScaleGuard {
+    ScaleGuard() { SetIsolationTimeScale(0.05); }  // 10 s -> 0.5 s
+    ~ScaleGuard() { SetIsolationTimeScale(1.0); }
+  } scale;
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(NUDGE_TEST_DATA_DIR) / "yaml_hangs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    try {
+      ParseSceneYaml(text, "hang.yaml", ".");
+      ADD_FAILURE() << "no error for " << entry.path();
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("hang.yaml: the YAML parser (yaml-cpp) did not finish", 0), 0u)
+          << e.what();
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/input_error.h"
+#include "core/isolated_call.h"
 
 namespace nudge::fuzz {
 namespace {
@@ -56,6 +57,7 @@ void RemoveScratch() {
 
 const std::filesystem::path& ScratchDir() {
   if (!g_scratch.empty()) return g_scratch;
+  SetParserIsolation(false);
   std::error_code ec;
   std::filesystem::path base = "/dev/shm";
   if (!std::filesystem::is_directory(base, ec)) base = std::filesystem::temp_directory_path();
