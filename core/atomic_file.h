@@ -13,4 +13,11 @@ namespace nudge {
 /// std::filesystem::filesystem_error naming the file when writing or renaming fails.
 void WriteFileAtomically(const std::filesystem::path& file, std::string_view text);
 
+/// WriteFileAtomically in two halves, for writing several files as one (core/report_folder.h):
+/// the first writes, flushes and closes the temporary file next to `file` and returns its
+/// path (on failure it removes it and throws as above); the second renames it over `file`
+/// (on failure it removes it and throws).
+std::filesystem::path WriteTemporaryFor(const std::filesystem::path& file, std::string_view text);
+void RenameIntoPlace(const std::filesystem::path& temp, const std::filesystem::path& file);
+
 }  // namespace nudge

@@ -9,12 +9,12 @@
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
-#include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "core/min_play_search.h"
 #include "core/path_csv.h"
 #include "core/plan_report.h"
 #include "core/planner.h"
+#include "core/report_folder.h"
 #include "core/report_html.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
@@ -198,18 +198,19 @@ int MinPlayCommand::Run() const {
   const std::string status = Status(result);
 
   try {
-    WriteFileAtomically(dir / "report.json",
-                        ReportJson(scene, scene_.scene_file, options, collision::ToString(backend), result,
-                                   settings, !(trial_time_s_ > 0.0))
-                                .dump(2) + "\n");
+    ReportFolder folder(dir);
+    folder.Stage("report.json", ReportJson(scene, scene_.scene_file, options, collision::ToString(backend),
+                                           result, settings, !(trial_time_s_ > 0.0))
+                                        .dump(2) +
+                                    "\n");
     if (result.common && !result.common->best_path.empty())
-      WriteFileAtomically(dir / "path.csv", PathCsv(result.common->best_path, NamesOf(result.common->best_scene)));
+      folder.Stage("path.csv", PathCsv(result.common->best_path, NamesOf(result.common->best_scene)));
     for (const PlaySearch& s : result.parts)
-      if (!s.best_path.empty())
-        WriteFileAtomically(dir / PathFileOf(s.name), PathCsv(s.best_path, NamesOf(s.best_scene)));
+      if (!s.best_path.empty()) folder.Stage(PathFileOf(s.name), PathCsv(s.best_path, NamesOf(s.best_scene)));
     ReportPage page = MakeMinPlayPage(scene, result, settings, status);
     page.scene_file = scene_.scene_file;
-    WriteFileAtomically(dir / "report.html", ReportHtml(page));
+    folder.Stage("report.html", ReportHtml(page));
+    folder.Commit();
   } catch (const fs::filesystem_error& e) {
     std::cerr << "nudge min-play: cannot write the report: " << e.what() << "\n";
     return kExitBadInput;

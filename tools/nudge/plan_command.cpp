@@ -13,13 +13,13 @@
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
-#include "core/atomic_file.h"
 #include "core/config_space.h"
 #include "core/input_error.h"
 #include "core/path_csv.h"
 #include "core/part_necessity.h"
 #include "core/plan_report.h"
 #include "core/planner.h"
+#include "core/report_folder.h"
 #include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
 #include "render/plan_pictures.h"
@@ -213,9 +213,11 @@ int PlanCommand::Run() const {
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  ReportFolder folder(dir);
   try {
-    WriteFileAtomically(dir / "report.json", ReportJsonText(report));
-    WriteFileAtomically(dir / "path.csv", PathCsv(report.path, report.part_names));
+    folder.Stage("report.json", ReportJsonText(report));
+    folder.Stage("path.csv", PathCsv(report.path, report.part_names));
+    folder.Commit();
   } catch (const fs::filesystem_error& e) {
     std::cerr << "nudge plan: cannot write the report: " << e.what() << "\n";
     return kExitBadInput;
@@ -225,6 +227,7 @@ int PlanCommand::Run() const {
     // The report is complete without them; a failure to render is said, not fatal.
     try {
       const auto files = render::WritePlanReportPage(scene, report, dir);
+      folder.Record(files);
       std::cout << "pictures: " << files.size() << " files, page: " << (dir / "report.html").string()
                 << "\n";
     } catch (const std::exception& e) {

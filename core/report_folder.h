@@ -1,0 +1,55 @@
+#pragma once
+// The files one run of `nudge plan` or `nudge min-play` writes into its report folder
+// (`-o DIR`), written so that the folder never mixes two runs:
+// - Stage() holds a file's text; Commit() writes every staged file to a temporary name
+//   (core/atomic_file.h) and only when all of them are written renames them into place,
+//   `report.json` last. A failure while writing removes the temporaries and leaves the
+//   folder as it was (a rename failing, which within one folder takes a broken file
+//   system, would leave the files renamed before it).
+// - The folder keeps a manifest, `.nudge-files`, of the files nudge's last run wrote there.
+//   After the renames, Commit() removes each file the earlier manifest lists that this run
+//   did not stage (a part's path.csv or picture from an earlier run, a report.html that
+//   --no-pictures would otherwise leave showing the old run), then writes the new manifest.
+//   Files nudge did not write (a user's notes) are never touched; names in the manifest
+//   that are not plain file names are ignored.
+// - Record() adds files the run wrote itself after Commit (the renderer's pictures, each
+//   written atomically) to the manifest, so the next run can remove them in turn.
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace nudge {
+
+class ReportFolder {
+ public:
+  /// The manifest's file name inside the folder.
+  static constexpr const char* kManifest = ".nudge-files";
+
+  /// `dir` must exist.
+  explicit ReportFolder(std::filesystem::path dir);
+
+  /// Holds `text` as the content of DIR/name (a plain file name); a second Stage of the same
+  /// name replaces the text.
+  void Stage(const std::string& name, std::string text);
+
+  /// Writes the staged files (see above). Throws std::filesystem::filesystem_error naming
+  /// the file that could not be written.
+  void Commit();
+
+  /// Adds files written into the folder after Commit to the manifest and rewrites it.
+  void Record(const std::vector<std::filesystem::path>& files);
+
+  /// The names the manifest in `dir` lists (empty when there is none).
+  static std::vector<std::string> ReadManifest(const std::filesystem::path& dir);
+
+ private:
+  void WriteManifest() const;
+
+  std::filesystem::path dir_;
+  std::vector<std::pair<std::string, std::string>> staged_;
+  std::vector<std::string> written_;  ///< what this run wrote, in order
+};
+
+}  // namespace nudge

@@ -1,0 +1,118 @@
+// ReportFolder: a run's files land together, a later run removes what an earlier one wrote
+// and did not write again, files nudge did not write stay, and a failed write leaves the
+// folder as it was.
+
+#include "core/report_folder.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace nudge {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::set<std::string> Entries(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("nudge_report_folder_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(ReportFolder, CommitWritesEveryFileAndListsThemInTheManifest) {
+  const fs::path dir = FreshDir("commit");
+  ReportFolder folder(dir);
+  folder.Stage("report.json", "{}\n");
+  folder.Stage("path.csv", "x\n");
+  folder.Stage("path.csv", "y\n");  // replaces
+  folder.Commit();
+  EXPECT_EQ(Read(dir / "report.json"), "{}\n");
+  EXPECT_EQ(Read(dir / "path.csv"), "y\n");
+  EXPECT_EQ(Entries(dir), (std::set<std::string>{"report.json", "path.csv", ".nudge-files"}));
+  // report.json is renamed last, and listed last.
+  EXPECT_EQ(ReportFolder::ReadManifest(dir), (std::vector<std::string>{"path.csv", "report.json"}));
+  fs::remove_all(dir);
+}
+
+TEST(ReportFolder, ALaterRunRemovesWhatTheEarlierOneWroteOnlyAndKeepsOtherFiles) {
+  const fs::path dir = FreshDir("later");
+  {
+    ReportFolder first(dir);
+    first.Stage("report.json", "1\n");
+    first.Stage("path.csv", "1\n");
+    first.Stage("path-pin-2.csv", "1\n");
+    first.Commit();
+    std::ofstream(dir / "part-pin-2.png") << "png";
+    first.Record({dir / "part-pin-2.png", dir / "report.html"});
+    std::ofstream(dir / "report.html") << "html";
+  }
+  std::ofstream(dir / "notes.txt") << "the designer's own notes";
+  ReportFolder second(dir);
+  second.Stage("report.json", "2\n");
+  second.Commit();
+  EXPECT_EQ(Read(dir / "report.json"), "2\n");
+  EXPECT_EQ(Entries(dir), (std::set<std::string>{"report.json", "notes.txt", ".nudge-files"}));
+  EXPECT_EQ(Read(dir / "notes.txt"), "the designer's own notes");
+  second.Record({dir / "report.html"});
+  EXPECT_EQ(ReportFolder::ReadManifest(dir), (std::vector<std::string>{"report.json", "report.html"}));
+  fs::remove_all(dir);
+}
+
+TEST(ReportFolder, ManifestNamesOutsideTheFolderAreIgnored) {
+  const fs::path dir = FreshDir("outside");
+  const fs::path victim = dir.parent_path() / "nudge_report_folder_victim.txt";
+  std::ofstream(victim) << "keep";
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / ".nudge-files") << "# a hand-edited manifest\n../nudge_report_folder_victim.txt\n"
+                                      << victim.string() << "\nsub\n.hidden\n";
+  std::ofstream(dir / ".hidden") << "h";
+  ReportFolder folder(dir);
+  folder.Stage("report.json", "{}\n");
+  folder.Commit();
+  EXPECT_TRUE(fs::exists(victim));
+  EXPECT_TRUE(fs::is_directory(dir / "sub"));
+  EXPECT_TRUE(fs::exists(dir / ".hidden"));
+  fs::remove(victim);
+  fs::remove_all(dir);
+}
+
+TEST(ReportFolder, AFailedWriteLeavesTheEarlierRunAndNoTemporary) {
+  const fs::path dir = FreshDir("failed");
+  {
+    ReportFolder first(dir);
+    first.Stage("report.json", "old\n");
+    first.Stage("path.csv", "old\n");
+    first.Commit();
+  }
+  const std::set<std::string> before = Entries(dir);
+  ReportFolder second(dir);
+  second.Stage("report.json", "new\n");
+  second.Stage("path.csv", "new\n");
+  second.Stage(std::string(250, 'x') + ".csv", "too long a name\n");  // ENAMETOOLONG
+  EXPECT_THROW(second.Commit(), fs::filesystem_error);
+  EXPECT_EQ(Read(dir / "report.json"), "old\n");
+  EXPECT_EQ(Read(dir / "path.csv"), "old\n");
+  EXPECT_EQ(Entries(dir), before);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace nudge
