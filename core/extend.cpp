@@ -46,56 +46,81 @@ Extender::Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKi
     Abort("push centres must be empty or one per active part");
 }
 
+std::optional<Eigen::Vector3d> Extender::AwayFrom(std::size_t offset_index,
+                                                 const Eigen::Vector3d& robot_position,
+                                                 const Eigen::Vector3d& motion) const {
+  Eigen::Vector3d away = push_centres_[offset_index] - robot_position;
+  const Eigen::Vector3d across = away - away.dot(motion) * motion;
+  if (across.norm() > 1e-9 * (1.0 + away.norm())) away = across;
+  const double n = away.norm();
+  if (!(n > 0.0)) return std::nullopt;
+  return Eigen::Vector3d(away / n);
+}
+
 void Extender::Push(SearchTree& tree, const Configuration& aim,
-                    const std::vector<std::size_t>& parts, bool with_robot, ExtendResult& result) {
-  const std::size_t from = result.last;
-  const Configuration& node = tree.At(from);
-  pushed_.robot = with_robot ? aim.robot : node.robot;
-  pushed_.offsets.assign(node.offsets.begin(), node.offsets.end());
-  Eigen::Vector3d motion = aim.robot.position - node.robot.position;
+                    const std::vector<std::size_t>& touched, bool with_robot, ExtendResult& result) {
+  // The motion's direction, from the node the push starts at towards aim's position: pushes
+  // and slides act across it, the onward motion along it.
+  Eigen::Vector3d motion = aim.robot.position - tree.At(result.last).robot.position;
   const double motion_norm = motion.norm();
-  if (motion_norm > 0.0) motion /= motion_norm;
-  bool changed = false;
-  Eigen::Vector3d slide = Eigen::Vector3d::Zero();  // sum of the unit push directions
-  for (const std::size_t part : parts) {
-    const std::optional<std::size_t> i = space_.OffsetIndexOfPart(part);
-    if (!i) Abort("a touched active part has no offset");
-    Eigen::Vector3d away = push_centres_[*i] - node.robot.position;
-    if (motion_norm > 0.0) {
-      const Eigen::Vector3d across = away - away.dot(motion) * motion;
-      if (across.norm() > 1e-9 * (1.0 + away.norm())) away = across;
+  motion = motion_norm > 0.0 ? Eigen::Vector3d(motion / motion_norm) : Eigen::Vector3d::Zero();
+  pushed_.offsets.assign(tree.At(result.last).offsets.begin(), tree.At(result.last).offsets.end());
+  std::vector<bool> is_pushed(space_.PartCount(), false);
+  std::vector<std::size_t> blocking = touched;  // scene indices of the parts that stopped the last motion
+  // Each round pushes at least one part not pushed before (so at most PartCount() rounds),
+  // until a motion is free or touches a passive part, or the parts that stop it were all
+  // pushed already: then the robot slides once and goes onward, and the push ends (the
+  // next extend starts again with the paper's step from where it got to).
+  for (;;) {
+    const std::size_t from = result.last;
+    const Eigen::Vector3d at = tree.At(from).robot.position;
+    bool pushed_new = false;
+    Eigen::Vector3d slide = Eigen::Vector3d::Zero();  // sum of the blocking parts' push directions
+    for (const std::size_t part : blocking) {
+      const std::optional<std::size_t> i = space_.OffsetIndexOfPart(part);
+      if (!i) Abort("a touched active part has no offset");
+      const std::optional<Eigen::Vector3d> away = AwayFrom(*i, at, motion);
+      if (is_pushed[*i]) {
+        if (away) slide += *away;
+        continue;
+      }
+      is_pushed[*i] = true;
+      if (!away) continue;
+      pushed_.offsets[*i] = space_.Play(*i) * *away;
+      pushed_new = true;
     }
-    const double n = away.norm();
-    if (!(n > 0.0)) continue;
-    pushed_.offsets[*i] = (space_.Play(*i) / n) * away;
-    slide += away / n;
-    changed = true;
+    if (pushed_new) {
+      // Push: the newly touched parts away by their whole play, the robot towards aim.
+      pushed_.robot = with_robot ? aim.robot : tree.At(from).robot;
+      const std::optional<MotionCheck> check = Move(tree, from, pushed_, result);
+      if (!check || check->free || !check->contacts.OnlyActive()) return;
+      blocking = check->contacts.active;
+      continue;
+    }
+    // Pushed by their whole play, the parts still block: slide the robot away from them
+    // (rotation and offsets held: the node is free with its own offsets, while the pushed
+    // ones may still touch the robot there) until something stops it.
+    if (!(slide.norm() > 0.0)) return;
+    Configuration slid = tree.At(from);
+    slid.robot.position -=
+        (space_.RobotRadius() > 0.0 ? space_.RobotRadius() : range_) * slide.normalized();
+    slid = space_.Clamp(slid);
+    if (!Move(tree, from, slid, result) || result.last == from) return;
+    // A translation only (rotation held, as in the slide): with a rotation still to come,
+    // the slide's offset says nothing about where the turned robot fits.
+    if (!with_robot) return;
+    // Onward from the slid node along the motion, the parts pushed, keeping the lateral
+    // position the slide found: aiming back at aim's own position would pull the robot
+    // back into the parts.
+    const std::size_t slid_node = result.last;
+    const Eigen::Vector3d p = tree.At(slid_node).robot.position;
+    Configuration onward;
+    onward.robot.position = p + (aim.robot.position - p).dot(motion) * motion;
+    onward.robot.rotation = tree.At(slid_node).robot.rotation;
+    onward.offsets = pushed_.offsets;
+    Move(tree, slid_node, space_.Clamp(onward), result);
+    return;
   }
-  if (!changed) return;
-  const std::optional<MotionCheck> check = Move(tree, from, pushed_, result);
-  if (!check || !check->contacts.OnlyActive() || !(slide.norm() > 0.0)) return;
-  // Pushed by their whole play, the parts still block: slide the robot away from them
-  // (rotation and offsets held: the node reached is free with its own offsets, while the
-  // pushed ones still touch the robot there) until something stops it; then onward.
-  const std::size_t at = result.last;
-  Configuration slid = tree.At(at);
-  slid.robot.position -= (space_.RobotRadius() > 0.0 ? space_.RobotRadius() : range_) * slide.normalized();
-  slid = space_.Clamp(slid);
-  if (!Move(tree, at, slid, result) || result.last == at) return;
-  const std::size_t slid_node = result.last;
-  // Continue past the parts from the slid node, keeping the lateral offset the slide found
-  // (aim's pose shifted by the slide's displacement across the motion), the parts still
-  // pushed: aiming back at aim's own position would pull the robot back into them.
-  Eigen::Vector3d shift = tree.At(slid_node).robot.position - tree.At(at).robot.position;
-  if (motion_norm > 0.0) shift -= shift.dot(motion) * motion;
-  // A translation only (rotation held, as in the slide): with a rotation still to come,
-  // the slide's offset says nothing about where the turned robot fits.
-  if (!(shift.norm() > 0.0) || !with_robot) return;
-  Configuration onward;
-  onward.robot.position = aim.robot.position + shift;
-  onward.robot.rotation = tree.At(slid_node).robot.rotation;
-  onward.offsets = pushed_.offsets;
-  Move(tree, slid_node, space_.Clamp(onward), result);
 }
 
 std::optional<MotionCheck> Extender::Move(SearchTree& tree, std::size_t from,
@@ -154,7 +179,16 @@ std::optional<std::size_t> Extender::AddMotion(SearchTree& tree, std::size_t par
   if (check.free) return AddEdge(tree, parent, target, /*checked_as_edge=*/true);
   if (!(check.last_free_fraction > 0.0) || SameConfiguration(check.last_free, tree.At(parent)))
     return std::nullopt;
-  return AddEdge(tree, parent, check.last_free, /*checked_as_edge=*/false);
+  // The last free pose is pose m = last_free_fraction * steps of the check. When the edge
+  // parent -> last_free has m steps of its own (MotionSteps), its poses are the check's
+  // poses 1..m (the interpolation restricted to [0, m / steps]: linear positions and
+  // offsets, the slerp along the same arc, teleported offsets fixed from the same jump
+  // pose on), up to rounding, and were all answered free: the edge was checked as it is.
+  const int m = static_cast<int>(std::lround(check.last_free_fraction * check.steps));
+  const bool same_poses =
+      m >= 1 && MotionSteps(tree.At(parent), check.last_free, checker_.RobotRadius(), resolution_,
+                            mode_) == m;
+  return AddEdge(tree, parent, check.last_free, /*checked_as_edge=*/same_poses);
 }
 
 ExtendResult Extender::Extend(SearchTree& tree, std::size_t node, const Configuration& shot) {

@@ -17,8 +17,9 @@
 // SearchTuning::push_away (push centres given), an obstacle step stopped again by active
 // parts only is followed by one from the node reached with the touched parts pushed away
 // from the robot by their whole play, and, if they still block, by a slide of the robot away
-// from them and a motion onward from the slid node at the slide's lateral offset
-// (core/search_tuning.h).
+// from them and a motion onward from the slid node at the slide's lateral position; a
+// pushed motion stopped by other active parts (met further along) pushes those in turn
+// before any slide (core/search_tuning.h).
 // m is Merge() of core/config_space.h (eq. 5). Every motion is first cut to `range`
 // (ConfigSpace::Distance): a target farther than range is replaced by the configuration a
 // fraction range / distance along the interpolation (with teleportation its offsets are
@@ -28,10 +29,16 @@
 //
 // Every edge added is valid as the path will traverse it, checked by CheckMotion in path
 // order (AddEdge): in a forward tree a motion that reached its target was checked exactly
-// as the edge, and an edge ending at the last free configuration of a longer motion is
-// re-checked on its own (a motion's poses depend on its length, so a sub-motion is a new
-// check; if it fails, which needs a contact between two poses of the first check, the
-// edge is cut again at its own last free configuration, up to kMaxCuts times). In a
+// as the edge. An edge ending at the last free configuration of a longer motion, pose m
+// of its n = MotionSteps poses, was checked as well when its own MotionSteps is m: its
+// poses t = j / m are the motion's poses j / n, j = 1..m (the same interpolation restricted
+// to [0, m / n]: linear positions and offsets, the slerp along the same arc, teleported
+// offsets from the same jump pose on), equal up to rounding, far below the checker's
+// contact tolerance, so it is added unchecked; this is the usual case (the sweep bound is
+// linear along the motion), and it halves the checks of a motion stopped at a contact.
+// Otherwise the edge is re-checked on its own (its poses are not the first check's); if
+// that fails, which needs a contact between two poses of the first check, the edge is cut
+// again at its own last free configuration, up to kMaxCuts times. In a
 // backward tree the path runs child -> parent, through the via configuration of
 // core/search_tree.h, and those segments are checked before the child is added.
 //
@@ -80,8 +87,8 @@ class Extender {
 
   /// One extend step from node `node` of `tree` towards `shot` (a configuration of the
   /// space, not a reference into `tree`, whose nodes move when it grows); adds 0 to 3
-  /// nodes (6 with the tuning: robot, translation, obstacles, pushed obstacles, slide,
-  /// onward).
+  /// nodes, more with the tuning (robot, translation, obstacles, up to PartCount() pushed
+  /// motions, a slide, onward).
   ExtendResult Extend(SearchTree& tree, std::size_t node, const Configuration& shot);
 
   /// Adds `child` under `parent` if the edge is valid as the path traverses it (forward:
@@ -118,11 +125,20 @@ class Extender {
   /// or nullopt when the steered target is `from` itself (nothing to move).
   std::optional<MotionCheck> Move(SearchTree& tree, std::size_t from, const Configuration& towards,
                                   ExtendResult& result);
-  /// SearchTuning::push_away from node result.last: the touched parts (`parts`, scene
-  /// indices) at play * u, the robot (with_robot) towards aim's pose; then the slide and
-  /// (with_robot) the onward motion at the slide's lateral offset.
-  void Push(SearchTree& tree, const Configuration& aim, const std::vector<std::size_t>& parts,
+  /// SearchTuning::push_away from node result.last, in rounds: the parts that stopped the
+  /// last motion (first `touched`, scene indices) and were not pushed yet go to play * u,
+  /// the robot (with_robot) towards aim's pose, until a motion is free or touches a passive
+  /// part; when every part that stopped it was pushed already, the robot slides away from
+  /// them once and (with_robot) goes onward along the motion at the slide's lateral
+  /// position, and the push ends.
+  void Push(SearchTree& tree, const Configuration& aim, const std::vector<std::size_t>& touched,
             bool with_robot, ExtendResult& result);
+  /// u of SearchTuning::push_away for offset `offset_index`: the unit vector from
+  /// robot_position to the part's push centre, its component along `motion` (unit or zero)
+  /// removed unless that leaves nothing; nullopt when the two points coincide.
+  std::optional<Eigen::Vector3d> AwayFrom(std::size_t offset_index,
+                                          const Eigen::Vector3d& robot_position,
+                                          const Eigen::Vector3d& motion) const;
 
   ConfigSpace space_;
   CollisionChecker& checker_;

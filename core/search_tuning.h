@@ -39,16 +39,22 @@ struct SearchTuning {
   /// part touched (first or then) pushed away from the robot by its whole play: offset
   /// play * u, u the unit vector from the robot's reference point to the part's centre
   /// (push_centres) with its component along the robot's motion (the aimed position minus
-  /// the node's) removed; and when that motion too is stopped by active parts only (at the
-  /// end of their play they still block), the robot slides from the node reached away from
-  /// them (minus the sum of those unit vectors, up to its bounding radius, clamped to the
-  /// bounds, rotation and offsets held) until something stops it, and then (Algorithm 2
-  /// only) goes on from the slid node, the parts pushed and the rotation held, towards the
-  /// aimed position shifted by the slide's displacement across the motion: it keeps the
-  /// lateral offset the slide found instead of aiming back at the aimed position, which
-  /// pulled the robot back into the parts (pins-8: 18,000 collision checks against pins-1's
-  /// 674); later extends aim at the exact goal again. Only a fallback: the paper's step runs first,
-  /// unchanged. Why: a
+  /// the node's at the first push) removed. When that motion is stopped by other active
+  /// parts only (met further along), those are pushed in turn from the node it reached, and
+  /// so on, each part pushed once. When it is stopped by active parts only, all of them
+  /// pushed already (at the end of their play they still block), the robot slides from the
+  /// node reached away from them (minus the sum of their unit vectors, up to its bounding
+  /// radius, clamped to the bounds, rotation and offsets held) until something stops it,
+  /// and then (Algorithm 2 only) goes on from the slid node, the parts pushed and the
+  /// rotation held, along the motion at the slid node's lateral position (instead of aiming
+  /// back at the aimed position, which pulled the robot back into the parts); that ends
+  /// the push: one slide per extend, later extends start again with the paper's step and
+  /// aim at the shot itself. Only a fallback: the paper's step runs first, unchanged.
+  /// Why the rounds: pushed past one part, the robot meets the next one further along;
+  /// ending the push there, and sliding away from the part already passed, made pins-8
+  /// take three tree iterations and 10,746 collision checks (pins-1: 674); in rounds it is
+  /// one greedy connection of about 2,900 checks, the length of the channel at the
+  /// resolution. Why at all: a
   /// part that binds needs an offset of nearly its whole play in one direction, which a
   /// uniform draw in the ball rarely gives (pin-8 of pins-8 needs 2.25 of 3 mm towards its
   /// wall, about 4 % of the ball; rotate-slot's tab 1 to 2 of 2 mm, under 5 %); every

@@ -72,7 +72,9 @@ TEST(ExtendTest, ManhattanAddsTheRobotEdgeUpToContactThenAnObstacleOnlyEdge) {
   EXPECT_EQ(tree.Parent(2), 1u);
   EXPECT_TRUE(SameRobotPose(c_so, c_pt));
   EXPECT_EQ(c_so.offsets[0], shot.offsets[0]);
-  EXPECT_EQ(extender.Counters().motion_checks, 3u);  // two motions and the re-check of edge 1
+  // Two motions; edge 1 (x = 0 to 2.99, pose 299 of the motion's 1000) has 299 steps of its
+  // own, the motion's poses 1..299, so it is not checked again.
+  EXPECT_EQ(extender.Counters().motion_checks, 2u);
   EXPECT_GE(extender.Counters().collision_checks, extender.Counters().motion_checks);
 }
 
@@ -214,6 +216,33 @@ TEST(ExtendTest, AForwardEdgeToALastFreeConfigurationIsReCheckedOnItsOwn) {
   EXPECT_TRUE(f.checker->CheckMotion(tree.At(0), tree.At(*cut), ObstacleInterpolation::kTeleport, kResolution).free);
 }
 
+// An edge ending at the last free pose of a motion reuses the motion's poses: the cube
+// moves to x = 10 turning 0.5 rad about x (which keeps its +x face at x + 1) towards the
+// passive box. Sweep bound 10 + sqrt(3) * 0.5 = 10.866 at resolution 0.01: 1087 steps; pose
+// k is at x = 10 k / 1087, the first in contact k = 327 (x = 3.008), the last free k = 326
+// (x = 2.999). The edge to it sweeps 326 / 1087 of the bound, 325.9 resolution steps: 326
+// steps of its own, the motion's poses 1..326, so no second check (327 queries, one motion).
+TEST(ExtendTest, AnEdgeToTheLastFreePoseOfAMotionIsNotCheckedTwice) {
+  Fixture f(BlockScene(false));
+  Extender extender(f.space, *f.checker, ExtendKind::kStandard, kRange, kResolution);
+  SearchTree tree(f.space, TreeDirection::kForward, Robot(f.space, 0));
+  Configuration shot = Robot(f.space, 10);
+  shot.robot.rotation = RotationFromAxisAngle(Eigen::Vector3d::UnitX(), 0.5);
+  const ExtendResult r = extender.Extend(tree, 0, shot);
+  ASSERT_EQ(r.added, 1);
+  const Configuration& q = tree.At(1);
+  EXPECT_NEAR(q.robot.position.x(), 10.0 * 326 / 1087, 1e-9);
+  EXPECT_NEAR(ConfigSpace::RotationAngle(q.robot.rotation, Eigen::Quaterniond::Identity()),
+              0.5 * 326 / 1087, 1e-9);
+  EXPECT_EQ(extender.Counters().motion_checks, 1u);
+  EXPECT_EQ(extender.Counters().collision_checks, 327u);
+  // Checked on its own the edge has those 326 poses, all free.
+  const MotionCheck again =
+      f.checker->CheckMotion(tree.At(0), q, ObstacleInterpolation::kTeleport, kResolution);
+  EXPECT_EQ(again.steps, 326);
+  EXPECT_TRUE(again.free);
+}
+
 // SearchTuning::translate_when_blocked: the cube in a channel between passive walls at
 // |y| >= 1.2 (its half width is 1), shot at x = 10 turned 45 deg about z. The full motion
 // turns it while it moves and stops when a corner reaches a wall (cos a + sin a = 1.2 at
@@ -299,6 +328,49 @@ TEST(ExtendTest, PushAwayClearsABindingPartOrSlidesTheRobotPastIt) {
       EXPECT_NEAR(last.robot.position.y(), slid.robot.position.y(), 1e-12);
     }
   }
+}
+
+// SearchTuning::push_away in rounds: two pins (boxes x in [4.5, 5.5] and [8.5, 9.5], each
+// 3 tall in y, |z| <= 1.5, play 1) intrude 0.9 into the cube's path along +x, the first
+// from +y (y in [0.1, 3.1]), the second from -y (y in [-3.1, -0.1]); the shot leaves both
+// at offset 0. The robot alone stops at x = 3.49 (the first pin); pushed along +y by its
+// play (its centre (5, 1.6, 0) seen from the robot, across the motion) the first clears, and
+// the motion goes on to the second pin, stopping at x = 7.49 (pose 400 of the 851 steps
+// from 3.49 to 12). The second pin, met there, is pushed too (along -y), and the robot
+// reaches the shot within the same extend: three nodes, no slide (which would move the
+// robot away from the first pin, that is towards the second).
+TEST(ExtendTest, PushAwayPushesEachPartThatStopsTheMotionInTurn) {
+  std::vector<Part> parts;
+  parts.push_back(BoxPart("pin-a", {0.5, 1.5, 1.5}, {5.0, 1.6, 0.0}, 1.0));
+  parts.push_back(BoxPart("pin-b", {0.5, 1.5, 1.5}, {9.0, -1.6, 0.0}, 1.0));
+  Fixture f(CubeScene(At(0, 0, 0), At(12, 0, 0), std::move(parts), {-2, -1, -1}, {14, 1, 1}));
+  const Configuration shot = Robot(f.space, 12);
+  const std::vector<Eigen::Vector3d> centres{{5.0, 1.6, 0.0}, {9.0, -1.6, 0.0}};
+  Extender extender(f.space, *f.checker, ExtendKind::kManhattanWithRobot, kRange, kResolution,
+                    false, centres);
+  SearchTree tree(f.space, TreeDirection::kForward, Robot(f.space, 0));
+  const ExtendResult r = extender.Extend(tree, 0, shot);
+  ASSERT_EQ(r.added, 3);
+  EXPECT_EQ(r.last, 3u);
+  EXPECT_NEAR(tree.At(1).robot.position.x(), 3.49, 1e-9);  // the robot alone
+  EXPECT_EQ(tree.At(1).offsets[0], Eigen::Vector3d::Zero());
+  const Configuration& second = tree.At(2);  // the first pin pushed, up to the second
+  EXPECT_EQ(tree.Parent(2), 1u);
+  EXPECT_NEAR(second.robot.position.x(), 7.49, 1e-9);
+  EXPECT_NEAR(second.robot.position.y(), 0.0, 1e-12);
+  EXPECT_NEAR((second.offsets[0] - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(second.offsets[1], Eigen::Vector3d::Zero());
+  const Configuration& last = tree.At(3);  // both pushed, at the shot
+  EXPECT_EQ(tree.Parent(3), 2u);
+  EXPECT_EQ(last.robot.position, shot.robot.position);
+  EXPECT_NEAR((last.offsets[0] - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((last.offsets[1] - Eigen::Vector3d(0, -1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(f.checker->InCollision(last));
+  // Every edge is free as the path traverses it.
+  for (std::size_t i = 1; i < tree.Size(); ++i)
+    EXPECT_TRUE(f.checker->CheckMotion(tree.At(tree.Parent(i)), tree.At(i),
+                                       ObstacleInterpolation::kTeleport, kResolution).free)
+        << "edge to node " << i;
 }
 
 }  // namespace

@@ -112,8 +112,9 @@ TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
         ASSERT_GE(index, 0) << part.name;
         const auto offset = space.OffsetIndexOfPart(static_cast<std::size_t>(index));
         ASSERT_TRUE(offset.has_value()) << part.name << " is not active";
-        if (part.must_move)
+        if (part.must_move) {
           EXPECT_GE(MaxDisplacement(result.path, *offset), part.minimal_play - resolution) << part.name;
+        }
       }
       std::printf("  %-12s %-13s solved: %llu iterations, %llu nodes, %llu collision checks, %zu configurations\n",
                   name.c_str(), bidirectional ? "bidirectional" : "one tree",
