@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include <Eigen/Geometry>
 
@@ -85,8 +86,21 @@ class Optimiser {
   bool Push(Path& path, const std::vector<Vector3d>& directions, double check, int budget) {
     if (analyser_ == nullptr) return false;
     const ObstacleInterpolation mode = space_.InterpolationMode();
-    const double margin = 0.25 * check;
-    const double cap = 4.0 * space_.RobotRadius();
+    // First every configuration in contact by itself (the clamp moved its parts onto the
+    // robot) is pushed off in place: the walk below then finds only the contacts between
+    // configurations, a few per segment, where pushing the first contact pose of a segment
+    // whose end is in contact too would creep along it a margin at a time.
+    for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+      if (Stopped(interrupt_)) return false;
+      const ContactSet contacts = checker_.Contacts(path[k]);
+      if (contacts.Empty()) continue;
+      if (--budget < 0 || !contacts.OnlyActive()) return false;
+      std::optional<Configuration> moved =
+          PushPose(path, k, path[k], contacts, false, directions, check);
+      if (!moved) return false;
+      ++result_.pushes;
+      path[k] = std::move(*moved);
+    }
     std::size_t i = 0;
     while (i + 1 < path.size()) {
       if (Stopped(interrupt_)) return false;
@@ -97,6 +111,19 @@ class Optimiser {
         continue;
       }
       if (--budget < 0 || !m.contacts.OnlyActive()) return false;
+      // The segment's end itself in contact (a carried offset or the clamp put its parts
+      // onto the robot there): it is pushed off in place first.
+      if (i + 2 < path.size()) {
+        const ContactSet end = checker_.Contacts(path[i + 1]);
+        if (!end.Empty()) {
+          if (!end.OnlyActive()) return false;
+          std::optional<Configuration> moved = PushPose(path, i + 1, path[i + 1], end, false, directions, check);
+          if (!moved) return false;
+          ++result_.pushes;
+          path[i + 1] = std::move(*moved);
+          continue;
+        }
+      }
       const double t = m.contact_fraction;
       // The configuration to move: path[i] for the jump pose (the robot still there with
       // path[i + 1]'s offsets), path[i + 1] for the end, else a new one at the contact.
@@ -105,70 +132,94 @@ class Optimiser {
       std::size_t k = jump ? i : i + 1;
       const bool insert = !jump && t < 1.0;
       if (k == 0 || (!insert && k + 1 == path.size())) return false;
-      // Candidates: the round's directions, then per touched part its own offset's direction
-      // (and its offsets' on the neighbouring configurations) and the depth's escape
-      // direction there, then the six axis directions; none nearly along the motion
-      // (pushing the robot back along its way only moves the contact a little further on).
-      std::vector<Vector3d> candidates = directions;
-      Vector3d step = path[i + 1].robot.position - path[i].robot.position;
-      if (step.norm() > 0.0) step.normalize();
-      const Vector3d travel = Travel(path, i);
-      for (const std::size_t part : m.contacts.active) {
-        const std::size_t slot = SlotOf(part);
-        const Vector3d o = contact.offsets[slot];
-        if (o.norm() > 0.0) candidates.push_back(o.normalized());
-        for (std::size_t j = i; j <= i + 2 && j < path.size(); ++j)
-          if (path[j].offsets[slot].norm() > 0.0) candidates.push_back(path[j].offsets[slot].normalized());
-        Configuration shifted = contact;
-        shifted.robot.position -= o;
-        const Vector3d e = analyser_->Depth(shifted, part, DepthDetail::kBracket).escape_direction;
-        if (e.norm() > 0.5) candidates.push_back(e.normalized());
-      }
-      for (int axis = 0; axis < 3; ++axis) {
-        candidates.push_back(Vector3d::Unit(axis));
-        candidates.push_back(-Vector3d::Unit(axis));
-      }
-      // With one part touched, its offset there may also turn to the candidate direction
-      // (same length: the objective does not grow), so that the robot's push adds to it;
-      // not at the jump pose, whose offsets are the next configuration's.
-      const bool redirect = !jump && m.contacts.active.size() == 1;
-      const std::size_t redirect_slot = redirect ? SlotOf(m.contacts.active.front()) : 0;
-      bool pushed = false;
-      double best = cap;
-      Configuration chosen;
-      {
-        for (const Vector3d& u : candidates) {
-          if (std::abs(u.dot(travel)) >= 0.5 || std::abs(u.dot(step)) >= 0.5) continue;
-          for (int variant = 0; variant < (redirect ? 2 : 1); ++variant) {
-            Configuration from = contact;
-            if (variant == 1) {
-              const double length = from.offsets[redirect_slot].norm();
-              if (!(length > 0.0) || (from.offsets[redirect_slot] / length - u).norm() < 1e-9) continue;
-              from.offsets[redirect_slot] = length * u;
-            }
-            double s = 0.0;
-            for (const std::size_t part : m.contacts.active) s = std::max(s, analyser_->ClearingAlong(from, part, u, cap));
-            if (!(s < cap) || s + margin >= best) continue;
-            Configuration moved = jump ? path[i] : from;
-            moved.robot.position -= (s + margin) * u;
-            if (!space_.Satisfies(moved) || checker_.InCollision(moved)) continue;
-            if (jump && checker_.InCollision(JumpPose(moved, path[i + 1]))) continue;
-            best = s + margin;
-            chosen = std::move(moved);
-            pushed = true;
-          }
+      std::optional<Configuration> chosen = PushPose(path, i, contact, m.contacts, jump, directions, check);
+      if (!chosen && jump && i + 1 < path.size()) {
+        // No push clears the jump pose: the parts touched there take path[i]'s offsets on
+        // into path[i + 1] (the robot at path[i] is clear with them; no offset grows
+        // beyond one the path already has), and segment i is checked again.
+        Configuration carried = path[i + 1];
+        for (const std::size_t part : m.contacts.active) carried.offsets[SlotOf(part)] = path[i].offsets[SlotOf(part)];
+        if (carried.offsets != path[i + 1].offsets && !checker_.InCollision(JumpPose(path[i], carried))) {
+          ++result_.pushes;
+          path[i + 1] = std::move(carried);
+          continue;
         }
       }
-      if (!pushed) return false;
+      if (!chosen) return false;
       ++result_.pushes;
       if (insert) {
-        path.insert(path.begin() + static_cast<std::ptrdiff_t>(k), std::move(chosen));
+        path.insert(path.begin() + static_cast<std::ptrdiff_t>(k), std::move(*chosen));
       } else {
-        path[k] = std::move(chosen);
+        path[k] = std::move(*chosen);
       }
       i = k - 1;
     }
     return true;
+  }
+
+  /// The pushed pose for `contact` (on segment i, or path[i] itself; `jump`: the jump pose
+  /// of segment i, the robot at path[i]), touching the active parts `contacts` only: the
+  /// candidate direction u with the smallest clearing length s whose pose moved by
+  /// -(s + margin) u is free and inside the bounds (see Push and the header comment).
+  std::optional<Configuration> PushPose(const Path& path, std::size_t i, const Configuration& contact,
+                                        const ContactSet& contacts,
+                                        bool jump, const std::vector<Vector3d>& directions, double check) {
+    const double margin = 0.25 * check;
+    const double cap = 4.0 * space_.RobotRadius();
+    // Candidates: the round's directions, then per touched part its own offset's direction
+    // (and its offsets' on the neighbouring configurations) and the depth's escape
+    // direction there, then the six axis directions; none nearly along the motion
+    // (pushing the robot back along its way only moves the contact a little further on).
+    std::vector<Vector3d> candidates = directions;
+    // The segment's own direction counts only when it is long: after pushes the path
+    // zig-zags over short segments whose direction is mostly the pushes' own.
+    const std::size_t next = std::min(i + 1, path.size() - 1);
+    Vector3d step = path[next].robot.position - path[i].robot.position;
+    step = step.norm() >= 0.25 * space_.RobotRadius() ? Vector3d(step.normalized()) : Vector3d::Zero();
+    const Vector3d travel = Travel(path, std::min(i, path.size() - 2));
+    for (const std::size_t part : contacts.active) {
+      const std::size_t slot = SlotOf(part);
+      const Vector3d o = contact.offsets[slot];
+      if (o.norm() > 0.0) candidates.push_back(o.normalized());
+      for (std::size_t j = i > 0 ? i - 1 : 0; j <= i + 2 && j < path.size(); ++j)
+        if (path[j].offsets[slot].norm() > 0.0) candidates.push_back(path[j].offsets[slot].normalized());
+      Configuration shifted = contact;
+      shifted.robot.position -= o;
+      const Vector3d e = analyser_->Depth(shifted, part, DepthDetail::kBracket).escape_direction;
+      if (e.norm() > 0.5) candidates.push_back(e.normalized());
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      candidates.push_back(Vector3d::Unit(axis));
+      candidates.push_back(-Vector3d::Unit(axis));
+    }
+    // With one part touched, its offset there may also turn to the candidate direction
+    // (same length: the objective does not grow), so that the robot's push adds to it;
+    // not at the jump pose, whose offsets are the next configuration's.
+    const bool redirect = !jump && contacts.active.size() == 1;
+    const std::size_t redirect_slot = redirect ? SlotOf(contacts.active.front()) : 0;
+    double best = cap;
+    std::optional<Configuration> chosen;
+    for (const Vector3d& u : candidates) {
+      if (std::abs(u.dot(travel)) >= 0.5 || std::abs(u.dot(step)) >= 0.5) continue;
+      for (int variant = 0; variant < (redirect ? 2 : 1); ++variant) {
+        Configuration from = contact;
+        if (variant == 1) {
+          const double length = from.offsets[redirect_slot].norm();
+          if (!(length > 0.0) || (from.offsets[redirect_slot] / length - u).norm() < 1e-9) continue;
+          from.offsets[redirect_slot] = length * u;
+        }
+        double s = 0.0;
+        for (const std::size_t part : contacts.active) s = std::max(s, analyser_->ClearingAlong(from, part, u, cap));
+        if (!(s < cap) || s + margin >= best) continue;
+        Configuration moved = jump ? path[i] : from;
+        moved.robot.position -= (s + margin) * u;
+        if (!space_.Satisfies(moved) || checker_.InCollision(moved)) continue;
+        if (jump && checker_.InCollision(JumpPose(moved, path[i + 1]))) continue;
+        best = s + margin;
+        chosen = std::move(moved);
+      }
+    }
+    return chosen;
   }
 
   /// The robot's direction of travel about segment i: over the configurations around it
@@ -232,7 +283,7 @@ class Optimiser {
   }
 
   /// One round; returns whether it lowered the binding offset.
-  bool Round(Path& path, const std::vector<double>& weights, double eta, std::size_t max_size) {
+  bool Round(Path& path, const std::vector<double>& weights, double eta, std::size_t max_size, bool push) {
     const Binding b = FindBinding(path, weights);
     const double saved = eta * b.length;
     const double target = b.length - saved;
@@ -248,7 +299,7 @@ class Optimiser {
     }
     if (clamped.empty()) return false;
     // First the pushes along the contact normals, checked at the fine resolution.
-    if (analyser_ != nullptr) {
+    if (push && analyser_ != nullptr) {
       std::vector<Vector3d> directions;
       if (b.length > 0.0) directions.push_back(path[b.index].offsets[b.slot] / b.length);
       Configuration shifted = trial[b.index];
@@ -371,26 +422,39 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   };
   minimise(current);
 
+  // Two descents from the minimised path, the accepted paths of both kept: with the
+  // pushes (when there is an analyser), and with the rigid moves alone. Each reaches local
+  // minima the other does not (pushes move single poses against the walls; rigid moves
+  // keep runs of poses together).
   std::vector<Path> accepted{current};
   Optimiser optimiser(checker, space, resolution, fine, analyser, options.interrupt, result);
   const std::size_t max_size = 4 * current.size() + 256;
-  double eta = 0.25;
-  while (result.rounds < options.max_rounds && !Stopped(options.interrupt)) {
-    const Binding b = FindBinding(current, weights);
-    if (weights[b.slot] <= 0.0 || b.length <= 0.0 || eta * b.length < tolerance) break;
-    ++result.rounds;
-    if (optimiser.Round(current, weights, eta, max_size)) {
-      ++result.rounds_accepted;
-      minimise(current);
-      accepted.push_back(current);
-      eta = std::min(0.5, eta * 1.5);
-    } else {
-      eta *= 0.5;
+  const Path start = current;
+  for (const bool push : {true, false}) {
+    if (push && analyser == nullptr) continue;
+    current = start;
+    double eta = 0.25;
+    for (int rounds = 0; rounds < options.max_rounds && !Stopped(options.interrupt); ++rounds) {
+      const Binding b = FindBinding(current, weights);
+      if (weights[b.slot] <= 0.0 || b.length <= 0.0 || eta * b.length < tolerance) break;
+      ++result.rounds;
+      if (optimiser.Round(current, weights, eta, max_size, push)) {
+        ++result.rounds_accepted;
+        minimise(current);
+        accepted.push_back(current);
+        eta = std::min(0.5, eta * 1.5);
+      } else {
+        eta *= 0.5;
+      }
     }
   }
+  // Best first (stable: ties keep the order found).
+  std::stable_sort(accepted.begin(), accepted.end(), [&](const Path& a, const Path& b) {
+    return PlayObjective(a, weights) < PlayObjective(b, weights);
+  });
 
-  // The finer verification, from the best accepted path backwards.
-  for (auto it = accepted.rbegin(); it != accepted.rend(); ++it) {
+  // The finer verification, from the best accepted path on.
+  for (auto it = accepted.begin(); it != accepted.end(); ++it) {
     if (PlayObjective(*it, weights) >= result.objective_before) break;
     const PathVerification v = VerifyPath(checker, space, *it, fine);
     result.motion_checks += v.motion_checks;

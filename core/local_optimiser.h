@@ -13,8 +13,11 @@
 //   2. a round takes the (part q, configuration) pair that sets J and clamps every offset
 //      of q longer than (1 - eta) times that to that length. Then, with a penetration-depth
 //      analyser (core/penetration_analysis.h), robot poses are pushed off the parts along
-//      the contact normal: the path is checked segment by segment at the fine resolution
-//      (resolution / verification_factor); at the first pose in contact with active parts
+//      the contact normal: first every configuration in contact by itself is pushed in
+//      place (as below, no insertion), so that the walk meets only the contacts between
+//      configurations; then the path is checked segment by segment at the fine resolution
+//      (resolution / verification_factor); a segment whose end configuration is in
+//      contact by itself gets that configuration pushed in place first; at the first pose in contact with active parts
 //      only (a passive part or a moved start or goal ends the push: the round fails), a
 //      configuration is inserted there (the path is re-densified where it moved; at t = 1
 //      the configuration itself, at the jump pose path[i] is moved) and its robot position
@@ -26,9 +29,12 @@
 //      direction there and on the neighbouring configurations, and the depth's escape
 //      direction; the six axis directions. Directions within 60 degrees of the robot's
 //      travel there (over the configurations about the segment spanning a quarter of its
-//      bounding radius) are skipped (pushing the robot back along its way only moves the contact a
+//      bounding radius), or of the segment's own direction when that segment is at least
+//      that long, are skipped (pushing the robot back along its way only moves the contact a
 //      little further on, a push per fine step). With one part touched, its offset at the inserted configuration
-//      may also turn to u, same length, the push adding to it. The segment before the
+//      may also turn to u, same length, the push adding to it. A jump pose that no push
+//      clears carries the touched parts' offsets of path[i] on into path[i + 1] (no offset
+//      longer than one the path has; the robot at path[i] is clear with them). The segment before the
 //      moved pose is checked again, and so on to the end; at most 4 n + 256 configurations
 //      (n: after densification). When the push fails, or without an analyser, the older
 //      rigid moves: for each run of clamped
@@ -43,8 +49,12 @@
 //      the round is accepted when every run found one. Accepted rounds are followed by a
 //      new minimisation and let eta grow (x1.5, at most 0.5); a failed round halves eta.
 //      It stops when eta times the binding offset is below the tolerance, after
-//      max_rounds, or on interrupt;
-//   3. the result is re-verified at resolution / verification_factor; if it fails there
+//      max_rounds, or on interrupt. Step 2 runs twice from the minimised path of step 1:
+//      with the pushes (when there is an analyser), then with the rigid moves alone (each
+//      descent reaches local minima the other does not: pushes move single poses against
+//      the walls, rigid moves keep runs of poses together); max_rounds is per descent, and
+//      the accepted paths of both are ranked by J, best first;
+//   3. the best accepted path is re-verified at resolution / verification_factor; if it fails there
 //      (a touch between the poses checked at the resolution), the robot is pushed off the
 //      touches as in 2 (no clamp); if that fails too, its offsets are grown back
 //      where it touches (core/path_repair.h, the path itself as the ceiling); if that

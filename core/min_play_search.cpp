@@ -33,11 +33,15 @@ class Searcher {
   void Run(PlaySearch& search, double start, std::optional<double> known_failed,
            const std::function<std::vector<double>(double)>& plays_of,
            const std::vector<double>& weights, std::uint64_t search_index, double floor,
-           const std::function<void(const PlaySearch&)>& after_start = {}) {
+           const std::function<void(const PlaySearch&)>& after_start = {},
+           const std::vector<Path>& earlier_paths = {}) {
     const auto t0 = Clock::now();
     search.start_level = start;
     search.largest_failed = known_failed;
-    double lo = known_failed.value_or(0.0);
+    // A proven lower bound (the exact depth at start or goal) closes the bracket from
+    // below as a failed level would, but it is a proof.
+    const double proven = search.proven_lower_bound.value_or(0.0);
+    double lo = std::max(known_failed.value_or(0.0), proven);
     std::optional<double> hi;
     std::vector<double> failed;
     std::uint64_t level_number = 0;
@@ -89,11 +93,41 @@ class Searcher {
             source = "local_optimisation";
           }
         }
+        // The start level also optimises the paths earlier searches found (valid at its
+        // plays: their offsets are within them), which their own objective had already
+        // pushed against the walls; kept only when the optimisation improved them.
+        bool from_earlier = false;
+        if (level_number == 1 && settings_.local_optimisation && !earlier_paths.empty() && !Interrupted(settings_)) {
+          std::unique_ptr<CollisionChecker> checker = make_checker_(outcome.scene);
+          const ConfigSpace space = ConfigSpace::FromScene(outcome.scene, options_);
+          for (const Path& earlier : earlier_paths) {
+            const auto inside = [&](const Configuration& c) { return space.Satisfies(c); };
+            if (earlier.empty() || earlier.front().offsets.size() != weights.size() ||
+                !std::all_of(earlier.begin(), earlier.end(), inside))
+              continue;
+            LocalOptimiserOptions lo_options;
+            lo_options.interrupt = settings_.level.interrupt;
+            const LocalOptimiserResult local = OptimisePlayLocally(
+                *checker, space, earlier, *options_.resolution, weights, analyser_, lo_options);
+            rec.local_time_s += local.time_s;
+            if (local.objective_after < local.objective_before) {
+              rec.achieved_local_from_earlier =
+                  std::min(rec.achieved_local_from_earlier.value_or(local.objective_after), local.objective_after);
+              if (local.objective_after < best_level) {
+                best_level = local.objective_after;
+                best = local.path;
+                source = "local_optimisation";
+                from_earlier = true;
+              }
+            }
+          }
+        }
         if (!hi || best_level < *hi) {
           probe_below = source == "local_optimisation";
           hi = best_level;
           search.min_play = best_level;
           search.best_source = source;
+          search.best_from_earlier_path = from_earlier;
           search.best_scene = outcome.scene;
           search.best_path = std::move(best);
         }
@@ -102,7 +136,7 @@ class Searcher {
       }
       // lo: the largest failed level below the smallest success (an RRT can fail above the
       // minimal play; a success below a failed level refutes that failure as a bound).
-      lo = known_failed.value_or(0.0);
+      lo = std::max(known_failed.value_or(0.0), proven);
       search.largest_failed = known_failed;
       for (const double f : failed)
         if (!hi || f < *hi) {
@@ -182,6 +216,21 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
   const std::size_t n = result.plays.size();
   Searcher searcher(scene, options, make_checker, settings, analyser, result);
 
+  // Proven lower bounds: every path starts and ends with the robot at its start and goal
+  // poses, so a part needs at least the exact penetration depth there (the bracket's lower
+  // end, certified) at its original pose.
+  std::vector<double> proven(n, 0.0);
+  if (analyser != nullptr && n > 0) {
+    const std::vector<std::size_t> active = scene.ActivePartIndices();
+    Configuration c;
+    c.offsets.assign(n, Eigen::Vector3d::Zero());
+    for (std::size_t q = 0; q < n; ++q)
+      for (const Pose& pose : {scene.robot.start, scene.robot.goal}) {
+        c.robot = pose;
+        proven[q] = std::max(proven[q], analyser->Depth(c, active[q], DepthDetail::kBracket).lower);
+      }
+  }
+
   // The first level runs with the planner's own time limit; the adaptive budget follows.
   const bool adaptive = !(settings.level.trial_time_s > 0.0);
   if (adaptive) searcher.Level().trial_time_s = options.time_limit_s;
@@ -199,7 +248,7 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
     double budget = std::max(settings.min_trial_time_s, 20.0 * slowest);
     if (options.time_limit_s > 0.0) budget = std::min(budget, options.time_limit_s);
     searcher.Level().trial_time_s = budget;
-    if (!settings.level.trial_iterations && most > 0)
+    if (!settings.level.trial_iterations)
       searcher.Level().trial_iterations = std::max(settings.min_trial_iterations, 20 * most);
   };
 
@@ -216,6 +265,9 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
     // The adaptive per-trial budget is set from the start level's successful trials.
     // The floor in scale units: the resolution relative to the largest play.
     const double largest = *std::max_element(result.plays.begin(), result.plays.end());
+    double bound = 0.0;
+    for (std::size_t q = 0; q < n; ++q) bound = std::max(bound, proven[q] / result.plays[q]);
+    if (bound > 0.0) common.proven_lower_bound = bound;
     searcher.Run(common, 1.0, std::nullopt, plays_of, weights, 1, settings.precision_floor / largest, adapt);
     result.common = std::move(common);
   } else if (adaptive) {
@@ -235,50 +287,78 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
         result.parts.push_back(std::move(s));
         continue;
       }
-      LevelOutcome fixed;
-      s.necessity = TestNecessity(scene, q, options, make_checker, searcher.Level(),
-                                  (static_cast<std::uint64_t>(0x100 + q) << 16), &fixed);
-      LevelRecord rec;
-      rec.level = 0.0;
-      rec.plays = fixed.plays;
-      rec.trials = static_cast<int>(fixed.trials.size());
-      rec.successes = fixed.successes;
-      rec.time_s = fixed.time_s;
-      rec.iterations = fixed.iterations;
-      rec.trial_records = fixed.trials;
-      if (fixed.Solved()) rec.achieved_planner = 0.0;
-      s.levels.push_back(rec);
-      if (s.necessity->interrupted) {
-        s.interrupted = true;
-      } else if (!s.necessity->needed) {
-        s.min_play = 0.0;
-        s.best_source = "necessity_test";
-        s.best_scene = fixed.scene;
-        s.best_path = std::move(fixed.path);
-        s.converged = true;
-        s.displacements = SummariseDisplacements(s.best_scene, s.best_path, *options.resolution);
-      } else {
-        std::vector<double> weights(n, 0.0);
-        weights[q] = 1.0;
-        const auto plays_of = [&](double p) {
-          std::vector<double> v = result.plays;
-          v[q] = p;
-          return v;
-        };
-        PlaySearch b;
-        searcher.Run(b, result.plays[q], 0.0, plays_of, weights, 0x200 + q, settings.precision_floor);
-        for (LevelRecord& l : b.levels) s.levels.push_back(std::move(l));
-        s.start_level = b.start_level;
-        s.min_play = b.min_play;
-        s.largest_failed = b.largest_failed;
-        s.best_source = b.best_source;
-        s.precision = b.precision;
-        s.converged = b.converged;
-        s.out_of_time = b.out_of_time;
-        s.interrupted = b.interrupted;
-        s.best_scene = std::move(b.best_scene);
-        s.best_path = std::move(b.best_path);
-        s.displacements = std::move(b.displacements);
+      std::vector<double> weights(n, 0.0);
+      weights[q] = 1.0;
+      const auto plays_of = [&](double p) {
+        std::vector<double> v = result.plays;
+        v[q] = p;
+        return v;
+      };
+      if (proven[q] > 0.0) s.proven_lower_bound = proven[q];
+      // The bisection first, from the start level (its path and the common search's best
+      // path, both optimised for this part alone).
+      std::vector<Path> earlier;
+      if (result.common && !result.common->best_path.empty() &&
+          result.common->best_scene.ActivePartIndices().size() == n)
+        earlier.push_back(result.common->best_path);
+      searcher.Run(s, result.plays[q], std::nullopt, plays_of, weights, 0x200 + q, settings.precision_floor, {},
+                   earlier);
+      const LevelRecord* failed = nullptr;
+      for (const LevelRecord& l : s.levels)
+        if (s.largest_failed && l.successes == 0 && !l.reused && l.level == *s.largest_failed) failed = &l;
+      if (proven[q] > 0.0) {
+        // The robot penetrates the part at start or goal: with the part fixed no path
+        // exists at all. A proof; no level 0 is planned.
+        PartNecessity needed;
+        needed.needed = true;
+        needed.proven = true;
+        s.necessity = needed;
+      } else if (settings.necessity_from_failed_level && failed != nullptr && failed->trials == settings.level.trials &&
+          *s.largest_failed > 0.0) {
+        // A level that failed in every trial at play L > 0 is the necessity test's evidence
+        // at once: a path with the part fixed would be a path at play L (offset 0 there).
+        PartNecessity needed;
+        needed.needed = true;
+        needed.tested_play = failed->level;
+        needed.trials = failed->trials;
+        needed.successes = 0;
+        needed.time_s = failed->time_s;
+        needed.iterations = failed->iterations;
+        needed.trial_time_s = searcher.Level().trial_time_s > 0.0 ? searcher.Level().trial_time_s : 0.0;
+        needed.trial_iterations = searcher.Level().trial_iterations;
+        s.necessity = needed;
+      } else if (!s.interrupted && !Interrupted(settings) && !searcher.OutOfTime()) {
+        // No level failed: the necessity test proper (level 0, the part fixed).
+        LevelOutcome fixed;
+        s.necessity = TestNecessity(scene, q, options, make_checker, searcher.Level(),
+                                    (static_cast<std::uint64_t>(0x100 + q) << 16), &fixed);
+        LevelRecord rec;
+        rec.level = 0.0;
+        rec.plays = fixed.plays;
+        rec.trials = static_cast<int>(fixed.trials.size());
+        rec.successes = fixed.successes;
+        rec.time_s = fixed.time_s;
+        rec.iterations = fixed.iterations;
+        rec.trial_records = fixed.trials;
+        if (fixed.Solved()) rec.achieved_planner = 0.0;
+        s.levels.push_back(rec);
+        if (s.necessity->interrupted) {
+          s.interrupted = true;
+        } else if (!s.necessity->needed) {
+          s.min_play = 0.0;
+          s.best_source = "necessity_test";
+          s.best_from_earlier_path = false;
+          s.best_scene = fixed.scene;
+          s.best_path = std::move(fixed.path);
+          s.largest_failed.reset();
+          s.converged = true;
+          s.displacements = SummariseDisplacements(s.best_scene, s.best_path, *options.resolution);
+        } else {
+          s.largest_failed = std::max(s.largest_failed.value_or(0.0), 0.0);
+          if (s.min_play) s.converged = *s.min_play - *s.largest_failed <= s.precision;
+        }
+      } else if (searcher.OutOfTime()) {
+        s.out_of_time = true;
       }
       s.time_s = Since(t0);
       result.parts.push_back(std::move(s));
@@ -318,6 +398,7 @@ nlohmann::json ToJson(const PlaySearch& s) {
                       {"iterations", l.iterations},
                       {"achieved_planner", OptionalJson(l.achieved_planner)},
                       {"achieved_local", OptionalJson(l.achieved_local)},
+                      {"achieved_local_from_earlier", OptionalJson(l.achieved_local_from_earlier)},
                       {"local_optimisation_time_s", l.local_time_s},
                       {"reused", l.reused},
                       {"trial_runs", trials}});
@@ -334,6 +415,8 @@ nlohmann::json ToJson(const PlaySearch& s) {
           {"min_play", OptionalJson(s.min_play)},
           {"largest_failed", OptionalJson(s.largest_failed)},
           {"best_source", s.best_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.best_source)},
+          {"best_from_earlier_path", s.best_from_earlier_path},
+          {"proven_lower_bound", OptionalJson(s.proven_lower_bound)},
           {"precision", s.precision},
           {"converged", s.converged},
           {"out_of_time", s.out_of_time},

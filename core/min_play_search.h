@@ -6,9 +6,15 @@
 //   1. common: every active part's play scaled by one factor s (level = s; s = 1 is the
 //      scene's plays). Its answer is the smallest s that succeeded; per part s * play.
 //   2. per part q: q's play lowered (level = q's play, scene units), every other part
-//      keeping the scene's play. First the necessity test (core/part_necessity.h: level 0,
-//      the part fixed): a path there means not_needed and min_play 0; otherwise level 0 is
-//      the first level that failed.
+//      keeping the scene's play. Its start level also optimises, for q alone, the common
+//      search's best path (valid there: its offsets are within the scene's plays; kept
+//      when that improved it, PlaySearch::best_from_earlier_path). Then whether q must
+//      move: when a level with play L > 0 failed in every trial, that is the evidence
+//      (a path with q fixed would be one at play L: PartNecessity::tested_play = L) and
+//      no level 0 is planned (MinPlaySettings::necessity_from_failed_level); otherwise,
+//      after the bisection, the necessity test proper
+//      (core/part_necessity.h: level 0, the part fixed): a path there means not_needed and
+//      min_play 0; otherwise level 0 is the largest level that failed.
 // Each search: the start level (s = 1, or the part's play) with R trials
 // (core/play_level.h; a per-part search's start level has the scene's plays, as the common
 // search's has: that outcome is reused, LevelRecord::reused). Then bisection between lo (the largest level that failed in every
@@ -25,6 +31,11 @@
 // that path is valid at any play at least that large. Each search says whether its best
 // answer came from the planner ("planner": the level's own path after the usual
 // post-processing) or from the local optimisation ("local_optimisation").
+//
+// With a depth analyser, every search also has a proven lower bound: each path starts and
+// ends at the robot's start and goal poses, so a part needs at least the exact penetration
+// depth there (PlaySearch::proven_lower_bound; the bisection's lo starts there). A part
+// with a depth > 0 there is needed by proof (PartNecessity::proven), with no level 0.
 //
 // A level that failed is not a proof that no path exists there (an RRT cannot prove the
 // absence of a path); each level records its trials, time and iterations as the evidence.
@@ -49,8 +60,9 @@ struct MinPlaySettings {
   /// of the common search's start level: 20 times the slowest one's search time (at least
   /// min_trial_time_s, at most the planner's time limit) and, unless
   /// level.trial_iterations is set, 20 times the most iterations one took (at least
-  /// min_trial_iterations). A trial stops at whichever comes first; the iteration budget
-  /// keeps the search each failed level got the same on a loaded machine.
+  /// min_trial_iterations, also when they took none). A trial stops at whichever comes
+  /// first; the iteration budget, normally reached first, keeps the search each failed
+  /// level got, and so the answer, the same on a loaded machine.
   double min_trial_time_s = 0.5;
   std::uint64_t min_trial_iterations = 2000;
   double precision = 0.02;      ///< relative bracket width to stop at
@@ -59,6 +71,10 @@ struct MinPlaySettings {
   double precision_floor = 0.0;
   double time_limit_s = 0.0;    ///< whole run (<= 0: none); checked before each level
   bool local_optimisation = true;
+  /// A per-part search's level with play L > 0 that failed in every trial gives the
+  /// necessity verdict (needed, PartNecessity::tested_play = L) instead of a level 0 of its
+  /// own; false: the necessity test proper always runs when the bisection is over.
+  bool necessity_from_failed_level = true;
   bool common = true;
   bool per_part = true;
 };
@@ -77,7 +93,10 @@ struct LevelRecord {
   /// Solved: what the level's path needs (planner), and after local optimisation.
   std::optional<double> achieved_planner;
   std::optional<double> achieved_local;
-  double local_time_s = 0.0;
+  /// The start level of a per-part search: the common search's best path after this
+  /// search's local optimisation (when that improved it).
+  std::optional<double> achieved_local_from_earlier;
+  double local_time_s = 0.0;   ///< all local optimisation runs of the level
 };
 
 struct PlaySearch {
@@ -87,7 +106,14 @@ struct PlaySearch {
   std::vector<LevelRecord> levels;  ///< in the order tried
   std::optional<double> min_play;       ///< smallest level that succeeded (hi)
   std::optional<double> largest_failed; ///< largest level that failed in every trial (lo)
+  /// A level no path can be below, proven (set when > 0): the exact penetration depth's
+  /// lower bound at the robot's start and goal poses (per part: its own; common: the
+  /// largest over the parts divided by their plays). The bisection's lo is never below it.
+  std::optional<double> proven_lower_bound;
   std::string best_source;      ///< "planner", "local_optimisation", "necessity_test" or ""
+  /// The best path is the local optimisation of an earlier search's path (the common
+  /// search's best), not of a path this search's levels planned.
+  bool best_from_earlier_path = false;
   double precision = 0.0;       ///< the absolute bracket width it stopped at or aimed for
   bool converged = false;       ///< hi - lo reached the precision
   bool out_of_time = false;
@@ -122,9 +148,11 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
 /// The sentence every min-play report carries about failures, with the search they got.
 std::string FailureDisclaimer(const MinPlayResult& result, const MinPlaySettings& settings);
 
-/// JSON of one search: {name, start_level, min_play, largest_failed, best_source, precision,
+/// JSON of one search: {name, start_level, min_play, largest_failed, best_source,
+/// best_from_earlier_path, proven_lower_bound, precision,
 /// converged, out_of_time, interrupted, time_s, levels: [{level, plays, trials, successes,
-/// success_rate, time_s, time_per_trial_s, iterations, achieved_planner, achieved_local}],
+/// success_rate, time_s, time_per_trial_s, iterations, achieved_planner, achieved_local,
+/// achieved_local_from_earlier, local_optimisation_time_s, reused, trial_runs}],
 /// displacements: [{name, max_displacement, displacement_at_max, direction_text, moved}]}.
 nlohmann::json ToJson(const PlaySearch& search);
 

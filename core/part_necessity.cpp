@@ -36,7 +36,9 @@ nlohmann::json ToJson(const PartNecessity& n) {
           {"iterations", n.iterations},
           {"trial_time_s", n.trial_time_s},
           {"trial_iterations", n.trial_iterations ? nlohmann::json(*n.trial_iterations) : nlohmann::json(nullptr)},
-          {"interrupted", n.interrupted}};
+          {"interrupted", n.interrupted},
+          {"tested_play", n.tested_play},
+          {"proven", n.proven}};
 }
 
 }  // namespace nudge

@@ -25,6 +25,13 @@ struct PartNecessity {
   double trial_time_s = 0.0;  ///< the search budget per trial (0: none)
   std::optional<std::uint64_t> trial_iterations;
   bool interrupted = false;   ///< stopped before the verdict was complete (then not trusted)
+  /// The part's play in the trials that are the evidence: 0 for the test proper; a
+  /// min-play search may instead give the failed level of its bisection with the largest
+  /// play L > 0 (core/min_play_search.h): a path with the part fixed is a path at play L.
+  double tested_play = 0.0;
+  /// Needed by proof, not by failed trials (then trials is 0): the robot penetrates the
+  /// part at its start or goal pose (core/min_play_search.h).
+  bool proven = false;
 };
 
 /// The necessity test of the part with offset index `slot` (see the header comment);
@@ -34,7 +41,7 @@ PartNecessity TestNecessity(const Scene& scene, std::size_t slot, const PlannerO
                             std::uint64_t stream, LevelOutcome* level_out = nullptr);
 
 /// {"verdict": "needed" | "not_needed", trials, successes, time_s, iterations,
-/// trial_time_s, trial_iterations, interrupted}.
+/// trial_time_s, trial_iterations, interrupted, tested_play, proven}.
 nlohmann::json ToJson(const PartNecessity& n);
 
 }  // namespace nudge

@@ -113,6 +113,8 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
       part.needed = r.necessity[q]->needed;
       part.needed_trials = r.necessity[q]->trials;
       part.needed_time_s = r.necessity[q]->time_s;
+      part.needed_tested_play = r.necessity[q]->tested_play;
+      part.needed_proven = r.necessity[q]->proven;
     }
     if (r.penetration)
       for (const PartPenetration& p : r.penetration->parts)
@@ -167,6 +169,8 @@ ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
         part.needed = s->necessity->needed;
         part.needed_trials = s->necessity->trials;
         part.needed_time_s = s->necessity->time_s;
+        part.needed_tested_play = s->necessity->tested_play;
+        part.needed_proven = s->necessity->proven;
       }
       const int bs = s->best_scene.FindPart(part.name);
       for (const PartDisplacement& d : s->displacements)
@@ -200,7 +204,14 @@ std::string PartSentence(const ReportPagePart& part, Units units, const std::str
     } else {
       out = part.name + " need not move.";
     }
-    if (part.needed && *part.needed)
+    if (part.needed && *part.needed && part.needed_proven)
+      out += " It must move: the robot overlaps it at its start or goal pose (a proof).";
+    else if (part.needed && *part.needed && part.needed_tested_play > 0.0)
+      out += " With its play limited to " + FormatLength(part.needed_tested_play) + " " + u +
+             ", it blocked every one of " + std::to_string(part.needed_trials) +
+             " searches (" + Seconds(part.needed_time_s) +
+             " in all; a path with it fixed would pass there too; evidence, not proof).";
+    else if (part.needed && *part.needed)
       out += " Fixed in place, it blocked every one of " + std::to_string(part.needed_trials) + " searches (" +
              Seconds(part.needed_time_s) + " in all; evidence, not proof).";
     if (part.has_depth && part.depth_upper > 0.0) {

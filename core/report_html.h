@@ -41,6 +41,8 @@ struct ReportPagePart {
   std::optional<bool> needed;
   int needed_trials = 0;
   double needed_time_s = 0.0;
+  double needed_tested_play = 0.0;  ///< the part's play in those trials (0: fixed in place)
+  bool needed_proven = false;       ///< needed by proof: it overlaps the robot at start or goal
   /// From the penetration-depth post-pass, when it ran.
   bool has_depth = false;
   double depth_lower = 0.0;

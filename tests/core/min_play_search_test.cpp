@@ -17,6 +17,7 @@
 #include "core/path_verifier.h"
 #include "core/planner.h"
 #include "core/scene_file.h"
+#include "box_scenes.h"
 #include "planner_test_scenes.h"
 
 namespace nudge {
@@ -79,6 +80,15 @@ TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
     if (truth->must_move) {
       EXPECT_EQ(s.necessity->trials, settings.level.trials) << "a needed verdict had every trial";
       EXPECT_EQ(s.necessity->successes, 0);
+      // The verdict's evidence is a level that failed in every trial: level 0 itself, or
+      // the bisection's largest failed level (a path with the part fixed would be one there).
+      ASSERT_TRUE(s.largest_failed.has_value());
+      EXPECT_EQ(s.necessity->tested_play, *s.largest_failed);
+      bool evidence_level = false;
+      for (const LevelRecord& l : s.levels)
+        if (l.level == s.necessity->tested_play && l.successes == 0 && l.trials == settings.level.trials)
+          evidence_level = true;
+      EXPECT_TRUE(evidence_level);
       EXPECT_LE(*s.min_play, 1.05 * truth->minimal_play);
       // Below the infimum no path exists; discrete checking could only let a path through
       // by missing a contact between checked poses.
@@ -116,6 +126,71 @@ INSTANTIATE_TEST_SUITE_P(Models, MinPlayBundled,
                            return n;
                          });
 
+// Without the verdict from a failed level, the necessity test proper runs after the
+// bisection: level 0 with pin-1 fixed, every trial failing (pins-1's pin needs 0.5).
+TEST(MinPlaySearch, NecessityTestProperWhenNotInferred) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
+  MinPlaySettings settings = Settings(4000);
+  settings.common = false;
+  settings.necessity_from_failed_level = false;
+  const auto checker = collision::MakeBulletChecker(scene);
+  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings, analyser.get());
+  ASSERT_EQ(r.parts.size(), 1u);
+  const PlaySearch& s = r.parts[0];
+  ASSERT_TRUE(s.necessity.has_value());
+  EXPECT_TRUE(s.necessity->needed);
+  EXPECT_EQ(s.necessity->tested_play, 0.0);
+  EXPECT_EQ(s.necessity->trials, settings.level.trials);
+  ASSERT_FALSE(s.levels.empty());
+  EXPECT_EQ(s.levels.back().level, 0.0);
+  EXPECT_EQ(s.levels.back().successes, 0);
+  ASSERT_TRUE(s.min_play.has_value());
+  EXPECT_LE(*s.min_play, 1.05 * 0.5);
+  ASSERT_TRUE(s.largest_failed.has_value());
+  EXPECT_LT(*s.largest_failed, *s.min_play);
+}
+
+// A tab the robot penetrates at its start pose: robot [-1, 1]^3 at the origin, tab
+// x in [0.5, 3] (play 2), goal 10 away on -x. The tab must move exactly the 0.5 of the
+// overlap along +x at the start and never again, so its minimal play is 0.5 and, with the
+// tab fixed, the start itself is in collision. The exact depth there is a proven lower
+// bound: the bracket closes on it without a failed level, and "needed" is a proof.
+TEST(MinPlaySearch, DepthAtTheStartIsAProvenLowerBound) {
+  Scene scene = testing::BoxScene({1, 1, 1}, {testing::BoxPart("tab", {0.5, -3, -3}, {3, 3, 3}, 2.0)},
+                                  {-11, -0.5, -0.5}, {0.5, 0.5, 0.5});
+  scene.robot.start.position = Eigen::Vector3d(0, 0, 0);
+  scene.robot.goal.position = Eigen::Vector3d(-10, 0, 0);
+  MinPlaySettings settings = Settings(4000);
+  settings.precision_floor = DefaultResolution(scene);
+  const auto checker = collision::MakeBulletChecker(scene);
+  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings, analyser.get());
+  ASSERT_EQ(r.parts.size(), 1u);
+  const PlaySearch& s = r.parts[0];
+  ASSERT_TRUE(s.proven_lower_bound.has_value());
+  EXPECT_NEAR(*s.proven_lower_bound, 0.5, 1e-6);
+  ASSERT_TRUE(s.necessity.has_value());
+  EXPECT_TRUE(s.necessity->needed);
+  EXPECT_TRUE(s.necessity->proven);
+  EXPECT_EQ(s.necessity->trials, 0);
+  ASSERT_TRUE(s.min_play.has_value());
+  EXPECT_GE(*s.min_play, 0.5);
+  EXPECT_LE(*s.min_play, 0.5 * 1.05);
+  EXPECT_TRUE(s.converged);
+  std::printf("  tab: min play %.4f from %s, %zu levels, common %.4f\n", *s.min_play, s.best_source.c_str(),
+              s.levels.size(), r.common && r.common->min_play ? *r.common->min_play : -1.0);
+  for (const LevelRecord& l : s.levels) EXPECT_GT(l.level, 0.0) << "no level 0 was planned";
+  // The common scale: 0.5 of the play 2.
+  ASSERT_TRUE(r.common.has_value());
+  ASSERT_TRUE(r.common->proven_lower_bound.has_value());
+  EXPECT_NEAR(*r.common->proven_lower_bound, 0.25, 1e-6);
+  ASSERT_TRUE(r.common->min_play.has_value());
+  EXPECT_GE(*r.common->min_play, 0.25);
+  EXPECT_LE(*r.common->min_play, 0.25 * 1.05);
+  EXPECT_TRUE(r.common->converged);
+}
+
 // The common scale of pins-1 (play 3, minimal play 0.5): every play times s = 0.5 / 3.
 TEST(MinPlaySearch, CommonScaleOfPins1) {
   const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
@@ -133,7 +208,9 @@ TEST(MinPlaySearch, CommonScaleOfPins1) {
   for (const LevelRecord& l : r.common->levels) {
     EXPECT_GE(l.trials, 1);
     EXPECT_EQ(l.trial_records.size(), static_cast<std::size_t>(l.trials));
-    if (l.successes == 0) EXPECT_EQ(l.trials, settings.level.trials);
+    if (l.successes == 0) {
+      EXPECT_EQ(l.trials, settings.level.trials);
+    }
   }
   EXPECT_TRUE(r.parts.empty());
   EXPECT_FALSE(r.interrupted);
@@ -181,6 +258,37 @@ TEST(LocalOptimiser, LowersPins1ToItsMinimalPlay) {
   EXPECT_GE(r.objective_after, 0.5 * 0.98);
   EXPECT_TRUE(VerifyPath(*checker, space, r.path, *options.resolution / 10).valid);
   EXPECT_NEAR(PlayObjective(r.path, {1.0}), r.objective_after, 1e-12);
+}
+
+// pins-4 (README: pin-1 needs 0.5, pin-4 1.25, play 3 each): from a path found at the
+// scene's plays the local optimisation gets pin-1 alone, and the common scale, to within
+// 5 % of their minimal plays. pin-1 binds while pin-2..4 keep their offsets; the pushes
+// must carry the block against the wall opposite the pin (where it once stalled at 0.62).
+TEST(LocalOptimiser, LowersPins4Pin1AndTheCommonScaleToTheirMinimalPlays) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-4" / "scene.yaml");
+  const PlannerOptions options = Options(scene, false);
+  LevelSettings level;
+  level.trials = 1;
+  level.trial_time_s = 600.0;
+  level.trial_iterations = 20000;
+  const LevelOutcome found = RunPlayLevel(scene, {3.0, 3.0, 3.0, 3.0}, options, Bullet(), level, 7);
+  ASSERT_TRUE(found.Solved());
+  const auto checker = collision::MakeBulletChecker(scene);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  const LocalOptimiserResult pin1 =
+      OptimisePlayLocally(*checker, space, found.path, *options.resolution, {1.0, 0.0, 0.0, 0.0}, analyser.get());
+  EXPECT_TRUE(pin1.verified);
+  EXPECT_LE(pin1.objective_after, 0.5 * 1.05);
+  EXPECT_GE(pin1.objective_after, 0.5 * 0.98);
+  EXPECT_TRUE(VerifyPath(*checker, space, pin1.path, *options.resolution / 10).valid);
+  const std::vector<double> common(4, 1.0 / 3.0);
+  const LocalOptimiserResult scale =
+      OptimisePlayLocally(*checker, space, found.path, *options.resolution, common, analyser.get());
+  EXPECT_LE(scale.objective_after, 1.25 / 3.0 * 1.05);
+  EXPECT_GE(scale.objective_after, 1.25 / 3.0 * 0.98);
+  EXPECT_TRUE(VerifyPath(*checker, space, scale.path, *options.resolution / 10).valid);
+  EXPECT_NEAR(PlayObjective(scale.path, common), scale.objective_after, 1e-12);
 }
 
 }  // namespace

@@ -45,6 +45,24 @@ TEST(PartSentence, SaysMinimalPlayNecessityAndDepth) {
             "screw-A need not move: a path exists with it fixed in place.");
 }
 
+// A min-play verdict taken from a failed level at play L > 0, and one by proof, say so.
+TEST(PartSentence, SaysWhichEvidenceMadeAPartNeeded) {
+  ReportPagePart b = Part("pin-1", 3, {0.5, 0, 0}, true);
+  b.needed = true;
+  b.needed_trials = 3;
+  b.needed_time_s = 0.15;
+  b.needed_tested_play = 0.251;
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
+            "pin-1 must move 0.5 mm towards +x (play 3 mm). With its play limited to 0.251 mm, it "
+            "blocked every one of 3 searches (0.150 s in all; a path with it fixed would pass there "
+            "too; evidence, not proof).");
+  b.needed_proven = true;
+  b.needed_trials = 0;
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
+            "pin-1 must move 0.5 mm towards +x (play 3 mm). It must move: the robot overlaps it at "
+            "its start or goal pose (a proof).");
+}
+
 TEST(PartSentence, SaysWhatToChange) {
   EXPECT_EQ(PartSentence(Part("screw-B", 3, {1.6, 0, 0}, true), Units::kMillimetre, "solved"),
             "screw-B must move 1.6 mm towards +x (play 3 mm).");

@@ -66,6 +66,8 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
       EXPECT_LE(m, 1.05 * 1.590170);
       EXPECT_GE(m, 0.98 * 1.590170);
       EXPECT_LT(p["largest_failed"].get<double>(), m);
+      // The needed verdict's evidence: the level with the largest play that failed.
+      EXPECT_EQ(p["necessity"]["tested_play"].get<double>(), p["largest_failed"].get<double>());
       EXPECT_TRUE(p["best_source"] == "planner" || p["best_source"] == "local_optimisation");
       EXPECT_NEAR(p["displacement"]["max_displacement"].get<double>(), m, 1e-9);
       EXPECT_TRUE(p["moved"].get<bool>());

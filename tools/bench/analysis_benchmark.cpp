@@ -151,6 +151,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       options.seed = DeriveSeed(o.seed, static_cast<std::uint64_t>(1000 + r));
       MinPlaySettings settings;
       settings.level.trials = o.trials;
+      settings.level.trial_time_s = 0.0;  // the adaptive per-trial budget, as `nudge min-play` has by default
       settings.precision = o.precision;
       settings.precision_floor = *options.resolution;
       settings.time_limit_s = o.min_play_time_limit_s;
