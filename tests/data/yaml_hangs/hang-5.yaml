@@ -1,0 +1,1 @@
+"",clr.ambient"R
