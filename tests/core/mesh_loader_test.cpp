@@ -166,6 +166,14 @@ TEST(MeshLoader, AFileAssimpNeverFinishesIsAnInputErrorAtTheLimit) {
       << what;
 }
 
+// assimp 5.2 reads past its buffers on this 315-byte OFF (an OFF header over OBJ lines;
+// found by the CI fuzz run) and dies with SIGSEGV: the isolated reader reports the file.
+TEST(MeshLoader, AFileThatCrashesAssimpIsAnInputError) {
+  const std::filesystem::path file = kMeshes / "assimp_crashes.off";
+  const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
+  EXPECT_NE(what.find("assimp crashed reading this mesh ("), std::string::npos) << what;
+}
+
 TEST(MeshLoader, ColladaAppliesNodeTransformsAndUpAxisButNotTheUnit) {
   // octahedron.dae: <unit meter="0.01">, Z_UP, a node translating by (10, 20, 30) holding
   // one that scales by 2 and turns 90 degrees about z. A loaded point (a, b, c) is the
