@@ -570,19 +570,12 @@ double ReadTimeLimit(const std::filesystem::path& file) {
 std::string ReadIsolated(const std::filesystem::path& file,
                          const std::function<std::string()>& read) {
   const IsolatedOutcome outcome = RunIsolated(read, ReadTimeLimit(file));
-  switch (outcome.status) {
-    case IsolatedOutcome::Status::kFinished:
-      return outcome.result;
-    case IsolatedOutcome::Status::kCrashed:
-      Fail(file, "assimp crashed reading this mesh (" + DescribeFailure(outcome) +
-                     "): the file is damaged, or is a variant of its format assimp cannot "
-                     "read; export it again (STL, OBJ or PLY) and retry");
-    case IsolatedOutcome::Status::kTimedOut:
-      Fail(file, "assimp did not finish reading this mesh (" + DescribeFailure(outcome) +
-                     "): the file is damaged, or is a variant of its format assimp cannot "
-                     "read; export it again (STL, OBJ or PLY) and retry");
-  }
-  Fail(file, "unknown outcome of the isolated mesh reader");
+  if (outcome.status == IsolatedOutcome::Status::kFinished) return outcome.result;
+  const char* what = outcome.status == IsolatedOutcome::Status::kCrashed ? "crashed reading"
+                                                                         : "did not finish reading";
+  Fail(file, std::string("assimp ") + what + " this mesh (" + DescribeFailure(outcome) +
+                 "): the file is damaged, or is a variant of its format assimp cannot read; "
+                 "export it again (STL, OBJ or PLY) and retry");
 }
 
 }  // namespace

@@ -146,6 +146,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, MinimiserTest, ::testing::Values(Backend::kBu
 #include "core/planner.h"
 #include "core/pose.h"
 #include "core/scene_loader.h"
+#include "tools/bench/expected_outcome.h"
 
 namespace nudge {
 namespace {
@@ -165,15 +166,7 @@ std::vector<std::vector<std::string>> Table(const std::string& text, const std::
     if (!in_table) continue;
     if (line.rfind("| ---", 0) == 0) continue;
     if (line.rfind("|", 0) != 0) break;
-    std::vector<std::string> cells;
-    std::stringstream row(line.substr(1));
-    std::string cell;
-    while (std::getline(row, cell, '|')) {
-      const auto b = cell.find_first_not_of(' ');
-      const auto e = cell.find_last_not_of(' ');
-      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
-    rows.push_back(cells);
+    rows.push_back(MarkdownRowCells(line));
   }
   return rows;
 }

@@ -7,6 +7,9 @@
 #include "core/min_play_search.h"
 
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -236,27 +239,47 @@ TEST(PlayLevel, ZeroPlayMakesThePartPassive) {
   EXPECT_EQ(ActivePlays(fixed), std::vector<double>{1.5});
 }
 
+/// A bundled pins scene (play 3 per part) with a path found at those plays (seed 7, up to
+/// 20000 iterations) and what the local optimiser needs to work on it.
+struct PathAtPlayThree {
+  explicit PathAtPlayThree(const std::string& model)
+      : scene(LoadSceneFile(planner_testing::ModelsDir() / model / "scene.yaml")),
+        options(Options(scene, false)),
+        checker(collision::MakeBulletChecker(scene)),
+        space(ConfigSpace::FromScene(scene, options)),
+        analyser(collision::MakePenetrationAnalyser(scene, *checker)) {
+    LevelSettings level;
+    level.trials = 1;
+    level.trial_time_s = 600.0;
+    level.trial_iterations = 20000;
+    found = RunPlayLevel(scene, std::vector<double>(space.PartCount(), 3.0), options, Bullet(), level, 7);
+  }
+  LocalOptimiserResult Optimise(const std::vector<double>& weights) const {
+    return OptimisePlayLocally(*checker, space, found.path, *options.resolution, weights, analyser.get());
+  }
+  bool VerifiedFinely(const std::vector<Configuration>& path) const {
+    return VerifyPath(*checker, space, path, *options.resolution / 10).valid;
+  }
+
+  Scene scene;
+  PlannerOptions options;
+  std::unique_ptr<CollisionChecker> checker;
+  ConfigSpace space;
+  std::unique_ptr<PenetrationDepthAnalyser> analyser;
+  LevelOutcome found;
+};
+
 // The local optimisation alone, from a path found at the scene's play 3: it gets pin-1's
 // displacement down to within 5 % of its minimal play 0.5 and keeps the path verified.
 TEST(LocalOptimiser, LowersPins1ToItsMinimalPlay) {
-  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
-  const PlannerOptions options = Options(scene, false);
-  LevelSettings level;
-  level.trials = 1;
-  level.trial_time_s = 600.0;
-  level.trial_iterations = 20000;
-  const LevelOutcome found = RunPlayLevel(scene, {3.0}, options, Bullet(), level, 7);
-  ASSERT_TRUE(found.Solved());
-  const auto checker = collision::MakeBulletChecker(scene);
-  const ConfigSpace space = ConfigSpace::FromScene(scene, options);
-  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
-  const LocalOptimiserResult r =
-      OptimisePlayLocally(*checker, space, found.path, *options.resolution, {1.0}, analyser.get());
+  const PathAtPlayThree p("pins-1");
+  ASSERT_TRUE(p.found.Solved());
+  const LocalOptimiserResult r = p.Optimise({1.0});
   EXPECT_TRUE(r.verified);
   EXPECT_LE(r.objective_after, r.objective_before);
   EXPECT_LE(r.objective_after, 0.5 * 1.05);
   EXPECT_GE(r.objective_after, 0.5 * 0.98);
-  EXPECT_TRUE(VerifyPath(*checker, space, r.path, *options.resolution / 10).valid);
+  EXPECT_TRUE(p.VerifiedFinely(r.path));
   EXPECT_NEAR(PlayObjective(r.path, {1.0}), r.objective_after, 1e-12);
 }
 
@@ -265,29 +288,18 @@ TEST(LocalOptimiser, LowersPins1ToItsMinimalPlay) {
 // 5 % of their minimal plays. pin-1 binds while pin-2..4 keep their offsets; the pushes
 // must carry the block against the wall opposite the pin (where it once stalled at 0.62).
 TEST(LocalOptimiser, LowersPins4Pin1AndTheCommonScaleToTheirMinimalPlays) {
-  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-4" / "scene.yaml");
-  const PlannerOptions options = Options(scene, false);
-  LevelSettings level;
-  level.trials = 1;
-  level.trial_time_s = 600.0;
-  level.trial_iterations = 20000;
-  const LevelOutcome found = RunPlayLevel(scene, {3.0, 3.0, 3.0, 3.0}, options, Bullet(), level, 7);
-  ASSERT_TRUE(found.Solved());
-  const auto checker = collision::MakeBulletChecker(scene);
-  const ConfigSpace space = ConfigSpace::FromScene(scene, options);
-  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
-  const LocalOptimiserResult pin1 =
-      OptimisePlayLocally(*checker, space, found.path, *options.resolution, {1.0, 0.0, 0.0, 0.0}, analyser.get());
+  const PathAtPlayThree p("pins-4");
+  ASSERT_TRUE(p.found.Solved());
+  const LocalOptimiserResult pin1 = p.Optimise({1.0, 0.0, 0.0, 0.0});
   EXPECT_TRUE(pin1.verified);
   EXPECT_LE(pin1.objective_after, 0.5 * 1.05);
   EXPECT_GE(pin1.objective_after, 0.5 * 0.98);
-  EXPECT_TRUE(VerifyPath(*checker, space, pin1.path, *options.resolution / 10).valid);
+  EXPECT_TRUE(p.VerifiedFinely(pin1.path));
   const std::vector<double> common(4, 1.0 / 3.0);
-  const LocalOptimiserResult scale =
-      OptimisePlayLocally(*checker, space, found.path, *options.resolution, common, analyser.get());
+  const LocalOptimiserResult scale = p.Optimise(common);
   EXPECT_LE(scale.objective_after, 1.25 / 3.0 * 1.05);
   EXPECT_GE(scale.objective_after, 1.25 / 3.0 * 0.98);
-  EXPECT_TRUE(VerifyPath(*checker, space, scale.path, *options.resolution / 10).valid);
+  EXPECT_TRUE(p.VerifiedFinely(scale.path));
   EXPECT_NEAR(PlayObjective(scale.path, common), scale.objective_after, 1e-12);
 }
 

@@ -18,6 +18,19 @@ struct ExpectedPart {
   double minimal_play = 0.0;
 };
 
+/// The cells of one Markdown table row ("| a | b |" -> {"a", "b"}), blanks trimmed.
+inline std::vector<std::string> MarkdownRowCells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream row(line.substr(line.rfind('|', 0) == 0 ? 1 : 0));
+  std::string cell;
+  while (std::getline(row, cell, '|')) {
+    const auto b = cell.find_first_not_of(' ');
+    const auto e = cell.find_last_not_of(' ');
+    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  return cells;
+}
+
 /// The table's rows in order; empty when the file or the section is missing. Rows whose
 /// "must move" is not yes/no (the header, the rule) or whose minimal play is not a number
 /// are skipped.
@@ -32,14 +45,7 @@ inline std::vector<ExpectedPart> ReadExpectedOutcome(const std::filesystem::path
       continue;
     }
     if (!in_section || line.rfind("| ", 0) != 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line.substr(1));
-    std::string cell;
-    while (std::getline(row, cell, '|')) {
-      const auto b = cell.find_first_not_of(' ');
-      const auto e = cell.find_last_not_of(' ');
-      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
+    const std::vector<std::string> cells = MarkdownRowCells(line);
     if (cells.size() < 3 || (cells[1] != "yes" && cells[1] != "no")) continue;
     try {
       out.push_back({cells[0], cells[1] == "yes", std::stod(cells[2])});
