@@ -25,6 +25,15 @@ std::string Names(const ContactSet& contacts, const Scene& scene) {
   return out;
 }
 
+void AddInto(MinimiserStats& total, const MinimiserStats& more) {
+  total.passes += more.passes;
+  total.evaluations += more.evaluations;
+  total.motion_checks += more.motion_checks;
+  total.poses_checked += more.poses_checked;
+  total.offsets_zeroed += more.offsets_zeroed;
+  total.offsets_shrunk += more.offsets_shrunk;
+}
+
 }  // namespace
 
 PlanStatus FinalStatus(PlanStatus search_status, const PostProcessResult* post) {
@@ -102,6 +111,24 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
                                           options.minimiser_options, interrupt, &budget);
     budget.Charge(out.minimiser.motion_checks);
     if (Interrupted(interrupt)) return interrupted();
+    if (options.zero_displacements && !budget.Exhausted()) {
+      const auto zeroing_began = std::chrono::steady_clock::now();
+      ZeroingOptions zeroing = options.zeroing_options;
+      if (!(zeroing.fine_resolution > 0.0)) zeroing.fine_resolution = out.verification_resolution;
+      out.zeroing = ZeroDisplacements(checker, space, out.path, ceiling, resolution, zeroing, options.analyser,
+                                      interrupt, &budget);
+      budget.Charge(out.zeroing.motion_checks);
+      if (Interrupted(interrupt)) return interrupted();
+      if (out.zeroing.parts_zeroed > 0 && !budget.Exhausted()) {
+        const MinimiserStats again = MinimiseDisplacements(checker, space, out.path, resolution,
+                                                           options.minimiser_options, interrupt, &budget);
+        budget.Charge(again.motion_checks);
+        AddInto(out.minimiser, again);
+        if (Interrupted(interrupt)) return interrupted();
+      }
+      out.zeroing_time_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - zeroing_began).count();
+    }
   }
 
   out.first_fine_verification = VerifyPath(checker, space, out.path, out.verification_resolution);

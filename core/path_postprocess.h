@@ -3,7 +3,12 @@
 //   0. the raw path is verified at the planner's resolution r (core/path_verifier.h);
 //   1. shortcutting of the robot path (core/path_shortcut.h), with an Rng seeded
 //      DeriveSeed(seed, kPostProcessStream) from the run's (winning) seed;
-//   2. displacement minimisation (core/displacement_minimiser.h);
+//   2. displacement minimisation (core/displacement_minimiser.h); then every active part
+//      still moved (largest |offset| above r) is offered to core/displacement_zeroing.h,
+//      which moves the robot off it locally so that its offsets can all be 0 (kept only if
+//      the path stays valid at r, checked at r / factor where it changed, and no other
+//      part moves further); when one was zeroed, a second minimisation (its counts added
+//      into `minimiser`), since the robot's new poses may let other offsets shrink;
 //   3. re-verification at r / verification_factor (10 by default) and repair of the
 //      segments that fail there (core/path_repair.h). Re-grown offsets grow back towards
 //      the offsets before step 2.
@@ -19,7 +24,7 @@
 // the reserve for step 3, factor times the time step 0 took (the fine verification checks
 // about factor times as many poses as step 0 on a path no longer than the raw one); or
 // once steps 1 and 2 together made `max_motion_checks` motion checks (deterministic, for
-// tests and reproducible runs). Step 3, verification and repair, always runs: a path is
+// tests and reproducible runs; the zeroing and the second minimisation count in step 2). Step 3, verification and repair, always runs: a path is
 // reported only once verified at the finer resolution, so it may end past the deadline by
 // what step 3 takes beyond its reserve.
 //
@@ -29,15 +34,18 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "core/collision_checker.h"
 #include "core/config_space.h"
 #include "core/displacement_minimiser.h"
+#include "core/displacement_zeroing.h"
 #include "core/path_repair.h"
 #include "core/path_shortcut.h"
 #include "core/path_verifier.h"
+#include "core/penetration_analysis.h"
 #include "core/plan_result.h"
 #include "core/scene.h"
 #include "core/work_budget.h"
@@ -50,9 +58,17 @@ inline constexpr std::uint64_t kPostProcessStream = 0x706f7374ull;  // "post"
 struct PostProcessOptions {
   bool shortcut = true;
   bool minimise = true;
+  /// Step 2's zeroing of the parts still moved (only with `minimise`).
+  bool zero_displacements = true;
   int verification_factor = 10;  ///< >= 1
   ShortcutOptions shortcut_options;
   MinimiserOptions minimiser_options;
+  /// Its fine_resolution is set to r / factor when <= 0.
+  ZeroingOptions zeroing_options;
+  /// The penetration-depth analyser for the scene (its escape directions are candidate
+  /// pushes of the zeroing), asked at most once, only when a part is still moved after the
+  /// minimisation; empty or null: none (the zeroing works without it).
+  std::function<PenetrationDepthAnalyser*()> analyser;
   RepairOptions repair_options;
   const std::atomic<bool>* interrupt = nullptr;
   /// The run's deadline (e.g. StopCondition::Deadline()); nullopt: none.
@@ -78,7 +94,9 @@ struct PostProcessResult {
   std::size_t raw_waypoints = 0;
   PathVerification raw_verification;     ///< step 0
   ShortcutStats shortcut;
-  MinimiserStats minimiser;
+  MinimiserStats minimiser;   ///< both minimisations of step 2
+  ZeroingStats zeroing;       ///< step 2's zeroing
+  double zeroing_time_s = 0.0;  ///< wall-clock of the zeroing and the second minimisation
   PathVerification first_fine_verification;  ///< step 3 before repair
   RepairStats repair;
   double time_s = 0.0;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "collision/make_checker.h"
@@ -32,12 +33,16 @@ Path RawTabPath() {
           At(0, 0, 10, {V(2.0, 2.0, 0.0), V(-1, 0, 1)}), At(0, 0, 10, {V::Zero(), V::Zero()})};
 }
 
+// Without the zeroing the robot keeps to the raw path's line x = y = 0, along which the tab
+// must move 0.5 along +x.
 TEST(PathPostprocess, TabPathEndsWithExactlyWhatTheTabMustMove) {
   const Scene scene = TabScene();
   const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
   const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
   const Path raw = RawTabPath();
-  const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42);
+  PostProcessOptions options;
+  options.zero_displacements = false;
+  const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42, options);
   EXPECT_TRUE(r.raw_valid);
   ASSERT_TRUE(r.verified) << r.failure;
   EXPECT_TRUE(r.failure.empty());
@@ -58,6 +63,32 @@ TEST(PathPostprocess, TabPathEndsWithExactlyWhatTheTabMustMove) {
   EXPECT_FALSE(parts[1].moved);
   EXPECT_GT(r.minimiser.evaluations, 0u);
   EXPECT_GT(r.time_s, 0.0);
+}
+
+// With the zeroing (the default): the bounds (x in [-2, 2]) leave the robot room to pass
+// the tab at x < -0.5, where it touches nothing, so the tab need not move at all; the path
+// is still verified at both resolutions and the robot's start and goal stay.
+TEST(PathPostprocess, TheZeroingPassesTheTabWhereTheBoundsLeaveRoom) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  const Path raw = RawTabPath();
+  const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42);
+  ASSERT_TRUE(r.verified) << r.failure;
+  EXPECT_EQ(r.zeroing.parts_tried, 1u) << "the bystander is minimised to 0 first";
+  EXPECT_EQ(r.zeroing.parts_zeroed, 1u);
+  EXPECT_GT(r.zeroing.motion_checks, 0u);
+  EXPECT_GE(r.zeroing_time_s, 0.0);
+  EXPECT_TRUE(VerifyPath(*checker, space, r.path, kResolution).valid);
+  EXPECT_TRUE(VerifyPath(*checker, space, r.path, kResolution / 10).valid);
+  const auto parts = SummariseDisplacements(scene, r.path, kResolution);
+  EXPECT_EQ(parts[0].max_displacement, 0.0);
+  EXPECT_EQ(parts[1].max_displacement, 0.0);
+  double min_x = 0.0;
+  for (const Configuration& c : r.path) min_x = std::min(min_x, c.robot.position.x());
+  EXPECT_LT(min_x, -0.5);
+  EXPECT_EQ(r.path.front().robot.position, raw.front().robot.position);
+  EXPECT_EQ(r.path.back().robot.position, raw.back().robot.position);
 }
 
 TEST(PathPostprocess, SameSeedSameResult) {
@@ -137,7 +168,8 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   ASSERT_TRUE(full.verified) << full.failure;
   EXPECT_FALSE(full.cut_short);
   EXPECT_EQ(full.status, PlanStatus::kSolved);
-  const std::uint64_t spent = full.shortcut.motion_checks + full.minimiser.motion_checks;
+  const std::uint64_t spent =
+      full.shortcut.motion_checks + full.minimiser.motion_checks + full.zeroing.motion_checks;
   ASSERT_GT(spent, 20u);
 
   PostProcessOptions none;
@@ -159,7 +191,7 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution).valid);
   EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution / 10).valid);
   // Each step asks before each attempt, so the budget is overrun by one attempt at most.
-  EXPECT_LT(cut.shortcut.motion_checks + cut.minimiser.motion_checks, spent);
+  EXPECT_LT(cut.shortcut.motion_checks + cut.minimiser.motion_checks + cut.zeroing.motion_checks, spent);
   EXPECT_LE(RobotPathLength(space, cut.path), RobotPathLength(space, raw) + 1e-12);
 
   PostProcessOptions plenty;

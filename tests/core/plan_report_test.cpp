@@ -126,7 +126,12 @@ TEST(PlanReport, SolvedRunHasEveryKeyAndTheMinimisedAnswer) {
   const PlannerOptions options = Effective();
   const ConfigSpace space = ConfigSpace::FromScene(scene, options);
   const PlanResult result = SolvedResult();
-  PostProcessResult post = PostProcessPath(*checker, space, scene, result.path, kResolution, result.seed);
+  // The tab's answer along the raw path's line x = y = 0: without the zeroing (the bounds
+  // would let the robot pass the tab, core/displacement_zeroing.h).
+  PostProcessOptions post_options;
+  post_options.zero_displacements = false;
+  PostProcessResult post =
+      PostProcessPath(*checker, space, scene, result.path, kResolution, result.seed, post_options);
   ASSERT_TRUE(post.verified) << post.failure;
   const std::size_t processed = post.path.size();
   const PlanReport report = MakePlanReport(scene, options, "bullet", result, std::move(post));

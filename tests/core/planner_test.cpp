@@ -134,23 +134,27 @@ TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
 // makes at most that angle with y, plus what the resolution r lets through (a section
 // 6 cos psi + 40 sin psi up to 8 + 2 r wide: 3.456 deg at r = 0.2); the tab moved at least its
 // minimal play (within r), the clip, which need not move, not at all (within r).
-TEST(PlannerTest, RotateSlotTurnsThePlateInTheSlotAndMovesOnlyTheTab) {
+// Plans rotate-slot with `seed` (the budget of its SceneCase), post-processes the path with
+// the defaults and checks it against the README as above; returns the post-processing.
+PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed) {
   const std::string name = "rotate-slot";
   const SceneCase* c = FindCase(name);
-  ASSERT_NE(c, nullptr);
+  EXPECT_NE(c, nullptr);
+  if (c == nullptr) return {};
   const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / name / "scene.yaml");
   const auto expected = planner_testing::ReadExpectedOutcome(planner_testing::ModelsDir() / name / "README.md");
-  ASSERT_EQ(expected.size(), 2u);
+  EXPECT_EQ(expected.size(), 2u);
   const auto checker = collision::MakeBulletChecker(scene);
   PlannerOptions options;
-  options.seed = 1;
+  options.seed = seed;
   options.bidirectional = !c->one_tree;
   const PlanResult result = PlanWith(scene, options, *checker, c->budget);
-  ASSERT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
+  EXPECT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
+  if (result.status != PlanStatus::kSolved) return {};
   const ConfigSpace space = ConfigSpace::FromScene(scene, options);
   const double r = DefaultResolution(scene);
-  const PostProcessResult post = PostProcessPath(*checker, space, scene, result.path, r, result.seed);
-  ASSERT_TRUE(post.verified) << post.failure;
+  PostProcessResult post = PostProcessPath(*checker, space, scene, result.path, r, result.seed);
+  EXPECT_TRUE(post.verified) << post.failure;
   ExpectValidPath(post.path, scene, space, *checker, r);
 
   // The largest yaw error the resolution admits: 6 cos psi + 40 sin psi = 8 + 2 r.
@@ -173,12 +177,39 @@ TEST(PlannerTest, RotateSlotTurnsThePlateInTheSlotAndMovesOnlyTheTab) {
   EXPECT_GE(crossings, 1);
   for (const auto& part : expected) {
     const auto offset = space.OffsetIndexOfPart(static_cast<std::size_t>(scene.FindPart(part.name)));
-    ASSERT_TRUE(offset.has_value()) << part.name;
+    EXPECT_TRUE(offset.has_value()) << part.name;
+    if (!offset) continue;
     const double moved = MaxDisplacement(post.path, *offset);
     if (part.must_move)
       EXPECT_GE(moved, part.minimal_play - r) << part.name;
     else
       EXPECT_LE(moved, r) << part.name << " need not move";
+  }
+  return post;
+}
+
+TEST(PlannerTest, RotateSlotTurnsThePlateInTheSlotAndMovesOnlyTheTab) { ExpectRotateSlotOutcome(1); }
+
+// Issue 4: with seed 14 (also 8 and 9) the search's path passes so close to the clip that
+// minimisation alone left it moved (0.57 mm towards +z, along the robot's travel);
+// the post-processing's zeroing (core/displacement_zeroing.h) moves the robot off it, so
+// that it does not move at all, and the tab keeps what it needs (at least its minimal play
+// 1.0 within two resolutions).
+TEST(PlannerTest, RotateSlotLeavesTheClipInPlaceWhereThePathPassesCloseToIt) {
+  for (const std::uint64_t seed : {14u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const PostProcessResult post = ExpectRotateSlotOutcome(seed);
+    ASSERT_FALSE(post.path.empty());
+    const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "rotate-slot" / "scene.yaml");
+    const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+    const double r = DefaultResolution(scene);
+    const auto clip = space.OffsetIndexOfPart(static_cast<std::size_t>(scene.FindPart("clip")));
+    const auto tab = space.OffsetIndexOfPart(static_cast<std::size_t>(scene.FindPart("tab")));
+    ASSERT_TRUE(clip && tab);
+    EXPECT_EQ(MaxDisplacement(post.path, *clip), 0.0);
+    EXPECT_GE(MaxDisplacement(post.path, *tab), 1.0 - 2 * r);
+    EXPECT_EQ(post.zeroing.parts_zeroed, 1u) << "the clip, not the tab";
+    EXPECT_EQ(post.zeroing.parts_tried, 2u);
   }
 }
 
