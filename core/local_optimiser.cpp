@@ -13,11 +13,15 @@
 #include "core/interpolation.h"
 #include "core/path_repair.h"
 #include "core/path_verifier.h"
+#include "core/run_turn.h"
 
 namespace nudge {
 namespace {
 
 using Eigen::Vector3d;
+
+/// Run turns per optimisation at most (step 3 of the header comment).
+constexpr int kMaxRunTurns = 4;
 
 bool Stopped(const std::atomic<bool>* interrupt) { return interrupt != nullptr && interrupt->load(); }
 
@@ -422,7 +426,7 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   };
   minimise(current);
 
-  // Two descents from the minimised path, the accepted paths of both kept: with the
+  // Step 2: two descents from the minimised path, the accepted paths of both kept: with the
   // pushes (when there is an analyser), and with the rigid moves alone. Each reaches local
   // minima the other does not (pushes move single poses against the walls; rigid moves
   // keep runs of poses together).
@@ -430,9 +434,8 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   Optimiser optimiser(checker, space, resolution, fine, analyser, options.interrupt, result);
   const std::size_t max_size = 4 * current.size() + 256;
   const Path start = current;
-  for (const bool push : {true, false}) {
-    if (push && analyser == nullptr) continue;
-    current = start;
+  const auto descend = [&](const Path& from, bool push) {
+    current = from;
     double eta = 0.25;
     for (int rounds = 0; rounds < options.max_rounds && !Stopped(options.interrupt); ++rounds) {
       const Binding b = FindBinding(current, weights);
@@ -447,11 +450,31 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
         eta *= 0.5;
       }
     }
-  }
-  // Best first (stable: ties keep the order found).
-  std::stable_sort(accepted.begin(), accepted.end(), [&](const Path& a, const Path& b) {
+  };
+  const auto objective_less = [&](const Path& a, const Path& b) {
     return PlayObjective(a, weights) < PlayObjective(b, weights);
-  });
+  };
+  for (const bool push : {true, false}) {
+    if (push && analyser == nullptr) continue;
+    descend(start, push);
+  }
+  // Step 3: the run turns, each followed by both descents from the turned path.
+  if (analyser != nullptr) {
+    for (int turn = 0; turn < kMaxRunTurns && !Stopped(options.interrupt); ++turn) {
+      Path turned = *std::min_element(accepted.begin(), accepted.end(), objective_less);
+      const RunTurnResult t = TurnBindingRun(checker, space, *analyser, turned, resolution, weights, tolerance,
+                                              400, options.interrupt);
+      result.motion_checks += t.motion_checks;
+      if (!t.improved) break;
+      ++result.run_turns;
+      minimise(turned);
+      accepted.push_back(turned);
+      descend(turned, true);
+      descend(turned, false);
+    }
+  }
+  // Step 4: best first (stable: ties keep the order found).
+  std::stable_sort(accepted.begin(), accepted.end(), objective_less);
 
   // The finer verification, from the best accepted path on.
   for (auto it = accepted.begin(); it != accepted.end(); ++it) {

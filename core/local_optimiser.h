@@ -52,10 +52,18 @@
 //      max_rounds, or on interrupt. Step 2 runs twice from the minimised path of step 1:
 //      with the pushes (when there is an analyser), then with the rigid moves alone (each
 //      descent reaches local minima the other does not: pushes move single poses against
-//      the walls, rigid moves keep runs of poses together); max_rounds is per descent, and
-//      the accepted paths of both are ranked by J, best first;
-//   3. the best accepted path is re-verified at resolution / verification_factor; if it fails there
-//      (a touch between the poses checked at the resolution), the robot is pushed off the
+//      the walls, rigid moves keep runs of poses together); max_rounds is per descent;
+//   3. with an analyser, up to 4 run turns (core/run_turn.h: the run of configurations
+//      about the binding one turned about a common pivot and slid against the escape
+//      direction, which removes a tilt the robot holds while it passes the part; neither
+//      descent can, as both move single poses or rotate runs by tiny angles): each starts
+//      from the accepted path with the smallest J so far; when it lowers J by more than
+//      the tolerance (times the binding weight), the turned path is minimised, kept, and
+//      both descents of step 2 run again from it (their accepted paths kept too); the
+//      turns stop at the first that finds no improvement;
+//   4. all accepted paths are ranked by J, best first, and the best is re-verified at
+//      resolution / verification_factor; if it fails there (a touch between the poses
+//      checked at the resolution), the robot is pushed off the
 //      touches as in 2 (no clamp); if that fails too, its offsets are grown back
 //      where it touches (core/path_repair.h, the path itself as the ceiling); if that
 //      fails too, the next best accepted path is tried, down to the input itself (which
@@ -91,6 +99,7 @@ struct LocalOptimiserResult {
   int escape_moves = 0;         ///< of which along the penetration-depth escape direction
   int push_rounds = 0;          ///< rounds accepted by pushing robot poses off the contacts
   int pushes = 0;               ///< robot poses pushed (inserted or moved) by them
+  int run_turns = 0;            ///< accepted run turns (core/run_turn.h)
   std::uint64_t motion_checks = 0;
   bool densified = false;
   bool verified = false;        ///< `path` passed the finer verification
