@@ -189,7 +189,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
 void AnalysisCommand::Register(CLI::App& app) {
   command_ = app.add_subcommand("analysis",
                                 "Time of min-play and of the penetration-depth post-pass on the bundled scenes");
-  command_->add_option("scenes", options_.scenes, "Scene files (default: the bundled scenes but rotate-slot)");
+  command_->add_option("scenes", options_.scenes, "Scene files (default: every bundled scene)");
   command_->add_option("--runs", options_.runs, "Post-pass runs per scene")->check(CLI::Range(1, 1000));
   command_->add_option("--min-play-runs", options_.min_play_runs, "min-play runs per scene (0: skip)")
       ->check(CLI::Range(0, 100));
