@@ -28,8 +28,13 @@ if(NUDGE_SANITIZE)
   message(STATUS "nudge: building with AddressSanitizer + UndefinedBehaviorSanitizer")
 endif()
 
+# Coverage instrumentation for libFuzzer (-fsanitize=fuzzer-no-link) goes only into the
+# sources the fuzz targets drive: the readers of user input (core/CMakeLists.txt lists
+# them) and tests/fuzz/. Everywhere else its callbacks on every edge and comparison told
+# the fuzzers nothing and made the planners in the sanitized test suite many times slower
+# (README, "Continuous integration"). The sanitizer runtimes provide the callbacks, so
+# other executables link as usual.
+set(NUDGE_FUZZ_COVERAGE_FLAGS "")
 if(NUDGE_FUZZ)
-  # Coverage instrumentation for libFuzzer in every library the fuzz targets call; the
-  # sanitizer runtimes provide the callbacks, so other executables link as usual.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(NUDGE_FUZZ_COVERAGE_FLAGS -fsanitize=fuzzer-no-link)
 endif()

@@ -9,6 +9,7 @@
 
 add_library(nudge_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(nudge_fuzz_support PUBLIC nudge_core)
+target_compile_options(nudge_fuzz_support PRIVATE ${NUDGE_FUZZ_COVERAGE_FLAGS})
 
 set(nudge_fuzz_targets scene_file_fuzz ompl_cfg_fuzz mesh_loader_fuzz)
 
