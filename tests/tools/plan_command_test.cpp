@@ -37,6 +37,7 @@ using nudge::test::FreshScratch;
 using nudge::test::ModelsDir;
 using nudge::test::NudgeBinary;
 using nudge::test::ReadFileText;
+using nudge::test::TestTimeFactor;
 using nlohmann::json;
 
 const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab", "pins-1", "pins-2",
@@ -426,10 +427,10 @@ void InterruptRun(int signal_number, const std::string& tag) {
   posix_spawn_file_actions_destroy(&actions);
 
   // Readiness, not timing: poll for the output folder (up to a minute), then give the
-  // planner a moment to be inside its loop.
+  // planner a moment to be inside its loop (longer in the slower sanitizer build).
   for (int i = 0; i < 600 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_TRUE(fs::exists(out)) << "nudge plan never created its output folder";
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(std::chrono::duration<double>(0.3 * TestTimeFactor()));
   ASSERT_EQ(kill(pid, signal_number), 0);
   int status = 0;
   pid_t waited = 0;

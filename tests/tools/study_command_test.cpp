@@ -35,6 +35,7 @@ using nudge::test::BundledScene;
 using nudge::test::FreshScratch;
 using nudge::test::NudgeBinary;
 using nudge::test::ReadFileText;
+using nudge::test::TestTimeFactor;
 using nlohmann::json;
 
 /// Starts nudge with `args`, stdout and stderr into files in `scratch`.
@@ -195,7 +196,7 @@ TEST(StudyCommand, SigintStopsKeepingCompleteLines) {
   const int code = Wait(pid);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   ASSERT_EQ(code, 130) << ReadFileText(s / "stderr.txt");
-  EXPECT_LT(took, 2.0);
+  EXPECT_LT(took, 2.0 * TestTimeFactor());
   const std::string text = ReadFileText(dir / "trials.jsonl");
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n');
