@@ -8,8 +8,8 @@ set(NUDGE_UNITY_GROUPS_nudge_core
   "core/nearest_neighbors.cpp|core/path_postprocess.cpp|core/penetration_analysis.cpp|core/planner_options.cpp|core/pose.cpp|core/report_folder.cpp|core/report_html.cpp|core/rng.cpp"
   "core/path_repair.cpp|core/plan_report.cpp|core/planner.cpp|core/rrt_planner.cpp|core/run_turn.cpp|core/scene.cpp|core/scene_file.cpp|core/scene_loader.cpp"
   "core/path_shortcut.cpp|core/rotation_sampler.cpp|core/search_tree.cpp|core/solve_and_analyse.cpp|core/stop_condition.cpp|core/study_aggregate.cpp|core/study_directory.cpp|core/study_grid.cpp"
-  "core/state_sampler.cpp|core/study_journal.cpp|core/study_ompl_log.cpp|core/study_runner.cpp|core/study_session.cpp|core/study_spec.cpp|core/study_trial.cpp|core/units.cpp"
-  "core/study_tables.cpp|core/triangle_mesh.cpp|core/work_budget.cpp"
+  "core/state_sampler.cpp|core/study_journal.cpp|core/study_ompl_log.cpp|core/study_runner.cpp|core/study_session.cpp|core/study_spec.cpp|core/study_tables.cpp|core/study_trial.cpp"
+  "core/study_trial_record.cpp|core/triangle_mesh.cpp|core/units.cpp|core/work_budget.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision
   "collision/bullet_checker.cpp|collision/bullet_self_check.cpp|collision/convex_decomposition.cpp|collision/make_checker.cpp|collision/scene_geometry.cpp|collision/tree_query.cpp"
@@ -28,22 +28,25 @@ set(NUDGE_UNITY_GROUPS_nudge_bench
   "tools/bench/analysis_benchmark.cpp|tools/bench/main.cpp|tools/bench/ompl_rrt_connect.cpp|tools/bench/pose_sets.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_core_tests
-  "tests/core/atomic_file_test.cpp|tests/core/collision_checker_test.cpp|tests/core/config_space_test.cpp|tests/core/isolated_call_test.cpp|tests/core/local_optimiser_test.cpp|tests/core/mesh_closure_test.cpp|tests/core/mesh_loader_test.cpp|tests/core/min_play_search_test.cpp"
-  "tests/core/displacement_minimiser_test.cpp|tests/core/interpolation_test.cpp|tests/core/nearest_neighbors_test.cpp|tests/core/ompl_cfg_test.cpp|tests/core/path_length_test.cpp|tests/core/planner_options_json_test.cpp|tests/core/planner_variants_test.cpp|tests/core/play_clearance_test.cpp"
-  "tests/core/displacement_zeroing_test.cpp|tests/core/pose_test.cpp|tests/core/report_folder_test.cpp|tests/core/report_html_test.cpp"
-  "tests/core/rng_test.cpp|tests/core/rotation_sampler_test.cpp|tests/core/run_turn_test.cpp|tests/core/scene_file_test.cpp"
-  "tests/core/extend_test.cpp|tests/core/path_csv_test.cpp|tests/core/scene_loader_test.cpp|tests/core/state_sampler_test.cpp|tests/core/study_aggregate_test.cpp|tests/core/study_grid_test.cpp|tests/core/study_journal_test.cpp|tests/core/triangle_mesh_test.cpp"
-  "tests/core/part_displacement_test.cpp|tests/core/scene_test.cpp|tests/core/solve_and_analyse_test.cpp|tests/core/study_ompl_log_test.cpp|tests/core/units_test.cpp"
-  "tests/core/path_postprocess_test.cpp|tests/core/study_session_test.cpp"
+  "tests/core/atomic_file_test.cpp|tests/core/collision_checker_test.cpp"
+  "tests/core/config_space_test.cpp|tests/core/displacement_minimiser_test.cpp"
+  "tests/core/isolated_call_test.cpp|tests/core/local_optimiser_test.cpp|tests/core/mesh_closure_test.cpp|tests/core/mesh_loader_test.cpp"
+  "tests/core/displacement_zeroing_test.cpp|tests/core/interpolation_test.cpp|tests/core/min_play_search_test.cpp|tests/core/nearest_neighbors_test.cpp|tests/core/ompl_cfg_test.cpp|tests/core/part_displacement_test.cpp|tests/core/path_csv_test.cpp|tests/core/path_length_test.cpp"
+  "tests/core/planner_options_json_test.cpp|tests/core/planner_test.cpp"
+  "tests/core/planner_variants_test.cpp|tests/core/play_clearance_test.cpp|tests/core/pose_test.cpp|tests/core/report_folder_test.cpp"
+  "tests/core/path_postprocess_test.cpp|tests/core/path_verifier_test.cpp|tests/core/report_html_test.cpp|tests/core/rng_test.cpp"
+  "tests/core/rotation_sampler_test.cpp|tests/core/rrt_planner_test.cpp|tests/core/run_turn_test.cpp|tests/core/scene_file_test.cpp"
+  "tests/core/path_shortcut_test.cpp|tests/core/scene_loader_test.cpp|tests/core/solve_and_analyse_test.cpp|tests/core/state_sampler_test.cpp|tests/core/study_aggregate_test.cpp|tests/core/study_grid_test.cpp|tests/core/study_journal_test.cpp|tests/core/triangle_mesh_test.cpp"
+  "tests/core/plan_report_test.cpp|tests/core/scene_test.cpp|tests/core/study_ompl_log_test.cpp|tests/core/study_session_test.cpp|tests/core/units_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision_tests
-  "tests/collision/bullet_precision_test.cpp|tests/collision/bullet_traps_test.cpp|tests/collision/convex_decomposition_test.cpp|tests/collision/mesh_tree_test.cpp"
-  "tests/collision/depth_post_pass_test.cpp|tests/collision/differential_test.cpp"
-  "tests/collision/make_checker_test.cpp|tests/collision/penetration_depth_test.cpp"
+  "tests/collision/bullet_precision_test.cpp|tests/collision/bullet_traps_test.cpp|tests/collision/convex_decomposition_test.cpp|tests/collision/depth_post_pass_test.cpp|tests/collision/differential_test.cpp|tests/collision/make_checker_test.cpp|tests/collision/mesh_tree_test.cpp|tests/collision/penetration_depth_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_tools_tests
-  "tests/tools/bad_input_test.cpp|tests/tools/bench_run_statistics_test.cpp|tests/tools/cli_test.cpp|tests/tools/models_test.cpp"
+  "tests/tools/bad_input_test.cpp|tests/tools/bench_run_statistics_test.cpp|tests/tools/cli_test.cpp|tests/tools/determinism_test.cpp"
+  "tests/tools/limits_test.cpp|tests/tools/models_test.cpp|tests/tools/plan_command_test.cpp|tests/tools/planner_flags_test.cpp"
+  "tests/tools/min_play_command_test.cpp|tests/tools/signal_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_render_tests
-  "tests/render/camera_test.cpp|tests/render/chart_test.cpp|tests/render/overlay_test.cpp|tests/render/plan_pictures_test.cpp|tests/render/png_test.cpp|tests/render/renderer_test.cpp"
+  "tests/render/camera_test.cpp|tests/render/chart_test.cpp|tests/render/overlay_test.cpp|tests/render/plan_pictures_test.cpp|tests/render/png_test.cpp|tests/render/renderer_test.cpp|tests/render/scene_views_test.cpp"
 )

@@ -52,6 +52,10 @@ MACRO = re.compile(r"^\s*#\s*define\s+(\w+)", re.M)
 def local_names(path: Path) -> set[str]:
     text = path.read_text(errors="replace")
     text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    # Using-declarations and aliases (`using testing::At;`, `using V = Eigen::Vector3d;`)
+    # may repeat in one translation unit when they name the same thing, as the test files'
+    # usually do; the compile check below splits a group where they do not.
+    text = re.sub(r"^using\s+(?!namespace)[^;]*;", "", text, flags=re.M)
     names = set(DECL.findall(text)) | set(MACRO.findall(text))
     return names - {"operator", "main"}
 
