@@ -45,6 +45,16 @@ json PostProcessJson(const std::optional<PostProcessResult>& post) {
                        {"offsets_zeroed", m.offsets_zeroed},
                        {"offsets_shrunk", m.offsets_shrunk},
                        {"tolerance", m.tolerance}};
+  const ZeroingStats& z = p.zeroing;
+  j["zeroing"] = {{"parts_tried", z.parts_tried},
+                  {"parts_zeroed", z.parts_zeroed},
+                  {"pushes", z.pushes},
+                  {"rotation_pushes", z.rotation_pushes},
+                  {"configurations_inserted", z.configurations_inserted},
+                  {"motion_checks", z.motion_checks},
+                  {"pose_queries", z.pose_queries},
+                  {"cut_short", z.cut_short},
+                  {"time_s", p.zeroing_time_s}};
   const RepairStats& r = p.repair;
   j["verification"] = {{"factor", p.verification_factor},
                        {"resolution", p.verification_resolution},

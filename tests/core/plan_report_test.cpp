@@ -88,6 +88,12 @@ void ExpectSchema(const json& j) {
                           "offsets_zeroed", "offsets_shrunk"})
     EXPECT_TRUE(post.at("minimisation").at(key).is_number_integer()) << key;
   EXPECT_TRUE(post.at("minimisation").at("tolerance").is_number());
+  for (const char* key : {"parts_tried", "parts_zeroed", "pushes", "rotation_pushes", "configurations_inserted",
+                          "motion_checks", "pose_queries"})
+    EXPECT_TRUE(post.at("zeroing").at(key).is_number_integer()) << key;
+  EXPECT_EQ(post.at("zeroing").at("parts_tried"), 0) << "the zeroing is off in this run";
+  EXPECT_TRUE(post.at("zeroing").at("cut_short").is_boolean());
+  EXPECT_TRUE(post.at("zeroing").at("time_s").is_number());
   const json& v = post.at("verification");
   for (const char* key : {"factor", "failed_before_repair", "rounds", "segments_failed",
                           "segments_repaired", "offsets_regrown", "jumps_delayed", "waypoints_inserted",
