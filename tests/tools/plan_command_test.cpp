@@ -55,6 +55,7 @@ json WithoutTimings(json j) {
   j.erase("time_s");
   j.erase("total_time_s");
   j["postprocess"].erase("time_s");
+  j["postprocess"]["zeroing"].erase("time_s");
   j["penetration_depth"].erase("time_s");
   return j;
 }
