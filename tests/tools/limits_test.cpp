@@ -63,7 +63,9 @@ TEST(Limits, TimeLimitIsHonouredWithinFivePercent) {
   const double allowed = 1.0 * 1.05 + 0.25 * TestTimeFactor();
   std::printf("--time-limit 1: search %.3f s, total %.3f s (allowed %.3f s)\n", search_s, total_s,
               allowed);
-  EXPECT_GE(search_s, 1.0) << "stopped before the limit";
+  // time_s and the planner's deadline come from different clock readings (a sanitized CI
+  // run reported 0.999987 s for the 1 s limit), so "not before the limit" allows 1 ms.
+  EXPECT_GE(search_s, 1.0 - 1e-3) << "stopped before the limit";
   EXPECT_LE(search_s, allowed);
   // The report's total also covers reading the scene and writing the report.
   EXPECT_LE(total_s, allowed + 0.5 * TestTimeFactor());
