@@ -23,6 +23,11 @@ if(NUDGE_SANITIZE)
   set(nudge_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all
                            -fno-omit-frame-pointer)
   add_compile_options(${nudge_sanitize_flags})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # No UBSan checks inside Eigen's and libstdc++'s headers (the file says why); gcc has
+    # no ignore list and checks them too, several times slower.
+    add_compile_options(-fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/cmake/sanitizer-ignorelist.txt)
+  endif()
   add_link_options(-fsanitize=address,undefined)
   # ASan makes each test slower; the sanitizer build is for finding bugs, not timing.
   message(STATUS "nudge: building with AddressSanitizer + UndefinedBehaviorSanitizer")
