@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "core/interpolation.h"
+#include "core/path_travel.h"
 
 namespace nudge {
 namespace {
@@ -192,20 +193,6 @@ class Zeroer {
     return static_cast<std::size_t>(std::find(active.begin(), active.end(), part) - active.begin());
   }
 
-  /// The robot's direction of travel about segment i, over the configurations around it
-  /// spanning at least a quarter of its bounding radius (zero if none).
-  Vector3d Travel(std::size_t i) const {
-    std::size_t a = std::min(i, trial_.size() - 2), b = a + 1;
-    const double span = 0.25 * space_.RobotRadius();
-    while ((trial_[b].robot.position - trial_[a].robot.position).norm() < span &&
-           (a > 0 || b + 1 < trial_.size())) {
-      if (a > 0) --a;
-      if (b + 1 < trial_.size()) ++b;
-    }
-    const Vector3d d = trial_[b].robot.position - trial_[a].robot.position;
-    return d.norm() > 0.0 ? Vector3d(d.normalized()) : Vector3d::Zero();
-  }
-
   /// Segment i's own direction when it is at least a quarter of the bounding radius long.
   Vector3d Step(std::size_t i) const {
     const std::size_t a = std::min(i, trial_.size() - 2);
@@ -281,7 +268,7 @@ class Zeroer {
       }
       return candidates;
     };
-    const Vector3d travel = Travel(i);
+    const Vector3d travel = TravelDirection(trial_, i, 0.25 * space_.RobotRadius());
     const Vector3d step = Step(i);
     const double margin = Margin();
     double best = std::numeric_limits<double>::infinity();

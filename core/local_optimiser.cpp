@@ -12,6 +12,7 @@
 #include "core/displacement_minimiser.h"
 #include "core/interpolation.h"
 #include "core/path_repair.h"
+#include "core/path_travel.h"
 #include "core/path_verifier.h"
 #include "core/run_turn.h"
 
@@ -180,7 +181,7 @@ class Optimiser {
     const std::size_t next = std::min(i + 1, path.size() - 1);
     Vector3d step = path[next].robot.position - path[i].robot.position;
     step = step.norm() >= 0.25 * space_.RobotRadius() ? Vector3d(step.normalized()) : Vector3d::Zero();
-    const Vector3d travel = Travel(path, std::min(i, path.size() - 2));
+    const Vector3d travel = TravelDirection(path, i, 0.25 * space_.RobotRadius());
     for (const std::size_t part : contacts.active) {
       const std::size_t slot = SlotOf(part);
       const Vector3d o = contact.offsets[slot];
@@ -224,20 +225,6 @@ class Optimiser {
       }
     }
     return chosen;
-  }
-
-  /// The robot's direction of travel about segment i: over the configurations around it
-  /// that span at least a quarter of the robot's bounding radius (pushes make short
-  /// zig-zags whose own direction says little about where the path goes); zero if none.
-  Vector3d Travel(const Path& path, std::size_t i) const {
-    std::size_t a = i, b = i + 1;
-    const double span = 0.25 * space_.RobotRadius();
-    while ((path[b].robot.position - path[a].robot.position).norm() < span && (a > 0 || b + 1 < path.size())) {
-      if (a > 0) --a;
-      if (b + 1 < path.size()) ++b;
-    }
-    const Vector3d d = path[b].robot.position - path[a].robot.position;
-    return d.norm() > 0.0 ? Vector3d(d.normalized()) : Vector3d::Zero();
   }
 
   std::size_t SlotOf(std::size_t part) const {
