@@ -23,10 +23,10 @@
 //      a contact at the jump pose (the robot at path[i] with path[i + 1]'s offsets) pushes
 //      path[i] (not the start), or else carries the touched parts' offsets of path[i] on
 //      into path[i + 1] (values the path already has); a contact at 0 < t < 1 inserts the
-//      configuration there (Interpolate: the motion is unchanged), moved as follows: first
-//      shifted as the segment's end, then as its start, is shifted from its unpushed pose
-//      (plus the margin m along that shift), when that clears it (the motion between them
-//      then repeats the unpushed one, shifted); else by Push. The segments next to a moved
+//      configuration there (Interpolate: the motion is unchanged) and moves it: by the
+//      shift the segment's end has from its unpushed pose (plus the margin m along that
+//      shift) when that clears it, else by the start's shift, else by Push (after a shift
+//      the motion between them repeats the unpushed one, shifted). The segments next to a moved
 //      configuration are walked again.
 //   Push: the robot pose c touching active parts C (at their offsets in c) moves to the
 //      nearest clear pose among translations by -(s + m) u, u a unit direction (along which
@@ -86,12 +86,14 @@ struct ZeroingOptions {
 struct ZeroingStats {
   std::size_t parts_tried = 0;     ///< parts still moved that an attempt was made for
   std::size_t parts_zeroed = 0;    ///< of them, left with every offset 0
-  std::size_t pushes = 0;          ///< robot poses pushed, in the attempts kept
+  std::size_t pushes = 0;          ///< robot poses pushed or offsets carried over a jump, attempts kept
   std::size_t rotation_pushes = 0; ///< of them, by a rotation
   std::size_t configurations_inserted = 0;  ///< in the attempts kept
   std::uint64_t motion_checks = 0; ///< CheckMotion calls, all attempts
   std::uint64_t pose_queries = 0;  ///< single-pose collision queries, all attempts
-  bool cut_short = false;          ///< the budget or the interrupt stopped an attempt
+  /// The budget or the interrupt stopped an attempt (undone), or the pass before it had
+  /// tried every part still moved.
+  bool cut_short = false;
 };
 
 /// Tries to zero the offsets of slot `slot` in `path` (valid at `resolution`), see the

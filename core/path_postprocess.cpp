@@ -111,7 +111,9 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
                                           options.minimiser_options, interrupt, &budget);
     budget.Charge(out.minimiser.motion_checks);
     if (Interrupted(interrupt)) return interrupted();
-    if (options.zero_displacements && !budget.Exhausted()) {
+    // Not skipped on an exhausted budget: ZeroDisplacements then marks itself cut short
+    // when a part is still moved, so the report does not read "nothing left to zero".
+    if (options.zero_displacements) {
       const auto zeroing_began = std::chrono::steady_clock::now();
       ZeroingOptions zeroing = options.zeroing_options;
       if (!(zeroing.fine_resolution > 0.0)) zeroing.fine_resolution = out.verification_resolution;

@@ -278,9 +278,11 @@ RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space
     objective = turner.Objective();
     threshold = objective - tolerance * turner.Weight();
     const double min_step = resolution / (8.0 * turner.Radius());
+    if (min_step > 0.5) break;  // a robot smaller than the resolution: no turn to resolve
     const double first_step = std::clamp(turner.Length() / turner.Radius(), min_step, 0.5);
     for (const Way way : {Way::kAlongBody, Way::kAlongTravel, Way::kRigid}) {
       if (way == Way::kRigid && widen > 0) continue;  // the rigid turn of the run as it is
+      if (stopped()) return result;
       const bool along = way == Way::kAlongBody || way == Way::kAlongTravel;
       const int budget_end = result.evaluations + max_evaluations;
       Quaterniond turn = Quaterniond::Identity();

@@ -42,7 +42,7 @@
 // Search, for each width and way: for a given R, lambda starts where the last kept
 // candidate had it (0 at first) and grows in doubling steps of resolution / 20 while
 // feasible, or, if the start is not, shrinks (the robot moves towards the part) until
-// feasible, at most the binding offset's length plus the resolution either way, then
+// feasible, with steps up to twice the binding offset's length plus the resolution, then
 // bisects between the last feasible and the first infeasible value to resolution / 20:
 // the robot slides against e until something stops it. R is found by a pattern search
 // from the identity over the three axes, both signs, with the step starting at the angle
@@ -86,7 +86,8 @@ struct RunTurnResult {
 /// `path` must be valid at `resolution` for the result to be. `analyser` comes from a scene
 /// with the same active parts in the same order as `space`. `max_evaluations` bounds the
 /// candidates evaluated per way of turning. When `interrupt` (may be null) is set, it stops
-/// at the next candidate and leaves `path` unchanged.
+/// at the next candidate (the slide of the candidate in hand runs to its end: a few dozen
+/// window checks) and leaves `path` unchanged.
 RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space,
                              PenetrationDepthAnalyser& analyser, Path& path, double resolution,
                              const std::vector<double>& weights, double tolerance,

@@ -30,6 +30,9 @@ SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, 
     PostProcessOptions post_options;
     post_options.interrupt = settings.interrupt;
     post_options.deadline = stop.Deadline();
+    // The zeroing asks the analyser for escape directions (core/displacement_zeroing.h),
+    // only where the depth pass will want it anyway: its convex decomposition costs time.
+    if (settings.depth_pass != DepthPass::kOff) post_options.analyser = settings.analyser;
     post = PostProcessPath(checker, space, scene, result.path, *options.resolution, result.seed, post_options);
   }
   out.report = MakePlanReport(scene, options, checker.BackendName(), result, std::move(post));

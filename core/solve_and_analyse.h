@@ -5,8 +5,9 @@
 //   2. when the search solved, post-process the path (core/path_postprocess.h: shortcut,
 //      displacement minimisation, re-verification at 10x finer resolution and repair),
 //      with the stop condition's deadline handed on (post_options.deadline =
-//      stop.Deadline(): the time limit covers the search and the post-processing) and the
-//      interrupt;
+//      stop.Deadline(): the time limit covers the search and the post-processing), the
+//      interrupt and, when the depth pass is on, the analyser (the zeroing's escape
+//      directions);
 //   3. the report (core/plan_report.h MakePlanReport: status, path, displacements);
 //   4. when asked (SolveSettings::depth_pass) and not interrupted, the penetration-depth
 //      post-pass (core/penetration_analysis.h) over the report's path, at the planner's
@@ -39,8 +40,10 @@ enum class DepthPass {
 struct SolveSettings {
   const std::atomic<bool>* interrupt = nullptr;  ///< also the post-processing's
   DepthPass depth_pass = DepthPass::kOff;
-  /// The analyser for the scene, asked only when the pass runs (built lazily: the convex
-  /// decomposition costs time); an empty function or a null answer skips the pass.
+  /// The analyser for the scene, asked only when the pass runs or, with the pass on, by the
+  /// post-processing's zeroing (built lazily: the convex decomposition costs time; it may be
+  /// asked twice and must then return the same analyser); an empty function or a null
+  /// answer skips the pass.
   std::function<PenetrationDepthAnalyser*()> analyser;
   ProgressCallback on_progress;                  ///< the search's progress (may be empty)
   /// Told the name of each step after the search as it starts (may be empty).

@@ -132,8 +132,14 @@ TEST(DisplacementZeroing, TheRobotPassesAPartItHasRoomForAndTheOtherKeepsItsOffs
   Path ceiling = RawPath();
   const ZeroingStats stats = ZeroDisplacements(*f.checker, f.space, path, ceiling, kResolution, f.Zeroing());
   ExpectZeroedClipKeptPin(f, before, path, ceiling, stats);
-  // The pin's offsets are those it had: the attempt on it was undone.
-  for (const Configuration& c : path) EXPECT_LE(c.offsets[1].norm(), MaxOffset(before, 1));
+  // The attempt on the pin was undone: the path is the one the clip's attempt alone gives.
+  Path clip_only = before;
+  Path clip_only_ceiling = RawPath();
+  ZeroingStats clip_stats;
+  ASSERT_TRUE(ZeroPartDisplacement(*f.checker, f.space, clip_only, clip_only_ceiling, 0, kResolution, f.Zeroing(),
+                                   nullptr, nullptr, nullptr, clip_stats));
+  ExpectSamePath(path, clip_only);
+  ExpectSamePath(ceiling, clip_only_ceiling);
 }
 
 TEST(DisplacementZeroing, APartThatMustMoveLeavesThePathAsItWas) {
@@ -192,8 +198,19 @@ TEST(DisplacementZeroing, AnExhaustedBudgetOrAnInterruptChangesNothing) {
     return stats;
   };
   with_budget(0);
-  // A budget that runs out during the attempt: undone, the path as it came.
-  EXPECT_LE(with_budget(2).motion_checks, 3u) << "asked before each check";
+  // A budget that runs out anywhere during the attempt (which needs `full` checks when
+  // nothing stops it): undone, the path as it came.
+  // The clip's attempt (slot 0, tried first) alone:
+  Path unbounded = before;
+  Path unbounded_ceiling = RawPath();
+  ZeroingStats free_run;
+  ASSERT_TRUE(ZeroPartDisplacement(*f.checker, f.space, unbounded, unbounded_ceiling, 0, kResolution, f.Zeroing(),
+                                   nullptr, nullptr, nullptr, free_run));
+  const std::uint64_t full = free_run.motion_checks;
+  ASSERT_GT(full, 4u);
+  for (const std::uint64_t checks : {std::uint64_t{1}, std::uint64_t{2}, full / 3, full / 2, full - 1}) {
+    EXPECT_LE(with_budget(checks).motion_checks, checks + 1) << "asked before each check; budget " << checks;
+  }
   {
     const std::atomic<bool> interrupt{true};
     Path path = before;

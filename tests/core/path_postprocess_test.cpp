@@ -78,7 +78,7 @@ TEST(PathPostprocess, TheZeroingPassesTheTabWhereTheBoundsLeaveRoom) {
   EXPECT_EQ(r.zeroing.parts_tried, 1u) << "the bystander is minimised to 0 first";
   EXPECT_EQ(r.zeroing.parts_zeroed, 1u);
   EXPECT_GT(r.zeroing.motion_checks, 0u);
-  EXPECT_GE(r.zeroing_time_s, 0.0);
+  EXPECT_GT(r.zeroing_time_s, 0.0);
   EXPECT_TRUE(VerifyPath(*checker, space, r.path, kResolution).valid);
   EXPECT_TRUE(VerifyPath(*checker, space, r.path, kResolution / 10).valid);
   const auto parts = SummariseDisplacements(scene, r.path, kResolution);

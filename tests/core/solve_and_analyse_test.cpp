@@ -108,7 +108,9 @@ TEST(SolveAndAnalyse, DepthPassOnlyWhereAsked) {
   EXPECT_EQ(none.report.status, "solved");
   EXPECT_FALSE(none.report.penetration);
   EXPECT_FALSE(none.depth_pass_interrupted);
-  EXPECT_EQ(asked, 1);
+  // Asked by the zeroing (pin-1 must move, so it is still moved after the minimisation)
+  // and by the pass.
+  EXPECT_EQ(asked, 2);
 }
 
 TEST(SolveAndAnalyse, InterruptBeforeTheDepthPassIsSaid) {
@@ -117,9 +119,12 @@ TEST(SolveAndAnalyse, InterruptBeforeTheDepthPassIsSaid) {
   SolveSettings settings;
   settings.interrupt = &stop;
   settings.depth_pass = DepthPass::kVerifiedPath;
-  // Ctrl-C while the analyser is built (after the search and post-processing).
+  // Ctrl-C while the analyser is built for the pass (after the search and the
+  // post-processing, whose zeroing asks for it too).
+  bool in_pass = false;
+  settings.on_step = [&](const std::string& step) { in_pass = step.find("penetration depth") != std::string::npos; };
   settings.analyser = [&]() {
-    stop = true;
+    if (in_pass) stop = true;
     return f.analyser.get();
   };
   const SolveOutcome outcome = SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(&stop), settings);

@@ -186,7 +186,7 @@ int PlanCommand::Run() const {
   solve.interrupt = &interrupt.Flag();
   solve.depth_pass = no_penetration_depth_ ? DepthPass::kOff : DepthPass::kReportedPath;
   solve.analyser = [&]() {
-    analyser = collision::MakePenetrationAnalyser(scene, *checker);
+    if (!analyser) analyser = collision::MakePenetrationAnalyser(scene, *checker);
     return analyser.get();
   };
   solve.on_progress = on_progress;
