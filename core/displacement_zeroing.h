@@ -76,8 +76,9 @@ struct ZeroingOptions {
   double fine_resolution = 0.0;
   /// Pushes per part; <= 0: 2 n + 64 (n: configurations before the attempt).
   int max_pushes = 0;
-  /// A push moves the robot at most this times the part's largest removed offset (plus
-  /// 8 fine steps).
+  /// A push's search reaches at most this times the part's largest removed offset (plus
+  /// 8 fine steps); the margin comes on top, and a shift like a neighbour's (the header
+  /// comment) is as long as that neighbour's.
   double reach = 4.0;
   /// Try rotations when no translation clears a pose.
   bool rotations = true;

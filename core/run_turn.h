@@ -24,7 +24,8 @@
 //     the line through the pivot along that axis: the robot extruded along itself, as a
 //     prism passes a slot), laid along t (the same with the line along t), or rigidly as it
 //     is (positions and orientations turned about the pivot: a path crossing obliquely
-//     straightens). The laid-out runs then turn by R as a whole too;
+//     straightens; only at the narrowest width, the run as it is). The laid-out runs then
+//     turn by R as a whole too;
 //   - after the turn, the run slides by -lambda e (lambda in scene units, common to the run).
 // For a candidate (R, lambda) the run's robot poses change, and q's offset at each window
 // configuration after the first becomes (s + margin) e (0 when s = 0), s the largest exact
@@ -69,6 +70,7 @@ namespace nudge {
 
 struct RunTurnResult {
   bool improved = false;       ///< `path` changed and its J dropped by more than the tolerance
+  /// J before and after (both 0 when no width could be set up: no binding run found).
   double objective_before = 0.0;
   double objective_after = 0.0;
   double angle_rad = 0.0;      ///< of the turn kept (0 when none)

@@ -13,7 +13,7 @@
 #include "collision/make_checker.h"
 #include "core/config_space.h"
 #include "core/path_verifier.h"
-#include "tilted_plate_path.h"
+#include "tests/core/tilted_plate_path.h"
 
 namespace nudge {
 namespace {

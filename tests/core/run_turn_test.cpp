@@ -15,7 +15,7 @@
 #include "core/config_space.h"
 #include "core/local_optimiser.h"
 #include "core/path_verifier.h"
-#include "tilted_plate_path.h"
+#include "tests/core/tilted_plate_path.h"
 
 namespace nudge {
 namespace {
