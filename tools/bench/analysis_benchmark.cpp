@@ -131,14 +131,18 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
     }
     const std::map<std::string, double> truth = ReadmeMinimalPlays(files[si]);
     // The common scale's truth: every part needs its minimal play, so s = max minimal / play.
-    std::optional<double> common_truth;
-    for (const std::size_t i : scene.ActivePartIndices()) {
+    // A plain double and a flag rather than std::optional: GCC 12 warned that the
+    // optional's value "may be used uninitialized" where it is read behind its check.
+    double common_truth = 0.0;
+    const std::vector<std::size_t> active = scene.ActivePartIndices();
+    bool has_common_truth = !active.empty();
+    for (const std::size_t i : active) {
       const auto t = truth.find(scene.parts[i].name);
       if (t == truth.end()) {
-        common_truth.reset();
+        has_common_truth = false;
         break;
       }
-      common_truth = std::max(common_truth.value_or(0.0), t->second / scene.parts[i].play);
+      common_truth = std::max(common_truth, t->second / scene.parts[i].play);
     }
     bool all_within = !truth.empty();
     PlannerOptions options = scene.planner;
@@ -162,9 +166,9 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       complete = complete && !m.out_of_time;
       if (r == 0) {
         common = m.common && m.common->min_play ? Fixed(*m.common->min_play, 4) : "none";
-        if (common_truth) common += " (" + Fixed(*common_truth, 4) + ")";
-        all_within = all_within && common_truth && m.common && m.common->min_play &&
-                     Within5Percent(*m.common->min_play, *common_truth);
+        if (has_common_truth) common += " (" + Fixed(common_truth, 4) + ")";
+        all_within = all_within && has_common_truth && m.common && m.common->min_play &&
+                     Within5Percent(*m.common->min_play, common_truth);
         for (const PlaySearch& s : m.parts) {
           if (!parts.empty()) parts += ", ";
           const auto t = truth.find(s.name);
