@@ -22,8 +22,11 @@ namespace {
 }  // namespace
 
 std::filesystem::path WriteTemporaryFor(const std::filesystem::path& file, std::string_view text) {
-  const std::filesystem::path temp =
-      file.parent_path() / ("." + file.filename().string() + ".tmp-" + std::to_string(getpid()));
+  std::string name = ".";  // appended, not "." + string: GCC 12 warns on that falsely
+  name += file.filename().string();
+  name += ".tmp-";
+  name += std::to_string(getpid());
+  const std::filesystem::path temp = file.parent_path() / name;
   std::FILE* out = std::fopen(temp.c_str(), "wb");
   if (!out) Fail("create the temporary file", file, temp, errno);
   const std::size_t written = std::fwrite(text.data(), 1, text.size(), out);

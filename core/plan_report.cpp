@@ -95,7 +95,9 @@ json PartsJson(const PlanReport& r) {
       for (const PartPenetration& p : r.penetration->parts)
         if (p.part_index == d.part_index) pd = PenetrationDepthJson(p);
     const std::optional<PartNecessity> necessity = q < r.necessity.size() ? r.necessity[q] : std::nullopt;
-    const std::optional<double> min_play = q < r.min_play.size() ? r.min_play[q] : std::nullopt;
+    // A json value, not a std::optional<double>: GCC 12 warned falsely that the optional's
+    // value may be used uninitialized once inlined into the initializer list below.
+    const json min_play = q < r.min_play.size() && r.min_play[q] ? json(*r.min_play[q]) : json(nullptr);
     out.push_back({{"name", d.name},
                    {"play", d.play},
                    {"max_displacement", d.max_displacement},
@@ -108,7 +110,7 @@ json PartsJson(const PlanReport& r) {
                    {"penetration_depth", pd},
                    {"needed", necessity ? json(necessity->needed ? "needed" : "not_needed") : json(nullptr)},
                    {"necessity", necessity ? ToJson(*necessity) : json(nullptr)},
-                   {"min_play", min_play ? json(*min_play) : json(nullptr)}});
+                   {"min_play", min_play}});
   }
   return out;
 }

@@ -69,7 +69,10 @@ std::string OptionOf(const std::string& key) {
 std::string Text(const json& v) {
   if (v.is_array()) {
     std::string out;
-    for (const json& e : v) out += (out.empty() ? "" : ",") + (e.is_string() ? e.get<std::string>() : e.dump());
+    for (const json& e : v) {
+      if (!out.empty()) out += ',';
+      out += e.is_string() ? e.get<std::string>() : e.dump();
+    }
     return out.empty() ? "(none)" : out;
   }
   if (v.is_string()) return v.get<std::string>();

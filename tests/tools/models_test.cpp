@@ -640,7 +640,9 @@ TEST_P(BundledScene, BindingPosesNeedTheStatedDisplacement) {
         }
   }
   for (const auto& [name, t] : readme_.truth) {
-    if (t.must_move) EXPECT_TRUE(bound.count(name)) << name << " has no binding pose";
+    if (t.must_move) {
+      EXPECT_TRUE(bound.count(name)) << name << " has no binding pose";
+    }
   }
 }
 
