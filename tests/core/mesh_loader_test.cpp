@@ -152,18 +152,22 @@ TEST(MeshLoader, IsolatedReadGivesExactlyWhatAReadHereGives) {
   EXPECT_EQ(isolated_error, ExpectInputError(missing, [&] { LoadMeshFile(missing); }));
 }
 
-// assimp 5.2 never finishes this 228-byte PLY (a mangled ASCII header and body; found
-// by the mesh fuzz target): the isolated reader is killed at its limit and the file named.
+// assimp 5.2 never finishes these PLYs (found by the mesh fuzz target): assimp_hangs.ply,
+// 228 bytes, a mangled ASCII header and body; assimp_hangs_2.ply, 357 bytes, its
+// `end_header` misspelt and a second one after NUL bytes (CI fuzz run, 2026-12-13). The
+// isolated reader is killed at its limit and the file named.
 TEST(MeshLoader, AFileAssimpNeverFinishesIsAnInputErrorAtTheLimit) {
   struct Scale {
     Scale() { SetIsolationTimeScale(0.01); }  // 60 s -> 0.6 s
     ~Scale() { SetIsolationTimeScale(1.0); }
   } scale;
-  const std::filesystem::path file = kMeshes / "assimp_hangs.ply";
-  const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
-  EXPECT_NE(what.find("assimp did not finish reading this mesh (no answer within 0.6"),
-            std::string::npos)
-      << what;
+  for (const char* name : {"assimp_hangs.ply", "assimp_hangs_2.ply"}) {
+    const std::filesystem::path file = kMeshes / name;
+    const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
+    EXPECT_NE(what.find("assimp did not finish reading this mesh (no answer within 0.6"),
+              std::string::npos)
+        << what;
+  }
 }
 
 // assimp 5.2 reads past its buffers on this 315-byte OFF (an OFF header over OBJ lines;
