@@ -28,6 +28,10 @@ nudge_add_test_folder(core nudge_core nudge_collision)
 nudge_add_test_folder(collision nudge_collision PkgConfig::BULLET_F64 fcl Threads::Threads)
 nudge_add_test_folder(tools nudge_core)
 nudge_add_test_folder(render nudge_render nudge_core)
+if(TARGET nudge_tools_tests)
+  # The limits test measures loading's peak memory as `nudge-bench load` does.
+  target_sources(nudge_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/load_measurement.cpp)
+endif()
 if(TARGET nudge_tools_tests AND TARGET nudge)
   add_dependencies(nudge_tools_tests nudge)  # the CLI tests run the executable
 endif()

@@ -1,6 +1,6 @@
 // nudge-bench: benchmarks of nudge's parts, one subcommand each: `collision`, `plan` (the
-// paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect); the analysis benchmark is
-// added beside them.
+// paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect), `study`, `analysis` and
+// `load` (peak memory of loading a million-triangle part).
 
 #include <iostream>
 #include <string>
@@ -10,6 +10,7 @@
 #include "collision/bullet_self_check.h"
 #include "tools/bench/analysis_benchmark.h"
 #include "tools/bench/collision_command.h"
+#include "tools/bench/load_benchmark.h"
 #include "tools/bench/ompl_benchmark.h"
 #include "tools/bench/plan_benchmark.h"
 #include "tools/bench/render_benchmark.h"
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
 
   nudge::bench::AnalysisCommand analysis;
   analysis.Register(app);
+  nudge::bench::LoadCommand load;
+  load.Register(app);
 
   try {
     app.parse(argc, argv);
@@ -49,5 +52,6 @@ int main(int argc, char** argv) {
   if (study.Chosen()) return study.Run();
   if (ompl.Chosen()) return ompl.Run();
   if (analysis.Chosen()) return analysis.Run();
+  if (load.Chosen()) return load.Run();
   return 2;
 }
