@@ -6,13 +6,10 @@
 #include <vector>
 
 #include "core/interpolation.h"
+#include "core/interrupt_flag.h"
 
 namespace nudge {
 namespace {
-
-bool Interrupted(const std::atomic<bool>* interrupt) {
-  return interrupt != nullptr && interrupt->load(std::memory_order_relaxed);
-}
 
 class Minimiser {
  public:

@@ -12,16 +12,13 @@
 #include <Eigen/Geometry>
 
 #include "core/interpolation.h"
+#include "core/interrupt_flag.h"
 #include "core/path_travel.h"
 
 namespace nudge {
 namespace {
 
 using Eigen::Vector3d;
-
-bool Interrupted(const std::atomic<bool>* interrupt) {
-  return interrupt != nullptr && interrupt->load(std::memory_order_relaxed);
-}
 
 double MaxNorm(const Path& path, std::size_t slot) {
   double m = 0.0;

@@ -11,6 +11,7 @@
 
 #include "core/displacement_minimiser.h"
 #include "core/interpolation.h"
+#include "core/interrupt_flag.h"
 #include "core/path_repair.h"
 #include "core/path_travel.h"
 #include "core/path_verifier.h"
@@ -24,7 +25,6 @@ using Eigen::Vector3d;
 /// Run turns per optimisation at most (step 3 of the header comment).
 constexpr int kMaxRunTurns = 4;
 
-bool Stopped(const std::atomic<bool>* interrupt) { return interrupt != nullptr && interrupt->load(); }
 
 /// Splits segments longer than `max_length` (robot distance) into equal pieces; the new
 /// configurations are the interpolation's (with teleportation they carry the segment's
@@ -96,7 +96,7 @@ class Optimiser {
     // configurations, a few per segment, where pushing the first contact pose of a segment
     // whose end is in contact too would creep along it a margin at a time.
     for (std::size_t k = 1; k + 1 < path.size(); ++k) {
-      if (Stopped(interrupt_)) return false;
+      if (Interrupted(interrupt_)) return false;
       const ContactSet contacts = checker_.Contacts(path[k]);
       if (contacts.Empty()) continue;
       if (--budget < 0 || !contacts.OnlyActive()) return false;
@@ -108,7 +108,7 @@ class Optimiser {
     }
     std::size_t i = 0;
     while (i + 1 < path.size()) {
-      if (Stopped(interrupt_)) return false;
+      if (Interrupted(interrupt_)) return false;
       ++result_.motion_checks;
       const MotionCheck m = checker_.CheckMotion(path[i], path[i + 1], mode, check);
       if (m.free) {
@@ -304,7 +304,7 @@ class Optimiser {
         ++result_.push_rounds;
         return true;
       }
-      if (Stopped(interrupt_)) return false;
+      if (Interrupted(interrupt_)) return false;
     }
     const std::size_t n = trial.size();
     const bool teleport = space_.InterpolationMode() == ObstacleInterpolation::kTeleport;
@@ -424,7 +424,7 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   const auto descend = [&](const Path& from, bool push) {
     current = from;
     double eta = 0.25;
-    for (int rounds = 0; rounds < options.max_rounds && !Stopped(options.interrupt); ++rounds) {
+    for (int rounds = 0; rounds < options.max_rounds && !Interrupted(options.interrupt); ++rounds) {
       const Binding b = FindBinding(current, weights);
       if (weights[b.slot] <= 0.0 || b.length <= 0.0 || eta * b.length < tolerance) break;
       ++result.rounds;
@@ -447,7 +447,7 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   }
   // Step 3: the run turns, each followed by both descents from the turned path.
   if (analyser != nullptr) {
-    for (int turn = 0; turn < kMaxRunTurns && !Stopped(options.interrupt); ++turn) {
+    for (int turn = 0; turn < kMaxRunTurns && !Interrupted(options.interrupt); ++turn) {
       Path turned = *std::min_element(accepted.begin(), accepted.end(), objective_less);
       const RunTurnResult t = TurnBindingRun(checker, space, *analyser, turned, resolution, weights, tolerance,
                                               400, options.interrupt);

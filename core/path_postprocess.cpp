@@ -5,14 +5,11 @@
 #include <cstdio>
 #include <utility>
 
+#include "core/interrupt_flag.h"
 #include "core/rng.h"
 
 namespace nudge {
 namespace {
-
-bool Interrupted(const std::atomic<bool>* interrupt) {
-  return interrupt != nullptr && interrupt->load(std::memory_order_relaxed);
-}
 
 std::string Names(const ContactSet& contacts, const Scene& scene) {
   std::string out;

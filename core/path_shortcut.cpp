@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/interrupt_flag.h"
 #include "core/path_length.h"
 
 namespace nudge {
 namespace {
-
-bool Interrupted(const std::atomic<bool>* interrupt) {
-  return interrupt != nullptr && interrupt->load(std::memory_order_relaxed);
-}
 
 /// A point on the path: segment `segment` at fraction t in [0, 1].
 struct PathPoint {

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "core/interpolation.h"
+#include "core/interrupt_flag.h"
 
 namespace nudge {
 namespace {
@@ -260,7 +261,7 @@ RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space
                              const std::vector<double>& weights, double tolerance, int max_evaluations,
                              const std::atomic<bool>* interrupt) {
   RunTurnResult result;
-  const auto stopped = [&] { return interrupt != nullptr && interrupt->load(); };
+  const auto stopped = [&] { return Interrupted(interrupt); };
   struct Best {
     double j;
     Quaterniond turn;
@@ -278,7 +279,7 @@ RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space
     objective = turner.Objective();
     threshold = objective - tolerance * turner.Weight();
     const double min_step = resolution / (8.0 * turner.Radius());
-    if (min_step > 0.5) break;  // a robot smaller than the resolution: no turn to resolve
+    if (min_step > 0.5) break;  // a robot radius under a quarter of the resolution: no turn to resolve
     const double first_step = std::clamp(turner.Length() / turner.Radius(), min_step, 0.5);
     for (const Way way : {Way::kAlongBody, Way::kAlongTravel, Way::kRigid}) {
       if (way == Way::kRigid && widen > 0) continue;  // the rigid turn of the run as it is
