@@ -111,7 +111,7 @@ TEST(Limits, PeakMemoryOfLoadingAMillionTriangleScene) {
   // half a vertex a triangle in a closed mesh).
   std::printf(
       "loading a %zu-triangle part (%.1f MB binary STL): peak RSS %.1f MiB over a "
-      "baseline of %.1f MiB, %.0f bytes per triangle (the mesh kept: 24), %.2f s\n",
+      "baseline of %.1f MiB, %.0f bytes per triangle (the mesh kept, computed: 24), %.2f s\n",
       triangles, fs::file_size(dir / "million.stl") / 1e6, big_kb / 1024.0, base_kb / 1024.0,
       per_triangle, seconds);
   RecordProperty("peak_rss_kb", static_cast<int>(big_kb));

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -45,9 +46,12 @@ int RunLoadBenchmark(const LoadBenchOptions& o) {
     std::fprintf(stderr, "nudge-bench load: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
     return 1;
   }
-  // A sphere of 1000 segments and rings chosen for the count asked (at least 2 rings).
+  // A UV sphere has 2 (rings - 1) segments triangles: 1000 segments and the rings nearest
+  // the count asked, met within 1000 (the option starts at 10^4: below that, the few
+  // hundred KiB the resident size varies by between runs would be most of the difference).
   const int segments = 1000;
-  const int rings = std::max(2, static_cast<int>((o.triangles + segments) / (2 * segments)) + 1);
+  const double ring_pairs = static_cast<double>(o.triangles) / (2.0 * segments);
+  const int rings = std::max(2, static_cast<int>(std::lround(ring_pairs)) + 1);
   const std::size_t small = WriteSphereStl(dir / "small.stl", 4, 4, 10.0);
   const std::size_t big = WriteSphereStl(dir / "big.stl", rings, segments, 10.0);
   const fs::path robot = dir / "robot.stl";
@@ -65,7 +69,7 @@ int RunLoadBenchmark(const LoadBenchOptions& o) {
   std::printf("Loading a scene with one part of %zu triangles (binary STL, %.1f MB), medians of %d runs,\n"
               "each in a fresh child process (nudge::LoadScene: YAML, assimp, mesh cleaning)\n\n",
               big, file_mb, o.runs);
-  std::printf("| part | peak RSS (MiB) | over baseline (MiB) | bytes per triangle | mesh kept (bytes per triangle) | load time (s) |\n");
+  std::printf("| part | peak RSS (MiB) | over baseline (MiB) | bytes per triangle | mesh kept, computed (bytes per triangle) | load time (s) |\n");
   std::printf("| --- | ---: | ---: | ---: | ---: | ---: |\n");
   std::printf("| %zu triangles (baseline) | %.1f | - | - | - | %.3f |\n", small, base_mib, Median(base.seconds));
   std::printf("| %zu triangles | %.1f | %.1f | %.0f | 24 | %.3f |\n", big, peak_mib, peak_mib - base_mib,
@@ -76,7 +80,7 @@ int RunLoadBenchmark(const LoadBenchOptions& o) {
 void LoadCommand::Register(CLI::App& app) {
   command_ = app.add_subcommand("load", "Peak memory and time of loading a scene with a part of N triangles");
   command_->add_option("--triangles", options_.triangles, "About how many triangles the part has")
-      ->check(CLI::Range(static_cast<std::size_t>(24), static_cast<std::size_t>(100000000)));
+      ->check(CLI::Range(static_cast<std::size_t>(10000), static_cast<std::size_t>(100000000)));
   command_->add_option("--runs", options_.runs, "Loads per scene (medians are printed)")->check(CLI::PositiveNumber);
 }
 
