@@ -198,8 +198,11 @@ class Zeroer {
                                                                        : Vector3d::Zero();
   }
 
-  /// The push margin: fine / 4, doubled with each insertion of a streak.
-  double Margin() const { return std::min(cap_, 0.25 * fine_ * std::ldexp(1.0, std::min(streak_, 30))); }
+  /// The push margin: fine / 4; for an insertion, doubled with each insertion of its streak
+  /// (in-place and jump pushes keep fine / 4 whatever streak the insertions are in).
+  double Margin(int streak = 0) const {
+    return std::min(cap_, 0.25 * fine_ * std::ldexp(1.0, std::min(streak, 30)));
+  }
 
   /// Whether none of `parts` touches the robot at `pose` (offsets of c).
   bool Clear(const Configuration& c, const std::vector<std::size_t>& parts, const Pose& pose) {
@@ -234,9 +237,9 @@ class Zeroer {
 
   /// The pushed robot pose for c (touching the active parts `contacts`, at c's offsets),
   /// about segment i; `also`: offsets the moved pose must be clear with too (a jump pose's
-  /// own configuration). See the header comment, Push.
+  /// own configuration); `margin` added to the clearing length. See the header comment, Push.
   std::optional<Pose> PushPose(const Configuration& c, const Configuration* also, const ContactSet& contacts,
-                               std::size_t i, const Vector3d& hint) {
+                               std::size_t i, const Vector3d& hint, double margin) {
     auto build_candidates = [&]() {
       std::vector<Vector3d> candidates;
       auto add = [&](const Vector3d& v) {
@@ -267,7 +270,6 @@ class Zeroer {
     };
     const Vector3d travel = TravelDirection(trial_, i, 0.25 * space_.RobotRadius());
     const Vector3d step = Step(i);
-    const double margin = Margin();
     double best = std::numeric_limits<double>::infinity();
     std::optional<Pose> chosen;
     bool rotated = false;
@@ -337,7 +339,7 @@ class Zeroer {
   /// Configuration k (not start or goal) pushed in place.
   bool PushInPlace(std::size_t k, const ContactSet& contacts) {
     if (k == 0 || k + 1 >= trial_.size() || pushes_ >= max_pushes_) return false;
-    const std::optional<Pose> pose = PushPose(trial_[k], nullptr, contacts, k - 1, removed_[k]);
+    const std::optional<Pose> pose = PushPose(trial_[k], nullptr, contacts, k - 1, removed_[k], Margin());
     if (!pose) return false;
     SetRobot(k, *pose);
     Mark(k - 1);
@@ -351,7 +353,7 @@ class Zeroer {
     if (i == 0 || pushes_ >= max_pushes_) return false;
     const Configuration contact = JumpPose(trial_[i], trial_[i + 1]);
     const Configuration own = trial_[i];
-    const std::optional<Pose> pose = PushPose(contact, &own, contacts, i, removed_[i + 1]);
+    const std::optional<Pose> pose = PushPose(contact, &own, contacts, i, removed_[i + 1], Margin());
     if (!pose) return false;
     SetRobot(i, *pose);
     Mark(i - 1);
@@ -381,7 +383,7 @@ class Zeroer {
     const Vector3d shift = trial_[k].robot.position - base_[k].robot.position;
     if (!(shift.norm() > 0.0)) return std::nullopt;
     Pose pose = contact.robot;
-    pose.position = base.position + shift + Margin() * shift.normalized();
+    pose.position = base.position + shift + Margin(streak_) * shift.normalized();
     if ((pose.position - contact.robot.position).norm() <= 0.25 * fine_) return std::nullopt;
     Configuration moved = contact;
     moved.robot = pose;
@@ -400,7 +402,7 @@ class Zeroer {
     streak_ = inserted_ > 0 && i == last_inserted_ ? streak_ + 1 : 0;
     std::optional<Pose> pose = ShiftLike(c, base.robot, i + 1, contacts);
     if (!pose) pose = ShiftLike(c, base.robot, i, contacts);
-    if (!pose) pose = PushPose(c, nullptr, contacts, i, hint);
+    if (!pose) pose = PushPose(c, nullptr, contacts, i, hint, Margin(streak_));
     if (!pose) return false;
     Configuration ce = space_.Interpolate(ceiling_[i], ceiling_[i + 1], t);
     c.robot = *pose;

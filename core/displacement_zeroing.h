@@ -44,7 +44,7 @@
 //      steps. The moved pose must be a point of the space, touch nothing, and at a jump pose
 //      be clear with path[i]'s own offsets too. The margin m is fine / 4, doubled for each
 //      insertion in a row on the segment right after the one before (a contact creeping
-//      along a segment), up to the cap of s.
+//      along a segment), up to the cap of s; in-place and jump pushes add fine / 4.
 //   4. the attempt is kept when every walked segment is free at both resolutions, no other
 //      part's largest displacement grew, and at most `max_pushes` moves and 4 n + 256
 //      configurations (n: before the attempt) were used. Otherwise the path is left as it
