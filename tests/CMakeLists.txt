@@ -6,6 +6,20 @@ include(GoogleTest)
 set(NUDGE_OMPLAPP_DIR "${PROJECT_SOURCE_DIR}/../shared/models/omplapp" CACHE PATH
     "Folder of the OMPL.app benchmark problems (optional)")
 
+# Release: the test code itself at -O1, the code under test at -O3. The builds' time is
+# spent compiling gtest's macros (the tests' files are 40 % of the compile time), the suite's
+# in the libraries: a quarter less compile time for the tests' files, the suite as fast
+# (measured, README "Continuous integration"). The linker may keep a test file's -O1 copy
+# of an inline function the libraries also use, which makes the heaviest tests up to a third
+# slower; the product is not affected (nothing of the tests is linked into it). Not in the
+# sanitizer build: clang with ASan compiles the tests' files as slowly at -O1 as at -O2, and
+# at -O0 the linker's picks of unoptimised inline copies made tests up to 20 times slower.
+function(nudge_test_code_optimisation target)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${target} PRIVATE -O1)  # after the build type's -O3: it wins
+  endif()
+endfunction()
+
 function(nudge_add_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   if(NOT sources)
@@ -14,6 +28,7 @@ function(nudge_add_test_folder folder)
   set(target nudge_${folder}_tests)
   add_executable(${target} ${sources})
   nudge_unity(${target})
+  nudge_test_code_optimisation(${target})
   target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     NUDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
