@@ -154,14 +154,16 @@ TEST(MeshLoader, IsolatedReadGivesExactlyWhatAReadHereGives) {
 
 // assimp 5.2 never finishes these PLYs (found by the mesh fuzz target): assimp_hangs.ply,
 // 228 bytes, a mangled ASCII header and body; assimp_hangs_2.ply, 357 bytes, its
-// `end_header` misspelt and a second one after NUL bytes (CI fuzz run, 2026-12-13). The
-// isolated reader is killed at its limit and the file named.
+// `end_header` misspelt and a second one after NUL bytes (CI fuzz run, 2026-12-13);
+// assimp_hangs_3.ply, 214 bytes, a cube whose header's last property runs into
+// `end_header` ("propend_header"; CI fuzz run, 2026-12-13; `nudge check` stops at 60 s).
+// The isolated reader is killed at its limit and the file named.
 TEST(MeshLoader, AFileAssimpNeverFinishesIsAnInputErrorAtTheLimit) {
   struct Scale {
     Scale() { SetIsolationTimeScale(0.01); }  // 60 s -> 0.6 s
     ~Scale() { SetIsolationTimeScale(1.0); }
   } scale;
-  for (const char* name : {"assimp_hangs.ply", "assimp_hangs_2.ply"}) {
+  for (const char* name : {"assimp_hangs.ply", "assimp_hangs_2.ply", "assimp_hangs_3.ply"}) {
     const std::filesystem::path file = kMeshes / name;
     const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
     EXPECT_NE(what.find("assimp did not finish reading this mesh (no answer within 0.6"),

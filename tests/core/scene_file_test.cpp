@@ -1147,7 +1147,7 @@ TEST(SceneFile, InputTheYamlParserHangsOnIsRefusedWhenTheLimitPasses) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 7);
+  EXPECT_GE(checked, 8);
 }
 
 }  // namespace
