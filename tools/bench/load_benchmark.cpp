@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -51,7 +50,7 @@ int RunLoadBenchmark(const LoadBenchOptions& o) {
   // hundred KiB the resident size varies by between runs would be most of the difference).
   const int segments = 1000;
   const double ring_pairs = static_cast<double>(o.triangles) / (2.0 * segments);
-  const int rings = std::max(2, static_cast<int>(std::lround(ring_pairs)) + 1);
+  const int rings = static_cast<int>(std::lround(ring_pairs)) + 1;  // at least 6 (N >= 10^4)
   const std::size_t small = WriteSphereStl(dir / "small.stl", 4, 4, 10.0);
   const std::size_t big = WriteSphereStl(dir / "big.stl", rings, segments, 10.0);
   const fs::path robot = dir / "robot.stl";
