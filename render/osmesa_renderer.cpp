@@ -5,29 +5,28 @@
 #include <string>
 #include <vector>
 
-#include <GL/osmesa.h>
-
 #include "render/gl_scene_drawer.h"
+#include "render/osmesa_library.h"
 
 namespace nudge::render {
 namespace {
 
 class OsmesaRenderer final : public Renderer {
  public:
-  OsmesaRenderer() {
+  OsmesaRenderer() : osmesa_(Osmesa()) {
     const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
                               OSMESA_DEPTH_BITS, 24,
                               OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                               OSMESA_CONTEXT_MAJOR_VERSION, 3,
                               OSMESA_CONTEXT_MINOR_VERSION, 3,
                               0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    context_ = osmesa_.create_context_attribs(attributes, nullptr);
     if (context_ == nullptr) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
     MakeCurrent();
     try {
-      drawer_ = std::make_unique<GlSceneDrawer>(&OSMesaGetProcAddress);
+      drawer_ = std::make_unique<GlSceneDrawer>(osmesa_.get_proc_address);
     } catch (const std::runtime_error& e) {
-      OSMesaDestroyContext(context_);
+      osmesa_.destroy_context(context_);
       throw std::runtime_error(std::string("OSMesa: ") + e.what());
     }
     description_ = "OSMesa: " + drawer_->Renderer() + ", OpenGL " + drawer_->Version();
@@ -38,13 +37,13 @@ class OsmesaRenderer final : public Renderer {
   ~OsmesaRenderer() override {
     MakeCurrent();
     drawer_.reset();
-    OSMesaDestroyContext(context_);
+    osmesa_.destroy_context(context_);
   }
 
  private:
   void MakeCurrent() {
     // The picture goes to framebuffer objects; the context's own buffer is a token 1x1.
-    if (!OSMesaMakeCurrent(context_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
+    if (!osmesa_.make_current(context_, pixel_, GL_UNSIGNED_BYTE, 1, 1))
       throw std::runtime_error("OSMesa: cannot make the context current");
   }
 
@@ -60,6 +59,7 @@ class OsmesaRenderer final : public Renderer {
     drawer_->ReleaseMeshes();
   }
 
+  const OsmesaLibrary& osmesa_;
   OSMesaContext context_ = nullptr;
   unsigned char pixel_[4] = {0, 0, 0, 0};
   std::unique_ptr<GlSceneDrawer> drawer_;

@@ -47,9 +47,11 @@ if(TARGET nudge_tools_tests)
   # The limits test measures loading's peak memory as `nudge-bench load` does.
   target_sources(nudge_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/load_measurement.cpp)
 endif()
-if(TARGET nudge_tools_tests AND TARGET nudge)
-  add_dependencies(nudge_tools_tests nudge)  # the CLI tests run the executable
-endif()
+foreach(tests nudge_tools_tests nudge_render_tests)
+  if(TARGET ${tests} AND TARGET nudge)
+    add_dependencies(${tests} nudge)  # they run the executable
+  endif()
+endforeach()
 
 # Fuzz targets: their corpora replay as ordinary tests in every build; the libFuzzer
 # executables themselves are built only with NUDGE_FUZZ=ON (cmake/NudgeSanitizers.cmake).
