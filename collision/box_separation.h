@@ -33,12 +33,30 @@ inline PlacedBox Place(const TreeNode& robot, const RelativePose& X) {
   return PlacedBox{X.R * robot.axes, X.Apply(robot.box_centre)};
 }
 
+namespace detail {
+
+/// |R| + eps, coefficient-wise, as plain scalars: the Eigen expression it replaces was a
+/// call of its own in the sanitizer build (not inlined there), 4 % of a min-play run's time.
+struct AbsMatrix {
+  double m[3][3];
+  double operator()(int i, int j) const { return m[i][j]; }
+};
+
+inline AbsMatrix Abs(const Eigen::Matrix3d& R, double eps) {
+  AbsMatrix A;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) A.m[i][j] = std::abs(R(i, j)) + eps;
+  return A;
+}
+
+}  // namespace detail
+
 /// Box b (half extents `b`, axes R in a's frame, centre T in a's frame) against box a
 /// (half extents `a`, centred at the origin of its own frame): true when one of the 15
 /// axes separates them by more than `tolerance`.
 inline bool BoxesSeparated(const Eigen::Matrix3d& R, const Eigen::Vector3d& T,
                            const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tolerance) {
-  const Eigen::Matrix3d A = R.cwiseAbs().array() + 1e-12;
+  const detail::AbsMatrix A = detail::Abs(R, 1e-12);
   for (int i = 0; i < 3; ++i)
     if (std::abs(T[i]) > a[i] + b[0] * A(i, 0) + b[1] * A(i, 1) + b[2] * A(i, 2) + tolerance)
       return true;
@@ -73,7 +91,7 @@ inline bool BoxesSeparated(const Eigen::Matrix3d& R, const Eigen::Vector3d& T,
 /// a lower bound on the distance between anything inside the two boxes.
 inline double BoxGap(const Eigen::Matrix3d& R, const Eigen::Vector3d& T, const Eigen::Vector3d& a,
                      const Eigen::Vector3d& b) {
-  const Eigen::Matrix3d A = R.cwiseAbs();
+  const detail::AbsMatrix A = detail::Abs(R, 0.0);
   double gap = -INFINITY;
   for (int i = 0; i < 3; ++i)
     gap = std::max(gap, std::abs(T[i]) - (a[i] + b[0] * A(i, 0) + b[1] * A(i, 1) + b[2] * A(i, 2)));

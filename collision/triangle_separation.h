@@ -25,8 +25,11 @@ inline double ProjectionGap(const Eigen::Vector3d* a, const Eigen::Vector3d* b,
                             const Eigen::Vector3d& L) {
   const double a0 = a[0].dot(L), a1 = a[1].dot(L), a2 = a[2].dot(L);
   const double b0 = b[0].dot(L), b1 = b[1].dot(L), b2 = b[2].dot(L);
-  const double amin = std::min({a0, a1, a2}), amax = std::max({a0, a1, a2});
-  const double bmin = std::min({b0, b1, b2}), bmax = std::max({b0, b1, b2});
+  // Nested two-argument min and max, not the initializer-list overloads: the same values,
+  // but those were calls to std::min_element in the sanitizer build (not inlined there),
+  // 9 % of a min-play run's time.
+  const double amin = std::min(a0, std::min(a1, a2)), amax = std::max(a0, std::max(a1, a2));
+  const double bmin = std::min(b0, std::min(b1, b2)), bmax = std::max(b0, std::max(b1, b2));
   return std::max(bmin - amax, amin - bmax);
 }
 
