@@ -156,14 +156,17 @@ TEST(MeshLoader, IsolatedReadGivesExactlyWhatAReadHereGives) {
 // 228 bytes, a mangled ASCII header and body; assimp_hangs_2.ply, 357 bytes, its
 // `end_header` misspelt and a second one after NUL bytes (CI fuzz run, 2026-12-13);
 // assimp_hangs_3.ply, 214 bytes, a cube whose header's last property runs into
-// `end_header` ("propend_header"; CI fuzz run, 2026-12-13; `nudge check` stops at 60 s).
+// `end_header` ("propend_header"; CI fuzz run, 2026-12-13; `nudge check` stops at 60 s);
+// assimp_hangs_4.ply, 210 bytes, a cube without its vertex lines whose first face runs on
+// from `end_header` ("end_header3 0 5 4"; CI fuzz run, 2026-12-14).
 // The isolated reader is killed at its limit and the file named.
 TEST(MeshLoader, AFileAssimpNeverFinishesIsAnInputErrorAtTheLimit) {
   struct Scale {
     Scale() { SetIsolationTimeScale(0.01); }  // 60 s -> 0.6 s
     ~Scale() { SetIsolationTimeScale(1.0); }
   } scale;
-  for (const char* name : {"assimp_hangs.ply", "assimp_hangs_2.ply", "assimp_hangs_3.ply"}) {
+  for (const char* name : {"assimp_hangs.ply", "assimp_hangs_2.ply", "assimp_hangs_3.ply",
+                           "assimp_hangs_4.ply"}) {
     const std::filesystem::path file = kMeshes / name;
     const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
     EXPECT_NE(what.find("assimp did not finish reading this mesh (no answer within 0.6"),
