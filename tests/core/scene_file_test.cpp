@@ -1147,7 +1147,7 @@ TEST(SceneFile, InputTheYamlParserHangsOnIsRefusedWhenTheLimitPasses) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 10);
+  EXPECT_GE(checked, 11);
 }
 
 }  // namespace
