@@ -40,13 +40,13 @@ Loaded Load() {
                 (reason ? std::string(": ") + reason : "");
     return out;
   }
-  OsmesaLibrary& f = out.functions;
-  if (!Resolve(handle, "OSMesaCreateContextAttribs", f.create_context_attribs, out.error) ||
-      !Resolve(handle, "OSMesaDestroyContext", f.destroy_context, out.error) ||
-      !Resolve(handle, "OSMesaMakeCurrent", f.make_current, out.error) ||
-      !Resolve(handle, "OSMesaGetProcAddress", f.get_proc_address, out.error))
-    out.functions = OsmesaLibrary{};
   // Never closed: contexts may outlive any one renderer, and Mesa is not meant to unload.
+  // A missing function stops the list with out.error set, and Osmesa() throws it.
+  OsmesaLibrary& f = out.functions;
+  if (Resolve(handle, "OSMesaCreateContextAttribs", f.create_context_attribs, out.error) &&
+      Resolve(handle, "OSMesaDestroyContext", f.destroy_context, out.error) &&
+      Resolve(handle, "OSMesaMakeCurrent", f.make_current, out.error))
+    Resolve(handle, "OSMesaGetProcAddress", f.get_proc_address, out.error);
   return out;
 }
 
