@@ -19,6 +19,7 @@
 #include "core/scene_loader.h"
 #include "core/solve_and_analyse.h"
 #include "core/stop_condition.h"
+#include "tools/bench/bundled_scenes.h"
 #include "tools/bench/expected_outcome.h"
 #include "tools/bench/run_statistics.h"
 
@@ -26,17 +27,6 @@ namespace nudge::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path ModelsDir() { return fs::path(__FILE__).parent_path().parent_path().parent_path() / "models"; }
-
-std::vector<std::string> DefaultScenes() {
-  std::vector<std::string> out;
-  if (!fs::exists(ModelsDir())) return out;
-  for (const auto& e : fs::directory_iterator(ModelsDir()))
-    if (fs::exists(e.path() / "scene.yaml")) out.push_back((e.path() / "scene.yaml").string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 /// The hand-derived minimal plays of a bundled scene, by part (empty without a README).
 std::map<std::string, double> ReadmeMinimalPlays(const fs::path& scene_file) {
@@ -51,16 +41,10 @@ bool Within5Percent(double found, double truth) {
   return std::abs(found - truth) <= std::max(0.05 * truth, 1e-9);
 }
 
-std::string Fixed(double v, int digits = 3) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
 }  // namespace
 
 int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
-  const std::vector<std::string> files = o.scenes.empty() ? DefaultScenes() : o.scenes;
+  const std::vector<std::string> files = o.scenes.empty() ? BundledSceneFiles() : o.scenes;
   std::vector<Scene> scenes;
   for (const std::string& f : files) {
     try {
@@ -112,14 +96,14 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       continue;
     }
     const double s = Median(share);
-    std::cout << "| " << scene.name << " | " << solved << "/" << o.runs << " | " << Fixed(Median(planning), 4)
-              << " | " << Fixed(Median(pass), 4) << " | " << Fixed(Median(samples), 0) << " | "
-              << Fixed(Median(per_config), 1) << " | " << Fixed(100.0 * s, 1) << " % | "
+    std::cout << "| " << scene.name << " | " << solved << "/" << o.runs << " | " << FixedText(Median(planning), 4)
+              << " | " << FixedText(Median(pass), 4) << " | " << FixedText(Median(samples), 0) << " | "
+              << FixedText(Median(per_config), 1) << " | " << FixedText(100.0 * s, 1) << " % | "
               << (s <= 0.10 ? "PASS" : "FAIL") << " |\n";
   }
 
   if (o.min_play_runs <= 0) return 0;
-  std::cout << "\n## min-play to " << Fixed(100.0 * o.precision, 0) << " % precision (" << o.trials
+  std::cout << "\n## min-play to " << FixedText(100.0 * o.precision, 0) << " % precision (" << o.trials
             << " trials per level, " << o.min_play_runs << " runs)\n\n"
             << "| scene | median (s) | min (s) | max (s) | common scale (truth) | per part: min play (README truth) / needed | all within 5 % | target |\n"
             << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -165,15 +149,15 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       times.push_back(m.time_s);
       complete = complete && !m.out_of_time;
       if (r == 0) {
-        common = m.common && m.common->min_play ? Fixed(*m.common->min_play, 4) : "none";
-        if (has_common_truth) common += " (" + Fixed(common_truth, 4) + ")";
+        common = m.common && m.common->min_play ? FixedText(*m.common->min_play, 4) : "none";
+        if (has_common_truth) common += " (" + FixedText(common_truth, 4) + ")";
         all_within = all_within && has_common_truth && m.common && m.common->min_play &&
                      Within5Percent(*m.common->min_play, common_truth);
         for (const PlaySearch& s : m.parts) {
           if (!parts.empty()) parts += ", ";
           const auto t = truth.find(s.name);
-          parts += s.name + " " + (s.min_play ? Fixed(*s.min_play, 3) : std::string("none"));
-          if (t != truth.end()) parts += " (" + Fixed(t->second, 3) + ")";
+          parts += s.name + " " + (s.min_play ? FixedText(*s.min_play, 3) : std::string("none"));
+          if (t != truth.end()) parts += " (" + FixedText(t->second, 3) + ")";
           parts += std::string(" / ") + (s.necessity ? (s.necessity->needed ? "needed" : "not needed") : "-");
           all_within = all_within && t != truth.end() && s.min_play && Within5Percent(*s.min_play, t->second);
         }
@@ -182,9 +166,9 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
     }
     const double med = Median(times);
     const bool has_target = scene.name == "pins-4";
-    std::cout << "| " << scene.name << " | " << Fixed(med, 2) << (complete ? "" : " (time limit)") << " | "
-              << Fixed(*std::min_element(times.begin(), times.end()), 2) << " | "
-              << Fixed(*std::max_element(times.begin(), times.end()), 2) << " | " << common << " | " << parts
+    std::cout << "| " << scene.name << " | " << FixedText(med, 2) << (complete ? "" : " (time limit)") << " | "
+              << FixedText(*std::min_element(times.begin(), times.end()), 2) << " | "
+              << FixedText(*std::max_element(times.begin(), times.end()), 2) << " | " << common << " | " << parts
               << " | " << (truth.empty() ? "-" : all_within ? "yes" : "NO") << " | " << (has_target ? (med <= 60.0 ? "PASS (<= 60 s)" : "FAIL (> 60 s)") : "-") << " |\n";
   }
   return 0;

@@ -13,6 +13,7 @@
 #include "core/input_error.h"
 #include "core/scene_loader.h"
 #include "tools/bench/pose_sets.h"
+#include "tools/bench/run_statistics.h"
 
 namespace nudge::bench {
 namespace {
@@ -32,19 +33,13 @@ const std::vector<Variant>& Variants() {
   return v;
 }
 
-struct Series {
+struct RateSeries {
   std::string set;      // uniform | near-passage | motions
   std::string variant;
   std::vector<double> rates;  // per second, one per run
   long positives = 0;         // colliding poses or motions, for a consistency check
   long queries = 0;           // poses actually queried (motions: summed poses_checked)
 };
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 }  // namespace
 
@@ -102,11 +97,11 @@ int CollisionCommand::Run() {
     const auto near = NearPassagePoses(scene, poses_, seed_ + 1);
     const auto motions = ShortMotions(scene, motions_, range, *checkers.back(), seed_ + 2);
 
-    std::vector<Series> series;
+    std::vector<RateSeries> series;
     for (const char* set : {"uniform", "near-passage", "motions"})
       for (const auto& v : Variants()) {
         if (std::string(set) != "motions" && v.name == "bullet-skip") continue;
-        series.push_back(Series{set, v.name, {}, 0, 0});
+        series.push_back(RateSeries{set, v.name, {}, 0, 0});
       }
     const auto checker_of = [&](const std::string& name) -> CollisionChecker& {
       for (std::size_t i = 0; i < Variants().size(); ++i)
@@ -116,7 +111,7 @@ int CollisionCommand::Run() {
     for (int run = -1; run < runs_; ++run) {  // run -1 warms the caches, untimed
       for (std::size_t s = 0; s < series.size(); ++s) {
         // Alternate the order of the variants from run to run.
-        Series& x = series[run % 2 ? s : series.size() - 1 - s];
+        RateSeries& x = series[run % 2 ? s : series.size() - 1 - s];
         CollisionChecker& checker = checker_of(x.variant);
         long positives = 0, queries = 0;
         const auto start = Clock::now();
@@ -154,9 +149,9 @@ int CollisionCommand::Run() {
     js["parts"] = scene.parts.size();
     js["motions_drawn"] = motions.size();
     js["results"] = nlohmann::json::array();
-    for (const Series& x : series) {
+    for (const RateSeries& x : series) {
       double fcl_median = 0;
-      for (const Series& y : series)
+      for (const RateSeries& y : series)
         if (y.set == x.set && y.variant == "fcl") fcl_median = Median(y.rates);
       const double lo = *std::min_element(x.rates.begin(), x.rates.end());
       const double hi = *std::max_element(x.rates.begin(), x.rates.end());
@@ -175,8 +170,8 @@ int CollisionCommand::Run() {
                                {"poses_queried", x.queries}});
     }
     // The backends must agree on what they counted.
-    for (const Series& x : series)
-      for (const Series& y : series)
+    for (const RateSeries& x : series)
+      for (const RateSeries& y : series)
         if (x.set == y.set && x.positives != y.positives)
           std::printf("  note: %s %s: %s counts %ld in collision, %s %ld\n", scene.name.c_str(),
                       x.set.c_str(), x.variant.c_str(), x.positives, y.variant.c_str(), y.positives);

@@ -106,12 +106,6 @@ struct PlannerRuns {
   }
 };
 
-std::string Fixed(double v, int digits, bool lower_bound = false) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%s%.*f", lower_bound ? ">= " : "", digits, v);
-  return buffer;
-}
-
 nlohmann::json RunsJson(const PlannerRuns& p) {
   nlohmann::json out = nlohmann::json::array();
   for (const Run& r : p.runs)
@@ -280,8 +274,8 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
     for (const PlannerRuns& p : sr.planners) {
       const RunStats s = p.Stats();
       std::printf("| %s | %s | %zu/%zu | %s | %s | %s | %.3f | %.0f | %.1f | %d/%d | %d/%d |\n", sr.name.c_str(),
-                  p.name.c_str(), s.solved, s.runs, Fixed(s.mean_s, 3, s.mean_is_lower_bound).c_str(),
-                  Fixed(s.median_s, 3, s.median_is_lower_bound).c_str(), Fixed(s.stddev_s, 3).c_str(),
+                  p.name.c_str(), s.solved, s.runs, FixedText(s.mean_s, 3, s.mean_is_lower_bound).c_str(),
+                  FixedText(s.median_s, 3, s.median_is_lower_bound).c_str(), FixedText(s.stddev_s, 3).c_str(),
                   p.MedianCpu(), p.MedianChecks(), p.UsPerCheck(), p.Failing(false), p.Solved(), p.Failing(true), p.Solved());
     }
   std::printf("\n");

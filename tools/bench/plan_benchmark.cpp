@@ -21,27 +21,13 @@
 #include "core/rng.h"
 #include "core/scene_loader.h"
 #include "core/stop_condition.h"
+#include "tools/bench/bundled_scenes.h"
 #include "tools/bench/run_statistics.h"
 
 namespace nudge::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// The bundled scenes of the source tree this file was compiled from.
-fs::path DefaultModelsDir() {
-  return fs::path(__FILE__).parent_path().parent_path().parent_path() / "models";
-}
-
-std::vector<std::string> DefaultScenes() {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(DefaultModelsDir(), ec))
-    if (entry.is_directory() && fs::exists(entry.path() / "scene.yaml"))
-      out.push_back((entry.path() / "scene.yaml").string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 struct RunRecord {
   std::uint64_t seed = 0;
@@ -88,12 +74,6 @@ Cell MakeCell(const std::vector<RunRecord>& runs) {
   return c;
 }
 
-std::string Fixed(double v, int digits, bool lower_bound = false) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%s%.*f", lower_bound ? ">= " : "", digits, v);
-  return buffer;
-}
-
 std::string PlayText(const Scene& scene) {
   double lo = 0, hi = 0;
   bool any = false;
@@ -132,7 +112,7 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     }
     if (files.empty())
       for (const int k : {1, 2, 4, 8})
-        files.push_back((DefaultModelsDir() / ("pins-" + std::to_string(k)) / "scene.yaml").string());
+        files.push_back((BundledModelsDir() / ("pins-" + std::to_string(k)) / "scene.yaml").string());
     if (variants.empty()) variants = {"+push", "bidirectional"};
   }
   if (variants.empty()) variants = PlanBenchVariants();
@@ -143,9 +123,9 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
       std::cerr << ")\n";
       return 2;
     }
-  if (files.empty()) files = DefaultScenes();
+  if (files.empty()) files = BundledSceneFiles();
   if (files.empty()) {
-    std::cerr << "nudge-bench plan: no scenes given and none found in " << DefaultModelsDir() << "\n";
+    std::cerr << "nudge-bench plan: no scenes given and none found in " << BundledModelsDir() << "\n";
     return 2;
   }
   std::vector<ActiveOverride> overrides;
@@ -264,8 +244,8 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     for (const std::string& v : variants) {
       const RunStats& s = cells[name][v].stats;
       std::printf(" %zu/%zu | %s | %s | %s |", s.solved, s.runs,
-                  Fixed(s.mean_s, 3, s.mean_is_lower_bound).c_str(),
-                  Fixed(s.median_s, 3, s.median_is_lower_bound).c_str(), Fixed(s.stddev_s, 3).c_str());
+                  FixedText(s.mean_s, 3, s.mean_is_lower_bound).c_str(),
+                  FixedText(s.median_s, 3, s.median_is_lower_bound).c_str(), FixedText(s.stddev_s, 3).c_str());
     }
     std::printf("\n");
   }
@@ -335,7 +315,7 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     for (const std::string& p : pins)
       if (const Cell* c = cell(p, v)) {
         std::printf(" k=%s %s s (%zu/%zu);", p.substr(5).c_str(),
-                    Fixed(c->stats.median_s, 3, c->stats.median_is_lower_bound).c_str(), c->stats.solved,
+                    FixedText(c->stats.median_s, 3, c->stats.median_is_lower_bound).c_str(), c->stats.solved,
                     c->stats.runs);
         per_k[p.substr(5)] = c->stats.median_s;
       }

@@ -20,6 +20,8 @@
 #include "render/plan_pictures.h"
 #include "render/png.h"
 #include "render/renderer.h"
+#include "tools/bench/bundled_scenes.h"
+#include "tools/bench/run_statistics.h"
 
 namespace nudge::bench {
 namespace {
@@ -53,22 +55,6 @@ TriangleMesh TorusWithTriangles(std::int64_t triangles, double R, double r) {
   const int m = std::max(4, static_cast<int>(std::sqrt(quads * r / R)));
   const int n = std::max(4, static_cast<int>(quads / m));
   return Torus(R, r, n, m);
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::vector<std::string> BundledScenes() {
-  std::vector<std::string> out;
-  const fs::path models = fs::path(__FILE__).parent_path().parent_path().parent_path() / "models";
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(models, ec))
-    if (entry.is_directory() && fs::exists(entry.path() / "scene.yaml")) out.push_back((entry.path() / "scene.yaml").string());
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 int MillionTriangles(render::Renderer& renderer, const RenderBenchOptions& o) {
@@ -133,7 +119,7 @@ int MillionTriangles(render::Renderer& renderer, const RenderBenchOptions& o) {
 }
 
 int PlanShare(const RenderBenchOptions& o) {
-  const std::vector<std::string> scenes = o.scenes.empty() ? BundledScenes() : o.scenes;
+  const std::vector<std::string> scenes = o.scenes.empty() ? BundledSceneFiles() : o.scenes;
   fs::path dir = o.output_dir.empty() ? fs::temp_directory_path() / ("nudge-bench-render-" + std::to_string(getpid()))
                                       : fs::path(o.output_dir);
   std::unique_ptr<render::Renderer> renderer = render::MakeRenderer();

@@ -107,6 +107,13 @@ inline Ratio MedianRatio(const RunStats& baseline, const RunStats& variant) {
   return r;
 }
 
+/// `v` with `digits` decimals ("12.345"), after ">= " when it is a lower bound.
+inline std::string FixedText(double v, int digits, bool lower_bound = false) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%s%.*f", lower_bound ? ">= " : "", digits, v);
+  return buffer;
+}
+
 /// "12.3", ">= 12.3", "<= 12.3" or "n/a" (both censored), with `digits` decimals.
 inline std::string RatioText(const Ratio& r, int digits = 1) {
   if (r.kind == RatioKind::kUnknown || r.value <= 0.0) return "n/a";

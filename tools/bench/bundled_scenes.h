@@ -1,0 +1,29 @@
+#pragma once
+// The bundled scenes (models/*/scene.yaml) of the source tree nudge-bench was compiled
+// from: what its benchmarks run when no scene is given.
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace nudge::bench {
+
+/// models/ of the source tree this file belongs to.
+inline std::filesystem::path BundledModelsDir() {
+  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "models";
+}
+
+/// Every models/NAME/scene.yaml, sorted; empty when models/ is absent.
+inline std::vector<std::string> BundledSceneFiles() {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(BundledModelsDir(), ec))
+    if (entry.is_directory() && std::filesystem::exists(entry.path() / "scene.yaml"))
+      out.push_back((entry.path() / "scene.yaml").string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace nudge::bench
