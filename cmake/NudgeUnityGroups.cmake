@@ -2,14 +2,14 @@
 # target, used when NUDGE_UNITY_BUILD is ON. Files not listed build on their own.
 
 set(NUDGE_UNITY_GROUPS_nudge_core
-  "core/atomic_file.cpp|core/collision_checker.cpp|core/displacement_minimiser.cpp|core/input_error.cpp|core/interpolation.cpp|core/isolated_call.cpp|core/local_optimiser.cpp|core/mesh_closure.cpp"
-  "core/config_space.cpp|core/displacement_zeroing.cpp|core/mesh_loader.cpp|core/ompl_cfg.cpp|core/part_displacement.cpp|core/part_necessity.cpp|core/path_csv.cpp|core/path_length.cpp"
-  "core/extend.cpp|core/min_play_search.cpp|core/path_verifier.cpp|core/plan_result.cpp|core/planner_options_json.cpp|core/planner_variants.cpp|core/play_clearance.cpp|core/play_level.cpp"
-  "core/nearest_neighbors.cpp|core/path_postprocess.cpp|core/penetration_analysis.cpp|core/planner_options.cpp|core/pose.cpp|core/report_folder.cpp|core/report_html.cpp|core/rng.cpp"
-  "core/path_repair.cpp|core/plan_report.cpp|core/planner.cpp|core/rrt_planner.cpp|core/run_turn.cpp|core/scene.cpp|core/scene_file.cpp|core/scene_loader.cpp"
-  "core/path_shortcut.cpp|core/rotation_sampler.cpp|core/search_tree.cpp|core/solve_and_analyse.cpp|core/stop_condition.cpp|core/study_aggregate.cpp|core/study_directory.cpp|core/study_grid.cpp"
-  "core/state_sampler.cpp|core/study_journal.cpp|core/study_ompl_log.cpp|core/study_runner.cpp|core/study_session.cpp|core/study_spec.cpp|core/study_tables.cpp|core/study_trial.cpp"
-  "core/study_trial_record.cpp|core/triangle_mesh.cpp|core/units.cpp|core/work_budget.cpp"
+  "core/atomic_file.cpp|core/collision_checker.cpp|core/displacement_minimiser.cpp|core/displacement_zeroing.cpp|core/input_error.cpp|core/interpolation.cpp|core/isolated_call.cpp|core/local_optimiser.cpp"
+  "core/config_space.cpp|core/mesh_closure.cpp|core/mesh_loader.cpp|core/min_play_search.cpp|core/ompl_cfg.cpp|core/part_displacement.cpp|core/path_length.cpp|core/path_postprocess.cpp"
+  "core/extend.cpp|core/part_necessity.cpp|core/path_csv.cpp|core/path_repair.cpp|core/path_shortcut.cpp|core/path_travel.cpp|core/path_verifier.cpp|core/plan_result.cpp"
+  "core/nearest_neighbors.cpp|core/penetration_analysis.cpp|core/planner_options.cpp|core/planner_options_json.cpp|core/planner_variants.cpp|core/play_clearance.cpp|core/play_level.cpp|core/pose.cpp"
+  "core/plan_report.cpp|core/planner.cpp|core/report_folder.cpp|core/report_html.cpp|core/rng.cpp|core/rrt_planner.cpp|core/run_turn.cpp|core/scene.cpp"
+  "core/rotation_sampler.cpp|core/scene_file.cpp|core/scene_loader.cpp|core/search_tree.cpp|core/solve_and_analyse.cpp|core/stop_condition.cpp|core/study_aggregate.cpp|core/study_directory.cpp"
+  "core/state_sampler.cpp|core/study_grid.cpp|core/study_journal.cpp|core/study_ompl_log.cpp|core/study_runner.cpp|core/study_session.cpp|core/study_spec.cpp|core/study_tables.cpp"
+  "core/study_trial.cpp|core/study_trial_record.cpp|core/triangle_mesh.cpp|core/units.cpp|core/work_budget.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision
   "collision/bullet_checker.cpp|collision/bullet_self_check.cpp|collision/convex_decomposition.cpp|collision/make_checker.cpp|collision/scene_geometry.cpp|collision/tree_query.cpp"
@@ -17,36 +17,34 @@ set(NUDGE_UNITY_GROUPS_nudge_collision
   "collision/fcl_checker.cpp|collision/penetration_depth.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_render
-  "render/cairo_canvas.cpp|render/camera.cpp|render/chart.cpp|render/gl_api.cpp|render/gl_scene_drawer.cpp|render/image.cpp|render/osmesa_renderer.cpp|render/picture_view.cpp"
-  "render/overlay.cpp|render/plan_pictures.cpp|render/png.cpp|render/render_scene.cpp|render/renderer.cpp|render/scene_views.cpp|render/tessellation.cpp"
+  "render/cairo_canvas.cpp|render/camera.cpp|render/chart.cpp|render/gl_api.cpp|render/gl_scene_drawer.cpp|render/image.cpp|render/osmesa_library.cpp|render/osmesa_renderer.cpp"
+  "render/overlay.cpp|render/picture_view.cpp|render/plan_pictures.cpp|render/png.cpp|render/render_scene.cpp|render/renderer.cpp|render/scene_views.cpp|render/tessellation.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge
-  "tools/nudge/check_command.cpp|tools/nudge/interrupt.cpp|tools/nudge/main.cpp|tools/nudge/planner_flags.cpp|tools/nudge/progress_line.cpp|tools/nudge/study_charts.cpp|tools/nudge/text_format.cpp"
-  "tools/nudge/min_play_command.cpp|tools/nudge/scene_options.cpp"
+  "tools/nudge/check_command.cpp|tools/nudge/interrupt.cpp|tools/nudge/main.cpp|tools/nudge/min_play_command.cpp|tools/nudge/plan_command.cpp|tools/nudge/planner_flags.cpp|tools/nudge/progress_line.cpp|tools/nudge/render_command.cpp"
+  "tools/nudge/scene_options.cpp|tools/nudge/study_charts.cpp|tools/nudge/study_command.cpp|tools/nudge/text_format.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_bench
-  "tools/bench/analysis_benchmark.cpp|tools/bench/main.cpp|tools/bench/ompl_rrt_connect.cpp|tools/bench/pose_sets.cpp"
+  "tools/bench/analysis_benchmark.cpp|tools/bench/collision_command.cpp|tools/bench/load_benchmark.cpp|tools/bench/load_measurement.cpp|tools/bench/main.cpp|tools/bench/ompl_benchmark.cpp|tools/bench/ompl_rrt_connect.cpp|tools/bench/plan_benchmark.cpp"
+  "tools/bench/pose_sets.cpp|tools/bench/render_benchmark.cpp|tools/bench/study_benchmark.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_core_tests
-  "tests/core/atomic_file_test.cpp|tests/core/collision_checker_test.cpp"
-  "tests/core/config_space_test.cpp|tests/core/displacement_minimiser_test.cpp"
-  "tests/core/isolated_call_test.cpp|tests/core/local_optimiser_test.cpp|tests/core/mesh_closure_test.cpp|tests/core/mesh_loader_test.cpp"
+  "tests/core/atomic_file_test.cpp|tests/core/collision_checker_test.cpp|tests/core/config_space_test.cpp|tests/core/isolated_call_test.cpp|tests/core/local_optimiser_test.cpp|tests/core/mesh_closure_test.cpp|tests/core/mesh_loader_test.cpp"
   "tests/core/displacement_zeroing_test.cpp|tests/core/interpolation_test.cpp|tests/core/min_play_search_test.cpp|tests/core/nearest_neighbors_test.cpp|tests/core/ompl_cfg_test.cpp|tests/core/part_displacement_test.cpp|tests/core/path_csv_test.cpp|tests/core/path_length_test.cpp"
-  "tests/core/planner_options_json_test.cpp|tests/core/planner_test.cpp"
-  "tests/core/planner_variants_test.cpp|tests/core/play_clearance_test.cpp|tests/core/pose_test.cpp|tests/core/report_folder_test.cpp"
-  "tests/core/path_postprocess_test.cpp|tests/core/path_verifier_test.cpp|tests/core/report_html_test.cpp|tests/core/rng_test.cpp"
-  "tests/core/rotation_sampler_test.cpp|tests/core/rrt_planner_test.cpp|tests/core/run_turn_test.cpp|tests/core/scene_file_test.cpp"
-  "tests/core/path_shortcut_test.cpp|tests/core/scene_loader_test.cpp|tests/core/solve_and_analyse_test.cpp|tests/core/state_sampler_test.cpp|tests/core/study_aggregate_test.cpp|tests/core/study_grid_test.cpp|tests/core/study_journal_test.cpp|tests/core/triangle_mesh_test.cpp"
-  "tests/core/plan_report_test.cpp|tests/core/scene_test.cpp|tests/core/study_ompl_log_test.cpp|tests/core/study_session_test.cpp|tests/core/units_test.cpp"
+  "tests/core/extend_test.cpp|tests/core/path_travel_test.cpp|tests/core/planner_options_json_test.cpp|tests/core/planner_test.cpp|tests/core/planner_variants_test.cpp|tests/core/play_clearance_test.cpp|tests/core/pose_test.cpp"
+  "tests/core/path_postprocess_test.cpp|tests/core/path_verifier_test.cpp|tests/core/report_folder_test.cpp|tests/core/report_html_test.cpp|tests/core/rng_test.cpp|tests/core/rotation_sampler_test.cpp"
+  "tests/core/rrt_planner_test.cpp|tests/core/run_turn_test.cpp"
+  "tests/core/path_shortcut_test.cpp|tests/core/scene_file_test.cpp|tests/core/scene_test.cpp|tests/core/solve_and_analyse_test.cpp|tests/core/state_sampler_test.cpp|tests/core/study_aggregate_test.cpp|tests/core/study_grid_test.cpp|tests/core/study_journal_test.cpp"
+  "tests/core/plan_report_test.cpp|tests/core/scene_loader_test.cpp|tests/core/study_ompl_log_test.cpp|tests/core/study_session_test.cpp|tests/core/triangle_mesh_test.cpp|tests/core/units_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision_tests
   "tests/collision/bullet_precision_test.cpp|tests/collision/bullet_traps_test.cpp|tests/collision/convex_decomposition_test.cpp|tests/collision/depth_post_pass_test.cpp|tests/collision/differential_test.cpp|tests/collision/make_checker_test.cpp|tests/collision/mesh_tree_test.cpp|tests/collision/penetration_depth_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_tools_tests
-  "tests/tools/bad_input_test.cpp|tests/tools/bench_run_statistics_test.cpp|tests/tools/cli_test.cpp|tests/tools/determinism_test.cpp"
-  "tests/tools/limits_test.cpp|tests/tools/models_test.cpp|tests/tools/plan_command_test.cpp|tests/tools/planner_flags_test.cpp"
+  "tests/tools/bad_input_test.cpp|tests/tools/bench_run_statistics_test.cpp|tests/tools/cli_test.cpp|tests/tools/determinism_test.cpp|tests/tools/limits_test.cpp|tests/tools/models_test.cpp"
+  "tests/tools/plan_command_test.cpp|tests/tools/planner_flags_test.cpp"
   "tests/tools/min_play_command_test.cpp|tests/tools/signal_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_render_tests
-  "tests/render/camera_test.cpp|tests/render/chart_test.cpp|tests/render/overlay_test.cpp|tests/render/plan_pictures_test.cpp|tests/render/png_test.cpp|tests/render/renderer_test.cpp|tests/render/scene_views_test.cpp"
+  "tests/render/camera_test.cpp|tests/render/chart_test.cpp|tests/render/osmesa_library_test.cpp|tests/render/overlay_test.cpp|tests/render/plan_pictures_test.cpp|tests/render/png_test.cpp|tests/render/renderer_test.cpp|tests/render/scene_views_test.cpp"
 )

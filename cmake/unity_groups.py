@@ -10,8 +10,8 @@ Files of one group share a translation unit, so their file-local names (anonymou
 namespaces, static functions, constants, macros) must not clash. This script groups the
 files of each target greedily so that no two files of a group define the same top-level
 name (a textual scan of column-0 declarations), then checks every group by compiling it
-with -fsyntax-only using the flags of a normal build's compile_commands.json, and splits
-any group that does not compile until every group does. Files in no group (new files, or
+with -fsyntax-only using the flags of a normal build's compile_commands.json, and rebuilds
+any group that does not compile a member at a time (see `verified`) until every group does. Files in no group (new files, or
 files that clash with everything) are compiled on their own, so a new file never breaks
 the unity build; an edit that makes two grouped files clash does, and the fix is to rerun:
 
@@ -43,9 +43,9 @@ TARGETS = {
 MAX_GROUP = 8  # files per group: bigger groups save less per file and parallelise worse
 
 DECL = re.compile(
-    r"^(?!namespace|using namespace|TEST|TYPED_TEST|INSTANTIATE|#|//|}|\s)"
+    r"^(?!namespace|using namespace|extern|TEST|TYPED_TEST|INSTANTIATE|#|//|}|\s)"
     r"(?:template\s*<[^>]*>\s*)?(?:struct|class|enum(?:\s+class)?|union|using)?\s*"
-    r"[\w:<>,\s\*&\[\]]*?\b([A-Za-z_]\w*)\s*(?:\(|=|\{|;|:(?!:)|\[)", re.M)
+    r"[\w:<>,\s\*&\[\]]*?\b(?<!::)([A-Za-z_]\w*)\s*(?:\(|=|\{|;|:(?!:)|\[)", re.M)
 MACRO = re.compile(r"^\s*#\s*define\s+(\w+)", re.M)
 
 
@@ -95,11 +95,20 @@ def compiles(command: list[str], members: list[Path], scratch: Path, tag: str) -
 
 
 def verified(command, members, scratch, tag) -> list[list[Path]]:
+    """Groups of `members` that compile: the whole group when it does; otherwise the
+    members are added one at a time, each kept when the group still compiles with it, and
+    those left out are grouped the same way (clashes the name scan cannot see, such as a
+    using-declaration against a function of the same name, then cost one member, not half
+    the group)."""
     if len(members) == 1 or compiles(command, members, scratch, tag):
         return [members]
-    half = len(members) // 2
-    return (verified(command, members[:half], scratch, tag + "a") +
-            verified(command, members[half:], scratch, tag + "b"))
+    kept, left = [members[0]], []
+    for i, m in enumerate(members[1:]):
+        if compiles(command, kept + [m], scratch, f"{tag}-{i}"):
+            kept.append(m)
+        else:
+            left.append(m)
+    return [kept] + (verified(command, left, scratch, tag + "r") if left else [])
 
 
 def main() -> int:

@@ -35,17 +35,17 @@ TEST(OsmesaLibrary, LoadsWithEveryFunctionTheRendererCalls) {
 }
 
 /// The dynamic loader's account of the files a nudge run opened (LD_DEBUG=files).
-test::RunResult RunNudgeTracingLoads(const std::string& words, const fs::path& scratch) {
+nudge::test::RunResult RunNudgeTracingLoads(const std::string& words, const fs::path& scratch) {
   setenv("LD_DEBUG", "files", 1);
-  test::RunResult r = test::RunNudge(words, scratch, 120.0);
+  nudge::test::RunResult r = nudge::test::RunNudge(words, scratch, 120.0);
   unsetenv("LD_DEBUG");
   return r;
 }
 
 TEST(OsmesaLibrary, NudgeLoadsItOnlyToDrawAPicture) {
-  const fs::path dir = test::FreshScratch("osmesa_on_demand");
-  const std::string scene = test::BundledScene("pins-1");
-  const test::RunResult check = RunNudgeTracingLoads("check " + scene, dir);
+  const fs::path dir = nudge::test::FreshScratch("osmesa_on_demand");
+  const std::string scene = nudge::test::BundledScene("pins-1");
+  const nudge::test::RunResult check = RunNudgeTracingLoads("check " + scene, dir);
   ASSERT_TRUE(check.exited && check.exit_code == 0) << check.Describe() << check.err;
   ASSERT_NE(check.err.find("file=libyaml-cpp"), std::string::npos)
       << "the loader's trace is missing, so the check below would prove nothing:\n" << check.err;
@@ -53,7 +53,7 @@ TEST(OsmesaLibrary, NudgeLoadsItOnlyToDrawAPicture) {
   EXPECT_EQ(check.err.find("libLLVM"), std::string::npos) << "`nudge check` loaded LLVM";
 
   const fs::path png = dir / "start.png";
-  const test::RunResult render =
+  const nudge::test::RunResult render =
       RunNudgeTracingLoads("render " + scene + " -o " + png.string() + " --width 64 --height 48", dir);
   ASSERT_TRUE(render.exited && render.exit_code == 0) << render.Describe() << render.err;
   EXPECT_NE(render.err.find("libOSMesa"), std::string::npos) << "`nudge render` drew without OSMesa?";
