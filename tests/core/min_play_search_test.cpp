@@ -117,9 +117,12 @@ TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
   }
 }
 
+// fig1-screws is checked against its README (screw-B's minimal play and needed verdict with
+// its evidence, screw-A not needed) by MinPlayCommand.Fig1ScrewsAsTheReadmeSays
+// (tests/tools/min_play_command_test.cpp): the whole `nudge min-play` with these budgets
+// (seed 1, 4000 iterations, 2 trials, 5 %), the per-part search included; not again here.
 INSTANTIATE_TEST_SUITE_P(Models, MinPlayBundled,
-                         ::testing::Values(MinPlayCase{"fig1-screws", false, 4000},
-                                           MinPlayCase{"slot-tab", true, 4000},
+                         ::testing::Values(MinPlayCase{"slot-tab", true, 4000},
                                            MinPlayCase{"pins-1", false, 4000},
                                            MinPlayCase{"pins-2", false, 4000}),
                          [](const auto& info) {
