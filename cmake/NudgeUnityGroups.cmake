@@ -33,7 +33,7 @@ set(NUDGE_UNITY_GROUPS_nudge_core_tests
   "tests/core/displacement_zeroing_test.cpp|tests/core/interpolation_test.cpp|tests/core/min_play_search_test.cpp|tests/core/nearest_neighbors_test.cpp|tests/core/ompl_cfg_test.cpp|tests/core/part_displacement_test.cpp|tests/core/path_csv_test.cpp|tests/core/path_length_test.cpp"
   "tests/core/extend_test.cpp|tests/core/path_travel_test.cpp|tests/core/planner_options_json_test.cpp|tests/core/planner_test.cpp|tests/core/planner_variants_test.cpp|tests/core/play_clearance_test.cpp|tests/core/pose_test.cpp"
   "tests/core/path_postprocess_test.cpp|tests/core/path_verifier_test.cpp|tests/core/report_folder_test.cpp|tests/core/report_html_test.cpp|tests/core/rng_test.cpp|tests/core/rotation_sampler_test.cpp"
-  "tests/core/rrt_planner_test.cpp|tests/core/run_turn_test.cpp"
+  "tests/core/rrt_planner_test.cpp|tests/core/run_turn_test.cpp|tests/core/displacement_minimiser_test.cpp|tests/core/path_repair_test.cpp"
   "tests/core/path_shortcut_test.cpp|tests/core/scene_file_test.cpp|tests/core/scene_test.cpp|tests/core/solve_and_analyse_test.cpp|tests/core/state_sampler_test.cpp|tests/core/study_aggregate_test.cpp|tests/core/study_grid_test.cpp|tests/core/study_journal_test.cpp"
   "tests/core/plan_report_test.cpp|tests/core/scene_loader_test.cpp|tests/core/study_ompl_log_test.cpp|tests/core/study_session_test.cpp|tests/core/triangle_mesh_test.cpp|tests/core/units_test.cpp"
 )

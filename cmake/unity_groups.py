@@ -11,9 +11,10 @@ namespaces, static functions, constants, macros) must not clash. This script gro
 files of each target greedily so that no two files of a group define the same top-level
 name (a textual scan of column-0 declarations), then checks every group by compiling it
 with -fsyntax-only using the flags of a normal build's compile_commands.json, and rebuilds
-any group that does not compile a member at a time (see `verified`) until every group does. Files in no group (new files, or
-files that clash with everything) are compiled on their own, so a new file never breaks
-the unity build; an edit that makes two grouped files clash does, and the fix is to rerun:
+any group that does not compile a member at a time (see `verified`) until every group does;
+a file that ends up alone then joins another group of its target where it compiles. Files
+in no group (new files, or files that clash with everything) are compiled on their own, so
+a new file never breaks the unity build; an edit that makes two grouped files clash does, and the fix is to rerun:
 
     cmake -S . -B /tmp/nudge-cc -DCMAKE_BUILD_TYPE=Release   # configure only
     cmake/unity_groups.py /tmp/nudge-cc                     # rewrites the groups file
@@ -137,8 +138,19 @@ def main() -> int:
         results = list(pool.map(
             lambda j: (j[0], verified(j[2], j[3], scratch, f"{j[0]}-{j[1]}")), jobs))
     by_target: dict[str, list[list[Path]]] = {}
+    alone: dict[str, list[Path]] = {}
     for target, groups in results:
         by_target.setdefault(target, []).extend(g for g in groups if len(g) > 1)
+        alone.setdefault(target, []).extend(g[0] for g in groups if len(g) == 1)
+    # A file left alone by its own group may still compile in another group of its target.
+    command_of = {j[0]: j[2] for j in jobs}
+    for target, files in alone.items():
+        for f in files:
+            for i, g in enumerate(by_target.get(target, [])):
+                if (len(g) < MAX_GROUP and not (local_names(f) & set().union(*map(local_names, g)))
+                        and compiles(command_of[target], g + [f], scratch, f"{target}-join{i}")):
+                    g.append(f)
+                    break
     for target, groups in by_target.items():
         folder = TARGETS[target][0]
         out.append(f"set(NUDGE_UNITY_GROUPS_{target.replace('-', '_')}")
