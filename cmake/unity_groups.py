@@ -14,7 +14,8 @@ with -fsyntax-only using the flags of a normal build's compile_commands.json, an
 any group that does not compile a member at a time (see `verified`) until every group does;
 a file that ends up alone then joins another group of its target where it compiles. Files
 in no group (new files, or files that clash with everything) are compiled on their own, so
-a new file never breaks the unity build; an edit that makes two grouped files clash does, and the fix is to rerun:
+a new file never breaks the unity build; an edit that makes two grouped files clash does,
+and the fix is to rerun:
 
     cmake -S . -B /tmp/nudge-cc -DCMAKE_BUILD_TYPE=Release   # configure only
     cmake/unity_groups.py /tmp/nudge-cc                     # rewrites the groups file
