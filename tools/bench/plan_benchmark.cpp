@@ -27,8 +27,6 @@
 namespace nudge::bench {
 namespace {
 
-namespace fs = std::filesystem;
-
 struct RunRecord {
   std::uint64_t seed = 0;
   PlanResult result;
