@@ -29,6 +29,11 @@ if(NUDGE_SANITIZE)
     add_compile_options(-fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/cmake/sanitizer-ignorelist.txt)
   endif()
   add_link_options(-fsanitize=address,undefined)
+  # Sanitizer runtime settings every executable carries (the file says why).
+  add_library(nudge_sanitizer_default_options OBJECT
+              ${CMAKE_CURRENT_LIST_DIR}/sanitizer_default_options.cpp)
+  link_libraries(
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:nudge_sanitizer_default_options>)
   # ASan makes each test slower; the sanitizer build is for finding bugs, not timing.
   message(STATUS "nudge: building with AddressSanitizer + UndefinedBehaviorSanitizer")
 endif()

@@ -72,3 +72,14 @@ if(BULLET_F32_FOUND)
   set_tests_properties(bullet_mismatch_is_detected PROPERTIES
     PASS_REGULAR_EXPRESSION "mismatch detected")
 endif()
+
+# The sanitizer build's runtime settings (cmake/sanitizer_default_options.cpp): LeakSanitizer
+# must survive threads whose dynamic TLS blocks sit where clang 14's runtime misreads them.
+if(NUDGE_SANITIZE)
+  add_library(nudge_dynamic_tls_block MODULE cmake/dynamic_tls_block.cpp)
+  add_executable(nudge_dynamic_tls_probe cmake/dynamic_tls_probe.cpp)
+  target_link_libraries(nudge_dynamic_tls_probe PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+  add_dependencies(nudge_dynamic_tls_probe nudge_dynamic_tls_block)
+  add_test(NAME leak_check_survives_dynamic_tls
+           COMMAND nudge_dynamic_tls_probe $<TARGET_FILE:nudge_dynamic_tls_block>)
+endif()
