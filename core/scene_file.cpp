@@ -561,7 +561,7 @@ void CheckYamlParserFinishes(const std::string& file, const std::string& text) {
   throw InputError(file, std::nullopt, "",
                    "the YAML parser (yaml-cpp) " + what + " on this file (" +
                        DescribeFailure(outcome) +
-                       "): it is not well-formed YAML; check its quotes, anchors (&name), "
+                       "): it is not well-formed YAML; check its quotes, tags (!name), anchors (&name), "
                        "aliases (*name) and brackets");
 }
 
