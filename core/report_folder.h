@@ -12,8 +12,9 @@
 //   --no-pictures would otherwise leave showing the old run), then writes the new manifest.
 //   Files nudge did not write (a user's notes) are never touched; names in the manifest
 //   that are not plain file names are ignored.
-// - Record() adds files the run wrote itself after Commit (the renderer's pictures, each
-//   written atomically) to the manifest, so the next run can remove them in turn.
+// - Record() adds files the run writes itself after Commit (the renderer's pictures, each
+//   written atomically and listed before it is written) to the manifest, so the next run
+//   can remove them in turn, even those of a run killed while it rendered.
 
 #include <filesystem>
 #include <string>

@@ -4,6 +4,7 @@
 #include <future>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "core/atomic_file.h"
 #include "render/chart.h"
@@ -68,10 +69,14 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
   settings.samples = options.samples;
   const std::string u = UnitsName(scene.units);
   PngWriter writer(options.png);
+  const auto write = [&](const std::string& file, Image image) {
+    if (options.before_write) options.before_write(dir / file);
+    writer.Write(dir / file, std::move(image));
+  };
 
   {
     const PictureView view = OverviewView(scene, report.path, report.parts, options.view);
-    writer.Write(dir / "overview.png", RenderPicture(renderer, view, settings));
+    write("overview.png", RenderPicture(renderer, view, settings));
     out.push_back({"overview.png", report.path.empty()
                                        ? "The scene with the robot at start (opaque) and goal (translucent)."
                                        : "The whole scene along the path: the robot at start (opaque) and at poses "
@@ -92,7 +97,7 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     if (!d.moved || report.path.empty()) continue;
     const std::string file = "closeup-" + fragment_of(d.part_index, d.name) + ".png";
     const PictureView view = CloseUpView(renderer, scene, report.path, d, report.planner.interpolation, options.view);
-    writer.Write(dir / file, RenderPicture(renderer, view, settings));
+    write(file, RenderPicture(renderer, view, settings));
     out.push_back({file, d.name + " has to move " + FormatLength(d.max_displacement) + " " + u + " towards " +
                              DescribeDirection(d.displacement_at_max) +
                              ": as designed (faint orange), where it has to be (solid orange, the red arrow "
@@ -100,7 +105,7 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
   }
   if (options.charts && !report.path.empty() && !report.parts.empty()) {
     const ChartSpec spec = DisplacementChart(scene, report.path, report.planner.interpolation);
-    writer.Write(dir / "displacement.png", RenderChart(spec));
+    write("displacement.png", RenderChart(spec));
     out.push_back({"displacement.png", "Displacement of each active part along the path" +
                                            std::string(report.planner.interpolation == ObstacleInterpolation::kTeleport
                                                            ? " (teleportation: each segment holds its end's offsets)."
@@ -110,7 +115,7 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     for (const PartPenetration& p : report.penetration->parts) {
       if (p.profile.empty() || !AnyDepth(p)) continue;
       const std::string file = "depth-" + fragment_of(p.part_index, p.name) + ".png";
-      writer.Write(dir / file, RenderChart(PenetrationChart(SeriesFromProfile(p, report.path), scene.units)));
+      write(file, RenderChart(PenetrationChart(SeriesFromProfile(p, report.path), scene.units)));
       out.push_back({file, p.name + " along the path: how deep the robot would reach into it at its designed "
                                     "pose (penetration depth" +
                                std::string(p.exact ? "" : ", between its lower and upper bound") +
@@ -128,6 +133,7 @@ std::vector<std::filesystem::path> WritePlanReportPage(const Scene& scene, const
   const std::vector<ReportPagePicture> pictures = WritePlanPictures(*renderer, scene, report, dir, options);
   std::vector<std::filesystem::path> files;
   for (const ReportPagePicture& p : pictures) files.push_back(dir / p.file);
+  if (options.before_write) options.before_write(dir / "report.html");
   WriteFileAtomically(dir / "report.html", ReportHtml(MakeReportPage(report, pictures)));
   files.push_back(dir / "report.html");
   return files;

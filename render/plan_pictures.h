@@ -16,6 +16,7 @@
 // PNG encoding runs on up to two threads beside the rendering.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct PlanPictureOptions {
   int samples = 4;         ///< anti-aliasing
   PngOptions png;
   bool charts = true;
+  /// Called on the calling thread with each file's path (pictures, then report.html)
+  /// before any of it is written. `nudge plan` lists the file in the report folder's
+  /// manifest there (core/report_folder.h), so a run killed while rendering leaves no file
+  /// that the next run would not know to remove.
+  std::function<void(const std::filesystem::path&)> before_write;
 };
 
 /// Renders and writes the pictures and the chart for `report` (of a run on `scene`) into

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <unistd.h>
 
@@ -72,6 +73,30 @@ TEST(WritePlanReportPage, SlotTabWritesPicturesChartAndPage) {
   const fs::path keep = fs::path(NUDGE_BINARY_DIR) / "render_test_output" / "slot_tab_report";
   fs::create_directories(keep);
   for (const auto& f : files) fs::copy_file(f, keep / f.filename(), fs::copy_options::overwrite_existing);
+  fs::remove_all(dir);
+}
+
+// nudge plan lists each file in the folder's manifest in this call, so a run killed while
+// rendering leaves nothing unlisted: every file must be announced before it exists.
+TEST(WritePlanReportPage, AnnouncesEachFileBeforeWritingIt) {
+  const Scene scene = test::SlotTab();
+  const PlanReport report = WitnessReport(scene);
+  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_pictures_announce_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  PlanPictureOptions options;
+  options.view.width = 400;
+  options.view.height = 300;
+  std::vector<fs::path> announced;
+  options.before_write = [&](const fs::path& file) {
+    EXPECT_FALSE(fs::exists(file)) << file << " was announced after it was written";
+    for (const fs::path& earlier : announced)
+      EXPECT_NE(earlier, file) << file << " announced twice";
+    announced.push_back(file);
+  };
+  const auto files = WritePlanReportPage(scene, report, dir, options);
+  EXPECT_EQ(announced, files);
+  for (const fs::path& f : files) EXPECT_TRUE(fs::exists(f)) << f;
   fs::remove_all(dir);
 }
 

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/path_csv.h"
+#include "core/report_folder.h"
 
 extern char** environ;
 
@@ -228,6 +229,26 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
   // The start and the goal are the scene's.
   EXPECT_EQ(report["path"].front()["position"], json::array({0.5, 0.0, 0.0}));
   EXPECT_EQ(report["path"].back()["position"], json::array({0.5, 0.0, 110.0}));
+
+  // The folder's manifest lists every file the run wrote, pictures included, so a rerun
+  // without pictures leaves none of the first run's.
+  std::vector<std::string> present;
+  for (const auto& entry : fs::directory_iterator(out))
+    if (entry.path().filename() != nudge::ReportFolder::kManifest) present.push_back(entry.path().filename().string());
+  std::vector<std::string> listed = nudge::ReportFolder::ReadManifest(out);
+  std::sort(present.begin(), present.end());
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, present);
+  for (const char* file : {"overview.png", "closeup-screw-B.png", "report.html"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  const Outcome again = RunNudge("plan " + BundledScene("fig1-screws") + " -o " + out.string() +
+                                     " --seed 1 --max-iterations 100000 --no-pictures",
+                                 dir);
+  ASSERT_EQ(again.exit_code, 0) << again.out << again.err;
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(out)) left.push_back(entry.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{nudge::ReportFolder::kManifest, "path.csv", "report.json"}));
   fs::remove_all(dir);
 }
 

@@ -226,8 +226,9 @@ int PlanCommand::Run() const {
   if (!no_pictures_ && !interrupt.Flag().load()) {
     // The report is complete without them; a failure to render is said, not fatal.
     try {
-      const auto files = render::WritePlanReportPage(scene, report, dir);
-      folder.Record(files);
+      render::PlanPictureOptions pictures;
+      pictures.before_write = [&folder](const fs::path& file) { folder.Record({file}); };
+      const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
       std::cout << "pictures: " << files.size() << " files, page: " << (dir / "report.html").string()
                 << "\n";
     } catch (const std::exception& e) {
