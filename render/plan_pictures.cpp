@@ -73,8 +73,9 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     if (options.before_write) options.before_write(dir / file);
     writer.Write(dir / file, std::move(image));
   };
+  const auto interrupted = [&] { return options.interrupt != nullptr && options.interrupt->load(); };
 
-  {
+  if (!interrupted()) {
     const PictureView view = OverviewView(scene, report.path, report.parts, options.view);
     write("overview.png", RenderPicture(renderer, view, settings));
     out.push_back({"overview.png", report.path.empty()
@@ -94,6 +95,7 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     return fragment[part_index] = f;
   };
   for (const PartDisplacement& d : report.parts) {
+    if (interrupted()) break;
     if (!d.moved || report.path.empty()) continue;
     const std::string file = "closeup-" + fragment_of(d.part_index, d.name) + ".png";
     const PictureView view = CloseUpView(renderer, scene, report.path, d, report.planner.interpolation, options.view);
@@ -103,7 +105,7 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
                              ": as designed (faint orange), where it has to be (solid orange, the red arrow "
                              "between them) and the robot where it needs the room."});
   }
-  if (options.charts && !report.path.empty() && !report.parts.empty()) {
+  if (options.charts && !report.path.empty() && !report.parts.empty() && !interrupted()) {
     const ChartSpec spec = DisplacementChart(scene, report.path, report.planner.interpolation);
     write("displacement.png", RenderChart(spec));
     out.push_back({"displacement.png", "Displacement of each active part along the path" +
@@ -113,6 +115,7 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
   }
   if (options.charts && report.penetration && !report.path.empty()) {
     for (const PartPenetration& p : report.penetration->parts) {
+      if (interrupted()) break;
       if (p.profile.empty() || !AnyDepth(p)) continue;
       const std::string file = "depth-" + fragment_of(p.part_index, p.name) + ".png";
       write(file, RenderChart(PenetrationChart(SeriesFromProfile(p, report.path), scene.units)));

@@ -15,6 +15,7 @@
 // both its files). Every file is written atomically (a temporary renamed into place); the
 // PNG encoding runs on up to two threads beside the rendering.
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -39,6 +40,9 @@ struct PlanPictureOptions {
   /// manifest there (core/report_folder.h), so a run killed while rendering leaves no file
   /// that the next run would not know to remove.
   std::function<void(const std::filesystem::path&)> before_write;
+  /// When set and it reads true (Ctrl-C), no further picture is started: those already
+  /// drawn are finished, written and returned, and the page links just them.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 /// Renders and writes the pictures and the chart for `report` (of a run on `scene`) into

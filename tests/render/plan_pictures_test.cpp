@@ -1,5 +1,6 @@
 #include "render/plan_pictures.h"
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -43,6 +44,22 @@ PlanReport WitnessReport(const Scene& scene) {
   return r;
 }
 
+// An empty scratch folder for one test.
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_pictures_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Pictures small enough to draw quickly.
+PlanPictureOptions SmallPictures() {
+  PlanPictureOptions options;
+  options.view.width = 400;
+  options.view.height = 300;
+  return options;
+}
+
 TEST(FileNameFragment, ReplacesUnsafeCharacters) {
   EXPECT_EQ(FileNameFragment("screw-B"), "screw-B");
   EXPECT_EQ(FileNameFragment("a b/c<d>"), "a_b_c_d_");
@@ -81,12 +98,8 @@ TEST(WritePlanReportPage, SlotTabWritesPicturesChartAndPage) {
 TEST(WritePlanReportPage, AnnouncesEachFileBeforeWritingIt) {
   const Scene scene = test::SlotTab();
   const PlanReport report = WitnessReport(scene);
-  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_pictures_announce_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  PlanPictureOptions options;
-  options.view.width = 400;
-  options.view.height = 300;
+  const fs::path dir = FreshDir("announce");
+  PlanPictureOptions options = SmallPictures();
   std::vector<fs::path> announced;
   options.before_write = [&](const fs::path& file) {
     EXPECT_FALSE(fs::exists(file)) << file << " was announced after it was written";
@@ -100,17 +113,36 @@ TEST(WritePlanReportPage, AnnouncesEachFileBeforeWritingIt) {
   fs::remove_all(dir);
 }
 
+// Ctrl-C while the pictures are drawn: the one being drawn is finished, no other is
+// started, and the page links those written.
+TEST(WritePlanReportPage, InterruptStopsAfterThePictureBeingDrawn) {
+  const Scene scene = test::SlotTab();
+  const PlanReport report = WitnessReport(scene);
+  const fs::path dir = FreshDir("interrupt");
+  PlanPictureOptions options = SmallPictures();
+  std::atomic<bool> interrupt{false};
+  options.interrupt = &interrupt;
+  options.before_write = [&](const fs::path& file) {
+    if (file.filename() == "closeup-tab.png") interrupt = true;
+  };
+  const auto files = WritePlanReportPage(scene, report, dir, options);
+  EXPECT_EQ(files, (std::vector<fs::path>{dir / "overview.png", dir / "closeup-tab.png", dir / "report.html"}));
+  EXPECT_FALSE(fs::exists(dir / "displacement.png"));
+  EXPECT_EQ(ReadPng(dir / "closeup-tab.png").width, 400);
+  const std::string html = ReadText(dir / "report.html");
+  EXPECT_NE(html.find("<img src=\"closeup-tab.png\""), std::string::npos) << html;
+  EXPECT_EQ(html.find("displacement.png"), std::string::npos) << html;
+  fs::remove_all(dir);
+}
+
 TEST(WritePlanPictures, UnsolvedRunGetsOnlyTheOverview) {
   const Scene scene = test::SlotTab();
   PlanReport report = WitnessReport(scene);
   report.status = "timeout";
   report.path.clear();
   report.parts = SummariseDisplacements(scene, report.path, 0.2);
-  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_pictures_unsolved_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  PlanPictureOptions options;
-  options.view.width = 400;
-  options.view.height = 300;
+  const fs::path dir = FreshDir("unsolved");
+  const PlanPictureOptions options = SmallPictures();
   const auto pictures = WritePlanPictures(test::SharedRenderer(), scene, report, dir, options);
   ASSERT_EQ(pictures.size(), 1u);
   EXPECT_EQ(pictures[0].file, "overview.png");

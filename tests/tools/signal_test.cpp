@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <functional>
 #include <cstdlib>
@@ -24,6 +26,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/report_folder.h"
 #include "tests/tools/nudge_process.h"
 
 namespace {
@@ -205,6 +208,51 @@ TEST(InterruptIntoAnExistingReport, OldFilesAreWhollyOldOrWhollyNew) {
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
         << "temporary file left: " << e.path();
+  fs::remove_all(dir);
+}
+
+// Ctrl-C while `nudge plan` draws its pictures (pins-8 has 19 files to write: seconds of
+// rendering): report.json is already complete and keeps its status, the picture being
+// drawn is finished and no other started, the page links those written, every file is in
+// the folder's manifest, and the exit code says the run was interrupted.
+TEST(InterruptWhileDrawing, KeepsTheReportAndThePicturesDrawn) {
+  const fs::path dir = FreshScratch("signal_pictures");
+  const fs::path out = dir / "out";
+  NudgeProcess process({"plan", BundledScene("pins-8"), "-o", out.string(), "--seed", "1", "--threads", "1",
+                        "--max-iterations", "100000"},
+                       dir);
+  ASSERT_TRUE(process.Running());
+  for (int i = 0; i < 12000 && !fs::exists(out / "overview.png"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(out / "overview.png")) << "no picture after a minute";
+  const double sent_at = process.Elapsed();
+  EXPECT_TRUE(process.Signal(SIGINT));
+  const RunResult r = process.Wait(60.0);
+  SCOPED_TRACE("stdout:\n" + r.out + "\nstderr:\n" + r.err);
+  ASSERT_TRUE(r.exited) << r.Describe();
+  EXPECT_EQ(r.exit_code, 130);
+  EXPECT_LE(r.seconds - sent_at, (1.0 + 0.5) * TestTimeFactor());
+  EXPECT_NE(r.out.find("(interrupted: the rest not drawn)"), std::string::npos);
+  const json report = ParseJson(out / "report.json");
+  ASSERT_FALSE(report.is_discarded());
+  EXPECT_EQ(report.value("status", std::string()), "solved");
+
+  std::vector<std::string> present, pictures;
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << "temporary file left: " << name;
+    if (name != nudge::ReportFolder::kManifest) present.push_back(name);
+    if (e.path().extension() == ".png") pictures.push_back(name);
+  }
+  EXPECT_GE(pictures.size(), 1u);
+  EXPECT_LT(pictures.size(), 18u) << "the pictures were not interrupted";
+  std::vector<std::string> listed = nudge::ReportFolder::ReadManifest(out);
+  std::sort(present.begin(), present.end());
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, present);
+  const std::string html = ReadFileText(out / "report.html");
+  for (const std::string& p : pictures)
+    EXPECT_NE(html.find("<img src=\"" + p + "\""), std::string::npos) << p << " is not on the page";
   fs::remove_all(dir);
 }
 

@@ -139,7 +139,7 @@ void PlanCommand::Register(CLI::App& app) {
   command_->footer(
       "Exit codes: 0 solved, 1 not solved (limits reached, or the path failed re-verification), "
       "2 bad input, 3 invalid start or goal, 130 interrupted (Ctrl-C or SIGTERM: the report is "
-      "still written).");
+      "still written; during the pictures, those drawn are kept).");
 }
 
 int PlanCommand::Run() const {
@@ -228,14 +228,18 @@ int PlanCommand::Run() const {
     try {
       render::PlanPictureOptions pictures;
       pictures.before_write = [&folder](const fs::path& file) { folder.Record({file}); };
+      pictures.interrupt = &interrupt.Flag();
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
-      std::cout << "pictures: " << files.size() << " files, page: " << (dir / "report.html").string()
-                << "\n";
+      std::cout << "pictures: " << files.size() << " files"
+                << (interrupt.Flag().load() ? " (interrupted: the rest not drawn)" : "")
+                << ", page: " << (dir / "report.html").string() << "\n";
     } catch (const std::exception& e) {
       std::cerr << "nudge plan: pictures not written: " << e.what() << "\n";
     }
   }
-  return ExitCodeOf(report.status);
+  // A signal while the pictures were drawn: report.json is complete with its status, the
+  // exit code still says the run was interrupted.
+  return interrupt.Flag().load() ? kExitInterrupted : ExitCodeOf(report.status);
 }
 
 }  // namespace nudge::cli
