@@ -2,10 +2,9 @@
 // temporary behind, and fails loudly without touching anything when the folder is missing.
 
 #include "core/atomic_file.h"
+#include "tests/core/file_text.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -14,23 +13,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(AtomicFile, WritesReplacesAndCleansUp) {
   const fs::path dir = fs::temp_directory_path() / "nudge_atomic_file_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path file = dir / "report.json";
   WriteFileAtomically(file, "first\n");
-  EXPECT_EQ(Read(file), "first\n");
+  EXPECT_EQ(test::ReadFileText(file), "first\n");
   const std::string big(1 << 20, 'x');
   WriteFileAtomically(file, big);
-  EXPECT_EQ(Read(file), big);
+  EXPECT_EQ(test::ReadFileText(file), big);
   int entries = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     ++entries;

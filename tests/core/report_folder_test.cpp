@@ -3,11 +3,11 @@
 // folder as it was.
 
 #include "core/report_folder.h"
+#include "tests/core/file_text.h"
 
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -16,13 +16,6 @@ namespace nudge {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::set<std::string> Entries(const fs::path& dir) {
   std::set<std::string> names;
@@ -44,8 +37,8 @@ TEST(ReportFolder, CommitWritesEveryFileAndListsThemInTheManifest) {
   folder.Stage("path.csv", "x\n");
   folder.Stage("path.csv", "y\n");  // replaces
   folder.Commit();
-  EXPECT_EQ(Read(dir / "report.json"), "{}\n");
-  EXPECT_EQ(Read(dir / "path.csv"), "y\n");
+  EXPECT_EQ(test::ReadFileText(dir / "report.json"), "{}\n");
+  EXPECT_EQ(test::ReadFileText(dir / "path.csv"), "y\n");
   EXPECT_EQ(Entries(dir), (std::set<std::string>{"report.json", "path.csv", ".nudge-files"}));
   // report.json is renamed last, and listed last.
   EXPECT_EQ(ReportFolder::ReadManifest(dir), (std::vector<std::string>{"path.csv", "report.json"}));
@@ -68,9 +61,9 @@ TEST(ReportFolder, ALaterRunRemovesWhatTheEarlierOneWroteOnlyAndKeepsOtherFiles)
   ReportFolder second(dir);
   second.Stage("report.json", "2\n");
   second.Commit();
-  EXPECT_EQ(Read(dir / "report.json"), "2\n");
+  EXPECT_EQ(test::ReadFileText(dir / "report.json"), "2\n");
   EXPECT_EQ(Entries(dir), (std::set<std::string>{"report.json", "notes.txt", ".nudge-files"}));
-  EXPECT_EQ(Read(dir / "notes.txt"), "the designer's own notes");
+  EXPECT_EQ(test::ReadFileText(dir / "notes.txt"), "the designer's own notes");
   second.Record({dir / "report.html"});
   EXPECT_EQ(ReportFolder::ReadManifest(dir), (std::vector<std::string>{"report.json", "report.html"}));
   fs::remove_all(dir);
@@ -108,8 +101,8 @@ TEST(ReportFolder, AFailedWriteLeavesTheEarlierRunAndNoTemporary) {
   second.Stage("path.csv", "new\n");
   second.Stage(std::string(250, 'x') + ".csv", "too long a name\n");  // ENAMETOOLONG
   EXPECT_THROW(second.Commit(), fs::filesystem_error);
-  EXPECT_EQ(Read(dir / "report.json"), "old\n");
-  EXPECT_EQ(Read(dir / "path.csv"), "old\n");
+  EXPECT_EQ(test::ReadFileText(dir / "report.json"), "old\n");
+  EXPECT_EQ(test::ReadFileText(dir / "path.csv"), "old\n");
   EXPECT_EQ(Entries(dir), before);
   fs::remove_all(dir);
 }

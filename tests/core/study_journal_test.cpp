@@ -2,12 +2,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
 #include "core/study_journal.h"
+#include "tests/core/file_text.h"
 
 namespace nudge {
 namespace {
@@ -34,13 +34,6 @@ StudyTrialRecord Record(int run) {
   p.pd_exact = false;
   t.parts = {p, StudyTrialPart{"other", 2.5, 0.0, false, std::nullopt, std::nullopt, std::nullopt}};
   return t;
-}
-
-std::string Read(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 fs::path Scratch(const std::string& name) {
@@ -77,7 +70,7 @@ TEST(StudyJournal, AppendsAndDropsAPartialLastLine) {
     w.Append(Record(0));
     w.Append(Record(1));
   }
-  const std::string two = Read(file);
+  const std::string two = test::ReadFileText(file);
   // A kill while writing the third line.
   {
     std::ofstream out(file, std::ios::app | std::ios::binary);
@@ -88,10 +81,10 @@ TEST(StudyJournal, AppendsAndDropsAPartialLastLine) {
   EXPECT_TRUE(read.dropped_partial_line);
   ASSERT_EQ(read.trials.size(), 2u);
   EXPECT_EQ(read.trials[1].run, 1);
-  EXPECT_NE(Read(file), two);  // not repaired
+  EXPECT_NE(test::ReadFileText(file), two);  // not repaired
   const JournalContents repaired = ReadTrialJournal(file, true);
   EXPECT_EQ(repaired.trials.size(), 2u);
-  EXPECT_EQ(Read(file), two);  // cut back to the complete lines
+  EXPECT_EQ(test::ReadFileText(file), two);  // cut back to the complete lines
   {
     TrialJournalWriter w(file);
     w.Append(Record(2));

@@ -2,8 +2,6 @@
 
 #include <atomic>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include <unistd.h>
@@ -12,19 +10,13 @@
 
 #include "core/part_displacement.h"
 #include "render/png.h"
+#include "tests/core/file_text.h"
 #include "tests/render/render_test_util.h"
 
 namespace nudge::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A report as `nudge plan` would make it for the slot-tab witness path.
 PlanReport WitnessReport(const Scene& scene) {
@@ -82,7 +74,7 @@ TEST(WritePlanReportPage, SlotTabWritesPicturesChartAndPage) {
     EXPECT_EQ(image.width, 1600);
     EXPECT_EQ(image.height, 1200);
   }
-  const std::string html = ReadText(dir / "report.html");
+  const std::string html = nudge::test::ReadFileText(dir / "report.html");
   EXPECT_NE(html.find("tab must move 1.7 mm towards +x (play 3 mm)."), std::string::npos) << html;
   EXPECT_NE(html.find("<img src=\"closeup-tab.png\""), std::string::npos);
   EXPECT_NE(html.find("<img src=\"overview.png\""), std::string::npos);
@@ -129,7 +121,7 @@ TEST(WritePlanReportPage, InterruptStopsAfterThePictureBeingDrawn) {
   EXPECT_EQ(files, (std::vector<fs::path>{dir / "overview.png", dir / "closeup-tab.png", dir / "report.html"}));
   EXPECT_FALSE(fs::exists(dir / "displacement.png"));
   EXPECT_EQ(ReadPng(dir / "closeup-tab.png").width, 400);
-  const std::string html = ReadText(dir / "report.html");
+  const std::string html = nudge::test::ReadFileText(dir / "report.html");
   EXPECT_NE(html.find("<img src=\"closeup-tab.png\""), std::string::npos) << html;
   EXPECT_EQ(html.find("displacement.png"), std::string::npos) << html;
   fs::remove_all(dir);

@@ -18,12 +18,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "tests/core/file_text.h"
 
 extern char** environ;
 
@@ -46,11 +47,6 @@ inline double TestTimeFactor() {
   const char* f = std::getenv("NUDGE_TEST_TIME_FACTOR");
   const double v = f ? std::atof(f) : 1.0;
   return v >= 1.0 ? v : 1.0;
-}
-
-inline std::string ReadFileText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 /// A fresh, empty folder under the system temp folder, unique to this process and tag.
