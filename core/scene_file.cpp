@@ -297,6 +297,21 @@ Item SceneReader::Require(const MapView& map, std::string_view key) const {
       break;
     }
   }
+  // "Format: 1" for "format: 1": keys are case-sensitive. (Only the format key is looked
+  // for before unknown keys are refused; the hint covers any required key all the same.)
+  const auto same_ignoring_case = [&](const std::string& other) {
+    return other.size() == key.size() && other != key &&
+           std::equal(other.begin(), other.end(), key.begin(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+           });
+  };
+  for (const MapView::Entry& entry : map.entries()) {
+    if (!hint.empty()) break;
+    if (same_ignoring_case(entry.key))
+      hint = " (there is \"" + entry.key + "\"" +
+             (entry.key_line ? " at line " + std::to_string(*entry.key_line) : "") +
+             ": keys are case-sensitive)";
+  }
   Fail(Item{map.self().node, ChildPath(map.self().path, key), map.self().line},
        "required key is missing" + hint);
 }

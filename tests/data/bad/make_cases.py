@@ -142,6 +142,9 @@ scene_case("yaml_unterminated_string", "a quoted string that never ends",
 
 # --- the scene file: missing, unknown and mistyped keys -------------------------------
 scene_case("format_missing", "no format key", edit("format: 1\n", ""), "{dir}/scene.yaml:1: format:")
+scene_case("format_capitalised", "the format key written Format", edit("format: 1", "Format: 1"),
+           '{dir}/scene.yaml:1: format: required key is missing (there is "Format" at line 1: keys are '
+           'case-sensitive)')
 scene_case("format_wrong_version", "format 2", edit("format: 1", "format: 2"),
            "{dir}/scene.yaml:1: format: must be 1")
 scene_case("format_text", "format given as a word", edit("format: 1", "format: one"),
