@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -117,6 +118,49 @@ TEST(ConvexDecomposition, TwoComponentsAreDecomposedSeparately) {
   EXPECT_EQ(d.components, 2u);
   EXPECT_EQ(d.pieces.size(), 2u);
   ExpectCovers(d, m, 1e-9);
+}
+
+/// A closed, outward torus about z: `ring` segments around the ring (radius R), `tube`
+/// around the tube (radius r).
+TriangleMesh Torus(int ring, int tube, double R, double r) {
+  TriangleMesh m;
+  for (int i = 0; i < ring; ++i)
+    for (int j = 0; j < tube; ++j) {
+      const double a = 2 * M_PI * i / ring, b = 2 * M_PI * j / tube;
+      m.vertices.emplace_back((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a),
+                              r * std::sin(b));
+    }
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>((i % ring) * tube + j % tube); };
+  for (int i = 0; i < ring; ++i)
+    for (int j = 0; j < tube; ++j) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return m;
+}
+
+// Most of a torus's faces have every other face behind their plane (its outer side), so
+// the decomposition takes many such planes in one step (Peel); the pieces must still tile
+// and cover it, and the hole must stay empty.
+TEST(ConvexDecomposition, TorusIsTiledAndCoveredAndItsHoleLeftOut) {
+  const TriangleMesh torus = Torus(48, 16, 10.0, 3.0);
+  const ConvexDecomposition d = DecomposeConvex(torus);
+  EXPECT_EQ(d.components, 1u);
+  EXPECT_EQ(d.open_components, 0u);
+  EXPECT_EQ(d.flipped_components, 0u);
+  EXPECT_GT(d.pieces.size(), 16u);
+  EXPECT_NEAR(d.solid_volume, EnclosedVolume(torus), 1e-9 * d.solid_volume);
+  EXPECT_NEAR(Sum(d.volumes), d.solid_volume, 1e-9 * d.solid_volume);
+  ExpectCovers(d, torus, 1e-9 * 26.0);
+  // No piece reaches into the hole (the inner side's vertices are at distance 7 from the
+  // axis, its chords closer: no nearer than 7 cos(pi / 48) in the plane z = 0) or outside.
+  for (const ConvexPolytope& p : d.pieces)
+    for (const Vector3d& v : p.vertices) {
+      const double rho = std::hypot(v.x(), v.y());
+      EXPECT_GE(rho, 7.0 * std::cos(M_PI / 48) * std::cos(M_PI / 16) - 1e-9) << v.transpose();
+      EXPECT_LE(rho, 13.0 + 1e-9) << v.transpose();
+      EXPECT_LE(std::abs(v.z()), 3.0 + 1e-9) << v.transpose();
+    }
 }
 
 TEST(ConvexDecomposition, BundledSceneMeshesAreTiledAndCovered) {
