@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <array>
 #include <cerrno>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -580,52 +582,121 @@ void CheckYamlParserFinishes(const std::string& file, const std::string& text) {
                        "aliases (*name) and brackets");
 }
 
-/// yaml-cpp 0.7 loops forever on a ',' that begins a line outside any [list] or {map}
-/// (found by the fuzzer: ",):" and "  g: [0]\n,parts:" never return). In block context a
-/// plain value cannot start with ',' (it only separates the entries of a flow
-/// collection), so such a line is refused before yaml-cpp sees it. (A continuation line of
-/// a multi-line value starting with ',' is refused too: scene files have none.) Quotes and
-/// comments are skipped. Returns the 1-based line of the offending ',', if any.
+/// YAML allows no control characters but tab, line feed and carriage return (YAML 1.2,
+/// 5.1: c-printable); yaml-cpp 0.7 reads some and then loops or allocates without end (the
+/// fuzzer's NUL bytes before a ','; a 7-byte file that took 3 GB in 10 s). Returns the
+/// 1-based line and column (in bytes) of the first one, and the byte.
+struct ControlCharacter {
+  int line = 0, column = 0;
+  unsigned char byte = 0;
+};
+std::optional<ControlCharacter> FirstControlCharacter(const std::string& text) {
+  int line = 1, column = 0;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+    } else if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7F) {
+      return ControlCharacter{line, column, c};
+    }
+  }
+  return std::nullopt;
+}
+
+/// yaml-cpp 0.7 loops forever on a ',' that begins a line's content outside any [list] or
+/// {map}, also after node properties or a quoted value (found by the fuzzer: ",):",
+/// "  g: [0]\n,parts:", "&obj,", "!fr, mms", "\"\",clr" never return). In block context a
+/// value cannot start with ',' (it only separates the entries of a flow collection), and a
+/// quoted value that begins a line cannot be followed by one, so such a line is refused
+/// before yaml-cpp sees it. (A continuation line of a multi-line value starting with ',' is
+/// refused too: scene files have none.) Quotes and comments are skipped; an anchor (&name)
+/// or a tag (!name, !<uri>) at the start of a line's content is stepped over. Returns the
+/// 1-based line of the offending ',', if any.
 std::optional<int> LineStartingWithComma(const std::string& text) {
+  enum class Content { kStart, kAfterQuoted, kOther };  // of this line, so far
   int line = 1, flow_depth = 0;
-  char quote = 0;               // the open quote, or 0
-  bool line_start = true;       // only blanks so far on this line
+  char quote = 0;                // the open quote, or 0
+  bool quote_at_start = false;   // the open quote began the line's content
+  Content content = Content::kStart;
   char previous = '\n';
-  for (std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0; i < text.size(); ++i) {
+  const std::size_t n = text.size();
+  // Where a property token starting at i + 1 ends (its last character).
+  const auto property_end = [&](std::size_t i) {
+    if (text[i] == '!' && i + 1 < n && text[i + 1] == '<') {
+      const std::size_t close = text.find_first_of(">\n", i + 2);
+      return close == std::string::npos ? n - 1 : (text[close] == '>' ? close : close - 1);
+    }
+    std::size_t j = i;
+    while (j + 1 < n && std::strchr(" \t\r\n,[]{}", text[j + 1]) == nullptr) ++j;
+    return j;
+  };
+  for (std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0; i < n; ++i) {
     const char c = text[i];
     if (c == '\n') {
       ++line;
-      line_start = true;
+      content = Content::kStart;
       previous = c;
       continue;
     }
     const bool blank = c == ' ' || c == '\t' || c == '\r';
     if (quote != 0) {
-      if (c == quote) quote = 0;  // '' inside '...' reopens at once: harmless here
-      else if (c == '\\' && quote == '"') ++i;
-    } else if (line_start && !blank && c == ',' && flow_depth == 0) {
+      if (c == quote) {  // '' inside '...' reopens at once: harmless here
+        quote = 0;
+        content = quote_at_start ? Content::kAfterQuoted : Content::kOther;
+        previous = c;
+        continue;
+      }
+      if (c == '\\' && quote == '"') ++i;
+    } else if (blank) {
+    } else if (c == ',' && flow_depth == 0 && content != Content::kOther) {
       return line;
-    } else if (c == '#' && (std::isspace(static_cast<unsigned char>(previous)) || line_start)) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '#' && (std::isspace(static_cast<unsigned char>(previous)) || content == Content::kStart)) {
+      while (i + 1 < n && text[i + 1] != '\n') ++i;
+      continue;
+    } else if ((c == '&' || c == '!') && flow_depth == 0 && content == Content::kStart) {
+      i = property_end(i);
+      previous = text[i];
+      continue;
     } else if ((c == '"' || c == '\'') &&
-               (line_start || std::strchr(" \t[{,:-?", previous) != nullptr)) {
+               (content == Content::kStart || std::strchr(" \t[{,:-?", previous) != nullptr)) {
       quote = c;
-    } else if (c == '[' || c == '{') {
-      ++flow_depth;
-    } else if ((c == ']' || c == '}') && flow_depth > 0) {
-      --flow_depth;
+      quote_at_start = content == Content::kStart;
+      content = Content::kOther;
+    } else {
+      if (c == '[' || c == '{') {
+        ++flow_depth;
+      } else if ((c == ']' || c == '}') && flow_depth > 0) {
+        --flow_depth;
+      }
+      content = Content::kOther;
     }
-    if (!blank) line_start = false;
     previous = c;
   }
   return std::nullopt;
 }
 
-Scene SceneReader::Read(const std::string& text) {
+std::atomic<bool> g_yaml_prechecks{true};
+
+/// Refuses the texts yaml-cpp is known to loop on (the two checks above).
+void RefuseWhatYamlCppLoopsOn(const std::string& file, const std::string& text) {
+  if (const std::optional<ControlCharacter> control = FirstControlCharacter(text)) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", control->byte);
+    throw InputError(file, control->line, "",
+                     "column " + std::to_string(control->column) + ": the control character " + byte +
+                         " is not allowed in YAML (only tab, line feed and carriage return are); is "
+                         "this a scene file?");
+  }
   if (const std::optional<int> line = LineStartingWithComma(text))
-    throw InputError(file_, line, "",
-                     "a ',' cannot start a line outside a [list] or {map} (it only separates "
-                     "their entries)");
+    throw InputError(file, line, "",
+                     "a ',' cannot start a line outside a [list] or {map}, nor follow an anchor, a "
+                     "tag or a quoted value that starts it (it only separates their entries)");
+}
+
+Scene SceneReader::Read(const std::string& text) {
+  if (g_yaml_prechecks.load()) RefuseWhatYamlCppLoopsOn(file_, text);
   CheckYamlParserFinishes(file_, text);
   std::vector<YAML::Node> documents;
   try {
@@ -742,6 +813,8 @@ Scene LoadSceneFile(const std::filesystem::path& file) {
     throw InputError(file.string(), std::nullopt, "", "cannot read scene file: read error");
   return ParseSceneYaml(text, file.string(), file.parent_path());
 }
+
+void SetYamlPrechecks(bool enabled) { g_yaml_prechecks.store(enabled); }
 
 Scene ParseSceneYaml(const std::string& text, const std::string& file_name,
                      const std::filesystem::path& base_dir) {

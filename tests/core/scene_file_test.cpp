@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -1108,7 +1110,15 @@ TEST(SceneFile, ALineStartingWithACommaIsRefusedNotHung) {
            {"# comment\n  , a", 2},
            {"format: 1\n---\n,", 3},
            {"#\n  g: [0, 0+, 5]\n,parts:\n", 3},
-           {"a: 'x\n, y'\nb: [1,\n  2]\n, c", 5}}) {
+           {"a: 'x\n, y'\nb: [1,\n  2]\n, c", 5},
+           // After an anchor, a tag or a quoted value that starts the line (fuzzer finds).
+           {"&obj,", 1},
+           {"&\"a,", 1},
+           {"!fr, mms", 1},
+           {"!<tag:yaml.org,2002:str> ,", 1},
+           {"\"\",clr", 1},
+           {"'x', y", 1},
+           {"a: 1\n  &x ,", 2}}) {
     try {
       ParseSceneYaml(text, "scene.yaml", ".");
       ADD_FAILURE() << "no error for " << text;
@@ -1119,35 +1129,95 @@ TEST(SceneFile, ALineStartingWithACommaIsRefusedNotHung) {
   }
   // Commas inside quotes and flow collections, and inside values, are left to yaml-cpp.
   try {
-    ParseSceneYaml("name: 'a\n, b'\nx: [1\n  , 2]\ny: a, b\n", "scene.yaml", ".");
+    ParseSceneYaml("name: 'a\n, b'\nx: [1\n  , 2]\ny: a, b\nz: &n 'x', b\nw: [\n'x', 1]\n- &s [1, 2]\n",
+                   "scene.yaml", ".");
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).find("cannot start a line"), std::string::npos) << e.what();
   }
 }
 
-// yaml-cpp 0.7 loops forever on other malformed input too (anchors, quotes; the fuzzer's
-// finds are in tests/data/yaml_hangs): the YAML is first parsed in a child process with a
-// time limit, so nudge refuses such a file instead of hanging.
+// YAML allows no control characters but tab, line feed and carriage return; yaml-cpp 0.7
+// loops on some (NUL bytes before a ',') or allocates without end.
+TEST(SceneFile, AControlCharacterIsRefusedWithItsLineAndColumn) {
+  for (const auto& [text, where] : std::vector<std::pair<std::string, std::string>>{
+           {"format: 1\nna\x01me: x\n", "2: column 3: the control character 0x01 "},
+           {std::string("&\"\0@\xc3;,", 7), "1: column 3: the control character 0x00 "},
+           {"a: b\x7f", "1: column 5: the control character 0x7F "}}) {
+    try {
+      ParseSceneYaml(text, "scene.yaml", ".");
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("scene.yaml:" + where, 0), 0u) << e.what();
+    }
+  }
+  // Tabs and carriage returns are allowed: the error is about the scene, not the bytes.
+  try {
+    ParseSceneYaml("format: 1\r\nunits:\tmm\r\n", "scene.yaml", ".");
+    ADD_FAILURE() << "no error for a scene without a robot";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("control character"), std::string::npos) << e.what();
+  }
+}
+
+/// Turns the reader's checks for what yaml-cpp loops on off, for one test.
+struct WithoutYamlPrechecks {
+  WithoutYamlPrechecks() { SetYamlPrechecks(false); }
+  ~WithoutYamlPrechecks() { SetYamlPrechecks(true); }
+};
+
+std::vector<std::pair<fs::path, std::string>> KnownYamlHangs() {
+  std::vector<std::pair<fs::path, std::string>> hangs;
+  for (const auto& entry : fs::directory_iterator(fs::path(NUDGE_TEST_DATA_DIR) / "yaml_hangs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    hangs.emplace_back(entry.path(),
+                       std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  }
+  std::sort(hangs.begin(), hangs.end());
+  return hangs;
+}
+
+// Every input the fuzzer found yaml-cpp 0.7 looping on (tests/data/yaml_hangs) is refused
+// before the parser sees it, with the line at fault.
+TEST(SceneFile, EveryKnownYamlHangIsRefusedBeforeTheParser) {
+  const auto hangs = KnownYamlHangs();
+  EXPECT_GE(hangs.size(), 12u);
+  for (const auto& [file, text] : hangs) {
+    try {
+      ParseSceneYaml(text, "hang.yaml", ".");
+      ADD_FAILURE() << "no error for " << file;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.rfind("hang.yaml:", 0) == 0 && std::isdigit(static_cast<unsigned char>(what[10])))
+          << "no line named: " << what;
+      EXPECT_TRUE(what.find("control character") != std::string::npos ||
+                  what.find("a ',' cannot start a line") != std::string::npos)
+          << file << ": " << what;
+    }
+  }
+}
+
+// yaml-cpp 0.7 may loop on input of other kinds: the YAML is first parsed in a child process
+// with a time limit, so nudge refuses such a file instead of hanging. Checked on the known
+// hangs with the checks above turned off.
 TEST(SceneFile, InputTheYamlParserHangsOnIsRefusedWhenTheLimitPasses) {
   struct ScaleGuard {
     ScaleGuard() { SetIsolationTimeScale(0.05); }  // 10 s -> 0.5 s
     ~ScaleGuard() { SetIsolationTimeScale(1.0); }
   } scale;
+  const WithoutYamlPrechecks without;
   int checked = 0;
-  for (const auto& entry : fs::directory_iterator(fs::path(NUDGE_TEST_DATA_DIR) / "yaml_hangs")) {
-    if (entry.path().extension() != ".yaml") continue;
-    std::ifstream in(entry.path(), std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [file, text] : KnownYamlHangs()) {
     try {
       ParseSceneYaml(text, "hang.yaml", ".");
-      ADD_FAILURE() << "no error for " << entry.path();
+      ADD_FAILURE() << "no error for " << file;
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("hang.yaml: the YAML parser (yaml-cpp) did not finish", 0), 0u)
           << e.what();
     }
     ++checked;
   }
-  EXPECT_GE(checked, 11);
+  EXPECT_GE(checked, 12);
 }
 
 }  // namespace
