@@ -607,7 +607,7 @@ std::optional<ControlCharacter> FirstControlCharacter(const std::string& text) {
 
 /// yaml-cpp 0.7 loops forever on a ',' that begins a line's content outside any [list] or
 /// {map}, also after node properties or a quoted value (found by the fuzzer: ",):",
-/// "  g: [0]\n,parts:", "&obj,", "!fr, mms", "\"\",clr" never return). In block context a
+/// "  g: [0]\n,parts:", "&obj,", "!fr, mms", "\"\",clr", "\"a\"\"b\", Y" never return). In block context a
 /// value cannot start with ',' (it only separates the entries of a flow collection), and a
 /// quoted value that begins a line cannot be followed by one, so such a line is refused
 /// before yaml-cpp sees it. (A continuation line of a multi-line value starting with ',' is
@@ -660,9 +660,11 @@ std::optional<int> LineStartingWithComma(const std::string& text) {
       previous = text[i];
       continue;
     } else if ((c == '"' || c == '\'') &&
-               (content == Content::kStart || std::strchr(" \t[{,:-?", previous) != nullptr)) {
+               (content != Content::kOther || std::strchr(" \t[{,:-?", previous) != nullptr)) {
       quote = c;
-      quote_at_start = content == Content::kStart;
+      // A quote right after a quoted value that starts the line (`"a""b", c`) counts as
+      // starting it too: yaml-cpp loops on a ',' after that as well.
+      quote_at_start = content != Content::kOther;
       content = Content::kOther;
     } else {
       if (c == '[' || c == '{') {

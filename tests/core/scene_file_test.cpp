@@ -1118,6 +1118,7 @@ TEST(SceneFile, ALineStartingWithACommaIsRefusedNotHung) {
            {"!<tag:yaml.org,2002:str> ,", 1},
            {"\"\",clr", 1},
            {"'x', y", 1},
+           {"\"a\"\"m]\nr\"\"\", Y", 2},
            {"a: 1\n  &x ,", 2}}) {
     try {
       ParseSceneYaml(text, "scene.yaml", ".");
@@ -1181,7 +1182,7 @@ std::vector<std::pair<fs::path, std::string>> KnownYamlHangs() {
 // before the parser sees it, with the line at fault.
 TEST(SceneFile, EveryKnownYamlHangIsRefusedBeforeTheParser) {
   const auto hangs = KnownYamlHangs();
-  EXPECT_GE(hangs.size(), 12u);
+  EXPECT_GE(hangs.size(), 13u);
   for (const auto& [file, text] : hangs) {
     try {
       ParseSceneYaml(text, "hang.yaml", ".");
@@ -1217,7 +1218,7 @@ TEST(SceneFile, InputTheYamlParserHangsOnIsRefusedWhenTheLimitPasses) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 12);
+  EXPECT_GE(checked, 13);
 }
 
 }  // namespace

@@ -1,0 +1,5 @@
+"nnnnnnnnnnnnnnnnn""""""""m]
+rnnnnnnnnnnnnnnnnnnnnnnnnn""", Y, #]}
+   fo0rma one
+
+par}
