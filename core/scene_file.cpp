@@ -307,13 +307,12 @@ Item SceneReader::Require(const MapView& map, std::string_view key) const {
              return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
            });
   };
-  for (const MapView::Entry& entry : map.entries()) {
-    if (!hint.empty()) break;
-    if (same_ignoring_case(entry.key))
-      hint = " (there is \"" + entry.key + "\"" +
-             (entry.key_line ? " at line " + std::to_string(*entry.key_line) : "") +
-             ": keys are case-sensitive)";
-  }
+  const auto& entries = map.entries();
+  const auto near = std::find_if(entries.begin(), entries.end(),
+                                 [&](const MapView::Entry& entry) { return same_ignoring_case(entry.key); });
+  if (hint.empty() && near != entries.end())
+    hint = " (there is \"" + near->key + "\"" +
+           (near->key_line ? " at line " + std::to_string(*near->key_line) : "") + ": keys are case-sensitive)";
   Fail(Item{map.self().node, ChildPath(map.self().path, key), map.self().line},
        "required key is missing" + hint);
 }

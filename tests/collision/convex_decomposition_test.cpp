@@ -153,11 +153,11 @@ TEST(ConvexDecomposition, TorusIsTiledAndCoveredAndItsHoleLeftOut) {
   EXPECT_NEAR(Sum(d.volumes), d.solid_volume, 1e-9 * d.solid_volume);
   ExpectCovers(d, torus, 1e-9 * 26.0);
   // No piece reaches into the hole (the inner side's vertices are at distance 7 from the
-  // axis, its chords closer: no nearer than 7 cos(pi / 48) in the plane z = 0) or outside.
+  // axis, the chords between them around the ring come to 7 cos(pi / 48)) or outside.
   for (const ConvexPolytope& p : d.pieces)
     for (const Vector3d& v : p.vertices) {
       const double rho = std::hypot(v.x(), v.y());
-      EXPECT_GE(rho, 7.0 * std::cos(M_PI / 48) * std::cos(M_PI / 16) - 1e-9) << v.transpose();
+      EXPECT_GE(rho, 7.0 * std::cos(M_PI / 48) - 1e-9) << v.transpose();
       EXPECT_LE(rho, 13.0 + 1e-9) << v.transpose();
       EXPECT_LE(std::abs(v.z()), 3.0 + 1e-9) << v.transpose();
     }

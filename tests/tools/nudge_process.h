@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -24,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/report_folder.h"
 #include "tests/core/file_text.h"
 
 extern char** environ;
@@ -47,6 +49,22 @@ inline double TestTimeFactor() {
   const char* f = std::getenv("NUDGE_TEST_TIME_FACTOR");
   const double v = f ? std::atof(f) : 1.0;
   return v >= 1.0 ? v : 1.0;
+}
+
+/// The names of the files in a report folder but its manifest, sorted.
+inline std::vector<std::string> ReportFolderFiles(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().filename() != ReportFolder::kManifest) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// The names a report folder's manifest lists, sorted.
+inline std::vector<std::string> ManifestNames(const fs::path& dir) {
+  std::vector<std::string> names = ReportFolder::ReadManifest(dir);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 /// A fresh, empty folder under the system temp folder, unique to this process and tag.

@@ -23,7 +23,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/path_csv.h"
-#include "core/report_folder.h"
 
 extern char** environ;
 
@@ -232,13 +231,7 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
 
   // The folder's manifest lists every file the run wrote, pictures included, so a rerun
   // without pictures leaves none of the first run's.
-  std::vector<std::string> present;
-  for (const auto& entry : fs::directory_iterator(out))
-    if (entry.path().filename() != nudge::ReportFolder::kManifest) present.push_back(entry.path().filename().string());
-  std::vector<std::string> listed = nudge::ReportFolder::ReadManifest(out);
-  std::sort(present.begin(), present.end());
-  std::sort(listed.begin(), listed.end());
-  EXPECT_EQ(listed, present);
+  EXPECT_EQ(nudge::test::ManifestNames(out), nudge::test::ReportFolderFiles(out));
   for (const char* file : {"overview.png", "closeup-screw-B.png", "report.html"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   const Outcome again = RunNudge("plan " + BundledScene("fig1-screws") + " -o " + out.string() +

@@ -26,7 +26,6 @@
 #include <thread>
 #include <vector>
 
-#include "core/report_folder.h"
 #include "tests/tools/nudge_process.h"
 
 namespace {
@@ -237,19 +236,15 @@ TEST(InterruptWhileDrawing, KeepsTheReportAndThePicturesDrawn) {
   ASSERT_FALSE(report.is_discarded());
   EXPECT_EQ(report.value("status", std::string()), "solved");
 
-  std::vector<std::string> present, pictures;
+  std::vector<std::string> pictures;
   for (const auto& e : fs::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << "temporary file left: " << name;
-    if (name != nudge::ReportFolder::kManifest) present.push_back(name);
     if (e.path().extension() == ".png") pictures.push_back(name);
   }
   EXPECT_GE(pictures.size(), 1u);
   EXPECT_LT(pictures.size(), 18u) << "the pictures were not interrupted";
-  std::vector<std::string> listed = nudge::ReportFolder::ReadManifest(out);
-  std::sort(present.begin(), present.end());
-  std::sort(listed.begin(), listed.end());
-  EXPECT_EQ(listed, present);
+  EXPECT_EQ(nudge::test::ManifestNames(out), nudge::test::ReportFolderFiles(out));
   const std::string html = ReadFileText(out / "report.html");
   for (const std::string& p : pictures)
     EXPECT_NE(html.find("<img src=\"" + p + "\""), std::string::npos) << p << " is not on the page";
