@@ -361,6 +361,14 @@ for name, value, what in [("zero", "0/2", "shard 0 of 2 (shards count from 1)"),
          [STUDY + " --shard " + value], "--shard", requires="study")
 
 
+# More cases, one file a topic: tests/data/bad/cases_<topic>.py, run here in name order with
+# this module's names (case, scene_case, edit, SCENE, GOOD, ...) in scope. A topic whose
+# inputs git cannot hold (a FIFO, a symlink loop) has the test make them at run time.
+for _topic in sorted(f for f in os.listdir(HERE) if f.startswith("cases_") and f.endswith(".py")):
+    with open(os.path.join(HERE, _topic)) as _f:
+        exec(compile(_f.read(), os.path.join(HERE, _topic), "exec"))
+
+
 def main():
     for entry in os.listdir(HERE):
         path = os.path.join(HERE, entry)
