@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/input_error.h"
 
 namespace nudge {
 namespace {
@@ -23,7 +25,19 @@ bool Contains(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
-ReportFolder::ReportFolder(fs::path dir) : dir_(std::move(dir)) {}
+ReportFolder::ReportFolder(fs::path dir) : dir_(std::move(dir)), earlier_(ReadManifest(dir_)) {}
+
+void ReportFolder::Claim(const std::vector<std::string>& names) const {
+  for (const std::string& name : names) {
+    if (Contains(earlier_, name) || Contains(written_, name)) continue;
+    std::error_code ec;
+    // symlink_status: a link of the user's counts as theirs, whatever it points to.
+    if (fs::symlink_status(dir_ / name, ec).type() == fs::file_type::not_found) continue;
+    throw InputError("", std::nullopt, "--output",
+                     (dir_ / name).string() + " exists and nudge did not write it (it is not in " +
+                         (dir_ / kManifest).string() + "): move it away, or choose another folder");
+  }
+}
 
 void ReportFolder::Stage(const std::string& name, std::string text) {
   for (auto& [n, t] : staged_)
@@ -38,6 +52,9 @@ void ReportFolder::Commit() {
   // report.json last: whoever sees the new report finds the files it describes.
   std::stable_partition(staged_.begin(), staged_.end(),
                         [](const auto& f) { return f.first != "report.json"; });
+  std::vector<std::string> names;
+  for (const auto& staged : staged_) names.push_back(staged.first);
+  Claim(names);
   std::vector<fs::path> temps;
   try {
     for (const auto& [name, text] : staged_) temps.push_back(WriteTemporaryFor(dir_ / name, text));
@@ -46,7 +63,6 @@ void ReportFolder::Commit() {
     for (const fs::path& t : temps) fs::remove(t, ignored);
     throw;
   }
-  const std::vector<std::string> earlier = ReadManifest(dir_);
   for (std::size_t i = 0; i < staged_.size(); ++i) {
     try {
       RenameIntoPlace(temps[i], dir_ / staged_[i].first);
@@ -58,7 +74,7 @@ void ReportFolder::Commit() {
     written_.push_back(staged_[i].first);
   }
   staged_.clear();
-  for (const std::string& name : earlier) {
+  for (const std::string& name : earlier_) {
     if (!IsPlainFileName(name) || Contains(written_, name)) continue;
     std::error_code ec;
     if (fs::is_regular_file(fs::symlink_status(dir_ / name, ec))) fs::remove(dir_ / name, ec);
@@ -69,7 +85,9 @@ void ReportFolder::Commit() {
 void ReportFolder::Record(const std::vector<fs::path>& files) {
   for (const fs::path& f : files) {
     const std::string name = f.filename().string();
-    if (IsPlainFileName(name) && !Contains(written_, name)) written_.push_back(name);
+    if (!IsPlainFileName(name) || Contains(written_, name)) continue;
+    Claim({name});
+    written_.push_back(name);
   }
   WriteManifest();
 }

@@ -1,8 +1,9 @@
 // ReportFolder: a run's files land together, a later run removes what an earlier one wrote
-// and did not write again, files nudge did not write stay, and a failed write leaves the
-// folder as it was.
+// and did not write again, files nudge did not write stay and are never replaced, and a
+// failed write leaves the folder as it was.
 
 #include "core/report_folder.h"
+#include "core/input_error.h"
 #include "tests/core/file_text.h"
 
 #include <filesystem>
@@ -53,8 +54,8 @@ TEST(ReportFolder, ALaterRunRemovesWhatTheEarlierOneWroteOnlyAndKeepsOtherFiles)
     first.Stage("path.csv", "1\n");
     first.Stage("path-pin-2.csv", "1\n");
     first.Commit();
+    first.Record({dir / "part-pin-2.png", dir / "report.html"});  // listed before written
     std::ofstream(dir / "part-pin-2.png") << "png";
-    first.Record({dir / "part-pin-2.png", dir / "report.html"});
     std::ofstream(dir / "report.html") << "html";
   }
   std::ofstream(dir / "notes.txt") << "the designer's own notes";
@@ -104,6 +105,60 @@ TEST(ReportFolder, AFailedWriteLeavesTheEarlierRunAndNoTemporary) {
   EXPECT_EQ(test::ReadFileText(dir / "report.json"), "old\n");
   EXPECT_EQ(test::ReadFileText(dir / "path.csv"), "old\n");
   EXPECT_EQ(Entries(dir), before);
+  fs::remove_all(dir);
+}
+
+/// The message of the InputError `f` throws ("" when it throws none).
+template <typename F>
+std::string RefusalOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ReportFolder, AFileNudgeDidNotWriteIsRefusedNamingItAndLeftAsItWas) {
+  const fs::path dir = FreshDir("foreign");
+  std::ofstream(dir / "report.html") << "my own page";
+  const std::set<std::string> before = Entries(dir);
+  ReportFolder folder(dir);
+  EXPECT_EQ(RefusalOf([&] { folder.Claim({"report.json", "path.csv"}); }), "");
+  const std::string said = RefusalOf([&] { folder.Claim({"report.json", "report.html"}); });
+  EXPECT_EQ(said, "--output: " + (dir / "report.html").string() + " exists and nudge did not write it (it is not in " +
+                      (dir / ".nudge-files").string() + "): move it away, or choose another folder");
+  // Commit checks every staged file before it writes any.
+  folder.Stage("report.json", "{}\n");
+  folder.Stage("report.html", "nudge's page");
+  EXPECT_NE(RefusalOf([&] { folder.Commit(); }).find("report.html exists and nudge did not write it"),
+            std::string::npos);
+  EXPECT_EQ(Entries(dir), before);
+  EXPECT_EQ(test::ReadFileText(dir / "report.html"), "my own page");
+  fs::remove_all(dir);
+}
+
+TEST(ReportFolder, AFileListedInTheManifestIsNudgesAndAPictureIsCheckedBeforeItIsWritten) {
+  const fs::path dir = FreshDir("listed");
+  {
+    ReportFolder first(dir);
+    first.Stage("report.json", "1\n");
+    first.Commit();
+    first.Record({dir / "report.html"});
+    std::ofstream(dir / "report.html") << "page 1";
+  }
+  std::ofstream(dir / "overview.png") << "the user's picture";
+  fs::create_directories(dir / "closeup-pin.png");  // a folder where a picture would go
+  ReportFolder second(dir);
+  EXPECT_EQ(RefusalOf([&] { second.Claim({"report.json", "report.html"}); }), "");
+  second.Stage("report.json", "2\n");
+  second.Commit();
+  EXPECT_NE(RefusalOf([&] { second.Record({dir / "overview.png"}); }).find("overview.png exists"), std::string::npos);
+  EXPECT_NE(RefusalOf([&] { second.Record({dir / "closeup-pin.png"}); }).find("closeup-pin.png exists"),
+            std::string::npos);
+  EXPECT_EQ(RefusalOf([&] { second.Record({dir / "report.html"}); }), "");
+  EXPECT_EQ(ReportFolder::ReadManifest(dir), (std::vector<std::string>{"report.json", "report.html"}));
+  EXPECT_EQ(test::ReadFileText(dir / "overview.png"), "the user's picture");
   fs::remove_all(dir);
 }
 
