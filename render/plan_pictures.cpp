@@ -22,6 +22,29 @@ std::string FileNameFragment(const std::string& name) {
   return out.empty() ? "_" : out;
 }
 
+std::map<std::size_t, std::string> PartFileFragments(const Scene& scene) {
+  std::set<std::string> used;
+  std::map<std::size_t, std::string> fragment;
+  for (const std::size_t i : scene.ActivePartIndices()) {
+    const std::string base = FileNameFragment(scene.parts[i].name);
+    std::string f = base;
+    for (int k = 2; used.count(f); ++k) f = base + "-" + std::to_string(k);
+    used.insert(f);
+    fragment[i] = f;
+  }
+  return fragment;
+}
+
+std::vector<std::string> PlanReportPageFileNames(const Scene& scene) {
+  std::vector<std::string> names = {"overview.png", "displacement.png"};
+  for (const auto& [part, f] : PartFileFragments(scene)) {
+    names.push_back("closeup-" + f + ".png");
+    names.push_back("depth-" + f + ".png");
+  }
+  names.push_back("report.html");
+  return names;
+}
+
 namespace {
 
 // PNG encoding (zlib) costs more than rendering a picture: each picture is encoded and
@@ -84,15 +107,10 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
                                          "along the path (translucent), the trace of its reference point, and red "
                                          "arrows where the moved parts have to go (drawn longer than the move)."});
   }
-  std::set<std::string> used;
-  std::map<std::size_t, std::string> fragment;  // part index -> file-name fragment
+  const std::map<std::size_t, std::string> fragment = PartFileFragments(scene);
   const auto fragment_of = [&](std::size_t part_index, const std::string& name) {
-    auto it = fragment.find(part_index);
-    if (it != fragment.end()) return it->second;
-    std::string f = FileNameFragment(name);
-    for (int k = 2; used.count(f); ++k) f = FileNameFragment(name) + "-" + std::to_string(k);
-    used.insert(f);
-    return fragment[part_index] = f;
+    const auto it = fragment.find(part_index);
+    return it != fragment.end() ? it->second : FileNameFragment(name);
   };
   for (const PartDisplacement& d : report.parts) {
     if (interrupted()) break;

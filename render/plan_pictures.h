@@ -11,13 +11,15 @@
 //                              and play along the path (render/chart.h)
 //   report.html                the page (core/report_html.h) linking all of them
 // NAME is the part's name with every character outside [A-Za-z0-9._-] replaced by '_'
-// (and "-2", "-3", ... appended should two names collide; a part keeps its fragment for
-// both its files). Every file is written atomically (a temporary renamed into place); the
+// (and "-2", "-3", ... appended should two names collide, in the scene's order of the
+// active parts; a part keeps its fragment for both its files), so the names a run may
+// write are known from the scene before it plans (PlanReportPageFileNames). Every file is written atomically (a temporary renamed into place); the
 // PNG encoding runs on up to two threads beside the rendering.
 
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,5 +65,13 @@ std::vector<std::filesystem::path> WritePlanReportPage(const Scene& scene, const
 
 /// A part name as a file-name fragment (see the header comment).
 std::string FileNameFragment(const std::string& name);
+
+/// The fragment of each active part of `scene` (scene part index -> fragment), unique.
+std::map<std::size_t, std::string> PartFileFragments(const Scene& scene);
+
+/// Every file name WritePlanReportPage may write for a report on `scene`: the pictures of
+/// every active part, whether it moves or not, and report.html (`nudge plan` claims them in
+/// the report folder before it plans: core/report_folder.h).
+std::vector<std::string> PlanReportPageFileNames(const Scene& scene);
 
 }  // namespace nudge::render

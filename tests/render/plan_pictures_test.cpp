@@ -1,5 +1,6 @@
 #include "render/plan_pictures.h"
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <vector>
@@ -83,6 +84,28 @@ TEST(WritePlanReportPage, SlotTabWritesPicturesChartAndPage) {
   fs::create_directories(keep);
   for (const auto& f : files) fs::copy_file(f, keep / f.filename(), fs::copy_options::overwrite_existing);
   fs::remove_all(dir);
+}
+
+// nudge plan claims these names in the report folder before it plans (a user's file of one
+// of them is refused then): what it writes must be among them, and two parts whose names
+// make one fragment get two, in the scene's order, whichever of them moves.
+TEST(PlanReportPageFileNames, ListEveryFileWrittenAndOneFragmentPerPart) {
+  const Scene scene = test::SlotTab();
+  const PlanReport report = WitnessReport(scene);
+  const fs::path dir = FreshDir("names");
+  const std::vector<std::string> names = PlanReportPageFileNames(scene);
+  for (const fs::path& f : WritePlanReportPage(scene, report, dir, SmallPictures()))
+    EXPECT_NE(std::find(names.begin(), names.end(), f.filename().string()), names.end()) << f;
+  fs::remove_all(dir);
+
+  Scene two = scene;
+  const auto tab = static_cast<std::size_t>(two.FindPart("tab"));
+  two.parts.push_back(two.parts[tab]);
+  two.parts[tab].name = "t?b";
+  two.parts.back().name = "t/b";
+  EXPECT_EQ(PlanReportPageFileNames(two),
+            (std::vector<std::string>{"overview.png", "displacement.png", "closeup-t_b.png", "depth-t_b.png",
+                                      "closeup-t_b-2.png", "depth-t_b-2.png", "report.html"}));
 }
 
 // nudge plan lists each file in the folder's manifest in this call, so a run killed while
