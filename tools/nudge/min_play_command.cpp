@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <system_error>
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
 #include "core/input_error.h"
 #include "core/min_play_search.h"
+#include "core/output_folder.h"
 #include "core/path_csv.h"
 #include "core/plan_report.h"
 #include "core/planner.h"
@@ -166,19 +168,22 @@ int MinPlayCommand::Run() const {
   if (!options.resolution) options.resolution = DefaultResolution(scene);
   if (!options.range) options.range = DefaultRange(scene);
 
+  // The folder is this run's from here to the end, and none of the files it will write is
+  // a user's (core/output_folder.h, core/report_folder.h): checked before the search.
   const fs::path dir(output_dir_);
-  {
-    std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-      std::cerr << "nudge min-play: --output: " << dir.string() << " exists and is not a folder\n";
-      return kExitBadInput;
-    }
-    fs::create_directories(dir, ec);
-    if (ec) {
-      std::cerr << "nudge min-play: --output: cannot create " << dir.string() << ": " << ec.message() << "\n";
-      return kExitBadInput;
-    }
+  std::optional<OutputFolder> held;
+  std::optional<ReportFolder> folder;
+  try {
+    held.emplace(dir);
+    folder.emplace(dir);
+    std::vector<std::string> names = {"report.json", "path.csv", "report.html"};
+    for (const std::size_t i : scene.ActivePartIndices()) names.push_back(PathFileOf(scene.parts[i].name));
+    folder->Claim(names);
+  } catch (const InputError& e) {
+    std::cerr << "nudge min-play: " << e.what() << "\n";
+    return kExitBadInput;
   }
+  if (!held->Warning().empty()) std::cerr << "nudge min-play: warning: " << held->Warning() << "\n";
 
   const collision::Backend backend = planner_.Backend();
   const CheckerFactory factory = [backend](const Scene& s) { return collision::MakeChecker(s, backend); };
@@ -198,20 +203,22 @@ int MinPlayCommand::Run() const {
   const std::string status = Status(result);
 
   try {
-    ReportFolder folder(dir);
-    folder.Stage("report.json", ReportJson(scene, scene_.scene_file, options, collision::ToString(backend),
-                                           result, settings, !(trial_time_s_ > 0.0))
-                                        .dump(2) +
-                                    "\n");
+    folder->Stage("report.json", ReportJson(scene, scene_.scene_file, options, collision::ToString(backend),
+                                            result, settings, !(trial_time_s_ > 0.0))
+                                         .dump(2) +
+                                     "\n");
     if (result.common && !result.common->best_path.empty())
-      folder.Stage("path.csv", PathCsv(result.common->best_path, NamesOf(result.common->best_scene)));
+      folder->Stage("path.csv", PathCsv(result.common->best_path, NamesOf(result.common->best_scene)));
     for (const PlaySearch& s : result.parts)
-      if (!s.best_path.empty()) folder.Stage(PathFileOf(s.name), PathCsv(s.best_path, NamesOf(s.best_scene)));
+      if (!s.best_path.empty()) folder->Stage(PathFileOf(s.name), PathCsv(s.best_path, NamesOf(s.best_scene)));
     ReportPage page = MakeMinPlayPage(scene, result, settings, status);
     page.scene_file = scene_.scene_file;
-    folder.Stage("report.html", ReportHtml(page));
-    folder.Commit();
+    folder->Stage("report.html", ReportHtml(page));
+    folder->Commit();
   } catch (const fs::filesystem_error& e) {
+    std::cerr << "nudge min-play: cannot write the report: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InputError& e) {
     std::cerr << "nudge min-play: cannot write the report: " << e.what() << "\n";
     return kExitBadInput;
   }

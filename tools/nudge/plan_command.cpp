@@ -15,6 +15,7 @@
 #include "collision/make_checker.h"
 #include "core/config_space.h"
 #include "core/input_error.h"
+#include "core/output_folder.h"
 #include "core/path_csv.h"
 #include "core/part_necessity.h"
 #include "core/plan_report.h"
@@ -158,20 +159,23 @@ int PlanCommand::Run() const {
   if (!options.resolution) options.resolution = DefaultResolution(scene);
   if (!options.range) options.range = DefaultRange(scene);
 
+  // The folder is this run's from here to the end, and none of the files it will write is
+  // a user's (core/output_folder.h, core/report_folder.h): checked before the search.
   const fs::path dir(output_dir_);
-  {
-    std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-      std::cerr << "nudge plan: --output: " << dir.string() << " exists and is not a folder\n";
-      return kExitBadInput;
-    }
-    fs::create_directories(dir, ec);
-    if (ec) {
-      std::cerr << "nudge plan: --output: cannot create " << dir.string() << ": " << ec.message()
-                << "\n";
-      return kExitBadInput;
-    }
+  std::optional<OutputFolder> held;
+  std::optional<ReportFolder> folder;
+  try {
+    held.emplace(dir);
+    folder.emplace(dir);
+    std::vector<std::string> names = {"report.json", "path.csv"};
+    if (!no_pictures_)
+      for (const std::string& name : render::PlanReportPageFileNames(scene)) names.push_back(name);
+    folder->Claim(names);
+  } catch (const InputError& e) {
+    std::cerr << "nudge plan: " << e.what() << "\n";
+    return kExitBadInput;
   }
+  if (!held->Warning().empty()) std::cerr << "nudge plan: warning: " << held->Warning() << "\n";
 
   const collision::Backend backend = planner_.Backend();
   std::unique_ptr<CollisionChecker> checker = collision::MakeChecker(scene, backend);
@@ -213,12 +217,14 @@ int PlanCommand::Run() const {
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  ReportFolder folder(dir);
   try {
-    folder.Stage("report.json", ReportJsonText(report));
-    folder.Stage("path.csv", PathCsv(report.path, report.part_names));
-    folder.Commit();
+    folder->Stage("report.json", ReportJsonText(report));
+    folder->Stage("path.csv", PathCsv(report.path, report.part_names));
+    folder->Commit();
   } catch (const fs::filesystem_error& e) {
+    std::cerr << "nudge plan: cannot write the report: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const InputError& e) {
     std::cerr << "nudge plan: cannot write the report: " << e.what() << "\n";
     return kExitBadInput;
   }
@@ -227,7 +233,7 @@ int PlanCommand::Run() const {
     // The report is complete without them; a failure to render is said, not fatal.
     try {
       render::PlanPictureOptions pictures;
-      pictures.before_write = [&folder](const fs::path& file) { folder.Record({file}); };
+      pictures.before_write = [&folder](const fs::path& file) { folder->Record({file}); };
       pictures.interrupt = &interrupt.Flag();
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
       std::cout << "pictures: " << files.size() << " files"

@@ -6,6 +6,7 @@
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
 #include "core/input_error.h"
+#include "core/output_folder.h"
 #include "core/planner_variants.h"
 #include "core/study_directory.h"
 #include "core/study_session.h"
@@ -146,6 +147,9 @@ int StudyCommand::RunStudyCommand() const {
 
   StudySessionResult result;
   try {
+    // The folder is this run's (one shard's: each has its own) until it ends.
+    const OutputFolder held(output_dir_);
+    if (!held.Warning().empty()) std::cerr << "nudge study: warning: " << held.Warning() << "\n";
     result = RunStudy(scene, spec, options, backend);
   } catch (const InputError& e) {
     std::cerr << "nudge study: " << e.what() << "\n";
@@ -176,6 +180,8 @@ int StudyCommand::RunMerge() const {
   std::vector<std::string> warnings;
   MergeResult merged;
   try {
+    const OutputFolder held(merge_output_);
+    if (!held.Warning().empty()) std::cerr << "nudge study merge: warning: " << held.Warning() << "\n";
     merged = MergeStudyDirs(dirs, merge_output_, merge_no_charts_ ? ChartWriter() : ChartWriter(&WriteStudyCharts),
                             merge_ompl_log_, &warnings);
   } catch (const InputError& e) {
