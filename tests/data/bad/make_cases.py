@@ -100,6 +100,13 @@ volume.max.z = 10
 CASES = []
 
 
+class Symlink:
+    """A case file that is a symbolic link to `target` (git stores it as one)."""
+
+    def __init__(self, target):
+        self.target = target
+
+
 def case(name, what, files, runs, message, exit_code=2, requires=None):
     CASES.append((name, what, files, runs, message, exit_code, requires))
 
@@ -387,8 +394,13 @@ def main():
         folder = os.path.join(HERE, name)
         os.makedirs(folder)
         for file_name, data in files.items():
+            path = os.path.join(folder, file_name)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            if isinstance(data, Symlink):
+                os.symlink(data.target, path)
+                continue
             mode = "wb" if isinstance(data, bytes) else "w"
-            with open(os.path.join(folder, file_name), mode) as f:
+            with open(path, mode) as f:
                 f.write(data)
         if name == "mesh_is_a_folder":
             os.makedirs(os.path.join(folder, "folder.stl"))
