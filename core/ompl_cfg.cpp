@@ -3,27 +3,33 @@
 // The syntax is that of boost::program_options config files, which OMPL.app's
 // ompl_benchmark reads them with (omplapp benchmark/BenchmarkOptions.cpp): `[section]`
 // headers, `key = value` lines with whitespace trimmed, `#` starting a comment anywhere
-// on a line. Only [problem] matters for the scene; every other section ([benchmark],
-// [planner], ...) is skipped. In [problem], the keys OMPL.app knows are accepted:
-// the ones it declares (name, robot, world, objective, objective.threshold, control,
-// start.*, goal.*, threshold, solution_length, volume.*) and the planning-context
-// parameters it passes on to the planners' space information and state samplers
-// (sampler, longest_valid_segment_fraction, valid_segment_count_factor, nr_attempts,
-// nr_improve_attempts). Only the geometric ones are used; an unknown key is an error, so
-// a typo cannot silently change a problem. A key given twice is an error too.
+// on a line; lines may end in LF, CRLF or a lone CR (old Mac files). Only [problem]
+// matters for the scene; every other section ([benchmark], [planner], ...) is skipped.
+// In [problem], the keys OMPL.app knows are accepted: the ones it declares (name, robot,
+// world, objective, objective.threshold, control, start.*, goal.*, threshold,
+// solution_length, volume.*) and the planning-context parameters it passes on to the
+// planners' space information and state samplers (sampler, longest_valid_segment_fraction,
+// valid_segment_count_factor, nr_attempts, nr_improve_attempts). Only the geometric ones
+// are used; an unknown key is an error, so a typo cannot silently change a problem. A key
+// given twice is an error too. Every number has the range of core/input_ranges.h.
 
 #include "core/ompl_cfg.h"
 
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <cstdlib>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
+#include "core/input_ranges.h"
 #include "core/mesh_loader.h"
 #include "core/pose.h"
 
@@ -110,49 +116,84 @@ class ProblemSection {
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || ec != std::errc() || end != text.data() + text.size() ||
-        !std::isfinite(value))
+    // from_chars reports underflow (1e-400) as out of range; strtod then gives what it is.
+    if (ec == std::errc::result_out_of_range && end == text.data() + text.size() && !text.empty())
+      value = std::strtod(std::string(text).c_str(), nullptr);
+    else if (ec != std::errc())
+      value = std::numeric_limits<double>::quiet_NaN();
+    if (text.empty() || end != text.data() + text.size() || !std::isfinite(value))
       throw InputError(file_, entry.line, key,
                        "expected a finite number, got \"" + entry.value + "\"");
+    if (ranges::Underflows(text, value))
+      throw InputError(file_, entry.line, key,
+                       "expected a number " + ranges::UnderflowText() + ", got \"" + entry.value + "\"");
     return value;
+  }
+
+  /// A coordinate (start.*, goal.*, volume.*): its range is a multiple of the scene's size
+  /// (core/input_ranges.h), checked by CheckLengths once the meshes are read.
+  double Length(const std::string& key) {
+    const double value = Number(key);
+    lengths_.emplace_back(key, value);
+    return value;
+  }
+
+  void CheckLengths(const Scene& scene) const {
+    const double limit = ranges::MaxSceneLength(scene);
+    for (const auto& [key, value] : lengths_)
+      if (!(std::abs(value) <= limit))
+        throw InputError(file_, Required(key).line, key,
+                         "must be " + ranges::SceneLengthLimitText(scene) + ", got \"" +
+                             Required(key).value + "\"");
   }
 
   Eigen::Vector3d Vector(const std::string& prefix) const {
     return {Number(prefix + "x"), Number(prefix + "y"), Number(prefix + "z")};
   }
+  Eigen::Vector3d Position(const std::string& prefix) {
+    return {Length(prefix + "x"), Length(prefix + "y"), Length(prefix + "z")};
+  }
 
   /// `<which>.x/y/z` and `<which>.theta` (radians) about `<which>.axis.x/y/z`.
-  Pose ReadPose(const std::string& which) const {
+  Pose ReadPose(const std::string& which) {
     Pose pose;
-    pose.position = Vector(which + ".");
+    pose.position = Position(which + ".");
     const double theta = Number(which + ".theta");
+    if (!(std::abs(theta) <= ranges::kMaxAngleRad))
+      throw InputError(file_, Required(which + ".theta").line, which + ".theta",
+                       "must be an angle of at most " + ranges::FormatNumber(ranges::kMaxAngleRad) +
+                           " radians in magnitude, got \"" + Required(which + ".theta").value + "\"");
     const Eigen::Vector3d axis = Vector(which + ".axis.");
     if (theta == 0.0) return pose;  // identity, whatever the axis
-    if (!(axis.norm() > 0.0))
+    // Over its largest component, the axis's norm neither overflows nor underflows.
+    const double largest = axis.cwiseAbs().maxCoeff();
+    if (!(largest > 0.0))
       throw InputError(
           file_, Required(which + ".axis.x").line, which + ".axis",
           "rotation axis is zero while " + which + ".theta is " + Required(which + ".theta").value);
-    pose.rotation = RotationFromAxisAngle(axis, theta);
+    pose.rotation = RotationFromAxisAngle(axis / largest, theta);
     return pose;
   }
 
  private:
   std::string file_;
   std::map<std::string, Entry, std::less<>> entries_;
+  std::vector<std::pair<std::string, double>> lengths_;
 };
 
 ProblemSection ReadProblemSection(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError(file.string(), std::nullopt, "", "cannot open the OMPL.app problem file");
+  const std::string content = ReadTextInput(file, "OMPL.app problem file");
   ProblemSection problem(file);
   std::optional<std::string> section;
   bool saw_problem = false;
-  std::string raw;
   int line = 0;
-  while (std::getline(in, raw)) {
+  // Lines end in LF, CRLF or a lone CR (old Mac files): each is one line break.
+  for (std::size_t at = 0; at < content.size();) {
+    std::size_t end = content.find_first_of("\r\n", at);
+    if (end == std::string::npos) end = content.size();
+    std::string_view text = std::string_view(content).substr(at, end - at);
+    at = end + (content.compare(end, 2, "\r\n") == 0 ? 2 : 1);
     ++line;
-    std::string_view text = raw;
     if (line == 1 && text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 BOM
     if (const auto hash = text.find('#'); hash != std::string_view::npos)
       text = text.substr(0, hash);
@@ -180,25 +221,34 @@ ProblemSection ReadProblemSection(const std::filesystem::path& file) {
     if (*section != "problem") continue;  // [benchmark], [planner], ...: not part of the scene
     problem.Add(key, std::string(Trim(text.substr(eq + 1))), line);
   }
-  if (in.bad()) throw InputError(file.string(), std::nullopt, "", "read error");
   if (!saw_problem) throw InputError(file.string(), std::nullopt, "", "no [problem] section");
   return problem;
 }
 
-/// Loads a mesh a key names; errors keep the mesh file's message under the cfg's line.
+/// Loads a mesh a key names; errors keep the mesh file's message under the cfg's line. Its
+/// coordinates are held to the limit of core/input_ranges.h.
 LoadedMesh LoadKeyMesh(const ProblemSection& problem, const std::string& key,
                        const std::filesystem::path& mesh_file) {
+  LoadedMesh loaded;
   try {
-    return LoadMeshFile(mesh_file);
+    loaded = LoadMeshFile(mesh_file);
   } catch (const InputError& e) {
     throw InputError(problem.file(), problem.Required(key).line, key, e.what());
   }
+  for (const auto& v : loaded.mesh.vertices)
+    if (!(v.cwiseAbs().maxCoeff() <= ranges::kMaxMeshCoordinate))
+      throw InputError(problem.file(), problem.Required(key).line, key,
+                       mesh_file.string() + " has a coordinate of " +
+                           ranges::FormatRounded(v.cwiseAbs().maxCoeff()) +
+                           ": mesh coordinates must be at most " +
+                           ranges::FormatNumber(ranges::kMaxMeshCoordinate) + " in magnitude");
+  return loaded;
 }
 
 }  // namespace
 
 Scene LoadOmplCfg(const std::filesystem::path& file) {
-  const ProblemSection problem = ReadProblemSection(file);
+  ProblemSection problem = ReadProblemSection(file);
   const std::filesystem::path base = file.parent_path();
 
   Scene scene;
@@ -214,8 +264,8 @@ Scene LoadOmplCfg(const std::filesystem::path& file) {
   // Numbers first: a typo there is reported before any mesh is read.
   scene.robot.start = problem.ReadPose("start");
   scene.robot.goal = problem.ReadPose("goal");
-  scene.bounds.min = problem.Vector("volume.min.");
-  scene.bounds.max = problem.Vector("volume.max.");
+  scene.bounds.min = problem.Position("volume.min.");
+  scene.bounds.max = problem.Position("volume.max.");
   scene.bounds.from_file = true;
   for (int i = 0; i < 3; ++i) {
     if (scene.bounds.min[i] > scene.bounds.max[i]) {
@@ -252,6 +302,7 @@ Scene LoadOmplCfg(const std::filesystem::path& file) {
   part.pose = Pose::Identity();
   part.play = 0.0;
   scene.parts.push_back(std::move(part));
+  problem.CheckLengths(scene);
   return scene;
 }
 

@@ -1,7 +1,10 @@
 #include "core/planner_options_json.h"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "core/input_ranges.h"
 
 namespace nudge {
 
@@ -81,6 +84,27 @@ PlannerOptions PlannerOptionsFromJson(const json& j) {
   read("translate_when_blocked", o.translate_when_blocked);
   read("goal_connect", o.goal_connect);
   read("push_away", o.push_away);
+  // The ranges of core/input_ranges.h: a study.json edited by hand is input like a scene.
+  // (A time limit of 0 is --time-limit 0's "none".)
+  using ranges::FormatNumber;
+  const auto within = [](const char* key, double v, double lo, double hi, const std::string& words) {
+    if (!(v >= lo && v <= hi))
+      throw std::invalid_argument(std::string("planner.") + key + ": must be " + words + ", got " +
+                                  FormatNumber(v));
+  };
+  const auto from_to = [](double lo, double hi) { return "from " + FormatNumber(lo) + " to " + FormatNumber(hi); };
+  const double tiny = std::numeric_limits<double>::min();
+  const std::string step = "positive, at most " + FormatNumber(ranges::kMaxStepLength);
+  within("time_limit_s", o.time_limit_s, 0.0, ranges::kMaxTimeLimitS, from_to(0.0, ranges::kMaxTimeLimitS));
+  within("threads", o.threads, 1.0, ranges::kMaxThreads, from_to(1.0, ranges::kMaxThreads));
+  if (o.resolution) within("resolution", *o.resolution, tiny, ranges::kMaxStepLength, step);
+  if (o.range) within("range", *o.range, tiny, ranges::kMaxStepLength, step);
+  within("goal_bias", o.goal_bias, 0.0, 1.0, from_to(0.0, 1.0));
+  within("obstacle_weight", o.obstacle_weight, ranges::kMinObstacleWeight, ranges::kMaxObstacleWeight,
+         from_to(ranges::kMinObstacleWeight, ranges::kMaxObstacleWeight));
+  const double most = static_cast<double>(ranges::kMaxCount);
+  if (o.max_iterations) within("max_iterations", static_cast<double>(*o.max_iterations), 1.0, most, "at least 1");
+  if (o.max_nodes) within("max_nodes", static_cast<double>(*o.max_nodes), 1.0, most, "at least 1");
   return o;
 }
 

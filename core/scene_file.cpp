@@ -25,6 +25,8 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
+#include "core/input_ranges.h"
 #include "core/isolated_call.h"
 #include "core/mesh_loader.h"
 
@@ -32,6 +34,12 @@ namespace nudge {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// The ranges of core/input_ranges.h in the words of "must be ...".
+const std::string kAngleExpectation =
+    "a number of degrees, at most " + ranges::FormatNumber(ranges::kMaxAngleDeg) + " in magnitude";
+const std::string kScaleRange = "from " + ranges::FormatNumber(ranges::kMinScale) + " to " +
+                                ranges::FormatNumber(ranges::kMaxScale) + " in magnitude";
 
 using KeyList = std::span<const std::string_view>;
 
@@ -56,12 +64,7 @@ std::string JoinNames(KeyList names) {
   return out;
 }
 
-/// Shortest text that reads back as the same double.
-std::string FormatNumber(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+using ranges::FormatNumber;
 
 template <typename Vector>
 std::string FormatList(const Vector& values) {
@@ -112,10 +115,11 @@ bool IsPlainScalar(const YAML::Node& node) {
   return node.IsScalar() && node.Tag() != "!" && node.Tag() != "tag:yaml.org,2002:str";
 }
 
-enum class NumberText { kNumber, kNotFinite, kNotANumber };
+enum class NumberText { kNumber, kNotFinite, kUnderflow, kNotANumber };
 
 /// Reads YAML core-schema number text. .inf and .nan in any YAML spelling, and values
-/// that overflow a double, are kNotFinite.
+/// that overflow a double, are kNotFinite; non-zero values that underflow (1e-400) are
+/// kUnderflow, not 0.
 NumberText ParseNumber(std::string_view text, double& out) {
   std::string_view magnitude = text;
   if (!magnitude.empty() && (magnitude.front() == '+' || magnitude.front() == '-'))
@@ -138,6 +142,7 @@ NumberText ParseNumber(std::string_view text, double& out) {
     return NumberText::kNotANumber;
   }
   if (!std::isfinite(value)) return NumberText::kNotFinite;
+  if (ranges::Underflows(digits, value)) return NumberText::kUnderflow;
   out = value;
   return NumberText::kNumber;
 }
@@ -237,18 +242,23 @@ class SceneReader {
     return *value;
   }
 
-  Pose ReadPose(const Item& item) const;
+  Pose ReadPose(const Item& item);
+  Eigen::Vector3d ReadPosition(const Item& item);
   Eigen::Quaterniond ReadRotation(const Item& item) const;
   Eigen::Vector3d ReadScale(const Item& item) const;
   std::vector<MeshRef> ReadMeshes(const Item& item) const;
   std::string ReadName(const Item& item) const;
-  Bounds ReadBounds(const Item& item) const;
+  Bounds ReadBounds(const Item& item);
   PlannerOptions ReadPlanner(const Item& item) const;
 
   void LoadBody(const BodySpec& spec, Body& body) const;
+  void CheckSceneLengths(const Scene& scene) const;
 
   std::string file_;
   std::filesystem::path base_dir_;
+  /// Positions, bounds and plays as read, each with its key and line: their range is a
+  /// multiple of the scene's size (core/input_ranges.h), known once the meshes are read.
+  std::vector<std::pair<Item, double>> lengths_;
 };
 
 MapView SceneReader::ReadMap(const Item& item, KeyList allowed, bool check_unknown) const {
@@ -337,6 +347,8 @@ double SceneReader::ReadNumber(const Item& item, const std::string& expectation)
       return value;
     case NumberText::kNotFinite:
       FailExpected(item, "a finite number");
+    case NumberText::kUnderflow:
+      FailExpected(item, ranges::UnderflowText());
     case NumberText::kNotANumber:
       FailExpected(item, expectation);
   }
@@ -354,7 +366,8 @@ std::uint64_t SceneReader::ReadInteger(const Item& item, const std::string& expe
   std::uint64_t value = 0;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
   if (result.ec == std::errc::result_out_of_range || value > max)
-    FailExpected(item, expectation + " no larger than " + std::to_string(max));
+    FailExpected(item, expectation + ", at most " + std::to_string(max) +
+                           (max == std::numeric_limits<std::uint64_t>::max() ? " (2^64 - 1)" : ""));
   if (result.ec != std::errc() || result.ptr != text.data() + text.size() || value < min)
     FailExpected(item, expectation);
   return value;
@@ -386,11 +399,17 @@ Eigen::VectorXd SceneReader::ReadVector(const Item& item, int size,
   return out;
 }
 
-Pose SceneReader::ReadPose(const Item& item) const {
+Eigen::Vector3d SceneReader::ReadPosition(const Item& item) {
+  const Eigen::Vector3d position = ReadVector3(item, "[x, y, z]");
+  const std::vector<Item> elements = Elements(item);
+  for (int i = 0; i < 3; ++i) lengths_.emplace_back(elements[static_cast<std::size_t>(i)], position[i]);
+  return position;
+}
+
+Pose SceneReader::ReadPose(const Item& item) {
   const MapView map = ReadMap(item, kPoseKeys);
   Pose pose;
-  if (const auto position = map.Get("position"))
-    pose.position = ReadVector3(*position, "[x, y, z]");
+  if (const auto position = map.Get("position")) pose.position = ReadPosition(*position);
   if (const auto rotation = map.Get("rotation")) pose.rotation = ReadRotation(*rotation);
   return pose;
 }
@@ -417,6 +436,10 @@ Eigen::Quaterniond SceneReader::ReadRotation(const Item& item) const {
   }
   if (const auto rpy = map.Get("rpy_deg")) {
     const Eigen::Vector3d r = ReadVector3(*rpy, "[roll, pitch, yaw]");
+    const std::vector<Item> elements = Elements(*rpy);
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(r[i]) <= ranges::kMaxAngleDeg))
+        FailExpected(elements[static_cast<std::size_t>(i)], kAngleExpectation);
     return RotationFromRpyDeg(r.x(), r.y(), r.z());
   }
   const Item axis_angle = *map.Get("axis_angle");
@@ -426,24 +449,29 @@ Eigen::Quaterniond SceneReader::ReadRotation(const Item& item) const {
   const Eigen::Vector3d axis = ReadVector3(axis_item, "[x, y, z]");
   const double largest = axis.cwiseAbs().maxCoeff();
   if (largest == 0.0) Fail(axis_item, "must be a non-zero vector, got " + FormatList(axis));
-  const double angle_deg = ReadNumber(angle_item, "a number (degrees)");
+  const double angle_deg = ReadNumberWhere(angle_item, kAngleExpectation, [](double a) {
+    return std::abs(a) <= ranges::kMaxAngleDeg;
+  });
   return RotationFromAxisAngle(axis / largest, angle_deg * kDegToRad);
 }
 
 Eigen::Vector3d SceneReader::ReadScale(const Item& item) const {
-  const std::string expectation = "a non-zero number or a list [sx, sy, sz] of non-zero numbers";
+  const std::string expectation = "a non-zero number or a list [sx, sy, sz] of non-zero numbers, " +
+                                  kScaleRange;
+  const auto in_range = [](double v) {
+    return std::abs(v) >= ranges::kMinScale && std::abs(v) <= ranges::kMaxScale;
+  };
   if (item.node.IsSequence()) {
     if (item.node.size() != 3) FailExpected(item, expectation);
     Eigen::Vector3d out;
     const std::vector<Item> elements = Elements(item);
     for (int i = 0; i < 3; ++i)
-      out[i] = ReadNumberWhere(elements[static_cast<std::size_t>(i)], "a non-zero number",
-                               [](double v) { return v != 0.0; });
+      out[i] = ReadNumberWhere(elements[static_cast<std::size_t>(i)],
+                               "a non-zero number " + kScaleRange, in_range);
     return out;
   }
   if (!item.node.IsScalar()) FailExpected(item, expectation);
-  return Eigen::Vector3d::Constant(
-      ReadNumberWhere(item, expectation, [](double v) { return v != 0.0; }));
+  return Eigen::Vector3d::Constant(ReadNumberWhere(item, expectation, in_range));
 }
 
 std::vector<MeshRef> SceneReader::ReadMeshes(const Item& item) const {
@@ -472,13 +500,13 @@ std::string SceneReader::ReadName(const Item& item) const {
   return name;
 }
 
-Bounds SceneReader::ReadBounds(const Item& item) const {
+Bounds SceneReader::ReadBounds(const Item& item) {
   const MapView map = ReadMap(item, kBoundsKeys);
   const Item min_item = Require(map, "min");
   const Item max_item = Require(map, "max");
   Bounds bounds;
-  bounds.min = ReadVector3(min_item, "[x, y, z]");
-  bounds.max = ReadVector3(max_item, "[x, y, z]");
+  bounds.min = ReadPosition(min_item);
+  bounds.max = ReadPosition(max_item);
   bounds.from_file = true;
   static constexpr const char* kAxes[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i)
@@ -492,28 +520,33 @@ Bounds SceneReader::ReadBounds(const Item& item) const {
 PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
   const MapView map = ReadMap(item, kPlannerKeys);
   PlannerOptions o;
-  const auto positive = [](double v) { return v > 0.0; };
+  using ranges::FormatNumber;
+  const auto up_to = [](double hi) { return [hi](double v) { return v > 0.0 && v <= hi; }; };
+  const std::string step = "a positive number, at most " + FormatNumber(ranges::kMaxStepLength);
   if (const auto v = map.Get("time_limit_s"))
-    o.time_limit_s = ReadNumberWhere(*v, "a positive number of seconds", positive);
+    o.time_limit_s = ReadNumberWhere(
+        *v, "a positive number of seconds, at most " + FormatNumber(ranges::kMaxTimeLimitS),
+        up_to(ranges::kMaxTimeLimitS));
   if (const auto v = map.Get("seed"))
-    o.seed =
-        ReadInteger(*v, "a non-negative integer", 0, std::numeric_limits<std::uint64_t>::max());
+    o.seed = ReadInteger(*v, "a non-negative integer", 0, ranges::kMaxSeed);
   if (const auto v = map.Get("threads"))
-    o.threads = static_cast<int>(ReadInteger(
-        *v, "an integer >= 1", 1, static_cast<std::uint64_t>(std::numeric_limits<int>::max())));
+    o.threads = static_cast<int>(ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxThreads));
   if (const auto v = map.Get("resolution"))
-    o.resolution = ReadNumberWhere(*v, "a positive number", positive);
-  if (const auto v = map.Get("range")) o.range = ReadNumberWhere(*v, "a positive number", positive);
+    o.resolution = ReadNumberWhere(*v, step, up_to(ranges::kMaxStepLength));
+  if (const auto v = map.Get("range")) o.range = ReadNumberWhere(*v, step, up_to(ranges::kMaxStepLength));
   if (const auto v = map.Get("max_iterations"))
-    o.max_iterations =
-        ReadInteger(*v, "an integer >= 1", 1, std::numeric_limits<std::uint64_t>::max());
+    o.max_iterations = ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxCount);
   if (const auto v = map.Get("max_nodes"))
-    o.max_nodes = ReadInteger(*v, "an integer >= 1", 1, std::numeric_limits<std::uint64_t>::max());
+    o.max_nodes = ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxCount);
   if (const auto v = map.Get("goal_bias"))
     o.goal_bias =
         ReadNumberWhere(*v, "a number from 0 to 1", [](double b) { return b >= 0.0 && b <= 1.0; });
   if (const auto v = map.Get("obstacle_weight"))
-    o.obstacle_weight = ReadNumberWhere(*v, "a positive number", positive);
+    o.obstacle_weight = ReadNumberWhere(
+        *v,
+        "a number from " + FormatNumber(ranges::kMinObstacleWeight) + " to " +
+            FormatNumber(ranges::kMaxObstacleWeight),
+        [](double w) { return w >= ranges::kMinObstacleWeight && w <= ranges::kMaxObstacleWeight; });
   if (const auto v = map.Get("obstacle_sampler"))
     o.obstacle_sampler = ReadEnum(*v, &ParseObstacleSampler, ChoicesObstacleSampler());
   if (const auto v = map.Get("robot_sampler"))
@@ -542,17 +575,32 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
           e.file().empty() ? ref.resolved.string() + ": " + e.what() : std::string(e.what());
       Fail(ref.item, message);
     }
+    // The coordinate limit of core/input_ranges.h, scale applied: blamed on the scale
+    // when there is one (the mesh reads fine without it), else on the mesh.
+    for (const auto& v : loaded.mesh.vertices) {
+      const double largest = v.cwiseProduct(spec.scale).cwiseAbs().maxCoeff();
+      if (largest <= ranges::kMaxMeshCoordinate) continue;
+      const std::string limit = "mesh coordinates must be at most " +
+                                FormatNumber(ranges::kMaxMeshCoordinate) + " in magnitude";
+      if (spec.scale_item && v.cwiseAbs().maxCoeff() <= ranges::kMaxMeshCoordinate)
+        Fail(*spec.scale_item, "scaled by " + FormatList(spec.scale) + ", " + ref.resolved.string() +
+                                   " has a coordinate of " + ranges::FormatRounded(largest) + ": " + limit);
+      Fail(ref.item, ref.resolved.string() + " has a coordinate of " + ranges::FormatRounded(largest) +
+                         (spec.scale_item ? " (scaled by " + FormatList(spec.scale) + ")" : "") + ": " +
+                         limit);
+    }
     body.mesh.Append(loaded.mesh);
     body.mesh_files.push_back(ref.resolved);
     body.stats += loaded.stats;
   }
-  if (spec.scale != Eigen::Vector3d::Ones()) {
-    body.mesh.Scale(spec.scale);
-    for (const auto& v : body.mesh.vertices)
-      if (!v.allFinite())
-        Fail(*spec.scale_item, "scaling makes a coordinate of " + body.name +
-                                   "'s mesh non-finite, got " + FormatList(spec.scale));
-  }
+  if (spec.scale != Eigen::Vector3d::Ones()) body.mesh.Scale(spec.scale);
+}
+
+void SceneReader::CheckSceneLengths(const Scene& scene) const {
+  const double limit = ranges::MaxSceneLength(scene);
+  for (const auto& [item, value] : lengths_)
+    if (!(std::abs(value) <= limit))
+      Fail(item, "must be " + ranges::SceneLengthLimitText(scene) + ", got " + Describe(item.node));
 }
 
 /// yaml-cpp 0.7 loops forever on more malformed input than the ',' lines below (runs of
@@ -777,8 +825,10 @@ Scene SceneReader::Read(const std::string& text) {
     }
     Part& out = scene.parts.emplace_back();
     if (const auto pose = part.Get("pose")) out.pose = ReadPose(*pose);
-    if (const auto play = part.Get("play"))
+    if (const auto play = part.Get("play")) {
       out.play = ReadNumberWhere(*play, "a non-negative number", [](double v) { return v >= 0.0; });
+      lengths_.emplace_back(*play, out.play);
+    }
     part_specs.push_back(std::move(spec));
     part_name_items.push_back(name_item);
   }
@@ -787,9 +837,10 @@ Scene SceneReader::Read(const std::string& text) {
   if (const auto item = map.Get("bounds")) bounds = ReadBounds(*item);
   if (const auto item = map.Get("planner")) scene.planner = ReadPlanner(*item);
 
-  // Every key is valid: read the meshes.
+  // Every key is valid: read the meshes, then check the lengths against their size.
   LoadBody(robot_spec, scene.robot);
   for (std::size_t i = 0; i < part_specs.size(); ++i) LoadBody(part_specs[i], scene.parts[i]);
+  CheckSceneLengths(scene);
 
   scene.bounds = bounds ? *bounds : DefaultBounds(scene);
   return scene;
@@ -798,21 +849,7 @@ Scene SceneReader::Read(const std::string& text) {
 }  // namespace
 
 Scene LoadSceneFile(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(file.string(), std::nullopt, "", "cannot read scene file: it is a directory");
-  errno = 0;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    const int error = errno;
-    throw InputError(file.string(), std::nullopt, "",
-                     std::string("cannot read scene file: ") +
-                         (error != 0 ? std::strerror(error) : "cannot open it"));
-  }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad())
-    throw InputError(file.string(), std::nullopt, "", "cannot read scene file: read error");
-  return ParseSceneYaml(text, file.string(), file.parent_path());
+  return ParseSceneYaml(ReadTextInput(file, "scene file"), file.string(), file.parent_path());
 }
 
 void SetYamlPrechecks(bool enabled) { g_yaml_prechecks.store(enabled); }

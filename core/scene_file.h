@@ -2,7 +2,9 @@
 // Reads a YAML scene, format version 1 (../shared/SCENE-FORMAT.md), exactly: every key,
 // unknown keys rejected, every error an InputError naming file, line and key
 // (`scene.yaml:14: parts[1].play: must be a non-negative number, got "-2"`).
-// Mesh paths are relative to the scene file; meshes are read with LoadMeshFile.
+// Mesh paths are relative to the scene file; meshes are read with LoadMeshFile. Every
+// number has the range of core/input_ranges.h; the file is read with ReadTextInput
+// (core/input_file.h: a regular file of at most 64 MiB).
 
 #include <filesystem>
 #include <string>

@@ -3,9 +3,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <system_error>
 
 #include "core/input_error.h"
+#include "core/input_ranges.h"
 #include "core/ompl_cfg.h"
 #include "core/scene_file.h"
 
@@ -22,10 +24,17 @@ ActiveOverride ParseActiveOverride(const std::string& text) {
   // from_chars: plain decimal or scientific notation only (no spaces, hex or "inf").
   const auto [end, error] =
       std::from_chars(number.data(), number.data() + number.size(), out.play);
-  if (error != std::errc() || end != number.data() + number.size() ||
+  const bool whole = end == number.data() + number.size();
+  // from_chars calls underflow (1e-400) out of range, like overflow: strtod tells them apart.
+  if (error == std::errc::result_out_of_range && whole) out.play = std::strtod(number.c_str(), nullptr);
+  if ((error != std::errc() && error != std::errc::result_out_of_range) || !whole ||
       !std::isfinite(out.play) || out.play < 0.0)
     throw InputError("", std::nullopt, "--active",
                      "play of \"" + out.name + "\" must be a finite number >= 0, got \"" +
+                         number + "\"");
+  if (ranges::Underflows(number, out.play))
+    throw InputError("", std::nullopt, "--active",
+                     "play of \"" + out.name + "\" must be " + ranges::UnderflowText() + ", got \"" +
                          number + "\"");
   out.play = std::abs(out.play);  // "-0" is 0
   return out;
@@ -40,6 +49,10 @@ void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overr
       throw InputError(scene.source_file.string(), std::nullopt, "--active",
                        "no part named \"" + o.name + "\" (parts: " + names + ")");
     }
+    if (!(o.play <= ranges::MaxSceneLength(scene)))
+      throw InputError(scene.source_file.string(), std::nullopt, "--active",
+                       "play of \"" + o.name + "\" must be " + ranges::SceneLengthLimitText(scene) +
+                           ", got " + ranges::FormatNumber(o.play));
     scene.parts[static_cast<std::size_t>(index)].play = o.play;
   }
 }

@@ -151,7 +151,7 @@ TEST(OmplCfg, MeshErrorsNameTheCfgLineAndTheMeshFile) {
 
 TEST(OmplCfg, MissingCfgFileIsNamed) {
   const InputError e = LoadError("no_such_problem.cfg");
-  EXPECT_NE(e.message().find("cannot open"), std::string::npos) << e.what();
+  EXPECT_EQ(e.message(), "cannot read OMPL.app problem file: No such file or directory");
 }
 
 // --- OMPL.app problems --------------------------------------------------------------

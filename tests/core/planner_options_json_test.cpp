@@ -70,6 +70,14 @@ TEST(PlannerOptionsJson, BadValuesNameTheKey) {
   EXPECT_EQ(message({{"threads", "two"}}), "planner.threads: wrong type");
   EXPECT_EQ(message({{"extend", "sideways"}}), "planner.extend: not a known setting");
   EXPECT_EQ(message({{"extend", 3}}), "planner.extend: not a known setting");
+  // The ranges of core/input_ranges.h, as a scene's planner block has them.
+  EXPECT_EQ(message({{"threads", 300}}), "planner.threads: must be from 1 to 256, got 300");
+  EXPECT_EQ(message({{"obstacle_weight", 1e300}}),
+            "planner.obstacle_weight: must be from 1e-12 to 1e+12, got 1e+300");
+  EXPECT_EQ(message({{"time_limit_s", -1}}), "planner.time_limit_s: must be from 0 to 1e+09, got -1");
+  EXPECT_EQ(message({{"range", 1e300}}), "planner.range: must be positive, at most 1e+30, got 1e+300");
+  EXPECT_EQ(message({{"max_nodes", 0}}), "planner.max_nodes: must be at least 1, got 0");
+  EXPECT_EQ(message({{"threads", 256}, {"time_limit_s", 0}, {"obstacle_weight", 1e12}}), "no error");
 }
 
 }  // namespace

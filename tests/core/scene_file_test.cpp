@@ -598,7 +598,7 @@ robot: {mesh: peg.stl, start: {}, goal: {}}
 parts: [{name: frame, mesh: frame.stl}]
 planner:
   time_limit_s: -5
-)", 6, "planner.time_limit_s", "must be a positive number of seconds, got \"-5\""},
+)", 6, "planner.time_limit_s", "must be a positive number of seconds, at most 1e+09, got \"-5\""},
 
       {"zero_threads", R"(format: 1
 units: mm
@@ -647,7 +647,8 @@ units: mm
 robot: {mesh: peg.stl, scale: 0, start: {}, goal: {}}
 parts: [{name: frame, mesh: frame.stl}]
 )", 3, "robot.scale",
-       "must be a non-zero number or a list [sx, sy, sz] of non-zero numbers, got \"0\""},
+       "must be a non-zero number or a list [sx, sy, sz] of non-zero numbers, from 1e-06 to 1e+06 in "
+       "magnitude, got \"0\""},
 
       {"zero_scale_component", R"(format: 1
 units: mm
@@ -656,7 +657,7 @@ parts:
   - name: frame
     mesh: frame.stl
     scale: [1, 0, 1]
-)", 7, "parts[0].scale[1]", "must be a non-zero number, got \"0\""},
+)", 7, "parts[0].scale[1]", "must be a non-zero number from 1e-06 to 1e+06 in magnitude, got \"0\""},
 
       {"empty_mesh_list", R"(format: 1
 units: mm
@@ -1059,7 +1060,7 @@ TEST(SceneFileTest, DirectoryIsNotASceneFile) {
   TempDir dir;
   const InputError e = ExpectInputError([&] { LoadSceneFile(dir.path()); });
   EXPECT_EQ(e.file(), dir.path().string());
-  EXPECT_EQ(e.message(), "cannot read scene file: it is a directory");
+  EXPECT_EQ(e.message(), "cannot read scene file: it is a folder, not a regular file");
 }
 
 TEST(SceneFileTest, EmptyOrCommentOnlyFileIsAClearError) {

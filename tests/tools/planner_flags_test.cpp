@@ -43,6 +43,11 @@ TEST(PlannerFlags, BadNumbersAreParseErrorsNamingTheOption) {
       {"--seed", "-3"},              {"--seed", "nan"},             {"--max-iterations", "0"},
       {"--max-iterations", "inf"},   {"--max-nodes", "0"},          {"--max-nodes", "-5"},
       {"--max-nodes", "1e3"},        {"--max-nodes", "nan"},
+      // Beyond the ranges of core/input_ranges.h (huge but finite values aborted the planner).
+      {"--obstacle-weight", "1e160"}, {"--obstacle-weight", "1.1e12"}, {"--obstacle-weight", "9e-13"},
+      {"--time-limit", "1e300"},     {"--range", "1e300"},          {"--resolution", "1e-400"},
+      {"--goal-bias", "1e-400"},     {"--threads", "257"},          {"--threads", "100000"},
+      {"--seed", "18446744073709551616"}, {"--max-iterations", "18446744073709551616"},
   };
   const fs::path dir = FreshScratch("bad");
   for (const BadFlag& c : cases) {
@@ -63,11 +68,13 @@ TEST(PlannerFlags, BadNumbersAreParseErrorsNamingTheOption) {
 TEST(PlannerFlags, BoundaryValuesAreAccepted) {
   const fs::path dir = FreshScratch("edges");
   const fs::path out = dir / "out";
-  // Goal bias 0 and 1 are probabilities; a tiny positive weight is a weight.
-  for (const std::string flags : {"--goal-bias 0", "--goal-bias 1", "--obstacle-weight 1e-12"}) {
+  // Goal bias 0 and 1 are probabilities; weights and seeds may reach their range's ends.
+  // (No --seed in the common flags: the default is 1, and one option may be given once.)
+  for (const std::string flags : {"--goal-bias 0", "--goal-bias 1", "--obstacle-weight 1e-12",
+                                  "--obstacle-weight 1e12", "--seed 18446744073709551615"}) {
     SCOPED_TRACE(flags);
     const Outcome r = RunNudge("plan " + BundledScene("pins-1") + " -o " + out.string() +
-                              " --no-pictures --seed 1 --max-iterations 2000 --time-limit 0 " + flags,
+                              " --no-pictures --max-iterations 2000 --time-limit 0 " + flags,
                           dir);
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.out << r.err;
     EXPECT_TRUE(fs::exists(out / "report.json"));

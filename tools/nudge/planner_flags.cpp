@@ -5,6 +5,8 @@
 #include <limits>
 #include <optional>
 
+#include "core/input_ranges.h"
+
 namespace nudge::cli {
 namespace {
 
@@ -18,40 +20,43 @@ CLI::Validator Choice(Parse parse, const std::string& choices) {
       "");
 }
 
-CLI::Validator Positive() {
+/// A number in [lo, hi], or (lo, hi] when `open_low`, named in the message as `what`. Text
+/// that underflows (1e-400: 0 or a denormal) is refused in words, not read as 0.
+CLI::Validator NumberIn(double lo, double hi, const std::string& what, bool open_low = false) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [=](std::string& text) -> std::string {
         double v = 0.0;
-        if (!CLI::detail::lexical_cast(text, v) || !(v > 0.0) || !std::isfinite(v))
-          return "expected a finite number > 0, got \"" + text + "\"";
-        return {};
-      },
-      "> 0");
-}
-
-/// A number in [lo, hi] (finite), named in the message as `what`.
-CLI::Validator NumberIn(double lo, double hi, const std::string& what) {
-  return CLI::Validator(
-      [lo, hi, what](std::string& text) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v < lo || v > hi)
+        const bool number = CLI::detail::lexical_cast(text, v) && std::isfinite(v);
+        if (number && ranges::Underflows(text, v))
+          return "expected " + what + ", got \"" + text + "\": a number must be " + ranges::UnderflowText();
+        if (!number || v < lo || (open_low && v == lo) || v > hi)
           return "expected " + what + ", got \"" + text + "\"";
         return {};
       },
       "");
 }
 
-/// A whole number >= least that fits 64 bits, in decimal digits only (no sign: strtoull
-/// would wrap "-3" around, and clamps overflow).
-CLI::Validator WholeNumber(std::uint64_t least) {
+/// A positive number up to `hi`.
+CLI::Validator Positive(double hi) {
+  return NumberIn(0.0, hi, "a number > 0 and at most " + ranges::FormatNumber(hi), true);
+}
+
+/// A whole number in [least, most] in decimal digits only (no sign: strtoull would wrap
+/// "-3" around, and clamps overflow); one beyond 64 bits is out of range, not malformed.
+CLI::Validator WholeNumber(std::uint64_t least, std::uint64_t most) {
   return CLI::Validator(
-      [least](std::string& text) -> std::string {
+      [least, most](std::string& text) -> std::string {
         std::uint64_t v = 0;
         const char* end = text.data() + text.size();
         const auto [ptr, ec] = std::from_chars(text.data(), end, v);
         const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        const std::string range = "a whole number from " + std::to_string(least) + " to " +
+                                  std::to_string(most) +
+                                  (most == std::numeric_limits<std::uint64_t>::max() ? " (2^64 - 1)" : "");
+        if (digits && (ec == std::errc::result_out_of_range || (ec == std::errc() && v > most)))
+          return "\"" + text + "\" is out of range: expected " + range;
         if (!digits || ec != std::errc() || ptr != end || v < least)
-          return "expected a whole number >= " + std::to_string(least) + ", got \"" + text + "\"";
+          return "expected " + range + ", got \"" + text + "\"";
         return {};
       },
       "");
@@ -65,46 +70,49 @@ void PlannerFlags::AddTo(CLI::App& command) {
                          "Stop the search after S seconds (0: no time limit; default: the "
                          "scene's planner.time_limit_s, else 30)")
           ->type_name("S")
-          ->check(NumberIn(0.0, std::numeric_limits<double>::max(), "a number of seconds >= 0"));
+          ->check(NumberIn(0.0, ranges::kMaxTimeLimitS,
+                           "a number of seconds from 0 to " + ranges::FormatNumber(ranges::kMaxTimeLimitS)));
   seed_option_ = command.add_option("--seed", seed_, "Random seed of the run (default: the scene's, else 1)")
                      ->type_name("N")
-                     ->check(WholeNumber(0));
+                     ->check(WholeNumber(0, ranges::kMaxSeed));
   threads_option_ = command.add_option("--threads", threads_,
                                        "Independent trees in parallel, the first solution wins "
                                        "(seeds derived from --seed; the report names the winner's)")
                         ->type_name("N")
-                        ->check(NumberIn(1, 256, "a whole number in [1, 256]"));
+                        ->check(WholeNumber(1, ranges::kMaxThreads));
   resolution_option_ = command.add_option("--resolution", resolution_,
                                           "Largest motion of any robot point between two "
                                           "collision-checked poses, scene units (default: from "
                                           "the scene, see the README)")
                            ->type_name("L")
-                           ->check(Positive());
+                           ->check(Positive(ranges::kMaxStepLength));
   range_option_ = command.add_option("--range", range_,
                                      "Longest edge of one extend step, metric units (default: a "
                                      "fifth of the space's extent)")
                       ->type_name("R")
-                      ->check(Positive());
+                      ->check(Positive(ranges::kMaxStepLength));
   max_iterations_option_ =
       command.add_option("--max-iterations", max_iterations_, "Stop the search after N iterations")
           ->type_name("N")
-          ->check(WholeNumber(1));
+          ->check(WholeNumber(1, ranges::kMaxCount));
   max_nodes_option_ =
       command.add_option("--max-nodes", max_nodes_,
                          "Stop the search when its trees hold N nodes (status node_limit, exit "
                          "code 1): bounds memory")
           ->type_name("N")
-          ->check(WholeNumber(1));
+          ->check(WholeNumber(1, ranges::kMaxCount));
   goal_bias_option_ = command.add_option("--goal-bias", goal_bias_,
                                          "Probability that a shot is the goal (default 0.05)")
                           ->type_name("P")
-                          ->check(NumberIn(0.0, 1.0, "a probability in [0, 1]"));
+                          ->check(NumberIn(0.0, 1.0, "a probability from 0 to 1"));
   obstacle_weight_option_ =
       command.add_option("--obstacle-weight", obstacle_weight_,
                          "Weight of the active parts' DOFs in the distance, relative to the "
                          "robot's (default 1e-3; the paper's section III.B)")
           ->type_name("W")
-          ->check(Positive());
+          ->check(NumberIn(ranges::kMinObstacleWeight, ranges::kMaxObstacleWeight,
+                           "a number from " + ranges::FormatNumber(ranges::kMinObstacleWeight) + " to " +
+                               ranges::FormatNumber(ranges::kMaxObstacleWeight)));
   obstacle_sampler_option_ =
       command.add_option("--obstacle-sampler", obstacle_sampler_,
                          "How active parts' offsets are shot (default uniform, section III.A)")
