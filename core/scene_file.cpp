@@ -203,7 +203,7 @@ class SceneReader {
   SceneReader(std::string file_name, std::filesystem::path base_dir)
       : file_(std::move(file_name)), base_dir_(std::move(base_dir)) {}
 
-  Scene Read(const std::string& text);
+  Scene Read(const std::string& file_text);
 
  private:
   [[noreturn]] void Fail(const Item& item, const std::string& message) const {
@@ -726,9 +726,65 @@ std::optional<int> LineStartingWithComma(const std::string& text) {
   return std::nullopt;
 }
 
+/// yaml-cpp 0.7 reads nested lists and maps by recursion, a few stack frames a level: a file
+/// nested 100,000 deep ("[[[[..." or "- - - - ...") overflowed the stack, and all the user
+/// learnt was that the parser crashed. A scene nests 8 deep at most
+/// (parts[i].pose.rotation.axis_angle.axis[j] under the top map), so deeper than
+/// kMaxYamlNesting is refused before the parser runs. The depth at a place is the [ and {
+/// open there (outside quotes and comments) plus the block levels: the indentations of the
+/// lines enclosing it (a stack, as the parser keeps them) and each "- " or "? " that starts
+/// a line's content (an entry nested in the line's own entry). Returns the 1-based line
+/// where the depth first exceeds the limit.
+constexpr int kMaxYamlNesting = 100;
+std::optional<int> LineNestedTooDeep(const std::string& text) {
+  std::vector<std::size_t> indents;
+  int line = 1, flow_depth = 0;
+  char quote = 0;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n; ++line) {
+    std::size_t j = i;
+    int depth = 0;
+    if (quote == 0 && flow_depth == 0) {
+      while (j < n && text[j] == ' ') ++j;
+      if (j < n && text[j] != '\n' && text[j] != '\r' && text[j] != '#') {
+        while (!indents.empty() && indents.back() >= j - i) indents.pop_back();
+        indents.push_back(j - i);
+      }
+      depth = static_cast<int>(indents.size());
+      while (j + 1 < n && (text[j] == '-' || text[j] == '?') && text[j + 1] == ' ') {
+        ++depth;
+        j += 2;
+        while (j < n && text[j] == ' ') ++j;
+      }
+    } else {
+      depth = static_cast<int>(indents.size());
+    }
+    if (depth > kMaxYamlNesting) return line;
+    char previous = ' ';
+    for (; j < n && text[j] != '\n'; ++j) {
+      const char c = text[j];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+        else if (c == '\\' && quote == '"') ++j;
+      } else if (c == '#' && (previous == ' ' || previous == '\t')) {
+        while (j + 1 < n && text[j + 1] != '\n') ++j;
+      } else if ((c == '"' || c == '\'') && std::strchr(" \t[{,:-?", previous) != nullptr) {
+        quote = c;
+      } else if (c == '[' || c == '{') {
+        if (depth + ++flow_depth > kMaxYamlNesting) return line;
+      } else if ((c == ']' || c == '}') && flow_depth > 0) {
+        --flow_depth;
+      }
+      previous = c;
+    }
+    i = j + 1;
+  }
+  return std::nullopt;
+}
+
 std::atomic<bool> g_yaml_prechecks{true};
 
-/// Refuses the texts yaml-cpp is known to loop on (the two checks above).
+/// Refuses the texts yaml-cpp is known to loop on or crash on (the checks above).
 void RefuseWhatYamlCppLoopsOn(const std::string& file, const std::string& text) {
   if (const std::optional<ControlCharacter> control = FirstControlCharacter(text)) {
     char byte[8];
@@ -742,9 +798,24 @@ void RefuseWhatYamlCppLoopsOn(const std::string& file, const std::string& text) 
     throw InputError(file, line, "",
                      "a ',' cannot start a line outside a [list] or {map}, nor follow an anchor, a "
                      "tag or a quoted value that starts it (it only separates their entries)");
+  if (const std::optional<int> line = LineNestedTooDeep(text))
+    throw InputError(file, line, "",
+                     "lists and maps are nested more than " + std::to_string(kMaxYamlNesting) +
+                         " levels deep here (a scene needs 8 at most): nudge's YAML parser cannot "
+                         "read deeper nesting");
 }
 
-Scene SceneReader::Read(const std::string& text) {
+/// YAML counts a lone carriage return as a line break (YAML 1.2, 5.4), as files from old
+/// Macs end their lines, but yaml-cpp 0.7 does not (such a scene was one line, and "illegal
+/// map value" all it said). Each lone CR becomes a line feed, so the lines stay the file's.
+std::string WithLineFeeds(std::string text) {
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) text[i] = '\n';
+  return text;
+}
+
+Scene SceneReader::Read(const std::string& file_text) {
+  const std::string text = WithLineFeeds(file_text);
   if (g_yaml_prechecks.load()) RefuseWhatYamlCppLoopsOn(file_, text);
   CheckYamlParserFinishes(file_, text);
   std::vector<YAML::Node> documents;

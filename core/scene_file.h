@@ -21,7 +21,8 @@ Scene ParseSceneYaml(const std::string& text, const std::string& file_name,
                      const std::filesystem::path& base_dir);
 
 /// Whether the reader refuses, before yaml-cpp sees them, the texts that parser is known to
-/// loop on (control characters; a ',' starting a line's value): default true. Tests turn
+/// loop or crash on (control characters; a ',' starting a line's value; nesting deeper than
+/// 100 levels): default true. Tests turn
 /// it off to check that the parser's isolation (core/isolated_call.h) still catches them.
 void SetYamlPrechecks(bool enabled);
 

@@ -1138,6 +1138,54 @@ TEST(SceneFile, ALineStartingWithACommaIsRefusedNotHung) {
   }
 }
 
+/// The message of the InputError that parsing `text` throws ("" when it throws none).
+std::string ParseError(const std::string& text) {
+  try {
+    ParseSceneYaml(text, "scene.yaml", ".");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// yaml-cpp 0.7 recurses a level of nesting at a time: 100,000 levels overflowed its stack.
+// More than 100 levels (of brackets, indentation or "- " entries) is refused first.
+TEST(SceneFile, NestingDeeperThanTheLimitIsRefusedBeforeTheParser) {
+  const std::string too_deep = "lists and maps are nested more than 100 levels deep here";
+  const auto flow = [](int depth) {
+    return "format: 1\nunits: mm\nrobot: " + std::string(depth, '[') + std::string(depth, ']') + "\n";
+  };
+  // "robot:" is one level, so 99 brackets are 100 levels: read (and refused for what they are).
+  EXPECT_EQ(ParseError(flow(99)).find(too_deep), std::string::npos) << ParseError(flow(99));
+  EXPECT_EQ(ParseError(flow(100)).rfind("scene.yaml:3: " + too_deep, 0), 0u) << ParseError(flow(100));
+  EXPECT_EQ(ParseError(flow(100000)).rfind("scene.yaml:3: " + too_deep, 0), 0u);
+  // Brackets in quotes and comments do not nest.
+  const std::string quoted = "name: '" + std::string(200, '[') + "' # " + std::string(200, '{') + "\n";
+  EXPECT_EQ(ParseError(quoted).find(too_deep), std::string::npos) << ParseError(quoted);
+  // Block nesting: "- " entries on one line, and maps indented a column deeper each.
+  EXPECT_EQ(ParseError("parts:\n" + [] {
+              std::string dashes;
+              for (int i = 0; i < 100; ++i) dashes += "- ";
+              return dashes + "x\n";
+            }()).rfind("scene.yaml:2: " + too_deep, 0),
+            0u);
+  std::string maps;
+  for (int i = 0; i < 101; ++i) maps += std::string(static_cast<std::size_t>(i), ' ') + "k:\n";
+  EXPECT_EQ(ParseError(maps).rfind("scene.yaml:101: " + too_deep, 0), 0u) << ParseError(maps);
+  EXPECT_EQ(ParseError(maps.substr(0, maps.rfind(std::string(100, ' ')))).find(too_deep), std::string::npos);
+}
+
+// A lone carriage return ends a line (YAML 1.2, 5.4, as old Mac files have it); yaml-cpp
+// 0.7 read such a file as one line ("illegal map value"). Lines are counted as in the file.
+TEST(SceneFile, CrOnlyLineEndsAreLineBreaks) {
+  EXPECT_EQ(ParseError("format: 1\runits: furlong\r"),
+            "scene.yaml:2: units: must be one of mm | cm | m | in, got \"furlong\"");
+  EXPECT_EQ(ParseError("format: 1\r\runits: mm\rrobot: 3\r"),
+            "scene.yaml:4: robot: must be a map with keys name, mesh, scale, start, goal, got \"3\"");
+  EXPECT_EQ(ParseError("format: 1\r\nunits: mm\r\rrobot: 3\r\n"),
+            "scene.yaml:4: robot: must be a map with keys name, mesh, scale, start, goal, got \"3\"");
+}
+
 // YAML allows no control characters but tab, line feed and carriage return; yaml-cpp 0.7
 // loops on some (NUL bytes before a ',') or allocates without end.
 TEST(SceneFile, AControlCharacterIsRefusedWithItsLineAndColumn) {
