@@ -66,6 +66,18 @@ parts:
   - {name: b, mesh: box.obj, pose: {position: [0.5, -.5, 1e1], rotation: {quaternion: [0, 0, 0, 1]}}}
 """)
     write("scene_file_fuzz", "bad_types.yaml", "format: one\nunits: [mm]\nrobot: 3\nparts: {}\n")
+    # The ranges of core/input_ranges.h: numbers at and beyond their edges, and what yaml-cpp
+    # cannot read as it is (CR-only line ends, nesting deeper than the reader's limit).
+    write("scene_file_fuzz", "range_edges.yaml", base.replace("play: 0.5", "play: 1e-400").replace(
+        "position: [0, 0, 5]", "position: [0, 1.7e9, 1e200]").replace(
+        "  seed: 1", "  seed: 18446744073709551615\n  threads: 256\n  obstacle_weight: 1e9\n"
+        "  resolution: 1e30\n  max_nodes: 18446744073709551616"))
+    write("scene_file_fuzz", "scale_edges.yaml", base.replace(
+        "    play: 0.5", "    play: 0.5\n    scale: [1e-6, -1e6, 25.4]").replace(
+        "rotation: {rpy_deg: [0, 0, 0]}", "rotation: {rpy_deg: [1e6, -1e-310, 0]}"))
+    write("scene_file_fuzz", "cr_line_ends.yaml", base.replace("\n", "\r"))
+    write("scene_file_fuzz", "nested_deep.yaml", "format: 1\nunits: mm\nrobot: " + "[" * 150 + "]" * 150 +
+          "\nparts:\n" + "- " * 120 + "x\n")
     write("scene_file_fuzz", "empty.yaml", "")
 
 
@@ -98,6 +110,9 @@ volume.max.z = 10
     write("ompl_cfg_fuzz", "full.cfg", base)
     write("ompl_cfg_fuzz", "sections.cfg", "# comment\n[benchmark]\ntime_limit=5\n" + base +
           "sampler = obstacle_based # trailing\n[planner]\nrrt=\n")
+    write("ompl_cfg_fuzz", "range_edges.cfg", base.replace("start.z = -5", "start.z = -5e300").replace(
+        "goal.theta = 1.5707963267948966", "goal.theta = 2e4").replace("goal.axis.x = 1", "goal.axis.x = 1e200"))
+    write("ompl_cfg_fuzz", "cr_line_ends.cfg", base.replace("\n", "\r"))
     write("ompl_cfg_fuzz", "broken.cfg", "[problem\nrobot box.obj\n=\n[problem]\nstart.x = 1e999\n")
 
 
