@@ -2,7 +2,9 @@
 // Reads a YAML scene, format version 1 (../shared/SCENE-FORMAT.md), exactly: every key,
 // unknown keys rejected, every error an InputError naming file, line and key
 // (`scene.yaml:14: parts[1].play: must be a non-negative number, got "-2"`).
-// Mesh paths are relative to the scene file; meshes are read with LoadMeshFile.
+// Mesh paths are relative to the scene file; meshes are read with LoadMeshFile. Every
+// number has the range of core/input_ranges.h; the file is read with ReadTextInput
+// (core/input_file.h: a regular file of at most 64 MiB).
 
 #include <filesystem>
 #include <string>
@@ -19,7 +21,8 @@ Scene ParseSceneYaml(const std::string& text, const std::string& file_name,
                      const std::filesystem::path& base_dir);
 
 /// Whether the reader refuses, before yaml-cpp sees them, the texts that parser is known to
-/// loop on (control characters; a ',' starting a line's value): default true. Tests turn
+/// loop or crash on (control characters; a ',' starting a line's value; nesting deeper than
+/// 100 levels): default true. Tests turn
 /// it off to check that the parser's isolation (core/isolated_call.h) still catches them.
 void SetYamlPrechecks(bool enabled);
 
