@@ -1,6 +1,7 @@
 #include "core/collision_checker.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -81,7 +82,22 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
 
   MotionCheck out;
   out.steps = MotionSteps(from, to, robot_radius_, resolution, mode);
-  const int n = out.steps;
+  if (out.steps > kMaxMotionPoses) {
+    // Checking only some of the poses could call a motion through a wall free.
+    static std::atomic<bool> said{false};
+    if (!said.exchange(true))
+      std::fprintf(stderr,
+                   "nudge: internal error: CheckMotion: a motion needs more than %lld poses at "
+                   "resolution %g; reported as not free (the resolution check let it through)\n",
+                   static_cast<long long>(kMaxMotionPoses), resolution);
+    out.free = false;
+    out.over_pose_limit = true;
+    out.contact_fraction = 0.0;
+    out.last_free_fraction = 0.0;
+    out.last_free = from;
+    return out;
+  }
+  const int n = static_cast<int>(out.steps);  // within the limit, which fits an int
   // Every robot point moves at most step_sweep (relative to any part) from one pose to the
   // next, and the bound is linear along the motion (linear translation, constant-speed
   // slerp, linear offsets; teleported offsets stay fixed for k >= 1).

@@ -19,6 +19,7 @@
 // private virtual Do*() (STYLE.md habit 6).
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,10 +56,14 @@ struct MotionCheck {
   Configuration last_free;          ///< the configuration at last_free_fraction
   double contact_fraction = 1.0;    ///< t of the first pose in contact (1 when free; 0: the jump pose)
   ContactSet contacts;              ///< every part touched at that pose (empty when free)
-  int steps = 0;                    ///< poses on the motion (MotionSteps), excluding `from`
+  std::int64_t steps = 0;           ///< poses on the motion (MotionSteps), excluding `from`
                                     ///< and the jump pose
-  int poses_checked = 0;            ///< queries made (the jump pose included); fewer than
+  std::int64_t poses_checked = 0;   ///< queries made (the jump pose included); fewer than
                                     ///< steps + 1 when poses were skipped
+  /// The motion needs more than kMaxMotionPoses poses (core/interpolation.h): nothing was
+  /// checked and it is not free (contacts empty, contact and last free fraction 0). A
+  /// programming error: core/motion_limits.h refuses such a resolution up front.
+  bool over_pose_limit = false;
 };
 
 class CollisionChecker {
@@ -75,7 +80,8 @@ class CollisionChecker {
   /// Checks the motion from `from` to `to` under `mode` (core/interpolation.h) at
   /// MotionSteps(from, to, robot radius, resolution, mode) poses, and first at the jump pose
   /// when there is one (MotionCheck); between two checked poses no robot point moves more
-  /// than `resolution` (scene units) relative to a part.
+  /// than `resolution` (scene units) relative to a part. A motion needing more than
+  /// kMaxMotionPoses poses is never free (MotionCheck::over_pose_limit; said once on stderr).
   MotionCheck CheckMotion(const Configuration& from, const Configuration& to,
                           ObstacleInterpolation mode, double resolution);
   /// A checker for another thread, sharing this one's read-only geometry.

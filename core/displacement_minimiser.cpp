@@ -78,9 +78,10 @@ class Minimiser {
       ++stats_.poses_checked;
       if (checker_.TouchesPart(JumpPose(a, b), part)) return false;
     }
-    const int n = MotionSteps(a, b, checker_.RobotRadius(), resolution_, mode);
-    for (int k = 1; k <= n; ++k) {
-      const double t = static_cast<double>(k) / n;
+    const std::int64_t n = MotionSteps(a, b, checker_.RobotRadius(), resolution_, mode);
+    if (n > kMaxMotionPoses) return false;  // as CheckMotion: never free
+    for (std::int64_t k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(n);
       ++stats_.poses_checked;
       if (checker_.TouchesPart(Interpolate(a, b, t, mode), part)) return false;
     }

@@ -184,7 +184,7 @@ std::optional<std::size_t> Extender::AddMotion(SearchTree& tree, std::size_t par
   // poses 1..m (the interpolation restricted to [0, m / steps]: linear positions and
   // offsets, the slerp along the same arc, teleported offsets fixed from the same jump
   // pose on), up to rounding, and were all answered free: the edge was checked as it is.
-  const int m = static_cast<int>(std::lround(check.last_free_fraction * check.steps));
+  const std::int64_t m = std::llround(check.last_free_fraction * static_cast<double>(check.steps));
   const bool same_poses =
       m >= 1 && MotionSteps(tree.At(parent), check.last_free, checker_.RobotRadius(), resolution_,
                             mode_) == m;

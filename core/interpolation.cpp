@@ -52,11 +52,17 @@ double MotionSweepBound(const Configuration& a, const Configuration& b, double r
   return sweep;
 }
 
-int MotionSteps(const Configuration& a, const Configuration& b, double robot_radius,
-                double resolution, ObstacleInterpolation mode) {
+std::int64_t StepsFor(double sweep, double resolution) {
+  const double steps = std::ceil(sweep / resolution);
+  // Negated so that NaN (0 / 0, inf / inf) lands here too.
+  if (!(steps <= static_cast<double>(kMaxMotionPoses))) return kMaxMotionPoses + 1;
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(steps));
+}
+
+std::int64_t MotionSteps(const Configuration& a, const Configuration& b, double robot_radius,
+                         double resolution, ObstacleInterpolation mode) {
   assert(resolution > 0.0);
-  const double sweep = MotionSweepBound(a, b, robot_radius, mode);
-  return std::max(1, static_cast<int>(std::ceil(sweep / resolution)));
+  return StepsFor(MotionSweepBound(a, b, robot_radius, mode), resolution);
 }
 
 }  // namespace nudge

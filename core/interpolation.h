@@ -11,10 +11,22 @@
 // discretely must check it on its own (CollisionChecker::CheckMotion does, first, when
 // HasJumpPose says it differs from a and from the pose t = 1 of a standing robot).
 
+#include <cstdint>
+
 #include "core/configuration.h"
 #include "core/planner_options.h"
 
 namespace nudge {
+
+/// The most poses one motion is ever checked at (MotionSteps above it is "too many").
+/// A pose query costs about 1 to 10 us, so a motion of 1e8 poses takes minutes to hours,
+/// and a search makes thousands of motions: no run at a finer resolution can finish,
+/// while the bundled scenes' longest motions need about 1e4 poses at the default
+/// resolution and 1e5 at the 10x finer re-verification. Far below 2^31, so that a count
+/// fits an int where older code keeps one, and below 2^53, so that t = k / n is exact.
+/// core/motion_limits.h refuses, up front, a resolution at which some motion of the
+/// scene would need more; CollisionChecker::CheckMotion never calls such a motion free.
+inline constexpr std::int64_t kMaxMotionPoses = 100'000'000;
 
 /// The configuration a fraction t in [0, 1] along the motion from a to b.
 /// a and b must have the same number of offsets.
@@ -36,9 +48,16 @@ bool HasJumpPose(const Configuration& a, const Configuration& b, ObstacleInterpo
 double MotionSweepBound(const Configuration& a, const Configuration& b, double robot_radius,
                         ObstacleInterpolation mode);
 
+/// ceil(sweep / resolution), at least 1, computed in double: a count above kMaxMotionPoses
+/// (an infinite or NaN ratio included) is kMaxMotionPoses + 1, so that it never wraps
+/// (a cast of 1e10 to int is undefined, in practice INT_MIN, once taken as one step) and
+/// always compares as over the limit.
+std::int64_t StepsFor(double sweep, double resolution);
+
 /// Number of equal steps from a to b so that between two checked configurations no point of
-/// the robot moves (relative to any part) more than `resolution`; at least 1.
-int MotionSteps(const Configuration& a, const Configuration& b, double robot_radius,
-                double resolution, ObstacleInterpolation mode);
+/// the robot moves (relative to any part) more than `resolution`; at least 1. Above
+/// kMaxMotionPoses: kMaxMotionPoses + 1 (StepsFor), which no caller may sample.
+std::int64_t MotionSteps(const Configuration& a, const Configuration& b, double robot_radius,
+                         double resolution, ObstacleInterpolation mode);
 
 }  // namespace nudge

@@ -35,7 +35,9 @@ Path Densify(const ConfigSpace& space, const Path& path, double max_length) {
   out.push_back(path.front());
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const double d = space.RobotDistance(path[i], path[i + 1]);
-    const int pieces = std::clamp(static_cast<int>(std::ceil(d / max_length)), 1, 64);
+    // Clamped in double: a huge (or NaN) ratio must not reach the cast.
+    const double wanted = std::ceil(d / max_length);
+    const int pieces = wanted >= 64.0 ? 64 : wanted >= 1.0 ? static_cast<int>(wanted) : 1;
     for (int k = 1; k < pieces; ++k)
       out.push_back(space.Interpolate(path[i], path[i + 1], static_cast<double>(k) / pieces));
     out.push_back(path[i + 1]);

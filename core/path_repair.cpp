@@ -186,8 +186,8 @@ class Repairer {
     const Configuration& a = path_[i];
     const Configuration& b = path_[i + 1];
     const std::vector<std::size_t> parts = OffsetIndices(contacts);
-    const int n = MotionSteps(a, b, checker_.RobotRadius(), fine_, mode);
-    for (double s = 2.0 * std::max(t, 1.0 / n); s < 1.0; s *= 2.0) {
+    const std::int64_t n = MotionSteps(a, b, checker_.RobotRadius(), fine_, mode);
+    for (double s = 2.0 * std::max(t, 1.0 / static_cast<double>(n)); s < 1.0; s *= 2.0) {
       Configuration m = b;
       m.robot = Interpolate(a, b, s, mode).robot;
       Configuration m_ceiling = ceiling_[i + 1];

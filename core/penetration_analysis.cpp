@@ -100,9 +100,10 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
     // The jump pose first, as CheckMotion checks it: the robot still at path[i], the parts
     // already at path[i + 1]'s offsets (t = 0+).
     if (HasJumpPose(path[i], path[i + 1], mode)) analyse(JumpPose(path[i], path[i + 1]), i, 0.0);
-    const int n = MotionSteps(path[i], path[i + 1], radius, resolution, mode);
-    for (int k = 1; k <= n; ++k) {
-      const double t = static_cast<double>(k) / n;
+    // n <= kMaxMotionPoses: the path passed CheckMotion at this resolution or a finer one.
+    const std::int64_t n = MotionSteps(path[i], path[i + 1], radius, resolution, mode);
+    for (std::int64_t k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(n);
       analyse(k == n ? path[i + 1] : Interpolate(path[i], path[i + 1], t, mode), i, t);
     }
   }

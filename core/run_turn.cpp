@@ -129,9 +129,10 @@ class RunTurner {
     const auto need = [&](std::size_t k, double sampling) {
       double s = 0.0;
       const auto sweep = [&](const Configuration& a, const Configuration& b) {
-        const int steps = MotionSteps(a, b, space_.RobotRadius(), sampling, mode_);
-        for (int i = 0; i <= steps && s < cap; ++i) {
-          Configuration c = Interpolate(a, b, static_cast<double>(i) / steps, mode_);
+        const std::int64_t steps = MotionSteps(a, b, space_.RobotRadius(), sampling, mode_);
+        if (steps > kMaxMotionPoses) s = cap;  // too many poses to sample: infeasible
+        for (std::int64_t i = 0; i <= steps && s < cap; ++i) {
+          Configuration c = Interpolate(a, b, static_cast<double>(i) / static_cast<double>(steps), mode_);
           c.offsets[slot_].setZero();
           ++result_.clearing_queries;
           s = std::max(s, analyser_.ClearingAlong(c, part_, escape_, cap));

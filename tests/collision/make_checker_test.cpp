@@ -122,6 +122,39 @@ TEST_P(CheckerTest, ContactsNameEveryTouchedPartPassiveAndActive) {
   EXPECT_TRUE(checker->InCollision(c));
 }
 
+TEST_P(CheckerTest, AMotionOfTooManyPosesIsNeverFree) {
+  // The slab: a unit cube from z = -5 to z = 5 through a 60 x 60 x 1 slab. At
+  // 1e-9 the motion needs 1e10 poses, beyond kMaxMotionPoses: an int count wrapped to one
+  // step (only the free end pose checked, the motion "free"); now nothing is checked and
+  // the motion is not free, flagged.
+  Scene scene = MakeScene(BoxMesh(kUnitHalf), {MakePart("slab", BoxMesh({30, 30, 0.5}), At(0, 0, 0))});
+  auto checker = MakeChecker(scene, GetParam());
+  for (const double resolution : {1e-9, 1e-12}) {
+    const MotionCheck m = checker->CheckMotion(Config(At(0, 0, -5)), Config(At(0, 0, 5)),
+                                               ObstacleInterpolation::kTeleport, resolution);
+    EXPECT_FALSE(m.free) << resolution;
+    EXPECT_TRUE(m.over_pose_limit);
+    EXPECT_GT(m.steps, kMaxMotionPoses);
+    EXPECT_EQ(m.poses_checked, 0);
+    EXPECT_EQ(m.last_free_fraction, 0.0);
+    EXPECT_EQ(m.last_free.robot.position.z(), -5.0);
+    EXPECT_TRUE(m.contacts.Empty());
+  }
+  // The same motion missing the slab (beside it) is just as refused: the count decides.
+  const MotionCheck beside = checker->CheckMotion(Config(At(40, 0, -5)), Config(At(40, 0, 5)),
+                                                  ObstacleInterpolation::kTeleport, 1e-9);
+  EXPECT_FALSE(beside.free);
+  EXPECT_TRUE(beside.over_pose_limit);
+  // Within the limit it is checked: blocked through the slab, free beside it.
+  const MotionCheck coarse = checker->CheckMotion(Config(At(0, 0, -5)), Config(At(0, 0, 5)),
+                                                  ObstacleInterpolation::kTeleport, 1e-3);
+  EXPECT_FALSE(coarse.free);
+  EXPECT_FALSE(coarse.over_pose_limit);
+  EXPECT_EQ(coarse.contacts.passive, (std::vector<std::size_t>{0}));
+  EXPECT_TRUE(checker->CheckMotion(Config(At(40, 0, -5)), Config(At(40, 0, 5)),
+                                   ObstacleInterpolation::kTeleport, 1e-3).free);
+}
+
 TEST_P(CheckerTest, MotionStopsAtTheFirstContactPose) {
   // Robot box slides along x from -5 to 5 past a unit block at x = 0.005: it first touches
   // at robot x = -0.995, and poses are x_k = -5 + 0.01 k, so k = 401 is the first contact.
