@@ -43,7 +43,9 @@ using ProgressCallback = std::function<void(const PlanProgress&)>;
 /// displacements the planner reports (the bundled scenes' minimal plays are 0.5 to 2.25 mm
 /// with plays of 2 to 5 mm and clearances of 0.5 to 1 mm per side; the default is 0.2 to
 /// 0.32 mm there, below every clearance and far below the 2.5 mm and thicker features).
-/// Falls back to SceneSize / 1000 for a robot of radius 0.
+/// Falls back to SceneSize / 1000 for a robot of radius 0. The commands refuse a
+/// resolution, this one or a given one, too fine for the scene's longest motion
+/// (core/motion_limits.h).
 double DefaultResolution(const Scene& scene);
 
 /// The range (longest motion of one extend step, in the metric's units) used when

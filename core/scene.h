@@ -4,6 +4,8 @@
 // Built from a YAML scene (scene_file.h) or an OMPL.app problem (ompl_cfg.h).
 
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,13 @@ struct Bounds {
   bool from_file = false;  ///< false: the default of the scene format
 };
 
+/// Where a value of the scene was given: a key of the file at a 1-based line, or a
+/// command-line option (`--active`, no line).
+struct ValueOrigin {
+  std::string key;
+  std::optional<int> line;
+};
+
 struct Scene {
   std::string name;
   std::filesystem::path source_file;
@@ -54,6 +63,11 @@ struct Scene {
   std::vector<Part> parts;
   Bounds bounds;
   PlannerOptions planner;  ///< the file's `planner:` block over the defaults
+  /// Where the values that set the resolution were given, for a message refusing it after
+  /// reading (core/motion_limits.h): by key path, "robot.mesh", "robot.scale",
+  /// "parts[i].play", "planner.resolution", when the file has them (a play that
+  /// `--active` set: key "--active").
+  std::map<std::string, ValueOrigin> origins;
 
   /// Indices into `parts` of the active parts, in file order.
   std::vector<std::size_t> ActivePartIndices() const;

@@ -744,10 +744,14 @@ Scene SceneReader::Read(const std::string& text) {
   BodySpec robot_spec;
   robot_spec.name = "robot";
   if (const auto name = robot.Get("name")) robot_spec.name = ReadName(*name);
-  robot_spec.meshes = ReadMeshes(Require(robot, "mesh"));
+  const auto note = [&scene](const Item& item) { scene.origins[item.path] = {item.path, item.line}; };
+  const Item robot_mesh = Require(robot, "mesh");
+  robot_spec.meshes = ReadMeshes(robot_mesh);
+  note(robot_mesh);
   if (const auto scale = robot.Get("scale")) {
     robot_spec.scale = ReadScale(*scale);
     robot_spec.scale_item = *scale;
+    note(*scale);
   }
   scene.robot.start = ReadPose(Require(robot, "start"));
   scene.robot.goal = ReadPose(Require(robot, "goal"));
@@ -777,15 +781,20 @@ Scene SceneReader::Read(const std::string& text) {
     }
     Part& out = scene.parts.emplace_back();
     if (const auto pose = part.Get("pose")) out.pose = ReadPose(*pose);
-    if (const auto play = part.Get("play"))
+    if (const auto play = part.Get("play")) {
       out.play = ReadNumberWhere(*play, "a non-negative number", [](double v) { return v >= 0.0; });
+      note(*play);
+    }
     part_specs.push_back(std::move(spec));
     part_name_items.push_back(name_item);
   }
 
   std::optional<Bounds> bounds;
   if (const auto item = map.Get("bounds")) bounds = ReadBounds(*item);
-  if (const auto item = map.Get("planner")) scene.planner = ReadPlanner(*item);
+  if (const auto item = map.Get("planner")) {
+    scene.planner = ReadPlanner(*item);
+    if (const auto resolution = ReadMap(*item, kPlannerKeys).Get("resolution")) note(*resolution);
+  }
 
   // Every key is valid: read the meshes.
   LoadBody(robot_spec, scene.robot);

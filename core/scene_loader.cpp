@@ -41,6 +41,7 @@ void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overr
                        "no part named \"" + o.name + "\" (parts: " + names + ")");
     }
     scene.parts[static_cast<std::size_t>(index)].play = o.play;
+    scene.origins["parts[" + std::to_string(index) + "].play"] = {"--active", std::nullopt};
   }
 }
 
