@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/motion_limits.h"
 #include "core/planner.h"
 #include "core/rng.h"
 #include "core/solve_and_analyse.h"
@@ -45,6 +46,7 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
   o.time_limit_s = settings.trial_time_s;
   o.max_iterations = settings.trial_iterations;
   if (!o.resolution) o.resolution = DefaultResolution(scene);  // the original scene's
+  CheckResolution(out.scene, o.interpolation, *o.resolution, OriginOfResolution(scene, options, false));
   if (!o.range) o.range = DefaultRange(scene);
   std::unique_ptr<CollisionChecker> checker = make_checker(out.scene);
   for (int r = 0; r < settings.trials; ++r) {

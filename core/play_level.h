@@ -72,7 +72,10 @@ struct LevelOutcome {
 };
 
 /// Plans `scene` at `plays` as described in the header comment. options.time_limit_s and
-/// options.max_iterations are replaced by the settings' per-trial budget.
+/// options.max_iterations are replaced by the settings' per-trial budget. Throws
+/// InputError when the resolution is too fine for the level's scene (core/motion_limits.h;
+/// never once it passed for `scene`: a level's plays are at most the scene's, so its
+/// motions are no longer).
 LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
                           const PlannerOptions& options, const CheckerFactory& make_checker,
                           const LevelSettings& settings, std::uint64_t stream);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/motion_limits.h"
 #include "core/planner.h"
 #include "core/planner_variants.h"
 #include "core/solve_and_analyse.h"
@@ -37,6 +38,18 @@ PlannerOptions TrialOptions(const PlannerOptions& base, const Scene& play_scene,
   if (!o.resolution) o.resolution = DefaultResolution(play_scene);
   if (!o.range) o.range = DefaultRange(play_scene);
   return o;
+}
+
+void CheckTrialResolutions(const Scene& scene, const PlannerOptions& base, const std::vector<double>& plays,
+                           const std::vector<std::string>& variants, bool resolution_on_command_line) {
+  for (const double play : plays) {
+    const Scene play_scene = PlayLevelScene(scene, play);
+    for (const std::string& variant : variants) {
+      const PlannerOptions o = TrialOptions(base, play_scene, variant, 0);
+      CheckResolution(play_scene, o.interpolation, *o.resolution,
+                      OriginOfResolution(play_scene, o, resolution_on_command_line, "--plays"));
+    }
+  }
 }
 
 StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& options, const StudyTrialIdentity& id,

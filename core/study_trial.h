@@ -15,6 +15,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/collision_checker.h"
 #include "core/penetration_analysis.h"
@@ -37,6 +38,14 @@ Scene PlayLevelScene(const Scene& scene, double play);
 /// Aborts on an unknown variant (check IsStudyVariant first).
 PlannerOptions TrialOptions(const PlannerOptions& base, const Scene& play_scene,
                             const std::string& variant, std::uint64_t seed);
+
+/// Throws InputError (core/motion_limits.h) when the resolution of some trial of the grid
+/// (TrialOptions for each play level and variant) is too fine for its scene, naming
+/// --resolution (when resolution_on_command_line), the scene's planner.resolution, or,
+/// for the default resolution, --plays (the level sets every active part's play) or the
+/// robot. Called before any trial runs.
+void CheckTrialResolutions(const Scene& scene, const PlannerOptions& base, const std::vector<double>& plays,
+                           const std::vector<std::string>& variants, bool resolution_on_command_line);
 
 struct StudyTrialIdentity {
   double play = 0.0;

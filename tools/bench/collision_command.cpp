@@ -11,6 +11,7 @@
 
 #include "collision/make_checker.h"
 #include "core/input_error.h"
+#include "core/motion_limits.h"
 #include "core/scene_loader.h"
 #include "tools/bench/pose_sets.h"
 #include "tools/bench/run_statistics.h"
@@ -86,6 +87,15 @@ int CollisionCommand::Run() {
     const double size = SceneSize(scene);
     const double range = range_fraction_ * size;
     const double resolution = resolution_fraction_ * size;
+    try {
+      char how[96];
+      std::snprintf(how, sizeof how, "%g x the scene's size %g", resolution_fraction_, size);
+      CheckResolution(scene, ObstacleInterpolation::kTeleport, resolution,
+                      {"", std::nullopt, "--resolution-fraction", how});
+    } catch (const InputError& e) {
+      std::cerr << "nudge-bench: " << e.what() << "\n";
+      return 2;
+    }
 
     std::vector<std::unique_ptr<CollisionChecker>> checkers;
     for (const auto& v : Variants()) {

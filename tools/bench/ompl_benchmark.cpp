@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "collision/make_checker.h"
+#include "core/input_error.h"
+#include "core/motion_limits.h"
 #include "core/planner.h"
 #include "core/rng.h"
 #include "core/scene_loader.h"
@@ -168,7 +170,16 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
       std::cerr << "nudge-bench ompl: " << file << ": the OMPL comparison needs a scene with no active parts\n";
       return 2;
     }
-    const double resolution = options.resolution.value_or(DefaultResolution(scene));
+    double resolution = 0.0;
+    try {
+      PlannerOptions teleport;  // the comparison's motions teleport (there are no active parts)
+      teleport.interpolation = ObstacleInterpolation::kTeleport;
+      teleport.resolution = options.resolution;
+      resolution = CheckedResolution(scene, teleport, options.resolution.has_value());
+    } catch (const InputError& e) {
+      std::cerr << "nudge-bench ompl: " << e.what() << "\n";
+      return 2;
+    }
     std::unique_ptr<CollisionChecker> checker = collision::MakeBulletChecker(scene);
     std::unique_ptr<CollisionChecker> verifier = checker->Clone();
     OmplRrtConnect ompl(scene, resolution, options.ompl_range);

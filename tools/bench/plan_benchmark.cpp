@@ -15,6 +15,7 @@
 
 #include "collision/make_checker.h"
 #include "core/input_error.h"
+#include "core/motion_limits.h"
 #include "core/planner.h"
 #include "core/planner_options_json.h"
 #include "core/planner_variants.h"
@@ -133,6 +134,12 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     for (const std::string& f : files) {
       scenes.push_back(LoadScene(f));
       ApplyActiveOverrides(scenes.back(), overrides);
+      // Each variant's interpolation at the resolution of the runs (core/motion_limits.h).
+      for (const std::string& v : variants) {
+        PlannerOptions o = *FindPlannerVariant(v);
+        o.resolution = options.resolution;
+        CheckedResolution(scenes.back(), o, options.resolution.has_value());
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << "nudge-bench plan: " << e.what() << "\n";

@@ -8,7 +8,9 @@
 #include "core/collision_checker.h"
 #include "core/input_error.h"
 #include "core/mesh_closure.h"
+#include "core/motion_limits.h"
 #include "core/play_clearance.h"
+#include "core/planner.h"
 #include "core/scene.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/scene_options.h"
@@ -167,7 +169,12 @@ int CheckCommand::Run() const {
       throw InputError("", std::nullopt, "--collision",
                        "expected " + collision::ChoicesBackend() + ", got \"" + backend_ + "\"");
     const Scene scene = scene_.Load();
+    // The resolution `nudge plan` would use with no --resolution: refused as it would be.
+    const ResolutionOrigin origin = OriginOfResolution(scene, scene.planner, false);
+    CheckResolution(scene, scene.planner.interpolation, scene.planner.resolution.value_or(DefaultResolution(scene)),
+                    origin);
     PrintScene(scene, std::cout);
+    std::cout << "resolution: " << DescribeResolution(scene, scene.planner, origin) << "\n";
     PrintOpenMeshes(scene, std::cout);
     const auto checker = collision::MakeChecker(scene, *backend);
     std::cout << "\nstart and goal (" << checker->BackendName() << " collision checks):\n";

@@ -10,6 +10,7 @@
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
 #include "core/input_error.h"
+#include "core/motion_limits.h"
 #include "core/min_play_search.h"
 #include "core/path_csv.h"
 #include "core/plan_report.h"
@@ -163,7 +164,13 @@ int MinPlayCommand::Run() const {
   const CLI::Option* total = command_->get_option("--time-limit");
   const double total_limit = total != nullptr && total->count() > 0 ? options.time_limit_s : 0.0;
   options.time_limit_s = scene.planner.time_limit_s;  // the cap of one trial
-  if (!options.resolution) options.resolution = DefaultResolution(scene);
+  try {
+    // The levels' plays are at most the scene's, so no level's motions are longer.
+    options.resolution = CheckedResolution(scene, options, planner_.ResolutionGiven());
+  } catch (const InputError& e) {
+    std::cerr << "nudge min-play: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   if (!options.range) options.range = DefaultRange(scene);
 
   const fs::path dir(output_dir_);
@@ -194,7 +201,13 @@ int MinPlayCommand::Run() const {
 
   std::unique_ptr<CollisionChecker> checker = factory(scene);
   std::unique_ptr<PenetrationDepthAnalyser> analyser = collision::MakePenetrationAnalyser(scene, *checker);
-  const MinPlayResult result = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
+  MinPlayResult result;
+  try {
+    result = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
+  } catch (const InputError& e) {  // a level's resolution check (core/play_level.h)
+    std::cerr << "nudge min-play: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   const std::string status = Status(result);
 
   try {

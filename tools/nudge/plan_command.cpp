@@ -15,6 +15,7 @@
 #include "collision/make_checker.h"
 #include "core/config_space.h"
 #include "core/input_error.h"
+#include "core/motion_limits.h"
 #include "core/path_csv.h"
 #include "core/part_necessity.h"
 #include "core/plan_report.h"
@@ -155,7 +156,12 @@ int PlanCommand::Run() const {
     return kExitBadInput;
   }
   PlannerOptions options = planner_.Apply(scene.planner);
-  if (!options.resolution) options.resolution = DefaultResolution(scene);
+  try {
+    options.resolution = CheckedResolution(scene, options, planner_.ResolutionGiven());
+  } catch (const InputError& e) {
+    std::cerr << "nudge plan: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   if (!options.range) options.range = DefaultRange(scene);
 
   const fs::path dir(output_dir_);
@@ -203,8 +209,13 @@ int PlanCommand::Run() const {
     report.necessity.assign(n, std::nullopt);
     for (std::size_t q = 0; q < n && !interrupt.Flag().load(); ++q) {
       progress.Show("necessity test: " + report.parts[q].name + " fixed");
-      const PartNecessity verdict =
-          TestNecessity(scene, q, options, factory, level, static_cast<std::uint64_t>(0x100 + q) << 16);
+      PartNecessity verdict;
+      try {
+        verdict = TestNecessity(scene, q, options, factory, level, static_cast<std::uint64_t>(0x100 + q) << 16);
+      } catch (const InputError& e) {  // a level's resolution check (core/play_level.h)
+        std::cerr << "nudge plan: " << e.what() << "\n";
+        return kExitBadInput;
+      }
       if (!verdict.interrupted) report.necessity[q] = verdict;
     }
     if (interrupt.Flag().load()) report.status = "interrupted";

@@ -32,6 +32,8 @@ class PlannerFlags {
   /// `base` (the scene's planner settings) with --naive and the given options applied.
   PlannerOptions Apply(const PlannerOptions& base) const;
   collision::Backend Backend() const;
+  /// Whether --resolution was given (what set the resolution, for core/motion_limits.h).
+  bool ResolutionGiven() const { return Given(resolution_option_); }
 
  private:
   static bool Given(const CLI::Option* option) { return option != nullptr && option->count() > 0; }

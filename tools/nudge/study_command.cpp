@@ -130,6 +130,12 @@ int StudyCommand::RunStudyCommand() const {
   spec.ompl_log = ompl_log_;
   if (spec.parts.empty())
     std::cerr << "nudge study: note: the scene has no active parts, so the play levels change nothing\n";
+  try {
+    CheckTrialResolutions(scene, spec.planner, spec.grid.plays, spec.grid.variants, planner_.ResolutionGiven());
+  } catch (const InputError& e) {
+    std::cerr << "nudge study: " << e.what() << "\n";
+    return kExitBadInput;
+  }
 
   const collision::Backend backend_kind = planner_.Backend();
   StudyBackend backend;

@@ -287,12 +287,13 @@ mesh_case("mesh_ply_without_end_header", "a PLY whose header never ends", "noend
           "{dir}/noend.ply: PLY header has no end_header line")
 mesh_case("mesh_text_named_obj", "prose in a file named .obj", "notes.obj",
           "These are my notes about the part.\nIt has 3 holes.\n", "{dir}/notes.obj:")
-# A robot of 1e12 mm: the scene reads, but the start and goal are inside the frame.
+# A robot of 1e12 mm: the scene reads, but half a turn moves it 5e12 mm, 1e15 poses at the
+# resolution (the tab's play / 10) checked 10x finer: refused (cases_motion.py).
 case("mesh_coordinates_1e12", "a robot mesh with coordinates of 1e12 (a unit mix-up)",
      {"scene.yaml": edit("  mesh: ../_meshes/box.obj\n  start:", "  mesh: huge.obj\n  start:"),
       "huge.obj": box_obj(1e12)},
      ["check {dir}/scene.yaml", "plan {dir}/scene.yaml -o {out}"],
-     ["touches passive part", "frame"], exit_code=3)
+     ["{dir}/scene.yaml:19: parts[1].play:", "pi x the robot's radius 1.73e+12"])
 
 # --- OMPL.app .cfg --------------------------------------------------------------------
 def cfg_case(name, what, text, message, exit_code=2):
