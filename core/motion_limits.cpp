@@ -112,7 +112,7 @@ void CheckResolution(const Scene& scene, ObstacleInterpolation mode, double reso
   if (StepsFor(longest, resolution / factor) <= kMaxMotionPoses) return;
   std::string parts = "the bounds' diagonal " + Number((scene.bounds.max - scene.bounds.min).norm()) +
                       " + pi x the robot's radius " + Number(scene.robot.BoundingRadius());
-  if (mode == ObstacleInterpolation::kLinear)
+  if (mode == ObstacleInterpolation::kLinear && LargestPlay(scene) > 0.0)
     parts += " + twice the largest play " + Number(LargestPlay(scene)) + " (linear interpolation)";
   fail(" is too fine for this scene: its longest motion, " + Number(longest) + " " + u + " (" + parts +
        "), would need " + Number(longest / (resolution / factor)) + " poses at the " + std::to_string(factor) +

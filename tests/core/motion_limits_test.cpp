@@ -19,6 +19,7 @@
 #include "core/input_error.h"
 #include "core/interpolation.h"
 #include "core/planner.h"
+#include "core/play_level.h"
 #include "core/scene_file.h"
 #include "core/scene_loader.h"
 
@@ -187,6 +188,19 @@ TEST_F(SlabScene, CheckSaysWhatSetTheResolutionAndTheFinest) {
   EXPECT_EQ(line.rfind("0.00866 mm (the default resolution, the robot's bounding radius 0.866 / 100: robot.mesh at line 4)", 0), 0u)
       << line;
   EXPECT_NE(line.find("the finest this scene allows is 8.85e-06 mm"), std::string::npos) << line;
+}
+
+TEST_F(SlabScene, PlayLevelRefusesBeforeBuildingAChecker) {
+  // A min-play level or a necessity test run with a resolution too fine for it throws
+  // (the commands check the scene first, so this is the second line of defence).
+  const Scene scene = Load("", "    play: 0.5\n");
+  PlannerOptions o = scene.planner;
+  o.resolution = 1e-9;
+  const CheckerFactory never = [](const Scene&) -> std::unique_ptr<CollisionChecker> {
+    ADD_FAILURE() << "a checker was built for a refused level";
+    return nullptr;
+  };
+  EXPECT_THROW(RunPlayLevel(scene, {0.25}, o, never, LevelSettings{}, 0), InputError);
 }
 
 }  // namespace
