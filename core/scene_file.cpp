@@ -863,10 +863,14 @@ Scene SceneReader::Read(const std::string& file_text) {
   BodySpec robot_spec;
   robot_spec.name = "robot";
   if (const auto name = robot.Get("name")) robot_spec.name = ReadName(*name);
-  robot_spec.meshes = ReadMeshes(Require(robot, "mesh"));
+  const auto note = [&scene](const Item& item) { scene.origins[item.path] = {item.path, item.line}; };
+  const Item robot_mesh = Require(robot, "mesh");
+  robot_spec.meshes = ReadMeshes(robot_mesh);
+  note(robot_mesh);
   if (const auto scale = robot.Get("scale")) {
     robot_spec.scale = ReadScale(*scale);
     robot_spec.scale_item = *scale;
+    note(*scale);
   }
   scene.robot.start = ReadPose(Require(robot, "start"));
   scene.robot.goal = ReadPose(Require(robot, "goal"));
@@ -899,6 +903,7 @@ Scene SceneReader::Read(const std::string& file_text) {
     if (const auto play = part.Get("play")) {
       out.play = ReadNumberWhere(*play, "a non-negative number", [](double v) { return v >= 0.0; });
       lengths_.emplace_back(*play, out.play);
+      note(*play);
     }
     part_specs.push_back(std::move(spec));
     part_name_items.push_back(name_item);
@@ -906,7 +911,10 @@ Scene SceneReader::Read(const std::string& file_text) {
 
   std::optional<Bounds> bounds;
   if (const auto item = map.Get("bounds")) bounds = ReadBounds(*item);
-  if (const auto item = map.Get("planner")) scene.planner = ReadPlanner(*item);
+  if (const auto item = map.Get("planner")) {
+    scene.planner = ReadPlanner(*item);
+    if (const auto resolution = ReadMap(*item, kPlannerKeys).Get("resolution")) note(*resolution);
+  }
 
   // Every key is valid: read the meshes, then check the lengths against their size.
   LoadBody(robot_spec, scene.robot);

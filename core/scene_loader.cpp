@@ -54,6 +54,7 @@ void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overr
                        "play of \"" + o.name + "\" must be " + ranges::SceneLengthLimitText(scene) +
                            ", got " + ranges::FormatNumber(o.play));
     scene.parts[static_cast<std::size_t>(index)].play = o.play;
+    scene.origins["parts[" + std::to_string(index) + "].play"] = {"--active", std::nullopt};
   }
 }
 
