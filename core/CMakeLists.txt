@@ -14,8 +14,8 @@ target_compile_definitions(nudge_core PUBLIC NUDGE_VERSION="${PROJECT_VERSION}")
 # A file with its own compile options is compiled on its own in a unity build.
 if(NUDGE_FUZZ_COVERAGE_FLAGS)
   set(nudge_reader_sources scene_file.cpp scene.cpp scene_loader.cpp ompl_cfg.cpp
-      mesh_loader.cpp mesh_closure.cpp triangle_mesh.cpp pose.cpp units.cpp input_error.cpp
-      isolated_call.cpp planner_options.cpp)
+      mesh_loader.cpp mesh_file_checks.cpp mesh_closure.cpp triangle_mesh.cpp pose.cpp units.cpp
+      input_error.cpp isolated_call.cpp planner_options.cpp)
   list(TRANSFORM nudge_reader_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   set_source_files_properties(${nudge_reader_sources} PROPERTIES
     COMPILE_OPTIONS "${NUDGE_FUZZ_COVERAGE_FLAGS}")

@@ -1,6 +1,7 @@
 // Mesh reading through assimp (see core/mesh_loader.h for the contract).
 //
-// Every file goes through ImportScene: assimp reads it with no post-processing step,
+// Every file goes through ImportScene: the raw file is checked for damage assimp would read
+// without a word (core/mesh_file_checks.h), then assimp reads it with no post-processing step,
 // every vertex coordinate is checked for finiteness there (a later JoinIdenticalVertices
 // would silently fold NaN vertices away, and triangulating a NaN polygon is undefined),
 // the COLLADA <unit> factor is removed from the root node, and only then are the
@@ -39,7 +40,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -60,6 +60,7 @@
 
 #include "core/input_error.h"
 #include "core/isolated_call.h"
+#include "core/mesh_file_checks.h"
 
 namespace nudge {
 
@@ -131,6 +132,10 @@ void UndoColladaUnit(aiScene& scene, const std::filesystem::path& file) {
   aiMatrix4x4& root = scene.mRootNode->mTransformation;
   const Eigen::Matrix4d m = ToEigen(root);
   const double s = m.block<3, 1>(0, 0).norm();
+  // The norm cannot see a negative unit: diag(-1) R, a point reflection, has norm 1. The raw
+  // file check refuses one in a .dae; this catches any other way it arrives.
+  if (m.block<3, 3>(0, 0).determinant() < 0.0)
+    Fail(file, "the COLLADA <unit> scale is negative: it would reflect the mesh through the origin");
   if (s == 1.0) return;
   if (!(s > 0.0) || !std::isfinite(s))
     Fail(file, "the COLLADA <unit> scale (" + std::to_string(s) + ") cannot be undone");
@@ -217,38 +222,38 @@ void ForEachMeshInstance(const aiScene& scene, Visit&& visit) {
   }
 }
 
-/// assimp 5.2's PLY reader never returns on an ASCII PLY whose header has no `end_header`
-/// line (found by tests/fuzz/mesh_loader_fuzz: a 196-byte file kept `nudge check` busy
-/// for minutes). A file that starts like a PLY must have one; it is searched for in
-/// chunks (a real header ends within its first few hundred bytes).
-void CheckPlyHeaderEnds(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  char magic[3] = {};
-  if (!in.read(magic, 3) || std::string(magic, 3) != "ply") return;
-  const std::string marker = "end_header";
-  std::string window;
-  std::vector<char> chunk(1 << 16);
-  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
-    window.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-    if (window.find(marker) != std::string::npos) return;
-    window.erase(0, window.size() - std::min(window.size(), marker.size()));
+/// Refuses a path that names no readable regular file, saying why in words: a missing
+/// file, a symbolic link to nothing, a loop of symbolic links, a folder.
+void CheckReadablePath(const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels)
+    Fail(file, "cannot read mesh: too many levels of symbolic links (the links form a loop)");
+  if (ec || !std::filesystem::exists(status)) {
+    std::error_code link_ec;
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(file, link_ec)))
+      Fail(file, "cannot read mesh: it is a symbolic link to \"" +
+                     std::filesystem::read_symlink(file, link_ec).string() +
+                     "\", which does not exist");
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      Fail(file, "cannot read mesh: " + ec.message());
+    Fail(file, "cannot read mesh: no such file");
   }
-  Fail(file, "PLY header has no end_header line (the file is truncated or corrupt)");
+  if (!std::filesystem::is_regular_file(status)) Fail(file, "cannot read mesh: not a regular file");
 }
 
 /// Reads the file into `importer`, checks coordinates, undoes the COLLADA unit, then
 /// applies `post_flags`. Counts the faces as the file holds them into stats when given.
 const aiScene& ImportScene(Assimp::Importer& importer, const std::filesystem::path& file,
                            unsigned post_flags, MeshLoadStats* stats) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(file, ec);
-  if (ec || !std::filesystem::exists(status)) Fail(file, "cannot read mesh: no such file");
-  if (!std::filesystem::is_regular_file(status)) Fail(file, "cannot read mesh: not a regular file");
+  CheckReadablePath(file);
+  // Damage assimp reads without a word (a clamped index, a dropped vertex, a facet list
+  // cut short) or only reports obscurely, refused naming the line (core/mesh_file_checks.h).
+  CheckMeshFile(file);
 
   // No aiProcess_ValidateDataStructure: it rejects files assimp reads by default (an OBJ
   // object of vertices only, a mesh with no faces); CheckStructure tests what this file
   // relies on instead.
-  CheckPlyHeaderEnds(file);
   const aiScene* scene = importer.ReadFile(file.string(), 0u);
   if (scene == nullptr)
     Fail(file, std::string("assimp cannot read this mesh: ") + importer.GetErrorString());

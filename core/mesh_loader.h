@@ -6,6 +6,10 @@
 // counted, triangles repeating another with the opposite winding merged.
 //
 // Details of LoadMeshFile (core/mesh_loader.cpp documents the reasons):
+// - Before assimp reads a file, its raw structure is checked (core/mesh_file_checks.h): an
+//   STL, OFF, PLY or COLLADA file damaged in a way assimp would read silently, or report
+//   obscurely, is an InputError naming the file and line. A path that is a symbolic link
+//   loop, or a link to nothing, is an InputError saying so.
 // - Every vertex coordinate is checked for finiteness right after assimp's import (before
 //   any post-processing step can merge or drop vertices) and again after the node
 //   transforms are applied; a non-finite one is an InputError naming file, mesh, face and

@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -84,14 +86,15 @@ double SignedVolume(const TriangleMesh& mesh) {
   return v;
 }
 
-/// Runs f, expects an InputError naming `file`, returns its what().
+/// Runs f, expects an InputError naming `file` (and perhaps a line), returns its what().
 template <typename F>
 std::string ExpectInputError(const std::filesystem::path& file, F&& f) {
   try {
     f();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), file.string());
-    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": ", 0), 0u) << e.what();
+    // "file: message", or "file:line: message" for a raw-file check of a text format.
+    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ":", 0), 0u) << e.what();
     return e.what();
   }
   ADD_FAILURE() << "no InputError for " << file;
@@ -156,31 +159,124 @@ TEST(MeshLoader, IsolatedReadGivesExactlyWhatAReadHereGives) {
 // 228 bytes, a mangled ASCII header and body; assimp_hangs_2.ply, 357 bytes, its
 // `end_header` misspelt and a second one after NUL bytes (CI fuzz run, 2026-12-13);
 // assimp_hangs_3.ply, 214 bytes, a cube whose header's last property runs into
-// `end_header` ("propend_header"; CI fuzz run, 2026-12-13; `nudge check` stops at 60 s);
+// `end_header` ("propend_header"; CI fuzz run, 2026-12-13; `nudge check` stopped at 60 s);
 // assimp_hangs_4.ply, 210 bytes, a cube without its vertex lines whose first face runs on
-// from `end_header` ("end_header3 0 5 4"; CI fuzz run, 2026-12-14).
-// The isolated reader is killed at its limit and the file named.
-TEST(MeshLoader, AFileAssimpNeverFinishesIsAnInputErrorAtTheLimit) {
-  struct Scale {
-    Scale() { SetIsolationTimeScale(0.01); }  // 60 s -> 0.6 s
-    ~Scale() { SetIsolationTimeScale(1.0); }
-  } scale;
-  for (const char* name : {"assimp_hangs.ply", "assimp_hangs_2.ply", "assimp_hangs_3.ply",
-                           "assimp_hangs_4.ply"}) {
-    const std::filesystem::path file = kMeshes / name;
+// from `end_header` ("end_header3 0 5 4"; CI fuzz run, 2026-12-14). The PLY header check
+// (core/mesh_file_checks.h) now refuses each at once, naming the header line, before
+// assimp reads it; the isolated reader's time limit is tested in isolated_call_test.cpp.
+TEST(MeshLoader, FilesAssimpNeverFinishesAreRefusedAtTheirHeaderLine) {
+  const struct {
+    const char* name;
+    const char* says;
+  } cases[] = {
+      {"assimp_hangs.ply", ":3: PLY: an element line is `element NAME COUNT`"},
+      {"assimp_hangs_2.ply", ":4: PLY: unknown header line \"prope[ty\""},
+      {"assimp_hangs_3.ply", ":5: PLY: unknown header line \"propend_header\""},
+      {"assimp_hangs_4.ply", ":9: PLY: unknown header line \"end_header3\""},
+  };
+  for (const auto& c : cases) {
+    const std::filesystem::path file = kMeshes / c.name;
     const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
-    EXPECT_NE(what.find("assimp did not finish reading this mesh (no answer within 0.6"),
-              std::string::npos)
-        << what;
+    EXPECT_NE(what.find(c.says), std::string::npos) << what;
   }
 }
 
 // assimp 5.2 reads past its buffers on this 315-byte OFF (an OFF header over OBJ lines;
-// found by the CI fuzz run) and dies with SIGSEGV: the isolated reader reports the file.
-TEST(MeshLoader, AFileThatCrashesAssimpIsAnInputError) {
+// found by the CI fuzz run) and dies with SIGSEGV; the OFF check refuses its first face
+// line that is not one, before assimp reads it.
+TEST(MeshLoader, AFileThatCrashesAssimpIsRefusedAtItsFirstBadLine) {
   const std::filesystem::path file = kMeshes / "assimp_crashes.off";
   const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
-  EXPECT_NE(what.find("assimp crashed reading this mesh ("), std::string::npos) << what;
+  EXPECT_NE(what.find(":13: OFF: face 3: vertex index \"v\" is not a non-negative integer"),
+            std::string::npos)
+      << what;
+}
+
+// The damage assimp read without a word, changing the geometry (issue 18): each refused by
+// LoadMeshFile and OmplAppReferencePoint, isolated or not, naming file and line
+// (the cases in full are in mesh_file_checks_test.cpp and the bad-input corpus).
+TEST(MeshLoader, DamageAssimpWouldReadSilentlyIsRefusedNamingTheLine) {
+  struct Isolation {
+    ~Isolation() { SetParserIsolation(true); }
+  } restore;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "nudge_mesh_loader_test_damage";
+  std::filesystem::create_directories(dir);
+  const struct {
+    const char* name;
+    const char* text;
+    const char* says;
+  } cases[] = {
+      // assimp clamped the 7 to vertex 3, the last one.
+      {"clamped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 7\n",
+       ":8: OFF: face 2 uses vertex 7 but the file has 4 vertices (numbered 0 to 3)"},
+      // assimp kept the facets before the cut.
+      {"cut.stl",
+       "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+       "endloop\nendfacet\n",
+       ":1: ASCII STL: the solid begun here has no `endsolid`: the file ends after 1 facet"},
+      // assimp read 255 indices, the missing 252 as vertex 0.
+      {"count.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+       "0 0 0\n1 0 0\n0 1 0\n255 0 1 2\n",
+       ":13: PLY: face 1 of 1: list vertex_indices declares 255 values but the line holds 3"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::filesystem::path file = dir / c.name;
+    std::ofstream(file, std::ios::binary) << c.text;
+    for (bool isolated : {true, false}) {
+      SetParserIsolation(isolated);
+      EXPECT_NE(ExpectInputError(file, [&] { LoadMeshFile(file); }).find(c.says),
+                std::string::npos);
+      EXPECT_NE(ExpectInputError(file, [&] { OmplAppReferencePoint(file); }).find(c.says),
+                std::string::npos);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MeshLoader, ColladaUnitThatIsNotPositiveIsRefused) {
+  // unit_only.dae with its unit made -1, which assimp turned into a point reflection.
+  std::string text;
+  {
+    std::ifstream in(kMeshes / "unit_only.dae", std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string unit = "meter=\"0.0254\"";
+  ASSERT_NE(text.find(unit), std::string::npos);
+  text.replace(text.find(unit), unit.size(), "meter=\"-1\"");
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "nudge_mesh_loader_test_reflected.dae";
+  std::ofstream(file, std::ios::binary) << text;
+  const std::string what = ExpectInputError(file, [&] { LoadMeshFile(file); });
+  EXPECT_NE(what.find(":5: COLLADA <unit meter=\"-1\">: the unit must be a positive, finite "
+                      "number of meters (assimp would reflect the mesh through the origin)"),
+            std::string::npos)
+      << what;
+  std::filesystem::remove(file);
+}
+
+TEST(MeshLoader, SymbolicLinkLoopsAndDanglingLinksAreSaidInWords) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "nudge_mesh_loader_test_links";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_symlink("b.stl", dir / "a.stl");
+  std::filesystem::create_symlink("a.stl", dir / "b.stl");
+  std::filesystem::create_symlink("gone.stl", dir / "dangling.stl");
+  std::string what = ExpectInputError(dir / "a.stl", [&] { LoadMeshFile(dir / "a.stl"); });
+  EXPECT_NE(what.find(": cannot read mesh: too many levels of symbolic links (the links form a "
+                      "loop)"),
+            std::string::npos)
+      << what;
+  what = ExpectInputError(dir / "dangling.stl", [&] { LoadMeshFile(dir / "dangling.stl"); });
+  EXPECT_NE(what.find(": cannot read mesh: it is a symbolic link to \"gone.stl\", which does "
+                      "not exist"),
+            std::string::npos)
+      << what;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MeshLoader, ColladaAppliesNodeTransformsAndUpAxisButNotTheUnit) {
@@ -294,9 +390,13 @@ TEST(MeshLoader, UnreadableOrEmptyFilesAreRejectedNamingTheFile) {
     const char* name;
     const char* says;
   } cases[] = {
-      {"empty.stl", "assimp cannot read"},      // 0 bytes
-      {"garbage.stl", "assimp cannot read"},    // 300 bytes of noise
-      {"truncated.stl", "assimp cannot read"},  // header says 8 facets, 5 follow
+      {"empty.stl", "the STL file is empty"},  // 0 bytes
+      // 300 bytes of noise, read as a binary STL's header and count
+      {"garbage.stl", "binary STL: the header declares 1853959636 triangles"},
+      // the header says 8 facets, 5 follow
+      {"truncated.stl",
+       "binary STL: the header declares 8 triangles, so the file should have 84 + 50 x 8 = "
+       "484 bytes, but it has 334"},
       {"no_faces.obj", "no triangle"},          // vertices only
       {"lines_only.obj", "no triangle"},        // a polyline
       {"no_such_file.stl", "no such file"},
