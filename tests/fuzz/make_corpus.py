@@ -136,6 +136,21 @@ def meshes():
         "".join("3 %d %d %d\n" % tuple(i - 1 for i in f) for f in F)
     write("mesh_loader_fuzz", "cube.off", off)
     write("mesh_loader_fuzz", "quad.off", "OFF\n# a quad\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
+    # Damaged files the raw-file checks refuse (core/mesh_file_checks.h; the bad-input
+    # corpus has them as cases): a start for the fuzzer inside those checks.
+    facet_lines = ascii_stl.split("\n")
+    write("mesh_loader_fuzz", "damaged_facet_of_four.stl",
+          "\n".join(facet_lines[:6] + ["   vertex 0.5 0.5 0.5"] + facet_lines[6:]))
+    write("mesh_loader_fuzz", "damaged_no_endsolid.stl", ascii_stl.replace("endsolid c\n", ""))
+    write("mesh_loader_fuzz", "damaged_binary_size.stl", binary[:-25])
+    write("mesh_loader_fuzz", "damaged_index_past_count.off", off.replace("3 0 2 1\n", "3 0 2 9\n", 1))
+    write("mesh_loader_fuzz", "damaged_face_of_ten.off",
+          off.replace("8 12 0", "8 13 0") + "10 0 1 2 3 4 5 6 7 0 1\n")
+    write("mesh_loader_fuzz", "damaged_list_count.ply", ply.replace("\n3 0 2 1\n", "\n255 0 2 1\n", 1))
+    write("mesh_loader_fuzz", "damaged_four_billion.ply",
+          ply.replace("element vertex 8", "element vertex 4000000000"))
+    write("mesh_loader_fuzz", "damaged_binary_count.ply",
+          bply[:bply.index(b"end_header\n") + 11 + 96] + b"\xff" + bply[bply.index(b"end_header\n") + 12 + 96:])
 
 
 if __name__ == "__main__":
