@@ -93,6 +93,25 @@ std::vector<std::string> Arguments(const std::string& run, const fs::path& case_
   return args;
 }
 
+/// The case folder the runs use: the corpus folder itself, or, for a case with a
+/// symlinks.txt (lines `NAME -> TARGET`: symbolic links, which not every git checkout
+/// keeps), a copy of it in `scratch` holding those links, beside a copy of _meshes/.
+fs::path CaseFolder(const std::string& name, const fs::path& scratch) {
+  const fs::path source = CorpusDir() / name;
+  if (!fs::exists(source / "symlinks.txt")) return source;
+  const fs::path copy = scratch / "corpus" / name;
+  fs::create_directories(copy);
+  fs::copy(source, copy, fs::copy_options::recursive);
+  fs::copy(CorpusDir() / "_meshes", scratch / "corpus" / "_meshes", fs::copy_options::recursive);
+  std::istringstream links(nudge::test::ReadFileText(source / "symlinks.txt"));
+  for (std::string line; std::getline(links, line);) {
+    const auto arrow = line.find(" -> ");
+    if (arrow == std::string::npos) continue;
+    fs::create_symlink(line.substr(arrow + 4), copy / line.substr(0, arrow));
+  }
+  return copy;
+}
+
 class BadInput : public testing::TestWithParam<std::string> {};
 
 TEST_P(BadInput, ExitsWithItsCodeAndMessageAndLeavesNothing) {
@@ -104,8 +123,8 @@ TEST_P(BadInput, ExitsWithItsCodeAndMessageAndLeavesNothing) {
     GTEST_SKIP() << "`nudge " << c.requires_command << "` does not exist in this build yet, so "
                  << c.name << " (" << c.what << ") cannot run; it runs once the command exists";
 
-  const fs::path case_dir = CorpusDir() / c.name;
   const fs::path scratch = FreshScratch("bad_" + c.name);
+  const fs::path case_dir = CaseFolder(c.name, scratch);
   std::vector<std::string> messages;
   for (const std::string& m : c.messages)
     messages.push_back(Substitute(m, "{dir}", case_dir.string()));
