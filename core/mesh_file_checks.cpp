@@ -146,19 +146,23 @@ void CheckAsciiStl(const fs::path& file) {
     const auto& t = in.tokens();
     for (std::size_t i = 0; i < t.size(); ++i) {
       const std::string_view word = t[i];
+      // `solid` and `endsolid` as assimp matches them: as the start of a token, so a name
+      // written without a space ("solidcube") is read as assimp reads it.
       if (!in_solid) {
-        if (word != "solid")
+        if (word.substr(0, 5) != "solid")
           FailAt(file, in.line(),
-                 "ASCII STL: " + Quoted(word) + " where a new `solid` or the end of the file "
-                 "should be (data after `endsolid` would be ignored)");
+                 "ASCII STL: " + Quoted(word) +
+                     " where a new `solid` or the end of the file "
+                     "should be (data after `endsolid` would be ignored)");
         in_solid = true;
         solid_line = in.line();
         break;  // the rest of the line is the solid's name
       }
       if (word == "facet") {
         if (in_facet)
-          FailAt(file, facet_line, "ASCII STL: facet " + std::to_string(facets) +
-                                       " has no `endfacet` before the next facet begins");
+          FailAt(file, facet_line,
+                 "ASCII STL: facet " + std::to_string(facets) +
+                     " has no `endfacet` before the next facet begins");
         in_facet = true;
         ++facets;
         vertices = 0;
@@ -181,7 +185,7 @@ void CheckAsciiStl(const fs::path& file) {
                      "; an STL facet is a triangle of exactly 3 (assimp would keep " +
                      (vertices > 3 ? "the first 3" : "a corrupt triangle") + ")");
         in_facet = false;
-      } else if (word == "endsolid") {
+      } else if (word.substr(0, 8) == "endsolid") {
         if (in_facet)
           FailAt(file, facet_line,
                  "ASCII STL: facet " + std::to_string(facets) + " has no `endfacet`");
@@ -198,7 +202,8 @@ void CheckAsciiStl(const fs::path& file) {
   if (in_solid)
     FailAt(file, solid_line,
            "ASCII STL: the solid begun here has no `endsolid`: the file ends after " +
-               Plural(facets, "facet", "facets") + ", so it is truncated and facets may be missing");
+               Plural(facets, "facet", "facets") +
+               ", so it is truncated and facets may be missing");
 }
 
 }  // namespace
@@ -229,8 +234,8 @@ void CheckStlFile(const fs::path& file) {
                    "count), and not an ASCII STL (which begins with `solid`)");
   Fail(file, "binary STL: the header declares " + Plural(declared, "triangle", "triangles") +
                  ", so the file should have 84 + 50 x " + std::to_string(declared) + " = " +
-                 std::to_string(84 + 50 * declared) + " bytes, but it has " +
-                 std::to_string(size) + " (it is truncated, or its triangle count is wrong)");
+                 std::to_string(84 + 50 * declared) + " bytes, but it has " + std::to_string(size) +
+                 " (it is truncated, or its triangle count is wrong)");
 }
 
 // --- OFF -------------------------------------------------------------------------------
@@ -256,8 +261,7 @@ void CheckOffFile(const fs::path& file) {
       take("N");
       homogeneous = take("4");
       const bool has_dimension = take("n");
-      if (!flags.empty())
-        FailAt(file, in.line(), "OFF: unknown header keyword " + Quoted(k));
+      if (!flags.empty()) FailAt(file, in.line(), "OFF: unknown header keyword " + Quoted(k));
       first = 1;
       if (has_dimension) {
         if (first >= in.tokens().size() && !in.NextWithTokens('#'))
@@ -265,8 +269,8 @@ void CheckOffFile(const fs::path& file) {
         if (first >= in.tokens().size()) first = 0;
         const auto d = ParseCount(in.tokens()[first]);
         if (!d || *d < 1 || *d > 3)
-          FailAt(file, in.line(), "OFF: the nOFF dimension must be 1, 2 or 3, got " +
-                                      Quoted(in.tokens()[first]));
+          FailAt(file, in.line(),
+                 "OFF: the nOFF dimension must be 1, 2 or 3, got " + Quoted(in.tokens()[first]));
         dimensions = static_cast<unsigned>(*d);
         ++first;
       }
@@ -285,8 +289,8 @@ void CheckOffFile(const fs::path& file) {
   for (int k = 0; k < 3; ++k) {
     const auto v = ParseCount(c[first + k]);
     if (!v || *v > std::numeric_limits<std::uint32_t>::max())
-      FailAt(file, in.line(), "OFF: the counts line must hold 3 non-negative integers, got " +
-                                  Quoted(c[first + k]));
+      FailAt(file, in.line(),
+             "OFF: the counts line must hold 3 non-negative integers, got " + Quoted(c[first + k]));
     counts[k] = *v;
   }
   const std::uint64_t vertex_count = counts[0], face_count = counts[1];
@@ -310,8 +314,7 @@ void CheckOffFile(const fs::path& file) {
                      " its header declares: it is truncated, or the count is wrong");
     const auto& t = in.tokens();
     const std::string face = "OFF: face " + std::to_string(f + 1);
-    const std::optional<std::uint64_t> parsed =
-        t.empty() ? std::nullopt : ParseCount(t[0]);
+    const std::optional<std::uint64_t> parsed = t.empty() ? std::nullopt : ParseCount(t[0]);
     if (!parsed)
       FailAt(file, in.line(),
              face + " must begin with its vertex count, got " +
@@ -331,8 +334,8 @@ void CheckOffFile(const fs::path& file) {
     for (std::size_t i = 1; i <= k; ++i) {
       const auto index = ParseCount(t[i]);
       if (!index)
-        FailAt(file, in.line(), face + ": vertex index " + Quoted(t[i]) +
-                                    " is not a non-negative integer");
+        FailAt(file, in.line(),
+               face + ": vertex index " + Quoted(t[i]) + " is not a non-negative integer");
       if (*index >= vertex_count)
         FailAt(file, in.line(),
                face + " uses vertex " + std::to_string(*index) + " but the file has " +
@@ -355,7 +358,7 @@ enum class PlyFormat { kAscii, kLittleEndian, kBigEndian };
 
 struct PlyProperty {
   std::string name;
-  int size = 0;        ///< bytes of the value (of each item, for a list)
+  int size = 0;  ///< bytes of the value (of each item, for a list)
   bool integer = false;
   bool is_signed = false;
   bool list = false;
@@ -376,10 +379,10 @@ std::array<int, 3> PlyType(std::string_view type) {
     std::string_view a, b;
     int size, integer, is_signed;
   };
-  static constexpr Entry kTypes[] = {
-      {"char", "int8", 1, 1, 1},     {"uchar", "uint8", 1, 1, 0},   {"short", "int16", 2, 1, 1},
-      {"ushort", "uint16", 2, 1, 0}, {"int", "int32", 4, 1, 1},     {"uint", "uint32", 4, 1, 0},
-      {"float", "float32", 4, 0, 1}, {"double", "float64", 8, 0, 1}};
+  static constexpr Entry kTypes[] = {{"char", "int8", 1, 1, 1},     {"uchar", "uint8", 1, 1, 0},
+                                     {"short", "int16", 2, 1, 1},   {"ushort", "uint16", 2, 1, 0},
+                                     {"int", "int32", 4, 1, 1},     {"uint", "uint32", 4, 1, 0},
+                                     {"float", "float32", 4, 0, 1}, {"double", "float64", 8, 0, 1}};
   for (const Entry& e : kTypes)
     if (type == e.a || type == e.b) return {e.size, e.integer, e.is_signed};
   return {0, 0, 0};
@@ -424,19 +427,21 @@ void CheckAsciiPlyBody(const fs::path& file, LineReader& in,
       std::size_t at = 0;
       for (const PlyProperty& p : e.properties) {
         if (at >= t.size())
-          FailAt(file, in.line(), ElementLabel(e, i) + ": the line ends before its " + p.name +
-                                      " (every element is one line of all its properties)");
+          FailAt(file, in.line(),
+                 ElementLabel(e, i) + ": the line ends before its " + p.name +
+                     " (every element is one line of all its properties)");
         if (!p.list) {
           if (!IsNumber(t[at]))
-            FailAt(file, in.line(), ElementLabel(e, i) + ": " + p.name + " " + Quoted(t[at]) +
-                                        " is not a number");
+            FailAt(file, in.line(),
+                   ElementLabel(e, i) + ": " + p.name + " " + Quoted(t[at]) + " is not a number");
           ++at;
           continue;
         }
         const auto n = ParseCount(t[at]);
         if (!n)
-          FailAt(file, in.line(), ElementLabel(e, i) + ": the count of list " + p.name + " " +
-                                      Quoted(t[at]) + " is not a non-negative integer");
+          FailAt(file, in.line(),
+                 ElementLabel(e, i) + ": the count of list " + p.name + " " + Quoted(t[at]) +
+                     " is not a non-negative integer");
         ++at;
         if (t.size() - at < *n)
           FailAt(file, in.line(),
@@ -444,8 +449,9 @@ void CheckAsciiPlyBody(const fs::path& file, LineReader& in,
                      " values but the line holds " + std::to_string(t.size() - at));
         for (std::uint64_t k = 0; k < *n; ++k, ++at) {
           if (!IsNumber(t[at]))
-            FailAt(file, in.line(), ElementLabel(e, i) + ": " + p.name + " value " +
-                                        Quoted(t[at]) + " is not a number");
+            FailAt(file, in.line(),
+                   ElementLabel(e, i) + ": " + p.name + " value " + Quoted(t[at]) +
+                       " is not a number");
           if (IsFaceIndexList(e, p)) {
             const auto index = ParseCount(t[at]);
             if (!index || *index >= vertex_count)
@@ -502,7 +508,8 @@ void CheckBinaryPlyBody(const fs::path& file, std::istream& in,
         }
         char count_bytes[8];
         if (!in.read(count_bytes, p.count_size)) ends(i);
-        const std::int64_t n = ReadBinaryInteger(count_bytes, p.count_size, p.count_signed, big_endian);
+        const std::int64_t n =
+            ReadBinaryInteger(count_bytes, p.count_size, p.count_signed, big_endian);
         if (n < 0)
           Fail(file, ElementLabel(e, i) + ": list " + p.name + " has a negative count (" +
                          std::to_string(n) + ")");
@@ -517,8 +524,9 @@ void CheckBinaryPlyBody(const fs::path& file, std::istream& in,
         if (!in.read(buffer.data(), static_cast<std::streamsize>(bytes))) ends(i);
         for (std::int64_t k = 0; k < n; ++k) {
           if (!p.integer)
-            Fail(file, ElementLabel(e, i) + ": list " + p.name + " holds floating-point "
-                                            "values where vertex indices belong");
+            Fail(file, ElementLabel(e, i) + ": list " + p.name +
+                           " holds floating-point "
+                           "values where vertex indices belong");
           const std::int64_t index =
               ReadBinaryInteger(buffer.data() + k * p.size, p.size, p.is_signed, big_endian);
           if (index < 0 || static_cast<std::uint64_t>(index) >= vertex_count)
@@ -540,6 +548,13 @@ void CheckBinaryPlyBody(const fs::path& file, std::istream& in,
 
 void CheckPlyFile(const fs::path& file) {
   const std::uintmax_t size = FileSize(file);
+  {  // A header cut short is said so first, before its lines are read.
+    std::ifstream head(file, std::ios::binary);
+    std::string text(static_cast<std::size_t>(std::min<std::uintmax_t>(size, kMaxPlyHeaderBytes)),
+                     '\0');
+    head.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (text.find("end_header") == std::string::npos) FailNoEndHeader(file);
+  }
   LineReader in(file);
   if (!in.Next() || in.tokens().size() != 1 || in.tokens()[0] != "ply")
     FailAt(file, 1, "a PLY file begins with the line `ply`");
@@ -557,8 +572,9 @@ void CheckPlyFile(const fs::path& file) {
     } else if (key == "comment" || key == "obj_info") {
     } else if (key == "format") {
       if (format || t.size() != 3 || t[2] != "1.0")
-        FailAt(file, in.line(), "PLY: the format line must be `format ascii 1.0` (or "
-                                "binary_little_endian, binary_big_endian), once");
+        FailAt(file, in.line(),
+               "PLY: the format line must be `format ascii 1.0` (or "
+               "binary_little_endian, binary_big_endian), once");
       if (t[1] == "ascii")
         format = PlyFormat::kAscii;
       else if (t[1] == "binary_little_endian")
@@ -572,17 +588,18 @@ void CheckPlyFile(const fs::path& file) {
       if (!count)
         FailAt(file, in.line(), "PLY: an element line is `element NAME COUNT`, COUNT an integer");
       if (*count > std::numeric_limits<std::uint32_t>::max())
-        FailAt(file, in.line(), "PLY: element " + std::string(t[1]) + " declares " +
-                                    std::to_string(*count) + " items, over assimp's 2^32 - 1");
+        FailAt(file, in.line(),
+               "PLY: element " + std::string(t[1]) + " declares " + std::to_string(*count) +
+                   " items, over assimp's 2^32 - 1");
       elements.push_back({std::string(t[1]), *count, in.line(), {}});
     } else if (key == "property") {
-      if (elements.empty())
-        FailAt(file, in.line(), "PLY: a property before any element line");
+      if (elements.empty()) FailAt(file, in.line(), "PLY: a property before any element line");
       PlyProperty p;
       const bool list = t.size() == 5 && t[1] == "list";
       if (!list && t.size() != 3)
-        FailAt(file, in.line(), "PLY: a property line is `property TYPE NAME` or "
-                                "`property list COUNT_TYPE TYPE NAME`");
+        FailAt(file, in.line(),
+               "PLY: a property line is `property TYPE NAME` or "
+               "`property list COUNT_TYPE TYPE NAME`");
       const auto type = PlyType(t[list ? 3 : 1]);
       if (type[0] == 0)
         FailAt(file, in.line(), "PLY: unknown property type " + Quoted(t[list ? 3 : 1]));
@@ -594,16 +611,17 @@ void CheckPlyFile(const fs::path& file) {
       if (list) {
         const auto count_type = PlyType(t[2]);
         if (count_type[0] == 0 || count_type[1] == 0)
-          FailAt(file, in.line(), "PLY: a list's count type must be an integer type, got " +
-                                      Quoted(t[2]));
+          FailAt(file, in.line(),
+                 "PLY: a list's count type must be an integer type, got " + Quoted(t[2]));
         p.count_size = count_type[0];
         p.count_signed = count_type[2] != 0;
       }
       elements.back().properties.push_back(p);
     } else {
-      FailAt(file, in.line(), "PLY: unknown header line " + Quoted(key) +
-                                  " (a header line is format, comment, obj_info, element, "
-                                  "property or end_header)");
+      FailAt(file, in.line(),
+             "PLY: unknown header line " + Quoted(key) +
+                 " (a header line is format, comment, obj_info, element, "
+                 "property or end_header)");
     }
   }
   if (!format) FailAt(file, in.line(), "PLY: the header has no format line");
@@ -611,13 +629,16 @@ void CheckPlyFile(const fs::path& file) {
   // Counts the rest of the file cannot hold are refused before anything is allocated: an
   // ASCII value takes at least 2 bytes (a digit and a separator), a binary one its size.
   const std::streamoff header_end = in.stream().tellg();
-  const std::uintmax_t body = size - static_cast<std::uintmax_t>(std::max<std::streamoff>(0, header_end));
+  const std::uintmax_t body =
+      size - static_cast<std::uintmax_t>(std::max<std::streamoff>(0, header_end));
   std::uint64_t vertex_count = 0;
   for (const PlyElement& e : elements) {
     if (e.name == "vertex") vertex_count = e.count;
     std::uint64_t least = 0;
     for (const PlyProperty& p : e.properties)
-      least += *format == PlyFormat::kAscii ? 2 : static_cast<std::uint64_t>(p.list ? p.count_size : p.size);
+      least += *format == PlyFormat::kAscii
+                   ? 2
+                   : static_cast<std::uint64_t>(p.list ? p.count_size : p.size);
     if (least > 0 && e.count > body / least)
       FailAt(file, e.line,
              "PLY: the header declares " + std::to_string(e.count) + " " + e.name +
@@ -644,10 +665,11 @@ void CheckColladaFile(const fs::path& file) {
     const std::size_t close = text.find('>', after);
     const std::string_view tag(text.data() + at,
                                (close == std::string::npos ? text.size() : close) - at);
-    const std::size_t line = 1 + static_cast<std::size_t>(
-                                     std::count(text.begin(), text.begin() + at, '\n'));
+    const std::size_t line =
+        1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
     std::size_t m = tag.find("meter");
-    while (m != std::string_view::npos && m > 0 && !std::isspace(static_cast<unsigned char>(tag[m - 1])))
+    while (m != std::string_view::npos && m > 0 &&
+           !std::isspace(static_cast<unsigned char>(tag[m - 1])))
       m = tag.find("meter", m + 1);
     if (m == std::string_view::npos) continue;  // no meter attribute: 1 m, the default
     std::size_t q = tag.find_first_not_of(" \t\r\n", m + 5);
@@ -657,13 +679,16 @@ void CheckColladaFile(const fs::path& file) {
     const std::size_t end = tag.find(tag[q], q + 1);
     if (end == std::string_view::npos) continue;  // malformed XML: assimp's parser says so
     std::string_view value = tag.substr(q + 1, end - q - 1);
-    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.front()))) value.remove_prefix(1);
-    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back()))) value.remove_suffix(1);
+    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.front())))
+      value.remove_prefix(1);
+    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back())))
+      value.remove_suffix(1);
     double meter = 0.0;
     std::string_view digits = value;
     if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
     const auto [stop, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), meter);
-    const bool number = !digits.empty() && ec == std::errc() && stop == digits.data() + digits.size();
+    const bool number =
+        !digits.empty() && ec == std::errc() && stop == digits.data() + digits.size();
     if (!number || !std::isfinite(meter) || !(meter > 0.0))
       FailAt(file, line,
              "COLLADA <unit meter=\"" + std::string(value) +

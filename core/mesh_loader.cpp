@@ -135,7 +135,8 @@ void UndoColladaUnit(aiScene& scene, const std::filesystem::path& file) {
   // The norm cannot see a negative unit: diag(-1) R, a point reflection, has norm 1. The raw
   // file check refuses one in a .dae; this catches any other way it arrives.
   if (m.block<3, 3>(0, 0).determinant() < 0.0)
-    Fail(file, "the COLLADA <unit> scale is negative: it would reflect the mesh through the origin");
+    Fail(file, "the COLLADA <unit> scale is negative: it would reflect the mesh through the "
+               "origin");
   if (s == 1.0) return;
   if (!(s > 0.0) || !std::isfinite(s))
     Fail(file, "the COLLADA <unit> scale (" + std::to_string(s) + ") cannot be undone");

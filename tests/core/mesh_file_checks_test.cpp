@@ -5,15 +5,15 @@
 
 #include "core/mesh_file_checks.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include "core/input_error.h"
 
@@ -26,8 +26,8 @@ const fs::path kMeshes = fs::path(NUDGE_TEST_DATA_DIR) / "meshes";
 const fs::path kSeeds = fs::path(NUDGE_SOURCE_DIR) / "tests/fuzz/corpus/mesh_loader_fuzz";
 
 fs::path Scratch() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("nudge_mesh_file_checks_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("nudge_mesh_file_checks_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -61,9 +61,18 @@ void ExpectRefused(const std::string& name, const std::string& bytes, const std:
 // The unit cube: 8 corners, 12 triangles wound outwards (0-based indices).
 const std::array<std::array<double, 3>, 8> kCorners = {
     {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}};
-const std::array<std::array<int, 3>, 12> kFaces = {{{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7},
-                                                    {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
-                                                    {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}}};
+const std::array<std::array<int, 3>, 12> kFaces = {{{0, 2, 1},
+                                                    {0, 3, 2},
+                                                    {4, 5, 6},
+                                                    {4, 6, 7},
+                                                    {0, 1, 5},
+                                                    {0, 5, 4},
+                                                    {1, 2, 6},
+                                                    {1, 6, 5},
+                                                    {2, 3, 7},
+                                                    {2, 7, 6},
+                                                    {3, 0, 4},
+                                                    {3, 4, 7}}};
 
 std::string Corner(int i) {
   const auto& c = kCorners[i];
@@ -172,6 +181,8 @@ TEST_F(MeshFileChecks, ValidMeshesOfEveryFormatPass) {
   for (const auto& [name, bytes] : std::initializer_list<std::pair<const char*, std::string>>{
            {"cube_ascii.stl", AsciiStl()},
            {"cube_binary.stl", BinaryStl(12, 12)},
+           // assimp reads `solid` and `endsolid` as prefixes, names run on included.
+           {"run_on_name.stl", "solidcube" + AsciiStl(1, false).substr(10) + "endsolidcube\n"},
            {"cube.off", Off()},
            {"cube.ply", AsciiPly()},
            {"cube_binary.ply", BinaryPly(3, 0)},
@@ -220,7 +231,8 @@ TEST_F(MeshFileChecks, OffIndicesAndCountsMatchTheFile) {
                 ":12: OFF: face 2 uses vertex 9 but the file has 8 vertices (numbered 0 to 7)");
   ExpectRefused("ten.off", Off("10 0 1 2 3 4 5 6 7 0 1"),
                 ":12: OFF: face 2 has 10 vertices; assimp reads OFF faces of at most 9");
-  ExpectRefused("listed.off", Off("3 0 3"), ":12: OFF: face 2 declares 3 vertices but its line lists 2");
+  ExpectRefused("listed.off", Off("3 0 3"),
+                ":12: OFF: face 2 declares 3 vertices but its line lists 2");
   ExpectRefused("zero.off", Off("0"), ":12: OFF: face 2 has no vertex");
   ExpectRefused("comment.off", Off("# a comment"),
                 ":12: OFF: face 2 must begin with its vertex count, got \"#\"");
@@ -234,8 +246,9 @@ TEST_F(MeshFileChecks, OffIndicesAndCountsMatchTheFile) {
   ExpectRefused("vertices.off", "OFF\n4000000000 1 0\n0 0 0\n",
                 ": OFF: the file ends after 1 of the 4000000000 vertices");
   // Headerless and comment-led files are valid OFF, as are comments after a face's indices.
-  EXPECT_NO_THROW(CheckMeshFile(Write("bare.off", "# made by hand\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n"
-                                                  "\n3 0 1 2 # the only face\n# end\n")));
+  EXPECT_NO_THROW(CheckMeshFile(Write("bare.off",
+                                      "# made by hand\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n"
+                                      "\n3 0 1 2 # the only face\n# end\n")));
   EXPECT_NO_THROW(CheckMeshFile(Write("inline.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")));
 }
 
@@ -253,7 +266,8 @@ TEST_F(MeshFileChecks, PlyElementsHoldWhatTheHeaderDeclares) {
   ExpectRefused("over.ply", AsciiPly("3 0 2 1", "5000000000"),
                 ":3: PLY: element vertex declares 5000000000 items, over assimp's 2^32 - 1");
   ExpectRefused("extra.ply", AsciiPly() + "3 0 1 2\n", ":30: PLY: data after the last element");
-  ExpectRefused("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n",
+  ExpectRefused("type.ply",
+                "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n",
                 ":4: PLY: unknown property type \"real\"");
   ExpectRefused("keyword.ply", "ply\nformat ascii 1.0\nelement vertex 1\npropend_header\n",
                 ":4: PLY: unknown header line \"propend_header\"");
@@ -277,7 +291,8 @@ TEST_F(MeshFileChecks, ColladaUnitIsAPositiveFiniteNumber) {
   ExpectRefused("zero.dae", Dae("<unit meter = '0'/>"), ":4: COLLADA <unit meter=\"0\">");
   ExpectRefused("inf.dae", Dae("<unit meter=\"inf\"/>"), ":4: COLLADA <unit meter=\"inf\">");
   ExpectRefused("nan.dae", Dae("<unit meter=\"nan\"></unit>"), ":4: COLLADA <unit meter=\"nan\">");
-  ExpectRefused("word.dae", Dae("<unit\n      meter=\"one\"/>"), ":4: COLLADA <unit meter=\"one\">");
+  ExpectRefused("word.dae", Dae("<unit\n      meter=\"one\"/>"),
+                ":4: COLLADA <unit meter=\"one\">");
   ExpectRefused("caps.DAE", Dae("<unit meter=\"-0.001\"/>"), ":4: COLLADA <unit meter=\"-0.001\">");
 }
 
