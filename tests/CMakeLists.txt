@@ -38,10 +38,17 @@ function(nudge_add_test_folder folder)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The independent judge of planned paths (tests/support/fcl_path_judge.h): FCL and the
+# judge's own arithmetic, linked by every test target that plans. At the build type's
+# optimisation, not the tests' -O1: it walks every path at 10x the planner's resolution.
+add_library(nudge_fcl_path_judge STATIC support/fcl_path_judge.cpp)
+target_link_libraries(nudge_fcl_path_judge PUBLIC nudge_core PRIVATE fcl)
+
 # Core tests may use a real collision backend (planner tests on bundled scenes).
-nudge_add_test_folder(core nudge_core nudge_collision)
+nudge_add_test_folder(core nudge_core nudge_collision nudge_fcl_path_judge)
 nudge_add_test_folder(collision nudge_collision PkgConfig::BULLET_F64 fcl Threads::Threads)
-nudge_add_test_folder(tools nudge_core)
+nudge_add_test_folder(tools nudge_core nudge_fcl_path_judge)
+nudge_add_test_folder(support nudge_fcl_path_judge)
 nudge_add_test_folder(render nudge_render nudge_core)
 if(TARGET nudge_tools_tests)
   # The limits test measures loading's peak memory as `nudge-bench load` does.
