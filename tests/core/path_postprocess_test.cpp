@@ -1,5 +1,6 @@
 // PostProcessPath end to end on synthetic scenes with hand-known answers: shortcut,
-// minimisation and re-verification at 10x together; determinism; refusal; interrupt.
+// minimisation and re-verification at 10x together; determinism; refusal; interrupt. Every
+// verified path is also judged by FCL at 10x (tests/support/fcl_path_judge.h).
 
 #include "core/path_postprocess.h"
 
@@ -13,6 +14,7 @@
 #include "core/part_displacement.h"
 #include "core/path_length.h"
 #include "tests/core/box_scenes.h"
+#include "tests/support/judged_path.h"
 
 namespace nudge {
 namespace {
@@ -45,6 +47,7 @@ TEST(PathPostprocess, TabPathEndsWithExactlyWhatTheTabMustMove) {
   const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42, options);
   EXPECT_TRUE(r.raw_valid);
   ASSERT_TRUE(r.verified) << r.failure;
+  judge::ExpectJudgedFree(r.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_TRUE(r.failure.empty());
   EXPECT_FALSE(r.interrupted);
   EXPECT_EQ(r.raw_waypoints, raw.size());
@@ -75,6 +78,7 @@ TEST(PathPostprocess, TheZeroingPassesTheTabWhereTheBoundsLeaveRoom) {
   const Path raw = RawTabPath();
   const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42);
   ASSERT_TRUE(r.verified) << r.failure;
+  judge::ExpectJudgedFree(r.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_EQ(r.zeroing.parts_tried, 1u) << "the bystander is minimised to 0 first";
   EXPECT_EQ(r.zeroing.parts_zeroed, 1u);
   EXPECT_GT(r.zeroing.motion_checks, 0u);
@@ -101,6 +105,7 @@ TEST(PathPostprocess, SameSeedSameResult) {
   const PostProcessResult a = PostProcessPath(*checker, space, scene, raw, kResolution, 5);
   const PostProcessResult b = PostProcessPath(*checker, space, scene, raw, kResolution, 5);
   ASSERT_TRUE(a.verified) << a.failure;
+  judge::ExpectJudgedFree(a.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) {
     EXPECT_EQ(a.path[i].robot.position, b.path[i].robot.position);
@@ -166,6 +171,7 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   const Path raw = RawTabPath();
   const PostProcessResult full = PostProcessPath(*checker, space, scene, raw, kResolution, 7);
   ASSERT_TRUE(full.verified) << full.failure;
+  judge::ExpectJudgedFree(full.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_FALSE(full.cut_short);
   EXPECT_EQ(full.status, PlanStatus::kSolved);
   const std::uint64_t spent =
@@ -179,6 +185,7 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   EXPECT_EQ(zero.shortcut.attempts, 0);
   EXPECT_EQ(zero.minimiser.evaluations, 0u);
   ASSERT_TRUE(zero.verified) << zero.failure;
+  judge::ExpectJudgedFree(zero.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_EQ(zero.status, PlanStatus::kSolved);
   EXPECT_GT(zero.first_fine_verification.motion_checks, 0u) << "verification still ran";
   EXPECT_TRUE(VerifyPath(*checker, space, zero.path, kResolution / 10).valid);
@@ -188,6 +195,7 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   const PostProcessResult cut = PostProcessPath(*checker, space, scene, raw, kResolution, 7, some);
   EXPECT_TRUE(cut.cut_short);
   ASSERT_TRUE(cut.verified) << cut.failure;
+  judge::ExpectJudgedFree(cut.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution).valid);
   EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution / 10).valid);
   // Each step asks before each attempt, so the budget is overrun by one attempt at most.
@@ -219,6 +227,7 @@ TEST(PathPostprocess, APastDeadlineStillVerifies) {
   EXPECT_EQ(r.minimiser.evaluations, 0u);
   EXPECT_TRUE(r.verified) << r.failure;
   EXPECT_EQ(r.status, PlanStatus::kSolved);
+  judge::ExpectJudgedFree(r.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
 }
 
 TEST(PathPostprocess, FinalStatusCombinesSearchAndPostProcessing) {

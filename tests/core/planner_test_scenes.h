@@ -1,7 +1,8 @@
 #pragma once
 // Helpers of the planner tests (extend, rrt_planner, planner): box scenes small enough to
 // check by hand, the bundled scenes with their README ground truth, and a path checker
-// that re-checks every segment with CheckMotion in path order.
+// that re-checks every segment with CheckMotion in path order and has the path judged
+// independently by FCL at 10x the resolution (tests/support/fcl_path_judge.h).
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include "core/configuration.h"
 #include "core/plan_result.h"
 #include "core/scene.h"
+#include "tests/support/judged_path.h"
 #include "tools/bench/expected_outcome.h"
 
 namespace nudge::planner_testing {
@@ -104,7 +106,8 @@ inline std::vector<std::string> BundledScenes() {
 
 /// Checks a path as the planner promises it: start and goal robot poses, every
 /// configuration in the space, every segment free when re-checked by CheckMotion in path
-/// order. Records gtest failures naming the segment.
+/// order, and every pose free for the FCL judge at 10x the resolution. Records gtest
+/// failures naming the segment.
 inline void ExpectValidPath(const Path& path, const Scene& scene, const ConfigSpace& space,
                             CollisionChecker& checker, double resolution) {
   ASSERT_GE(path.size(), 2u);
@@ -120,6 +123,7 @@ inline void ExpectValidPath(const Path& path, const Scene& scene, const ConfigSp
     EXPECT_TRUE(check.free) << "segment " << i << " of " << path.size() - 1
                             << " collides at t = " << check.contact_fraction;
   }
+  judge::ExpectJudgedFree(path, scene, space.InterpolationMode(), resolution, checker.ContactTolerance());
 }
 
 /// Largest |offset| of active part `offset_index` over the path's configurations.
