@@ -6,7 +6,8 @@
 // post-processing, and the others compare the search up to the iteration limit; never
 // stopped by the clock. tests/tools/plan_command_test.cpp has the same check for the
 // default scene at a full budget and the threads-seed reproduction; this extends it to
-// every scene.
+// every scene. The path of a run that says "solved" is judged by FCL at 10x the resolution
+// (tests/tools/judged_report.h).
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/tools/judged_report.h"
 #include "tests/tools/nudge_process.h"
 
 namespace {
@@ -77,6 +79,7 @@ TEST_P(Determinism, SameSeedOneThreadGivesTheSameReport) {
       << "the report has no timing field to remove";
   EXPECT_EQ(WithoutTimingLines(reports[0]), WithoutTimingLines(reports[1]));
   EXPECT_EQ(paths[0], paths[1]);
+  nudge::test::ExpectSolvedPathJudgedFree(scene, dir / "a");
   fs::remove_all(dir);
 }
 

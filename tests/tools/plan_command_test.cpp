@@ -1,6 +1,7 @@
 // End-to-end tests of `nudge plan`: the built executable run as a user runs it, on the
 // bundled scenes (with --seed and --max-iterations: never stopped by the clock) and on
-// scenes made to fail in each documented way.
+// scenes made to fail in each documented way. Every path a run says is solved is judged by
+// FCL at 10x the resolution (tests/tools/judged_report.h).
 
 #include <fcntl.h>
 #include <signal.h>
@@ -26,6 +27,7 @@
 
 extern char** environ;
 
+#include "tests/tools/judged_report.h"
 #include "tests/tools/nudge_process.h"
 #include "tools/bench/expected_outcome.h"
 
@@ -121,6 +123,7 @@ TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
     EXPECT_TRUE(part["min_play"].is_null());
   }
   EXPECT_TRUE(report["penetration_depth"]["ran"].get<bool>());
+  EXPECT_TRUE(nudge::test::ExpectSolvedPathJudgedFree(BundledScene(name), out));
   fs::remove_all(dir);
 }
 
@@ -228,6 +231,7 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
   // The start and the goal are the scene's.
   EXPECT_EQ(report["path"].front()["position"], json::array({0.5, 0.0, 0.0}));
   EXPECT_EQ(report["path"].back()["position"], json::array({0.5, 0.0, 110.0}));
+  EXPECT_TRUE(nudge::test::ExpectSolvedPathJudgedFree(BundledScene("fig1-screws"), out));
 
   // The folder's manifest lists every file the run wrote, pictures included, so a rerun
   // without pictures leaves none of the first run's.
@@ -278,6 +282,7 @@ TEST(PlanCommand, WinningThreadsSeedReproducesThePathWithOneThread) {
   EXPECT_EQ(b["seed"], seed);
   EXPECT_EQ(a["path"], b["path"]);
   EXPECT_EQ(a["parts"], b["parts"]);
+  EXPECT_TRUE(nudge::test::ExpectSolvedPathJudgedFree(BundledScene("pins-2"), dir / "two"));
   fs::remove_all(dir);
 }
 
