@@ -14,6 +14,7 @@
 #include "core/config_space.h"
 #include "core/path_verifier.h"
 #include "tests/core/tilted_plate_path.h"
+#include "tests/support/judged_path.h"
 
 namespace nudge {
 namespace {
@@ -47,6 +48,8 @@ TEST(LocalOptimiser, TurnsATiltedPlateBackThroughRotateSlot) {
   EXPECT_LT(r.objective_after, 1.05);            // within 5 % of the truth
   EXPECT_GE(r.objective_after, 1.0 * 0.98);      // and not below it (bar the checker's tolerance)
   EXPECT_TRUE(VerifyPath(*checker, space, r.path, *options.resolution / 10).valid);
+  judge::ExpectJudgedFree(path, scene, space.InterpolationMode(), *options.resolution, checker->ContactTolerance());
+  judge::ExpectJudgedFree(r.path, scene, space.InterpolationMode(), *options.resolution, checker->ContactTolerance());
   EXPECT_NEAR(PlayObjective(r.path, weights), r.objective_after, 1e-12);
 }
 

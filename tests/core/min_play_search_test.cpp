@@ -22,6 +22,7 @@
 #include "core/scene_file.h"
 #include "box_scenes.h"
 #include "planner_test_scenes.h"
+#include "tests/support/judged_path.h"
 
 namespace nudge {
 namespace {
@@ -260,7 +261,9 @@ struct PathAtPlayThree {
   LocalOptimiserResult Optimise(const std::vector<double>& weights) const {
     return OptimisePlayLocally(*checker, space, found.path, *options.resolution, weights, analyser.get());
   }
+  /// Verified at 10x by the product's checker, and judged free by FCL at 10x.
   bool VerifiedFinely(const std::vector<Configuration>& path) const {
+    judge::ExpectJudgedFree(path, scene, space.InterpolationMode(), *options.resolution, checker->ContactTolerance());
     return VerifyPath(*checker, space, path, *options.resolution / 10).valid;
   }
 

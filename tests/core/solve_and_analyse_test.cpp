@@ -18,6 +18,7 @@
 #include "core/path_verifier.h"
 #include "core/scene_file.h"
 #include "planner_test_scenes.h"
+#include "tests/support/judged_path.h"
 
 namespace nudge {
 namespace {
@@ -54,6 +55,7 @@ TEST(SolveAndAnalyse, IsThePlanPostProcessReportAndDepthSequence) {
   ASSERT_EQ(r.status, "solved");
   ASSERT_TRUE(r.postprocess.has_value());
   EXPECT_TRUE(r.postprocess->verified);
+  judge::ExpectJudgedFree(r.path, f.scene, f.options.interpolation, *f.options.resolution, f.checker->ContactTolerance());
   EXPECT_EQ(steps.size(), 2u);
 
   // The same steps one by one give the same path, displacements and depths.
