@@ -33,7 +33,9 @@ struct Box {
   bool FarFrom(const Box& o, double margin) const {
     return ((min.array() - margin) > o.max.array()).any() || ((o.min.array() - margin) > max.array()).any();
   }
-  bool Within(const Box& o) const { return (min.array() >= o.min.array()).all() && (max.array() <= o.max.array()).all(); }
+  bool Within(const Box& o) const {
+    return (min.array() >= o.min.array()).all() && (max.array() <= o.max.array()).all();
+  }
   Box Shifted(const Vec& d) const { return {min + d, max + d}; }
 };
 
@@ -55,7 +57,8 @@ Body MakeBody(const std::string& name, const TriangleMesh& mesh) {
   std::map<std::array<double, 3>, std::uint32_t> welded;
   auto id = [&](std::uint32_t v) {
     const Vec& p = mesh.vertices.at(v);
-    const auto [it, added] = welded.try_emplace({p.x(), p.y(), p.z()}, static_cast<std::uint32_t>(body.vertices.size()));
+    const auto next = static_cast<std::uint32_t>(body.vertices.size());
+    const auto [it, added] = welded.try_emplace({p.x(), p.y(), p.z()}, next);
     if (added) body.vertices.push_back(p);
     return it->second;
   };
@@ -219,11 +222,15 @@ struct FclPathJudge::Geometry {
           return std::make_pair(i, "the surfaces touch (FCL distance " + Number(distance.min_distance) +
                                        " < contact tolerance " + Number(tolerance) + ")");
       }
+      // No surface contact: each body is wholly inside the other or outside it, so one
+      // vertex decides, in the other body's frame.
+      const Vec robot_vertex_W = rotation * robot.vertices.front() + position;
       if (parts[i].closed && robot_box.Within(part_box) &&
-          Inside(parts[i], part_rotations[i].conjugate() * (rotation * robot.vertices.front() + position - part_position)))
+          Inside(parts[i], part_rotations[i].conjugate() * (robot_vertex_W - part_position)))
         return std::make_pair(i, std::string("the robot lies inside the closed part (ray parity)"));
+      const Vec part_vertex_W = part_rotations[i] * parts[i].vertices.front() + part_position;
       if (robot.closed && part_box.Within(robot_box) &&
-          Inside(robot, rotation.conjugate() * (part_rotations[i] * parts[i].vertices.front() + part_position - position)))
+          Inside(robot, rotation.conjugate() * (part_vertex_W - position)))
         return std::make_pair(i, std::string("the part lies inside the closed robot (ray parity)"));
     }
     return std::nullopt;
@@ -284,7 +291,8 @@ PathVerdict FclPathJudge::Judge(const Path& path, ObstacleInterpolation mode, do
                   " parts of play > 0");
     if (!c.robot.position.allFinite() || !c.robot.rotation.coeffs().allFinite())
       return fail(where + "a non-finite robot pose");
-    if (std::abs(c.robot.rotation.squaredNorm() - 1.0) > 1e-6) return fail(where + "a rotation that is not a unit quaternion");
+    if (std::abs(c.robot.rotation.squaredNorm() - 1.0) > 1e-6)
+      return fail(where + "a rotation that is not a unit quaternion");
     for (const Vec& o : c.offsets)
       if (!o.allFinite()) return fail(where + "a non-finite offset");
   }
@@ -344,7 +352,9 @@ PathVerdict FclPathJudge::Judge(const Path& path, ObstacleInterpolation mode, do
         for (std::size_t m = 0; m < offsets.size(); ++m)
           offsets[m] = end ? b.offsets[m] : Vec(a.offsets[m] + t * (b.offsets[m] - a.offsets[m]));
       if (bad(position, rotation, offsets, i, t, false,
-              [&] { return name + ", t = " + Number(t) + " (pose " + std::to_string(k) + " of " + std::to_string(n) + ")"; }))
+              [&] {
+                return name + ", t = " + Number(t) + " (pose " + std::to_string(k) + " of " + std::to_string(n) + ")";
+              }))
         return verdict;
     }
   }

@@ -256,7 +256,8 @@ TEST(FclPathJudge, WhatCannotBeJudgedFails) {
   const FclPathJudge judge(scene);
   const Path below = {Config(At(0, 0, -5)), Config(At(1, 0, -5))};
   EXPECT_NE(judge.Judge({}, kTeleport, 0.1).failure.find("empty"), std::string::npos);
-  for (const double r : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (const double r : {0.0, -1.0, kNaN, std::numeric_limits<double>::infinity()}) {
     const PathVerdict v = judge.Judge(below, kTeleport, r);
     EXPECT_FALSE(v.free) << r;
     EXPECT_NE(v.failure.find("resolution"), std::string::npos) << v.failure;

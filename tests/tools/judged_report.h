@@ -38,7 +38,8 @@ inline bool ExpectSolvedPathJudgedFree(const std::filesystem::path& scene_file, 
   const auto mode = ParseObstacleInterpolation(interpolation);
   EXPECT_TRUE(mode.has_value()) << interpolation;
   if (!mode) return false;
-  const judge::PathVerdict verdict = judge.Judge(table.path, *mode, report.at("planner").at("resolution").get<double>());
+  const double resolution = report.at("planner").at("resolution").get<double>();
+  const judge::PathVerdict verdict = judge.Judge(table.path, *mode, resolution);
   EXPECT_TRUE(verdict.free) << folder.string() << ": the FCL judge: " << verdict.failure;
   std::printf("  judged %s: %zu configurations, %llu poses, %.3f s cpu\n", folder.string().c_str(), table.path.size(),
               static_cast<unsigned long long>(verdict.poses), double(std::clock() - c0) / CLOCKS_PER_SEC);
