@@ -104,6 +104,8 @@ TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
       const ConfigSpace space = ConfigSpace::FromScene(s.best_scene, Options(scene, c.bidirectional));
       const auto best_checker = collision::MakeBulletChecker(s.best_scene);
       EXPECT_TRUE(VerifyPath(*best_checker, space, s.best_path, DefaultResolution(scene) / 10).valid);
+      judge::ExpectJudgedFree(s.best_path, s.best_scene, space.InterpolationMode(), DefaultResolution(scene),
+                              best_checker->ContactTolerance());
       EXPECT_NEAR(PlayObjective(s.best_path, [&] {
                     std::vector<double> w(r.plays.size(), 0.0);
                     w[q] = 1.0;
