@@ -331,14 +331,17 @@ PathVerdict FclPathJudge::Judge(const Path& path, ObstacleInterpolation mode, do
         largest_offset_change = std::max(largest_offset_change, (b.offsets[k] - a.offsets[k]).norm());
     const double sweep = travel.norm() + g.robot_radius * slerp.Angle() + largest_offset_change;
     const double wanted = std::max(1.0, std::ceil(sweep / step));
-    const double room = static_cast<double>(kMaxPoses - verdict.poses);
+    // The jump pose is one pose more; the count stays within kMaxPoses, so that the room
+    // left for the next segment cannot wrap around.
+    const bool jump = mode == ObstacleInterpolation::kTeleport && a.offsets != b.offsets;
+    const double room = static_cast<double>(kMaxPoses - verdict.poses) - (jump ? 1.0 : 0.0);
     if (!std::isfinite(wanted) || wanted > room)
       return fail(name + " needs " + Number(wanted) + " poses at " + Number(step) + " (the planner's resolution " +
                   Number(planner_resolution) + " / " + Number(kFiner) + "): over the judge's cap of " +
                   std::to_string(kMaxPoses) + " poses per path, so the path cannot be judged");
     const auto n = static_cast<std::uint64_t>(wanted);
 
-    if (mode == ObstacleInterpolation::kTeleport && a.offsets != b.offsets &&
+    if (jump &&
         bad(a.robot.position, a.robot.rotation.normalized(), b.offsets, i, 0.0, true,
             [&] { return name + ", its jump pose (the robot at the segment's start, the offsets already its end's)"; }))
       return verdict;

@@ -102,6 +102,17 @@ TEST(FclPathJudge, AStepCountOverTheCapFailsLoudlyAndIsNeverClamped) {
   const PathVerdict over = judge.Judge(below, kTeleport, 10.0 * 1.0 / (room + 0.5));
   EXPECT_FALSE(over.free);
   EXPECT_NE(over.failure.find("over the judge's cap"), std::string::npos) << over.failure;
+
+  // A teleportation jump pose is a pose too: with it the same count no longer fits (below
+  // the gate's wall, the tab jumping aside).
+  const Scene gate = GateScene();
+  const FclPathJudge gate_judge(gate);
+  const Path jumping = {Config(At(-0.4, 0, -4), {Vec::Zero()}), Config(At(0.6, 0, -4), {Vec(0.3, 0, 0)})};
+  const PathVerdict fits = gate_judge.Judge(jumping, kTeleport, 10.0 * 1.0 / (room - 1.5));
+  EXPECT_TRUE(fits.free) << fits.failure;
+  EXPECT_EQ(fits.poses, FclPathJudge::kMaxPoses);
+  EXPECT_NE(gate_judge.Judge(jumping, kTeleport, 10.0 * 1.0 / (room - 0.5)).failure.find("over the judge's cap"),
+            std::string::npos);
 }
 
 TEST(FclPathJudge, AFreePathIsPassedWithItsPosesCounted) {
