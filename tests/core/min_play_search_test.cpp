@@ -22,6 +22,7 @@
 #include "core/scene_file.h"
 #include "box_scenes.h"
 #include "planner_test_scenes.h"
+#include "tests/support/judged_path.h"
 
 namespace nudge {
 namespace {
@@ -103,6 +104,8 @@ TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
       const ConfigSpace space = ConfigSpace::FromScene(s.best_scene, Options(scene, c.bidirectional));
       const auto best_checker = collision::MakeBulletChecker(s.best_scene);
       EXPECT_TRUE(VerifyPath(*best_checker, space, s.best_path, DefaultResolution(scene) / 10).valid);
+      judge::ExpectJudgedFree(s.best_path, s.best_scene, space.InterpolationMode(), DefaultResolution(scene),
+                              best_checker->ContactTolerance());
       EXPECT_NEAR(PlayObjective(s.best_path, [&] {
                     std::vector<double> w(r.plays.size(), 0.0);
                     w[q] = 1.0;
@@ -260,7 +263,9 @@ struct PathAtPlayThree {
   LocalOptimiserResult Optimise(const std::vector<double>& weights) const {
     return OptimisePlayLocally(*checker, space, found.path, *options.resolution, weights, analyser.get());
   }
+  /// Verified at 10x by the product's checker, and judged free by FCL at 10x.
   bool VerifiedFinely(const std::vector<Configuration>& path) const {
+    judge::ExpectJudgedFree(path, scene, space.InterpolationMode(), *options.resolution, checker->ContactTolerance());
     return VerifyPath(*checker, space, path, *options.resolution / 10).valid;
   }
 
