@@ -401,6 +401,7 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
     };
 
     std::vector<std::uint32_t> local_to_global;
+    std::vector<bool> has_reversed_copy;  // per kept triangle
     ForEachMeshInstance(scene, [&](unsigned m, const aiNode& node,
                                    const Eigen::Matrix4d& transform) {
       const aiMesh& mesh = *scene.mMeshes[m];
@@ -444,14 +445,22 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
             [&](std::uint32_t i) { return CanonicalTriangle(kept[i]).first == key; },
             triangle_hash);
         if (!inserted) {
-          if (CanonicalTriangle(kept[index]).second != odd)
+          if (CanonicalTriangle(kept[index]).second != odd) {
             ++stats.opposite_duplicates_merged;
-          else
+            // The first reversed copy is set aside for the shell analysis (two touching
+            // solids hold one copy each: core/triangle_mesh.h).
+            if (!has_reversed_copy[index]) {
+              has_reversed_copy[index] = true;
+              out.mesh.reversed_copies.push_back(t);
+            }
+          } else {
             ++stats.exact_duplicates_dropped;
+          }
           continue;
         }
         if (kept.size() >= kUnassigned - 1) Fail(file, "too many triangles (over 2^32)");
         kept.push_back(t);
+        has_reversed_copy.push_back(false);
       }
     });
   }
@@ -478,6 +487,8 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
       }
       i = renumber[i];
     }
+  for (auto& t : out.mesh.reversed_copies)  // on the vertices of a kept triangle
+    for (std::uint32_t& i : t) i = renumber[i];
   return out;
 }
 
@@ -525,18 +536,20 @@ std::string Serialise(const LoadedMesh& loaded) {
                                   s.exact_duplicates_dropped,
                                   s.triangles_kept,
                                   loaded.mesh.vertices.size(),
-                                  loaded.mesh.triangles.size()};
+                                  loaded.mesh.triangles.size(),
+                                  loaded.mesh.reversed_copies.size()};
   std::string out;
   out.reserve(sizeof header + loaded.mesh.vertices.size() * 3 * sizeof(double) +
               loaded.mesh.triangles.size() * 3 * sizeof(std::uint32_t));
   AppendRaw(out, header, std::size(header));
   for (const Eigen::Vector3d& v : loaded.mesh.vertices) AppendRaw(out, v.data(), 3);
   AppendRaw(out, loaded.mesh.triangles.data(), loaded.mesh.triangles.size());
+  AppendRaw(out, loaded.mesh.reversed_copies.data(), loaded.mesh.reversed_copies.size());
   return out;
 }
 
 LoadedMesh Deserialise(const std::string& in) {
-  std::uint64_t header[9];
+  std::uint64_t header[10];
   std::size_t at = 0;
   ReadRaw(in, at, header, std::size(header));
   LoadedMesh loaded;
@@ -552,6 +565,8 @@ LoadedMesh Deserialise(const std::string& in) {
   for (Eigen::Vector3d& v : loaded.mesh.vertices) ReadRaw(in, at, v.data(), 3);
   loaded.mesh.triangles.resize(header[8]);
   ReadRaw(in, at, loaded.mesh.triangles.data(), loaded.mesh.triangles.size());
+  loaded.mesh.reversed_copies.resize(header[9]);
+  ReadRaw(in, at, loaded.mesh.reversed_copies.data(), loaded.mesh.reversed_copies.size());
   if (at != in.size()) throw std::runtime_error("mesh loader: answer longer than expected");
   return loaded;
 }

@@ -15,8 +15,9 @@
 // - A triangle is degenerate when two of its corners are the same merged vertex or
 //   |(b - a) x (c - a)| <= 1e-12 * (longest edge)^2 (zero area up to double rounding).
 // - Two triangles on the same three merged vertices are duplicates: the first one read is
-//   kept; a later one with the opposite winding counts as opposite_duplicates_merged, one
-//   with the same winding as exact_duplicates_dropped.
+//   kept; a later one with the opposite winding counts as opposite_duplicates_merged (the
+//   first such one is set aside in TriangleMesh::reversed_copies), one with the same
+//   winding as exact_duplicates_dropped.
 // - A node transform with negative determinant (a mirror) swaps two corners of its
 //   triangles, so closed meshes keep their outward orientation.
 // - assimp runs in a child process (core/isolated_call.h, unless isolation is off): a file

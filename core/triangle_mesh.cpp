@@ -24,14 +24,18 @@ void TriangleMesh::Append(const TriangleMesh& other) {
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
   triangles.reserve(triangles.size() + other.triangles.size());
   for (const auto& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  for (const auto& t : other.reversed_copies)
+    reversed_copies.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
 void TriangleMesh::Scale(const Eigen::Vector3d& factors) {
   for (auto& v : vertices) v = v.cwiseProduct(factors);
   // A mirroring scale (odd number of negative factors) flips every winding; keep the
   // outward orientation of closed meshes by swapping two corners.
-  if (factors.prod() < 0.0)
+  if (factors.prod() < 0.0) {
     for (auto& t : triangles) std::swap(t[1], t[2]);
+    for (auto& t : reversed_copies) std::swap(t[1], t[2]);
+  }
 }
 
 void TriangleMesh::Recentre(const Eigen::Vector3d& origin) {

@@ -244,6 +244,42 @@ f 1 2 3
 f 4 3 5
 ''')
 
+# --- solids of several shells -----------------------------------------------------------
+def box_triangles(lo, hi):
+    """An axis-aligned box as 12 corner triples wound outwards; each face is split along
+    the diagonal through its smallest corner, so two boxes sharing a face split it alike."""
+    tris = []
+    for axis in range(3):
+        u, v = [a for a in range(3) if a != axis]
+        for side, outward in ((lo[axis], -1), (hi[axis], 1)):
+            quad = []
+            for cu, cv in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                p = [0.0, 0.0, 0.0]
+                p[axis] = side
+                p[u] = (lo[u], hi[u])[cu]
+                p[v] = (lo[v], hi[v])[cv]
+                quad.append(tuple(p))
+            for a, b, c in ((0, 1, 2), (0, 2, 3)):
+                t = (quad[a], quad[b], quad[c])
+                if cross(sub(t[1], t[0]), sub(t[2], t[0]))[axis] * outward < 0:
+                    t = (t[0], t[2], t[1])
+                tris.append(t)
+    return tris
+
+
+# Three unit boxes in an L, written one after another as exporters write a multi-body part:
+# a at the origin, b beside it along +x, c along +y. a shares a face with b and one with
+# c, so those two faces appear once with each winding.
+write_bytes('touching_boxes.stl', binary_stl(box_triangles((0, 0, 0), (1, 1, 1)) +
+                                             box_triangles((1, 0, 0), (2, 1, 1)) +
+                                             box_triangles((0, 1, 0), (1, 2, 1))))
+
+# A closed unit box and an open square sheet across it at z = 0.5 (no vertex shared): one
+# solid and one surface in one file.
+box_sheet = box_triangles((0, 0, 0), (1, 1, 1)) + [
+    ((-1, -1, 0.5), (2, -1, 0.5), (2, 2, 0.5)), ((-1, -1, 0.5), (2, 2, 0.5), (-1, 2, 0.5))]
+write_bytes('box_and_sheet.stl', binary_stl(box_sheet))
+
 # --- errors -------------------------------------------------------------------------
 write('nan_ascii.stl', ascii_stl('nan', [V[0], V[1], 'nan 0 0', V[3]],
                                  [(0, 1, 3), (0, 2, 3)]))
