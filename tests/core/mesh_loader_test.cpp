@@ -17,6 +17,7 @@
 
 #include "core/input_error.h"
 #include "core/isolated_call.h"
+#include "core/mesh_closure.h"
 
 namespace nudge {
 namespace {
@@ -126,7 +127,8 @@ TEST(MeshLoader, IsolatedReadGivesExactlyWhatAReadHereGives) {
     ~Isolation() { SetParserIsolation(true); }
   } restore;
   for (const char* name : {"octahedron_binary.stl", "octahedron.dae", "mirrored.dae",
-                           "duplicates.obj", "degenerate.obj", "signed_zero.obj"}) {
+                           "duplicates.obj", "degenerate.obj", "signed_zero.obj",
+                           "touching_boxes.stl"}) {
     const std::filesystem::path file = kMeshes / name;
     SetParserIsolation(true);
     const LoadedMesh isolated = LoadMeshFile(file);
@@ -135,6 +137,7 @@ TEST(MeshLoader, IsolatedReadGivesExactlyWhatAReadHereGives) {
     const LoadedMesh here = LoadMeshFile(file);
     EXPECT_EQ(isolated.mesh.vertices, here.mesh.vertices) << name;
     EXPECT_EQ(isolated.mesh.triangles, here.mesh.triangles) << name;
+    EXPECT_EQ(isolated.mesh.reversed_copies, here.mesh.reversed_copies) << name;
     EXPECT_EQ(isolated.stats.faces_in_file, here.stats.faces_in_file) << name;
     EXPECT_EQ(isolated.stats.triangles_read, here.stats.triangles_read) << name;
     EXPECT_EQ(isolated.stats.non_triangle_primitives, here.stats.non_triangle_primitives);
@@ -259,6 +262,29 @@ TEST(MeshLoader, OppositeWindingDuplicatesAreMerged) {
   EXPECT_EQ(loaded.stats.exact_duplicates_dropped, 2u);
   EXPECT_EQ(loaded.stats.triangles_kept, 8u);
   EXPECT_EQ(TriangleSet(loaded.mesh), OctahedronSet()) << "the first winding read is kept";
+}
+
+TEST(MeshLoader, ReversedCopiesAreSetAsideForTheShells) {
+  // duplicates.obj: each of the 8 faces once reversed (set aside), two a third time with
+  // their first winding (dropped).
+  const LoadedMesh doubled = LoadMeshFile(kMeshes / "duplicates.obj");
+  ASSERT_EQ(doubled.mesh.reversed_copies.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    const auto& t = doubled.mesh.triangles[i];
+    EXPECT_EQ(doubled.mesh.reversed_copies[i], (std::array<std::uint32_t, 3>{t[0], t[2], t[1]})) << i;
+  }
+  EXPECT_EQ(AnalyseClosure(doubled.mesh).shells, 1u) << "a doubled solid is one shell";
+  // touching_boxes.stl: three unit boxes in an L, one after another in one file; the
+  // second and third each repeat a face of the first, reversed.
+  const LoadedMesh l = LoadMeshFile(kMeshes / "touching_boxes.stl");
+  EXPECT_EQ(l.stats.triangles_read, 36u);
+  EXPECT_EQ(l.stats.opposite_duplicates_merged, 4u);
+  EXPECT_EQ(l.stats.triangles_kept, 32u);
+  EXPECT_EQ(l.mesh.reversed_copies.size(), 4u);
+  const MeshClosure closure = AnalyseClosure(l.mesh);
+  EXPECT_TRUE(closure.closed);
+  EXPECT_EQ(closure.shells, 3u);
+  EXPECT_EQ(closure.closed_shells, 3u);
 }
 
 TEST(MeshLoader, SignedZerosAreOneVertex) {
