@@ -52,10 +52,17 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes) {
     if (inserted) vertices_.push_back(v);
     weld[i] = it->second;
   }
-  // Drop zero-area triangles and repeats (either winding).
-  std::set<std::array<std::uint32_t, 3>> seen;
-  for (const auto& t : mesh.triangles) {
-    const std::array<std::uint32_t, 3> w{weld[t[0]], weld[t[1]], weld[t[2]]};
+  // Shells over every copy (the reversed copies too), on the welded vertices.
+  TriangleMesh soup;
+  soup.vertices = vertices_;
+  for (const auto* list : {&mesh.triangles, &mesh.reversed_copies})
+    for (const auto& t : *list) soup.triangles.push_back({weld[t[0]], weld[t[1]], weld[t[2]]});
+  closure_ = AnalyseClosure(soup);
+  // Drop zero-area triangles and repeats (either winding); the kept one collects the
+  // closed shells of all its copies.
+  std::map<std::array<std::uint32_t, 3>, std::uint32_t> kept;
+  for (std::size_t i = 0; i < soup.triangles.size(); ++i) {
+    const std::array<std::uint32_t, 3>& w = soup.triangles[i];
     const Eigen::Vector3d n =
         (vertices_[w[1]] - vertices_[w[0]]).cross(vertices_[w[2]] - vertices_[w[0]]);
     if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2] || n.squaredNorm() == 0.0) {
@@ -64,17 +71,22 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes) {
     }
     std::array<std::uint32_t, 3> key = w;
     std::sort(key.begin(), key.end());
-    if (!seen.insert(key).second) {
+    const auto [it, inserted] = kept.emplace(key, static_cast<std::uint32_t>(triangles_.size()));
+    if (inserted) {
+      triangles_.push_back(w);
+      solid_shells_.push_back({kNoShell, kNoShell});
+    } else {
       ++duplicates_removed_;
-      continue;
     }
-    triangles_.push_back(w);
+    const std::uint32_t shell = closure_.shell_of[i];
+    if (shell == kNoShell || !closure_.shell_closed[shell]) continue;
+    auto& slots = solid_shells_[it->second];
+    // One copy per winding, so at most two distinct shells.
+    if (slots[0] == kNoShell) slots[0] = shell;
+    else if (slots[0] != shell) slots[1] = shell;
   }
-  // Keep only vertices that triangles use, so representatives are real surface points.
-  TriangleMesh cleaned;
-  cleaned.vertices = vertices_;
-  cleaned.triangles = triangles_;
-  closure_ = AnalyseClosure(cleaned);
+  closure_.shell_of.clear();
+  closure_.shell_of.shrink_to_fit();
 
   corners_.reserve(3 * triangles_.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
@@ -327,11 +339,12 @@ void MeshTree::FitOrientedBoxes() {
   }
 }
 
-int MeshTree::CountCrossings(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const {
+int MeshTree::CrossShells(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
+                          std::vector<std::uint32_t>& crossed) const {
   const Eigen::Vector3d inv = d.cwiseInverse();
   const double slack = 1e-12 * scale_;
   const double bary_eps = 1e-9;
-  int crossings = 0;
+  crossed.clear();
   std::vector<std::int32_t> stack{0};
   while (!stack.empty()) {
     const TreeNode& node = nodes_[static_cast<std::size_t>(stack.back())];
@@ -348,6 +361,8 @@ int MeshTree::CountCrossings(const Eigen::Vector3d& p, const Eigen::Vector3d& d)
       continue;
     }
     const auto t = static_cast<std::size_t>(node.triangle);
+    const std::array<std::uint32_t, 2>& shells = solid_shells_[t];
+    if (shells[0] == kNoShell) continue;  // only open shells hold it: no volume to count
     const Eigen::Vector3d& a = Corner(t, 0);
     const Eigen::Vector3d e1 = Corner(t, 1) - a, e2 = Corner(t, 2) - a;
     const Eigen::Vector3d pvec = d.cross(e2);
@@ -369,17 +384,28 @@ int MeshTree::CountCrossings(const Eigen::Vector3d& p, const Eigen::Vector3d& d)
     const double s = e2.dot(qvec) * inv_det;
     if (s <= 0.0) continue;
     if (u < bary_eps || v < bary_eps || u + v > 1.0 - bary_eps) return -1;  // edge or vertex
-    ++crossings;
+    for (std::uint32_t shell : shells)
+      if (shell != kNoShell) crossed.push_back(shell);
   }
-  return crossings;
+  return 0;
 }
 
 bool MeshTree::ContainsPoint(const Eigen::Vector3d& p) const {
-  if (nodes_.empty()) return false;
+  if (nodes_.empty() || !Solid()) return false;
+  std::vector<std::uint32_t> crossed;
   for (const auto& d : RayDirections()) {
-    const int crossings = CountCrossings(p, d);
-    if (crossings == -2) return true;
-    if (crossings >= 0) return crossings % 2 == 1;
+    const int status = CrossShells(p, d, crossed);
+    if (status == -2) return true;
+    if (status < 0) continue;
+    // Inside a shell: crossed it an odd number of times.
+    std::sort(crossed.begin(), crossed.end());
+    for (std::size_t i = 0; i < crossed.size();) {
+      std::size_t j = i;
+      while (j < crossed.size() && crossed[j] == crossed[i]) ++j;
+      if ((j - i) % 2 == 1) return true;
+      i = j;
+    }
+    return false;
   }
   // Every direction grazed something: p is, to rounding, on an edge of the surface.
   return true;

@@ -8,7 +8,10 @@
 // took 25 s for a million triangles. It is stored as a flat array in depth-first order for
 // traversal: node i's first child is i + 1, its second `second_child`.
 // Triangles repeated with either winding
-// (SketchUp exports hold every triangle twice) are kept once; zero-area ones are dropped.
+// (SketchUp exports hold every triangle twice; TriangleMesh::reversed_copies) are kept
+// once; zero-area ones are dropped. Every copy still counts for the shells
+// (core/mesh_closure.h): each kept triangle knows the closed shells its copies belong to,
+// at most two (one per winding), for the per-shell containment test.
 // Vertices are welded by exact position. Each node also gets an oriented box (principal
 // axes of its triangles' corners, or a leaf triangle's own frame) where that is smaller
 // than its axis-aligned box: tighter trees for bodies that are not axis-aligned.
@@ -54,29 +57,38 @@ class MeshTree {
   std::size_t TriangleCount() const { return triangles_.size(); }
   std::size_t DuplicatesRemoved() const { return duplicates_removed_; }
   std::size_t DegeneratesRemoved() const { return degenerates_removed_; }
+  /// The shells of the mesh (shell_of is not kept: the tree stores what it needs).
   const MeshClosure& Closure() const { return closure_; }
+  /// Every shell closed.
   bool Closed() const { return closure_.closed; }
+  /// Some shell closed: there is a volume a body can lie inside.
+  bool Solid() const { return closure_.closed_shells > 0; }
   /// One vertex index per connected component (triangles connected through vertices).
   const std::vector<std::uint32_t>& ComponentRepresentatives() const { return representatives_; }
 
-  /// Whether p (local frame) lies inside the solid a closed mesh bounds, by the parity of
-  /// ray crossings; rays that graze an edge or vertex are replaced by another direction.
-  /// A point on the surface counts as inside. Meaningless for open meshes.
+  /// Whether p (local frame) lies inside one of the closed shells, by the parity of the
+  /// ray crossings through each shell (open shells are ignored); rays that graze an edge or
+  /// vertex of a closed shell are replaced by another direction. A point on a closed
+  /// shell's surface counts as inside. False when no shell is closed.
   bool ContainsPoint(const Eigen::Vector3d& p) const;
 
  private:
   /// nodes_ from triangles_ and corners_ (see the top of this file).
   void BuildTree();
   void FitOrientedBoxes();
-  /// Crossings of the ray p + s d, s > 0, or -1 when the ray grazes an edge, a vertex, or a
-  /// triangle's plane, or p lies on a triangle (-2).
-  int CountCrossings(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;
+  /// The closed shells the ray p + s d, s > 0, crosses, one entry per crossing, in
+  /// `crossed`; returns -1 when the ray grazes an edge, a vertex, or the plane of a closed
+  /// shell's triangle, -2 when p lies on one, else 0.
+  int CrossShells(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
+                  std::vector<std::uint32_t>& crossed) const;
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<Eigen::Vector3d> corners_;
   std::vector<TreeNode> nodes_;
   std::vector<std::uint32_t> representatives_;
+  /// Per triangle: the closed shells its copies belong to (kNoShell where there is none).
+  std::vector<std::array<std::uint32_t, 2>> solid_shells_;
   MeshClosure closure_;
   std::size_t duplicates_removed_ = 0;
   std::size_t degenerates_removed_ = 0;

@@ -64,12 +64,12 @@ Aabb SceneGeometry::RobotBox(const Pose& X_WR) const {
 
 bool OneInsideOther(const MeshTree& robot, const MeshTree& part, const RelativePose& X_PR) {
   if (robot.Nodes().empty() || part.Nodes().empty()) return false;
-  if (part.Closed())
+  if (part.Solid())
     for (std::uint32_t v : robot.ComponentRepresentatives()) {
       const Eigen::Vector3d p = X_PR.Apply(robot.Vertices()[v]);
       if (InBox(part.Root(), p) && part.ContainsPoint(p)) return true;
     }
-  if (robot.Closed())
+  if (robot.Solid())
     for (std::uint32_t v : part.ComponentRepresentatives()) {
       const Eigen::Vector3d q = X_PR.ApplyInverse(part.Vertices()[v]);
       if (InBox(robot.Root(), q) && robot.ContainsPoint(q)) return true;

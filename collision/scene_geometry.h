@@ -39,9 +39,10 @@ struct SceneGeometry {
   Aabb RobotBox(const Pose& X_WR) const;
 };
 
-/// Whether a body lies inside a closed other one with no surface between them: a vertex of
-/// each connected component of the robot inside a closed part, or of the part inside a
-/// closed robot (MeshTree::ContainsPoint). Call only when the surfaces do not touch.
+/// Whether a body lies inside a closed shell of the other with no surface between them: a
+/// vertex of each connected component of the robot inside a closed shell of the part, or of
+/// the part inside one of the robot (MeshTree::ContainsPoint). Call only when the surfaces
+/// do not touch.
 bool OneInsideOther(const MeshTree& robot, const MeshTree& part, const RelativePose& X_PR);
 
 /// Whether two boxes are within `gap` of each other (touching boxes overlap).

@@ -2,7 +2,8 @@
 // built from boxes, the bundled models and the OMPL.app alpha puzzle and Twistycool:
 // >= 10,000 poses per scene drawn uniformly and >= 10,000 near the start-goal line.
 // Solid containment, which FCL does not model, is added to the oracle by a brute-force
-// ray-parity test over every triangle (independent of the checker's tree-based one).
+// ray-parity test over every triangle of each closed shell (independent of the checker's
+// tree-based one; the shells themselves come from core/mesh_closure.h).
 // Every disagreement must be a touching case: FCL's distance (or penetration depth) within
 // 1e-6 of the scene's size. The test prints the counts.
 
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <random>
+#include <set>
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -84,14 +86,43 @@ bool BruteInside(const TriangleMesh& mesh, const Pose& X_WM, const Eigen::Vector
   return false;
 }
 
-// The oracle: FCL surface contact, plus containment of one body's vertices in the other
-// closed body (every component: each vertex is tried, brute force, when FCL says apart).
+// The closed shells of a mesh, each with every triangle once (a shell made of both
+// windings of its faces, as SketchUp writes a solid, keeps one copy of each).
+std::vector<TriangleMesh> ClosedShells(const TriangleMesh& mesh) {
+  const MeshClosure closure = AnalyseClosure(mesh);
+  std::vector<TriangleMesh> shells(closure.shells);
+  std::vector<std::set<std::array<std::array<double, 3>, 3>>> seen(closure.shells);
+  for (std::size_t i = 0; i < closure.shell_of.size(); ++i) {
+    const std::uint32_t s = closure.shell_of[i];
+    if (s == kNoShell || !closure.shell_closed[s]) continue;
+    const auto& t = i < mesh.triangles.size() ? mesh.triangles[i]
+                                              : mesh.reversed_copies[i - mesh.triangles.size()];
+    std::array<std::array<double, 3>, 3> key;
+    for (int k = 0; k < 3; ++k) key[k] = {mesh.vertices[t[k]].x(), mesh.vertices[t[k]].y(), mesh.vertices[t[k]].z()};
+    std::sort(key.begin(), key.end());
+    if (!seen[s].insert(key).second) continue;
+    shells[s].vertices = mesh.vertices;
+    shells[s].triangles.push_back(t);
+  }
+  std::erase_if(shells, [](const TriangleMesh& m) { return m.triangles.empty(); });
+  return shells;
+}
+
+bool BruteInsideAny(const std::vector<TriangleMesh>& shells, const Pose& X_WM, const Eigen::Vector3d& p_W) {
+  for (const auto& shell : shells)
+    if (BruteInside(shell, X_WM, p_W)) return true;
+  return false;
+}
+
+// The oracle: FCL surface contact, plus containment of one body's vertices in a closed
+// shell of the other (every component: each vertex is tried, brute force, when FCL says
+// apart).
 struct Oracle {
   explicit Oracle(const Scene& s) : scene(s), robot(FclModel(s.robot.mesh)),
-                                    robot_closed(AnalyseClosure(s.robot.mesh).closed) {
+                                    robot_shells(ClosedShells(s.robot.mesh)) {
     for (const auto& p : s.parts) {
       parts.push_back(FclModel(p.mesh));
-      closed.push_back(AnalyseClosure(p.mesh).closed);
+      part_shells.push_back(ClosedShells(p.mesh));
     }
     active = s.ActivePartIndices();
   }
@@ -120,16 +151,16 @@ struct Oracle {
     // With no surface contact a connected body is wholly inside or outside, so the first
     // vertex of the mesh decides for the whole mesh when it is one component; test the
     // first vertex of every triangle to cover several components.
-    if (closed[i])
+    if (!part_shells[i].empty())
       for (const auto& t : scene.robot.mesh.triangles) {
         const Eigen::Vector3d p = c.robot * scene.robot.mesh.vertices[t[0]];
-        if (inside_box(part_box, p)) { if (BruteInside(scene.parts[i].mesh, X_WP, p)) return true; }
+        if (inside_box(part_box, p)) { if (BruteInsideAny(part_shells[i], X_WP, p)) return true; }
         if (scene.robot.mesh.triangles.size() > 64) break;  // one component in the test scenes
       }
-    if (robot_closed)
+    if (!robot_shells.empty())
       for (const auto& t : scene.parts[i].mesh.triangles) {
         const Eigen::Vector3d p = X_WP * scene.parts[i].mesh.vertices[t[0]];
-        if (inside_box(robot_box, p)) { if (BruteInside(scene.robot.mesh, c.robot, p)) return true; }
+        if (inside_box(robot_box, p)) { if (BruteInsideAny(robot_shells, c.robot, p)) return true; }
         if (scene.parts[i].mesh.triangles.size() > 64) break;
       }
     return false;
@@ -154,9 +185,9 @@ struct Oracle {
 
   const Scene& scene;
   std::shared_ptr<Model> robot;
-  bool robot_closed;
+  std::vector<TriangleMesh> robot_shells;
   std::vector<std::shared_ptr<Model>> parts;
-  std::vector<bool> closed;
+  std::vector<std::vector<TriangleMesh>> part_shells;
   std::vector<std::size_t> active;
 };
 
@@ -275,6 +306,37 @@ Scene SlotScene() {
 
 TEST(Differential, BoxSlotScene) {
   const Scene s = SlotScene();
+  Compare(s, "uniform", false, 10000);
+  Compare(s, "near-passage", true, 10000);
+  CompareMotions(s, 1000);
+}
+
+Scene TouchingShellsScene() {
+  // A wall of three unit boxes in an L written as one mesh (its two shared faces once with
+  // each winding) and an active block crossed by an open sheet, one mesh too: solids per
+  // closed shell (issue 18). The start-goal line runs through both.
+  const Eigen::Vector3d half(0.5, 0.5, 0.5);
+  TriangleMesh wall = BoxMesh(half);
+  wall.Append(BoxMesh(half, {1, 0, 0}));
+  wall.Append(BoxMesh(half, {0, 1, 0}));
+  TriangleMesh block = BoxMesh(Eigen::Vector3d::Constant(0.4));
+  TriangleMesh sheet;
+  sheet.vertices = {{-1, -1, 0.1}, {1, -1, 0.1}, {1, 1, 0.1}, {-1, 1, 0.1}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  block.Append(sheet);
+  std::vector<Part> parts;
+  parts.push_back(MakePart("l-wall", wall, Pose::Identity()));
+  parts.push_back(MakePart("block-and-sheet", block, At(3, 0.5, 0), 0.3));
+  Scene s = MakeScene(BoxMesh(Eigen::Vector3d::Constant(0.15)), parts);
+  s.name = "boxes-touching-shells";
+  s.robot.start = At(-1.5, -0.5, 0);
+  s.robot.goal = At(4.5, 1.0, 0);
+  s.bounds = DefaultBounds(s);
+  return s;
+}
+
+TEST(Differential, TouchingShellsScene) {
+  const Scene s = TouchingShellsScene();
   Compare(s, "uniform", false, 10000);
   Compare(s, "near-passage", true, 10000);
   CompareMotions(s, 1000);

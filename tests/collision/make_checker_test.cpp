@@ -94,6 +94,47 @@ TEST_P(CheckerTest, SolidSemanticsForClosedMeshesOnly) {
   }
 }
 
+TEST_P(CheckerTest, SolidSemanticsPerClosedShell) {
+  // One mesh of three unit boxes in an L (a at the origin, b along +x, c along +y), each
+  // closed, a sharing a face with b and with c: the shared faces appear once with each
+  // winding, as exporters write multi-body parts (issue 18).
+  TriangleMesh l = BoxMesh(kUnitHalf);
+  l.Append(BoxMesh(kUnitHalf, {1, 0, 0}));
+  l.Append(BoxMesh(kUnitHalf, {0, 1, 0}));
+  const TriangleMesh small = BoxMesh(Eigen::Vector3d::Constant(0.1));
+  // One closed box and an open sheet across it at z = 0.25 (no vertex shared).
+  TriangleMesh box_and_sheet = BoxMesh(kUnitHalf);
+  TriangleMesh sheet;
+  sheet.vertices = {{-2, -2, 0.25}, {2, -2, 0.25}, {2, 2, 0.25}, {-2, 2, 0.25}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  box_and_sheet.Append(sheet);
+  for (const Pose& W : WorldFrames()) {
+    {
+      auto checker = MakeChecker(MakeScene(small, {MakePart("wall", l, W)}), GetParam());
+      EXPECT_TRUE(checker->InCollision(Config(W * At(0.1, -0.2, 0.1)))) << "inside a";
+      EXPECT_TRUE(checker->InCollision(Config(W * At(1.2, 0.1, -0.2)))) << "inside b";
+      EXPECT_TRUE(checker->InCollision(Config(W * At(-0.1, 1.25, 0.2)))) << "inside c";
+      EXPECT_TRUE(checker->InCollision(Config(W * At(0.5, 0.1, 0.0)))) << "across a shared face";
+      EXPECT_FALSE(checker->InCollision(Config(W * At(1.0, 1.0, 0.0)))) << "in the notch of the L";
+      EXPECT_FALSE(checker->InCollision(Config(W * At(1.0, 0.0, 0.7)))) << "above b, 0.1 clear";
+      EXPECT_TRUE(checker->InCollision(Config(W * At(1.0, 0.0, 0.55)))) << "through b's top face";
+    }
+    {  // a pin teleported inside the robot's box c
+      Scene scene = MakeScene(l, {MakePart("pin", small, W * At(5, 0, 0), 6.0)});
+      auto checker = MakeChecker(scene, GetParam());
+      EXPECT_TRUE(checker->InCollision(Config(W, {W.rotation * Eigen::Vector3d(-4.9, 1.1, 0)})));
+      EXPECT_FALSE(checker->InCollision(Config(W, {W.rotation * Eigen::Vector3d(-4.0, 1.0, 0)})));
+    }
+    {  // the closed box stays a solid next to the sheet, which stays a surface
+      auto checker = MakeChecker(MakeScene(small, {MakePart("mixed", box_and_sheet, W)}), GetParam());
+      EXPECT_TRUE(checker->InCollision(Config(W * At(0.2, 0.1, -0.2)))) << "inside the box, under the sheet";
+      EXPECT_TRUE(checker->InCollision(Config(W * At(0.2, 0.1, 0.4)))) << "inside the box, over the sheet";
+      EXPECT_FALSE(checker->InCollision(Config(W * At(1.5, 0.0, 0.0)))) << "under the sheet only";
+      EXPECT_TRUE(checker->InCollision(Config(W * At(1.5, 0.0, 0.3)))) << "across the sheet";
+    }
+  }
+}
+
 TEST_P(CheckerTest, ContactsNameEveryTouchedPartPassiveAndActive) {
   Scene scene = MakeScene(BoxMesh(Eigen::Vector3d(2, 0.5, 0.5)),
                           {MakePart("left", BoxMesh(kUnitHalf), At(-2.4, 0, 0)),

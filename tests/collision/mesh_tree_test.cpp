@@ -1,14 +1,17 @@
 // MeshTree: the tree's invariants (every triangle in exactly one leaf, every box holding its
 // subtree, a balanced depth), welding and the removal of repeats and degenerate
-// triangles, counted by hand, and point containment on a closed box.
+// triangles, counted by hand, and point containment on a closed box and per closed shell.
 
 #include "collision/mesh_tree.h"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "tests/collision/test_scenes.h"
 
 namespace nudge::collision {
 namespace {
@@ -103,6 +106,68 @@ TEST(MeshTree, ContainsPointOfAClosedBox) {
   EXPECT_FALSE(tree.ContainsPoint({2.1, 0, 0}));
   EXPECT_FALSE(tree.ContainsPoint({0, 0, -3.5}));
   EXPECT_FALSE(tree.ContainsPoint({5, 5, 5}));
+}
+
+/// The closed box [lo, hi] (testing::BoxMesh: faces split alike in every box, so boxes
+/// that touch share the triangles of their common face).
+TriangleMesh ShellBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return testing::BoxMesh(0.5 * (hi - lo), 0.5 * (hi + lo));
+}
+
+TEST(MeshTree, ContainsPointPerClosedShell) {
+  {  // Two boxes sharing the face x = 1, in the loader's form: b's copy of it set aside.
+    TriangleMesh two = ShellBox({0, 0, 0}, {1, 1, 1});
+    TriangleMesh b = ShellBox({1, 0, 0}, {2, 1, 1});
+    const auto offset = static_cast<std::uint32_t>(two.vertices.size());
+    for (std::size_t t = 0; t < b.triangles.size(); ++t) {
+      const auto& tri = b.triangles[t];
+      const std::array<std::uint32_t, 3> moved{tri[0] + offset, tri[1] + offset, tri[2] + offset};
+      (t == 4 || t == 5 ? two.reversed_copies : two.triangles).push_back(moved);  // b's -x face
+    }
+    two.vertices.insert(two.vertices.end(), b.vertices.begin(), b.vertices.end());
+    const MeshTree tree(two);
+    EXPECT_EQ(tree.TriangleCount(), 22u);
+    EXPECT_EQ(tree.DuplicatesRemoved(), 2u);
+    EXPECT_TRUE(tree.Closed());
+    EXPECT_EQ(tree.Closure().closed_shells, 2u);
+    EXPECT_TRUE(tree.ContainsPoint({0.5, 0.4, 0.3}));
+    EXPECT_TRUE(tree.ContainsPoint({1.5, 0.4, 0.3}));
+    EXPECT_TRUE(tree.ContainsPoint({1.0, 0.4, 0.3}));  // on the shared face
+    EXPECT_FALSE(tree.ContainsPoint({2.5, 0.4, 0.3}));
+    EXPECT_FALSE(tree.ContainsPoint({1.5, 1.4, 0.3}));
+    // Merged into one copy, as the loader used to leave it: the second box lacks its face.
+    TriangleMesh merged = two;
+    merged.reversed_copies.clear();
+    const MeshTree half_open(merged);
+    EXPECT_FALSE(half_open.Closed());
+    EXPECT_TRUE(half_open.ContainsPoint({0.5, 0.4, 0.3}));
+    EXPECT_FALSE(half_open.ContainsPoint({1.5, 0.4, 0.3}));
+  }
+  {  // Two boxes overlapping in volume: the overlap is inside (parity over the whole soup
+     // would call it outside).
+    TriangleMesh two = ShellBox({0, 0, 0}, {2, 2, 2});
+    two.Append(ShellBox({1, 0.5, 0.5}, {3, 2.5, 2.5}));
+    const MeshTree tree(two);
+    EXPECT_EQ(tree.Closure().closed_shells, 2u);
+    EXPECT_TRUE(tree.ContainsPoint({1.5, 1.0, 1.0}));
+    EXPECT_TRUE(tree.ContainsPoint({0.5, 1.0, 1.0}));
+    EXPECT_TRUE(tree.ContainsPoint({2.5, 1.0, 1.0}));
+    EXPECT_FALSE(tree.ContainsPoint({2.5, 0.2, 1.0}));
+  }
+  {  // A closed box and an open sheet through it: the sheet counts for no crossing.
+    TriangleMesh mixed = ShellBox({0, 0, 0}, {1, 1, 1});
+    TriangleMesh sheet;
+    sheet.vertices = {{-2, -2, 0.5}, {3, -2, 0.5}, {3, 3, 0.5}, {-2, 3, 0.5}};
+    sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+    mixed.Append(sheet);
+    const MeshTree tree(mixed);
+    EXPECT_FALSE(tree.Closed());
+    EXPECT_TRUE(tree.Solid());
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.3, 0.6, 0.2), Eigen::Vector3d(0.3, 0.6, 0.8)})
+      EXPECT_TRUE(tree.ContainsPoint(p)) << p.transpose();
+    EXPECT_FALSE(tree.ContainsPoint({2.0, 0.5, 0.2}));
+    EXPECT_FALSE(tree.ContainsPoint({2.0, 0.5, 0.5}));  // on the sheet: a surface, not a solid
+  }
 }
 
 }  // namespace
