@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <cstdlib>
 #include <map>
-#include <numeric>
+#include <set>
 #include <utility>
 
 #include <Eigen/Geometry>
+
+#include "core/mesh_closure.h"
 
 namespace nudge::collision {
 namespace {
@@ -261,11 +263,6 @@ class Bsp {
 
 using Triangle = std::array<std::uint32_t, 3>;
 
-std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 }  // namespace
 
 bool PieceContains(const ConvexPolytope& piece, const Vector3d& p, double tolerance) {
@@ -276,7 +273,7 @@ bool PieceContains(const ConvexPolytope& piece, const Vector3d& p, double tolera
 
 ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const DecompositionOptions& options) {
   ConvexDecomposition out;
-  // Weld by exact position, drop degenerate and repeated triangles (either winding).
+  // Weld by exact position.
   std::map<std::array<double, 3>, std::uint32_t> index_of;
   std::vector<Vector3d> vertices;
   std::vector<std::uint32_t> remap(mesh.vertices.size());
@@ -286,26 +283,23 @@ ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const Decompositio
     if (inserted) vertices.push_back(v);
     remap[i] = it->second;
   }
-  std::vector<Triangle> triangles;
-  std::map<Triangle, int> seen;
-  for (const auto& t : mesh.triangles) {
+  // Components are the shells (core/mesh_closure.h), so that solids touching along a face
+  // (each holding one copy of it) are decomposed apart; each keeps one copy of a triangle
+  // repeated within it (a solid written with both windings of every face).
+  const MeshClosure closure = AnalyseClosure(mesh);
+  std::map<std::uint32_t, std::vector<Triangle>> components;
+  std::set<std::pair<std::uint32_t, Triangle>> seen;
+  for (std::size_t i = 0; i < closure.shell_of.size(); ++i) {
+    const std::uint32_t shell = closure.shell_of[i];
+    if (shell == kNoShell) continue;  // degenerate
+    const auto& t = i < mesh.triangles.size() ? mesh.triangles[i] : mesh.reversed_copies[i - mesh.triangles.size()];
     const Triangle w = {remap[t[0]], remap[t[1]], remap[t[2]]};
-    if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;
-    if ((vertices[w[1]] - vertices[w[0]]).cross(vertices[w[2]] - vertices[w[0]]).norm() <= 0.0) continue;
     Triangle key = w;
     std::sort(key.begin(), key.end());
-    if (!seen.emplace(key, 1).second) continue;
-    triangles.push_back(w);
+    if (!seen.emplace(shell, key).second) continue;
+    components[shell].push_back(w);
   }
-  if (triangles.empty()) return out;
-
-  // Connected components through shared vertices.
-  std::vector<std::uint32_t> parent(vertices.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  for (const Triangle& t : triangles)
-    for (int k = 1; k < 3; ++k) parent[Find(parent, t[k])] = Find(parent, t[0]);
-  std::map<std::uint32_t, std::vector<Triangle>> components;
-  for (const Triangle& t : triangles) components[Find(parent, t[0])].push_back(t);
+  if (components.empty()) return out;
   out.components = components.size();
 
   for (auto& [root, tris] : components) {

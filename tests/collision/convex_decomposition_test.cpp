@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "collision/convex_decomposition.h"
+#include "core/mesh_loader.h"
 #include "core/scene.h"
 #include "core/scene_file.h"
 #include "core/triangle_mesh.h"
@@ -118,6 +119,29 @@ TEST(ConvexDecomposition, TwoComponentsAreDecomposedSeparately) {
   EXPECT_EQ(d.components, 2u);
   EXPECT_EQ(d.pieces.size(), 2u);
   ExpectCovers(d, m, 1e-9);
+}
+
+TEST(ConvexDecomposition, TouchingBoxesAreSolidsApart) {
+  // Three unit boxes in an L read from one file, sharing two faces: the second copy of each
+  // is a reversed copy (core/triangle_mesh.h), and each box is a closed shell of its own.
+  const LoadedMesh l = LoadMeshFile(fs::path(NUDGE_TEST_DATA_DIR) / "meshes" / "touching_boxes.stl");
+  ASSERT_EQ(l.mesh.reversed_copies.size(), 4u);
+  const ConvexDecomposition d = DecomposeConvex(l.mesh);
+  EXPECT_EQ(d.components, 3u);
+  EXPECT_EQ(d.open_components, 0u);
+  EXPECT_EQ(d.pieces.size(), 3u);
+  EXPECT_NEAR(d.solid_volume, 3.0, 1e-12);
+  EXPECT_NEAR(Sum(d.volumes), 3.0, 1e-12);
+  ExpectCovers(d, l.mesh, 1e-9);
+  // Without the reversed copies the second and third boxes lack a face of their own: only
+  // the first is a solid; the other two (one open shell: they pair along the edge they
+  // share) fall back to their triangles.
+  TriangleMesh merged = l.mesh;
+  merged.reversed_copies.clear();
+  const ConvexDecomposition m = DecomposeConvex(merged);
+  EXPECT_EQ(m.open_components, 1u);
+  EXPECT_NEAR(m.solid_volume, 1.0, 1e-12);
+  EXPECT_EQ(m.pieces.size(), 1u + 20u);
 }
 
 /// A closed, outward torus about z: `ring` segments around the ring (radius R), `tube`
