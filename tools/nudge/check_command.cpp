@@ -89,22 +89,34 @@ void PrintScene(const Scene& scene, std::ostream& out) {
 }
 
 void PrintOpenMeshes(const Scene& scene, std::ostream& out) {
-  std::vector<std::string> open;
-  auto note = [&open](const Body& body) {
+  // Closedness is per shell (core/mesh_closure.h): a mesh may be several solids, or
+  // solids and open sheets.
+  std::vector<std::string> open, several;
+  auto note = [&](const Body& body) {
     const MeshClosure closure = AnalyseClosure(body.mesh);
-    if (!closure.closed)
-      open.push_back(body.name + " (" + std::to_string(closure.boundary_edges) +
-                     " boundary edges)");
+    const std::string boundary = std::to_string(closure.boundary_edges) + " boundary edges";
+    const std::string solids = std::to_string(closure.closed_shells) +
+                               (closure.closed_shells == 1 ? " closed shell is a solid" : " closed shells are solids");
+    if (closure.closed_shells == 0)
+      open.push_back(body.name + " (" + boundary + ")");
+    else if (!closure.closed)
+      open.push_back(body.name + " (" + std::to_string(closure.shells - closure.closed_shells) + " of " +
+                     std::to_string(closure.shells) + " shells open, " + boundary + "; its " + solids + ")");
+    else if (closure.shells > 1)
+      several.push_back(body.name + ": " + std::to_string(closure.shells) + " closed shells, each a solid");
   };
   note(scene.robot);
   for (const Part& part : scene.parts) note(part);
   if (open.empty()) {
-    out << "meshes: all closed (solids: a body wholly inside another touches it)\n";
+    out << "meshes: all closed (solids: a body wholly inside another touches it)";
+    for (const auto& s : several) out << "; " << s;
+    out << "\n";
     return;
   }
   out << "open meshes (surface contact only, a body inside them is not detected): ";
   for (std::size_t i = 0; i < open.size(); ++i) out << (i ? ", " : "") << open[i];
   out << "\n";
+  for (const auto& s : several) out << s << "\n";
 }
 
 /// Checks one end of the task. Returns false when it is invalid (a passive part touched,
