@@ -135,6 +135,12 @@ def meshes():
     off = "OFF\n8 12 0\n" + "".join("%g %g %g\n" % v for v in V) + \
         "".join("3 %d %d %d\n" % tuple(i - 1 for i in f) for f in F)
     write("mesh_loader_fuzz", "cube.off", off)
+    # Two cubes sharing the face x = 1, each splitting it along the other diagonal.
+    shifted = [(x + 1, y, z) for (x, y, z) in V]
+    write("mesh_loader_fuzz", "touching_cubes.obj",
+          "".join("v %g %g %g\n" % v for v in V + shifted) +
+          "".join("f %d %d %d\n" % f for f in F) +
+          "".join("f %d %d %d\n" % tuple(i + 8 for i in f) for f in F))
     write("mesh_loader_fuzz", "quad.off", "OFF\n# a quad\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
 
 

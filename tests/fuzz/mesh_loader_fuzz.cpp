@@ -4,7 +4,9 @@
 // (the formats CAD exports use most); one target keeps the CI fuzzing budget to three
 // targets. Only InputError may escape (tests/fuzz/fuzz_support.h); a loaded mesh must
 // satisfy the loader's contract (finite vertices, triangle indices in range, no repeated
-// corner, triangles_kept equal to the triangles returned).
+// corner, triangles_kept equal to the triangles returned, each reversed copy on a kept
+// triangle's corners), and the shell analysis (core/mesh_closure.h) must give every
+// triangle a shell.
 
 #include <cmath>
 #include <cstddef>
@@ -13,6 +15,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/mesh_closure.h"
 #include "core/mesh_loader.h"
 #include "tests/fuzz/fuzz_support.h"
 
@@ -37,6 +40,15 @@ void LoadAs(const char* extension, const std::uint8_t* data, std::size_t size) {
       for (auto i : t) Require(i < mesh.vertices.size(), extension, "triangle index in range");
       Require(t[0] != t[1] && t[1] != t[2] && t[0] != t[2], extension, "no repeated corner");
     }
+    Require(mesh.reversed_copies.size() <= mesh.triangles.size(), extension,
+            "at most one reversed copy a triangle");
+    for (const auto& t : mesh.reversed_copies)
+      for (auto i : t) Require(i < mesh.vertices.size(), extension, "reversed copy index in range");
+    const nudge::MeshClosure closure = nudge::AnalyseClosure(mesh);
+    Require(closure.shell_of.size() == mesh.triangles.size() + mesh.reversed_copies.size(), extension,
+            "a shell entry for every triangle");
+    for (const auto s : closure.shell_of)
+      Require(s == nudge::kNoShell || s < closure.shells, extension, "shell numbers in range");
     const Eigen::Vector3d reference = nudge::OmplAppReferencePoint(file);
     Require(reference.allFinite(), extension, "the reference point is finite");
   } catch (...) {
