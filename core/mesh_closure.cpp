@@ -146,19 +146,29 @@ MeshClosure AnalyseClosure(const TriangleMesh& mesh) {
       continue;
     order.push_back(i);
   }
+  std::vector<bool> odd(n);
+  for (std::uint32_t i : order) odd[i] = OddWinding(tris[i]);
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return std::make_tuple(keys[x], OddWinding(tris[x]), x) <
-           std::make_tuple(keys[y], OddWinding(tris[y]), y);
+    if (keys[x] != keys[y]) return keys[x] < keys[y];
+    if (odd[x] != odd[y]) return static_cast<bool>(odd[y]);
+    return x < y;
   });
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::uint32_t t = order[i];
-    const bool repeat = i > 0 && keys[order[i - 1]] == keys[t] &&
-                        OddWinding(tris[order[i - 1]]) == OddWinding(tris[t]);
-    live[t] = repeat ? live[order[i - 1]] : t;
+    const std::uint32_t before = i > 0 ? order[i - 1] : t;
+    const bool repeat = i > 0 && keys[before] == keys[t] && odd[before] == odd[t];
+    live[t] = repeat ? live[before] : t;
   }
 
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * order.size());
+  // Edge uses grouped by edge: bucketed by their first vertex (counting sort), then each
+  // vertex's few uses sorted by (second vertex, triangle).
+  std::vector<std::size_t> bucket(mesh.vertices.size() + 1, 0);
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (live[i] == i)
+      for (int e = 0; e < 3; ++e) ++bucket[std::min(tris[i][e], tris[i][(e + 1) % 3]) + 1];
+  std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+  std::vector<EdgeUse> uses(bucket.back());
+  std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
   std::vector<std::uint32_t> vertex_parent(mesh.vertices.size());
   std::iota(vertex_parent.begin(), vertex_parent.end(), 0u);
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -166,13 +176,14 @@ MeshClosure AnalyseClosure(const TriangleMesh& mesh) {
     const Tri& t = tris[i];
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t x = t[e], y = t[(e + 1) % 3];
-      uses.push_back({std::min(x, y), std::max(x, y), i, t[(e + 2) % 3], x < y});
+      uses[fill[std::min(x, y)]++] = {std::min(x, y), std::max(x, y), i, t[(e + 2) % 3], x < y};
       Unite(vertex_parent, x, y);
     }
   }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return std::tie(x.a, x.b, x.triangle) < std::tie(y.a, y.b, y.triangle);
-  });
+  for (std::size_t v = 0; v + 1 < bucket.size(); ++v)
+    std::sort(uses.begin() + static_cast<std::ptrdiff_t>(bucket[v]),
+              uses.begin() + static_cast<std::ptrdiff_t>(bucket[v + 1]),
+              [](const EdgeUse& x, const EdgeUse& y) { return std::tie(x.b, x.triangle) < std::tie(y.b, y.triangle); });
 
   std::vector<std::uint32_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0u);
@@ -198,30 +209,40 @@ MeshClosure AnalyseClosure(const TriangleMesh& mesh) {
   }
 
   // Shells numbered in order of their first triangle; a shell of the same triangles as an
-  // earlier one is that shell.
+  // earlier one is that shell (only shells of equal size are compared).
   std::vector<std::uint32_t> shell_of_root(n, kNoShell);
-  std::vector<std::vector<Tri>> members;
+  std::vector<std::size_t> size;
   std::vector<bool> open;
   for (std::uint32_t i = 0; i < n; ++i) {
     if (live[i] != i) continue;
     std::uint32_t& s = shell_of_root[Find(parent, i)];
     if (s == kNoShell) {
-      s = static_cast<std::uint32_t>(members.size());
-      members.emplace_back();
+      s = static_cast<std::uint32_t>(size.size());
+      size.push_back(0);
       open.push_back(false);
     }
-    members[s].push_back(keys[i]);
+    ++size[s];
     if (unpaired[i]) open[s] = true;
   }
+  std::map<std::size_t, int> shells_of_size;
+  for (std::size_t k : size) ++shells_of_size[k];
+  std::vector<std::vector<Tri>> members(size.size());
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (live[i] != i) continue;
+    const std::uint32_t s = shell_of_root[Find(parent, i)];
+    if (shells_of_size[size[s]] > 1) members[s].push_back(keys[i]);
+  }
   std::map<std::vector<Tri>, std::uint32_t> by_members;
-  std::vector<std::uint32_t> merged(members.size());
-  for (std::size_t s = 0; s < members.size(); ++s) {
-    std::sort(members[s].begin(), members[s].end());
-    const auto [it, inserted] =
-        by_members.emplace(std::move(members[s]), static_cast<std::uint32_t>(out.shell_closed.size()));
-    if (inserted) out.shell_closed.push_back(true);
-    merged[s] = it->second;
-    if (open[s]) out.shell_closed[it->second] = false;
+  std::vector<std::uint32_t> merged(size.size());
+  for (std::size_t s = 0; s < size.size(); ++s) {
+    std::uint32_t into = static_cast<std::uint32_t>(out.shell_closed.size());
+    if (!members[s].empty()) {
+      std::sort(members[s].begin(), members[s].end());
+      into = by_members.emplace(std::move(members[s]), into).first->second;
+    }
+    if (into == out.shell_closed.size()) out.shell_closed.push_back(true);
+    merged[s] = into;
+    if (open[s]) out.shell_closed[into] = false;
   }
   for (std::uint32_t i = 0; i < n; ++i)
     if (live[i] != kNoShell) out.shell_of[i] = merged[shell_of_root[Find(parent, live[i])]];
