@@ -29,7 +29,8 @@ CollisionChecker::CollisionChecker(const Scene& scene, const CheckerOptions& opt
     : part_count_(scene.parts.size()),
       active_parts_(scene.ActivePartIndices()),
       robot_radius_(scene.robot.BoundingRadius()),
-      skip_free_poses_(options.skip_free_poses) {
+      skip_free_poses_(options.skip_free_poses),
+      stop_(options.stop) {
   contact_tolerance_ = options.contact_tolerance ? *options.contact_tolerance : 1e-9 * SceneSize(scene);
   if (!(contact_tolerance_ >= 0.0) || !std::isfinite(contact_tolerance_))
     Abort("CollisionChecker", "contact tolerance must be finite and >= 0");
@@ -111,6 +112,16 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
   int k = 1;
   while (k <= n) {
     const double t = static_cast<double>(k) / n;
+    // A very fine motion can take minutes: the stop is polled every 16 poses (the first
+    // included), and a check it ends is not free (MotionCheck::cut_short).
+    if ((out.poses_checked & 15) == 0 && stop_.Stopped()) {
+      out.free = false;
+      out.cut_short = true;
+      out.contact_fraction = t;
+      out.last_free_fraction = static_cast<double>(k - 1) / n;
+      out.last_free = k == 1 ? from : Interpolate(from, to, out.last_free_fraction, mode);
+      return out;
+    }
     const Configuration c = Interpolate(from, to, t, mode);
     ++out.poses_checked;
     bool contact = false;

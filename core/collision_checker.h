@@ -28,6 +28,7 @@
 #include "core/contact_set.h"
 #include "core/planner_options.h"
 #include "core/scene.h"
+#include "core/stop_condition.h"
 
 namespace nudge {
 
@@ -42,6 +43,9 @@ struct CheckerOptions {
   /// RRT-like short motions (`nudge-bench collision`) the clearance queries cost more near
   /// surfaces than the poses they skip; it pays on long motions through open space.
   bool skip_free_poses = false;
+  /// Polled between the parts while the geometry is built (StopRequested is thrown when it
+  /// is reached) and then the checker's stop (CollisionChecker::SetStop).
+  StopSignal stop;
 };
 
 /// The answer of a motion check from `from` to `to` sampled at t_k = k / steps,
@@ -59,6 +63,10 @@ struct MotionCheck {
                                     ///< and the jump pose
   int poses_checked = 0;            ///< queries made (the jump pose included); fewer than
                                     ///< steps + 1 when poses were skipped
+  /// The checker's stop signal ended the check before its last pose (SetStop): not free,
+  /// though nothing was touched (contacts empty); last_free is the last pose known free
+  /// and contact_fraction the first pose not checked. No caller may take it as a verdict.
+  bool cut_short = false;
 };
 
 class CollisionChecker {
@@ -78,8 +86,12 @@ class CollisionChecker {
   /// than `resolution` (scene units) relative to a part.
   MotionCheck CheckMotion(const Configuration& from, const Configuration& to,
                           ObstacleInterpolation mode, double resolution);
-  /// A checker for another thread, sharing this one's read-only geometry.
+  /// A checker for another thread, sharing this one's read-only geometry (and the stop).
   std::unique_ptr<CollisionChecker> Clone() const;
+  /// What ends a long motion check early (MotionCheck::cut_short): polled every 16 poses.
+  /// None by default; the commands set their deadline and interrupt.
+  void SetStop(const StopSignal& stop) { stop_ = stop; }
+  const StopSignal& Stop() const { return stop_; }
 
   std::size_t PartCount() const { return part_count_; }
   std::size_t ActivePartCount() const { return active_parts_.size(); }
@@ -120,6 +132,7 @@ class CollisionChecker {
   double robot_radius_ = 0.0;
   double contact_tolerance_ = 0.0;
   bool skip_free_poses_ = false;
+  StopSignal stop_;
   double clearance_gain_ = 4.0;   ///< running mean of poses skipped per clearance query
   unsigned clearance_probe_ = 0;
 };

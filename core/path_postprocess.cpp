@@ -72,6 +72,7 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.cut_short = budget.CutShort();
     out.status = out.interrupted ? PlanStatus::kInterrupted
+                 : out.timed_out ? PlanStatus::kTimeout
                  : out.verified  ? PlanStatus::kSolved
                                  : PlanStatus::kUnverified;
     return std::move(out);
@@ -80,6 +81,14 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
     out.interrupted = true;
     out.verified = false;
     out.failure = "interrupted during post-processing";
+    return finish();
+  };
+  // A verification cut short by the checker's stop: why it stopped names the status.
+  auto cut_short = [&]() {
+    if (Interrupted(interrupt) || checker.Stop().Interrupted()) return interrupted();
+    out.timed_out = true;
+    out.verified = false;
+    out.failure = "the time limit ran out during post-processing";
     return finish();
   };
 
@@ -91,6 +100,7 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
   out.raw_verification = VerifyPath(checker, space, raw, resolution);
   out.raw_valid = out.raw_verification.valid;
   if (Interrupted(interrupt)) return interrupted();
+  if (out.raw_verification.cut_short) return cut_short();
   // The reserve for step 3: about `factor` times the poses step 0 checked.
   budget.SetReserve(out.verification_factor *
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_began).count());
@@ -139,6 +149,7 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
                             options.repair_options, interrupt);
     if (Interrupted(interrupt)) return interrupted();
   }
+  if (out.first_fine_verification.cut_short || out.repair.final_verification.cut_short) return cut_short();
   out.verified = out.repair.repaired;
   if (!out.verified) {
     const PathVerification& v = out.repair.final_verification;

@@ -25,8 +25,10 @@
 // about factor times as many poses as step 0 on a path no longer than the raw one); or
 // once steps 1 and 2 together made `max_motion_checks` motion checks (deterministic, for
 // tests and reproducible runs; the zeroing and the second minimisation count in step 2). Step 3, verification and repair, always runs: a path is
-// reported only once verified at the finer resolution, so it may end past the deadline by
-// what step 3 takes beyond its reserve.
+// reported only once verified at the finer resolution. The deadline is still hard: a
+// verification the checker's stop cuts short (MotionCheck::cut_short; the commands give
+// the checker the run's deadline and interrupt, CollisionChecker::SetStop) leaves the path
+// unverified, `timed_out`, status kTimeout: never solved.
 //
 // Deterministic for a given input, seed and options (with a deadline: as long as it is
 // not reached). An interrupt stops every step at its next check; the result is then
@@ -82,10 +84,14 @@ struct PostProcessResult {
   bool raw_valid = false;      ///< the raw path passed verification at r
   bool verified = false;       ///< the final path passed verification at r / factor
   bool interrupted = false;
+  /// The checker's stop cut a verification short at the deadline (see the header
+  /// comment): not verified, status kTimeout.
+  bool timed_out = false;
   /// Steps 1 and 2 stopped early for the deadline or the check budget (the path is still
   /// valid at r, and verified as always by step 3).
   bool cut_short = false;
-  /// kSolved when verified, kInterrupted when interrupted, else kUnverified.
+  /// kSolved when verified, kInterrupted when interrupted, kTimeout when timed out, else
+  /// kUnverified.
   PlanStatus status = PlanStatus::kUnverified;
   std::string failure;         ///< why not verified; empty when verified
   double resolution = 0.0;               ///< r

@@ -38,6 +38,7 @@ class Repairer {
     for (int step = 0; step < options_.max_steps_per_segment; ++step) {
       const MotionCheck m = Check(path_[i], path_[i + 1]);
       if (m.free) return true;
+      if (m.cut_short) return false;  // the checker's stop: no more checks will answer
       if (m.contacts.OnlyActive()) {
         // A delayed jump moves no part further, so it goes first.
         if (teleport_ && DelayJump(i, m.contacts, m.contact_fraction)) return true;
@@ -138,6 +139,7 @@ class Repairer {
       }
       const MotionCheck m = Check(path_[i], path_[i + 1]);
       if (m.free) return true;
+      if (m.cut_short) return false;  // the checker's stop: no more checks will answer
       for (std::size_t part : m.contacts.active)
         if (std::find(contacts.active.begin(), contacts.active.end(), part) != contacts.active.end())
           return false;
@@ -259,14 +261,14 @@ RepairStats RepairPath(CollisionChecker& checker, const ConfigSpace& space, Path
   };
   PathVerification v = verify();
   for (int round = 0; round < std::max(1, options.max_rounds) && !v.valid; ++round) {
-    if (Interrupted(interrupt) || path.empty()) break;
+    if (Interrupted(interrupt) || v.cut_short || path.empty()) break;
     ++stats.rounds;
     bool hopeless = false;
     for (const PathDefect& defect : v.defects)
       if (defect.kind == PathDefect::Kind::kOutsideSpace) hopeless = true;
     if (hopeless) break;
     for (auto it = v.defects.rbegin(); it != v.defects.rend(); ++it) {
-      if (Interrupted(interrupt)) break;
+      if (Interrupted(interrupt) || checker.Stop().Stopped()) break;
       ++stats.segments_failed;
       const bool ok = it->kind == PathDefect::Kind::kStartInCollision
                           ? repairer.RepairStart(it->contacts)

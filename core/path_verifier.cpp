@@ -30,11 +30,15 @@ PathVerification VerifyPath(CollisionChecker& checker, const ConfigSpace& space,
         checker.CheckMotion(path[i], path[i + 1], space.InterpolationMode(), resolution);
     ++out.motion_checks;
     out.poses_checked += static_cast<std::uint64_t>(m.poses_checked);
+    if (m.cut_short) {
+      out.cut_short = true;
+      break;
+    }
     if (!m.free)
       out.defects.push_back(
           {PathDefect::Kind::kSegmentInCollision, i, m.contact_fraction, m.contacts});
   }
-  out.valid = out.defects.empty();
+  out.valid = out.defects.empty() && !out.cut_short;
   return out;
 }
 

@@ -40,7 +40,10 @@ struct PathDefect {
 };
 
 struct PathVerification {
-  bool valid = true;
+  bool valid = true;   ///< never when cut_short
+  /// A motion check was ended by the checker's stop (MotionCheck::cut_short): the path is
+  /// neither valid nor known to fail; the verification stopped there.
+  bool cut_short = false;
   std::vector<PathDefect> defects;   ///< every failing configuration and segment, in path order
   std::uint64_t motion_checks = 0;   ///< CheckMotion calls
   std::uint64_t poses_checked = 0;   ///< poses queried by them (plus the start)

@@ -48,7 +48,7 @@ double PenetrationDepthAnalyser::ClearingAlong(const Configuration& c, std::size
 
 PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const Scene& scene,
                                        const Path& path, ObstacleInterpolation mode,
-                                       double resolution, double tolerance) {
+                                       double resolution, double tolerance, const StopSignal& stop) {
   if (!(resolution > 0.0)) {
     std::fprintf(stderr, "AnalysePathPenetration: resolution must be positive\n");
     std::abort();
@@ -69,6 +69,7 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
 
   std::vector<Configuration> at_max(active.size());
   const auto analyse = [&](const Configuration& c, std::size_t segment, double t) {
+    if (out.cut_short || (out.cut_short = stop.Stopped())) return;
     ++out.samples;
     const double at = static_cast<double>(segment) + t;
     for (std::size_t slot = 0; slot < active.size(); ++slot) {
@@ -101,13 +102,13 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
     // already at path[i + 1]'s offsets (t = 0+).
     if (HasJumpPose(path[i], path[i + 1], mode)) analyse(JumpPose(path[i], path[i + 1]), i, 0.0);
     const int n = MotionSteps(path[i], path[i + 1], radius, resolution, mode);
-    for (int k = 1; k <= n; ++k) {
+    for (int k = 1; k <= n && !out.cut_short; ++k) {
       const double t = static_cast<double>(k) / n;
       analyse(k == n ? path[i + 1] : Interpolate(path[i], path[i + 1], t, mode), i, t);
     }
   }
   // The full query at each part's maximum: EPA's record and the exact confirmation.
-  for (std::size_t slot = 0; slot < active.size() && !path.empty(); ++slot) {
+  for (std::size_t slot = 0; slot < active.size() && !path.empty() && !out.cut_short; ++slot) {
     PartPenetration& p = out.parts[slot];
     if (p.max_upper <= 0.0) continue;
     const PartDepth d = analyser.Depth(at_max[slot], active[slot], DepthDetail::kFull);

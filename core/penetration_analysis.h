@@ -41,6 +41,7 @@
 #include "core/plan_result.h"
 #include "core/planner_options.h"
 #include "core/scene.h"
+#include "core/stop_condition.h"
 
 namespace nudge {
 
@@ -162,6 +163,9 @@ struct PathPenetration {
   double resolution = 0.0;
   double tolerance = 0.0;              ///< of the bound checks (scene units)
   double time_s = 0.0;                 ///< wall-clock time of the pass
+  /// The stop ended the pass before its last sample: the maxima cover only a prefix of
+  /// the path, so they are no answer (callers drop the pass).
+  bool cut_short = false;
 };
 
 /// The post-pass over `path` (see the header comment). The analyser must have been built
@@ -170,7 +174,8 @@ struct PathPenetration {
 /// (scene units; the collision checker's contact tolerance is the natural choice).
 PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const Scene& scene,
                                        const Path& path, ObstacleInterpolation mode,
-                                       double resolution, double tolerance = 0.0);
+                                       double resolution, double tolerance = 0.0,
+                                       const StopSignal& stop = {});
 
 /// parts[] entries for report.json: {name, play, penetration_depth: PenetrationDepthJson}.
 nlohmann::json ToJson(const PartPenetration& part);

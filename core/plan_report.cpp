@@ -127,6 +127,7 @@ std::string ReportStatus(PlanStatus search_status, const PostProcessResult* post
   if (search_status != PlanStatus::kSolved) return ToString(search_status);
   if (post == nullptr) return "unverified";
   if (post->interrupted) return ToString(PlanStatus::kInterrupted);
+  if (post->timed_out) return ToString(PlanStatus::kTimeout);
   return post->verified ? ToString(PlanStatus::kSolved) : "unverified";
 }
 

@@ -16,11 +16,18 @@ SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, 
     std::fprintf(stderr, "SolveAndAnalyse: the options' resolution must be set\n");
     std::abort();
   }
-  const auto interrupted = [&] { return settings.interrupt != nullptr && settings.interrupt->load(); };
   const auto step = [&](const char* what) {
     if (settings.on_step) settings.on_step(what);
   };
   SolveOutcome out;
+  // Step 4 is skipped, or its partial answer dropped, once the interrupt is set or the
+  // checker's stop (the command's deadline) is reached.
+  const auto stopped = [&] {
+    const bool interrupt = (settings.interrupt != nullptr && settings.interrupt->load()) || checker.Stop().Interrupted();
+    if (interrupt) out.depth_pass_interrupted = true;
+    else if (checker.Stop().DeadlinePassed()) out.depth_pass_timed_out = true;
+    return out.depth_pass_interrupted || out.depth_pass_timed_out;
+  };
   const PlanResult result = Plan(scene, options, checker, stop, settings.on_progress);
   out.search_status = result.status;
   std::optional<PostProcessResult> post;
@@ -28,7 +35,7 @@ SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, 
     step("post-processing: shortening the path, minimising displacements, verifying at 10x");
     const ConfigSpace space = ConfigSpace::FromScene(scene, options);
     PostProcessOptions post_options;
-    post_options.interrupt = settings.interrupt;
+    post_options.interrupt = settings.interrupt != nullptr ? settings.interrupt : stop.Interrupt();
     post_options.deadline = stop.Deadline();
     // The zeroing asks the analyser for escape directions (core/displacement_zeroing.h),
     // only where the depth pass will want it anyway: its convex decomposition costs time.
@@ -42,19 +49,21 @@ SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, 
                        ? !r.path.empty()
                        : settings.depth_pass == DepthPass::kVerifiedPath && r.status == "solved";
   if (!due || !settings.analyser) return out;
-  if (interrupted()) {
-    out.depth_pass_interrupted = true;
-    return out;
-  }
+  if (stopped()) return out;
   step("penetration depth along the path");
   PenetrationDepthAnalyser* analyser = settings.analyser();
-  if (analyser == nullptr) return out;
-  if (interrupted()) {
-    out.depth_pass_interrupted = true;
+  if (analyser == nullptr) {
+    stopped();  // a null analyser may be one whose building the signal ended
     return out;
   }
-  out.report.penetration = AnalysePathPenetration(*analyser, scene, out.report.path, options.interpolation,
-                                                  *options.resolution, checker.ContactTolerance());
+  if (stopped()) return out;
+  PathPenetration pass = AnalysePathPenetration(*analyser, scene, out.report.path, options.interpolation,
+                                                *options.resolution, checker.ContactTolerance(), checker.Stop());
+  if (pass.cut_short) {
+    stopped();
+    return out;
+  }
+  out.report.penetration = std::move(pass);
   return out;
 }
 

@@ -9,9 +9,16 @@
 //      interrupt and, when the depth pass is on, the analyser (the zeroing's escape
 //      directions);
 //   3. the report (core/plan_report.h MakePlanReport: status, path, displacements);
-//   4. when asked (SolveSettings::depth_pass) and not interrupted, the penetration-depth
+//   4. when asked (SolveSettings::depth_pass) and not stopped, the penetration-depth
 //      post-pass (core/penetration_analysis.h) over the report's path, at the planner's
-//      resolution with the checker's contact tolerance, into report.penetration.
+//      resolution with the checker's contact tolerance, into report.penetration; a pass
+//      the checker's stop ends leaves report.penetration empty (a pass over part of the
+//      path is no answer) and says why in SolveOutcome.
+// The hard stop is the checker's (CollisionChecker::SetStop: the commands give it their
+// deadline and interrupt): it ends a long motion check anywhere in steps 1 to 4, and a
+// verification it cuts short makes the status "timeout" or "interrupted", never solved.
+// The stop condition's own time limit (a trial's, within the run's) ends the search and
+// bounds the post-processing's optional steps, as before.
 // No Bullet type: the checker and the depth analyser are core's interfaces, built by the
 // caller from the scene. Deterministic for a seed when the search is stopped by its
 // iteration limit (as Plan() and PostProcessPath() are).
@@ -53,8 +60,11 @@ struct SolveSettings {
 struct SolveOutcome {
   PlanStatus search_status = PlanStatus::kTimeout;  ///< Plan()'s status
   PlanReport report;       ///< with report.penetration when step 4 ran
-  /// Step 4 was due (a path of the kind asked, an analyser) but the interrupt was set.
+  /// Step 4 was due (a path of the kind asked, an analyser) but the interrupt was set
+  /// before or while it ran.
   bool depth_pass_interrupted = false;
+  /// Step 4 was due but the deadline passed before or while it ran.
+  bool depth_pass_timed_out = false;
 };
 
 /// Runs steps 1 to 4 (see the header comment). `checker` must have been built from

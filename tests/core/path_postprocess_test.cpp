@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 
 #include "collision/make_checker.h"
@@ -219,6 +220,38 @@ TEST(PathPostprocess, APastDeadlineStillVerifies) {
   EXPECT_EQ(r.minimiser.evaluations, 0u);
   EXPECT_TRUE(r.verified) << r.failure;
   EXPECT_EQ(r.status, PlanStatus::kSolved);
+}
+
+// The checker's stop reached (the command's deadline, CollisionChecker::SetStop): every
+// motion check is cut short, never free, so no verification passes and the run's status
+// says the time limit, never solved. The same path verifies once the stop is lifted.
+TEST(PathPostprocess, ACutShortVerificationIsATimeoutNeverSolved) {
+  const Scene scene = TabScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
+  checker->SetStop(StopSignal(nullptr, StopSignal::Clock::now() - std::chrono::seconds(1)));
+  const Path raw = RawTabPath();
+  const MotionCheck m = checker->CheckMotion(raw[0], raw[1], space.InterpolationMode(), kResolution);
+  EXPECT_TRUE(m.cut_short);
+  EXPECT_FALSE(m.free);
+  EXPECT_TRUE(m.contacts.Empty());
+  const PathVerification v = VerifyPath(*checker, space, raw, kResolution);
+  EXPECT_TRUE(v.cut_short);
+  EXPECT_FALSE(v.valid);
+  EXPECT_TRUE(v.defects.empty()) << "a cut check is no defect";
+
+  const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 7, {});
+  EXPECT_FALSE(r.verified);
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_EQ(r.status, PlanStatus::kTimeout);
+  EXPECT_EQ(FinalStatus(PlanStatus::kSolved, &r), PlanStatus::kTimeout);
+
+  std::atomic<bool> interrupt{true};
+  checker->SetStop(StopSignal(&interrupt, std::nullopt));
+  EXPECT_EQ(PostProcessPath(*checker, space, scene, raw, kResolution, 7, {}).status, PlanStatus::kInterrupted);
+
+  checker->SetStop(StopSignal());
+  EXPECT_EQ(PostProcessPath(*checker, space, scene, raw, kResolution, 7, {}).status, PlanStatus::kSolved);
 }
 
 TEST(PathPostprocess, FinalStatusCombinesSearchAndPostProcessing) {
