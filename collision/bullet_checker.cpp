@@ -27,7 +27,7 @@ btVector3 Bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); 
 /// Geometry plus the part broadphase, shared read-only by a checker and its clones
 /// (btDbvt::collideTV is const and keeps its stack locally).
 struct BulletShared {
-  explicit BulletShared(const Scene& scene) : geometry(scene) {
+  BulletShared(const Scene& scene, const StopSignal& stop) : geometry(scene, stop) {
     for (std::size_t i = 0; i < geometry.parts.size(); ++i) {
       const Aabb& box = geometry.placements[i].world_box;
       if (box.Empty()) continue;
@@ -53,7 +53,7 @@ class BulletChecker final : public CollisionChecker {
  public:
   BulletChecker(const Scene& scene, const CheckerOptions& options)
       : CollisionChecker(scene, options),
-        shared_(std::make_shared<const BulletShared>(scene)),
+        shared_(std::make_shared<const BulletShared>(scene, options.stop)),
         query_(shared_->geometry.robot),
         hints_(scene.parts.size()) {}
 

@@ -101,11 +101,12 @@ Plane Flipped(const Plane& p) { return Plane{-p.n, -p.c}; }
 
 class Bsp {
  public:
-  Bsp(double eps, double min_volume, int candidates, ConvexDecomposition& out)
-      : eps_(eps), min_volume_(min_volume), candidates_(candidates), out_(out) {}
+  Bsp(double eps, double min_volume, int candidates, const StopSignal& stop, ConvexDecomposition& out)
+      : eps_(eps), min_volume_(min_volume), candidates_(candidates), stop_(stop), out_(out) {}
 
   void Build(std::vector<Polygon> polygons, const Cell& cell) {
     if (cell.empty()) return;
+    stop_.ThrowIfStopped();  // a node scans its polygons: the clock costs nothing beside
     const Plane splitter = polygons[ChooseSplitter(polygons)].plane;
     if (!AnyInFront(polygons, splitter)) {
       Peel(std::move(polygons), cell, splitter);
@@ -256,6 +257,7 @@ class Bsp {
   double eps_;
   double min_volume_;
   int candidates_;
+  StopSignal stop_;
   ConvexDecomposition& out_;
 };
 
@@ -369,7 +371,7 @@ ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const Decompositio
       cell.push_back(face);
     }
     const double eps = options.relative_epsilon * size;
-    Bsp bsp(eps, 1e-12 * size * size * size, options.splitter_candidates, out);
+    Bsp bsp(eps, 1e-12 * size * size * size, options.splitter_candidates, options.stop, out);
     bsp.Build(std::move(polygons), cell);
   }
   return out;

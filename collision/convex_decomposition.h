@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "collision/penetration_depth.h"
+#include "core/stop_condition.h"
 #include "core/triangle_mesh.h"
 
 namespace nudge::collision {
@@ -49,6 +50,9 @@ struct DecompositionOptions {
   int splitter_candidates = 24;
   /// Plane tolerance relative to the component's size.
   double relative_epsilon = 1e-10;
+  /// Polled at every node of the splitting (a large mesh takes seconds): StopRequested is
+  /// thrown once it is reached.
+  StopSignal stop;
 };
 
 ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const DecompositionOptions& options = {});

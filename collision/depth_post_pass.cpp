@@ -64,11 +64,14 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
  public:
   DepthPostPass(const Scene& scene, const CollisionChecker& checker, const PostPassOptions& options)
       : PenetrationDepthAnalyser(scene), options_(options), checker_(checker.Clone()) {
-    robot_ = Decompose(scene.robot.mesh, options.decomposition);
+    // The checker's stop (the command's deadline and interrupt) ends the decomposition too.
+    DecompositionOptions decomposition = options.decomposition;
+    decomposition.stop = checker.Stop();
+    robot_ = Decompose(scene.robot.mesh, decomposition);
     parts_.resize(scene.parts.size());
     poses_.resize(scene.parts.size());
     for (const std::size_t i : ActiveParts()) {
-      parts_[i] = Decompose(scene.parts[i].mesh, options.decomposition);
+      parts_[i] = Decompose(scene.parts[i].mesh, decomposition);
       poses_[i] = scene.parts[i].pose;
     }
     tolerance_ = checker_->ContactTolerance();

@@ -50,7 +50,8 @@ struct PostPassOptions {
 };
 
 /// An analyser for `scene`; `checker` (built from the same scene) is cloned for the
-/// confirmation queries. Decomposes the robot and every active part (once).
+/// confirmation queries. Decomposes the robot and every active part (once); the checker's
+/// stop (CollisionChecker::SetStop) ends that with StopRequested.
 std::unique_ptr<PenetrationDepthAnalyser> MakePenetrationAnalyser(const Scene& scene,
                                                                   const CollisionChecker& checker,
                                                                   const PostPassOptions& options = {});

@@ -34,9 +34,12 @@ std::shared_ptr<FclModel> BuildModel(const MeshTree& tree) {
 
 /// FCL wants shared_ptr geometry; it is built once and never changed.
 struct FclShared {
-  explicit FclShared(const Scene& scene) : geometry(scene) {
+  FclShared(const Scene& scene, const StopSignal& stop) : geometry(scene, stop) {
     robot = BuildModel(geometry.robot);
-    for (const auto& part : geometry.parts) parts.push_back(BuildModel(part));
+    for (const auto& part : geometry.parts) {
+      stop.ThrowIfStopped();
+      parts.push_back(BuildModel(part));
+    }
   }
   SceneGeometry geometry;
   std::shared_ptr<FclModel> robot;
@@ -53,7 +56,7 @@ fcl::Transform3d ToFcl(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
 class FclChecker final : public CollisionChecker {
  public:
   FclChecker(const Scene& scene, const CheckerOptions& options)
-      : CollisionChecker(scene, options), shared_(std::make_shared<const FclShared>(scene)) {}
+      : CollisionChecker(scene, options), shared_(std::make_shared<const FclShared>(scene, options.stop)) {}
   FclChecker(const FclChecker& other) = default;
 
   std::string BackendName() const override { return "fcl"; }

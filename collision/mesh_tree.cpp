@@ -41,11 +41,12 @@ const std::array<Eigen::Vector3d, 8>& RayDirections() {
 
 }  // namespace
 
-MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes) {
+MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes, const StopSignal& stop) {
   // Weld vertices by exact position.
   std::map<std::array<double, 3>, std::uint32_t> index_of;
   std::vector<std::uint32_t> weld(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if ((i & 0xffff) == 0) stop.ThrowIfStopped();
     const auto& v = mesh.vertices[i];
     const auto [it, inserted] = index_of.emplace(std::array<double, 3>{v.x(), v.y(), v.z()},
                                                  static_cast<std::uint32_t>(vertices_.size()));
@@ -54,7 +55,9 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes) {
   }
   // Drop zero-area triangles and repeats (either winding).
   std::set<std::array<std::uint32_t, 3>> seen;
+  std::size_t visited = 0;
   for (const auto& t : mesh.triangles) {
+    if ((visited++ & 0xffff) == 0) stop.ThrowIfStopped();
     const std::array<std::uint32_t, 3> w{weld[t[0]], weld[t[1]], weld[t[2]]};
     const Eigen::Vector3d n =
         (vertices_[w[1]] - vertices_[w[0]]).cross(vertices_[w[2]] - vertices_[w[0]]);
@@ -74,7 +77,9 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes) {
   TriangleMesh cleaned;
   cleaned.vertices = vertices_;
   cleaned.triangles = triangles_;
+  stop.ThrowIfStopped();
   closure_ = AnalyseClosure(cleaned);
+  stop.ThrowIfStopped();
 
   corners_.reserve(3 * triangles_.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
@@ -99,8 +104,9 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes) {
   for (const auto& t : triangles_)
     if (roots.insert(Find(parent, t[0])).second) representatives_.push_back(t[0]);
 
-  BuildTree();
-  if (oriented_boxes) FitOrientedBoxes();
+  stop.ThrowIfStopped();
+  BuildTree(stop);
+  if (oriented_boxes) FitOrientedBoxes(stop);
 }
 
 namespace {
@@ -123,7 +129,7 @@ constexpr std::size_t kBottomUpBelow = 128;
 
 }  // namespace
 
-void MeshTree::BuildTree() {
+void MeshTree::BuildTree(const StopSignal& stop) {
   const std::size_t n = triangles_.size();
   std::vector<BuildNode> build(n);
   std::vector<Eigen::Vector3d> mid(n);
@@ -198,6 +204,7 @@ void MeshTree::BuildTree() {
   // longest side of the centres instead.
   const auto top_down = [&](auto&& self, std::size_t begin, std::size_t end) -> std::int32_t {
     const std::size_t count = end - begin;
+    if (count >= 4096) stop.ThrowIfStopped();  // each such node scans its triangles
     if (count <= kBottomUpBelow)
       return bottom_up(std::vector<std::int32_t>(order.begin() + static_cast<std::ptrdiff_t>(begin),
                                                  order.begin() + static_cast<std::ptrdiff_t>(end)));
@@ -271,7 +278,7 @@ void MeshTree::BuildTree() {
   }
 }
 
-void MeshTree::FitOrientedBoxes() {
+void MeshTree::FitOrientedBoxes(const StopSignal& stop) {
   // Subtree of node i: nodes [i, end[i]) in depth-first order.
   const std::size_t n = nodes_.size();
   std::vector<std::size_t> end(n);
@@ -280,6 +287,7 @@ void MeshTree::FitOrientedBoxes() {
   const double pad = 1e-13 * scale_;
   std::vector<const Eigen::Vector3d*> points;
   for (std::size_t i = 0; i < n; ++i) {
+    if ((i & 1023) == 0) stop.ThrowIfStopped();  // a node costs its subtree's corners
     TreeNode& node = nodes_[i];
     points.clear();
     for (std::size_t j = i; j < end[i]; ++j)

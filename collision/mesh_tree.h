@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>
 
 #include "core/mesh_closure.h"
+#include "core/stop_condition.h"
 #include "core/triangle_mesh.h"
 
 namespace nudge::collision {
@@ -41,7 +42,9 @@ struct TreeNode {
 
 class MeshTree {
  public:
-  explicit MeshTree(const TriangleMesh& mesh, bool oriented_boxes = true);
+  /// `stop` is polled while welding, building and fitting the boxes (a mesh of a million
+  /// triangles takes seconds): StopRequested is thrown once it is reached.
+  explicit MeshTree(const TriangleMesh& mesh, bool oriented_boxes = true, const StopSignal& stop = {});
 
   const std::vector<TreeNode>& Nodes() const { return nodes_; }
   const TreeNode& Root() const { return nodes_.front(); }
@@ -66,8 +69,8 @@ class MeshTree {
 
  private:
   /// nodes_ from triangles_ and corners_ (see the top of this file).
-  void BuildTree();
-  void FitOrientedBoxes();
+  void BuildTree(const StopSignal& stop);
+  void FitOrientedBoxes(const StopSignal& stop);
   /// Crossings of the ray p + s d, s > 0, or -1 when the ray grazes an edge, a vertex, or a
   /// triangle's plane, or p lies on a triangle (-2).
   int CountCrossings(const Eigen::Vector3d& p, const Eigen::Vector3d& d) const;

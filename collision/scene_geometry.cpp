@@ -12,13 +12,14 @@ bool InBox(const TreeNode& box, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-SceneGeometry::SceneGeometry(const Scene& scene)
-    : robot(scene.robot.mesh), robot_radius(scene.robot.BoundingRadius()) {
+SceneGeometry::SceneGeometry(const Scene& scene, const StopSignal& stop)
+    : robot(scene.robot.mesh, true, stop), robot_radius(scene.robot.BoundingRadius()) {
   parts.reserve(scene.parts.size());
   const auto active = scene.ActivePartIndices();
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    stop.ThrowIfStopped();
     const Part& part = scene.parts[i];
-    parts.emplace_back(part.mesh);
+    parts.emplace_back(part.mesh, true, stop);
     PartPlacement placement;
     placement.R_WP = part.pose.rotation.normalized().toRotationMatrix();
     placement.p_WP = part.pose.position;

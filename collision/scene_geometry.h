@@ -11,6 +11,7 @@
 #include "collision/mesh_tree.h"
 #include "core/configuration.h"
 #include "core/scene.h"
+#include "core/stop_condition.h"
 
 namespace nudge::collision {
 
@@ -23,7 +24,10 @@ struct PartPlacement {
 };
 
 struct SceneGeometry {
-  explicit SceneGeometry(const Scene& scene);
+  /// Builds a MeshTree per body; `stop` is polled between bodies and inside each build
+  /// (StopRequested: a scene of thousands of parts, or of a mesh of a million triangles,
+  /// takes seconds).
+  explicit SceneGeometry(const Scene& scene, const StopSignal& stop = {});
 
   MeshTree robot;
   std::vector<MeshTree> parts;            ///< index-aligned with Scene::parts

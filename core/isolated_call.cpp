@@ -24,6 +24,7 @@ namespace {
 
 std::atomic<bool> g_isolation{true};
 std::atomic<double> g_time_scale{1.0};
+thread_local StopSignal g_stop;  // IsolationStop's
 
 // The first byte of the child's answer says what follows.
 constexpr char kReturned = 'R';
@@ -125,6 +126,7 @@ class ChildGuard {
 IsolatedOutcome RunIsolated(const std::function<std::string()>& work, double time_limit_s) {
   IsolatedOutcome outcome;
   outcome.time_limit_s = time_limit_s * g_time_scale.load();
+  g_stop.ThrowIfStopped();
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0)
     throw std::system_error(errno, std::generic_category(), "isolated call: pipe");
@@ -155,8 +157,13 @@ IsolatedOutcome RunIsolated(const std::function<std::string()>& work, double tim
       timed_out = true;
       break;
     }
+    if (g_stop.Stopped()) {
+      close(fds[0]);
+      g_stop.ThrowIfStopped();  // the guard kills and reaps the child
+    }
+    // At most 100 ms between polls of the stop (a signal also ends the wait: EINTR).
     pollfd p{fds[0], POLLIN, 0};
-    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1 << 30)));
+    const int ready = poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 100)));
     if (ready < 0 && errno == EINTR) continue;
     if (ready < 0) {
       const int error = errno;
@@ -220,5 +227,8 @@ std::string DescribeFailure(const IsolatedOutcome& outcome) {
 bool ParserIsolationEnabled() { return g_isolation.load(); }
 void SetParserIsolation(bool enabled) { g_isolation.store(enabled); }
 void SetIsolationTimeScale(double scale) { g_time_scale.store(scale); }
+
+IsolationStop::IsolationStop(const StopSignal& stop) : previous_(g_stop) { g_stop = stop; }
+IsolationStop::~IsolationStop() { g_stop = previous_; }
 
 }  // namespace nudge

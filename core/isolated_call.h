@@ -24,6 +24,8 @@
 #include <functional>
 #include <string>
 
+#include "core/stop_condition.h"
+
 namespace nudge {
 
 struct IsolatedOutcome {
@@ -48,5 +50,21 @@ void SetParserIsolation(bool enabled);
 
 /// Multiplies every time limit given to RunIsolated (default 1; tests shorten the limits).
 void SetIsolationTimeScale(double scale);
+
+/// While one lives (on the thread that calls RunIsolated), RunIsolated polls `stop` before
+/// it forks and at least every 100 ms while it waits for its child; once reached, it kills
+/// the child and throws StopRequested. Loading a scene parses every mesh in a child (one
+/// fork each: a scene of thousands of parts takes seconds), so this is what makes the
+/// loading stop at the command's deadline or on a signal (core/scene_loader.h).
+class IsolationStop {
+ public:
+  explicit IsolationStop(const StopSignal& stop);
+  ~IsolationStop();
+  IsolationStop(const IsolationStop&) = delete;
+  IsolationStop& operator=(const IsolationStop&) = delete;
+
+ private:
+  StopSignal previous_;
+};
 
 }  // namespace nudge

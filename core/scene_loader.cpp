@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "core/input_error.h"
+#include "core/isolated_call.h"
 #include "core/ompl_cfg.h"
 #include "core/scene_file.h"
 
@@ -44,7 +45,8 @@ void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overr
   }
 }
 
-Scene LoadScene(const std::filesystem::path& file) {
+Scene LoadScene(const std::filesystem::path& file, const StopSignal& stop) {
+  const IsolationStop isolation_stop(stop);
   std::string extension = file.extension().string();
   for (char& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (extension == ".cfg") return LoadOmplCfg(file);

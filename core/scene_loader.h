@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/scene.h"
+#include "core/stop_condition.h"
 
 namespace nudge {
 
@@ -24,7 +25,9 @@ ActiveOverride ParseActiveOverride(const std::string& text);
 /// name (listing the names that exist).
 void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overrides);
 
-/// Reads `.cfg` files with LoadOmplCfg, anything else with LoadSceneFile.
-Scene LoadScene(const std::filesystem::path& file);
+/// Reads `.cfg` files with LoadOmplCfg, anything else with LoadSceneFile. `stop` ends the
+/// reading (StopRequested) at the next mesh or within 100 ms of a mesh's parse
+/// (core/isolated_call.h IsolationStop).
+Scene LoadScene(const std::filesystem::path& file, const StopSignal& stop = {});
 
 }  // namespace nudge

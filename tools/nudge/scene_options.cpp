@@ -16,10 +16,10 @@ void SceneOptions::AddTo(CLI::App& command) {
       ->take_all();
 }
 
-Scene SceneOptions::Load() const {
+Scene SceneOptions::Load(const StopSignal& stop) const {
   std::vector<ActiveOverride> overrides;
   for (const auto& text : active) overrides.push_back(ParseActiveOverride(text));
-  Scene scene = LoadScene(scene_file);
+  Scene scene = LoadScene(scene_file, stop);
   ApplyActiveOverrides(scene, overrides);
   return scene;
 }

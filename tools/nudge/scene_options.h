@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/scene.h"
+#include "core/stop_condition.h"
 
 namespace nudge::cli {
 
@@ -17,8 +18,9 @@ struct SceneOptions {
 
   /// Adds SCENE and --active to a subcommand.
   void AddTo(CLI::App& command);
-  /// Reads the scene and applies --active; throws nudge::InputError on bad input.
-  Scene Load() const;
+  /// Reads the scene and applies --active; throws nudge::InputError on bad input, and
+  /// nudge::StopRequested when `stop` is reached while reading (core/scene_loader.h).
+  Scene Load(const StopSignal& stop = {}) const;
 };
 
 }  // namespace nudge::cli
