@@ -25,7 +25,18 @@ class Searcher {
       : scene_(scene), options_(options), make_checker_(make_checker), settings_(settings),
         analyser_(analyser), result_(result), began_(Clock::now()), level_settings_(settings.level) {}
 
-  bool OutOfTime() const { return settings_.time_limit_s > 0.0 && Since(began_) >= settings_.time_limit_s; }
+  bool OutOfTime() const {
+    return (settings_.time_limit_s > 0.0 && Since(began_) >= settings_.time_limit_s) ||
+           settings_.level.RunStop().DeadlinePassed();
+  }
+  /// A checker for a level's scene, or null when the run's stop ended its building.
+  std::unique_ptr<CollisionChecker> Checker(const Scene& scene) const {
+    try {
+      return make_checker_(scene);
+    } catch (const StopRequested&) {
+      return nullptr;
+    }
+  }
   LevelSettings& Level() { return level_settings_; }
 
   /// One search (see the header comment). `plays_of` maps a level to every part's play;
@@ -56,7 +67,8 @@ class Searcher {
       const bool reuse = scene_plays_outcome_ && plays == result_.plays;
       LevelOutcome outcome =
           reuse ? *scene_plays_outcome_ : RunPlayLevel(scene_, plays, options_, make_checker_, level_settings_, stream);
-      if (!reuse && plays == result_.plays && !outcome.interrupted) scene_plays_outcome_ = outcome;
+      if (!reuse && plays == result_.plays && !outcome.interrupted && !outcome.out_of_time)
+        scene_plays_outcome_ = outcome;
       LevelRecord rec;
       rec.level = level;
       rec.plays = outcome.plays;
@@ -66,8 +78,8 @@ class Searcher {
       rec.trial_records = outcome.trials;
       rec.time_s = reuse ? 0.0 : outcome.time_s;
       rec.reused = reuse;
-      if (outcome.interrupted && !outcome.Solved()) {
-        search.interrupted = true;
+      if ((outcome.interrupted || outcome.out_of_time) && !outcome.Solved()) {
+        (outcome.interrupted ? search.interrupted : search.out_of_time) = true;
         search.levels.push_back(std::move(rec));
         return false;
       }
@@ -78,8 +90,10 @@ class Searcher {
         Path best = outcome.path;
         double best_level = planner_level;
         std::string source = "planner";
-        if (settings_.local_optimisation && !Interrupted(settings_)) {
-          std::unique_ptr<CollisionChecker> checker = make_checker_(outcome.scene);
+        std::unique_ptr<CollisionChecker> checker;
+        if (settings_.local_optimisation && !Interrupted(settings_) && !OutOfTime())
+          checker = Checker(outcome.scene);
+        if (checker) {
           const ConfigSpace space = ConfigSpace::FromScene(outcome.scene, options_);
           LocalOptimiserOptions lo_options;
           lo_options.interrupt = settings_.level.interrupt;
@@ -97,8 +111,8 @@ class Searcher {
         // plays: their offsets are within them), which their own objective had already
         // pushed against the walls; kept only when the optimisation improved them.
         bool from_earlier = false;
-        if (level_number == 1 && settings_.local_optimisation && !earlier_paths.empty() && !Interrupted(settings_)) {
-          std::unique_ptr<CollisionChecker> checker = make_checker_(outcome.scene);
+        if (level_number == 1 && settings_.local_optimisation && !earlier_paths.empty() && !Interrupted(settings_) &&
+            !OutOfTime() && (checker = Checker(outcome.scene))) {
           const ConfigSpace space = ConfigSpace::FromScene(outcome.scene, options_);
           for (const Path& earlier : earlier_paths) {
             const auto inside = [&](const Configuration& c) { return space.Satisfies(c); };
@@ -342,8 +356,8 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
         rec.trial_records = fixed.trials;
         if (fixed.Solved()) rec.achieved_planner = 0.0;
         s.levels.push_back(rec);
-        if (s.necessity->interrupted) {
-          s.interrupted = true;
+        if (!s.necessity->Complete()) {
+          (s.necessity->interrupted ? s.interrupted : s.out_of_time) = true;
         } else if (!s.necessity->needed) {
           s.min_play = 0.0;
           s.best_source = "necessity_test";

@@ -24,6 +24,7 @@ PartNecessity TestNecessity(const Scene& scene, std::size_t slot, const PlannerO
   n.trial_time_s = settings.trial_time_s > 0.0 ? settings.trial_time_s : 0.0;
   n.trial_iterations = settings.trial_iterations;
   n.interrupted = level.interrupted && !level.Solved();
+  n.out_of_time = level.out_of_time && !level.Solved();
   if (level_out != nullptr) *level_out = std::move(level);
   return n;
 }
@@ -37,6 +38,7 @@ nlohmann::json ToJson(const PartNecessity& n) {
           {"trial_time_s", n.trial_time_s},
           {"trial_iterations", n.trial_iterations ? nlohmann::json(*n.trial_iterations) : nlohmann::json(nullptr)},
           {"interrupted", n.interrupted},
+          {"out_of_time", n.out_of_time},
           {"tested_play", n.tested_play},
           {"proven", n.proven}};
 }

@@ -25,6 +25,10 @@ struct PartNecessity {
   double trial_time_s = 0.0;  ///< the search budget per trial (0: none)
   std::optional<std::uint64_t> trial_iterations;
   bool interrupted = false;   ///< stopped before the verdict was complete (then not trusted)
+  /// The run's deadline ended the trials before the verdict was complete (not trusted
+  /// either: Complete() is false).
+  bool out_of_time = false;
+  bool Complete() const { return !interrupted && !out_of_time; }
   /// The part's play in the trials that are the evidence: 0 for the test proper; a
   /// min-play search may instead give the failed level of its bisection with the largest
   /// play L > 0 (core/min_play_search.h): a path with the part fixed is a path at play L.

@@ -46,15 +46,27 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
   o.max_iterations = settings.trial_iterations;
   if (!o.resolution) o.resolution = DefaultResolution(scene);  // the original scene's
   if (!o.range) o.range = DefaultRange(scene);
-  std::unique_ptr<CollisionChecker> checker = make_checker(out.scene);
-  for (int r = 0; r < settings.trials; ++r) {
-    if (settings.interrupt && settings.interrupt->load()) {
-      out.interrupted = true;
-      break;
+  const StopSignal run_stop = settings.RunStop();
+  const auto stopped = [&] {
+    if (const auto why = run_stop.Reached()) {
+      (*why == PlanStatus::kInterrupted ? out.interrupted : out.out_of_time) = true;
+      return true;
     }
+    return false;
+  };
+  std::unique_ptr<CollisionChecker> checker;
+  try {
+    checker = make_checker(out.scene);
+  } catch (const StopRequested&) {
+    stopped();
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    return out;
+  }
+  for (int r = 0; r < settings.trials; ++r) {
+    if (stopped()) break;
     const auto t0 = std::chrono::steady_clock::now();
     o.seed = DeriveSeed(options.seed, stream, static_cast<std::uint64_t>(r));
-    const StopCondition stop(o.time_limit_s, o.max_iterations, std::nullopt, settings.interrupt);
+    const StopCondition stop(run_stop.Within(o.time_limit_s), o.max_iterations);
     SolveSettings solve;
     solve.interrupt = settings.interrupt;
     SolveOutcome solved = SolveAndAnalyse(out.scene, o, *checker, stop, solve);
@@ -68,6 +80,11 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
     out.trials.push_back(t);
     if (t.status == "interrupted") {
       out.interrupted = true;
+      break;
+    }
+    // A trial the run's deadline ended is no failed trial: the level has no answer.
+    if (t.status != "solved" && run_stop.DeadlinePassed()) {
+      out.out_of_time = true;
       break;
     }
     if (t.status == "solved") {

@@ -27,6 +27,7 @@
 #include "core/plan_result.h"
 #include "core/planner_options.h"
 #include "core/scene.h"
+#include "core/stop_condition.h"
 
 namespace nudge {
 
@@ -55,6 +56,11 @@ struct LevelSettings {
   /// Search iterations per trial (tests bound trials this way); nullopt: none.
   std::optional<std::uint64_t> trial_iterations;
   const std::atomic<bool>* interrupt = nullptr;
+  /// The run's deadline, shared by every trial of every level (a trial stops at the
+  /// earlier of it and its own trial_time_s); nullopt: none.
+  std::optional<StopSignal::Clock::time_point> deadline;
+  /// The interrupt and the run's deadline as one value.
+  StopSignal RunStop() const { return StopSignal(interrupt, deadline); }
 };
 
 struct LevelOutcome {
@@ -65,6 +71,9 @@ struct LevelOutcome {
   double time_s = 0.0;           ///< all trials
   std::uint64_t iterations = 0;  ///< all trials
   bool interrupted = false;
+  /// The run's deadline (LevelSettings::deadline) ended the level before an answer: the
+  /// trials it cut are no evidence of failure.
+  bool out_of_time = false;
   /// The verified path of the first successful trial (offsets of `scene`'s active parts).
   Path path;
   std::uint64_t path_seed = 0;

@@ -165,7 +165,7 @@ ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
     const PlaySearch* s = q < result.parts.size() ? &result.parts[q] : nullptr;
     if (s != nullptr) {
       part.min_play = s->min_play;
-      if (s->necessity && !s->necessity->interrupted) {
+      if (s->necessity && s->necessity->Complete()) {
         part.needed = s->necessity->needed;
         part.needed_trials = s->necessity->trials;
         part.needed_time_s = s->necessity->time_s;
