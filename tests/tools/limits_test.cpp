@@ -10,6 +10,11 @@
 //   too); the test prints the peak resident memory and the bytes per triangle
 //   over a small-scene baseline, and fails above 300 bytes per triangle (skipped in a
 //   sanitizer build, whose allocator multiplies memory).
+// - --time-limit S is the whole command's (core/stop_condition.h StopSignal): one test per
+//   long loop, each on an input where that loop alone would take far longer than S
+//   (tests/tools/long_scenes.h, or a bundled scene with a short limit): the command must
+//   end within S * 1.05 + 0.5 s (the 0.5 s times NUDGE_TEST_TIME_FACTOR) with a complete
+//   report saying the limit ended it.
 
 #include <gtest/gtest.h>
 
@@ -20,7 +25,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "tests/tools/long_scenes.h"
 #include "tests/tools/nudge_process.h"
 #include "tools/bench/load_measurement.h"
 
@@ -62,12 +69,89 @@ TEST(Limits, TimeLimitIsHonouredWithinFivePercent) {
   const double allowed = 1.0 * 1.05 + 0.25 * TestTimeFactor();
   std::printf("--time-limit 1: search %.3f s, total %.3f s (allowed %.3f s)\n", search_s, total_s,
               allowed);
-  // time_s and the planner's deadline come from different clock readings (a sanitized CI
-  // run reported 0.999987 s for the 1 s limit), so "not before the limit" allows 1 ms.
-  EXPECT_GE(search_s, 1.0 - 1e-3) << "stopped before the limit";
+  // The limit counts from the command's start (reading the scene and building the
+  // checker come out of it), so the command's total, not the search, reaches it. The
+  // deadline and total_time_s come from different clock readings (a sanitized CI run
+  // reported 0.999987 s for the 1 s limit), so "not before the limit" allows 1 ms.
+  EXPECT_GE(total_s, 1.0 - 1e-3) << "stopped before the limit";
   EXPECT_LE(search_s, allowed);
-  // The report's total also covers reading the scene and writing the report.
-  EXPECT_LE(total_s, allowed + 0.5 * TestTimeFactor());
+  EXPECT_LE(total_s, allowed);
+  fs::remove_all(dir);
+}
+
+/// What a command with --time-limit `limit` may take, wall-clock.
+double Allowed(double limit) { return limit * 1.05 + 0.5 * TestTimeFactor(); }
+
+/// Runs nudge with `args` and checks that it ended within Allowed(limit) with exit code
+/// `exit_code` and a complete report; returns the parsed report.
+json RunWithinLimit(const std::vector<std::string>& args, double limit, int exit_code, const fs::path& report,
+                    const fs::path& dir) {
+  const RunResult r = RunNudgeArgs(args, dir, 300.0);
+  EXPECT_TRUE(r.exited) << r.Describe();
+  EXPECT_EQ(r.exit_code, exit_code) << r.out << r.err;
+  std::printf("nudge %s --time-limit %g: %.3f s (allowed %.3f s)\n", args.front().c_str(), limit, r.seconds,
+              Allowed(limit));
+  EXPECT_LE(r.seconds, Allowed(limit)) << r.out << r.err;
+  const json parsed = json::parse(ReadFileText(report), nullptr, false);
+  EXPECT_FALSE(parsed.is_discarded()) << report << " is not complete JSON";
+  return parsed;
+}
+
+// One motion check of millions of poses (the slab scene, --resolution 1e-6, --range 100):
+// the stop is polled inside CheckMotion.
+TEST(Limits, TimeLimitEndsALongMotionCheck) {
+  const fs::path dir = FreshScratch("limit_motion");
+  const json report = RunWithinLimit({"plan", nudge::test::SlabScene(dir).string(), "--resolution", "1e-6",
+                                      "--range", "100", "--threads", "1", "--time-limit", "2", "--no-pictures",
+                                      "-o", (dir / "out").string()},
+                                     2.0, 1, dir / "out" / "report.json", dir);
+  EXPECT_EQ(report.value("status", std::string()), "timeout");
+  EXPECT_TRUE(report["path"].empty());
+  fs::remove_all(dir);
+}
+
+// Reading 300 parts, each mesh parsed in a child process (10 ms to 80 ms a part, so 3 s
+// to 24 s): the limit counts from the command's start and ends the reading; the report
+// says where it stopped. (Few parts, so that the one step not polled, yaml-cpp parsing
+// the scene's text, about 0.2 ms a part, and unwinding its nodes stay short.)
+TEST(Limits, TimeLimitEndsTheLoadingOfAScene) {
+  const fs::path dir = FreshScratch("limit_loading");
+  const json report = RunWithinLimit({"plan", nudge::test::ManyPartsScene(dir, 300).string(), "--time-limit", "1",
+                                      "--no-pictures", "-o", (dir / "out").string()},
+                                     1.0, 1, dir / "out" / "report.json", dir);
+  EXPECT_EQ(report.value("status", std::string()), "timeout");
+  EXPECT_NE(report.value("message", std::string()).find("reading the scene"), std::string::npos) << report.dump();
+  fs::remove_all(dir);
+}
+
+// --needed on slot-tab: the path is found at once, then the tab fixed in place has no
+// path, so each of its trials would run the whole limit. The trials share the command's
+// budget: the run ends at the limit, the path stays solved and the verdict not reached
+// is null.
+TEST(Limits, NeededSharesTheCommandsTimeLimit) {
+  const fs::path dir = FreshScratch("limit_needed");
+  const json report = RunWithinLimit({"plan", BundledScene("slot-tab"), "--needed", "--time-limit", "3",
+                                      "--no-pictures", "-o", (dir / "out").string()},
+                                     3.0, 0, dir / "out" / "report.json", dir);
+  EXPECT_EQ(report.value("status", std::string()), "solved");
+  bool tab_seen = false;
+  for (const json& part : report["parts"])
+    if (part["name"] == "tab") {
+      tab_seen = true;
+      EXPECT_TRUE(part["needed"].is_null()) << "a verdict from trials the deadline cut: " << part.dump();
+    }
+  EXPECT_TRUE(tab_seen);
+  EXPECT_NE(report.value("message", std::string()).find("necessity"), std::string::npos) << report.dump();
+  fs::remove_all(dir);
+}
+
+// min-play: every phase and level shares the one --time-limit of the run.
+TEST(Limits, MinPlaySharesOneTimeLimit) {
+  const fs::path dir = FreshScratch("limit_min_play");
+  const json report = RunWithinLimit({"min-play", BundledScene("slot-tab"), "--trials", "50", "--precision",
+                                      "0.000001", "--time-limit", "3", "-o", (dir / "out").string()},
+                                     3.0, 1, dir / "out" / "report.json", dir);
+  EXPECT_EQ(report.value("status", std::string()), "time_limit");
   fs::remove_all(dir);
 }
 

@@ -10,7 +10,10 @@
 // machine and slower sanitizer builds: NUDGE_TEST_TIME_FACTOR (default 1; tools/sanitize
 // sets 3) multiplies the allowance of 1 s + 0.5 s.
 //
-// Adding a command is one row in LongRuns().
+// Adding a command, or a long loop of one, is one row in LongRuns(): besides each
+// command's long search, a plan stuck in one motion check of millions of poses, one still
+// reading a scene of 1000 parts (the signal arrives before the output folder exists) and
+// one in --needed's trials (tests/tools/long_scenes.h writes the generated scenes).
 
 #include <gtest/gtest.h>
 
@@ -26,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/tools/long_scenes.h"
 #include "tests/tools/nudge_process.h"
 
 namespace {
@@ -42,11 +46,17 @@ using nudge::test::RunResult;
 /// A run of a command that cannot end by itself within minutes, and what its complete,
 /// interrupted report looks like.
 struct LongRun {
+  std::string name;               ///< the test's name
   std::string command;            ///< the subcommand, e.g. "plan"
-  std::vector<std::string> args;  ///< after the subcommand; "{out}" is the output folder
+  /// After the subcommand; "{out}" is the output folder, "{slab}" and "{many}" the
+  /// generated scenes of tests/tools/long_scenes.h (written beside the output folder).
+  std::vector<std::string> args;
   std::string report;             ///< the report file in {out}
   /// Checks the parsed report (and the command's stdout) of an interrupted run.
   std::function<void(const json& report, const std::string& out)> check_interrupted;
+  /// The signal is sent half a second after the output folder appears; false: one second
+  /// after the start (a command still reading its scene has not created it yet).
+  bool wait_for_output = true;
 };
 
 void StatusIsInterrupted(const json& report, const std::string&) {
@@ -57,17 +67,17 @@ std::vector<LongRun> LongRuns() {
   const std::string scene = BundledScene("slot-tab");
   return {
       // slot-tab with its tab made passive has no solution: only the clock could stop it.
-      {"plan",
+      {"plan", "plan",
        {scene, "--active", "tab:0", "--time-limit", "600", "-o", "{out}"},
        "report.json",
        StatusIsInterrupted},
       // 50 trials per level down to a millionth of the play: minutes of bisection.
-      {"min-play",
+      {"min-play", "min-play",
        {scene, "--trials", "50", "--precision", "0.000001", "-o", "{out}"},
        "report.json",
        StatusIsInterrupted},
       // Plays below the minimal 0.5 mm: every trial runs to its 600 s limit.
-      {"study",
+      {"study", "study",
        {scene, "--plays", "0.1,0.05", "--runs", "20", "--time-limit", "600", "--no-charts", "-o",
         "{out}"},
        "summary.json",
@@ -77,12 +87,39 @@ std::vector<LongRun> LongRuns() {
          EXPECT_LT(summary.value("trials", -1), summary.value("expected_trials", 0)) << summary.dump();
          EXPECT_NE(out.find("interrupted"), std::string::npos);
        }},
+      // One motion check of tens of millions of poses (no path through the slab).
+      {"plan_motion", "plan",
+       {"{slab}", "--resolution", "1e-6", "--range", "100", "--threads", "1", "--time-limit", "600",
+        "--no-pictures", "-o", "{out}"},
+       "report.json",
+       StatusIsInterrupted},
+      // Reading 1000 parts takes 10 s or more: the signal arrives while reading.
+      {"plan_loading", "plan",
+       {"{many}", "--time-limit", "600", "--no-pictures", "-o", "{out}"},
+       "report.json",
+       [](const json& report, const std::string&) {
+         EXPECT_EQ(report.value("status", std::string()), "interrupted");
+         EXPECT_NE(report.value("message", std::string()).find("reading the scene"), std::string::npos)
+             << report.dump();
+       },
+       false},
+      // The tab fixed in place has no path: --needed's trials run until the signal.
+      {"plan_needed", "plan",
+       {scene, "--needed", "--time-limit", "600", "--no-pictures", "-o", "{out}"},
+       "report.json",
+       StatusIsInterrupted},
   };
 }
 
 std::vector<std::string> Arguments(const LongRun& run, const fs::path& out) {
   std::vector<std::string> args = {run.command};
-  for (const std::string& a : run.args) args.push_back(a == "{out}" ? out.string() : a);
+  const fs::path dir = out.parent_path();
+  for (const std::string& a : run.args) {
+    if (a == "{out}") args.push_back(out.string());
+    else if (a == "{slab}") args.push_back(nudge::test::SlabScene(dir).string());
+    else if (a == "{many}") args.push_back(nudge::test::ManyPartsScene(dir, 1000).string());
+    else args.push_back(a);
+  }
   return args;
 }
 
@@ -101,6 +138,8 @@ RunResult InterruptAfterStart(const LongRun& run, const fs::path& out, const fs:
   if (out_exists_before) {
     // The folder is there already: wait for the command to be past reading the scene.
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  } else if (!run.wait_for_output) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
   } else {
     for (int i = 0; i < 1200 && !fs::exists(out); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -117,9 +156,10 @@ RunResult InterruptAfterStart(const LongRun& run, const fs::path& out, const fs:
 class Interrupt : public testing::TestWithParam<std::tuple<std::string, int>> {
  protected:
   void SetUp() override {
-    const std::string command = std::get<0>(GetParam());
+    const std::string name = std::get<0>(GetParam());
     for (const LongRun& r : LongRuns())
-      if (r.command == command) run_ = r;
+      if (r.name == name) run_ = r;
+    const std::string& command = run_.command;
     if (!nudge::test::NudgeHasCommand(command))
       GTEST_SKIP() << "`nudge " << command << "` does not exist in this build yet; its "
                    << "interruption test runs once it does";
@@ -129,17 +169,17 @@ class Interrupt : public testing::TestWithParam<std::tuple<std::string, int>> {
 
 TEST_P(Interrupt, StopsWithinASecondWithACompleteInterruptedReport) {
   const int signal_number = std::get<1>(GetParam());
-  const fs::path dir = FreshScratch("signal_" + run_.command + std::to_string(signal_number));
+  const fs::path dir = FreshScratch("signal_" + run_.name + std::to_string(signal_number));
   const fs::path out = dir / "out";
   double stop_s = 0.0;
   const RunResult r = InterruptAfterStart(run_, out, dir, signal_number, stop_s, false);
-  SCOPED_TRACE("nudge " + run_.command + ", signal " + std::to_string(signal_number) +
+  SCOPED_TRACE(run_.name + ": nudge " + run_.command + ", signal " + std::to_string(signal_number) +
                "\nstdout:\n" + r.out + "\nstderr:\n" + r.err);
   ASSERT_TRUE(r.exited) << r.Describe();
   EXPECT_EQ(r.exit_code, 130) << "130 for SIGINT and SIGTERM alike (tools/nudge/exit_codes.h)";
   const double allowed = (1.0 + 0.5) * TestTimeFactor();
   EXPECT_LE(stop_s, allowed) << "took " << stop_s << " s from the signal to the exit";
-  std::printf("nudge %s stopped %.3f s after signal %d\n", run_.command.c_str(), stop_s,
+  std::printf("%s: nudge %s stopped %.3f s after signal %d\n", run_.name.c_str(), run_.command.c_str(), stop_s,
               signal_number);
   const json report = ParseJson(out / run_.report);
   ASSERT_FALSE(report.is_discarded()) << run_.report << " is not complete JSON";
@@ -151,7 +191,8 @@ TEST_P(Interrupt, StopsWithinASecondWithACompleteInterruptedReport) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, Interrupt,
-                         testing::Combine(testing::Values("plan", "min-play", "study"),
+                         testing::Combine(testing::Values("plan", "min-play", "study", "plan_motion",
+                                                          "plan_loading", "plan_needed"),
                                           testing::Values(SIGINT, SIGTERM)),
                          [](const testing::TestParamInfo<std::tuple<std::string, int>>& info) {
                            std::string name = std::get<0>(info.param);

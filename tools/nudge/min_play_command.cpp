@@ -84,7 +84,7 @@ json ReportJson(const Scene& scene, const std::string& scene_file, const Planner
     const PlaySearch* s = q < r.parts.size() ? &r.parts[q] : nullptr;
     p["min_play"] = s ? Optional(s->min_play) : json(nullptr);
     p["largest_failed"] = s ? Optional(s->largest_failed) : json(nullptr);
-    const bool verdict = s && s->necessity && !s->necessity->interrupted;
+    const bool verdict = s && s->necessity && s->necessity->Complete();
     p["needed"] = verdict ? json(s->necessity->needed ? "needed" : "not_needed") : json(nullptr);
     p["necessity"] = verdict ? ToJson(*s->necessity) : json(nullptr);
     p["best_source"] = s && !s->best_source.empty() ? json(s->best_source) : json(nullptr);
@@ -151,20 +151,27 @@ void MinPlayCommand::Register(CLI::App& app) {
 }
 
 int MinPlayCommand::Run() const {
+  const auto began = std::chrono::steady_clock::now();
   InterruptHandlers interrupt;
+  // --time-limit is the whole run's, from here: reading the scene, building the checkers
+  // and the depth analyser, every phase and level (one budget shared by all trials).
+  const CLI::Option* total = command_->get_option("--time-limit");
+  const double total_limit = total != nullptr && total->count() > 0 ? planner_.Apply(PlannerOptions{}).time_limit_s : 0.0;
+  const StopSignal run_stop = StopSignal::After(total_limit, &interrupt.Flag(), began);
   Scene scene;
+  bool loaded = true;
   try {
-    scene = scene_.Load();
+    scene = scene_.Load(run_stop);
   } catch (const InputError& e) {
     std::cerr << "nudge min-play: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const StopRequested&) {
+    loaded = false;  // the report says so: no search ran
   }
   PlannerOptions options = planner_.Apply(scene.planner);
-  const CLI::Option* total = command_->get_option("--time-limit");
-  const double total_limit = total != nullptr && total->count() > 0 ? options.time_limit_s : 0.0;
   options.time_limit_s = scene.planner.time_limit_s;  // the cap of one trial
-  if (!options.resolution) options.resolution = DefaultResolution(scene);
-  if (!options.range) options.range = DefaultRange(scene);
+  if (loaded && !options.resolution) options.resolution = DefaultResolution(scene);
+  if (loaded && !options.range) options.range = DefaultRange(scene);
 
   const fs::path dir(output_dir_);
   {
@@ -181,20 +188,36 @@ int MinPlayCommand::Run() const {
   }
 
   const collision::Backend backend = planner_.Backend();
-  const CheckerFactory factory = [backend](const Scene& s) { return collision::MakeChecker(s, backend); };
+  const CheckerFactory factory = [backend, run_stop](const Scene& s) {
+    CheckerOptions o;
+    o.stop = run_stop;
+    return collision::MakeChecker(s, backend, o);
+  };
   MinPlaySettings settings;
   settings.level.trials = trials_;
   settings.level.trial_time_s = trial_time_s_;
   settings.level.trial_iterations = options.max_iterations;
   settings.level.interrupt = &interrupt.Flag();
+  settings.level.deadline = run_stop.Deadline();
   settings.precision = precision_;
-  settings.precision_floor = *options.resolution;
+  settings.precision_floor = options.resolution.value_or(0.0);
   settings.time_limit_s = total_limit;
   settings.local_optimisation = !no_local_;
 
-  std::unique_ptr<CollisionChecker> checker = factory(scene);
-  std::unique_ptr<PenetrationDepthAnalyser> analyser = collision::MakePenetrationAnalyser(scene, *checker);
-  const MinPlayResult result = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
+  MinPlayResult result;
+  try {
+    if (!loaded) run_stop.ThrowIfStopped();
+    std::unique_ptr<CollisionChecker> checker = factory(scene);
+    std::unique_ptr<PenetrationDepthAnalyser> analyser = collision::MakePenetrationAnalyser(scene, *checker);
+    result = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
+  } catch (const StopRequested& e) {
+    // Stopped before the search began: a report with no search in it.
+    result.run_seed = options.seed;
+    result.plays = ActivePlays(scene);
+    result.part_names = NamesOf(scene);
+    (e.Status() == PlanStatus::kInterrupted ? result.interrupted : result.out_of_time) = true;
+  }
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();  // the command's
   const std::string status = Status(result);
 
   try {
@@ -232,7 +255,7 @@ int MinPlayCommand::Run() const {
   for (std::size_t q = 0; q < result.parts.size(); ++q) {
     const PlaySearch& s = result.parts[q];
     all = all && s.min_play.has_value();
-    const std::string needed = s.necessity && !s.necessity->interrupted
+    const std::string needed = s.necessity && s.necessity->Complete()
                                    ? (s.necessity->needed ? "needed" : "not needed")
                                    : "-";
     table.AddRow({s.name, s.min_play ? FormatLength(*s.min_play) + " " + u : "none",

@@ -79,6 +79,9 @@ void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
     out << (r.status == "invalid_start" ? "invalid start" : "invalid goal") << ": " << r.message
         << "\n";
   }
+  // Where the time limit or a signal stopped the run (before the search, or a later step).
+  const bool told = r.status == "unverified" || r.status == "invalid_start" || r.status == "invalid_goal";
+  if (!told && !r.message.empty()) out << "  " << r.message << "\n";
   if (!r.path.empty()) {
     TextTable table({"part", "displacement", "play"});
     for (const PartDisplacement& d : r.parts) {
@@ -146,37 +149,73 @@ int PlanCommand::Run() const {
   const auto began = std::chrono::steady_clock::now();
   // First, so that an early Ctrl-C still ends in a report rather than a dead process.
   InterruptHandlers interrupt;
-
-  Scene scene;
-  try {
-    scene = scene_.Load();
-  } catch (const InputError& e) {
-    std::cerr << "nudge plan: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  PlannerOptions options = planner_.Apply(scene.planner);
-  if (!options.resolution) options.resolution = DefaultResolution(scene);
-  if (!options.range) options.range = DefaultRange(scene);
+  // --time-limit is the whole command's: reading the scene, building the collision
+  // structures, the search, the post-processing, the penetration pass and --needed's
+  // trials all end at one deadline counted from here. Before the scene is read only a
+  // --time-limit given on the command line is known.
+  const CLI::Option* limit_flag = command_->get_option("--time-limit");
+  const double given_limit =
+      limit_flag != nullptr && limit_flag->count() > 0 ? planner_.Apply(PlannerOptions{}).time_limit_s : 0.0;
+  const StopSignal loading_stop = StopSignal::After(given_limit, &interrupt.Flag());
 
   const fs::path dir(output_dir_);
-  {
+  const auto prepare_output = [&]() {
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
       std::cerr << "nudge plan: --output: " << dir.string() << " exists and is not a folder\n";
-      return kExitBadInput;
+      return false;
     }
     fs::create_directories(dir, ec);
     if (ec) {
       std::cerr << "nudge plan: --output: cannot create " << dir.string() << ": " << ec.message()
                 << "\n";
-      return kExitBadInput;
+      return false;
     }
+    return true;
+  };
+
+  Scene scene;
+  try {
+    scene = scene_.Load(loading_stop);
+  } catch (const InputError& e) {
+    std::cerr << "nudge plan: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const StopRequested& e) {
+    // Nothing to plan: the report says how far the command got.
+    if (!prepare_output()) return kExitBadInput;
+    PlanReport report;
+    report.nudge_version = NUDGE_VERSION;
+    report.status = ToString(e.Status());
+    report.message = e.Status() == PlanStatus::kInterrupted ? "interrupted while reading the scene"
+                                                            : "the time limit ran out while reading the scene";
+    report.planner = planner_.Apply(PlannerOptions{});
+    report.collision_backend = collision::ToString(planner_.Backend());
+    return Finish(report, dir, scene, began, interrupt.Flag(), /*pictures=*/false);
   }
+  PlannerOptions options = planner_.Apply(scene.planner);
+  if (!options.resolution) options.resolution = DefaultResolution(scene);
+  if (!options.range) options.range = DefaultRange(scene);
+  if (!prepare_output()) return kExitBadInput;
+  // Now with the scene's own time limit when none was given, still from the start.
+  const StopSignal run_stop = StopSignal::After(options.time_limit_s, &interrupt.Flag(), began);
 
   const collision::Backend backend = planner_.Backend();
-  std::unique_ptr<CollisionChecker> checker = collision::MakeChecker(scene, backend);
-  const StopCondition stop(options.time_limit_s, options.max_iterations, std::nullopt,
-                           &interrupt.Flag());
+  CheckerOptions checker_options;
+  checker_options.stop = run_stop;
+  std::unique_ptr<CollisionChecker> checker;
+  try {
+    checker = collision::MakeChecker(scene, backend, checker_options);
+  } catch (const StopRequested& e) {
+    PlanResult stopped;
+    stopped.status = e.Status();
+    stopped.message = e.Status() == PlanStatus::kInterrupted
+                          ? "interrupted while building the collision structures"
+                          : "the time limit ran out while building the collision structures";
+    stopped.seed = options.seed;
+    PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), stopped, std::nullopt);
+    return Finish(report, dir, scene, began, interrupt.Flag(), false);
+  }
+  const StopCondition stop_condition(run_stop, options.max_iterations);
   ProgressLine progress(isatty(STDERR_FILENO) == 1, UnitsLabel(scene.units));
   ProgressCallback on_progress;
   if (progress.Enabled()) on_progress = [&progress](const PlanProgress& p) { progress.Update(p); };
@@ -185,31 +224,56 @@ int PlanCommand::Run() const {
   SolveSettings solve;
   solve.interrupt = &interrupt.Flag();
   solve.depth_pass = no_penetration_depth_ ? DepthPass::kOff : DepthPass::kReportedPath;
-  solve.analyser = [&]() {
-    if (!analyser) analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  solve.analyser = [&]() -> PenetrationDepthAnalyser* {
+    try {
+      if (!analyser) analyser = collision::MakePenetrationAnalyser(scene, *checker);
+    } catch (const StopRequested&) {
+      return nullptr;  // SolveAndAnalyse then tells the pass was stopped
+    }
     return analyser.get();
   };
   solve.on_progress = on_progress;
   solve.on_step = [&progress](const std::string& step) { progress.Show(step); };
-  PlanReport report = SolveAndAnalyse(scene, options, *checker, stop, solve).report;
+  const SolveOutcome solved = SolveAndAnalyse(scene, options, *checker, stop_condition, solve);
+  PlanReport report = solved.report;
+  if (solved.depth_pass_timed_out && report.message.empty())
+    report.message = "the time limit ran out before the penetration-depth pass was complete (not reported)";
   if (needed_ && report.status == "solved" && !interrupt.Flag().load()) {
     LevelSettings level;
     level.trials = trials_;
     level.trial_time_s = options.time_limit_s;
     level.trial_iterations = options.max_iterations;
     level.interrupt = &interrupt.Flag();
-    const CheckerFactory factory = [backend](const Scene& s) { return collision::MakeChecker(s, backend); };
+    level.deadline = run_stop.Deadline();  // one budget with the search above
+    const CheckerFactory factory = [backend, run_stop](const Scene& s) {
+      CheckerOptions o;
+      o.stop = run_stop;
+      return collision::MakeChecker(s, backend, o);
+    };
     const std::size_t n = report.parts.size();
     report.necessity.assign(n, std::nullopt);
-    for (std::size_t q = 0; q < n && !interrupt.Flag().load(); ++q) {
+    for (std::size_t q = 0; q < n && !run_stop.Stopped(); ++q) {
       progress.Show("necessity test: " + report.parts[q].name + " fixed");
       const PartNecessity verdict =
           TestNecessity(scene, q, options, factory, level, static_cast<std::uint64_t>(0x100 + q) << 16);
-      if (!verdict.interrupted) report.necessity[q] = verdict;
+      if (verdict.Complete()) report.necessity[q] = verdict;
     }
-    if (interrupt.Flag().load()) report.status = "interrupted";
+    if (interrupt.Flag().load()) {
+      report.status = "interrupted";
+    } else if (run_stop.DeadlinePassed() &&
+               std::any_of(report.necessity.begin(), report.necessity.end(), [](const auto& v) { return !v; })) {
+      // The path stays solved; the verdicts not reached stay null.
+      report.message = "the time limit ran out before the necessity test was complete (parts[].needed is null "
+                       "where it was not)";
+    }
   }
   progress.Clear();
+  return Finish(report, dir, scene, began, interrupt.Flag(), !no_pictures_);
+}
+
+int PlanCommand::Finish(PlanReport& report, const std::filesystem::path& dir, const Scene& scene,
+                        std::chrono::steady_clock::time_point began, const std::atomic<bool>& interrupt,
+                        bool pictures_wanted) const {
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -223,15 +287,15 @@ int PlanCommand::Run() const {
     return kExitBadInput;
   }
   PrintSummary(report, dir, std::cout);
-  if (!no_pictures_ && !interrupt.Flag().load()) {
+  if (pictures_wanted && !interrupt.load()) {
     // The report is complete without them; a failure to render is said, not fatal.
     try {
       render::PlanPictureOptions pictures;
       pictures.before_write = [&folder](const fs::path& file) { folder.Record({file}); };
-      pictures.interrupt = &interrupt.Flag();
+      pictures.interrupt = &interrupt;
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
       std::cout << "pictures: " << files.size() << " files"
-                << (interrupt.Flag().load() ? " (interrupted: the rest not drawn)" : "")
+                << (interrupt.load() ? " (interrupted: the rest not drawn)" : "")
                 << ", page: " << (dir / "report.html").string() << "\n";
     } catch (const std::exception& e) {
       std::cerr << "nudge plan: pictures not written: " << e.what() << "\n";
@@ -239,7 +303,7 @@ int PlanCommand::Run() const {
   }
   // A signal while the pictures were drawn: report.json is complete with its status, the
   // exit code still says the run was interrupted.
-  return interrupt.Flag().load() ? kExitInterrupted : ExitCodeOf(report.status);
+  return interrupt.load() ? kExitInterrupted : ExitCodeOf(report.status);
 }
 
 }  // namespace nudge::cli

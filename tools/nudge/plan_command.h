@@ -18,10 +18,23 @@
 // written, DIR is not created); 3 invalid start or goal (the report is written with that
 // status); 130 interrupted by SIGINT or SIGTERM (the report is written with status
 // "interrupted").
+//
+// --time-limit is the command's (core/stop_condition.h StopSignal): reading the scene,
+// building the collision structures, the search, the post-processing, the penetration
+// pass and --needed's trials share one deadline counted from the start, and a signal
+// stops each of them within a second. Stopped before the search, the report still is
+// written: status "timeout" or "interrupted", no path, `message` saying where it stopped.
+// The pictures are drawn after the report, outside the limit.
 
+#include <atomic>
+#include <chrono>
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "core/plan_report.h"
+#include "core/scene.h"
 
 #include "tools/nudge/planner_flags.h"
 #include "tools/nudge/scene_options.h"
@@ -37,6 +50,12 @@ class PlanCommand {
   int Run() const;
 
  private:
+  /// Writes the report (and the pictures when wanted and not interrupted), prints the
+  /// summary; returns the exit code.
+  int Finish(PlanReport& report, const std::filesystem::path& dir, const Scene& scene,
+             std::chrono::steady_clock::time_point began, const std::atomic<bool>& interrupt,
+             bool pictures_wanted) const;
+
   CLI::App* command_ = nullptr;
   SceneOptions scene_;
   PlannerFlags planner_;
