@@ -69,7 +69,10 @@ struct MinPlaySettings {
   /// Absolute, scene units (the command passes the resolution); the common search uses it
   /// divided by the largest play.
   double precision_floor = 0.0;
-  double time_limit_s = 0.0;    ///< whole run (<= 0: none); checked before each level
+  /// Whole run (<= 0: none), from the search's start; checked before each level. The
+  /// command's deadline, level.deadline (from the command's start), also ends the trials
+  /// inside a level: a level it cuts ends the search as out of time, not as failed.
+  double time_limit_s = 0.0;
   bool local_optimisation = true;
   /// A per-part search's level with play L > 0 that failed in every trial gives the
   /// necessity verdict (needed, PartNecessity::tested_play = L) instead of a level 0 of its
