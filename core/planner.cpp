@@ -198,6 +198,11 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
       tuning.push_centres.push_back(box.Empty() ? scene.parts[part].pose.position
                                                 : Eigen::Vector3d(0.5 * (box.min + box.max)));
     }
+  // A thread in a long motion check when another one wins ends it too (each checker's
+  // stop gains `done`; the caller's checker gets its own stop back afterwards).
+  const StopSignal callers_stop = checker.Stop();
+  if (threads > 1)
+    for (CollisionChecker* c : checkers) c->SetStop(c->Stop().WithCancel(&done));
   auto search = [&](std::size_t t) {
     RrtPlanner planner(space, options, *checkers[t], start, goal, range, resolution, seeds[t],
                        tuning);
@@ -217,6 +222,7 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
     workers.reserve(threads);
     for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(search, t);
   }  // the jthreads join here
+  checker.SetStop(callers_stop);
 
   for (const SearchOutcome& o : outcomes) Add(result.counters, o.counters);
   const int w = winner.load();

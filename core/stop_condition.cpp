@@ -23,6 +23,12 @@ StopSignal StopSignal::Within(double seconds) const {
   return out;
 }
 
+StopSignal StopSignal::WithCancel(const std::atomic<bool>* cancel) const {
+  StopSignal out = *this;
+  out.cancel_ = cancel;
+  return out;
+}
+
 std::optional<PlanStatus> StopSignal::Reached() const {
   if (Interrupted()) return PlanStatus::kInterrupted;
   if (DeadlinePassed()) return PlanStatus::kTimeout;

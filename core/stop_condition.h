@@ -42,10 +42,17 @@ class StopSignal {
   /// This signal with its deadline moved earlier to now + seconds when that comes first
   /// (seconds <= 0 or infinite: unchanged): one trial's own limit within the run's.
   StopSignal Within(double seconds) const;
+  /// This signal also stopped, as by the interrupt, by `cancel` (may be null): a planner
+  /// thread whose search another thread has already won (core/planner.cpp).
+  StopSignal WithCancel(const std::atomic<bool>* cancel) const;
 
-  bool Interrupted() const { return interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed); }
+  bool Interrupted() const {
+    return (interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed)) ||
+           (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed));
+  }
   bool DeadlinePassed() const { return deadline_ && Clock::now() >= *deadline_; }
-  /// kInterrupted, kTimeout (the deadline passed), or nullopt to go on.
+  /// kInterrupted (the interrupt or the cancel flag), kTimeout (the deadline passed), or
+  /// nullopt to go on.
   std::optional<PlanStatus> Reached() const;
   bool Stopped() const { return Interrupted() || DeadlinePassed(); }
   /// Throws StopRequested when Reached().
@@ -56,6 +63,7 @@ class StopSignal {
 
  private:
   const std::atomic<bool>* interrupt_ = nullptr;
+  const std::atomic<bool>* cancel_ = nullptr;
   std::optional<Clock::time_point> deadline_;
 };
 
