@@ -67,7 +67,7 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
   out.verification_factor = std::max(1, options.verification_factor);
   out.verification_resolution = resolution / out.verification_factor;
   const std::atomic<bool>* interrupt = options.interrupt;
-  WorkBudget budget(interrupt, options.deadline, options.max_motion_checks);
+  WorkBudget budget(StopSignal(interrupt, options.deadline), options.max_motion_checks);
   auto finish = [&]() {
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.cut_short = budget.CutShort();

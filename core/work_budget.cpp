@@ -5,17 +5,14 @@
 
 namespace nudge {
 
-WorkBudget::WorkBudget(const std::atomic<bool>* interrupt, std::optional<Clock::time_point> deadline,
-                       std::optional<std::uint64_t> max_motion_checks)
-    : interrupt_(interrupt), deadline_(deadline), max_motion_checks_(max_motion_checks) {}
+WorkBudget::WorkBudget(const StopSignal& stop, std::optional<std::uint64_t> max_motion_checks)
+    : stop_(stop), max_motion_checks_(max_motion_checks) {}
 
 void WorkBudget::SetReserve(double seconds) {
   reserve_s_ = std::isfinite(seconds) ? std::max(0.0, seconds) : 0.0;
 }
 
-bool WorkBudget::Interrupted() const {
-  return interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed);
-}
+bool WorkBudget::Interrupted() const { return stop_.Interrupted(); }
 
 bool WorkBudget::Exhausted(std::uint64_t running) const {
   if (Interrupted()) return true;
@@ -23,9 +20,9 @@ bool WorkBudget::Exhausted(std::uint64_t running) const {
     cut_short_ = true;
     return true;
   }
-  if (deadline_) {
+  if (const auto deadline = stop_.Deadline()) {
     const auto reserve = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(reserve_s_));
-    if (Clock::now() + reserve >= *deadline_) {
+    if (Clock::now() + reserve >= *deadline) {
       cut_short_ = true;
       return true;
     }

@@ -1,8 +1,8 @@
 #pragma once
 // How much work the post-processing of a path may still do (core/path_postprocess.h):
-// the run's deadline (the --time-limit covers the search and the post-processing), a
-// budget of motion checks (deterministic: what tests and reproducible limits use) and the
-// interrupt flag. The steps that only improve a valid path (shortcutting, displacement
+// a StopSignal (core/stop_condition.h: the run's deadline and the interrupt flag, as
+// StopCondition holds it for the search) plus a budget of motion checks (deterministic:
+// what tests and reproducible limits use). The steps that only improve a valid path (shortcutting, displacement
 // minimisation) ask Exhausted() before each attempt and stop early, leaving the path valid;
 // the final verification and repair do not ask (a path is reported only once verified).
 //
@@ -10,10 +10,11 @@
 // deadline: the reserve is what the steps that always run are expected to take
 // (PostProcessPath sets it from the time the first verification took).
 
-#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <optional>
+
+#include "core/stop_condition.h"
 
 namespace nudge {
 
@@ -21,10 +22,8 @@ class WorkBudget {
  public:
   using Clock = std::chrono::steady_clock;
 
-  /// No limit at all (interrupt may be null; nullopt: no deadline, no check budget).
-  WorkBudget(const std::atomic<bool>* interrupt = nullptr,
-             std::optional<Clock::time_point> deadline = std::nullopt,
-             std::optional<std::uint64_t> max_motion_checks = std::nullopt);
+  /// By default no limit at all (nullopt: no check budget).
+  explicit WorkBudget(const StopSignal& stop = {}, std::optional<std::uint64_t> max_motion_checks = std::nullopt);
 
   /// Seconds kept free before the deadline (>= 0).
   void SetReserve(double seconds);
@@ -40,8 +39,7 @@ class WorkBudget {
   bool CutShort() const { return cut_short_; }
 
  private:
-  const std::atomic<bool>* interrupt_;
-  std::optional<Clock::time_point> deadline_;
+  StopSignal stop_;
   std::optional<std::uint64_t> max_motion_checks_;
   double reserve_s_ = 0.0;
   std::uint64_t charged_ = 0;

@@ -187,7 +187,7 @@ TEST(DisplacementZeroing, AnExhaustedBudgetOrAnInterruptChangesNothing) {
   const Path before = f.Minimised();
   // Zeroing with a budget of `checks` motion checks; the path must come back as it came.
   const auto with_budget = [&](std::uint64_t checks) {
-    const WorkBudget budget(nullptr, std::nullopt, checks);
+    const WorkBudget budget(StopSignal(), checks);
     Path path = before;
     Path ceiling = RawPath();
     const ZeroingStats stats =
