@@ -24,6 +24,7 @@
 #include <Eigen/Geometry>
 
 #include "core/mesh_closure.h"
+#include "core/stop_condition.h"
 #include "core/triangle_mesh.h"
 
 namespace nudge::collision {
@@ -44,7 +45,9 @@ struct TreeNode {
 
 class MeshTree {
  public:
-  explicit MeshTree(const TriangleMesh& mesh, bool oriented_boxes = true);
+  /// `stop` is polled while welding, building and fitting the boxes (a mesh of a million
+  /// triangles takes seconds): StopRequested is thrown once it is reached.
+  explicit MeshTree(const TriangleMesh& mesh, bool oriented_boxes = true, const StopSignal& stop = {});
 
   const std::vector<TreeNode>& Nodes() const { return nodes_; }
   const TreeNode& Root() const { return nodes_.front(); }
@@ -74,8 +77,8 @@ class MeshTree {
 
  private:
   /// nodes_ from triangles_ and corners_ (see the top of this file).
-  void BuildTree();
-  void FitOrientedBoxes();
+  void BuildTree(const StopSignal& stop);
+  void FitOrientedBoxes(const StopSignal& stop);
   /// The closed shells the ray p + s d, s > 0, crosses, one entry per crossing, in
   /// `crossed`; returns -1 when the ray grazes an edge, a vertex, or the plane of a closed
   /// shell's triangle, -2 when p lies on one, else 0.

@@ -29,6 +29,7 @@
 #include "core/contact_set.h"
 #include "core/planner_options.h"
 #include "core/scene.h"
+#include "core/stop_condition.h"
 
 namespace nudge {
 
@@ -43,6 +44,9 @@ struct CheckerOptions {
   /// RRT-like short motions (`nudge-bench collision`) the clearance queries cost more near
   /// surfaces than the poses they skip; it pays on long motions through open space.
   bool skip_free_poses = false;
+  /// Polled between the parts while the geometry is built (StopRequested is thrown when it
+  /// is reached) and then the checker's stop (CollisionChecker::SetStop).
+  StopSignal stop;
 };
 
 /// The answer of a motion check from `from` to `to` sampled at t_k = k / steps,
@@ -64,6 +68,10 @@ struct MotionCheck {
   /// checked and it is not free (contacts empty, contact and last free fraction 0). A
   /// programming error: core/motion_limits.h refuses such a resolution up front.
   bool over_pose_limit = false;
+  /// The checker's stop signal ended the check before its last pose (SetStop): not free,
+  /// though nothing was touched (contacts empty); last_free is the last pose known free
+  /// and contact_fraction the first pose not checked. No caller may take it as a verdict.
+  bool cut_short = false;
 };
 
 class CollisionChecker {
@@ -84,8 +92,12 @@ class CollisionChecker {
   /// kMaxMotionPoses poses is never free (MotionCheck::over_pose_limit; said once on stderr).
   MotionCheck CheckMotion(const Configuration& from, const Configuration& to,
                           ObstacleInterpolation mode, double resolution);
-  /// A checker for another thread, sharing this one's read-only geometry.
+  /// A checker for another thread, sharing this one's read-only geometry (and the stop).
   std::unique_ptr<CollisionChecker> Clone() const;
+  /// What ends a long motion check early (MotionCheck::cut_short): polled every 16 poses.
+  /// None by default; the commands set their deadline and interrupt.
+  void SetStop(const StopSignal& stop) { stop_ = stop; }
+  const StopSignal& Stop() const { return stop_; }
 
   std::size_t PartCount() const { return part_count_; }
   std::size_t ActivePartCount() const { return active_parts_.size(); }
@@ -126,6 +138,7 @@ class CollisionChecker {
   double robot_radius_ = 0.0;
   double contact_tolerance_ = 0.0;
   bool skip_free_poses_ = false;
+  StopSignal stop_;
   double clearance_gain_ = 4.0;   ///< running mean of poses skipped per clearance query
   unsigned clearance_probe_ = 0;
 };
