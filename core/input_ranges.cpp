@@ -15,11 +15,18 @@ double SceneSizeOf(const Scene& scene) {
   return size;
 }
 
-double MaxSceneLength(const Scene& scene) { return kSceneSizeFactor * SceneSizeOf(scene); }
+// A scene with no geometry yet (S = 0: one built in code, before any mesh) has no size to
+// compare a length with: the cap on mesh coordinates keeps its arithmetic finite instead.
+double MaxSceneLength(const Scene& scene) {
+  const double size = SceneSizeOf(scene);
+  return size > 0.0 ? kSceneSizeFactor * size : kMaxMeshCoordinate;
+}
 
 std::string SceneLengthLimitText(const Scene& scene) {
   const std::string unit = " " + UnitsName(scene.units);
   std::string text = "at most ";
+  if (!(SceneSizeOf(scene) > 0.0))
+    return text + FormatRounded(kMaxMeshCoordinate) + unit + " in magnitude (the scene has no mesh to size it by)";
   text += FormatRounded(MaxSceneLength(scene)) + unit + " in magnitude (";
   text += FormatRounded(kSceneSizeFactor) + " times the scene's size, " + FormatRounded(SceneSizeOf(scene)) + unit;
   text += ": the largest distance of a mesh vertex from its body's origin)";

@@ -63,7 +63,8 @@ inline constexpr std::uint64_t kMaxCount = std::numeric_limits<std::uint64_t>::m
 
 /// The scene's size S of the table above (its meshes must be loaded).
 double SceneSizeOf(const Scene& scene);
-/// The largest magnitude of a position, bound or play in this scene: kSceneSizeFactor * S.
+/// The largest magnitude of a position, bound or play in this scene: kSceneSizeFactor * S
+/// (kMaxMeshCoordinate while the scene has no geometry, S = 0).
 double MaxSceneLength(const Scene& scene);
 /// "must be at most 1.7e9 mm in magnitude (1e9 times the scene's size, ...)": the words of
 /// an out-of-range length's message, before ", got ...".

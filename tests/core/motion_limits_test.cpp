@@ -168,12 +168,13 @@ TEST_F(SlabScene, DefaultFromATinyPlayNamesThePart) {
 }
 
 TEST_F(SlabScene, DefaultFromATinyRobotNamesItsScaleOrMesh) {
-  // scale on line 5: the robot's radius 8.66e-8, the default resolution 8.66e-10.
-  const Scene scaled = Load("  scale: 1e-7\n");
+  // scale on line 5 (1e-6, the smallest the reader accepts): the robot's radius 8.66e-7,
+  // the default resolution 8.66e-9.
+  const Scene scaled = Load("  scale: 1e-6\n");
   const InputError e = Refusal([&] { CheckedResolution(scaled, scaled.planner, false); });
   EXPECT_EQ(e.line(), 5);
   EXPECT_EQ(e.key(), "robot.scale");
-  EXPECT_NE(e.message().find("bounding radius 8.66e-08 / 100"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("bounding radius 8.66e-07 / 100"), std::string::npos) << e.what();
   // No scale key: the mesh (line 4) sets the radius. Here the default is fine.
   const Scene plain = Load();
   const ResolutionOrigin origin = OriginOfResolution(plain, plain.planner, false);

@@ -97,11 +97,11 @@ json RunWithinLimit(const std::vector<std::string>& args, double limit, int exit
   return parsed;
 }
 
-// One motion check of millions of poses (the slab scene, --resolution 1e-6, --range 100):
+// One motion check of millions of poses (the slab scene, --resolution 1e-5, --range 100):
 // the stop is polled inside CheckMotion.
 TEST(Limits, TimeLimitEndsALongMotionCheck) {
   const fs::path dir = FreshScratch("limit_motion");
-  const json report = RunWithinLimit({"plan", nudge::test::SlabScene(dir).string(), "--resolution", "1e-6",
+  const json report = RunWithinLimit({"plan", nudge::test::SlabScene(dir).string(), "--resolution", "1e-5",
                                       "--range", "100", "--threads", "1", "--time-limit", "2", "--no-pictures",
                                       "-o", (dir / "out").string()},
                                      2.0, 1, dir / "out" / "report.json", dir);

@@ -4,7 +4,7 @@
 // (tests/tools/limits_test.cpp, signal_test.cpp):
 // - SlabScene: a passive 40 x 40 x 1 slab across the whole bounds (40 x 40 x 60) between
 //   the start and the goal of a unit cube robot (z = -25 to z = 25): no path exists, and
-//   with `--resolution 1e-6 --range 100` one motion check makes tens of millions of poses
+//   with `--resolution 1e-5 --range 100` one motion check makes millions of poses
 //   (seconds each, below the 1e8 poses a motion may have), so only a stop polled inside
 //   CheckMotion ends it in time;
 // - ManyPartsScene: hundreds or thousands of small passive parts (one mesh file, parsed

@@ -92,7 +92,9 @@ TEST(MotionLimitsCommand, TinyPlayIsRefusedNamingThePart) {
 
 TEST(MotionLimitsCommand, TinyRobotIsRefusedNamingItsScale) {
   const fs::path dir = FreshScratch("slab_scale");
-  const std::string scene = WriteSlabScene(dir, "  scale: 1e-7\n");
+  // 1e-6, the smallest scale the reader accepts (core/input_ranges.h): the default
+  // resolution R / 100 = 8.7e-9 is far below the finest.
+  const std::string scene = WriteSlabScene(dir, "  scale: 1e-6\n");
   // The slab scene's finest resolution with a robot of radius ~0: 85.7 * 10 / 1e8.
   const RunResult r = Plan(scene, dir / "out", {}, dir);
   ASSERT_TRUE(r.exited) << r.Describe();
@@ -106,6 +108,12 @@ TEST(MotionLimitsCommand, TinyRobotIsRefusedNamingItsScale) {
   const RunResult check = RunNudgeArgs({"check", scene}, dir, 60.0);
   EXPECT_EQ(check.exit_code, 2) << check.out << check.err;
   EXPECT_NE(check.err.find(scene + ":5: robot.scale:"), std::string::npos) << check.err;
+  // The 1e-7 is below the scale range: refused by the reader, naming the key too.
+  const std::string smaller = WriteSlabScene(dir, "  scale: 1e-7\n");
+  const RunResult r7 = Plan(smaller, dir / "out", {}, dir);
+  EXPECT_EQ(r7.exit_code, 2) << r7.out << r7.err;
+  EXPECT_NE(r7.err.find(smaller + ":5: robot.scale: must be"), std::string::npos) << r7.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
 

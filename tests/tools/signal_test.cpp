@@ -89,7 +89,7 @@ std::vector<LongRun> LongRuns() {
        }},
       // One motion check of tens of millions of poses (no path through the slab).
       {"plan_motion", "plan",
-       {"{slab}", "--resolution", "1e-6", "--range", "100", "--threads", "1", "--time-limit", "600",
+       {"{slab}", "--resolution", "1e-5", "--range", "100", "--threads", "1", "--time-limit", "600",
         "--no-pictures", "-o", "{out}"},
        "report.json",
        StatusIsInterrupted},

@@ -50,10 +50,16 @@ case("motion_study_play_too_fine", "study --plays 1e-12: the level's default res
      ['--plays: the default resolution, play / 10 of part "tab"', "is too fine for this scene"],
      requires="study")
 
-# The peg scaled to 1e-7: its radius sets the default resolution R / 100 = 1.7e-9 mm. The
-# longest motion is then the diagonal alone.
-_scale = edit("  mesh: ../_meshes/box.obj\n  start:", "  mesh: ../_meshes/box.obj\n  scale: 1e-7\n  start:")
-case("motion_robot_scale_too_fine", "the robot scaled by 1e-7: the default resolution R / 100",
+# The peg scaled to 1e-6, the smallest scale accepted: its radius sets the default
+# resolution R / 100 = 1.7e-8 mm. The longest motion is then the diagonal alone.
+_scale = edit("  mesh: ../_meshes/box.obj\n  start:", "  mesh: ../_meshes/box.obj\n  scale: 1e-6\n  start:")
+case("motion_robot_scale_too_fine", "the robot scaled by 1e-6 (the smallest scale accepted): the default resolution R / 100",
      {"scene.yaml": _scale}, scene_runs() + _runs_with("")[1:],
      ["{dir}/scene.yaml:%d: robot.scale: the default resolution, the robot's bounding radius"
-      % _line_of(_scale, "  scale: 1e-7"), "the finest resolution for this scene is 3.47e-06 mm"])
+      % _line_of(_scale, "  scale: 1e-6"), "the finest resolution for this scene is 3.47e-06 mm"])
+# The issue's own case, the robot scaled by 1e-7: below the scale range (core/input_ranges.h),
+# refused by the reader before any resolution is worked out.
+_scale7 = edit("  mesh: ../_meshes/box.obj\n  start:", "  mesh: ../_meshes/box.obj\n  scale: 1e-7\n  start:")
+case("motion_robot_scale_1e_minus_7", "the robot scaled by 1e-7: below the scale range",
+     {"scene.yaml": _scale7}, scene_runs(),
+     "{dir}/scene.yaml:%d: robot.scale: must be a non-zero number" % _line_of(_scale7, "  scale: 1e-7"))

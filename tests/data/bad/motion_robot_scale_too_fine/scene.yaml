@@ -4,7 +4,7 @@ units: mm
 robot:
   name: peg
   mesh: ../_meshes/box.obj
-  scale: 1e-7
+  scale: 1e-6
   start:
     position: [0, 0, -5]
     rotation: {rpy_deg: [0, 0, 0]}
