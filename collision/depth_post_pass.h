@@ -1,6 +1,6 @@
 #pragma once
 // The penetration-depth post-pass's per-configuration depth on Bullet (implements
-// core/penetration_analysis.h; AnalysePathPenetration there walks the path).
+// core/depth_query.h; AnalysePathPenetration in core/penetration_analysis.h walks the path).
 //
 // The robot and every active part are decomposed once into convex pieces
 // (collision/convex_decomposition.h: exact, union = the solid). At a configuration the
@@ -36,7 +36,7 @@
 #include "collision/convex_decomposition.h"
 #include "collision/penetration_depth.h"
 #include "core/collision_checker.h"
-#include "core/penetration_analysis.h"
+#include "core/depth_query.h"
 #include "core/scene.h"
 
 namespace nudge::collision {

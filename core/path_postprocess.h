@@ -47,7 +47,7 @@
 #include "core/path_repair.h"
 #include "core/path_shortcut.h"
 #include "core/path_verifier.h"
-#include "core/penetration_analysis.h"
+#include "core/depth_query.h"
 #include "core/plan_result.h"
 #include "core/scene.h"
 #include "core/work_budget.h"

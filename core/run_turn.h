@@ -63,7 +63,7 @@
 
 #include "core/collision_checker.h"
 #include "core/config_space.h"
-#include "core/penetration_analysis.h"
+#include "core/depth_query.h"
 #include "core/plan_result.h"
 
 namespace nudge {
