@@ -23,7 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/part_displacement.h"
-#include "core/part_necessity.h"
+#include "core/necessity_verdict.h"
 #include "core/path_postprocess.h"
 #include "core/penetration_analysis.h"
 #include "core/plan_result.h"
