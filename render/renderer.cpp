@@ -3,9 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
-
-#include "render/osmesa_renderer.h"
 
 namespace nudge::render {
 namespace {
@@ -70,22 +67,6 @@ Image Renderer::Render(const RenderScene& scene, const RenderSettings& settings)
     std::abort();
   }
   return image;
-}
-
-std::string ToString(RenderBackend backend) {
-  switch (backend) {
-    case RenderBackend::kOsmesa:
-      return "osmesa";
-  }
-  return "?";
-}
-
-std::unique_ptr<Renderer> MakeRenderer(RenderBackend backend) {
-  switch (backend) {
-    case RenderBackend::kOsmesa:
-      return MakeOsmesaRenderer();
-  }
-  throw std::runtime_error("unknown render backend");
 }
 
 }  // namespace nudge::render

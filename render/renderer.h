@@ -14,7 +14,8 @@
 // render/osmesa_renderer.cpp that creates and binds its context (eglGetDisplay on the
 // surfaceless platform, eglCreateContext for GL 3.3 core, eglMakeCurrent with no
 // surface) and hands its GetProcAddress to the same GlSceneDrawer, and a case in
-// MakeRenderer. Callers, which take a Renderer& or call MakeRenderer(), do not change.
+// MakeRenderer (render/make_renderer.cpp). Callers, which take a Renderer& or call
+// MakeRenderer(), do not change.
 
 #include <memory>
 #include <string>
