@@ -24,7 +24,7 @@
 #include <functional>
 #include <string>
 
-#include "core/stop_condition.h"
+#include "core/stop_signal.h"
 
 namespace nudge {
 

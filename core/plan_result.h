@@ -8,25 +8,10 @@
 #include <vector>
 
 #include "core/configuration.h"
+#include "core/plan_status.h"
 
 namespace nudge {
 
-enum class PlanStatus {
-  kSolved,
-  kTimeout,        ///< the time limit or the iteration limit ran out
-  kInvalidStart,   ///< the start touches a passive part, or an active part beyond its play
-  kInvalidGoal,
-  kInterrupted,    ///< stopped from outside (Ctrl-C, SIGTERM)
-  kNodeLimit,      ///< the tree reached the node limit
-  /// The search found a path but it did not pass the final verification at the finer
-  /// resolution (core/path_postprocess.h), or was not post-processed: not solved. The
-  /// search itself never returns it; post-processing does (FinalStatus()).
-  kUnverified,
-};
-
-/// The report's spelling: "solved", "timeout", "invalid_start", "invalid_goal",
-/// "interrupted", "node_limit", "unverified".
-std::string ToString(PlanStatus status);
 
 /// A path: configurations in order from start to goal. Segment i goes from path[i] to
 /// path[i + 1] under the planner's ObstacleInterpolation (with teleportation the active

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/scene.h"
-#include "core/stop_condition.h"
+#include "core/stop_signal.h"
 
 namespace nudge {
 

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/stop_condition.h"
+#include "core/stop_signal.h"
 
 namespace nudge {
 
