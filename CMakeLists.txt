@@ -16,7 +16,7 @@ include(cmake/NudgeSanitizers.cmake)
 include(cmake/NudgeUnity.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# No fused multiply-adds: a*b+c rounds twice, as core/rng.h assumes, with every compiler
+# No fused multiply-adds: a*b+c rounds twice, as core/util/rng.h assumes, with every compiler
 # (GCC does this in ISO mode already; clang contracts by default where FMA is available),
 # so the same seed gives the same samples and paths with GCC and clang.
 add_compile_options(-ffp-contract=off)

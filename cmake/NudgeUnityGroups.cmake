@@ -2,14 +2,14 @@
 # target, used when NUDGE_UNITY_BUILD is ON. Files not listed build on their own.
 
 set(NUDGE_UNITY_GROUPS_nudge_core
-  "core/atomic_file.cpp|core/collision_checker.cpp|core/displacement_minimiser.cpp|core/displacement_zeroing.cpp|core/input_error.cpp|core/interpolation.cpp|core/isolated_call.cpp|core/local_optimiser.cpp"
-  "core/config_space.cpp|core/mesh_closure.cpp|core/mesh_loader.cpp|core/min_play_search.cpp|core/ompl_cfg.cpp|core/part_displacement.cpp|core/path_length.cpp|core/path_postprocess.cpp"
-  "core/extend.cpp|core/part_necessity.cpp|core/path_csv.cpp|core/path_repair.cpp|core/path_shortcut.cpp|core/path_travel.cpp|core/path_verifier.cpp|core/plan_result.cpp"
-  "core/nearest_neighbors.cpp|core/penetration_analysis.cpp|core/planner_options.cpp|core/planner_options_json.cpp|core/planner_variants.cpp|core/play_clearance.cpp|core/play_level.cpp|core/pose.cpp"
-  "core/plan_report.cpp|core/planner.cpp|core/report_folder.cpp|core/report_html.cpp|core/rng.cpp|core/rrt_planner.cpp|core/run_turn.cpp|core/scene.cpp"
-  "core/rotation_sampler.cpp|core/scene_file.cpp|core/scene_loader.cpp|core/search_tree.cpp|core/solve_and_analyse.cpp|core/stop_condition.cpp|core/study_aggregate.cpp|core/study_directory.cpp"
-  "core/state_sampler.cpp|core/study_grid.cpp|core/study_journal.cpp|core/study_ompl_log.cpp|core/study_runner.cpp|core/study_session.cpp|core/study_spec.cpp|core/study_tables.cpp"
-  "core/study_trial.cpp|core/study_trial_record.cpp|core/triangle_mesh.cpp|core/units.cpp|core/work_budget.cpp"
+  "core/util/atomic_file.cpp|core/space/collision_checker.cpp|core/path/displacement_minimiser.cpp|core/path/displacement_zeroing.cpp|core/util/input_error.cpp|core/space/interpolation.cpp|core/util/isolated_call.cpp|core/analysis/local_optimiser.cpp"
+  "core/space/config_space.cpp|core/geometry/mesh_closure.cpp|core/scene/mesh_loader.cpp|core/solve/min_play_search.cpp|core/scene/ompl_cfg.cpp|core/analysis/part_displacement.cpp|core/path/path_length.cpp|core/path/path_postprocess.cpp"
+  "core/plan/extend.cpp|core/solve/part_necessity.cpp|core/path/path_csv.cpp|core/path/path_repair.cpp|core/path/path_shortcut.cpp|core/path/path_travel.cpp|core/path/path_verifier.cpp|core/space/plan_result.cpp"
+  "core/plan/nearest_neighbors.cpp|core/analysis/penetration_analysis.cpp|core/scene/planner_options.cpp|core/scene/planner_options_json.cpp|core/plan/planner_variants.cpp|core/plan/play_clearance.cpp|core/solve/play_level.cpp|core/geometry/pose.cpp"
+  "core/analysis/plan_report.cpp|core/plan/planner.cpp|core/report/report_folder.cpp|core/report/report_html.cpp|core/util/rng.cpp|core/plan/rrt_planner.cpp|core/analysis/run_turn.cpp|core/scene/scene.cpp"
+  "core/plan/rotation_sampler.cpp|core/scene/scene_file.cpp|core/scene/scene_loader.cpp|core/plan/search_tree.cpp|core/solve/solve_and_analyse.cpp|core/space/stop_condition.cpp|core/study/study_aggregate.cpp|core/study/study_directory.cpp"
+  "core/plan/state_sampler.cpp|core/study/study_grid.cpp|core/study/study_journal.cpp|core/study/study_ompl_log.cpp|core/study/study_runner.cpp|core/study/study_session.cpp|core/study/study_spec.cpp|core/study/study_tables.cpp"
+  "core/study/study_trial.cpp|core/study/study_trial_record.cpp|core/geometry/triangle_mesh.cpp|core/util/units.cpp|core/util/work_budget.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision
   "collision/bullet_checker.cpp|collision/bullet_self_check.cpp|collision/convex_decomposition.cpp|collision/make_checker.cpp|collision/scene_geometry.cpp|collision/tree_query.cpp"
@@ -29,13 +29,13 @@ set(NUDGE_UNITY_GROUPS_nudge_bench
   "tools/bench/pose_sets.cpp|tools/bench/render_benchmark.cpp|tools/bench/study_benchmark.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_core_tests
-  "tests/core/atomic_file_test.cpp|tests/core/collision_checker_test.cpp|tests/core/config_space_test.cpp|tests/core/isolated_call_test.cpp|tests/core/local_optimiser_test.cpp|tests/core/mesh_closure_test.cpp|tests/core/mesh_loader_test.cpp"
-  "tests/core/displacement_zeroing_test.cpp|tests/core/interpolation_test.cpp|tests/core/min_play_search_test.cpp|tests/core/nearest_neighbors_test.cpp|tests/core/ompl_cfg_test.cpp|tests/core/part_displacement_test.cpp|tests/core/path_csv_test.cpp|tests/core/path_length_test.cpp"
-  "tests/core/extend_test.cpp|tests/core/path_travel_test.cpp|tests/core/planner_options_json_test.cpp|tests/core/planner_test.cpp|tests/core/planner_variants_test.cpp|tests/core/play_clearance_test.cpp|tests/core/pose_test.cpp"
-  "tests/core/path_postprocess_test.cpp|tests/core/path_verifier_test.cpp|tests/core/report_folder_test.cpp|tests/core/report_html_test.cpp|tests/core/rng_test.cpp|tests/core/rotation_sampler_test.cpp"
-  "tests/core/rrt_planner_test.cpp|tests/core/run_turn_test.cpp|tests/core/displacement_minimiser_test.cpp|tests/core/path_repair_test.cpp"
-  "tests/core/path_shortcut_test.cpp|tests/core/scene_file_test.cpp|tests/core/scene_test.cpp|tests/core/solve_and_analyse_test.cpp|tests/core/state_sampler_test.cpp|tests/core/study_aggregate_test.cpp|tests/core/study_grid_test.cpp|tests/core/study_journal_test.cpp"
-  "tests/core/plan_report_test.cpp|tests/core/scene_loader_test.cpp|tests/core/study_ompl_log_test.cpp|tests/core/study_session_test.cpp|tests/core/triangle_mesh_test.cpp|tests/core/units_test.cpp"
+  "tests/core/util/atomic_file_test.cpp|tests/core/space/collision_checker_test.cpp|tests/core/space/config_space_test.cpp|tests/core/util/isolated_call_test.cpp|tests/core/analysis/local_optimiser_test.cpp|tests/core/geometry/mesh_closure_test.cpp|tests/core/scene/mesh_loader_test.cpp"
+  "tests/core/path/displacement_zeroing_test.cpp|tests/core/space/interpolation_test.cpp|tests/core/solve/min_play_search_test.cpp|tests/core/plan/nearest_neighbors_test.cpp|tests/core/scene/ompl_cfg_test.cpp|tests/core/analysis/part_displacement_test.cpp|tests/core/path/path_csv_test.cpp|tests/core/path/path_length_test.cpp"
+  "tests/core/plan/extend_test.cpp|tests/core/path/path_travel_test.cpp|tests/core/scene/planner_options_json_test.cpp|tests/core/plan/planner_test.cpp|tests/core/plan/planner_variants_test.cpp|tests/core/plan/play_clearance_test.cpp|tests/core/geometry/pose_test.cpp"
+  "tests/core/path/path_postprocess_test.cpp|tests/core/path/path_verifier_test.cpp|tests/core/report/report_folder_test.cpp|tests/core/report/report_html_test.cpp|tests/core/util/rng_test.cpp|tests/core/plan/rotation_sampler_test.cpp"
+  "tests/core/plan/rrt_planner_test.cpp|tests/core/analysis/run_turn_test.cpp|tests/core/path/displacement_minimiser_test.cpp|tests/core/path/path_repair_test.cpp"
+  "tests/core/path/path_shortcut_test.cpp|tests/core/scene/scene_file_test.cpp|tests/core/scene/scene_test.cpp|tests/core/solve/solve_and_analyse_test.cpp|tests/core/plan/state_sampler_test.cpp|tests/core/study/study_aggregate_test.cpp|tests/core/study/study_grid_test.cpp|tests/core/study/study_journal_test.cpp"
+  "tests/core/analysis/plan_report_test.cpp|tests/core/scene/scene_loader_test.cpp|tests/core/study/study_ompl_log_test.cpp|tests/core/study/study_session_test.cpp|tests/core/geometry/triangle_mesh_test.cpp|tests/core/util/units_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision_tests
   "tests/collision/bullet_precision_test.cpp|tests/collision/bullet_traps_test.cpp|tests/collision/convex_decomposition_test.cpp|tests/collision/depth_post_pass_test.cpp|tests/collision/differential_test.cpp|tests/collision/make_checker_test.cpp|tests/collision/mesh_tree_test.cpp|tests/collision/penetration_depth_test.cpp"

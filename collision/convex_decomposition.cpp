@@ -11,7 +11,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/mesh_closure.h"
+#include "core/geometry/mesh_closure.h"
 
 namespace nudge::collision {
 namespace {
@@ -285,7 +285,7 @@ ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const Decompositio
     if (inserted) vertices.push_back(v);
     remap[i] = it->second;
   }
-  // Components are the shells (core/mesh_closure.h), so that solids touching along a face
+  // Components are the shells (core/geometry/mesh_closure.h), so that solids touching along a face
   // (each holding one copy of it) are decomposed apart; each keeps one copy of a triangle
   // repeated within it (a solid written with both windings of every face).
   const MeshClosure closure = AnalyseClosure(mesh);

@@ -3,7 +3,7 @@
 // (collision/depth_post_pass.h): convex pieces whose union is the solid the mesh bounds.
 //
 // Method: a solid-leaf BSP tree per component, the components being the mesh's shells
-// (core/mesh_closure.h: solids touching along a face are two). The component's triangles are
+// (core/geometry/mesh_closure.h: solids touching along a face are two). The component's triangles are
 // split recursively by the planes of their own faces; the cells on the back side of a
 // splitter that no face is left in are inside the solid, and those cells (a box around
 // the component cut by the planes on the way down) are the pieces. For a closed,
@@ -32,8 +32,8 @@
 #include <vector>
 
 #include "collision/penetration_depth.h"
-#include "core/stop_condition.h"
-#include "core/triangle_mesh.h"
+#include "core/space/stop_condition.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace nudge::collision {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The penetration-depth post-pass's per-configuration depth on Bullet (implements
-// core/depth_query.h; AnalysePathPenetration in core/penetration_analysis.h walks the path).
+// core/space/depth_query.h; AnalysePathPenetration in core/analysis/penetration_analysis.h walks the path).
 //
 // The robot and every active part are decomposed once into convex pieces
 // (collision/convex_decomposition.h: exact, union = the solid). At a configuration the
@@ -35,9 +35,9 @@
 
 #include "collision/convex_decomposition.h"
 #include "collision/penetration_depth.h"
-#include "core/collision_checker.h"
-#include "core/depth_query.h"
-#include "core/scene.h"
+#include "core/space/collision_checker.h"
+#include "core/space/depth_query.h"
+#include "core/scene/scene.h"
 
 namespace nudge::collision {
 

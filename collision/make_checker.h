@@ -1,13 +1,13 @@
 #pragma once
-// Factories for the collision backends behind core/collision_checker.h. Bullet is the
+// Factories for the collision backends behind core/space/collision_checker.h. Bullet is the
 // default backend; FCL (BVHModel<OBBRSS>) is the second one and the tests' oracle.
 
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "core/collision_checker.h"
-#include "core/scene.h"
+#include "core/space/collision_checker.h"
+#include "core/scene/scene.h"
 
 namespace nudge::collision {
 

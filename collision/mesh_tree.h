@@ -10,7 +10,7 @@
 // Triangles repeated with either winding
 // (SketchUp exports hold every triangle twice; TriangleMesh::reversed_copies) are kept
 // once; zero-area ones are dropped. Every copy still counts for the shells
-// (core/mesh_closure.h): each kept triangle knows the closed shells its copies belong to,
+// (core/geometry/mesh_closure.h): each kept triangle knows the closed shells its copies belong to,
 // at most two (one per winding), for the per-shell containment test.
 // Vertices are welded by exact position. Each node also gets an oriented box (principal
 // axes of its triangles' corners, or a leaf triangle's own frame) where that is smaller
@@ -23,9 +23,9 @@
 
 #include <Eigen/Geometry>
 
-#include "core/mesh_closure.h"
-#include "core/stop_condition.h"
-#include "core/triangle_mesh.h"
+#include "core/geometry/mesh_closure.h"
+#include "core/space/stop_condition.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace nudge::collision {
 

@@ -46,7 +46,7 @@
 
 #include <Eigen/Core>
 
-#include "core/triangle_mesh.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace nudge::collision {
 

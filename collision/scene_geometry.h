@@ -9,9 +9,9 @@
 
 #include "collision/box_separation.h"
 #include "collision/mesh_tree.h"
-#include "core/configuration.h"
-#include "core/scene.h"
-#include "core/stop_condition.h"
+#include "core/space/configuration.h"
+#include "core/scene/scene.h"
+#include "core/space/stop_condition.h"
 
 namespace nudge::collision {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "core/penetration_analysis.h"
-#include "core/plan_result.h"
-#include "core/planner_options.h"
-#include "core/scene.h"
+#include "core/analysis/penetration_analysis.h"
+#include "core/space/plan_result.h"
+#include "core/scene/planner_options.h"
+#include "core/scene/scene.h"
 #include "render/colour.h"
 #include "render/image.h"
 
@@ -75,7 +75,7 @@ struct PenetrationSeries {
   double play = 0.0;
 };
 
-/// The series of one part's PartPenetration::profile (core/penetration_analysis.h) along
+/// The series of one part's PartPenetration::profile (core/analysis/penetration_analysis.h) along
 /// `path`: each sample's path position `at` (segment + t) mapped to the distance the
 /// robot's reference point has travelled there (linear within a segment).
 PenetrationSeries SeriesFromProfile(const PartPenetration& part, const Path& path);

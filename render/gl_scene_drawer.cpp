@@ -11,7 +11,7 @@
 
 #include <stdexcept>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "render/gl_api.h"
 #include "render/tessellation.h"
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <utility>
 
-#include "core/atomic_file.h"
+#include "core/util/atomic_file.h"
 #include "render/chart.h"
 #include "render/picture_view.h"
 

@@ -9,7 +9,7 @@
 //                              (report.penetration) and the part's profile is not all
 //                              zero: depth (band between its bounds), used displacement
 //                              and play along the path (render/chart.h)
-//   report.html                the page (core/report_html.h) linking all of them
+//   report.html                the page (core/report/report_html.h) linking all of them
 // NAME is the part's name with every character outside [A-Za-z0-9._-] replaced by '_'
 // (and "-2", "-3", ... appended should two names collide, in the scene's order of the
 // active parts; a part keeps its fragment for both its files), so the names a run may
@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "core/plan_report.h"
-#include "core/report_html.h"
-#include "core/scene.h"
+#include "core/analysis/plan_report.h"
+#include "core/report/report_html.h"
+#include "core/scene/scene.h"
 #include "render/png.h"
 #include "render/renderer.h"
 #include "render/scene_views.h"
@@ -39,7 +39,7 @@ struct PlanPictureOptions {
   bool charts = true;
   /// Called on the calling thread with each file's path (pictures, then report.html)
   /// before any of it is written. `nudge plan` lists the file in the report folder's
-  /// manifest there (core/report_folder.h), so a run killed while rendering leaves no file
+  /// manifest there (core/report/report_folder.h), so a run killed while rendering leaves no file
   /// that the next run would not know to remove.
   std::function<void(const std::filesystem::path&)> before_write;
   /// When set and it reads true (Ctrl-C), no further picture is started: those already
@@ -71,7 +71,7 @@ std::map<std::size_t, std::string> PartFileFragments(const Scene& scene);
 
 /// Every file name WritePlanReportPage may write for a report on `scene`: the pictures of
 /// every active part, whether it moves or not, and report.html (`nudge plan` claims them in
-/// the report folder before it plans: core/report_folder.h).
+/// the report folder before it plans: core/report/report_folder.h).
 std::vector<std::string> PlanReportPageFileNames(const Scene& scene);
 
 }  // namespace nudge::render

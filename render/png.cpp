@@ -8,8 +8,8 @@
 
 #include <spng.h>
 
-#include "core/atomic_file.h"
-#include "core/input_error.h"
+#include "core/util/atomic_file.h"
+#include "core/util/input_error.h"
 
 namespace nudge::render {
 namespace {

@@ -16,7 +16,7 @@ struct PngOptions {
 
 /// The PNG file's bytes. Aborts on an empty image.
 std::string EncodePng(const Image& image, const PngOptions& options = {});
-/// Writes EncodePng(image) to `file` atomically (core/atomic_file.h); throws
+/// Writes EncodePng(image) to `file` atomically (core/util/atomic_file.h); throws
 /// std::filesystem::filesystem_error naming the file when that fails.
 void WritePng(const std::filesystem::path& file, const Image& image, const PngOptions& options = {});
 

@@ -1,6 +1,6 @@
 #include "render/render_scene.h"
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 namespace nudge::render {
 

@@ -15,8 +15,8 @@
 
 #include <Eigen/Core>
 
-#include "core/pose.h"
-#include "core/triangle_mesh.h"
+#include "core/geometry/pose.h"
+#include "core/geometry/triangle_mesh.h"
 #include "render/camera.h"
 #include "render/colour.h"
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "core/interpolation.h"
+#include "core/space/interpolation.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

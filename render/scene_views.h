@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "core/configuration.h"
-#include "core/part_displacement.h"
-#include "core/plan_result.h"
-#include "core/scene.h"
+#include "core/space/configuration.h"
+#include "core/analysis/part_displacement.h"
+#include "core/space/plan_result.h"
+#include "core/scene/scene.h"
 #include "render/camera.h"
 #include "render/picture_view.h"
 #include "render/renderer.h"

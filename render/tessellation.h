@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "core/triangle_mesh.h"
+#include "core/geometry/triangle_mesh.h"
 #include "render/render_scene.h"
 
 namespace nudge::render {

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "collision/convex_decomposition.h"
-#include "core/mesh_loader.h"
-#include "core/scene.h"
-#include "core/scene_file.h"
-#include "core/triangle_mesh.h"
+#include "core/scene/mesh_loader.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_file.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace nudge::collision {
 namespace {
@@ -123,7 +123,7 @@ TEST(ConvexDecomposition, TwoComponentsAreDecomposedSeparately) {
 
 TEST(ConvexDecomposition, TouchingBoxesAreSolidsApart) {
   // Three unit boxes in an L read from one file, sharing two faces: the second copy of each
-  // is a reversed copy (core/triangle_mesh.h), and each box is a closed shell of its own.
+  // is a reversed copy (core/geometry/triangle_mesh.h), and each box is a closed shell of its own.
   const LoadedMesh l = LoadMeshFile(fs::path(NUDGE_TEST_DATA_DIR) / "meshes" / "touching_boxes.stl");
   ASSERT_EQ(l.mesh.reversed_copies.size(), 4u);
   const ConvexDecomposition d = DecomposeConvex(l.mesh);

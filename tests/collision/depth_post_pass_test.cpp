@@ -1,5 +1,5 @@
 // The penetration-depth post-pass on the bundled scenes (collision/depth_post_pass.h with
-// core/penetration_analysis.h): along each README's witness path, sampled at the planner's
+// core/analysis/penetration_analysis.h): along each README's witness path, sampled at the planner's
 // default resolution, lower <= upper <= used displacement <= play for every active part
 // at every sample; at each README binding pose the depth is the README's `needed there`
 // (hand-derived: the part must move that much along the escape direction and less in any
@@ -25,10 +25,10 @@
 #include "collision/convex_decomposition.h"
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
-#include "core/penetration_analysis.h"
-#include "core/planner.h"
-#include "core/scene.h"
-#include "core/scene_file.h"
+#include "core/analysis/penetration_analysis.h"
+#include "core/plan/planner.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_file.h"
 
 namespace nudge::collision {
 namespace {
@@ -250,7 +250,7 @@ TEST(DepthPostPass, NonConvexPartBracketHolds) {
 namespace nudge::collision {
 namespace {
 
-// The jump pose (core/interpolation.h) is sampled as CheckMotion checks it. pins-1's block
+// The jump pose (core/space/interpolation.h) is sampled as CheckMotion checks it. pins-1's block
 // at the README's binding pose (-0.9, 0, 100) penetrates pin-1 by 0.6 along +x; with pin-1
 // at 0.7 there it is free. The block then leaves the pin along +z in one step (40 mm at a
 // resolution of 50), but pin-1 jumps back to 0 at once: the robot, still at the binding

@@ -3,7 +3,7 @@
 // >= 10,000 poses per scene drawn uniformly and >= 10,000 near the start-goal line.
 // Solid containment, which FCL does not model, is added to the oracle by a brute-force
 // ray-parity test over every triangle of each closed shell (independent of the checker's
-// tree-based one; the shells themselves come from core/mesh_closure.h).
+// tree-based one; the shells themselves come from core/geometry/mesh_closure.h).
 // Every disagreement must be a touching case: FCL's distance (or penetration depth) within
 // 1e-6 of the scene's size. The test prints the counts.
 
@@ -21,9 +21,9 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "collision/make_checker.h"
-#include "core/interpolation.h"
-#include "core/mesh_closure.h"
-#include "core/scene_loader.h"
+#include "core/space/interpolation.h"
+#include "core/geometry/mesh_closure.h"
+#include "core/scene/scene_loader.h"
 #include "tests/collision/test_scenes.h"
 
 namespace nudge::collision {

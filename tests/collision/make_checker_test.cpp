@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "collision/make_checker.h"
-#include "core/interpolation.h"
+#include "core/space/interpolation.h"
 #include "tests/collision/test_scenes.h"
 
 namespace nudge::collision {

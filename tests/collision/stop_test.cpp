@@ -1,4 +1,4 @@
-// The collision structures' long loops end at their StopSignal (core/stop_condition.h):
+// The collision structures' long loops end at their StopSignal (core/space/stop_condition.h):
 // building the trees of one part of half a million triangles (MakeChecker: welding, the
 // tree, the oriented boxes; seconds) and the convex decomposition of a torus of 51 200
 // triangles (the depth analyser's; about 2 s) throw StopRequested once the deadline
@@ -17,7 +17,7 @@
 
 #include "collision/convex_decomposition.h"
 #include "collision/make_checker.h"
-#include "core/stop_condition.h"
+#include "core/space/stop_condition.h"
 #include "tests/collision/test_scenes.h"
 
 namespace nudge::collision {

@@ -8,9 +8,9 @@
 
 #include <Eigen/Geometry>
 
-#include "core/configuration.h"
-#include "core/scene.h"
-#include "core/triangle_mesh.h"
+#include "core/space/configuration.h"
+#include "core/scene/scene.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace nudge::collision::testing {
 

@@ -10,10 +10,10 @@
 
 #include <Eigen/Core>
 
-#include "core/configuration.h"
-#include "core/plan_result.h"
-#include "core/scene.h"
-#include "core/triangle_mesh.h"
+#include "core/space/configuration.h"
+#include "core/space/plan_result.h"
+#include "core/scene/scene.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace nudge::testing {
 

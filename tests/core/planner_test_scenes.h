@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "core/collision_checker.h"
-#include "core/config_space.h"
-#include "core/configuration.h"
-#include "core/plan_result.h"
-#include "core/scene.h"
+#include "core/space/collision_checker.h"
+#include "core/space/config_space.h"
+#include "core/space/configuration.h"
+#include "core/space/plan_result.h"
+#include "core/scene/scene.h"
 #include "tests/support/judged_path.h"
 #include "tools/bench/expected_outcome.h"
 

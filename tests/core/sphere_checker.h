@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "core/collision_checker.h"
+#include "core/space/collision_checker.h"
 
 namespace nudge::testing {
 

@@ -14,11 +14,11 @@
 
 #include <Eigen/Geometry>
 
-#include "core/plan_result.h"
-#include "core/planner.h"
-#include "core/pose.h"
-#include "core/scene.h"
-#include "core/scene_file.h"
+#include "core/space/plan_result.h"
+#include "core/plan/planner.h"
+#include "core/geometry/pose.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_file.h"
 #include "planner_test_scenes.h"
 
 namespace nudge::planner_testing {

@@ -1,7 +1,7 @@
 # Fuzz targets for the readers of user input (see fuzz_support.h for what counts as a bug):
-#   scene_file_fuzz       YAML scenes (core/scene_file.h)
-#   ompl_cfg_fuzz         OMPL.app .cfg problems (core/ompl_cfg.h)
-#   mesh_loader_fuzz      meshes through assimp (core/mesh_loader.h), as .stl .obj .ply .off
+#   scene_file_fuzz       YAML scenes (core/scene/scene_file.h)
+#   ompl_cfg_fuzz         OMPL.app .cfg problems (core/scene/ompl_cfg.h)
+#   mesh_loader_fuzz      meshes through assimp (core/scene/mesh_loader.h), as .stl .obj .ply .off
 # Each has a seed corpus in corpus/<target>/ and, once a fuzzer found something, the inputs
 # that crashed it in regressions/<target>/. In every build, nudge_fuzz_replay_<target>
 # replays both folders as a ctest (fuzz_replay.<target>); with NUDGE_FUZZ=ON (clang) the

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <system_error>
 
-#include "core/input_error.h"
-#include "core/isolated_call.h"
+#include "core/util/input_error.h"
+#include "core/util/isolated_call.h"
 
 namespace nudge::fuzz {
 namespace {

@@ -19,7 +19,7 @@ namespace nudge::fuzz {
 
 /// The scratch folder (created on first use, removed at exit): contains box.obj (a closed
 /// unit cube, OBJ) and box.stl (the same cube, ASCII STL). Its first use also turns parser
-/// isolation off (core/isolated_call.h): the targets fuzz assimp and yaml-cpp in their own
+/// isolation off (core/util/isolated_call.h): the targets fuzz assimp and yaml-cpp in their own
 /// process, where the fuzzer sees coverage, crashes and hangs.
 const std::filesystem::path& ScratchDir();
 

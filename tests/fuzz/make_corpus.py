@@ -66,7 +66,7 @@ parts:
   - {name: b, mesh: box.obj, pose: {position: [0.5, -.5, 1e1], rotation: {quaternion: [0, 0, 0, 1]}}}
 """)
     write("scene_file_fuzz", "bad_types.yaml", "format: one\nunits: [mm]\nrobot: 3\nparts: {}\n")
-    # The ranges of core/input_ranges.h: numbers at and beyond their edges, and what yaml-cpp
+    # The ranges of core/scene/input_ranges.h: numbers at and beyond their edges, and what yaml-cpp
     # cannot read as it is (CR-only line ends, nesting deeper than the reader's limit).
     write("scene_file_fuzz", "range_edges.yaml", base.replace("play: 0.5", "play: 1e-400").replace(
         "position: [0, 0, 5]", "position: [0, 1.7e9, 1e200]").replace(
@@ -157,7 +157,7 @@ def meshes():
           "".join("f %d %d %d\n" % f for f in F) +
           "".join("f %d %d %d\n" % tuple(i + 8 for i in f) for f in F))
     write("mesh_loader_fuzz", "quad.off", "OFF\n# a quad\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
-    # Damaged files the raw-file checks refuse (core/mesh_file_checks.h; the bad-input
+    # Damaged files the raw-file checks refuse (core/scene/mesh_file_checks.h; the bad-input
     # corpus has them as cases): a start for the fuzzer inside those checks.
     facet_lines = ascii_stl.split("\n")
     write("mesh_loader_fuzz", "damaged_facet_of_four.stl",

@@ -1,11 +1,11 @@
-// Fuzz target: mesh loading through assimp (core/mesh_loader.h LoadMeshFile and
+// Fuzz target: mesh loading through assimp (core/scene/mesh_loader.h LoadMeshFile and
 // OmplAppReferencePoint) on arbitrary bytes. assimp picks its reader by the file
 // extension, so each input is written and loaded as .stl, .obj, .ply and .off in turn
 // (the formats CAD exports use most); one target keeps the CI fuzzing budget to three
 // targets. Only InputError may escape (tests/fuzz/fuzz_support.h); a loaded mesh must
 // satisfy the loader's contract (finite vertices, triangle indices in range, no repeated
 // corner, triangles_kept equal to the triangles returned, each reversed copy on a kept
-// triangle's corners), and the shell analysis (core/mesh_closure.h) must give every
+// triangle's corners), and the shell analysis (core/geometry/mesh_closure.h) must give every
 // triangle a shell.
 
 #include <cmath>
@@ -15,8 +15,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/mesh_closure.h"
-#include "core/mesh_loader.h"
+#include "core/geometry/mesh_closure.h"
+#include "core/scene/mesh_loader.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {

@@ -1,11 +1,11 @@
-// Fuzz target: the OMPL.app .cfg reader (core/ompl_cfg.h LoadOmplCfg) on arbitrary text,
+// Fuzz target: the OMPL.app .cfg reader (core/scene/ompl_cfg.h LoadOmplCfg) on arbitrary text,
 // written as fuzz.cfg into a scratch folder holding box.obj and box.stl (so `robot =
 // box.obj` resolves). Only InputError may escape (tests/fuzz/fuzz_support.h).
 
 #include <cstddef>
 #include <cstdint>
 
-#include "core/ompl_cfg.h"
+#include "core/scene/ompl_cfg.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

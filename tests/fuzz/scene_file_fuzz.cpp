@@ -1,4 +1,4 @@
-// Fuzz target: the YAML scene reader (core/scene_file.h ParseSceneYaml) on arbitrary text,
+// Fuzz target: the YAML scene reader (core/scene/scene_file.h ParseSceneYaml) on arbitrary text,
 // with mesh paths resolving against a scratch folder holding box.obj and box.stl, so
 // inputs that reference them reach the mesh, pose and bounds checks. Only InputError may
 // escape (tests/fuzz/fuzz_support.h).
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/scene_file.h"
+#include "core/scene/scene_file.h"
 #include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/part_displacement.h"
+#include "core/analysis/part_displacement.h"
 #include "render/png.h"
 #include "tests/core/file_text.h"
 #include "tests/render/render_test_util.h"

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/input_error.h"
+#include "core/util/input_error.h"
 
 namespace nudge::render {
 namespace {

@@ -12,9 +12,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/scene.h"
-#include "core/scene_file.h"
-#include "core/plan_result.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_file.h"
+#include "core/space/plan_result.h"
 #include "render/image.h"
 #include "render/png.h"
 #include "render/renderer.h"

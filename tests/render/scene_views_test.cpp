@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/part_displacement.h"
+#include "core/analysis/part_displacement.h"
 #include "render/picture_view.h"
 #include "tests/render/render_test_util.h"
 

@@ -28,9 +28,9 @@
 #include <optional>
 #include <string>
 
-#include "core/plan_result.h"
-#include "core/planner_options.h"
-#include "core/scene.h"
+#include "core/space/plan_result.h"
+#include "core/scene/planner_options.h"
+#include "core/scene/scene.h"
 
 namespace nudge::judge {
 

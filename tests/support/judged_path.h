@@ -6,9 +6,9 @@
 
 #include <optional>
 
-#include "core/plan_result.h"
-#include "core/planner_options.h"
-#include "core/scene.h"
+#include "core/space/plan_result.h"
+#include "core/scene/planner_options.h"
+#include "core/scene/scene.h"
 #include "tests/support/fcl_path_judge.h"
 
 namespace nudge::judge {

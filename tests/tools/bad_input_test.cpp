@@ -139,7 +139,7 @@ TEST_P(BadInput, ExitsWithItsCodeAndMessageAndLeavesNothing) {
             << "{\"status\": \"solved\", \"note\": \"old report\"}\n";
         std::ofstream(out / "path.csv") << "t,x,y,z\n0,1,2,3\n";
         // The earlier run's manifest: files it does not list would be a user's, which
-        // nudge refuses to replace (core/report_folder.h).
+        // nudge refuses to replace (core/report/report_folder.h).
         std::ofstream(out / ".nudge-files") << "report.json\npath.csv\n";
         std::ofstream(out / "pictures" / "start.png") << "not really a png";
       }

@@ -14,9 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/path_csv.h"
-#include "core/planner_options.h"
-#include "core/scene_loader.h"
+#include "core/path/path_csv.h"
+#include "core/scene/planner_options.h"
+#include "core/scene/scene_loader.h"
 #include "tests/core/file_text.h"
 #include "tests/support/fcl_path_judge.h"
 

@@ -10,7 +10,7 @@
 //   too); the test prints the peak resident memory and the bytes per triangle
 //   over a small-scene baseline, and fails above 300 bytes per triangle (skipped in a
 //   sanitizer build, whose allocator multiplies memory).
-// - --time-limit S is the whole command's (core/stop_condition.h StopSignal): one test per
+// - --time-limit S is the whole command's (core/space/stop_condition.h StopSignal): one test per
 //   long loop, each on an input where that loop alone would take far longer than S
 //   (tests/tools/long_scenes.h, or a bundled scene with a short limit): the command must
 //   end within S * 1.05 + 0.5 s (the 0.5 s times NUDGE_TEST_TIME_FACTOR) with a complete

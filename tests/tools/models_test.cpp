@@ -31,10 +31,10 @@
 
 #include <Eigen/Geometry>
 
-#include "core/pose.h"
-#include "core/scene.h"
-#include "core/scene_file.h"
-#include "core/triangle_mesh.h"
+#include "core/geometry/pose.h"
+#include "core/scene/scene.h"
+#include "core/scene/scene_file.h"
+#include "core/geometry/triangle_mesh.h"
 
 namespace nudge {
 namespace {

@@ -92,7 +92,7 @@ TEST(MotionLimitsCommand, TinyPlayIsRefusedNamingThePart) {
 
 TEST(MotionLimitsCommand, TinyRobotIsRefusedNamingItsScale) {
   const fs::path dir = FreshScratch("slab_scale");
-  // 1e-6, the smallest scale the reader accepts (core/input_ranges.h): the default
+  // 1e-6, the smallest scale the reader accepts (core/scene/input_ranges.h): the default
   // resolution R / 100 = 8.7e-9 is far below the finest.
   const std::string scene = WriteSlabScene(dir, "  scale: 1e-6\n");
   // The slab scene's finest resolution with a robot of radius ~0: 85.7 * 10 / 1e8.

@@ -25,7 +25,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/report_folder.h"
+#include "core/report/report_folder.h"
 #include "tests/core/file_text.h"
 
 extern char** environ;

@@ -1,5 +1,5 @@
-// Two nudge processes and one -o folder, end to end (core/output_folder.h,
-// core/report_folder.h): a run into a folder that another run holds exits 2 at once, naming
+// Two nudge processes and one -o folder, end to end (core/report/output_folder.h,
+// core/report/report_folder.h): a run into a folder that another run holds exits 2 at once, naming
 // the holder, and touches nothing, so the holder's report is wholly its own; the folder is
 // free again when the run ends, and when it is killed with SIGKILL (the kernel drops the
 // lock); a user's file that has a report file's name is refused before anything is
@@ -22,7 +22,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/output_folder.h"
+#include "core/report/output_folder.h"
 #include "tests/tools/nudge_process.h"
 
 namespace {

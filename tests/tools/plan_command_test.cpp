@@ -23,7 +23,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/path_csv.h"
+#include "core/path/path_csv.h"
 
 extern char** environ;
 
@@ -64,7 +64,7 @@ json WithoutTimings(json j) {
 
 /// A bundled scene and the options it is planned with: the defaults, except slot-tab with
 /// two trees (one tree does not get the peg past the tab within the budget; see
-/// tests/core/planner_test.cpp's SceneCase).
+/// tests/core/plan/planner_test.cpp's SceneCase).
 struct BundledCase {
   std::string scene;
   std::string options;

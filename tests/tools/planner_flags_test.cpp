@@ -43,7 +43,7 @@ TEST(PlannerFlags, BadNumbersAreParseErrorsNamingTheOption) {
       {"--seed", "-3"},              {"--seed", "nan"},             {"--max-iterations", "0"},
       {"--max-iterations", "inf"},   {"--max-nodes", "0"},          {"--max-nodes", "-5"},
       {"--max-nodes", "1e3"},        {"--max-nodes", "nan"},
-      // Beyond the ranges of core/input_ranges.h (huge but finite values aborted the planner).
+      // Beyond the ranges of core/scene/input_ranges.h (huge but finite values aborted the planner).
       {"--obstacle-weight", "1e160"}, {"--obstacle-weight", "1.1e12"}, {"--obstacle-weight", "9e-13"},
       {"--time-limit", "1e300"},     {"--range", "1e300"},          {"--resolution", "1e-400"},
       {"--goal-bias", "1e-400"},     {"--threads", "257"},          {"--threads", "100000"},

@@ -1,12 +1,12 @@
 #pragma once
 // `nudge-bench analysis`: the cost of issue 5's analyses on the bundled scenes.
 // - Penetration-depth post-pass: per run r (seed DeriveSeed(seed, r)) the scene is planned,
-//   post-processed and analysed as `nudge plan` does (core/solve_and_analyse.h), on
+//   post-processed and analysed as `nudge plan` does (core/solve/solve_and_analyse.h), on
 //   verified paths.
 //   Reported: medians over the runs of the planning time (search + post-processing), the
 //   post-pass time, configurations analysed, time per configuration, and the pass's share
 //   of the planning time, against the target (share <= 10 %).
-// - min-play: SearchMinimalPlay (core/min_play_search.h) with --precision (default 0.05),
+// - min-play: SearchMinimalPlay (core/solve/min_play_search.h) with --precision (default 0.05),
 //   --trials (default 3), the adaptive per-trial budget, seeds DeriveSeed(seed, 1000 + r),
 //   --min-play-runs times per scene: median, min and max wall-clock time, the common
 //   scale and per-part minimal plays found (first run) next to the hand-derived truth of

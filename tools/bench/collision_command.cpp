@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "collision/make_checker.h"
-#include "core/input_error.h"
-#include "core/motion_limits.h"
-#include "core/scene_loader.h"
+#include "core/util/input_error.h"
+#include "core/analysis/motion_limits.h"
+#include "core/scene/scene_loader.h"
 #include "tools/bench/pose_sets.h"
 #include "tools/bench/run_statistics.h"
 

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "core/scene_loader.h"
+#include "core/scene/scene_loader.h"
 
 namespace nudge::bench {
 

@@ -12,12 +12,12 @@
 #include <nlohmann/json.hpp>
 
 #include "collision/make_checker.h"
-#include "core/input_error.h"
-#include "core/motion_limits.h"
-#include "core/planner.h"
-#include "core/rng.h"
-#include "core/scene_loader.h"
-#include "core/stop_condition.h"
+#include "core/util/input_error.h"
+#include "core/analysis/motion_limits.h"
+#include "core/plan/planner.h"
+#include "core/util/rng.h"
+#include "core/scene/scene_loader.h"
+#include "core/space/stop_condition.h"
 #include "tools/bench/ompl_rrt_connect.h"
 #include "tools/bench/run_statistics.h"
 

@@ -13,7 +13,7 @@
 // - motion validation: OMPL's DiscreteMotionValidator. Its step count is
 //   CompoundStateSpace::validSegmentCount = the MAX over the two subspaces of
 //   ceil(subspace distance / subspace longest valid segment). The fractions are set per
-//   subspace from nudge's resolution `res` (scene units; core/interpolation.h's
+//   subspace from nudge's resolution `res` (scene units; core/space/interpolation.h's
 //   MotionSteps = ceil((|dp| + R * angle) / res), R the robot's bounding radius):
 //     R^3:  fraction = res / (R^3 extent = bounds diagonal)  -> segment length res,
 //     SO(3): fraction = res / (pi R)   (SO(3) distance = angle / 2, extent pi / 2)
@@ -34,8 +34,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/pose.h"
-#include "core/scene.h"
+#include "core/geometry/pose.h"
+#include "core/scene/scene.h"
 
 namespace nudge::bench {
 

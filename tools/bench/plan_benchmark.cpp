@@ -14,14 +14,14 @@
 #include <nlohmann/json.hpp>
 
 #include "collision/make_checker.h"
-#include "core/input_error.h"
-#include "core/motion_limits.h"
-#include "core/planner.h"
-#include "core/planner_options_json.h"
-#include "core/planner_variants.h"
-#include "core/rng.h"
-#include "core/scene_loader.h"
-#include "core/stop_condition.h"
+#include "core/util/input_error.h"
+#include "core/analysis/motion_limits.h"
+#include "core/plan/planner.h"
+#include "core/scene/planner_options_json.h"
+#include "core/plan/planner_variants.h"
+#include "core/util/rng.h"
+#include "core/scene/scene_loader.h"
+#include "core/space/stop_condition.h"
 #include "tools/bench/bundled_scenes.h"
 #include "tools/bench/run_statistics.h"
 
@@ -134,7 +134,7 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     for (const std::string& f : files) {
       scenes.push_back(LoadScene(f));
       ApplyActiveOverrides(scenes.back(), overrides);
-      // Each variant's interpolation at the resolution of the runs (core/motion_limits.h).
+      // Each variant's interpolation at the resolution of the runs (core/analysis/motion_limits.h).
       for (const std::string& v : variants) {
         PlannerOptions o = *FindPlannerVariant(v);
         o.resolution = options.resolution;

@@ -1,7 +1,7 @@
 #pragma once
 // `nudge-bench plan`: the paper's ablation (its Table I layout) on the bundled scenes.
 // Variants, each adding one enhancement to the previous one: the paper's (section III),
-// then the ones beyond it (core/search_tuning.h, PlannerOptions::bidirectional, threads):
+// then the ones beyond it (core/plan/search_tuning.h, PlannerOptions::bidirectional, threads):
 //   naive            PlannerOptions::NaiveAugmentedRrt() (section II)
 //   +uniform         obstacle DOFs sampled uniformly in their balls (III.A)
 //   +weights         obstacle weight 1e-3 (III.B)
@@ -10,11 +10,11 @@
 //   +alg2            Algorithm 2 (III.D.2): the paper's full planner
 //   +translate       SearchTuning::translate_when_blocked
 //   +goal-connect    SearchTuning::goal_connect
-//   +aligned         PlannerOptions::rotation_sampler kAligned (core/rotation_sampler.h)
+//   +aligned         PlannerOptions::rotation_sampler kAligned (core/plan/rotation_sampler.h)
 //   +push            SearchTuning::push_away
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
-// (core/planner_variants.h defines them.) "+push" is PlannerOptions{} (the `nudge plan`
+// (core/plan/planner_variants.h defines them.) "+push" is PlannerOptions{} (the `nudge plan`
 // defaults). Every variant runs
 // `runs` times with seeds DeriveSeed(seed, run) (the same seeds for every variant and
 // scene), each run stopped by the time limit.

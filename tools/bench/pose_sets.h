@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/collision_checker.h"
-#include "core/configuration.h"
-#include "core/scene.h"
+#include "core/space/collision_checker.h"
+#include "core/space/configuration.h"
+#include "core/scene/scene.h"
 
 namespace nudge::bench {
 

@@ -11,12 +11,12 @@
 #include <unistd.h>
 
 #include "collision/make_checker.h"
-#include "core/input_error.h"
-#include "core/plan_report.h"
-#include "core/planner.h"
-#include "core/scene_loader.h"
-#include "core/solve_and_analyse.h"
-#include "core/stop_condition.h"
+#include "core/util/input_error.h"
+#include "core/analysis/plan_report.h"
+#include "core/plan/planner.h"
+#include "core/scene/scene_loader.h"
+#include "core/solve/solve_and_analyse.h"
+#include "core/space/stop_condition.h"
 #include "render/plan_pictures.h"
 #include "render/png.h"
 #include "render/renderer.h"

@@ -13,8 +13,8 @@
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
-#include "core/scene_loader.h"
-#include "core/study_session.h"
+#include "core/scene/scene_loader.h"
+#include "core/study/study_session.h"
 
 namespace nudge::bench {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// `nudge-bench study`: what the study machinery (core/study_session.h: study.json, the
+// `nudge-bench study`: what the study machinery (core/study/study_session.h: study.json, the
 // journal with one fsync per trial, scheduling, per-play-level checkers, summaries) costs
 // on top of the trials themselves, and the throughput of --jobs 2 against --jobs 1.
 //   overhead  a study of very short trials (iteration budget) with one job:

@@ -8,7 +8,7 @@ Runs `BIN plan models/<scene>/scene.yaml --seed N --max-iterations N --time-limi
 the search stopped by its iteration count so that a run is a function of the scene, the
 options and the seed, and compares what the two wrote: the exit code, path.csv byte for
 byte, and report.json with the timing fields left out (every key named time_s or
-total_time_s, at any depth: the report's header comment in core/plan_report.h
+total_time_s, at any depth: the report's header comment in core/analysis/plan_report.h
 lists them). Prints one line per scene and each difference (its JSON path and both
 values); exits 1 when any scene differs, 0 when all agree. Meant for a change that must
 not change behaviour, such as a move of files (issue 19): compare a build of the commit

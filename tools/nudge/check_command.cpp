@@ -5,13 +5,13 @@
 #include <sstream>
 
 #include "collision/make_checker.h"
-#include "core/collision_checker.h"
-#include "core/input_error.h"
-#include "core/mesh_closure.h"
-#include "core/motion_limits.h"
-#include "core/play_clearance.h"
-#include "core/planner.h"
-#include "core/scene.h"
+#include "core/space/collision_checker.h"
+#include "core/util/input_error.h"
+#include "core/geometry/mesh_closure.h"
+#include "core/analysis/motion_limits.h"
+#include "core/plan/play_clearance.h"
+#include "core/plan/planner.h"
+#include "core/scene/scene.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/scene_options.h"
 #include "tools/nudge/text_format.h"
@@ -91,7 +91,7 @@ void PrintScene(const Scene& scene, std::ostream& out) {
 }
 
 void PrintOpenMeshes(const Scene& scene, std::ostream& out) {
-  // Closedness is per shell (core/mesh_closure.h): a mesh may be several solids, or
+  // Closedness is per shell (core/geometry/mesh_closure.h): a mesh may be several solids, or
   // solids and open sheets.
   std::vector<std::string> open, several;
   auto note = [&](const Body& body) {

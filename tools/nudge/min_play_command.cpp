@@ -10,15 +10,15 @@
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
-#include "core/input_error.h"
-#include "core/motion_limits.h"
-#include "core/min_play_search.h"
-#include "core/output_folder.h"
-#include "core/path_csv.h"
-#include "core/plan_report.h"
-#include "core/planner.h"
-#include "core/report_folder.h"
-#include "core/report_html.h"
+#include "core/util/input_error.h"
+#include "core/analysis/motion_limits.h"
+#include "core/solve/min_play_search.h"
+#include "core/report/output_folder.h"
+#include "core/path/path_csv.h"
+#include "core/analysis/plan_report.h"
+#include "core/plan/planner.h"
+#include "core/report/report_folder.h"
+#include "core/report/report_html.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
 #include "tools/nudge/text_format.h"
@@ -185,7 +185,7 @@ int MinPlayCommand::Run() const {
   }
 
   // The folder is this run's from here to the end, and none of the files it will write is
-  // a user's (core/output_folder.h, core/report_folder.h): checked before the search.
+  // a user's (core/report/output_folder.h, core/report/report_folder.h): checked before the search.
   const fs::path dir(output_dir_);
   std::optional<OutputFolder> held;
   std::optional<ReportFolder> folder;
@@ -224,7 +224,7 @@ int MinPlayCommand::Run() const {
     std::unique_ptr<CollisionChecker> checker = factory(scene);
     std::unique_ptr<PenetrationDepthAnalyser> analyser = collision::MakePenetrationAnalyser(scene, *checker);
     result = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
-  } catch (const InputError& e) {  // a level's resolution check (core/play_level.h)
+  } catch (const InputError& e) {  // a level's resolution check (core/solve/play_level.h)
     std::cerr << "nudge min-play: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const StopRequested& e) {

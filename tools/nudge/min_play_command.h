@@ -1,8 +1,8 @@
 #pragma once
 // `nudge min-play SCENE -o DIR`: the paper's decreasing-play procedure, automated
-// (core/min_play_search.h): the smallest common play scale for all active parts, then per
+// (core/solve/min_play_search.h): the smallest common play scale for all active parts, then per
 // part the smallest play with the others kept, and whether the part is needed at all
-// (core/part_necessity.h). Writes DIR/report.json (min-play's schema, README
+// (core/solve/part_necessity.h). Writes DIR/report.json (min-play's schema, README
 // "nudge min-play"), DIR/path.csv (the best path of the common search), DIR/path-PART.csv
 // (each part's best path) and DIR/report.html, each atomically, and prints a summary.
 //

@@ -15,17 +15,17 @@
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
-#include "core/config_space.h"
-#include "core/input_error.h"
-#include "core/motion_limits.h"
-#include "core/output_folder.h"
-#include "core/path_csv.h"
-#include "core/part_necessity.h"
-#include "core/plan_report.h"
-#include "core/planner.h"
-#include "core/report_folder.h"
-#include "core/solve_and_analyse.h"
-#include "core/stop_condition.h"
+#include "core/space/config_space.h"
+#include "core/util/input_error.h"
+#include "core/analysis/motion_limits.h"
+#include "core/report/output_folder.h"
+#include "core/path/path_csv.h"
+#include "core/solve/part_necessity.h"
+#include "core/analysis/plan_report.h"
+#include "core/plan/planner.h"
+#include "core/report/report_folder.h"
+#include "core/solve/solve_and_analyse.h"
+#include "core/space/stop_condition.h"
 #include "render/plan_pictures.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
@@ -163,7 +163,7 @@ int PlanCommand::Run() const {
   const StopSignal loading_stop = StopSignal::After(given_limit, &interrupt.Flag());
 
   // The folder is this run's from when it is prepared to the end, and none of the files it
-  // will write is a user's (core/output_folder.h, core/report_folder.h): checked before the
+  // will write is a user's (core/report/output_folder.h, core/report/report_folder.h): checked before the
   // search, and before a report of a run stopped while reading the scene.
   const fs::path dir(output_dir_);
   std::optional<OutputFolder> held;
@@ -273,7 +273,7 @@ int PlanCommand::Run() const {
       PartNecessity verdict;
       try {
         verdict = TestNecessity(scene, q, options, factory, level, static_cast<std::uint64_t>(0x100 + q) << 16);
-      } catch (const InputError& e) {  // a level's resolution check (core/play_level.h)
+      } catch (const InputError& e) {  // a level's resolution check (core/solve/play_level.h)
         std::cerr << "nudge plan: " << e.what() << "\n";
         return kExitBadInput;
       }

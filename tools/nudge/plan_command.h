@@ -1,14 +1,14 @@
 #pragma once
 // `nudge plan SCENE -o DIR`: plans a path for the robot in which the active parts get out
-// of the way (core/planner.h), post-processes it (shortcut, displacement minimisation,
-// re-verification at 10x finer resolution: core/path_postprocess.h), writes
-// DIR/report.json (core/plan_report.h) and DIR/path.csv (core/path_csv.h), each to a
+// of the way (core/plan/planner.h), post-processes it (shortcut, displacement minimisation,
+// re-verification at 10x finer resolution: core/path/path_postprocess.h), writes
+// DIR/report.json (core/analysis/plan_report.h) and DIR/path.csv (core/path/path_csv.h), each to a
 // temporary name renamed into place, and prints a short summary on stdout: the status,
 // the time, which parts moved by how much in which direction, where the report is.
 //
-// By default the penetration-depth post-pass (core/penetration_analysis.h) runs on the
+// By default the penetration-depth post-pass (core/analysis/penetration_analysis.h) runs on the
 // solved path and fills parts[].penetration_depth (--no-penetration-depth skips it). With
-// --needed each active part is also tested for necessity (core/part_necessity.h: fixed in
+// --needed each active part is also tested for necessity (core/solve/part_necessity.h: fixed in
 // place, --trials R searches with the planner's limits and seeds derived from the run
 // seed) and parts[].needed is filled; without it parts[].needed is null. parts[].min_play
 // is always null here (`nudge min-play` computes it).
@@ -19,7 +19,7 @@
 // status); 130 interrupted by SIGINT or SIGTERM (the report is written with status
 // "interrupted").
 //
-// --time-limit is the command's (core/stop_condition.h StopSignal): reading the scene,
+// --time-limit is the command's (core/space/stop_condition.h StopSignal): reading the scene,
 // building the collision structures, the search, the post-processing, the penetration
 // pass and --needed's trials share one deadline counted from the start, and a signal
 // stops each of them within a second. Stopped before the search, the report still is
@@ -33,9 +33,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/plan_report.h"
-#include "core/report_folder.h"
-#include "core/scene.h"
+#include "core/analysis/plan_report.h"
+#include "core/report/report_folder.h"
+#include "core/scene/scene.h"
 
 #include "tools/nudge/planner_flags.h"
 #include "tools/nudge/scene_options.h"

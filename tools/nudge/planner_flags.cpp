@@ -5,7 +5,7 @@
 #include <limits>
 #include <optional>
 
-#include "core/input_ranges.h"
+#include "core/scene/input_ranges.h"
 
 namespace nudge::cli {
 namespace {

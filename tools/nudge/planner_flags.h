@@ -1,5 +1,5 @@
 #pragma once
-// Command-line options for the planner settings (PlannerOptions, core/planner_options.h)
+// Command-line options for the planner settings (PlannerOptions, core/scene/planner_options.h)
 // and the collision backend, shared by every subcommand that plans. One option per
 // setting and per enhancement of the paper:
 //   --time-limit S, --seed N, --threads N, --resolution L, --range R, --max-iterations N,
@@ -21,7 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include "collision/make_checker.h"
-#include "core/planner_options.h"
+#include "core/scene/planner_options.h"
 
 namespace nudge::cli {
 
@@ -32,7 +32,7 @@ class PlannerFlags {
   /// `base` (the scene's planner settings) with --naive and the given options applied.
   PlannerOptions Apply(const PlannerOptions& base) const;
   collision::Backend Backend() const;
-  /// Whether --resolution was given (what set the resolution, for core/motion_limits.h).
+  /// Whether --resolution was given (what set the resolution, for core/analysis/motion_limits.h).
   bool ResolutionGiven() const { return Given(resolution_option_); }
 
  private:

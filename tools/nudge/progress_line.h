@@ -8,7 +8,7 @@
 #include <mutex>
 #include <string>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 
 namespace nudge::cli {
 

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/input_error.h"
-#include "core/part_displacement.h"
-#include "core/plan_report.h"
+#include "core/util/input_error.h"
+#include "core/analysis/part_displacement.h"
+#include "core/analysis/plan_report.h"
 #include "render/picture_view.h"
 #include "render/png.h"
 #include "render/renderer.h"

@@ -17,8 +17,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/plan_result.h"
-#include "core/scene.h"
+#include "core/space/plan_result.h"
+#include "core/scene/scene.h"
 #include "tools/nudge/scene_options.h"
 
 namespace nudge::cli {

@@ -1,6 +1,6 @@
 #include "tools/nudge/scene_options.h"
 
-#include "core/scene_loader.h"
+#include "core/scene/scene_loader.h"
 
 namespace nudge::cli {
 

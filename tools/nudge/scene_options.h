@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/scene.h"
-#include "core/stop_condition.h"
+#include "core/scene/scene.h"
+#include "core/space/stop_condition.h"
 
 namespace nudge::cli {
 
@@ -19,7 +19,7 @@ struct SceneOptions {
   /// Adds SCENE and --active to a subcommand.
   void AddTo(CLI::App& command);
   /// Reads the scene and applies --active; throws nudge::InputError on bad input, and
-  /// nudge::StopRequested when `stop` is reached while reading (core/scene_loader.h).
+  /// nudge::StopRequested when `stop` is reached while reading (core/scene/scene_loader.h).
   Scene Load(const StopSignal& stop = {}) const;
 };
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/study_aggregate.h"
-#include "core/study_spec.h"
+#include "core/study/study_aggregate.h"
+#include "core/study/study_spec.h"
 
 namespace nudge::cli {
 

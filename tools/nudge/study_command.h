@@ -3,11 +3,11 @@
 //  [--ompl-log FILE] [planner options] -o DIR` and `nudge study merge DIR... -o DIR`.
 //
 // A study runs, for every play level (which sets every active part's play; the scene's
-// own plays are kept in study.json for reference), every variant (core/planner_variants.h,
+// own plays are kept in study.json for reference), every variant (core/plan/planner_variants.h,
 // or "configured": the scene's planner block and the planner options as given; the
-// default) and every run index, one trial (core/study_trial.h) with its seed derived from
-// (--seed, play, variant, run). Output: core/study_directory.h; resumable
-// (core/study_session.h); --shard runs one shard's trials, `merge` joins shard folders.
+// default) and every run index, one trial (core/study/study_trial.h) with its seed derived from
+// (--seed, play, variant, run). Output: core/study/study_directory.h; resumable
+// (core/study/study_session.h); --shard runs one shard's trials, `merge` joins shard folders.
 //
 // Exit codes: 0 done (every trial of the shard in trials.jsonl; merge: written), 2 bad
 // input (an option, the scene, a DIR holding another study: the message names the

@@ -1,4 +1,4 @@
-# The -o folder (core/output_folder.h, core/report_folder.h): exec'd by make_cases.py.
+# The -o folder (core/report/output_folder.h, core/report/report_folder.h): exec'd by make_cases.py.
 # The output folders are in the case folder ({dir}/out), since what is wrong is in them;
 # every run is refused before it writes anything there. A second run into a folder that
 # a run holds needs two processes: tests/tools/output_folder_test.cpp.

@@ -1,6 +1,6 @@
 # Damaged meshes assimp 5.2 read without a word, changing the geometry, or reported in
 # words that did not say what is wrong (issue 18, point 5): each is now refused naming
-# the file and, for a text format, the line (core/mesh_file_checks.h). Exec'd by
+# the file and, for a text format, the line (core/scene/mesh_file_checks.h). Exec'd by
 # make_cases.py with its names (mesh_case, case, edit, V, F, box_binary_stl, ...) in scope.
 
 

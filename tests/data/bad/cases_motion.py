@@ -1,4 +1,4 @@
-# Resolutions too fine for the scene (issue 18, point 1; core/motion_limits.h): every
+# Resolutions too fine for the scene (issue 18, point 1; core/analysis/motion_limits.h): every
 # motion of the scene must be checkable at kMaxMotionPoses poses or fewer at the 10x finer
 # re-verification, so each of these is refused before anything is planned or written,
 # naming what set the resolution. The base scene's longest motion is 40.1 mm (the bounds'
@@ -57,7 +57,7 @@ case("motion_robot_scale_too_fine", "the robot scaled by 1e-6 (the smallest scal
      {"scene.yaml": _scale}, scene_runs() + _runs_with("")[1:],
      ["{dir}/scene.yaml:%d: robot.scale: the default resolution, the robot's bounding radius"
       % _line_of(_scale, "  scale: 1e-6"), "the finest resolution for this scene is 3.47e-06 mm"])
-# The issue's own case, the robot scaled by 1e-7: below the scale range (core/input_ranges.h),
+# The issue's own case, the robot scaled by 1e-7: below the scale range (core/scene/input_ranges.h),
 # refused by the reader before any resolution is worked out.
 _scale7 = edit("  mesh: ../_meshes/box.obj\n  start:", "  mesh: ../_meshes/box.obj\n  scale: 1e-7\n  start:")
 case("motion_robot_scale_1e_minus_7", "the robot scaled by 1e-7: below the scale range",

@@ -1,4 +1,4 @@
-# Every number has a range (core/input_ranges.h has the table); out of it is exit 2 naming
+# Every number has a range (core/scene/input_ranges.h has the table); out of it is exit 2 naming
 # the key and line, or the option. Huge but finite numbers used to abort (exit 134) in the
 # planner, leaving an empty -o folder. The scene file's own limits (a special file, a size
 # cap) need inputs git cannot hold: tests/tools/special_input_test.cpp makes them at run time.

@@ -280,7 +280,7 @@ mesh_case("mesh_obj_index_out_of_range", "an OBJ face naming vertex 99 of 3", "o
           "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99\n", "{dir}/oor.obj: assimp cannot read this mesh")
 # Truncated ASCII PLY and OFF: assimp's readers leave faces it never read, flagged as
 # polygons, and its Triangulate step then aborted the process on an internal assertion
-# (fixed in core/mesh_loader.cpp: such faces are an error naming mesh and face).
+# (fixed in core/scene/mesh_loader.cpp: such faces are an error naming mesh and face).
 mesh_case("mesh_truncated_ascii_ply", "an ASCII PLY cut off inside its vertex list", "cut.ply",
           "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
           "property float z\nelement face 12\nproperty list uchar int vertex_indices\nend_header\n"
@@ -288,7 +288,7 @@ mesh_case("mesh_truncated_ascii_ply", "an ASCII PLY cut off inside its vertex li
 mesh_case("mesh_truncated_off", "an OFF file declaring 8 vertices and 12 faces holding 1 vertex",
           "cut.off", "OFF\n8 12 0\n0 0 0\n", "{dir}/cut.off:")
 # assimp's PLY reader spun forever on a PLY header without end_header (found by fuzzing;
-# core/mesh_loader.cpp now checks for the line first).
+# core/scene/mesh_loader.cpp now checks for the line first).
 mesh_case("mesh_ply_without_end_header", "a PLY whose header never ends", "noend.ply",
           "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\npropert\n3 0 1 2\n",
           "{dir}/noend.ply: PLY header has no end_header line")

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the small test meshes of tests/core/mesh_loader_test.cpp (run it from anywhere;
+"""Writes the small test meshes of tests/core/scene/mesh_loader_test.cpp (run it from anywhere;
 the files are committed, so tests never run it).
 
 Every coordinate is a binary fraction, exact in float, so a loaded mesh can be compared

@@ -1,0 +1,195 @@
+#include "core/analysis/plan_report.h"
+
+#include <cmath>
+#include <utility>
+
+#include "core/space/config_space.h"
+#include "core/path/path_length.h"
+#include "core/scene/planner_options_json.h"
+
+namespace nudge {
+namespace {
+
+using nlohmann::json;
+
+json Vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+std::string UnitsText(Units units) {
+  return units == Units::kUnspecified ? "unspecified" : UnitsName(units);
+}
+
+json PostProcessJson(const std::optional<PostProcessResult>& post) {
+  const PostProcessResult empty;
+  const PostProcessResult& p = post ? *post : empty;
+  json j;
+  j["ran"] = post.has_value();
+  j["time_s"] = p.time_s;
+  j["raw_waypoints"] = p.raw_waypoints;
+  j["raw_valid"] = p.raw_valid;
+  const ShortcutStats& s = p.shortcut;
+  j["shortcut"] = {{"attempts", s.attempts},
+                   {"accepted", s.accepted},
+                   {"carried", s.carried},
+                   {"waypoints_removed", s.waypoints_removed},
+                   {"waypoints_before", s.waypoints_before},
+                   {"waypoints_after", s.waypoints_after},
+                   {"length_before", s.length_before},
+                   {"length_after", s.length_after},
+                   {"motion_checks", s.motion_checks},
+                   {"poses_checked", s.poses_checked}};
+  const MinimiserStats& m = p.minimiser;
+  j["minimisation"] = {{"passes", m.passes},
+                       {"evaluations", m.evaluations},
+                       {"motion_checks", m.motion_checks},
+                       {"poses_checked", m.poses_checked},
+                       {"offsets_zeroed", m.offsets_zeroed},
+                       {"offsets_shrunk", m.offsets_shrunk},
+                       {"tolerance", m.tolerance}};
+  const ZeroingStats& z = p.zeroing;
+  j["zeroing"] = {{"parts_tried", z.parts_tried},
+                  {"parts_zeroed", z.parts_zeroed},
+                  {"pushes", z.pushes},
+                  {"rotation_pushes", z.rotation_pushes},
+                  {"configurations_inserted", z.configurations_inserted},
+                  {"motion_checks", z.motion_checks},
+                  {"pose_queries", z.pose_queries},
+                  {"cut_short", z.cut_short},
+                  {"time_s", p.zeroing_time_s}};
+  const RepairStats& r = p.repair;
+  j["verification"] = {{"factor", p.verification_factor},
+                       {"resolution", p.verification_resolution},
+                       {"passed", p.verified},
+                       {"failed_before_repair", p.first_fine_verification.defects.size()},
+                       {"rounds", r.rounds},
+                       {"segments_failed", r.segments_failed},
+                       {"segments_repaired", r.segments_repaired},
+                       {"offsets_regrown", r.offsets_regrown},
+                       {"jumps_delayed", r.jumps_delayed},
+                       {"waypoints_inserted", r.waypoints_inserted},
+                       {"motion_checks", p.first_fine_verification.motion_checks + r.motion_checks},
+                       {"failure", p.failure}};
+  return j;
+}
+
+json PathJson(const Path& path, const std::vector<std::string>& names) {
+  json out = json::array();
+  for (const Configuration& c : path) {
+    json offsets = json::object();
+    for (std::size_t q = 0; q < c.offsets.size() && q < names.size(); ++q)
+      offsets[names[q]] = Vector(c.offsets[q]);
+    const Eigen::Quaterniond& r = c.robot.rotation;
+    out.push_back({{"position", Vector(c.robot.position)},
+                   {"quaternion", json::array({r.w(), r.x(), r.y(), r.z()})},
+                   {"offsets", std::move(offsets)}});
+  }
+  return out;
+}
+
+json PartsJson(const PlanReport& r) {
+  json out = json::array();
+  for (std::size_t q = 0; q < r.parts.size(); ++q) {
+    const PartDisplacement& d = r.parts[q];
+    const double n = d.displacement_at_max.norm();
+    json pd = nullptr;
+    if (r.penetration)
+      for (const PartPenetration& p : r.penetration->parts)
+        if (p.part_index == d.part_index) pd = PenetrationDepthJson(p);
+    const std::optional<PartNecessity> necessity = q < r.necessity.size() ? r.necessity[q] : std::nullopt;
+    // A json value, not a std::optional<double>: GCC 12 warned falsely that the optional's
+    // value may be used uninitialized once inlined into the initializer list below.
+    const json min_play = q < r.min_play.size() && r.min_play[q] ? json(*r.min_play[q]) : json(nullptr);
+    out.push_back({{"name", d.name},
+                   {"play", d.play},
+                   {"max_displacement", d.max_displacement},
+                   {"displacement_at_max", Vector(d.displacement_at_max)},
+                   {"direction", Vector(n > 0.0 ? Eigen::Vector3d(d.displacement_at_max / n)
+                                                : Eigen::Vector3d::Zero())},
+                   {"direction_text", DescribeDirection(d.displacement_at_max)},
+                   {"configuration_at_max", d.configuration_at_max},
+                   {"moved", d.moved},
+                   {"penetration_depth", pd},
+                   {"needed", necessity ? json(necessity->needed ? "needed" : "not_needed") : json(nullptr)},
+                   {"necessity", necessity ? ToJson(*necessity) : json(nullptr)},
+                   {"min_play", min_play}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> ActivePartNames(const Scene& scene) {
+  std::vector<std::string> out;
+  for (std::size_t i : scene.ActivePartIndices()) out.push_back(scene.parts[i].name);
+  return out;
+}
+
+std::string ReportStatus(PlanStatus search_status, const PostProcessResult* post) {
+  if (search_status != PlanStatus::kSolved) return ToString(search_status);
+  if (post == nullptr) return "unverified";
+  if (post->interrupted) return ToString(PlanStatus::kInterrupted);
+  if (post->timed_out) return ToString(PlanStatus::kTimeout);
+  return post->verified ? ToString(PlanStatus::kSolved) : "unverified";
+}
+
+PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
+                          const std::string& collision_backend, const PlanResult& result,
+                          std::optional<PostProcessResult> post) {
+  PlanReport r;
+  r.nudge_version = NUDGE_VERSION;
+  r.scene_file = scene.source_file.string();
+  r.scene_name = scene.name;
+  r.units = scene.units;
+  r.collision_backend = collision_backend;
+  r.status = ReportStatus(result.status, post ? &*post : nullptr);
+  r.message = result.message;
+  if (post && !post->verified && r.message.empty()) r.message = post->failure;
+  r.seed = result.seed;
+  r.run_seed = effective.seed;
+  r.thread = result.thread;
+  r.planner = effective;
+  r.counters = result.counters;
+  r.part_names = ActivePartNames(scene);
+  if (r.status == "solved" || r.status == "unverified")
+    r.path = post ? std::move(post->path) : result.path;
+  if (post) post->path.clear();
+  r.postprocess = std::move(post);
+  r.path_length = RobotPathLength(ConfigSpace::FromScene(scene, effective), r.path);
+  r.parts = SummariseDisplacements(scene, r.path, effective.resolution.value_or(0.0));
+  return r;
+}
+
+json ToJson(const PlanReport& r) {
+  json j;
+  j["nudge_version"] = r.nudge_version;
+  j["status"] = r.status;
+  j["message"] = r.message;
+  j["seed"] = r.seed;
+  j["run_seed"] = r.run_seed;
+  j["thread"] = r.thread;
+  j["scene"] = {{"file", r.scene_file}, {"name", r.scene_name}, {"units", UnitsText(r.units)}};
+  j["collision_backend"] = r.collision_backend;
+  j["planner"] = PlannerOptionsJson(r.planner);
+  j["time_s"] = r.counters.time_s;
+  j["iterations"] = r.counters.iterations;
+  j["nodes"] = r.counters.nodes;
+  j["collision_checks"] = r.counters.collision_checks;
+  j["motion_checks"] = r.counters.motion_checks;
+  j["postprocess"] = PostProcessJson(r.postprocess);
+  j["path_length"] = r.path_length;
+  j["waypoints"] = r.path.size();
+  j["path"] = PathJson(r.path, r.part_names);
+  j["parts"] = PartsJson(r);
+  j["penetration_depth"] =
+      r.penetration ? json{{"ran", true},
+                           {"samples", r.penetration->samples},
+                           {"resolution", r.penetration->resolution},
+                           {"tolerance", r.penetration->tolerance},
+                           {"time_s", r.penetration->time_s}}
+                    : json{{"ran", false}};
+  j["total_time_s"] = r.total_time_s;
+  return j;
+}
+
+std::string ReportJsonText(const PlanReport& report) { return ToJson(report).dump(2) + "\n"; }
+
+}  // namespace nudge

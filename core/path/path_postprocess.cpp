@@ -1,0 +1,167 @@
+#include "core/path/path_postprocess.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <utility>
+
+#include "core/util/interrupt_flag.h"
+#include "core/util/rng.h"
+
+namespace nudge {
+namespace {
+
+std::string Names(const ContactSet& contacts, const Scene& scene) {
+  std::string out;
+  auto add = [&](std::size_t part) {
+    if (!out.empty()) out += ", ";
+    out += part < scene.parts.size() ? scene.parts[part].name : "part #" + std::to_string(part);
+  };
+  for (std::size_t p : contacts.passive) add(p);
+  for (std::size_t p : contacts.active) add(p);
+  return out;
+}
+
+void AddInto(MinimiserStats& total, const MinimiserStats& more) {
+  total.passes += more.passes;
+  total.evaluations += more.evaluations;
+  total.motion_checks += more.motion_checks;
+  total.poses_checked += more.poses_checked;
+  total.offsets_zeroed += more.offsets_zeroed;
+  total.offsets_shrunk += more.offsets_shrunk;
+}
+
+}  // namespace
+
+PlanStatus FinalStatus(PlanStatus search_status, const PostProcessResult* post) {
+  if (search_status != PlanStatus::kSolved) return search_status;
+  return post == nullptr ? PlanStatus::kUnverified : post->status;
+}
+
+std::string DescribeDefect(const PathDefect& defect, const Scene& scene) {
+  switch (defect.kind) {
+    case PathDefect::Kind::kOutsideSpace:
+      return "configuration " + std::to_string(defect.index) +
+             " lies outside the bounds or an offset exceeds its play";
+    case PathDefect::Kind::kStartInCollision:
+      return "the first configuration touches " + Names(defect.contacts, scene);
+    case PathDefect::Kind::kSegmentInCollision: {
+      char t[32];
+      std::snprintf(t, sizeof t, "%.3g", defect.fraction);
+      return "segment " + std::to_string(defect.index) + " (configurations " +
+             std::to_string(defect.index) + " to " + std::to_string(defect.index + 1) +
+             ") touches " + Names(defect.contacts, scene) + " at t = " + t;
+    }
+  }
+  return "unknown defect";
+}
+
+PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& space,
+                                  const Scene& scene, const Path& raw, double resolution,
+                                  std::uint64_t seed, const PostProcessOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PostProcessResult out;
+  out.path = raw;
+  out.raw_waypoints = raw.size();
+  out.resolution = resolution;
+  out.verification_factor = std::max(1, options.verification_factor);
+  out.verification_resolution = resolution / out.verification_factor;
+  const std::atomic<bool>* interrupt = options.interrupt;
+  WorkBudget budget(StopSignal(interrupt, options.deadline), options.max_motion_checks);
+  auto finish = [&]() {
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.cut_short = budget.CutShort();
+    out.status = out.interrupted ? PlanStatus::kInterrupted
+                 : out.timed_out ? PlanStatus::kTimeout
+                 : out.verified  ? PlanStatus::kSolved
+                                 : PlanStatus::kUnverified;
+    return std::move(out);
+  };
+  auto interrupted = [&]() {
+    out.interrupted = true;
+    out.verified = false;
+    out.failure = "interrupted during post-processing";
+    return finish();
+  };
+  // A verification cut short by the checker's stop: why it stopped names the status.
+  auto cut_short = [&]() {
+    if (Interrupted(interrupt) || checker.Stop().Interrupted()) return interrupted();
+    out.timed_out = true;
+    out.verified = false;
+    out.failure = "the time limit ran out during post-processing";
+    return finish();
+  };
+
+  if (raw.empty()) {
+    out.failure = "the path is empty";
+    return finish();
+  }
+  const auto verify_began = std::chrono::steady_clock::now();
+  out.raw_verification = VerifyPath(checker, space, raw, resolution);
+  out.raw_valid = out.raw_verification.valid;
+  if (Interrupted(interrupt)) return interrupted();
+  if (out.raw_verification.cut_short) return cut_short();
+  // The reserve for step 3: about `factor` times the poses step 0 checked.
+  budget.SetReserve(out.verification_factor *
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_began).count());
+
+  if (out.raw_valid && options.shortcut && !budget.Exhausted()) {
+    Rng rng(DeriveSeed(seed, kPostProcessStream));
+    out.shortcut = ShortcutPath(checker, space, out.path, resolution, rng, options.shortcut_options,
+                                interrupt, &budget);
+    budget.Charge(out.shortcut.motion_checks);
+    if (Interrupted(interrupt)) return interrupted();
+  }
+  Path ceiling = out.path;
+  if (out.raw_valid && options.minimise && !budget.Exhausted()) {
+    out.minimiser = MinimiseDisplacements(checker, space, out.path, resolution,
+                                          options.minimiser_options, interrupt, &budget);
+    budget.Charge(out.minimiser.motion_checks);
+    if (Interrupted(interrupt)) return interrupted();
+    // Not skipped on an exhausted budget: ZeroDisplacements then marks itself cut short
+    // when a part is still moved, so the report does not read "nothing left to zero".
+    if (options.zero_displacements) {
+      const auto zeroing_began = std::chrono::steady_clock::now();
+      ZeroingOptions zeroing = options.zeroing_options;
+      if (!(zeroing.fine_resolution > 0.0)) zeroing.fine_resolution = out.verification_resolution;
+      out.zeroing = ZeroDisplacements(checker, space, out.path, ceiling, resolution, zeroing, options.analyser,
+                                      interrupt, &budget);
+      budget.Charge(out.zeroing.motion_checks);
+      if (Interrupted(interrupt)) return interrupted();
+      if (out.zeroing.parts_zeroed > 0 && !budget.Exhausted()) {
+        const MinimiserStats again = MinimiseDisplacements(checker, space, out.path, resolution,
+                                                           options.minimiser_options, interrupt, &budget);
+        budget.Charge(again.motion_checks);
+        AddInto(out.minimiser, again);
+        if (Interrupted(interrupt)) return interrupted();
+      }
+      out.zeroing_time_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - zeroing_began).count();
+    }
+  }
+
+  out.first_fine_verification = VerifyPath(checker, space, out.path, out.verification_resolution);
+  if (out.first_fine_verification.valid) {
+    out.repair.repaired = true;
+    out.repair.final_verification = out.first_fine_verification;
+  } else {
+    out.repair = RepairPath(checker, space, out.path, ceiling, out.verification_resolution,
+                            options.repair_options, interrupt);
+    if (Interrupted(interrupt)) return interrupted();
+  }
+  if (out.first_fine_verification.cut_short || out.repair.final_verification.cut_short) return cut_short();
+  out.verified = out.repair.repaired;
+  if (!out.verified) {
+    const PathVerification& v = out.repair.final_verification;
+    char r[32];
+    std::snprintf(r, sizeof r, "%.6g", out.verification_resolution);
+    out.failure = "the path fails verification at " + std::to_string(out.verification_factor) +
+                  "x finer resolution (" + r + ")";
+    if (!v.defects.empty()) out.failure += ": " + DescribeDefect(v.defects.front(), scene);
+    if (v.defects.size() > 1) out.failure += " (and " + std::to_string(v.defects.size() - 1) + " more)";
+    out.failure += "; it could not be repaired";
+  }
+  return finish();
+}
+
+}  // namespace nudge

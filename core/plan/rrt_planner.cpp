@@ -1,0 +1,225 @@
+#include "core/plan/rrt_planner.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+namespace nudge {
+namespace {
+
+/// Most extend steps of one greedy connection (each adds at least one node; a safety net,
+/// the loop normally ends at a contact or at x).
+constexpr int kMaxConnectSteps = 256;
+
+std::vector<Eigen::Vector3d> PushCentres(const SearchTuning& tuning) {
+  return tuning.push_away ? tuning.push_centres : std::vector<Eigen::Vector3d>{};
+}
+
+PlannerOptions SamplerOptions(const PlannerOptions& options) {
+  PlannerOptions o = options;
+  o.goal_bias = 0.0;  // the planner draws the goal bias itself (goal region, see the header)
+  return o;
+}
+
+}  // namespace
+
+RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
+                       CollisionChecker& checker, const Configuration& start,
+                       const Configuration& goal, double range, double resolution,
+                       std::uint64_t seed, const SearchTuning& tuning)
+    : space_(space),
+      options_(options),
+      tuning_(tuning),
+      start_(start),
+      goal_(goal),
+      range_(range),
+      rng_(seed),
+      extender_(space, checker, options.extend, range, resolution, tuning.translate_when_blocked,
+                PushCentres(tuning)) {
+  if (!space_.Satisfies(start_) || !space_.Satisfies(goal_)) {
+    std::fprintf(stderr, "nudge: internal error: RrtPlanner: start or goal outside the space\n");
+    std::abort();
+  }
+  if (!(options.goal_bias >= 0.0 && options.goal_bias <= 1.0)) {
+    std::fprintf(stderr, "nudge: internal error: RrtPlanner: goal_bias %g outside [0, 1]\n",
+                 options.goal_bias);
+    std::abort();
+  }
+  const PlannerOptions sampler_options = SamplerOptions(options);
+  // The aligned rotation sampler's references (core/plan/rotation_sampler.h).
+  const std::array<Eigen::Quaterniond, 2> references{start_.robot.rotation, goal_.robot.rotation};
+  trees_.emplace_back(space_, TreeDirection::kForward, start_);
+  samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
+  if (options.bidirectional) {
+    trees_.emplace_back(space_, TreeDirection::kBackward, goal_);
+    samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
+  }
+  distance_to_goal_ = space_.RobotDistance(start_, goal_);
+}
+
+std::uint64_t RrtPlanner::NodeCount() const {
+  std::uint64_t n = 0;
+  for (const SearchTree& t : trees_) n += t.Size();
+  return n;
+}
+
+Configuration RrtPlanner::Shoot(std::size_t tree) {
+  const bool biased = rng_.Uniform01() < options_.goal_bias;
+  Configuration shot = samplers_[tree].SampleSpace(rng_, trees_[tree].Configurations());
+  if (biased) shot.robot = (tree == 0 ? goal_ : start_).robot;
+  return shot;
+}
+
+void RrtPlanner::NoteNewNodes(std::size_t tree, std::size_t count) {
+  if (tree != 0) return;
+  const SearchTree& t = trees_[0];
+  for (std::size_t i = t.Size() - count; i < t.Size(); ++i)
+    distance_to_goal_ = std::min(distance_to_goal_, space_.RobotDistance(t.At(i), goal_));
+}
+
+std::optional<std::size_t> RrtPlanner::TryReachGoal(std::size_t x) {
+  SearchTree& tree = trees_[0];
+  if (SameConfiguration(tree.At(x), goal_)) return x;
+  if (space_.RobotDistance(tree.At(x), goal_) > range_) return std::nullopt;
+  std::size_t at = x;
+  if (!SameRobotPose(tree.At(x), goal_)) {
+    Configuration arrived = tree.At(x);
+    arrived.robot = goal_.robot;
+    if (!extender_.CheckSegment(tree.At(x), arrived).free) return std::nullopt;
+    const auto added = extender_.AddEdge(tree, x, std::move(arrived), /*checked_as_edge=*/true);
+    if (!added) return std::nullopt;
+    at = *added;
+    NoteNewNodes(0, 1);
+    if (SameConfiguration(tree.At(at), goal_)) return at;
+  }
+  if (!extender_.CheckSegment(tree.At(at), goal_).free) return std::nullopt;
+  const auto reached = extender_.AddEdge(tree, at, goal_, /*checked_as_edge=*/true);
+  if (reached) NoteNewNodes(0, 1);
+  return reached;
+}
+
+std::optional<std::size_t> RrtPlanner::TryReachGoalFromNew(std::size_t count) {
+  const std::size_t size = trees_[0].Size();
+  for (std::size_t i = size - count; i < size; ++i)
+    if (const auto g = TryReachGoal(i)) return g;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> RrtPlanner::ConnectToGoal(std::size_t x) {
+  Configuration shot = samplers_[0].SampleSpace(rng_, trees_[0].Configurations());
+  shot.robot = goal_.robot;
+  for (int step = 0; step < kMaxConnectSteps; ++step) {
+    const ExtendResult r = extender_.Extend(trees_[0], x, shot);
+    if (r.added == 0) return std::nullopt;
+    NoteNewNodes(0, static_cast<std::size_t>(r.added));
+    if (const auto g = TryReachGoalFromNew(static_cast<std::size_t>(r.added))) return g;
+    x = r.last;
+  }
+  return std::nullopt;
+}
+
+bool RrtPlanner::Join(std::size_t s, std::size_t g) {
+  const SearchTree& start_tree = trees_[0];
+  const SearchTree& goal_tree = trees_[1];
+  if (!extender_.CheckSegment(start_tree.At(s), goal_tree.At(g)).free) return false;
+  path_.clear();
+  for (const std::size_t i : start_tree.RootToNode(s)) path_.push_back(start_tree.At(i));
+  if (!SameConfiguration(path_.back(), goal_tree.At(g))) path_.push_back(goal_tree.At(g));
+  for (std::size_t c = g; goal_tree.Parent(c) != SearchTree::kNoParent; c = goal_tree.Parent(c)) {
+    std::vector<Configuration> segment =
+        BackwardSegment(goal_tree.At(c), goal_tree.At(goal_tree.Parent(c)), space_.InterpolationMode());
+    for (Configuration& q : segment) path_.push_back(std::move(q));
+  }
+  return true;
+}
+
+bool RrtPlanner::Connect(std::size_t grow, std::size_t x) {
+  const std::size_t other = 1 - grow;
+  // A copy: Extend's shot must not change while a tree grows (x is in the other tree,
+  // which this loop does not grow, but the copy keeps that independent of the loop).
+  const Configuration target = trees_[other].At(x);
+  SearchTree& tree = trees_[grow];
+  std::size_t at = tree.Nearest(target).index;
+  for (int step = 0;; ++step) {
+    if (SameRobotPose(tree.At(at), target))
+      return grow == 0 ? Join(at, x) : Join(x, at);
+    if (step == kMaxConnectSteps) return false;
+    const ExtendResult r = extender_.Extend(tree, at, target);
+    if (r.added == 0) return false;
+    NoteNewNodes(grow, static_cast<std::size_t>(r.added));
+    at = r.last;
+  }
+}
+
+SearchOutcome RrtPlanner::Run(const StopCondition& stop, const std::atomic<bool>* cancel,
+                              const SearchObserver& observer) {
+  if (ran_) {
+    std::fprintf(stderr, "nudge: internal error: RrtPlanner::Run called twice\n");
+    std::abort();
+  }
+  ran_ = true;
+  const auto began = std::chrono::steady_clock::now();
+  SearchOutcome out;
+  std::uint64_t iterations = 0;
+  auto finish = [&](PlanStatus status) {
+    out.status = status;
+    out.counters.iterations = iterations;
+    out.counters.nodes = NodeCount();
+    out.counters.collision_checks = extender_.Counters().collision_checks;
+    out.counters.motion_checks = extender_.Counters().motion_checks;
+    out.counters.time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    if (status == PlanStatus::kSolved) out.path = std::move(path_);
+    return out;
+  };
+  auto solved_at = [&](std::size_t goal_node) {
+    path_.clear();
+    for (const std::size_t i : trees_[0].RootToNode(goal_node)) path_.push_back(trees_[0].At(i));
+  };
+
+  // Before the first shot: the start may already see the goal.
+  if (options_.bidirectional) {
+    if (Connect(1, 0)) return finish(PlanStatus::kSolved);
+  } else if (const auto g = TryReachGoal(0)) {
+    solved_at(*g);
+    return finish(PlanStatus::kSolved);
+  } else if (tuning_.goal_connect) {
+    if (const auto c = ConnectToGoal(0)) {
+      solved_at(*c);
+      return finish(PlanStatus::kSolved);
+    }
+  }
+
+  for (;;) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) return finish(PlanStatus::kInterrupted);
+    if (const auto status = stop.Check(iterations, NodeCount())) return finish(*status);
+    if (options_.max_iterations && iterations >= *options_.max_iterations)
+      return finish(PlanStatus::kTimeout);
+    if (options_.max_nodes && NodeCount() >= *options_.max_nodes)
+      return finish(PlanStatus::kNodeLimit);
+    const std::size_t a = options_.bidirectional ? iterations % 2 : 0;
+    ++iterations;
+
+    const Configuration shot = Shoot(a);
+    const std::size_t near = trees_[a].Nearest(shot).index;
+    const ExtendResult r = extender_.Extend(trees_[a], near, shot);
+    NoteNewNodes(a, static_cast<std::size_t>(r.added));
+
+    if (!options_.bidirectional) {
+      std::optional<std::size_t> g = TryReachGoalFromNew(static_cast<std::size_t>(r.added));
+      if (!g && r.added > 0 && tuning_.goal_connect) g = ConnectToGoal(r.last);
+      if (g) {
+        solved_at(*g);
+        return finish(PlanStatus::kSolved);
+      }
+    } else if (r.added > 0 && Connect(1 - a, r.last)) {
+      return finish(PlanStatus::kSolved);
+    }
+
+    if (observer) observer(SearchSnapshot{iterations, NodeCount(), distance_to_goal_});
+  }
+}
+
+}  // namespace nudge

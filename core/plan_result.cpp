@@ -1,6 +1,0 @@
-#include "core/plan_result.h"
-
-namespace nudge {
-
-
-}  // namespace nudge

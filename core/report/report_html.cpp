@@ -1,0 +1,300 @@
+#include "core/report/report_html.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace nudge {
+namespace {
+
+std::string Seconds(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, s < 10.0 ? "%.3f s" : "%.1f s", s);
+  return buffer;
+}
+
+std::string Number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", v);
+  return buffer;
+}
+
+std::string StatusText(const std::string& status) {
+  if (status == "solved") return "solved: a path exists with the displacements below (verified at 10x finer resolution)";
+  if (status == "unverified") return "not solved: the path found failed the re-verification at finer resolution";
+  if (status == "timeout") return "not solved within the time or iteration limit";
+  if (status == "node_limit") return "not solved: the search tree reached its node limit";
+  if (status == "interrupted") return "interrupted before a verified path was found";
+  if (status == "invalid_start") return "invalid start: the robot's start pose touches a part";
+  if (status == "invalid_goal") return "invalid goal: the robot's goal pose touches a part";
+  return status;
+}
+
+std::string Direction(const Eigen::Vector3d& d) { return DescribeDirection(d); }
+
+}  // namespace
+
+std::string FormatLength(double value) {
+  char buffer[32];
+  if (std::abs(value) >= 1000.0)
+    std::snprintf(buffer, sizeof buffer, "%.0f", value);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  return buffer;
+}
+
+std::string HtmlEscape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pictures) {
+  ReportPage page;
+  page.scene_name = r.scene_name;
+  page.scene_file = r.scene_file;
+  page.nudge_version = r.nudge_version;
+  page.status = r.status;
+  page.message = r.message;
+  page.units = r.units;
+  page.has_path = !r.path.empty();
+  const PlanCounters& c = r.counters;
+  page.summary = {{"total time", Seconds(r.total_time_s)},
+                  {"search time", Seconds(c.time_s)},
+                  {"post-processing time", Seconds(r.postprocess ? r.postprocess->time_s : 0.0)},
+                  {"seed", std::to_string(r.seed) + (r.seed != r.run_seed
+                                                         ? " (thread " + std::to_string(r.thread) + " of run seed " +
+                                                               std::to_string(r.run_seed) + ")"
+                                                         : "")},
+                  {"iterations", std::to_string(c.iterations)},
+                  {"tree nodes", std::to_string(c.nodes)},
+                  {"collision checks", std::to_string(c.collision_checks)},
+                  {"path", std::to_string(r.path.size()) + " configurations, robot path length " +
+                               FormatLength(r.path_length)},
+                  {"collision backend", r.collision_backend}};
+  const PlannerOptions& p = r.planner;
+  page.settings = {{"time limit", Number(p.time_limit_s) + " s"},
+                   {"threads", std::to_string(p.threads)},
+                   {"resolution", p.resolution ? FormatLength(*p.resolution) + " " + UnitsName(r.units) : "default"},
+                   {"range", p.range ? FormatLength(*p.range) : "default"},
+                   {"max iterations", p.max_iterations ? std::to_string(*p.max_iterations) : "none"},
+                   {"goal bias", Number(p.goal_bias)},
+                   {"obstacle weight", Number(p.obstacle_weight)},
+                   {"obstacle sampler", ToString(p.obstacle_sampler)},
+                   {"robot sampler", ToString(p.robot_sampler)},
+                   {"interpolation", ToString(p.interpolation)},
+                   {"extend", ToString(p.extend)},
+                   {"bidirectional", p.bidirectional ? "yes" : "no"},
+                   {"translate when blocked", p.translate_when_blocked ? "yes" : "no"},
+                   {"goal connect", p.goal_connect ? "yes" : "no"},
+                   {"rotation sampler", ToString(p.rotation_sampler)},
+                   {"push away", p.push_away ? "yes" : "no"}};
+  for (std::size_t q = 0; q < r.parts.size(); ++q) {
+    const PartDisplacement& d = r.parts[q];
+    ReportPagePart part;
+    part.name = d.name;
+    part.play = d.play;
+    part.max_displacement = d.max_displacement;
+    part.displacement_at_max = d.displacement_at_max;
+    part.moved = d.moved;
+    if (q < r.min_play.size()) part.min_play = r.min_play[q];
+    if (q < r.necessity.size() && r.necessity[q]) {
+      part.needed = r.necessity[q]->needed;
+      part.needed_trials = r.necessity[q]->trials;
+      part.needed_time_s = r.necessity[q]->time_s;
+      part.needed_tested_play = r.necessity[q]->tested_play;
+      part.needed_proven = r.necessity[q]->proven;
+    }
+    if (r.penetration)
+      for (const PartPenetration& p : r.penetration->parts)
+        if (p.part_index == d.part_index) {
+          part.has_depth = true;
+          part.depth_lower = p.max_lower;
+          part.depth_upper = p.max_upper;
+          part.depth_used = p.used_displacement;
+          part.depth_bound_holds = p.bound_holds;
+        }
+    page.parts.push_back(part);
+  }
+  if (r.penetration)
+    page.summary.push_back({"penetration-depth post-pass",
+                            std::to_string(r.penetration->samples) + " configurations, " +
+                                Seconds(r.penetration->time_s)});
+  page.pictures = std::move(pictures);
+  return page;
+}
+
+ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
+                           const MinPlaySettings& settings, const std::string& status) {
+  ReportPage page;
+  page.scene_name = scene.name;
+  page.scene_file = scene.source_file.string();
+  page.nudge_version = NUDGE_VERSION;
+  page.units = scene.units;
+  bool all = !result.parts.empty();
+  for (const PlaySearch& s : result.parts) all = all && s.min_play.has_value();
+  page.status = status == "complete" && all ? "solved" : status;
+  page.has_path = all;
+  if (status == "interrupted") page.message = "Interrupted: what was found until then.";
+  if (status == "time_limit") page.message = "The total time limit ended the search: what was found until then.";
+  page.summary = {{"total time", Seconds(result.time_s)},
+                  {"run seed", std::to_string(result.run_seed)},
+                  {"trials per level", std::to_string(settings.level.trials)},
+                  {"search time per trial", Seconds(result.trial_time_s)},
+                  {"precision", Number(100.0 * settings.precision) + " % (at least " +
+                                    FormatLength(settings.precision_floor) + " " + UnitsName(scene.units) + ")"}};
+  if (result.common && result.common->min_play)
+    page.summary.push_back({"common play scale",
+                            "every play times " + FormatLength(*result.common->min_play) + " (found by " +
+                                result.common->best_source + ")"});
+  for (std::size_t q = 0; q < result.part_names.size(); ++q) {
+    ReportPagePart part;
+    part.name = result.part_names[q];
+    part.play = result.plays[q];
+    const PlaySearch* s = q < result.parts.size() ? &result.parts[q] : nullptr;
+    if (s != nullptr) {
+      part.min_play = s->min_play;
+      if (s->necessity && s->necessity->Complete()) {
+        part.needed = s->necessity->needed;
+        part.needed_trials = s->necessity->trials;
+        part.needed_time_s = s->necessity->time_s;
+        part.needed_tested_play = s->necessity->tested_play;
+        part.needed_proven = s->necessity->proven;
+      }
+      const int bs = s->best_scene.FindPart(part.name);
+      for (const PartDisplacement& d : s->displacements)
+        if (bs >= 0 && d.part_index == static_cast<std::size_t>(bs)) {
+          part.max_displacement = d.max_displacement;
+          part.displacement_at_max = d.displacement_at_max;
+          part.moved = d.moved;
+        }
+      page.summary.push_back({part.name + " search",
+                              std::to_string(s->levels.size()) + " levels, " + Seconds(s->time_s) +
+                                  (s->best_source.empty() ? "" : ", best answer from " + s->best_source)});
+    }
+    page.parts.push_back(part);
+  }
+  page.notes.push_back(FailureDisclaimer(result, settings));
+  return page;
+}
+
+std::string PartSentence(const ReportPagePart& part, Units units, const std::string& status) {
+  const std::string u = UnitsName(units);
+  const std::string how = FormatLength(part.max_displacement) + " " + u + " towards " + Direction(part.displacement_at_max);
+  const std::string play = " (play " + FormatLength(part.play) + " " + u + ")";
+  if (status == "solved") {
+    std::string out;
+    if (part.needed && !*part.needed) {
+      out = part.name + " need not move: a path exists with it fixed in place.";
+    } else if (part.moved) {
+      out = part.name + " must move " + how + play;
+      if (part.min_play) out += "; it needs a play of at least " + FormatLength(*part.min_play) + " " + u;
+      out += ".";
+    } else {
+      out = part.name + " need not move.";
+    }
+    if (part.needed && *part.needed && part.needed_proven)
+      out += " It must move: the robot overlaps it at its start or goal pose (a proof).";
+    else if (part.needed && *part.needed && part.needed_tested_play > 0.0)
+      out += " With its play limited to " + FormatLength(part.needed_tested_play) + " " + u +
+             ", it blocked every one of " + std::to_string(part.needed_trials) +
+             " searches (" + Seconds(part.needed_time_s) +
+             " in all; a path with it fixed would pass there too; evidence, not proof).";
+    else if (part.needed && *part.needed)
+      out += " Fixed in place, it blocked every one of " + std::to_string(part.needed_trials) + " searches (" +
+             Seconds(part.needed_time_s) + " in all; evidence, not proof).";
+    if (part.has_depth && part.depth_upper > 0.0) {
+      out += " Without moving, the robot would penetrate it by " + FormatLength(part.depth_lower);
+      if (part.depth_upper - part.depth_lower > 1e-9 * std::max(1.0, part.depth_upper))
+        out += " to " + FormatLength(part.depth_upper);
+      out += " " + u + " (the path moved it " + FormatLength(part.depth_used) + " " + u + " there" +
+             (part.depth_bound_holds ? "" : "; the bound depth <= displacement <= play does NOT hold") + ").";
+    }
+    return out;
+  }
+  if (status == "unverified")
+    return part.moved ? "The unverified path moves " + part.name + " " + how + play + "."
+                      : "The unverified path does not move " + part.name + ".";
+  return "No path was found, so nothing can be said about " + part.name + ".";
+}
+
+std::string ReportHtml(const ReportPage& page) {
+  std::ostringstream o;
+  const auto row = [&](const std::string& k, const std::string& v) {
+    o << "<tr><th>" << HtmlEscape(k) << "</th><td>" << HtmlEscape(v) << "</td></tr>\n";
+  };
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    << "<title>nudge: " << HtmlEscape(page.scene_name) << "</title>\n"
+    << "<style>\n"
+       "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;margin:2em auto;max-width:1100px;"
+       "color:#141418;line-height:1.45}\n"
+       "h1{font-size:1.6em;margin-bottom:.2em}h2{font-size:1.2em;margin-top:1.6em}\n"
+       "table{border-collapse:collapse;margin:.5em 0}th,td{padding:.25em .8em;border-bottom:1px solid #ddd;"
+       "text-align:left;vertical-align:top}th{font-weight:600;color:#333}\n"
+       ".status{font-size:1.1em;padding:.5em .8em;border-radius:4px;display:inline-block}\n"
+       ".solved{background:#e4f4e4}.unsolved{background:#fbe9e2}\n"
+       "ul.parts li{margin:.3em 0}figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ccc}\n"
+       "figcaption{color:#444;font-size:.95em}\n"
+       "</style>\n</head>\n<body>\n";
+  o << "<h1>" << HtmlEscape(page.scene_name) << "</h1>\n";
+  o << "<p>Scene file: <code>" << HtmlEscape(page.scene_file) << "</code></p>\n";
+  o << "<p class=\"status " << (page.status == "solved" ? "solved" : "unsolved") << "\">"
+    << HtmlEscape(StatusText(page.status)) << "</p>\n";
+  if (!page.message.empty()) o << "<p>" << HtmlEscape(page.message) << "</p>\n";
+
+  o << "<h2>What to change</h2>\n";
+  if (page.parts.empty()) {
+    o << "<p>The scene has no active parts.</p>\n";
+  } else {
+    o << "<ul class=\"parts\">\n";
+    for (const ReportPagePart& part : page.parts)
+      o << "<li>" << HtmlEscape(PartSentence(part, page.units, page.has_path ? page.status : "none")) << "</li>\n";
+    o << "</ul>\n";
+  }
+  for (const std::string& note : page.notes) o << "<p>" << HtmlEscape(note) << "</p>\n";
+
+  if (!page.pictures.empty()) {
+    o << "<h2>Pictures</h2>\n";
+    for (const ReportPagePicture& pic : page.pictures)
+      o << "<figure><img src=\"" << HtmlEscape(pic.file) << "\" alt=\"" << HtmlEscape(pic.caption)
+        << "\"><figcaption>" << HtmlEscape(pic.caption) << "</figcaption></figure>\n";
+  }
+
+  o << "<h2>Summary</h2>\n<table>\n";
+  row("status", page.status);
+  for (const auto& [k, v] : page.summary) row(k, v);
+  o << "</table>\n";
+  if (!page.parts.empty()) {
+    o << "<h2>Active parts</h2>\n<table>\n<tr><th>part</th><th>play</th><th>largest displacement</th>"
+         "<th>direction</th><th>moved</th></tr>\n";
+    const std::string u = UnitsName(page.units);
+    for (const ReportPagePart& part : page.parts) {
+      const Eigen::Vector3d& d = part.displacement_at_max;
+      o << "<tr><td>" << HtmlEscape(part.name) << "</td><td>" << FormatLength(part.play) << " " << HtmlEscape(u)
+        << "</td><td>" << FormatLength(part.max_displacement) << " " << HtmlEscape(u) << "</td><td>"
+        << HtmlEscape(Direction(d)) << " [" << FormatLength(d.x()) << ", " << FormatLength(d.y()) << ", "
+        << FormatLength(d.z()) << "]</td><td>" << (part.moved ? "yes" : "no") << "</td></tr>\n";
+    }
+    o << "</table>\n";
+  }
+  o << "<h2>Settings</h2>\n<table>\n";
+  for (const auto& [k, v] : page.settings) row(k, v);
+  o << "</table>\n";
+  o << "<p><small>nudge " << HtmlEscape(page.nudge_version)
+    << ". Machine-readable: <a href=\"report.json\">report.json</a>, <a href=\"path.csv\">path.csv</a>."
+       "</small></p>\n</body>\n</html>\n";
+  return o.str();
+}
+
+}  // namespace nudge

@@ -1,0 +1,60 @@
+#include "core/scene/input_ranges.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include "core/scene/scene.h"
+
+namespace nudge::ranges {
+
+double SceneSizeOf(const Scene& scene) {
+  double size = scene.robot.mesh.RadiusAbout();
+  for (const Part& part : scene.parts) size = std::max(size, part.mesh.RadiusAbout());
+  return size;
+}
+
+// A scene with no geometry yet (S = 0: one built in code, before any mesh) has no size to
+// compare a length with: the cap on mesh coordinates keeps its arithmetic finite instead.
+double MaxSceneLength(const Scene& scene) {
+  const double size = SceneSizeOf(scene);
+  return size > 0.0 ? kSceneSizeFactor * size : kMaxMeshCoordinate;
+}
+
+std::string SceneLengthLimitText(const Scene& scene) {
+  const std::string unit = " " + UnitsName(scene.units);
+  std::string text = "at most ";
+  if (!(SceneSizeOf(scene) > 0.0))
+    return text + FormatRounded(kMaxMeshCoordinate) + unit + " in magnitude (the scene has no mesh to size it by)";
+  text += FormatRounded(MaxSceneLength(scene)) + unit + " in magnitude (";
+  text += FormatRounded(kSceneSizeFactor) + " times the scene's size, " + FormatRounded(SceneSizeOf(scene)) + unit;
+  text += ": the largest distance of a mesh vertex from its body's origin)";
+  return text;
+}
+
+bool Underflows(std::string_view text, double value) {
+  if (value != 0.0 && std::abs(value) >= std::numeric_limits<double>::min()) return false;
+  if (!std::isfinite(value)) return false;
+  const std::string_view mantissa = text.substr(0, text.find_first_of("eEpP"));
+  return mantissa.find_first_of("123456789") != std::string_view::npos;
+}
+
+std::string UnderflowText() {
+  // std::numeric_limits<double>::min(), the smallest normal double.
+  return "0 or at least 2.2e-308 in magnitude (a smaller non-zero number underflows)";
+}
+
+std::string FormatRounded(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", value);
+  return buffer;
+}
+
+std::string FormatNumber(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace nudge::ranges

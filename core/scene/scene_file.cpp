@@ -1,0 +1,941 @@
+#include "core/scene/scene_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/util/input_error.h"
+#include "core/util/input_file.h"
+#include "core/scene/input_ranges.h"
+#include "core/util/isolated_call.h"
+#include "core/scene/mesh_loader.h"
+
+namespace nudge {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// The ranges of core/scene/input_ranges.h in the words of "must be ...".
+const std::string kAngleExpectation =
+    "a number of degrees, at most " + ranges::FormatNumber(ranges::kMaxAngleDeg) + " in magnitude";
+const std::string kScaleRange = "from " + ranges::FormatNumber(ranges::kMinScale) + " to " +
+                                ranges::FormatNumber(ranges::kMaxScale) + " in magnitude";
+
+using KeyList = std::span<const std::string_view>;
+
+constexpr std::array<std::string_view, 7> kSceneKeys = {"format", "name",   "units",  "robot",
+                                                        "parts",  "bounds", "planner"};
+constexpr std::array<std::string_view, 5> kRobotKeys = {"name", "mesh", "scale", "start", "goal"};
+constexpr std::array<std::string_view, 5> kPartKeys = {"name", "mesh", "scale", "pose", "play"};
+constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
+constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
+constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
+constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
+constexpr std::array<std::string_view, 18> kPlannerKeys = {
+    "time_limit_s",   "seed",          "threads",         "resolution",
+    "range",          "max_iterations", "max_nodes",      "goal_bias",      "obstacle_weight",
+    "obstacle_sampler", "robot_sampler", "interpolation", "extend",
+    "bidirectional",  "translate_when_blocked", "goal_connect", "rotation_sampler",
+    "push_away"};
+
+std::string JoinNames(KeyList names) {
+  std::string out;
+  for (auto name : names) out.append(out.empty() ? "" : ", ").append(name);
+  return out;
+}
+
+using ranges::FormatNumber;
+
+template <typename Vector>
+std::string FormatList(const Vector& values) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+    out.append(i == 0 ? "" : ", ").append(FormatNumber(values[i]));
+  return out + "]";
+}
+
+/// What a node holds, for "got ..." in messages.
+std::string Describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null:
+      return "an empty value";
+    case YAML::NodeType::Scalar: {
+      std::string text = node.Scalar();
+      if (text.size() > 60) text = text.substr(0, 57) + "...";
+      // yaml-cpp tags quoted (and block) scalars "!"; plain ones "?".
+      if (node.Tag() == "!") return "the quoted string \"" + text + "\"";
+      return "\"" + text + "\"";
+    }
+    case YAML::NodeType::Sequence:
+      if (node.size() == 0) return "an empty list";
+      if (node.size() == 1) return "a list of 1 item";
+      return "a list of " + std::to_string(node.size()) + " items";
+    case YAML::NodeType::Map:
+      return node.size() == 0 ? "an empty map" : "a map";
+  }
+  return "an unknown node";
+}
+
+std::optional<int> LineOf(const YAML::Node& node) {
+  const int line = node.Mark().line;
+  if (line < 0) return std::nullopt;
+  return line + 1;
+}
+
+/// A node with its place in the scene: the full key path and the 1-based line.
+struct Item {
+  YAML::Node node;
+  std::string path;
+  std::optional<int> line;
+};
+
+/// Plain scalars only: quoted strings and explicit string tags are not numbers.
+bool IsPlainScalar(const YAML::Node& node) {
+  return node.IsScalar() && node.Tag() != "!" && node.Tag() != "tag:yaml.org,2002:str";
+}
+
+enum class NumberText { kNumber, kNotFinite, kUnderflow, kNotANumber };
+
+/// Reads YAML core-schema number text. .inf and .nan in any YAML spelling, and values
+/// that overflow a double, are kNotFinite; non-zero values that underflow (1e-400) are
+/// kUnderflow, not 0.
+NumberText ParseNumber(std::string_view text, double& out) {
+  std::string_view magnitude = text;
+  if (!magnitude.empty() && (magnitude.front() == '+' || magnitude.front() == '-'))
+    magnitude.remove_prefix(1);
+  for (std::string_view special : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN"})
+    if (magnitude == special) return NumberText::kNotFinite;
+  // from_chars takes a '-' but no '+'.
+  std::string_view digits = text;
+  if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
+  if (digits.empty() || digits.front() == '+' || (digits.front() == '-' && digits != text))
+    return NumberText::kNotANumber;
+  double value = 0.0;
+  const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), value,
+                                      std::chars_format::general);
+  if (result.ptr != digits.data() + digits.size()) return NumberText::kNotANumber;
+  if (result.ec == std::errc::result_out_of_range) {
+    // Overflow or underflow: strtod tells them apart (underflow gives a tiny or zero value).
+    value = std::strtod(std::string(digits).c_str(), nullptr);
+  } else if (result.ec != std::errc()) {
+    return NumberText::kNotANumber;
+  }
+  if (!std::isfinite(value)) return NumberText::kNotFinite;
+  if (ranges::Underflows(digits, value)) return NumberText::kUnderflow;
+  out = value;
+  return NumberText::kNumber;
+}
+
+/// A body before its meshes are read: every key checked first, meshes loaded last.
+struct MeshRef {
+  Item item;
+  std::filesystem::path resolved;
+};
+
+struct BodySpec {
+  std::string name;
+  std::vector<MeshRef> meshes;
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  std::optional<Item> scale_item;
+};
+
+/// The entries of a YAML map, in file order, after checking that every key is a plain
+/// scalar given once.
+class MapView {
+ public:
+  struct Entry {
+    std::string key;
+    std::optional<int> key_line;
+    Item value;
+  };
+
+  explicit MapView(Item self) : self_(std::move(self)) {}
+
+  const Item& self() const { return self_; }
+  const Entry* Find(std::string_view key) const {
+    for (const Entry& entry : entries_)
+      if (entry.key == key) return &entry;
+    return nullptr;
+  }
+  std::optional<Item> Get(std::string_view key) const {
+    if (const Entry* entry = Find(key)) return entry->value;
+    return std::nullopt;
+  }
+  void Add(Entry entry) { entries_.push_back(std::move(entry)); }
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  Item self_;
+  std::vector<Entry> entries_;
+};
+
+std::string ChildPath(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+std::string IndexPath(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+class SceneReader {
+ public:
+  SceneReader(std::string file_name, std::filesystem::path base_dir)
+      : file_(std::move(file_name)), base_dir_(std::move(base_dir)) {}
+
+  Scene Read(const std::string& file_text);
+
+ private:
+  [[noreturn]] void Fail(const Item& item, const std::string& message) const {
+    throw InputError(file_, item.line, item.path, message);
+  }
+  [[noreturn]] void FailExpected(const Item& item, const std::string& expectation) const {
+    Fail(item, "must be " + expectation + ", got " + Describe(item.node));
+  }
+
+  MapView ReadMap(const Item& item, KeyList allowed, bool check_unknown = true) const;
+  void CheckUnknownKeys(const MapView& map, KeyList allowed) const;
+  Item Require(const MapView& map, std::string_view key) const;
+  std::vector<Item> Elements(const Item& item) const;
+
+  double ReadNumber(const Item& item, const std::string& expectation) const;
+  template <typename Predicate>
+  double ReadNumberWhere(const Item& item, const std::string& expectation, Predicate ok) const {
+    const double value = ReadNumber(item, expectation);
+    if (!ok(value)) FailExpected(item, expectation);
+    return value;
+  }
+  std::uint64_t ReadInteger(const Item& item, const std::string& expectation, std::uint64_t min,
+                            std::uint64_t max) const;
+  bool ReadBool(const Item& item) const;
+  std::string ReadString(const Item& item, const std::string& expectation) const;
+  Eigen::VectorXd ReadVector(const Item& item, int size, const std::string& names) const;
+  Eigen::Vector3d ReadVector3(const Item& item, const std::string& names) const {
+    return ReadVector(item, 3, names);
+  }
+  template <typename Enum>
+  Enum ReadEnum(const Item& item, std::optional<Enum> (*parse)(const std::string&),
+                const std::string& choices) const {
+    const std::string text = ReadString(item, "one of " + choices);
+    const std::optional<Enum> value = parse(text);
+    if (!value) FailExpected(item, "one of " + choices);
+    return *value;
+  }
+
+  Pose ReadPose(const Item& item);
+  Eigen::Vector3d ReadPosition(const Item& item);
+  Eigen::Quaterniond ReadRotation(const Item& item) const;
+  Eigen::Vector3d ReadScale(const Item& item) const;
+  std::vector<MeshRef> ReadMeshes(const Item& item) const;
+  std::string ReadName(const Item& item) const;
+  Bounds ReadBounds(const Item& item);
+  PlannerOptions ReadPlanner(const Item& item) const;
+
+  void LoadBody(const BodySpec& spec, Body& body) const;
+  void CheckSceneLengths(const Scene& scene) const;
+
+  std::string file_;
+  std::filesystem::path base_dir_;
+  /// Positions, bounds and plays as read, each with its key and line: their range is a
+  /// multiple of the scene's size (core/scene/input_ranges.h), known once the meshes are read.
+  std::vector<std::pair<Item, double>> lengths_;
+};
+
+MapView SceneReader::ReadMap(const Item& item, KeyList allowed, bool check_unknown) const {
+  if (!item.node.IsMap()) FailExpected(item, "a map with keys " + JoinNames(allowed));
+  MapView map(item);
+  for (auto it = item.node.begin(); it != item.node.end(); ++it) {
+    const YAML::Node key = it->first;
+    const YAML::Node value = it->second;
+    if (!key.IsScalar())
+      Fail(Item{key, item.path, LineOf(key)},
+           "keys must be plain names, got " + Describe(key) + " as a key");
+    const std::string name = key.Scalar();
+    Item child{value, ChildPath(item.path, name), LineOf(key)};
+    // An empty value's mark points at the next token; a non-empty one's at itself.
+    if (!value.IsNull() && LineOf(value)) child.line = LineOf(value);
+    if (const MapView::Entry* first = map.Find(name)) {
+      const std::string where =
+          first->key_line ? " (first given at line " + std::to_string(*first->key_line) + ")" : "";
+      Fail(Item{value, child.path, LineOf(key)}, "duplicate key" + where);
+    }
+    map.Add({name, LineOf(key), std::move(child)});
+  }
+  if (check_unknown) CheckUnknownKeys(map, allowed);
+  return map;
+}
+
+void SceneReader::CheckUnknownKeys(const MapView& map, KeyList allowed) const {
+  for (const MapView::Entry& entry : map.entries()) {
+    if (std::find(allowed.begin(), allowed.end(), entry.key) != allowed.end()) continue;
+    // Point at the key itself, not at its value.
+    Fail(Item{entry.value.node, entry.value.path, entry.key_line},
+         "unknown key \"" + entry.key + "\" (allowed: " + JoinNames(allowed) + ")");
+  }
+}
+
+Item SceneReader::Require(const MapView& map, std::string_view key) const {
+  if (auto item = map.Get(key)) return *item;
+  // A quote left open runs on over the following lines, so their keys vanish into its
+  // text: say so rather than only that the key is missing.
+  std::string hint;
+  const std::string swallowed = std::string(key) + ":";
+  for (const MapView::Entry& entry : map.entries()) {
+    const YAML::Node& node = entry.value.node;
+    if (node.IsScalar() && node.Scalar().find(swallowed) != std::string::npos) {
+      hint = " (the value of \"" + entry.key + "\"" +
+             (entry.key_line ? " at line " + std::to_string(*entry.key_line) : "") +
+             " contains \"" + swallowed + "\": is a closing quote missing?)";
+      break;
+    }
+  }
+  // "Format: 1" for "format: 1": keys are case-sensitive. (Only the format key is looked
+  // for before unknown keys are refused; the hint covers any required key all the same.)
+  const auto same_ignoring_case = [&](const std::string& other) {
+    return other.size() == key.size() && other != key &&
+           std::equal(other.begin(), other.end(), key.begin(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b));
+           });
+  };
+  const auto& entries = map.entries();
+  const auto near = std::find_if(entries.begin(), entries.end(),
+                                 [&](const MapView::Entry& entry) { return same_ignoring_case(entry.key); });
+  if (hint.empty() && near != entries.end())
+    hint = " (there is \"" + near->key + "\"" +
+           (near->key_line ? " at line " + std::to_string(*near->key_line) : "") + ": keys are case-sensitive)";
+  Fail(Item{map.self().node, ChildPath(map.self().path, key), map.self().line},
+       "required key is missing" + hint);
+}
+
+std::vector<Item> SceneReader::Elements(const Item& item) const {
+  std::vector<Item> out;
+  std::size_t index = 0;
+  for (auto it = item.node.begin(); it != item.node.end(); ++it) {
+    const YAML::Node element = *it;
+    Item child{element, IndexPath(item.path, index++), item.line};
+    if (!element.IsNull() && LineOf(element)) child.line = LineOf(element);
+    out.push_back(std::move(child));
+  }
+  return out;
+}
+
+double SceneReader::ReadNumber(const Item& item, const std::string& expectation) const {
+  if (!IsPlainScalar(item.node)) FailExpected(item, expectation);
+  double value = 0.0;
+  switch (ParseNumber(item.node.Scalar(), value)) {
+    case NumberText::kNumber:
+      return value;
+    case NumberText::kNotFinite:
+      FailExpected(item, "a finite number");
+    case NumberText::kUnderflow:
+      FailExpected(item, ranges::UnderflowText());
+    case NumberText::kNotANumber:
+      FailExpected(item, expectation);
+  }
+  FailExpected(item, expectation);
+}
+
+std::uint64_t SceneReader::ReadInteger(const Item& item, const std::string& expectation,
+                                       std::uint64_t min, std::uint64_t max) const {
+  if (!IsPlainScalar(item.node)) FailExpected(item, expectation);
+  std::string_view text = item.node.Scalar();
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty() ||
+      !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    FailExpected(item, expectation);
+  std::uint64_t value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec == std::errc::result_out_of_range || value > max)
+    FailExpected(item, expectation + ", at most " + std::to_string(max) +
+                           (max == std::numeric_limits<std::uint64_t>::max() ? " (2^64 - 1)" : ""));
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || value < min)
+    FailExpected(item, expectation);
+  return value;
+}
+
+bool SceneReader::ReadBool(const Item& item) const {
+  if (IsPlainScalar(item.node)) {
+    const std::string& text = item.node.Scalar();
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+  }
+  FailExpected(item, "true or false");
+}
+
+std::string SceneReader::ReadString(const Item& item, const std::string& expectation) const {
+  if (!item.node.IsScalar()) FailExpected(item, expectation);
+  return item.node.Scalar();
+}
+
+Eigen::VectorXd SceneReader::ReadVector(const Item& item, int size,
+                                        const std::string& names) const {
+  const std::string expectation = "a list of " + std::to_string(size) + " numbers " + names;
+  if (!item.node.IsSequence() || item.node.size() != static_cast<std::size_t>(size))
+    FailExpected(item, expectation);
+  Eigen::VectorXd out(size);
+  const std::vector<Item> elements = Elements(item);
+  for (int i = 0; i < size; ++i)
+    out[i] = ReadNumber(elements[static_cast<std::size_t>(i)], "a number");
+  return out;
+}
+
+Eigen::Vector3d SceneReader::ReadPosition(const Item& item) {
+  const Eigen::Vector3d position = ReadVector3(item, "[x, y, z]");
+  const std::vector<Item> elements = Elements(item);
+  for (int i = 0; i < 3; ++i) lengths_.emplace_back(elements[static_cast<std::size_t>(i)], position[i]);
+  return position;
+}
+
+Pose SceneReader::ReadPose(const Item& item) {
+  const MapView map = ReadMap(item, kPoseKeys);
+  Pose pose;
+  if (const auto position = map.Get("position")) pose.position = ReadPosition(*position);
+  if (const auto rotation = map.Get("rotation")) pose.rotation = ReadRotation(*rotation);
+  return pose;
+}
+
+Eigen::Quaterniond SceneReader::ReadRotation(const Item& item) const {
+  const MapView map = ReadMap(item, kRotationKeys);
+  std::vector<std::string> given;
+  for (const MapView::Entry& entry : map.entries()) given.push_back(entry.key);
+  if (given.size() != 1) {
+    std::string got = "none";
+    if (!given.empty()) {
+      got = given.size() == 2 ? "both " : "";
+      for (std::size_t i = 0; i < given.size(); ++i)
+        got += (i == 0 ? "" : i + 1 == given.size() ? " and " : ", ") + given[i];
+    }
+    Fail(item, "must have exactly one of " + JoinNames(kRotationKeys) + ", got " + got);
+  }
+  if (const auto quaternion = map.Get("quaternion")) {
+    const Eigen::VectorXd q = ReadVector(*quaternion, 4, "[w, x, y, z]");
+    const double largest = q.cwiseAbs().maxCoeff();
+    if (largest == 0.0) Fail(*quaternion, "must not be the zero quaternion, got " + FormatList(q));
+    const Eigen::VectorXd s = q / largest;  // normalising s cannot underflow
+    return RotationFromWxyz(s[0], s[1], s[2], s[3]);
+  }
+  if (const auto rpy = map.Get("rpy_deg")) {
+    const Eigen::Vector3d r = ReadVector3(*rpy, "[roll, pitch, yaw]");
+    const std::vector<Item> elements = Elements(*rpy);
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(r[i]) <= ranges::kMaxAngleDeg))
+        FailExpected(elements[static_cast<std::size_t>(i)], kAngleExpectation);
+    return RotationFromRpyDeg(r.x(), r.y(), r.z());
+  }
+  const Item axis_angle = *map.Get("axis_angle");
+  const MapView aa = ReadMap(axis_angle, kAxisAngleKeys);
+  const Item axis_item = Require(aa, "axis");
+  const Item angle_item = Require(aa, "angle_deg");
+  const Eigen::Vector3d axis = ReadVector3(axis_item, "[x, y, z]");
+  const double largest = axis.cwiseAbs().maxCoeff();
+  if (largest == 0.0) Fail(axis_item, "must be a non-zero vector, got " + FormatList(axis));
+  const double angle_deg = ReadNumberWhere(angle_item, kAngleExpectation, [](double a) {
+    return std::abs(a) <= ranges::kMaxAngleDeg;
+  });
+  return RotationFromAxisAngle(axis / largest, angle_deg * kDegToRad);
+}
+
+Eigen::Vector3d SceneReader::ReadScale(const Item& item) const {
+  const std::string expectation = "a non-zero number or a list [sx, sy, sz] of non-zero numbers, " +
+                                  kScaleRange;
+  const auto in_range = [](double v) {
+    return std::abs(v) >= ranges::kMinScale && std::abs(v) <= ranges::kMaxScale;
+  };
+  if (item.node.IsSequence()) {
+    if (item.node.size() != 3) FailExpected(item, expectation);
+    Eigen::Vector3d out;
+    const std::vector<Item> elements = Elements(item);
+    for (int i = 0; i < 3; ++i)
+      out[i] = ReadNumberWhere(elements[static_cast<std::size_t>(i)],
+                               "a non-zero number " + kScaleRange, in_range);
+    return out;
+  }
+  if (!item.node.IsScalar()) FailExpected(item, expectation);
+  return Eigen::Vector3d::Constant(ReadNumberWhere(item, expectation, in_range));
+}
+
+std::vector<MeshRef> SceneReader::ReadMeshes(const Item& item) const {
+  const std::string expectation = "a mesh file path or a non-empty list of them";
+  std::vector<Item> paths;
+  if (item.node.IsScalar()) {
+    paths.push_back(item);
+  } else if (item.node.IsSequence() && item.node.size() > 0) {
+    paths = Elements(item);
+  } else {
+    FailExpected(item, expectation);
+  }
+  std::vector<MeshRef> out;
+  for (const Item& path_item : paths) {
+    const std::string text = ReadString(path_item, "a mesh file path");
+    if (text.empty()) FailExpected(path_item, "a mesh file path");
+    const std::filesystem::path path(text);
+    out.push_back({path_item, path.is_absolute() ? path : base_dir_ / path});
+  }
+  return out;
+}
+
+std::string SceneReader::ReadName(const Item& item) const {
+  const std::string name = ReadString(item, "a non-empty name");
+  if (name.empty()) FailExpected(item, "a non-empty name");
+  return name;
+}
+
+Bounds SceneReader::ReadBounds(const Item& item) {
+  const MapView map = ReadMap(item, kBoundsKeys);
+  const Item min_item = Require(map, "min");
+  const Item max_item = Require(map, "max");
+  Bounds bounds;
+  bounds.min = ReadPosition(min_item);
+  bounds.max = ReadPosition(max_item);
+  bounds.from_file = true;
+  static constexpr const char* kAxes[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    if (!(bounds.min[i] < bounds.max[i]))
+      Fail(item, "min must be less than max on every axis, got min " + FormatList(bounds.min) +
+                     " and max " + FormatList(bounds.max) + " (" + kAxes[i] + ": " +
+                     FormatNumber(bounds.min[i]) + " >= " + FormatNumber(bounds.max[i]) + ")");
+  return bounds;
+}
+
+PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
+  const MapView map = ReadMap(item, kPlannerKeys);
+  PlannerOptions o;
+  using ranges::FormatNumber;
+  const auto up_to = [](double hi) { return [hi](double v) { return v > 0.0 && v <= hi; }; };
+  const std::string step = "a positive number, at most " + FormatNumber(ranges::kMaxStepLength);
+  if (const auto v = map.Get("time_limit_s"))
+    o.time_limit_s = ReadNumberWhere(
+        *v, "a positive number of seconds, at most " + FormatNumber(ranges::kMaxTimeLimitS),
+        up_to(ranges::kMaxTimeLimitS));
+  if (const auto v = map.Get("seed"))
+    o.seed = ReadInteger(*v, "a non-negative integer", 0, ranges::kMaxSeed);
+  if (const auto v = map.Get("threads"))
+    o.threads = static_cast<int>(ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxThreads));
+  if (const auto v = map.Get("resolution"))
+    o.resolution = ReadNumberWhere(*v, step, up_to(ranges::kMaxStepLength));
+  if (const auto v = map.Get("range")) o.range = ReadNumberWhere(*v, step, up_to(ranges::kMaxStepLength));
+  if (const auto v = map.Get("max_iterations"))
+    o.max_iterations = ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxCount);
+  if (const auto v = map.Get("max_nodes"))
+    o.max_nodes = ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxCount);
+  if (const auto v = map.Get("goal_bias"))
+    o.goal_bias =
+        ReadNumberWhere(*v, "a number from 0 to 1", [](double b) { return b >= 0.0 && b <= 1.0; });
+  if (const auto v = map.Get("obstacle_weight"))
+    o.obstacle_weight = ReadNumberWhere(
+        *v,
+        "a number from " + FormatNumber(ranges::kMinObstacleWeight) + " to " +
+            FormatNumber(ranges::kMaxObstacleWeight),
+        [](double w) { return w >= ranges::kMinObstacleWeight && w <= ranges::kMaxObstacleWeight; });
+  if (const auto v = map.Get("obstacle_sampler"))
+    o.obstacle_sampler = ReadEnum(*v, &ParseObstacleSampler, ChoicesObstacleSampler());
+  if (const auto v = map.Get("robot_sampler"))
+    o.robot_sampler = ReadEnum(*v, &ParseRobotSampler, ChoicesRobotSampler());
+  if (const auto v = map.Get("interpolation"))
+    o.interpolation = ReadEnum(*v, &ParseObstacleInterpolation, ChoicesObstacleInterpolation());
+  if (const auto v = map.Get("extend"))
+    o.extend = ReadEnum(*v, &ParseExtendKind, ChoicesExtendKind());
+  if (const auto v = map.Get("bidirectional")) o.bidirectional = ReadBool(*v);
+  if (const auto v = map.Get("translate_when_blocked")) o.translate_when_blocked = ReadBool(*v);
+  if (const auto v = map.Get("goal_connect")) o.goal_connect = ReadBool(*v);
+  if (const auto v = map.Get("rotation_sampler"))
+    o.rotation_sampler = ReadEnum(*v, &ParseRotationSampler, ChoicesRotationSampler());
+  if (const auto v = map.Get("push_away")) o.push_away = ReadBool(*v);
+  return o;
+}
+
+void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
+  body.name = spec.name;
+  for (const MeshRef& ref : spec.meshes) {
+    LoadedMesh loaded;
+    try {
+      loaded = LoadMeshFile(ref.resolved);
+    } catch (const InputError& e) {
+      const std::string message =
+          e.file().empty() ? ref.resolved.string() + ": " + e.what() : std::string(e.what());
+      Fail(ref.item, message);
+    }
+    // The coordinate limit of core/scene/input_ranges.h, scale applied: blamed on the scale
+    // when there is one (the mesh reads fine without it), else on the mesh.
+    for (const auto& v : loaded.mesh.vertices) {
+      const double largest = v.cwiseProduct(spec.scale).cwiseAbs().maxCoeff();
+      if (largest <= ranges::kMaxMeshCoordinate) continue;
+      const std::string limit = "mesh coordinates must be at most " +
+                                FormatNumber(ranges::kMaxMeshCoordinate) + " in magnitude";
+      if (spec.scale_item && v.cwiseAbs().maxCoeff() <= ranges::kMaxMeshCoordinate)
+        Fail(*spec.scale_item, "scaled by " + FormatList(spec.scale) + ", " + ref.resolved.string() +
+                                   " has a coordinate of " + ranges::FormatRounded(largest) + ": " + limit);
+      Fail(ref.item, ref.resolved.string() + " has a coordinate of " + ranges::FormatRounded(largest) +
+                         (spec.scale_item ? " (scaled by " + FormatList(spec.scale) + ")" : "") + ": " +
+                         limit);
+    }
+    body.mesh.Append(loaded.mesh);
+    body.mesh_files.push_back(ref.resolved);
+    body.stats += loaded.stats;
+  }
+  if (spec.scale != Eigen::Vector3d::Ones()) body.mesh.Scale(spec.scale);
+}
+
+void SceneReader::CheckSceneLengths(const Scene& scene) const {
+  const double limit = ranges::MaxSceneLength(scene);
+  for (const auto& [item, value] : lengths_)
+    if (!(std::abs(value) <= limit))
+      Fail(item, "must be " + ranges::SceneLengthLimitText(scene) + ", got " + Describe(item.node));
+}
+
+/// yaml-cpp 0.7 loops forever on more malformed input than the ',' lines below (runs of
+/// anchors and quotes: the fuzz target keeps finding them) and could crash, so the text is
+/// first parsed in a child process with a time limit (core/util/isolated_call.h): 10 s, plus 1 s
+/// per 100 kB, for what takes milliseconds. Only text that parser finishes on is parsed in
+/// this process. A YAML syntax error is left to that second parse, which reports its line.
+void CheckYamlParserFinishes(const std::string& file, const std::string& text) {
+  if (!ParserIsolationEnabled()) return;
+  const IsolatedOutcome outcome = RunIsolated(
+      [&] {
+        try {
+          YAML::LoadAll(text);
+        } catch (const YAML::Exception&) {
+        }
+        return std::string();
+      },
+      10.0 + static_cast<double>(text.size()) / 1e5);
+  if (outcome.status == IsolatedOutcome::Status::kFinished) return;
+  const std::string what =
+      outcome.status == IsolatedOutcome::Status::kTimedOut ? "did not finish" : "crashed";
+  throw InputError(file, std::nullopt, "",
+                   "the YAML parser (yaml-cpp) " + what + " on this file (" +
+                       DescribeFailure(outcome) +
+                       "): it is not well-formed YAML; check its quotes, tags (!name), anchors (&name), "
+                       "aliases (*name) and brackets");
+}
+
+/// YAML allows no control characters but tab, line feed and carriage return (YAML 1.2,
+/// 5.1: c-printable); yaml-cpp 0.7 reads some and then loops or allocates without end (the
+/// fuzzer's NUL bytes before a ','; a 7-byte file that took 3 GB in 10 s). Returns the
+/// 1-based line and column (in bytes) of the first one, and the byte.
+struct ControlCharacter {
+  int line = 0, column = 0;
+  unsigned char byte = 0;
+};
+std::optional<ControlCharacter> FirstControlCharacter(const std::string& text) {
+  int line = 1, column = 0;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+    } else if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7F) {
+      return ControlCharacter{line, column, c};
+    }
+  }
+  return std::nullopt;
+}
+
+/// yaml-cpp 0.7 loops forever on a ',' that begins a line's content outside any [list] or
+/// {map}, also after node properties or a quoted value (found by the fuzzer: ",):",
+/// "  g: [0]\n,parts:", "&obj,", "!fr, mms", "\"\",clr", "\"a\"\"b\", Y" never return). In block context a
+/// value cannot start with ',' (it only separates the entries of a flow collection), and a
+/// quoted value that begins a line cannot be followed by one, so such a line is refused
+/// before yaml-cpp sees it. (A continuation line of a multi-line value starting with ',' is
+/// refused too: scene files have none.) Quotes and comments are skipped; an anchor (&name)
+/// or a tag (!name, !<uri>) at the start of a line's content is stepped over. Returns the
+/// 1-based line of the offending ',', if any.
+std::optional<int> LineStartingWithComma(const std::string& text) {
+  enum class Content { kStart, kAfterQuoted, kOther };  // of this line, so far
+  int line = 1, flow_depth = 0;
+  char quote = 0;                // the open quote, or 0
+  bool quote_at_start = false;   // the open quote began the line's content
+  Content content = Content::kStart;
+  char previous = '\n';
+  const std::size_t n = text.size();
+  // Where a property token starting at i + 1 ends (its last character).
+  const auto property_end = [&](std::size_t i) {
+    if (text[i] == '!' && i + 1 < n && text[i + 1] == '<') {
+      const std::size_t close = text.find_first_of(">\n", i + 2);
+      return close == std::string::npos ? n - 1 : (text[close] == '>' ? close : close - 1);
+    }
+    std::size_t j = i;
+    while (j + 1 < n && std::strchr(" \t\r\n,[]{}", text[j + 1]) == nullptr) ++j;
+    return j;
+  };
+  for (std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0; i < n; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      content = Content::kStart;
+      previous = c;
+      continue;
+    }
+    const bool blank = c == ' ' || c == '\t' || c == '\r';
+    if (quote != 0) {
+      if (c == quote) {  // '' inside '...' reopens at once: harmless here
+        quote = 0;
+        content = quote_at_start ? Content::kAfterQuoted : Content::kOther;
+        previous = c;
+        continue;
+      }
+      if (c == '\\' && quote == '"') ++i;
+    } else if (blank) {
+    } else if (c == ',' && flow_depth == 0 && content != Content::kOther) {
+      return line;
+    } else if (c == '#' && (std::isspace(static_cast<unsigned char>(previous)) || content == Content::kStart)) {
+      while (i + 1 < n && text[i + 1] != '\n') ++i;
+      continue;
+    } else if ((c == '&' || c == '!') && flow_depth == 0 && content == Content::kStart) {
+      i = property_end(i);
+      previous = text[i];
+      continue;
+    } else if ((c == '"' || c == '\'') &&
+               (content != Content::kOther || std::strchr(" \t[{,:-?", previous) != nullptr)) {
+      quote = c;
+      // A quote right after a quoted value that starts the line (`"a""b", c`) counts as
+      // starting it too: yaml-cpp loops on a ',' after that as well.
+      quote_at_start = content != Content::kOther;
+      content = Content::kOther;
+    } else {
+      if (c == '[' || c == '{') {
+        ++flow_depth;
+      } else if ((c == ']' || c == '}') && flow_depth > 0) {
+        --flow_depth;
+      }
+      content = Content::kOther;
+    }
+    previous = c;
+  }
+  return std::nullopt;
+}
+
+/// yaml-cpp 0.7 reads nested lists and maps by recursion, a few stack frames a level: a file
+/// nested 100,000 deep ("[[[[..." or "- - - - ...") overflowed the stack, and all the user
+/// learnt was that the parser crashed. A scene nests 8 deep at most
+/// (parts[i].pose.rotation.axis_angle.axis[j] under the top map), so deeper than
+/// kMaxYamlNesting is refused before the parser runs. The depth at a place is the [ and {
+/// open there (outside quotes and comments) plus the block levels: the indentations of the
+/// lines enclosing it (a stack, as the parser keeps them) and each "- " or "? " that starts
+/// a line's content (an entry nested in the line's own entry). Returns the 1-based line
+/// where the depth first exceeds the limit.
+constexpr int kMaxYamlNesting = 100;
+std::optional<int> LineNestedTooDeep(const std::string& text) {
+  std::vector<std::size_t> indents;
+  int line = 1, flow_depth = 0;
+  char quote = 0;
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n; ++line) {
+    std::size_t j = i;
+    int depth = 0;
+    if (quote == 0 && flow_depth == 0) {
+      while (j < n && text[j] == ' ') ++j;
+      if (j < n && text[j] != '\n' && text[j] != '\r' && text[j] != '#') {
+        while (!indents.empty() && indents.back() >= j - i) indents.pop_back();
+        indents.push_back(j - i);
+      }
+      depth = static_cast<int>(indents.size());
+      while (j + 1 < n && (text[j] == '-' || text[j] == '?') && text[j + 1] == ' ') {
+        ++depth;
+        j += 2;
+        while (j < n && text[j] == ' ') ++j;
+      }
+    } else {
+      depth = static_cast<int>(indents.size());
+    }
+    if (depth > kMaxYamlNesting) return line;
+    char previous = ' ';
+    for (; j < n && text[j] != '\n'; ++j) {
+      const char c = text[j];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+        else if (c == '\\' && quote == '"') ++j;
+      } else if (c == '#' && (previous == ' ' || previous == '\t')) {
+        while (j + 1 < n && text[j + 1] != '\n') ++j;
+      } else if ((c == '"' || c == '\'') && std::strchr(" \t[{,:-?", previous) != nullptr) {
+        quote = c;
+      } else if (c == '[' || c == '{') {
+        if (depth + ++flow_depth > kMaxYamlNesting) return line;
+      } else if ((c == ']' || c == '}') && flow_depth > 0) {
+        --flow_depth;
+      }
+      previous = c;
+    }
+    i = j + 1;
+  }
+  return std::nullopt;
+}
+
+std::atomic<bool> g_yaml_prechecks{true};
+
+/// Refuses the texts yaml-cpp is known to loop on or crash on (the checks above).
+void RefuseWhatYamlCppLoopsOn(const std::string& file, const std::string& text) {
+  if (const std::optional<ControlCharacter> control = FirstControlCharacter(text)) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", control->byte);
+    throw InputError(file, control->line, "",
+                     "column " + std::to_string(control->column) + ": the control character " + byte +
+                         " is not allowed in YAML (only tab, line feed and carriage return are); is "
+                         "this a scene file?");
+  }
+  if (const std::optional<int> line = LineStartingWithComma(text))
+    throw InputError(file, line, "",
+                     "a ',' cannot start a line outside a [list] or {map}, nor follow an anchor, a "
+                     "tag or a quoted value that starts it (it only separates their entries)");
+  if (const std::optional<int> line = LineNestedTooDeep(text))
+    throw InputError(file, line, "",
+                     "lists and maps are nested more than " + std::to_string(kMaxYamlNesting) +
+                         " levels deep here (a scene needs 8 at most): nudge's YAML parser cannot "
+                         "read deeper nesting");
+}
+
+/// YAML counts a lone carriage return as a line break (YAML 1.2, 5.4), as files from old
+/// Macs end their lines, but yaml-cpp 0.7 does not (such a scene was one line, and "illegal
+/// map value" all it said). Each lone CR becomes a line feed, so the lines stay the file's.
+std::string WithLineFeeds(std::string text) {
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) text[i] = '\n';
+  return text;
+}
+
+Scene SceneReader::Read(const std::string& file_text) {
+  const std::string text = WithLineFeeds(file_text);
+  if (g_yaml_prechecks.load()) RefuseWhatYamlCppLoopsOn(file_, text);
+  CheckYamlParserFinishes(file_, text);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    const std::optional<int> line =
+        e.mark.line >= 0 ? std::optional<int>(e.mark.line + 1) : std::nullopt;
+    throw InputError(file_, line, "", e.msg);
+  }
+  const std::string expected_scene = "a map with keys " + JoinNames(kSceneKeys);
+  if (documents.empty() || (documents.size() == 1 && documents[0].IsNull()))
+    throw InputError(file_, std::nullopt, "",
+                     "the scene file is empty; expected " + expected_scene);
+  if (documents.size() > 1)
+    throw InputError(file_, LineOf(documents[1]), "",
+                     "holds " + std::to_string(documents.size()) +
+                         " YAML documents; a scene is a single document");
+  const Item root{documents[0], "", LineOf(documents[0])};
+  if (!root.node.IsMap())
+    throw InputError(file_, root.line, "",
+                     "a scene must be " + expected_scene + ", got " + Describe(root.node));
+
+  // The format version first: a file of another version gets that error, not one about
+  // a key this version does not know.
+  const MapView map = ReadMap(root, kSceneKeys, /*check_unknown=*/false);
+  const Item format = Require(map, "format");
+  if (!IsPlainScalar(format.node) || format.node.Scalar() != "1")
+    FailExpected(format, "1 (the only scene format version so far)");
+  CheckUnknownKeys(map, kSceneKeys);
+
+  Scene scene;
+  scene.source_file = file_;
+  scene.name = std::filesystem::path(file_).stem().string();
+  if (const auto name = map.Get("name")) scene.name = ReadName(*name);
+
+  const Item units = Require(map, "units");
+  const std::string units_text = ReadString(units, "one of mm | cm | m | in");
+  const std::optional<Units> parsed_units = ParseUnits(units_text);
+  if (!parsed_units) FailExpected(units, "one of mm | cm | m | in");
+  scene.units = *parsed_units;
+
+  // Robot.
+  const MapView robot = ReadMap(Require(map, "robot"), kRobotKeys);
+  BodySpec robot_spec;
+  robot_spec.name = "robot";
+  if (const auto name = robot.Get("name")) robot_spec.name = ReadName(*name);
+  const auto note = [&scene](const Item& item) { scene.origins[item.path] = {item.path, item.line}; };
+  const Item robot_mesh = Require(robot, "mesh");
+  robot_spec.meshes = ReadMeshes(robot_mesh);
+  note(robot_mesh);
+  if (const auto scale = robot.Get("scale")) {
+    robot_spec.scale = ReadScale(*scale);
+    robot_spec.scale_item = *scale;
+    note(*scale);
+  }
+  scene.robot.start = ReadPose(Require(robot, "start"));
+  scene.robot.goal = ReadPose(Require(robot, "goal"));
+
+  // Parts.
+  const Item parts = Require(map, "parts");
+  if (!parts.node.IsSequence() || parts.node.size() == 0)
+    FailExpected(parts, "a non-empty list of parts");
+  std::vector<BodySpec> part_specs;
+  std::vector<Item> part_name_items;
+  for (const Item& part_item : Elements(parts)) {
+    const MapView part = ReadMap(part_item, kPartKeys);
+    BodySpec spec;
+    const Item name_item = Require(part, "name");
+    spec.name = ReadName(name_item);
+    if (spec.name == robot_spec.name)
+      Fail(name_item,
+           "\"" + spec.name + "\" is the robot's name; every part needs a name of its own");
+    for (std::size_t i = 0; i < part_specs.size(); ++i)
+      if (part_specs[i].name == spec.name)
+        Fail(name_item, "duplicate part name \"" + spec.name + "\" (" + parts.path + "[" +
+                            std::to_string(i) + "] has it too)");
+    spec.meshes = ReadMeshes(Require(part, "mesh"));
+    if (const auto scale = part.Get("scale")) {
+      spec.scale = ReadScale(*scale);
+      spec.scale_item = *scale;
+    }
+    Part& out = scene.parts.emplace_back();
+    if (const auto pose = part.Get("pose")) out.pose = ReadPose(*pose);
+    if (const auto play = part.Get("play")) {
+      out.play = ReadNumberWhere(*play, "a non-negative number", [](double v) { return v >= 0.0; });
+      lengths_.emplace_back(*play, out.play);
+      note(*play);
+    }
+    part_specs.push_back(std::move(spec));
+    part_name_items.push_back(name_item);
+  }
+
+  std::optional<Bounds> bounds;
+  if (const auto item = map.Get("bounds")) bounds = ReadBounds(*item);
+  if (const auto item = map.Get("planner")) {
+    scene.planner = ReadPlanner(*item);
+    if (const auto resolution = ReadMap(*item, kPlannerKeys).Get("resolution")) note(*resolution);
+  }
+
+  // Every key is valid: read the meshes, then check the lengths against their size.
+  LoadBody(robot_spec, scene.robot);
+  for (std::size_t i = 0; i < part_specs.size(); ++i) LoadBody(part_specs[i], scene.parts[i]);
+  CheckSceneLengths(scene);
+
+  scene.bounds = bounds ? *bounds : DefaultBounds(scene);
+  return scene;
+}
+
+}  // namespace
+
+Scene LoadSceneFile(const std::filesystem::path& file) {
+  return ParseSceneYaml(ReadTextInput(file, "scene file"), file.string(), file.parent_path());
+}
+
+void SetYamlPrechecks(bool enabled) { g_yaml_prechecks.store(enabled); }
+
+Scene ParseSceneYaml(const std::string& text, const std::string& file_name,
+                     const std::filesystem::path& base_dir) {
+  return SceneReader(file_name, base_dir).Read(text);
+}
+
+}  // namespace nudge

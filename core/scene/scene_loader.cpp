@@ -1,0 +1,70 @@
+#include "core/scene/scene_loader.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <system_error>
+
+#include "core/util/input_error.h"
+#include "core/scene/input_ranges.h"
+#include "core/util/isolated_call.h"
+#include "core/scene/ompl_cfg.h"
+#include "core/scene/scene_file.h"
+
+namespace nudge {
+
+ActiveOverride ParseActiveOverride(const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size())
+    throw InputError("", std::nullopt, "--active",
+                     "expected NAME:PLAY (for example screw_b:2.5), got \"" + text + "\"");
+  ActiveOverride out;
+  out.name = text.substr(0, colon);
+  const std::string number = text.substr(colon + 1);
+  // from_chars: plain decimal or scientific notation only (no spaces, hex or "inf").
+  const auto [end, error] =
+      std::from_chars(number.data(), number.data() + number.size(), out.play);
+  const bool whole = end == number.data() + number.size();
+  // from_chars calls underflow (1e-400) out of range, like overflow: strtod tells them apart.
+  if (error == std::errc::result_out_of_range && whole) out.play = std::strtod(number.c_str(), nullptr);
+  if ((error != std::errc() && error != std::errc::result_out_of_range) || !whole ||
+      !std::isfinite(out.play) || out.play < 0.0)
+    throw InputError("", std::nullopt, "--active",
+                     "play of \"" + out.name + "\" must be a finite number >= 0, got \"" +
+                         number + "\"");
+  if (ranges::Underflows(number, out.play))
+    throw InputError("", std::nullopt, "--active",
+                     "play of \"" + out.name + "\" must be " + ranges::UnderflowText() + ", got \"" +
+                         number + "\"");
+  out.play = std::abs(out.play);  // "-0" is 0
+  return out;
+}
+
+void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overrides) {
+  for (const auto& o : overrides) {
+    const int index = scene.FindPart(o.name);
+    if (index < 0) {
+      std::string names;
+      for (const auto& part : scene.parts) names += (names.empty() ? "" : ", ") + part.name;
+      throw InputError(scene.source_file.string(), std::nullopt, "--active",
+                       "no part named \"" + o.name + "\" (parts: " + names + ")");
+    }
+    if (!(o.play <= ranges::MaxSceneLength(scene)))
+      throw InputError(scene.source_file.string(), std::nullopt, "--active",
+                       "play of \"" + o.name + "\" must be " + ranges::SceneLengthLimitText(scene) +
+                           ", got " + ranges::FormatNumber(o.play));
+    scene.parts[static_cast<std::size_t>(index)].play = o.play;
+    scene.origins["parts[" + std::to_string(index) + "].play"] = {"--active", std::nullopt};
+  }
+}
+
+Scene LoadScene(const std::filesystem::path& file, const StopSignal& stop) {
+  const IsolationStop isolation_stop(stop);
+  std::string extension = file.extension().string();
+  for (char& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (extension == ".cfg") return LoadOmplCfg(file);
+  return LoadSceneFile(file);
+}
+
+}  // namespace nudge

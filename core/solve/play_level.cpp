@@ -1,0 +1,103 @@
+#include "core/solve/play_level.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/analysis/motion_limits.h"
+#include "core/plan/planner.h"
+#include "core/util/rng.h"
+#include "core/solve/solve_and_analyse.h"
+#include "core/space/stop_condition.h"
+
+namespace nudge {
+
+Scene SceneWithPlays(const Scene& scene, const std::vector<double>& plays) {
+  const std::vector<std::size_t> active = scene.ActivePartIndices();
+  if (plays.size() != active.size()) {
+    std::fprintf(stderr, "SceneWithPlays: %zu plays for %zu active parts\n", plays.size(), active.size());
+    std::abort();
+  }
+  Scene out = scene;
+  for (std::size_t q = 0; q < active.size(); ++q) {
+    if (!(plays[q] >= 0.0)) {
+      std::fprintf(stderr, "SceneWithPlays: negative play\n");
+      std::abort();
+    }
+    out.parts[active[q]].play = plays[q];
+  }
+  return out;
+}
+
+std::vector<double> ActivePlays(const Scene& scene) {
+  std::vector<double> out;
+  for (const std::size_t i : scene.ActivePartIndices()) out.push_back(scene.parts[i].play);
+  return out;
+}
+
+LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
+                          const PlannerOptions& options, const CheckerFactory& make_checker,
+                          const LevelSettings& settings, std::uint64_t stream) {
+  const auto began = std::chrono::steady_clock::now();
+  LevelOutcome out;
+  out.plays = plays;
+  out.scene = SceneWithPlays(scene, plays);
+  PlannerOptions o = options;
+  o.time_limit_s = settings.trial_time_s;
+  o.max_iterations = settings.trial_iterations;
+  if (!o.resolution) o.resolution = DefaultResolution(scene);  // the original scene's
+  CheckResolution(out.scene, o.interpolation, *o.resolution, OriginOfResolution(scene, options, false));
+  if (!o.range) o.range = DefaultRange(scene);
+  const StopSignal run_stop = settings.RunStop();
+  const auto stopped = [&] {
+    if (const auto why = run_stop.Reached()) {
+      (*why == PlanStatus::kInterrupted ? out.interrupted : out.out_of_time) = true;
+      return true;
+    }
+    return false;
+  };
+  std::unique_ptr<CollisionChecker> checker;
+  try {
+    checker = make_checker(out.scene);
+  } catch (const StopRequested&) {
+    stopped();
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    return out;
+  }
+  for (int r = 0; r < settings.trials; ++r) {
+    if (stopped()) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    o.seed = DeriveSeed(options.seed, stream, static_cast<std::uint64_t>(r));
+    const StopCondition stop(run_stop.Within(o.time_limit_s), o.max_iterations);
+    SolveSettings solve;
+    solve.interrupt = settings.interrupt;
+    SolveOutcome solved = SolveAndAnalyse(out.scene, o, *checker, stop, solve);
+    TrialRecord t;
+    t.seed = o.seed;
+    t.status = solved.report.status;
+    t.iterations = solved.report.counters.iterations;
+    t.search_time_s = solved.report.counters.time_s;
+    t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.iterations += t.iterations;
+    out.trials.push_back(t);
+    if (t.status == "interrupted") {
+      out.interrupted = true;
+      break;
+    }
+    // A trial the run's deadline ended is no failed trial: the level has no answer.
+    if (t.status != "solved" && run_stop.DeadlinePassed()) {
+      out.out_of_time = true;
+      break;
+    }
+    if (t.status == "solved") {
+      ++out.successes;
+      out.path = std::move(solved.report.path);
+      out.path_seed = solved.report.seed;
+      break;
+    }
+  }
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return out;
+}
+
+}  // namespace nudge

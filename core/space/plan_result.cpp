@@ -1,0 +1,6 @@
+#include "core/space/plan_result.h"
+
+namespace nudge {
+
+
+}  // namespace nudge

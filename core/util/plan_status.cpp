@@ -1,0 +1,18 @@
+#include "core/util/plan_status.h"
+
+namespace nudge {
+
+std::string ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kInterrupted: return "interrupted";
+    case PlanStatus::kNodeLimit: return "node_limit";
+    case PlanStatus::kUnverified: return "unverified";
+  }
+  return "unknown";
+}
+
+}  // namespace nudge
