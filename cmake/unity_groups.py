@@ -30,14 +30,17 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+# core/'s stages, bottom to top, as core/CMakeLists.txt states them: one library each.
+CORE_STAGES = re.search(r"set\(\s*NUDGE_CORE_STAGES\s+([^)]*)\)",
+                        (ROOT / "core" / "CMakeLists.txt").read_text()).group(1).split()
 # target -> (folder of the CMakeLists.txt that adds it, glob of its sources)
 TARGETS = {
-    "nudge_core": ("core", "core/*.cpp"),
+    **{f"nudge_{stage}": ("core", f"core/{stage}/*.cpp") for stage in CORE_STAGES},
     "nudge_collision": ("collision", "collision/*.cpp"),
     "nudge_render": ("render", "render/*.cpp"),
     "nudge": ("tools", "tools/nudge/*.cpp"),
     "nudge-bench": ("tools", "tools/bench/*.cpp"),
-    "nudge_core_tests": ("tests", "tests/core/*_test.cpp"),
+    "nudge_core_tests": ("tests", "tests/core/*/*_test.cpp"),
     "nudge_collision_tests": ("tests", "tests/collision/*_test.cpp"),
     "nudge_tools_tests": ("tests", "tests/tools/*_test.cpp"),
     "nudge_render_tests": ("tests", "tests/render/*_test.cpp"),

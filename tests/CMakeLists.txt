@@ -1,4 +1,4 @@
-# Tests mirror the tree: tests/core/x_test.cpp tests core/x.cpp, and so on.
+# Tests mirror the tree: tests/core/plan/x_test.cpp tests core/plan/x.cpp, and so on.
 include(GoogleTest)
 
 # Where the read-only OMPL.app problems live; tests that need them skip with a message
@@ -21,7 +21,7 @@ function(nudge_test_code_optimisation target)
 endfunction()
 
 function(nudge_add_test_folder folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
@@ -59,6 +59,17 @@ foreach(tests nudge_tools_tests nudge_render_tests)
     add_dependencies(${tests} nudge)  # they run the executable
   endif()
 endforeach()
+
+# The layering of core/ (docs/architecture.md): the tree follows it, and the check fails on
+# each kind of include against it, planted in a copy.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME layering
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME layering_check_fails_on_planted_includes
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.py
+                   ${PROJECT_SOURCE_DIR})
+endif()
 
 # Fuzz targets: their corpora replay as ordinary tests in every build; the libFuzzer
 # executables themselves are built only with NUDGE_FUZZ=ON (cmake/NudgeSanitizers.cmake).
