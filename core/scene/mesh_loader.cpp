@@ -528,6 +528,7 @@ template <typename T>
 void ReadRaw(const std::string& in, std::size_t& at, T* data, std::size_t count) {
   const std::size_t bytes = count * sizeof(T);
   if (in.size() - at < bytes) throw std::runtime_error("mesh loader: truncated answer");
+  if (bytes == 0) return;  // an empty array's data() may be null, which memcpy may not take
   std::memcpy(static_cast<void*>(data), in.data() + at, bytes);
   at += bytes;
 }
