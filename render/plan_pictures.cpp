@@ -96,7 +96,10 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     if (options.before_write) options.before_write(dir / file);
     writer.Write(dir / file, std::move(image));
   };
-  const auto interrupted = [&] { return options.interrupt != nullptr && options.interrupt->load(); };
+  const auto interrupted = [&] {
+    return (options.interrupt != nullptr && options.interrupt->load()) ||
+           (options.deadline && std::chrono::steady_clock::now() >= *options.deadline);
+  };
 
   if (!interrupted()) {
     const PictureView view = OverviewView(scene, report.path, report.parts, options.view);

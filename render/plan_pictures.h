@@ -17,9 +17,11 @@
 // PNG encoding runs on up to two threads beside the rendering.
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,9 @@ struct PlanPictureOptions {
   /// When set and it reads true (Ctrl-C), no further picture is started: those already
   /// drawn are finished, written and returned, and the page links just them.
   const std::atomic<bool>* interrupt = nullptr;
+  /// The same once this time has passed (the command's --time-limit): no further picture
+  /// is started, so a run ends near its limit with the pictures it had time for.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 /// Renders and writes the pictures and the chart for `report` (of a run on `scene`) into

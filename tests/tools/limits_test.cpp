@@ -124,6 +124,29 @@ TEST(Limits, TimeLimitEndsTheLoadingOfAScene) {
   fs::remove_all(dir);
 }
 
+// The pictures come after the report, within the same limit: pins-8 is solved in a fraction
+// of a second, and its 18 pictures and charts take longer than the rest of a 1 s limit
+// (about 1.7 s on this machine, more under the sanitizers), so only the deadline polled
+// between pictures ends the run in time. The report is complete, the path solved, and the
+// summary says the rest was not drawn.
+TEST(Limits, TimeLimitEndsThePictures) {
+  const fs::path dir = FreshScratch("limit_pictures");
+  const RunResult r = RunNudgeArgs({"plan", BundledScene("pins-8"), "--time-limit", "1", "-o",
+                                    (dir / "out").string()},
+                                   dir, 300.0);
+  ASSERT_TRUE(r.exited) << r.Describe();
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::printf("nudge plan pins-8 --time-limit 1 with pictures: %.3f s (allowed %.3f s)\n", r.seconds, Allowed(1.0));
+  EXPECT_LE(r.seconds, Allowed(1.0)) << r.out << r.err;
+  const json report = json::parse(ReadFileText(dir / "out" / "report.json"), nullptr, false);
+  ASSERT_FALSE(report.is_discarded());
+  EXPECT_EQ(report.value("status", std::string()), "solved");
+  std::size_t pngs = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "out")) pngs += entry.path().extension() == ".png";
+  if (pngs < 18) EXPECT_NE(r.out.find("(the time limit ran out: the rest not drawn)"), std::string::npos) << r.out;
+  fs::remove_all(dir);
+}
+
 // --needed on slot-tab: the path is found at once, then the tab fixed in place has no
 // path, so each of its trials would run the whole limit. The trials share the command's
 // budget: the run ends at the limit, the path stays solved and the verdict not reached

@@ -163,8 +163,8 @@ int PlanCommand::Run() const {
   const StopSignal loading_stop = StopSignal::After(given_limit, &interrupt.Flag());
 
   // The folder is this run's from when it is prepared to the end, and none of the files it
-  // will write is a user's (core/report/output_folder.h, core/report/report_folder.h): checked before the
-  // search, and before a report of a run stopped while reading the scene.
+  // will write is a user's (core/report/output_folder.h, core/report/report_folder.h):
+  // checked before the search, and before a report of a run stopped while reading the scene.
   const fs::path dir(output_dir_);
   std::optional<OutputFolder> held;
   std::optional<ReportFolder> folder;
@@ -201,7 +201,7 @@ int PlanCommand::Run() const {
                                                             : "the time limit ran out while reading the scene";
     report.planner = planner_.Apply(PlannerOptions{});
     report.collision_backend = collision::ToString(planner_.Backend());
-    return Finish(report, *folder, dir, scene, began, interrupt.Flag(), /*pictures=*/false);
+    return Finish(report, *folder, dir, scene, began, interrupt.Flag(), /*pictures=*/false, std::nullopt);
   }
   PlannerOptions options = planner_.Apply(scene.planner);
   try {
@@ -229,7 +229,7 @@ int PlanCommand::Run() const {
                           : "the time limit ran out while building the collision structures";
     stopped.seed = options.seed;
     PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), stopped, std::nullopt);
-    return Finish(report, *folder, dir, scene, began, interrupt.Flag(), false);
+    return Finish(report, *folder, dir, scene, began, interrupt.Flag(), false, std::nullopt);
   }
   const StopCondition stop_condition(run_stop, options.max_iterations);
   ProgressLine progress(isatty(STDERR_FILENO) == 1, UnitsLabel(scene.units));
@@ -289,13 +289,14 @@ int PlanCommand::Run() const {
     }
   }
   progress.Clear();
-  return Finish(report, *folder, dir, scene, began, interrupt.Flag(), !no_pictures_);
+  return Finish(report, *folder, dir, scene, began, interrupt.Flag(), !no_pictures_, run_stop.Deadline());
 }
 
 int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::filesystem::path& dir,
                         const Scene& scene,
                         std::chrono::steady_clock::time_point began, const std::atomic<bool>& interrupt,
-                        bool pictures_wanted) const {
+                        bool pictures_wanted,
+                        std::optional<std::chrono::steady_clock::time_point> deadline) const {
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -317,9 +318,12 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
       render::PlanPictureOptions pictures;
       pictures.before_write = [&folder](const fs::path& file) { folder.Record({file}); };
       pictures.interrupt = &interrupt;
+      pictures.deadline = deadline;  // the command's: no picture is started after it
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
+      const bool late = deadline && std::chrono::steady_clock::now() >= *deadline;
       std::cout << "pictures: " << files.size() << " files"
-                << (interrupt.load() ? " (interrupted: the rest not drawn)" : "")
+                << (interrupt.load() ? " (interrupted: the rest not drawn)"
+                                     : late ? " (the time limit ran out: the rest not drawn)" : "")
                 << ", page: " << (dir / "report.html").string() << "\n";
     } catch (const std::exception& e) {
       std::cerr << "nudge plan: pictures not written: " << e.what() << "\n";

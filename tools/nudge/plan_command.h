@@ -29,6 +29,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -51,12 +52,12 @@ class PlanCommand {
   int Run() const;
 
  private:
-  /// Writes the report (and the pictures when wanted and not interrupted), prints the
-  /// summary; returns the exit code.
+  /// Writes the report (and the pictures when wanted, not interrupted and until `deadline`,
+  /// the command's time limit), prints the summary; returns the exit code.
   int Finish(PlanReport& report, ReportFolder& folder, const std::filesystem::path& dir,
              const Scene& scene,
              std::chrono::steady_clock::time_point began, const std::atomic<bool>& interrupt,
-             bool pictures_wanted) const;
+             bool pictures_wanted, std::optional<std::chrono::steady_clock::time_point> deadline) const;
 
   CLI::App* command_ = nullptr;
   SceneOptions scene_;
