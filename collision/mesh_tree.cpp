@@ -58,9 +58,7 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes, const StopSign
   soup.vertices = vertices_;
   for (const auto* list : {&mesh.triangles, &mesh.reversed_copies})
     for (const auto& t : *list) soup.triangles.push_back({weld[t[0]], weld[t[1]], weld[t[2]]});
-  stop.ThrowIfStopped();
-  closure_ = AnalyseClosure(soup);
-  stop.ThrowIfStopped();
+  closure_ = AnalyseClosure(soup, stop);
   // Drop zero-area triangles and repeats (either winding); the kept one collects the
   // closed shells of all its copies.
   std::map<std::array<std::uint32_t, 3>, std::uint32_t> kept;
@@ -352,7 +350,9 @@ int MeshTree::CrossShells(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
   const double slack = 1e-12 * scale_;
   const double bary_eps = 1e-9;
   crossed.clear();
-  std::vector<std::int32_t> stack{0};
+  // Scratch kept per thread (clones share one const tree): no allocation per query.
+  thread_local std::vector<std::int32_t> stack;
+  stack.assign(1, 0);
   while (!stack.empty()) {
     const TreeNode& node = nodes_[static_cast<std::size_t>(stack.back())];
     const std::int32_t index = stack.back();
@@ -399,12 +399,14 @@ int MeshTree::CrossShells(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
 
 bool MeshTree::ContainsPoint(const Eigen::Vector3d& p) const {
   if (nodes_.empty() || !Solid()) return false;
-  std::vector<std::uint32_t> crossed;
+  thread_local std::vector<std::uint32_t> crossed;
   for (const auto& d : RayDirections()) {
     const int status = CrossShells(p, d, crossed);
     if (status == -2) return true;
     if (status < 0) continue;
-    // Inside a shell: crossed it an odd number of times.
+    // Inside a shell: crossed it an odd number of times. With one closed shell every
+    // crossing is of that shell (a triangle holds two entries only for two shells).
+    if (closure_.closed_shells == 1) return crossed.size() % 2 == 1;
     std::sort(crossed.begin(), crossed.end());
     for (std::size_t i = 0; i < crossed.size();) {
       std::size_t j = i;

@@ -60,7 +60,7 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
   };
 
   if (!path.empty()) analyse(path.front(), 0, 0.0);
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+  for (std::size_t i = 0; i + 1 < path.size() && !out.cut_short; ++i) {
     // The jump pose first, as CheckMotion checks it: the robot still at path[i], the parts
     // already at path[i + 1]'s offsets (t = 0+).
     if (HasJumpPose(path[i], path[i + 1], mode)) analyse(JumpPose(path[i], path[i + 1]), i, 0.0);

@@ -82,7 +82,9 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
     Abort("CheckMotion", "resolution must be finite and > 0");
 
   MotionCheck out;
-  out.steps = MotionSteps(from, to, robot_radius_, resolution, mode);
+  // The sweep bound once: the step count (MotionSteps) and the step's sweep both follow it.
+  const double sweep = MotionSweepBound(from, to, robot_radius_, mode);
+  out.steps = StepsFor(sweep, resolution);
   if (out.steps > kMaxMotionPoses) {
     // Checking only some of the poses could call a motion through a wall free.
     static std::atomic<bool> said{false};
@@ -102,7 +104,7 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
   // Every robot point moves at most step_sweep (relative to any part) from one pose to the
   // next, and the bound is linear along the motion (linear translation, constant-speed
   // slerp, linear offsets; teleported offsets stay fixed for k >= 1).
-  const double step_sweep = MotionSweepBound(from, to, robot_radius_, mode) / n;
+  const double step_sweep = sweep / n;
   // After a clearance query that skipped nothing, the next ones are plain queries for a
   // while (1, 2, 4, ... poses): near contact a clearance costs more than it saves.
   int plain_left = 0;
@@ -128,8 +130,9 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
   int k = 1;
   while (k <= n) {
     const double t = static_cast<double>(k) / n;
-    // A very fine motion can take minutes: the stop is polled every 16 poses (the first
-    // included), and a check it ends is not free (MotionCheck::cut_short).
+    // A very fine motion can take minutes: the stop is polled every 16 queries (from the
+    // first pose, or after 15 poses when the jump pose was checked first), and a check it
+    // ends is not free (MotionCheck::cut_short).
     if ((out.poses_checked & 15) == 0 && stop_.Stopped()) {
       out.free = false;
       out.cut_short = true;
@@ -145,8 +148,8 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
     // Clearance queries pay only where they skip poses (they cost a few plain queries
     // near surfaces): a running mean of the poses each one skipped, kept across motions,
     // turns them off where they do not pay, with one in 16 still tried to follow changes.
-    const bool worth = clearance_gain_ >= 2.0 || (++clearance_probe_ & 15) == 0;
-    if (skip_free_poses_ && k < n && step_sweep > 0.0 && plain_left == 0 && worth) {
+    const bool worth = skip_free_poses_ && (clearance_gain_ >= 2.0 || (++clearance_probe_ & 15) == 0);
+    if (worth && k < n && step_sweep > 0.0 && plain_left == 0) {
       const double cap = std::min(n - k, reach) * step_sweep;
       const Clearance clearance = DoClearance(c, cap, step_sweep);
       contact = clearance.contact;

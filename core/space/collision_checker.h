@@ -29,7 +29,7 @@
 #include "core/space/contact_set.h"
 #include "core/scene/planner_options.h"
 #include "core/scene/scene.h"
-#include "core/space/stop_condition.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge {
 
