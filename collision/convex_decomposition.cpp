@@ -280,6 +280,7 @@ ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const Decompositio
   std::vector<Vector3d> vertices;
   std::vector<std::uint32_t> remap(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if ((i & 0xffff) == 0) options.stop.ThrowIfStopped();
     const Vector3d& v = mesh.vertices[i];
     const auto [it, inserted] = index_of.try_emplace({v.x(), v.y(), v.z()}, static_cast<std::uint32_t>(vertices.size()));
     if (inserted) vertices.push_back(v);
@@ -288,7 +289,7 @@ ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const Decompositio
   // Components are the shells (core/geometry/mesh_closure.h), so that solids touching along a face
   // (each holding one copy of it) are decomposed apart; each keeps one copy of a triangle
   // repeated within it (a solid written with both windings of every face).
-  const MeshClosure closure = AnalyseClosure(mesh);
+  const MeshClosure closure = AnalyseClosure(mesh, options.stop);
   std::map<std::uint32_t, std::vector<Triangle>> components;
   std::set<std::pair<std::uint32_t, Triangle>> seen;
   for (std::size_t i = 0; i < closure.shell_of.size(); ++i) {

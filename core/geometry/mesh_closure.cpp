@@ -118,14 +118,19 @@ void PairUses(const std::vector<EdgeUse>& uses, std::size_t begin, std::size_t e
 
 }  // namespace
 
-MeshClosure AnalyseClosure(const TriangleMesh& mesh) {
+MeshClosure AnalyseClosure(const TriangleMesh& mesh, const StopSignal& stop) {
+  const auto poll = [&stop](std::size_t i) {
+    if ((i & 0xffff) == 0) stop.ThrowIfStopped();
+  };
   MeshClosure out;
   const std::size_t n = mesh.triangles.size() + mesh.reversed_copies.size();
   out.shell_of.assign(n, kNoShell);
   if (n == 0) return out;
   const std::vector<std::uint32_t> weld = WeldByPosition(mesh);
   std::vector<Tri> tris(n), keys(n);
+  stop.ThrowIfStopped();
   for (std::size_t i = 0; i < n; ++i) {
+    poll(i);
     const Tri& t = i < mesh.triangles.size() ? mesh.triangles[i]
                                               : mesh.reversed_copies[i - mesh.triangles.size()];
     tris[i] = {weld[t[0]], weld[t[1]], weld[t[2]]};
@@ -172,6 +177,7 @@ MeshClosure AnalyseClosure(const TriangleMesh& mesh) {
   std::vector<std::uint32_t> vertex_parent(mesh.vertices.size());
   std::iota(vertex_parent.begin(), vertex_parent.end(), 0u);
   for (std::uint32_t i = 0; i < n; ++i) {
+    poll(i);
     if (live[i] != i) continue;
     const Tri& t = tris[i];
     for (int e = 0; e < 3; ++e) {
@@ -185,11 +191,13 @@ MeshClosure AnalyseClosure(const TriangleMesh& mesh) {
               uses.begin() + static_cast<std::ptrdiff_t>(bucket[v + 1]),
               [](const EdgeUse& x, const EdgeUse& y) { return std::tie(x.b, x.triangle) < std::tie(y.b, y.triangle); });
 
+  stop.ThrowIfStopped();
   std::vector<std::uint32_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0u);
   std::vector<bool> unpaired(n, false);  // a triangle with an edge that found no partner
   std::vector<int> partner;
-  for (std::size_t i = 0; i < uses.size();) {
+  for (std::size_t i = 0, groups = 0; i < uses.size(); ++groups) {
+    poll(groups);
     std::size_t j = i;
     while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
     ++out.edges;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/geometry/triangle_mesh.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge {
 
@@ -46,6 +47,8 @@ struct MeshClosure {
   std::vector<bool> shell_closed;  ///< per shell
 };
 
-MeshClosure AnalyseClosure(const TriangleMesh& mesh);
+/// Polls `stop` every 65536 triangles and edge uses and between the steps, and throws
+/// StopRequested when it is reached (a million-triangle mesh takes about a second).
+MeshClosure AnalyseClosure(const TriangleMesh& mesh, const StopSignal& stop = {});
 
 }  // namespace nudge
