@@ -665,8 +665,6 @@ void CheckColladaFile(const fs::path& file) {
     const std::size_t close = text.find('>', after);
     const std::string_view tag(text.data() + at,
                                (close == std::string::npos ? text.size() : close) - at);
-    const std::size_t line =
-        1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
     std::size_t m = tag.find("meter");
     while (m != std::string_view::npos && m > 0 &&
            !std::isspace(static_cast<unsigned char>(tag[m - 1])))
@@ -689,8 +687,10 @@ void CheckColladaFile(const fs::path& file) {
     const auto [stop, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), meter);
     const bool number =
         !digits.empty() && ec == std::errc() && stop == digits.data() + digits.size();
+    // The line only for the message: counting it per tag would make the check quadratic.
+    const auto line = [&] { return 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n')); };
     if (!number || !std::isfinite(meter) || !(meter > 0.0))
-      FailAt(file, line,
+      FailAt(file, line(),
              "COLLADA <unit meter=\"" + std::string(value) +
                  "\">: the unit must be a positive, finite number of meters (assimp would " +
                  (number && meter < 0.0 ? "reflect the mesh through the origin"

@@ -188,7 +188,7 @@ TEST_F(MeshFileChecks, ValidMeshesOfEveryFormatPass) {
            {"cube_binary.ply", BinaryPly(3, 0)},
            {"metres.dae", Dae("<unit name=\"mm\" meter=\"1e-3\"/>")},
            {"no_meter.dae", Dae("<unit name=\"m\"/>")},
-           {"unitless.dae", Dae("<unitless/>")},
+           {"unitless.dae", Dae("<unitless meter=\"-1\"/>")},
            {"cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"}}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(CheckMeshFile(Write(name, bytes)));
