@@ -96,9 +96,11 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     if (options.before_write) options.before_write(dir / file);
     writer.Write(dir / file, std::move(image));
   };
+  // Asked just before a picture would be drawn, so a stop after the last one leaves none out.
   const auto interrupted = [&] {
-    return (options.interrupt != nullptr && options.interrupt->load()) ||
-           (options.deadline && std::chrono::steady_clock::now() >= *options.deadline);
+    const bool stopped = options.stop.Stopped();
+    if (stopped && options.stopped_early != nullptr) *options.stopped_early = true;
+    return stopped;
   };
 
   if (!interrupted()) {
@@ -116,8 +118,8 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     return it != fragment.end() ? it->second : FileNameFragment(name);
   };
   for (const PartDisplacement& d : report.parts) {
-    if (interrupted()) break;
     if (!d.moved || report.path.empty()) continue;
+    if (interrupted()) break;
     const std::string file = "closeup-" + fragment_of(d.part_index, d.name) + ".png";
     const PictureView view = CloseUpView(renderer, scene, report.path, d, report.planner.interpolation, options.view);
     write(file, RenderPicture(renderer, view, settings));
@@ -136,8 +138,8 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
   }
   if (options.charts && report.penetration && !report.path.empty()) {
     for (const PartPenetration& p : report.penetration->parts) {
-      if (interrupted()) break;
       if (p.profile.empty() || !AnyDepth(p)) continue;
+      if (interrupted()) break;
       const std::string file = "depth-" + fragment_of(p.part_index, p.name) + ".png";
       write(file, RenderChart(PenetrationChart(SeriesFromProfile(p, report.path), scene.units)));
       out.push_back({file, p.name + " along the path: how deep the robot would reach into it at its designed "

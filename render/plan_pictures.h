@@ -16,18 +16,16 @@
 // write are known from the scene before it plans (PlanReportPageFileNames). Every file is written atomically (a temporary renamed into place); the
 // PNG encoding runs on up to two threads beside the rendering.
 
-#include <atomic>
-#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/analysis/plan_report.h"
 #include "core/report/report_html.h"
 #include "core/scene/scene.h"
+#include "core/util/stop_signal.h"
 #include "render/png.h"
 #include "render/renderer.h"
 #include "render/scene_views.h"
@@ -44,12 +42,12 @@ struct PlanPictureOptions {
   /// manifest there (core/report/report_folder.h), so a run killed while rendering leaves no file
   /// that the next run would not know to remove.
   std::function<void(const std::filesystem::path&)> before_write;
-  /// When set and it reads true (Ctrl-C), no further picture is started: those already
-  /// drawn are finished, written and returned, and the page links just them.
-  const std::atomic<bool>* interrupt = nullptr;
-  /// The same once this time has passed (the command's --time-limit): no further picture
-  /// is started, so a run ends near its limit with the pictures it had time for.
-  std::optional<std::chrono::steady_clock::time_point> deadline;
+  /// Once it is reached (Ctrl-C, or the command's --time-limit), no further picture is
+  /// started: those already drawn are finished, written and returned, and the page links
+  /// just them, so a run ends near its limit with the pictures it had time for.
+  StopSignal stop;
+  /// When given, set to whether the stop left out a picture that was to be drawn.
+  bool* stopped_early = nullptr;
 };
 
 /// Renders and writes the pictures and the chart for `report` (of a run on `scene`) into

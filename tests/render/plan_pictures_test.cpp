@@ -136,13 +136,16 @@ TEST(WritePlanReportPage, InterruptStopsAfterThePictureBeingDrawn) {
   const fs::path dir = FreshDir("interrupt");
   PlanPictureOptions options = SmallPictures();
   std::atomic<bool> interrupt{false};
-  options.interrupt = &interrupt;
+  options.stop = StopSignal(&interrupt, std::nullopt);
+  bool stopped_early = false;
+  options.stopped_early = &stopped_early;
   options.before_write = [&](const fs::path& file) {
     if (file.filename() == "closeup-tab.png") interrupt = true;
   };
   const auto files = WritePlanReportPage(scene, report, dir, options);
   EXPECT_EQ(files, (std::vector<fs::path>{dir / "overview.png", dir / "closeup-tab.png", dir / "report.html"}));
   EXPECT_FALSE(fs::exists(dir / "displacement.png"));
+  EXPECT_TRUE(stopped_early);
   EXPECT_EQ(ReadPng(dir / "closeup-tab.png").width, 400);
   const std::string html = nudge::test::ReadFileText(dir / "report.html");
   EXPECT_NE(html.find("<img src=\"closeup-tab.png\""), std::string::npos) << html;

@@ -143,7 +143,8 @@ TEST(Limits, TimeLimitEndsThePictures) {
   EXPECT_EQ(report.value("status", std::string()), "solved");
   std::size_t pngs = 0;
   for (const auto& entry : fs::directory_iterator(dir / "out")) pngs += entry.path().extension() == ".png";
-  if (pngs < 18) EXPECT_NE(r.out.find("(the time limit ran out: the rest not drawn)"), std::string::npos) << r.out;
+  // The summary says the rest was not drawn exactly when a picture was left out.
+  EXPECT_EQ(pngs < 18, r.out.find("(the time limit ran out: the rest not drawn)") != std::string::npos) << r.out;
   fs::remove_all(dir);
 }
 

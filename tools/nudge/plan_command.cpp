@@ -317,13 +317,14 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
     try {
       render::PlanPictureOptions pictures;
       pictures.before_write = [&folder](const fs::path& file) { folder.Record({file}); };
-      pictures.interrupt = &interrupt;
-      pictures.deadline = deadline;  // the command's: no picture is started after it
+      pictures.stop = StopSignal(&interrupt, deadline);  // no picture is started after it
+      bool cut = false;
+      pictures.stopped_early = &cut;
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
-      const bool late = deadline && std::chrono::steady_clock::now() >= *deadline;
       std::cout << "pictures: " << files.size() << " files"
-                << (interrupt.load() ? " (interrupted: the rest not drawn)"
-                                     : late ? " (the time limit ran out: the rest not drawn)" : "")
+                << (!cut                ? ""
+                    : interrupt.load() ? " (interrupted: the rest not drawn)"
+                                       : " (the time limit ran out: the rest not drawn)")
                 << ", page: " << (dir / "report.html").string() << "\n";
     } catch (const std::exception& e) {
       std::cerr << "nudge plan: pictures not written: " << e.what() << "\n";
