@@ -46,6 +46,10 @@ struct Body {
   std::string name;
   std::vector<Vec> vertices;        ///< welded, only those a triangle uses
   std::vector<Triangle> triangles;  ///< distinct, non-degenerate after welding
+  /// `triangles` plus the loader's reversed copies (the face two touching solids share is
+  /// written once by each): what closedness and the ray parity count, so that a part made
+  /// of touching closed boxes is closed and a point inside either box is inside.
+  std::vector<Triangle> parity_triangles;
   std::shared_ptr<Model> model;
   bool closed = false;
   Box local_box;
@@ -71,11 +75,17 @@ Body MakeBody(const std::string& name, const TriangleMesh& mesh) {
     std::sort(key.begin(), key.end());
     if (!seen.insert(key).second) continue;
     body.triangles.push_back(w);
+  }
+  body.parity_triangles = body.triangles;
+  for (const auto& t : mesh.reversed_copies) {
+    const Triangle w = {id(t[0]), id(t[1]), id(t[2])};
+    if (w[0] != w[1] && w[1] != w[2] && w[0] != w[2]) body.parity_triangles.push_back(w);
+  }
+  for (const Triangle& w : body.parity_triangles)
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t a = w[e], b = w[(e + 1) % 3];
       ++edge_uses[{std::min(a, b), std::max(a, b)}];
     }
-  }
   body.closed = !body.triangles.empty() &&
                 std::all_of(edge_uses.begin(), edge_uses.end(), [](const auto& e) { return e.second % 2 == 0; });
   for (const Vec& p : body.vertices) body.local_box.Add(p);
@@ -103,7 +113,7 @@ bool Inside(const Body& body, const Vec& p) {
   for (const Vec& d : kDirections) {
     int crossings = 0;
     bool grazed = false;
-    for (const Triangle& t : body.triangles) {
+    for (const Triangle& t : body.parity_triangles) {
       const Vec& a = body.vertices[t[0]];
       const Vec e1 = body.vertices[t[1]] - a, e2 = body.vertices[t[2]] - a;
       const Vec pvec = d.cross(e2);

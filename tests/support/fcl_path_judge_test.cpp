@@ -9,9 +9,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 
+#include "core/scene/mesh_loader.h"
 #include "tests/core/planner_test_scenes.h"
 
 namespace nudge::judge {
@@ -218,6 +220,27 @@ TEST(FclPathJudge, ABodyWhollyInsideAClosedOneIsInContact) {
   EXPECT_FALSE(v.free);
   EXPECT_EQ(v.part, "pin");
   EXPECT_NE(v.failure.find("inside the closed robot"), std::string::npos) << v.failure;
+}
+
+// A part of three closed unit boxes touching along faces, as the loader gives it (each
+// shared face once among the triangles, its other winding among the reversed copies): the
+// robot wholly inside the second box is inside the part, beside the boxes it is free.
+TEST(FclPathJudge, ABodyInsideOneOfTouchingClosedBoxesIsInContact) {
+  Part wall;
+  wall.name = "wall";
+  wall.mesh = LoadMeshFile(std::filesystem::path(NUDGE_TEST_DATA_DIR) / "meshes" / "touching_boxes.stl").mesh;
+  ASSERT_FALSE(wall.mesh.reversed_copies.empty());
+  const Scene scene = MakeScene(Box(Vec::Constant(0.1)), {wall});
+  const PathVerdict inside = FclPathJudge(scene).Judge({Config(At(1.5, 0.5, 0.4)), Config(At(1.5, 0.5, 0.6))}, kTeleport, 0.05);
+  EXPECT_FALSE(inside.free);
+  EXPECT_NE(inside.failure.find("inside the closed part"), std::string::npos) << inside.failure;
+  // In the first box the ray crosses the face it shares with the second: both of its
+  // copies count, then the second box's far wall.
+  const PathVerdict first = FclPathJudge(scene).Judge({Config(At(0.5, 0.5, 0.4)), Config(At(0.5, 0.5, 0.6))}, kTeleport, 0.05);
+  EXPECT_FALSE(first.free);
+  EXPECT_NE(first.failure.find("inside the closed part"), std::string::npos) << first.failure;
+  const PathVerdict beside = FclPathJudge(scene).Judge({Config(At(1.5, 1.5, 0.4)), Config(At(1.5, 1.5, 0.6))}, kTeleport, 0.05);
+  EXPECT_TRUE(beside.free) << beside.failure;
 }
 
 // A part placed by its pose: the same slab stood up by a 90 deg turn about x and moved to
