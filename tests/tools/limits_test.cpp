@@ -125,19 +125,22 @@ TEST(Limits, TimeLimitEndsTheLoadingOfAScene) {
 }
 
 // The pictures come after the report, within the same limit: pins-8 is solved in a fraction
-// of a second, and its 18 pictures and charts take longer than the rest of a 1 s limit
-// (about 1.7 s on this machine, more under the sanitizers), so only the deadline polled
-// between pictures ends the run in time. The report is complete, the path solved, and the
-// summary says the rest was not drawn.
+// of that limit (1 s, times the test time factor: 3 s under the sanitizers, where the search
+// and post-processing take about 1.4 s), and its 18 pictures and charts take longer than
+// the rest of it (about 2.4 s here, several times that under the sanitizers), so only the
+// deadline polled between pictures ends the run in time. The report is complete, the path
+// solved, and the summary says the rest was not drawn.
 TEST(Limits, TimeLimitEndsThePictures) {
   const fs::path dir = FreshScratch("limit_pictures");
-  const RunResult r = RunNudgeArgs({"plan", BundledScene("pins-8"), "--time-limit", "1", "-o",
+  const double limit = TestTimeFactor();
+  const RunResult r = RunNudgeArgs({"plan", BundledScene("pins-8"), "--time-limit", std::to_string(limit), "-o",
                                     (dir / "out").string()},
                                    dir, 300.0);
   ASSERT_TRUE(r.exited) << r.Describe();
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  std::printf("nudge plan pins-8 --time-limit 1 with pictures: %.3f s (allowed %.3f s)\n", r.seconds, Allowed(1.0));
-  EXPECT_LE(r.seconds, Allowed(1.0)) << r.out << r.err;
+  std::printf("nudge plan pins-8 --time-limit %g with pictures: %.3f s (allowed %.3f s)\n", limit, r.seconds,
+              Allowed(limit));
+  EXPECT_LE(r.seconds, Allowed(limit)) << r.out << r.err;
   const json report = json::parse(ReadFileText(dir / "out" / "report.json"), nullptr, false);
   ASSERT_FALSE(report.is_discarded());
   EXPECT_EQ(report.value("status", std::string()), "solved");
