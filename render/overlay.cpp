@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "render/cairo_canvas.h"
+#include "core/util/number_format.h"
 
 namespace nudge::render {
 namespace {
@@ -23,11 +24,7 @@ bool Overlaps(const Box& a, const Box& b) {
   return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
 }
 
-std::string LengthText(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
+std::string LengthText(double v) { return FormatSignificant(v, 6); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/util/atomic_file.h"
+#include "core/util/number_format.h"
 #include "render/chart.h"
 #include "render/picture_view.h"
 

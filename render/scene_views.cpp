@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/space/interpolation.h"
+#include "core/util/number_format.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -24,15 +25,6 @@ std::vector<Eigen::Vector3d> Corners(const Aabb& box) {
 
 void Append(std::vector<Eigen::Vector3d>& to, const std::vector<Eigen::Vector3d>& from) {
   to.insert(to.end(), from.begin(), from.end());
-}
-
-std::string Number(double v) {
-  char buffer[32];
-  if (std::abs(v) >= 1000.0)
-    std::snprintf(buffer, sizeof buffer, "%.0f", v);
-  else
-    std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
 }
 
 std::string UnitsText(Units units) { return UnitsName(units); }
@@ -248,7 +240,7 @@ bool Intersects(const Aabb& a, const Aabb& b) {
 
 std::string DisplacementText(const Eigen::Vector3d& displacement, Units units) {
   if (displacement.norm() <= 0.0) return "not displaced";
-  return Number(displacement.norm()) + " " + UnitsText(units) + " towards " + DescribeDirection(displacement);
+  return FormatLength(displacement.norm()) + " " + UnitsText(units) + " towards " + DescribeDirection(displacement);
 }
 
 PictureView OverviewView(const Scene& scene, const Path& path, const std::vector<PartDisplacement>& parts,
@@ -294,7 +286,7 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
   v.overlay.labels.push_back({LabelAnchor(scene.robot.mesh, poses.front()), scene.robot.name, "robot, start", Palette::kRobot});
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const Part& part = scene.parts[i];
-    std::string detail = part.Active() ? "active, play " + Number(part.play) + " " + UnitsText(scene.units) : "passive";
+    std::string detail = part.Active() ? "active, play " + FormatLength(part.play) + " " + UnitsText(scene.units) : "passive";
     for (const PartDisplacement& d : parts)
       if (d.part_index == i && !path.empty())
         detail = d.moved ? "moved " + DisplacementText(d.displacement_at_max, scene.units) : "did not move";
@@ -495,12 +487,12 @@ PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path
                                 arrow_length > n_d * 1.001 ? "arrow drawn longer than the move" : "",
                                 Palette::kArrow});
   v.overlay.labels.push_back({LabelAnchor(focus.mesh, displaced), focus.name,
-                              "where it has to be (play " + Number(focus.play) + " " + u + ")", Palette::kActive});
+                              "where it has to be (play " + FormatLength(focus.play) + " " + u + ")", Palette::kActive});
   v.overlay.labels.push_back({LabelAnchor(scene.robot.mesh, c.robot), scene.robot.name,
                               "robot, " + binding.where + " of 0 to " + std::to_string(path.size() - 1),
                               Palette::kRobot});
   v.overlay.title = scene.name + ": " + focus.name + " has to move " + DisplacementText(d, scene.units);
-  v.overlay.subtitle = "so that " + scene.robot.name + " can pass (play " + Number(focus.play) + " " + u +
+  v.overlay.subtitle = "so that " + scene.robot.name + " can pass (play " + FormatLength(focus.play) + " " + u +
                        "); faint orange: " + focus.name + " as designed, solid orange: where it has to be";
   v.overlay.legend = Legend(scene, n_d > 0.0, n_d > 0.0, false, false);
   if (!near_active.empty()) v.overlay.legend.insert(v.overlay.legend.end() - (n_d > 0.0 ? 2 : 1),

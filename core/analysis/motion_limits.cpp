@@ -10,15 +10,12 @@
 #include "core/analysis/local_optimiser.h"
 #include "core/path/path_postprocess.h"
 #include "core/plan/planner.h"
+#include "core/util/number_format.h"
 
 namespace nudge {
 namespace {
 
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
+std::string Number(double value) { return FormatSignificant(value, 3); }
 
 /// Three significant digits, rounded up: a finest resolution given back as it is printed
 /// must be accepted.

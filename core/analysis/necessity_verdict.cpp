@@ -1,4 +1,5 @@
 #include "core/analysis/necessity_verdict.h"
+#include "core/util/json_values.h"
 
 namespace nudge {
 
@@ -9,7 +10,7 @@ nlohmann::json ToJson(const PartNecessity& n) {
           {"time_s", n.time_s},
           {"iterations", n.iterations},
           {"trial_time_s", n.trial_time_s},
-          {"trial_iterations", n.trial_iterations ? nlohmann::json(*n.trial_iterations) : nlohmann::json(nullptr)},
+          {"trial_iterations", OrNull(n.trial_iterations)},
           {"interrupted", n.interrupted},
           {"out_of_time", n.out_of_time},
           {"tested_play", n.tested_play},

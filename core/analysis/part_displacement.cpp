@@ -1,4 +1,5 @@
 #include "core/analysis/part_displacement.h"
+#include "core/util/number_format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -45,10 +46,7 @@ std::string DescribeDirection(const Eigen::Vector3d& displacement) {
   for (int axis = 0; axis < 3; ++axis)
     if (std::abs(u[axis]) >= 0.9) return std::string(u[axis] > 0 ? "+" : "-") + kAxes[axis];
   auto f = [](double v) {
-    if (std::abs(v) < 5e-4) return std::string("0");
-    char b[16];
-    std::snprintf(b, sizeof b, "%.3g", v);
-    return std::string(b);
+    return std::abs(v) < 5e-4 ? std::string("0") : FormatSignificant(v, 3);
   };
   return "[" + f(u.x()) + ", " + f(u.y()) + ", " + f(u.z()) + "]";
 }

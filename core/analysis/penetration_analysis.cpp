@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/space/interpolation.h"
+#include "core/util/json_values.h"
 
 namespace nudge {
 
@@ -94,10 +95,6 @@ PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const
   return out;
 }
 
-namespace {
-nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-}  // namespace
-
 nlohmann::json ToJson(const PartPenetration& p) {
   return {{"name", p.name}, {"play", p.play}, {"penetration_depth", PenetrationDepthJson(p)}};
 }
@@ -107,9 +104,9 @@ nlohmann::json PenetrationDepthJson(const PartPenetration& p) {
         {"max_upper", p.max_upper},
         {"at_path_index", p.at_path_index},
         {"at_fraction", p.at_fraction},
-        {"escape_direction", Vec(p.escape_direction)},
+        {"escape_direction", Vector3Json(p.escape_direction)},
         {"used_displacement", p.used_displacement},
-        {"used_offset", Vec(p.used_offset)},
+        {"used_offset", Vector3Json(p.used_offset)},
         {"samples_penetrating", p.samples_penetrating},
         {"samples_exceeding_used", p.samples_exceeding_used},
         {"max_used", p.max_used},

@@ -6,13 +6,12 @@
 #include "core/space/config_space.h"
 #include "core/path/path_length.h"
 #include "core/scene/planner_options_json.h"
+#include "core/util/json_values.h"
 
 namespace nudge {
 namespace {
 
 using nlohmann::json;
-
-json Vector(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 std::string UnitsText(Units units) {
   return units == Units::kUnspecified ? "unspecified" : UnitsName(units);
@@ -76,9 +75,9 @@ json PathJson(const Path& path, const std::vector<std::string>& names) {
   for (const Configuration& c : path) {
     json offsets = json::object();
     for (std::size_t q = 0; q < c.offsets.size() && q < names.size(); ++q)
-      offsets[names[q]] = Vector(c.offsets[q]);
+      offsets[names[q]] = Vector3Json(c.offsets[q]);
     const Eigen::Quaterniond& r = c.robot.rotation;
-    out.push_back({{"position", Vector(c.robot.position)},
+    out.push_back({{"position", Vector3Json(c.robot.position)},
                    {"quaternion", json::array({r.w(), r.x(), r.y(), r.z()})},
                    {"offsets", std::move(offsets)}});
   }
@@ -101,8 +100,8 @@ json PartsJson(const PlanReport& r) {
     out.push_back({{"name", d.name},
                    {"play", d.play},
                    {"max_displacement", d.max_displacement},
-                   {"displacement_at_max", Vector(d.displacement_at_max)},
-                   {"direction", Vector(n > 0.0 ? Eigen::Vector3d(d.displacement_at_max / n)
+                   {"displacement_at_max", Vector3Json(d.displacement_at_max)},
+                   {"direction", Vector3Json(n > 0.0 ? Eigen::Vector3d(d.displacement_at_max / n)
                                                 : Eigen::Vector3d::Zero())},
                    {"direction_text", DescribeDirection(d.displacement_at_max)},
                    {"configuration_at_max", d.configuration_at_max},

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/util/input_error.h"
+#include "core/util/number_format.h"
 
 namespace nudge {
 namespace {
@@ -25,9 +26,7 @@ std::string Quote(const std::string& field) {
 
 std::string Number(double v) {
   if (v == 0.0) return "0";  // also -0
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
+  return FormatSignificant(v, 17);
 }
 
 /// Splits one CSV record; a quoted field may hold commas, doubled quotes and line breaks

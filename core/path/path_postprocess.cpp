@@ -7,6 +7,7 @@
 
 #include "core/util/interrupt_flag.h"
 #include "core/util/rng.h"
+#include "core/util/number_format.h"
 
 namespace nudge {
 namespace {
@@ -45,13 +46,11 @@ std::string DescribeDefect(const PathDefect& defect, const Scene& scene) {
              " lies outside the bounds or an offset exceeds its play";
     case PathDefect::Kind::kStartInCollision:
       return "the first configuration touches " + Names(defect.contacts, scene);
-    case PathDefect::Kind::kSegmentInCollision: {
-      char t[32];
-      std::snprintf(t, sizeof t, "%.3g", defect.fraction);
+    case PathDefect::Kind::kSegmentInCollision:
       return "segment " + std::to_string(defect.index) + " (configurations " +
              std::to_string(defect.index) + " to " + std::to_string(defect.index + 1) +
-             ") touches " + Names(defect.contacts, scene) + " at t = " + t;
-    }
+             ") touches " + Names(defect.contacts, scene) + " at t = " +
+             FormatSignificant(defect.fraction, 3);
   }
   return "unknown defect";
 }
@@ -153,10 +152,8 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
   out.verified = out.repair.repaired;
   if (!out.verified) {
     const PathVerification& v = out.repair.final_verification;
-    char r[32];
-    std::snprintf(r, sizeof r, "%.6g", out.verification_resolution);
     out.failure = "the path fails verification at " + std::to_string(out.verification_factor) +
-                  "x finer resolution (" + r + ")";
+                  "x finer resolution (" + FormatSignificant(out.verification_resolution, 6) + ")";
     if (!v.defects.empty()) out.failure += ": " + DescribeDefect(v.defects.front(), scene);
     if (v.defects.size() > 1) out.failure += " (and " + std::to_string(v.defects.size() - 1) + " more)";
     out.failure += "; it could not be repaired";

@@ -1,4 +1,5 @@
 #include "core/report/report_html.h"
+#include "core/util/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,17 +9,9 @@
 namespace nudge {
 namespace {
 
-std::string Seconds(double s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, s < 10.0 ? "%.3f s" : "%.1f s", s);
-  return buffer;
-}
+std::string Seconds(double s) { return FormatSeconds(s, 3); }
 
-std::string Number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
+std::string Number(double v) { return FormatSignificant(v, 6); }
 
 std::string StatusText(const std::string& status) {
   if (status == "solved") return "solved: a path exists with the displacements below (verified at 10x finer resolution)";
@@ -34,15 +27,6 @@ std::string StatusText(const std::string& status) {
 std::string Direction(const Eigen::Vector3d& d) { return DescribeDirection(d); }
 
 }  // namespace
-
-std::string FormatLength(double value) {
-  char buffer[32];
-  if (std::abs(value) >= 1000.0)
-    std::snprintf(buffer, sizeof buffer, "%.0f", value);
-  else
-    std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
-}
 
 std::string HtmlEscape(std::string_view text) {
   std::string out;

@@ -20,6 +20,7 @@
 
 #include "core/solve/min_play_search.h"
 #include "core/analysis/plan_report.h"
+#include "core/util/number_format.h"  // FormatLength, the page's lengths
 #include "core/util/units.h"
 
 namespace nudge {
@@ -87,8 +88,5 @@ std::string ReportHtml(const ReportPage& page);
 
 /// Text with &, <, >, " and ' escaped for HTML.
 std::string HtmlEscape(std::string_view text);
-
-/// A length with 3 significant digits ("1.6", "0.0123", "1250").
-std::string FormatLength(double value);
 
 }  // namespace nudge

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/scene/scene.h"
+#include "core/util/number_format.h"
 
 namespace nudge::ranges {
 
@@ -45,11 +46,7 @@ std::string UnderflowText() {
   return "0 or at least 2.2e-308 in magnitude (a smaller non-zero number underflows)";
 }
 
-std::string FormatRounded(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", value);
-  return buffer;
-}
+std::string FormatRounded(double value) { return FormatSignificant(value, 4); }
 
 std::string FormatNumber(double value) {
   char buffer[64];

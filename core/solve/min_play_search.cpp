@@ -8,6 +8,8 @@
 
 #include "core/space/config_space.h"
 #include "core/analysis/local_optimiser.h"
+#include "core/util/number_format.h"
+#include "core/util/json_values.h"
 
 namespace nudge {
 namespace {
@@ -204,15 +206,7 @@ class Searcher {
   std::optional<LevelOutcome> scene_plays_outcome_;  ///< the level at the scene's plays
 };
 
-std::string Number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
-}
-
-nlohmann::json OptionalJson(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-
-nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+std::string Number(double v) { return FormatSignificant(v, 3); }
 
 }  // namespace
 
@@ -410,9 +404,9 @@ nlohmann::json ToJson(const PlaySearch& s) {
                       {"time_s", l.time_s},
                       {"time_per_trial_s", l.trials > 0 ? l.time_s / l.trials : 0.0},
                       {"iterations", l.iterations},
-                      {"achieved_planner", OptionalJson(l.achieved_planner)},
-                      {"achieved_local", OptionalJson(l.achieved_local)},
-                      {"achieved_local_from_earlier", OptionalJson(l.achieved_local_from_earlier)},
+                      {"achieved_planner", OrNull(l.achieved_planner)},
+                      {"achieved_local", OrNull(l.achieved_local)},
+                      {"achieved_local_from_earlier", OrNull(l.achieved_local_from_earlier)},
                       {"local_optimisation_time_s", l.local_time_s},
                       {"reused", l.reused},
                       {"trial_runs", trials}});
@@ -421,16 +415,16 @@ nlohmann::json ToJson(const PlaySearch& s) {
   for (const PartDisplacement& d : s.displacements)
     displacements.push_back({{"name", d.name},
                              {"max_displacement", d.max_displacement},
-                             {"displacement_at_max", Vec(d.displacement_at_max)},
+                             {"displacement_at_max", Vector3Json(d.displacement_at_max)},
                              {"direction_text", DescribeDirection(d.displacement_at_max)},
                              {"moved", d.moved}});
   return {{"name", s.name},
           {"start_level", s.start_level},
-          {"min_play", OptionalJson(s.min_play)},
-          {"largest_failed", OptionalJson(s.largest_failed)},
+          {"min_play", OrNull(s.min_play)},
+          {"largest_failed", OrNull(s.largest_failed)},
           {"best_source", s.best_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.best_source)},
           {"best_from_earlier_path", s.best_from_earlier_path},
-          {"proven_lower_bound", OptionalJson(s.proven_lower_bound)},
+          {"proven_lower_bound", OrNull(s.proven_lower_bound)},
           {"precision", s.precision},
           {"converged", s.converged},
           {"out_of_time", s.out_of_time},

@@ -9,6 +9,7 @@
 
 #include "core/util/input_error.h"
 #include "core/util/rng.h"
+#include "core/util/number_format.h"
 
 namespace nudge {
 namespace {
@@ -120,12 +121,12 @@ std::vector<std::string> ParseNameList(const std::string& text, const std::strin
 }
 
 std::string PlayLevelText(double play) {
-  char buffer[40];
+  std::string text;
   for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, play);
-    if (std::strtod(buffer, nullptr) == play) break;
+    text = FormatSignificant(play, precision);
+    if (std::strtod(text.c_str(), nullptr) == play) break;
   }
-  return buffer;
+  return text;
 }
 
 }  // namespace nudge

@@ -7,6 +7,7 @@
 
 #include "core/plan/planner_variants.h"
 #include "core/study/study_trial.h"
+#include "core/util/number_format.h"
 
 namespace nudge {
 namespace {
@@ -17,11 +18,7 @@ std::string NoSpace(std::string s) {
   return s.empty() ? std::string("UNKNOWN") : s;
 }
 
-std::string Real(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string Real(double v) { return FormatSignificant(v, 17); }
 
 }  // namespace
 

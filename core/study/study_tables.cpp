@@ -1,4 +1,5 @@
 #include "core/study/study_tables.h"
+#include "core/util/number_format.h"
 
 #include <cstdio>
 #include <sstream>
@@ -8,11 +9,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string Num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string Num(double v) { return FormatSignificant(v, 6); }
 
 std::string Fixed(double v, int digits) {
   char b[40];

@@ -1,4 +1,5 @@
 #include "core/study/study_trial_record.h"
+#include "core/util/json_values.h"
 
 #include <stdexcept>
 
@@ -25,7 +26,6 @@ std::optional<T> GetOptional(const json& j, const char* key) {
   return Get<T>(j, key);
 }
 
-json Nullable(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 }  // namespace
 
@@ -36,9 +36,9 @@ json ToJson(const StudyTrialRecord& r) {
                      {"play", p.play},
                      {"used_displacement", p.used_displacement},
                      {"moved", p.moved},
-                     {"pd_lower", Nullable(p.pd_lower)},
-                     {"pd_upper", Nullable(p.pd_upper)},
-                     {"pd_exact", p.pd_exact ? json(*p.pd_exact) : json(nullptr)}});
+                     {"pd_lower", OrNull(p.pd_lower)},
+                     {"pd_upper", OrNull(p.pd_upper)},
+                     {"pd_exact", OrNull(p.pd_exact)}});
   json j;
   j["play"] = r.play;
   j["variant"] = r.variant;

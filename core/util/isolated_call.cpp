@@ -18,6 +18,7 @@
 #include <system_error>
 
 #include "core/util/input_error.h"
+#include "core/util/number_format.h"
 
 namespace nudge {
 namespace {
@@ -210,11 +211,8 @@ std::string DescribeFailure(const IsolatedOutcome& outcome) {
   switch (outcome.status) {
     case IsolatedOutcome::Status::kFinished:
       return "finished";
-    case IsolatedOutcome::Status::kTimedOut: {
-      char limit[32];
-      std::snprintf(limit, sizeof limit, "%.3g", outcome.time_limit_s);
-      return std::string("no answer within ") + limit + " s";
-    }
+    case IsolatedOutcome::Status::kTimedOut:
+      return "no answer within " + FormatSignificant(outcome.time_limit_s, 3) + " s";
     case IsolatedOutcome::Status::kCrashed:
       if (outcome.signal != 0)
         return std::string(strsignal(outcome.signal)) + " (signal " +

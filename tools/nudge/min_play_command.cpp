@@ -19,9 +19,11 @@
 #include "core/plan/planner.h"
 #include "core/report/report_folder.h"
 #include "core/report/report_html.h"
+#include "core/util/number_format.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
 #include "tools/nudge/text_format.h"
+#include "core/util/json_values.h"
 
 namespace nudge::cli {
 namespace {
@@ -29,8 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 std::string Status(const MinPlayResult& r) {
   if (r.interrupted) return "interrupted";
@@ -63,7 +63,7 @@ json ReportJson(const Scene& scene, const std::string& scene_file, const Planner
                    {"precision_floor", settings.precision_floor},
                    {"trial_time_s", r.trial_time_s},
                    {"trial_time_adaptive", trial_time_adaptive},
-                   {"trial_iterations", r.trial_iterations ? json(*r.trial_iterations) : json(nullptr)},
+                   {"trial_iterations", OrNull(r.trial_iterations)},
                    {"time_limit_s", settings.time_limit_s > 0.0 ? json(settings.time_limit_s) : json(nullptr)},
                    {"local_optimisation", settings.local_optimisation},
                    {"planner", ToJson(shell)["planner"]}};
@@ -85,8 +85,8 @@ json ReportJson(const Scene& scene, const std::string& scene_file, const Planner
     p["name"] = r.part_names[q];
     p["play"] = r.plays[q];
     const PlaySearch* s = q < r.parts.size() ? &r.parts[q] : nullptr;
-    p["min_play"] = s ? Optional(s->min_play) : json(nullptr);
-    p["largest_failed"] = s ? Optional(s->largest_failed) : json(nullptr);
+    p["min_play"] = s ? OrNull(s->min_play) : json(nullptr);
+    p["largest_failed"] = s ? OrNull(s->largest_failed) : json(nullptr);
     const bool verdict = s && s->necessity && s->necessity->Complete();
     p["needed"] = verdict ? json(s->necessity->needed ? "needed" : "not_needed") : json(nullptr);
     p["necessity"] = verdict ? ToJson(*s->necessity) : json(nullptr);
@@ -98,7 +98,7 @@ json ReportJson(const Scene& scene, const std::string& scene_file, const Planner
       for (const PartDisplacement& d : s->displacements)
         if (index >= 0 && d.part_index == static_cast<std::size_t>(index))
           displacement = {{"max_displacement", d.max_displacement},
-                          {"displacement_at_max", Vec(d.displacement_at_max)},
+                          {"displacement_at_max", Vector3Json(d.displacement_at_max)},
                           {"direction_text", DescribeDirection(d.displacement_at_max)}};
     }
     p["displacement"] = displacement;

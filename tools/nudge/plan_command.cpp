@@ -31,6 +31,7 @@
 #include "tools/nudge/interrupt.h"
 #include "tools/nudge/progress_line.h"
 #include "tools/nudge/text_format.h"
+#include "core/util/number_format.h"
 
 namespace nudge::cli {
 namespace {
@@ -44,18 +45,10 @@ int ExitCodeOf(const std::string& status) {
   return kExitNotSolved;  // timeout, node_limit, unverified
 }
 
-std::string Seconds(double s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, s < 10.0 ? "%.2f s" : "%.1f s", s);
-  return buffer;
-}
+std::string Seconds(double s) { return FormatSeconds(s, 2); }
 
 /// Three significant digits: the displacement is known to about the resolution.
-std::string Length(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
-}
+std::string Length(double v) { return FormatSignificant(v, 3); }
 
 std::string UnitsLabel(Units units) {
   return units == Units::kUnspecified ? "units" : UnitsName(units);

@@ -1,4 +1,5 @@
 #include "tools/nudge/text_format.h"
+#include "core/util/number_format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +9,7 @@ namespace nudge::cli {
 
 std::string FormatNumber(double value) {
   if (value == 0.0) return "0";  // also turns -0 into 0
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
+  return FormatSignificant(value, 6);
 }
 
 std::string FormatVector(const Eigen::Vector3d& v) {
