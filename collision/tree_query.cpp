@@ -73,19 +73,11 @@ bool TreeQuery::HintTouches(const MeshTree& part, const RelativePose& X_PR, doub
   return !TrianglesSeparated(r, p, tolerance);
 }
 
-TreeQuery::Result TreeQuery::Collide(const MeshTree& part, const RelativePose& X_PR,
-                                     double tolerance, ContactHint& hint) {
-  Result out;
+template <typename LeafPair, typename PruneTolerance>
+bool TreeQuery::Descend(const MeshTree& part, const RelativePose& X_PR, LeafPair&& touches,
+                        PruneTolerance&& prune_tolerance) {
   const auto& rn = robot_->Nodes();
   const auto& pn = part.Nodes();
-  if (rn.empty() || pn.empty()) return out;
-  NextGeneration();
-  if (Separated(0, pn[0], X_PR, tolerance)) return out;
-  out.roots_overlap = true;
-  if (HintTouches(part, X_PR, tolerance, hint)) {
-    out.contact = true;
-    return out;
-  }
   stack_.clear();
   stack_.emplace_back(0, 0);
   Eigen::Vector3d r[3];
@@ -99,10 +91,9 @@ TreeQuery::Result TreeQuery::Collide(const MeshTree& part, const RelativePose& X
       const auto pt = static_cast<std::size_t>(b.triangle);
       const Eigen::Vector3d p[3] = {part.Corner(pt, 0), part.Corner(pt, 1), part.Corner(pt, 2)};
       ++triangle_tests;
-      if (!TrianglesSeparated(r, p, tolerance)) {
-        hint = ContactHint{a.triangle, b.triangle};
-        out.contact = true;
-        return out;
+      if (touches(r, p)) {
+        last_contact_ = ContactHint{a.triangle, b.triangle};
+        return true;
       }
       continue;
     }
@@ -117,8 +108,31 @@ TreeQuery::Result TreeQuery::Collide(const MeshTree& part, const RelativePose& X
       c1 = {ri, b.second_child};
     }
     for (const auto& c : {c1, c0})
-      if (!Separated(c.first, pn[static_cast<std::size_t>(c.second)], X_PR, tolerance))
+      if (!Separated(c.first, pn[static_cast<std::size_t>(c.second)], X_PR, prune_tolerance()))
         stack_.push_back(c);
+  }
+  return false;
+}
+
+TreeQuery::Result TreeQuery::Collide(const MeshTree& part, const RelativePose& X_PR,
+                                     double tolerance, ContactHint& hint) {
+  Result out;
+  const auto& rn = robot_->Nodes();
+  const auto& pn = part.Nodes();
+  if (rn.empty() || pn.empty()) return out;
+  NextGeneration();
+  if (Separated(0, pn[0], X_PR, tolerance)) return out;
+  out.roots_overlap = true;
+  if (HintTouches(part, X_PR, tolerance, hint)) {
+    out.contact = true;
+    return out;
+  }
+  const auto touches = [tolerance](const Eigen::Vector3d* r, const Eigen::Vector3d* p) {
+    return !TrianglesSeparated(r, p, tolerance);
+  };
+  if (Descend(part, X_PR, touches, [tolerance] { return tolerance; })) {
+    hint = last_contact_;
+    out.contact = true;
   }
   return out;
 }
@@ -140,57 +154,25 @@ TreeQuery::Result TreeQuery::Clearance(const MeshTree& part, const RelativePose&
   }
   double bound = cap;
   bool lost = false;  // bound abandoned: plain collision test from here on
-  stack_.clear();
-  stack_.emplace_back(0, 0);
-  Eigen::Vector3d r[3];
-  while (!stack_.empty()) {
-    const auto [ri, pi] = stack_.back();
-    stack_.pop_back();
-    const TreeNode& a = rn[static_cast<std::size_t>(ri)];
-    const TreeNode& b = pn[static_cast<std::size_t>(pi)];
-    if (a.Leaf() && b.Leaf()) {
-      RobotCorners(static_cast<std::size_t>(a.triangle), X_PR, r);
-      const auto pt = static_cast<std::size_t>(b.triangle);
-      const Eigen::Vector3d p[3] = {part.Corner(pt, 0), part.Corner(pt, 1), part.Corner(pt, 2)};
-      ++triangle_tests;
-      bool touching;
-      if (lost) {
-        touching = !TrianglesSeparated(r, p, tolerance);
-      } else if (TrianglesSeparated(r, p, bound)) {
-        touching = false;
-      } else {
-        // Within the bound: how far apart exactly (a lower bound), or touching.
-        const double gap = TriangleGapLowerBound(r, p, bound);
-        touching = gap <= tolerance;
-        if (!touching && gap < bound) {
-          bound = gap;
-          if (bound < useful) lost = true;
-        }
-      }
-      if (touching) {
-        hint = ContactHint{a.triangle, b.triangle};
-        out.contact = true;
-        out.lower_bound = 0.0;
-        return out;
-      }
-      continue;
+  const auto touches = [&](const Eigen::Vector3d* r, const Eigen::Vector3d* p) {
+    if (lost) return !TrianglesSeparated(r, p, tolerance);
+    if (TrianglesSeparated(r, p, bound)) return false;
+    // Within the bound: how far apart exactly (a lower bound), or touching.
+    const double gap = TriangleGapLowerBound(r, p, bound);
+    if (gap <= tolerance) return true;
+    if (gap < bound) {
+      bound = gap;
+      if (bound < useful) lost = true;
     }
-    const bool split_robot = b.Leaf() || (!a.Leaf() && Size(a) > Size(b));
-    std::pair<std::int32_t, std::int32_t> c0, c1;
-    if (split_robot) {
-      c0 = {ri + 1, pi};
-      c1 = {a.second_child, pi};
-    } else {
-      c0 = {ri, pi + 1};
-      c1 = {ri, b.second_child};
-    }
-    for (const auto& c : {c1, c0}) {
-      const TreeNode& cb = pn[static_cast<std::size_t>(c.second)];
-      // Pruned pairs are farther apart than the bound (the 15-axis test with the bound as
-      // tolerance: edge axes are not unit, which only makes it conservative).
-      const bool keep = !Separated(c.first, cb, X_PR, lost ? tolerance : bound);
-      if (keep) stack_.push_back(c);
-    }
+    return false;
+  };
+  // Pruned pairs are farther apart than the bound (the 15-axis test with the bound as
+  // tolerance: edge axes are not unit, which only makes it conservative).
+  if (Descend(part, X_PR, touches, [&] { return lost ? tolerance : bound; })) {
+    hint = last_contact_;
+    out.contact = true;
+    out.lower_bound = 0.0;
+    return out;
   }
   out.lower_bound = lost ? 0.0 : bound;
   return out;

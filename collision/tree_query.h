@@ -57,6 +57,12 @@ class TreeQuery {
   void NextGeneration();
   bool Separated(std::int32_t robot_node, const TreeNode& part_node, const RelativePose& X_PR,
                  double tolerance);
+  /// The descent Collide and Clearance share, from the root pair: a leaf pair for which
+  /// `touches(robot_corners, part_corners)` holds ends it (true, the pair in last_contact_);
+  /// a child pair is kept when its boxes are within `prune_tolerance()`, read at each test.
+  template <typename LeafPair, typename PruneTolerance>
+  bool Descend(const MeshTree& part, const RelativePose& X_PR, LeafPair&& touches,
+               PruneTolerance&& prune_tolerance);
 
   const MeshTree* robot_;
   std::vector<PlacedBox> placed_;
@@ -65,6 +71,7 @@ class TreeQuery {
   std::vector<std::uint32_t> stamp_;
   std::uint32_t generation_ = 0;
   std::vector<std::pair<std::int32_t, std::int32_t>> stack_;
+  ContactHint last_contact_;  ///< the leaf pair that ended the last Descend
 };
 
 }  // namespace nudge::collision
