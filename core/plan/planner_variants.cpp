@@ -1,5 +1,7 @@
 #include "core/plan/planner_variants.h"
 
+#include "core/scene/planner_option_fields.h"
+
 namespace nudge {
 
 std::vector<std::string> PlannerVariantNames() {
@@ -40,16 +42,7 @@ std::optional<PlannerOptions> ApplyPlannerVariant(const std::string& name, const
   const std::optional<PlannerOptions> v = FindPlannerVariant(name);
   if (!v) return std::nullopt;
   PlannerOptions o = base;
-  o.obstacle_sampler = v->obstacle_sampler;
-  o.robot_sampler = v->robot_sampler;
-  o.obstacle_weight = v->obstacle_weight;
-  o.interpolation = v->interpolation;
-  o.extend = v->extend;
-  o.bidirectional = v->bidirectional;
-  o.translate_when_blocked = v->translate_when_blocked;
-  o.goal_connect = v->goal_connect;
-  o.rotation_sampler = v->rotation_sampler;
-  o.push_away = v->push_away;
+  CopyEnhancementSettings(*v, o);
   o.threads = v->threads;
   return o;
 }

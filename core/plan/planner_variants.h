@@ -15,10 +15,9 @@
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
 //
-// A variant fixes the enhancement settings only (the "variant fields": obstacle_sampler,
-// robot_sampler, obstacle_weight, interpolation, extend, bidirectional,
-// translate_when_blocked, goal_connect, rotation_sampler, push_away, threads); time limit, seed, iteration limit,
-// resolution, range and goal bias are the caller's.
+// A variant fixes the enhancement settings only (the "variant fields": the entries of
+// core/scene/planner_option_fields.h marked `enhancement`, and threads); time limit, seed,
+// iteration limit, resolution, range and goal bias are the caller's.
 
 #include <optional>
 #include <string>

@@ -1,110 +1,79 @@
 #include "core/scene/planner_options_json.h"
 
-#include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "core/scene/input_ranges.h"
+#include "core/scene/planner_option_fields.h"
+#include "core/util/json_values.h"
 
 namespace nudge {
 
 using nlohmann::json;
 
-namespace {
-
-template <typename T>
-json OrNull(const std::optional<T>& v) {
-  return v ? json(*v) : json(nullptr);
-}
-
-}  // namespace
-
 json PlannerOptionsJson(const PlannerOptions& o) {
   json j;
-  j["time_limit_s"] = o.time_limit_s;
-  j["seed"] = o.seed;
-  j["threads"] = o.threads;
-  j["resolution"] = OrNull(o.resolution);
-  j["range"] = OrNull(o.range);
-  j["max_iterations"] = OrNull(o.max_iterations);
-  j["max_nodes"] = OrNull(o.max_nodes);
-  j["goal_bias"] = o.goal_bias;
-  j["obstacle_weight"] = o.obstacle_weight;
-  j["obstacle_sampler"] = ToString(o.obstacle_sampler);
-  j["robot_sampler"] = ToString(o.robot_sampler);
-  j["rotation_sampler"] = ToString(o.rotation_sampler);
-  j["interpolation"] = ToString(o.interpolation);
-  j["extend"] = ToString(o.extend);
-  j["bidirectional"] = o.bidirectional;
-  j["translate_when_blocked"] = o.translate_when_blocked;
-  j["goal_connect"] = o.goal_connect;
-  j["push_away"] = o.push_away;
+  for (const PlannerOptionField& field : PlannerOptionFields()) {
+    json& value = j[std::string(field.key)];
+    std::visit(Overloaded{[&](const ChoiceMember& m) { value = m.get(o); },
+                          [&](auto m) {
+                            if constexpr (requires { (o.*m).has_value(); })
+                              value = OrNull(o.*m);
+                            else
+                              value = o.*m;
+                          }},
+               field.member);
+  }
   return j;
 }
 
 PlannerOptions PlannerOptionsFromJson(const json& j) {
   PlannerOptions o;
-  const auto read = [&j](const char* key, auto& into) {
-    if (!j.contains(key)) return;
-    try {
-      into = j.at(key).get<std::remove_reference_t<decltype(into)>>();
-    } catch (const json::exception&) {
-      throw std::invalid_argument(std::string("planner.") + key + ": wrong type");
-    }
+  const auto fail = [](const PlannerOptionField& field, const std::string& what) {
+    throw std::invalid_argument("planner." + std::string(field.key) + ": " + what);
   };
-  const auto read_optional = [&j](const char* key, auto& into) {
-    if (!j.contains(key) || j.at(key).is_null()) return;
-    try {
-      into = j.at(key).get<typename std::remove_reference_t<decltype(into)>::value_type>();
-    } catch (const json::exception&) {
-      throw std::invalid_argument(std::string("planner.") + key + ": wrong type");
-    }
-  };
-  const auto read_enum = [&j](const char* key, auto& into, auto parser) {
-    if (!j.contains(key)) return;
-    const auto v = j.at(key).is_string() ? parser(j.at(key).get<std::string>()) : std::nullopt;
-    if (!v) throw std::invalid_argument(std::string("planner.") + key + ": not a known setting");
-    into = *v;
-  };
-  read("time_limit_s", o.time_limit_s);
-  read("seed", o.seed);
-  read("threads", o.threads);
-  read_optional("resolution", o.resolution);
-  read_optional("range", o.range);
-  read_optional("max_iterations", o.max_iterations);
-  read_optional("max_nodes", o.max_nodes);
-  read("goal_bias", o.goal_bias);
-  read("obstacle_weight", o.obstacle_weight);
-  read_enum("obstacle_sampler", o.obstacle_sampler, &ParseObstacleSampler);
-  read_enum("robot_sampler", o.robot_sampler, &ParseRobotSampler);
-  read_enum("rotation_sampler", o.rotation_sampler, &ParseRotationSampler);
-  read_enum("interpolation", o.interpolation, &ParseObstacleInterpolation);
-  read_enum("extend", o.extend, &ParseExtendKind);
-  read("bidirectional", o.bidirectional);
-  read("translate_when_blocked", o.translate_when_blocked);
-  read("goal_connect", o.goal_connect);
-  read("push_away", o.push_away);
+  // Every key's type first, then every range.
+  for (const PlannerOptionField& field : PlannerOptionFields()) {
+    const std::string key(field.key);
+    if (!j.contains(key)) continue;
+    const json& value = j.at(key);
+    std::visit(Overloaded{[&](const ChoiceMember& m) {
+                            if (!value.is_string() || !m.set(o, value.get<std::string>()))
+                              fail(field, "not a known setting");
+                          },
+                          [&](auto m) {
+                            using T = std::remove_reference_t<decltype(o.*m)>;
+                            try {
+                              if constexpr (requires { (o.*m).has_value(); }) {
+                                if (!value.is_null()) o.*m = value.get<typename T::value_type>();
+                              } else {
+                                o.*m = value.get<T>();
+                              }
+                            } catch (const json::exception&) {
+                              fail(field, "wrong type");
+                            }
+                          }},
+               field.member);
+  }
   // The ranges of core/scene/input_ranges.h: a study.json edited by hand is input like a scene.
   // (A time limit of 0 is --time-limit 0's "none".)
-  using ranges::FormatNumber;
-  const auto within = [](const char* key, double v, double lo, double hi, const std::string& words) {
-    if (!(v >= lo && v <= hi))
-      throw std::invalid_argument(std::string("planner.") + key + ": must be " + words + ", got " +
-                                  FormatNumber(v));
-  };
-  const auto from_to = [](double lo, double hi) { return "from " + FormatNumber(lo) + " to " + FormatNumber(hi); };
-  const double tiny = std::numeric_limits<double>::min();
-  const std::string step = "positive, at most " + FormatNumber(ranges::kMaxStepLength);
-  within("time_limit_s", o.time_limit_s, 0.0, ranges::kMaxTimeLimitS, from_to(0.0, ranges::kMaxTimeLimitS));
-  within("threads", o.threads, 1.0, ranges::kMaxThreads, from_to(1.0, ranges::kMaxThreads));
-  if (o.resolution) within("resolution", *o.resolution, tiny, ranges::kMaxStepLength, step);
-  if (o.range) within("range", *o.range, tiny, ranges::kMaxStepLength, step);
-  within("goal_bias", o.goal_bias, 0.0, 1.0, from_to(0.0, 1.0));
-  within("obstacle_weight", o.obstacle_weight, ranges::kMinObstacleWeight, ranges::kMaxObstacleWeight,
-         from_to(ranges::kMinObstacleWeight, ranges::kMaxObstacleWeight));
-  const double most = static_cast<double>(ranges::kMaxCount);
-  if (o.max_iterations) within("max_iterations", static_cast<double>(*o.max_iterations), 1.0, most, "at least 1");
-  if (o.max_nodes) within("max_nodes", static_cast<double>(*o.max_nodes), 1.0, most, "at least 1");
+  for (const PlannerOptionField& field : PlannerOptionFields()) {
+    const std::string words = field.JsonWords();
+    if (words.empty()) continue;
+    const auto within = [&](double v) {
+      if (!field.JsonAccepts(v)) fail(field, "must be " + words + ", got " + ranges::FormatNumber(v));
+    };
+    std::visit(Overloaded{[&](const ChoiceMember&) {}, [&](bool PlannerOptions::*) {},
+                          [&](auto m) {
+                            if constexpr (requires { (o.*m).has_value(); }) {
+                              if (o.*m) within(static_cast<double>(*(o.*m)));
+                            } else {
+                              within(static_cast<double>(o.*m));
+                            }
+                          }},
+               field.member);
+  }
   return o;
 }
 

@@ -22,6 +22,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "core/util/input_error.h"
@@ -29,6 +30,7 @@
 #include "core/scene/input_ranges.h"
 #include "core/util/isolated_call.h"
 #include "core/scene/mesh_loader.h"
+#include "core/scene/planner_option_fields.h"
 
 namespace nudge {
 namespace {
@@ -51,12 +53,6 @@ constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
 constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
-constexpr std::array<std::string_view, 18> kPlannerKeys = {
-    "time_limit_s",   "seed",          "threads",         "resolution",
-    "range",          "max_iterations", "max_nodes",      "goal_bias",      "obstacle_weight",
-    "obstacle_sampler", "robot_sampler", "interpolation", "extend",
-    "bidirectional",  "translate_when_blocked", "goal_connect", "rotation_sampler",
-    "push_away"};
 
 std::string JoinNames(KeyList names) {
   std::string out;
@@ -232,14 +228,6 @@ class SceneReader {
   Eigen::VectorXd ReadVector(const Item& item, int size, const std::string& names) const;
   Eigen::Vector3d ReadVector3(const Item& item, const std::string& names) const {
     return ReadVector(item, 3, names);
-  }
-  template <typename Enum>
-  Enum ReadEnum(const Item& item, std::optional<Enum> (*parse)(const std::string&),
-                const std::string& choices) const {
-    const std::string text = ReadString(item, "one of " + choices);
-    const std::optional<Enum> value = parse(text);
-    if (!value) FailExpected(item, "one of " + choices);
-    return *value;
   }
 
   Pose ReadPose(const Item& item);
@@ -518,49 +506,27 @@ Bounds SceneReader::ReadBounds(const Item& item) {
 }
 
 PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
-  const MapView map = ReadMap(item, kPlannerKeys);
+  const MapView map = ReadMap(item, PlannerOptionKeys());
   PlannerOptions o;
-  using ranges::FormatNumber;
-  const auto up_to = [](double hi) { return [hi](double v) { return v > 0.0 && v <= hi; }; };
-  const std::string step = "a positive number, at most " + FormatNumber(ranges::kMaxStepLength);
-  if (const auto v = map.Get("time_limit_s"))
-    o.time_limit_s = ReadNumberWhere(
-        *v, "a positive number of seconds, at most " + FormatNumber(ranges::kMaxTimeLimitS),
-        up_to(ranges::kMaxTimeLimitS));
-  if (const auto v = map.Get("seed"))
-    o.seed = ReadInteger(*v, "a non-negative integer", 0, ranges::kMaxSeed);
-  if (const auto v = map.Get("threads"))
-    o.threads = static_cast<int>(ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxThreads));
-  if (const auto v = map.Get("resolution"))
-    o.resolution = ReadNumberWhere(*v, step, up_to(ranges::kMaxStepLength));
-  if (const auto v = map.Get("range")) o.range = ReadNumberWhere(*v, step, up_to(ranges::kMaxStepLength));
-  if (const auto v = map.Get("max_iterations"))
-    o.max_iterations = ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxCount);
-  if (const auto v = map.Get("max_nodes"))
-    o.max_nodes = ReadInteger(*v, "an integer >= 1", 1, ranges::kMaxCount);
-  if (const auto v = map.Get("goal_bias"))
-    o.goal_bias =
-        ReadNumberWhere(*v, "a number from 0 to 1", [](double b) { return b >= 0.0 && b <= 1.0; });
-  if (const auto v = map.Get("obstacle_weight"))
-    o.obstacle_weight = ReadNumberWhere(
-        *v,
-        "a number from " + FormatNumber(ranges::kMinObstacleWeight) + " to " +
-            FormatNumber(ranges::kMaxObstacleWeight),
-        [](double w) { return w >= ranges::kMinObstacleWeight && w <= ranges::kMaxObstacleWeight; });
-  if (const auto v = map.Get("obstacle_sampler"))
-    o.obstacle_sampler = ReadEnum(*v, &ParseObstacleSampler, ChoicesObstacleSampler());
-  if (const auto v = map.Get("robot_sampler"))
-    o.robot_sampler = ReadEnum(*v, &ParseRobotSampler, ChoicesRobotSampler());
-  if (const auto v = map.Get("interpolation"))
-    o.interpolation = ReadEnum(*v, &ParseObstacleInterpolation, ChoicesObstacleInterpolation());
-  if (const auto v = map.Get("extend"))
-    o.extend = ReadEnum(*v, &ParseExtendKind, ChoicesExtendKind());
-  if (const auto v = map.Get("bidirectional")) o.bidirectional = ReadBool(*v);
-  if (const auto v = map.Get("translate_when_blocked")) o.translate_when_blocked = ReadBool(*v);
-  if (const auto v = map.Get("goal_connect")) o.goal_connect = ReadBool(*v);
-  if (const auto v = map.Get("rotation_sampler"))
-    o.rotation_sampler = ReadEnum(*v, &ParseRotationSampler, ChoicesRotationSampler());
-  if (const auto v = map.Get("push_away")) o.push_away = ReadBool(*v);
+  for (const PlannerOptionField& field : PlannerOptionFields()) {
+    const std::optional<Item> v = map.Get(field.key);
+    if (!v) continue;
+    const auto real = [&] {
+      return ReadNumberWhere(*v, field.SceneWords(), [&](double x) { return field.SceneAccepts(x); });
+    };
+    const auto whole = [&] { return ReadInteger(*v, field.SceneWords(), field.whole.least, field.whole.most); };
+    std::visit(Overloaded{[&](double PlannerOptions::*m) { o.*m = real(); },
+                          [&](std::optional<double> PlannerOptions::*m) { o.*m = real(); },
+                          [&](int PlannerOptions::*m) { o.*m = static_cast<int>(whole()); },
+                          [&](std::uint64_t PlannerOptions::*m) { o.*m = whole(); },
+                          [&](std::optional<std::uint64_t> PlannerOptions::*m) { o.*m = whole(); },
+                          [&](bool PlannerOptions::*m) { o.*m = ReadBool(*v); },
+                          [&](const ChoiceMember& m) {
+                            const std::string expectation = "one of " + m.choices();
+                            if (!m.set(o, ReadString(*v, expectation))) FailExpected(*v, expectation);
+                          }},
+               field.member);
+  }
   return o;
 }
 
@@ -913,7 +879,7 @@ Scene SceneReader::Read(const std::string& file_text) {
   if (const auto item = map.Get("bounds")) bounds = ReadBounds(*item);
   if (const auto item = map.Get("planner")) {
     scene.planner = ReadPlanner(*item);
-    if (const auto resolution = ReadMap(*item, kPlannerKeys).Get("resolution")) note(*resolution);
+    if (const auto resolution = ReadMap(*item, PlannerOptionKeys()).Get("resolution")) note(*resolution);
   }
 
   // Every key is valid: read the meshes, then check the lengths against their size.

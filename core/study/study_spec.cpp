@@ -3,6 +3,7 @@
 #include <map>
 
 #include "core/util/input_error.h"
+#include "core/scene/planner_option_fields.h"
 #include "core/scene/planner_options_json.h"
 
 namespace nudge {
@@ -35,33 +36,16 @@ json SceneJson(const StudySpec& s) {
 
 /// The option a key of "arguments" comes from.
 std::string OptionOf(const std::string& key) {
-  static const std::map<std::string, std::string> names = {
-      {"scene_file", "SCENE"},
-      {"active", "--active"},
-      {"plays", "--plays"},
-      {"variants", "--variants"},
-      {"runs", "--runs"},
-      {"seed", "--seed"},
-      {"shard", "--shard"},
-      {"collision", "--collision"},
-      {"planner.time_limit_s", "--time-limit"},
-      {"planner.max_iterations", "--max-iterations"},
-      {"planner.resolution", "--resolution"},
-      {"planner.range", "--range"},
-      {"planner.goal_bias", "--goal-bias"},
-      {"planner.obstacle_weight", "--obstacle-weight"},
-      {"planner.obstacle_sampler", "--obstacle-sampler"},
-      {"planner.robot_sampler", "--robot-sampler"},
-      {"planner.interpolation", "--interpolation"},
-      {"planner.extend", "--extend"},
-      {"planner.bidirectional", "--bidirectional"},
-      {"planner.translate_when_blocked", "--translate-when-blocked"},
-      {"planner.goal_connect", "--goal-connect"},
-      {"planner.rotation_sampler", "--rotation-sampler"},
-      {"planner.push_away", "--push-away"},
-      {"planner.max_nodes", "--max-nodes"},
-      {"planner.threads", "--threads"},
-  };
+  static const std::map<std::string, std::string> names = [] {
+    std::map<std::string, std::string> out = {
+        {"scene_file", "SCENE"}, {"active", "--active"}, {"plays", "--plays"},
+        {"variants", "--variants"}, {"runs", "--runs"},   {"seed", "--seed"},
+        {"shard", "--shard"},     {"collision", "--collision"},
+    };
+    for (const PlannerOptionField& field : PlannerOptionFields())
+      out.emplace("planner." + std::string(field.key), std::string(field.flag));
+    return out;
+  }();
   const auto it = names.find(key);
   return it == names.end() ? key : it->second;
 }

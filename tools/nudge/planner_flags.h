@@ -1,7 +1,7 @@
 #pragma once
 // Command-line options for the planner settings (PlannerOptions, core/scene/planner_options.h)
-// and the collision backend, shared by every subcommand that plans. One option per
-// setting and per enhancement of the paper:
+// and the collision backend, shared by every subcommand that plans. One option per entry of
+// core/scene/planner_option_fields.h, each setting and each enhancement of the paper:
 //   --time-limit S, --seed N, --threads N, --resolution L, --range R, --max-iterations N,
 //   --max-nodes N,
 //   --goal-bias P, --obstacle-weight W, --obstacle-sampler uniform|neighbourhood,
@@ -15,8 +15,8 @@
 // Values are checked while parsing (a bad value is a CLI11 parse error naming the option:
 // exit code 2 before anything is read or written).
 
-#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -38,45 +38,17 @@ class PlannerFlags {
  private:
   static bool Given(const CLI::Option* option) { return option != nullptr && option->count() > 0; }
 
-  double time_limit_s_ = 0.0;
-  std::uint64_t seed_ = 0;
-  int threads_ = 1;
-  double resolution_ = 0.0;
-  double range_ = 0.0;
-  std::uint64_t max_iterations_ = 0;
-  std::uint64_t max_nodes_ = 0;
-  double goal_bias_ = 0.0;
-  double obstacle_weight_ = 0.0;
-  std::string obstacle_sampler_;
-  std::string robot_sampler_;
-  std::string interpolation_;
-  std::string extend_;
-  bool bidirectional_ = false;
-  bool translate_ = true;
-  bool goal_connect_ = true;
-  std::string rotation_sampler_;
-  bool push_away_ = true;
+  /// What the command line gave for one PlannerOptionFields() entry (same index): the text
+  /// of a value, or a switch's state.
+  struct FieldInput {
+    std::string text;
+    bool on = false;
+    CLI::Option* option = nullptr;
+  };
+  std::vector<FieldInput> fields_;  /// sized once in AddTo: CLI11 holds references into it
   bool naive_ = false;
   std::string collision_ = "bullet";
-
-  CLI::Option* time_limit_option_ = nullptr;
-  CLI::Option* seed_option_ = nullptr;
-  CLI::Option* threads_option_ = nullptr;
   CLI::Option* resolution_option_ = nullptr;
-  CLI::Option* range_option_ = nullptr;
-  CLI::Option* max_iterations_option_ = nullptr;
-  CLI::Option* max_nodes_option_ = nullptr;
-  CLI::Option* goal_bias_option_ = nullptr;
-  CLI::Option* obstacle_weight_option_ = nullptr;
-  CLI::Option* obstacle_sampler_option_ = nullptr;
-  CLI::Option* robot_sampler_option_ = nullptr;
-  CLI::Option* interpolation_option_ = nullptr;
-  CLI::Option* extend_option_ = nullptr;
-  CLI::Option* bidirectional_option_ = nullptr;
-  CLI::Option* translate_option_ = nullptr;
-  CLI::Option* goal_connect_option_ = nullptr;
-  CLI::Option* rotation_sampler_option_ = nullptr;
-  CLI::Option* push_away_option_ = nullptr;
 };
 
 }  // namespace nudge::cli
