@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "core/scene/scene.h"
 #include "core/util/number_format.h"
@@ -44,6 +46,35 @@ bool Underflows(std::string_view text, double value) {
 std::string UnderflowText() {
   // std::numeric_limits<double>::min(), the smallest normal double.
   return "0 or at least 2.2e-308 in magnitude (a smaller non-zero number underflows)";
+}
+
+NumberText ParseNumberText(std::string_view text, double& value) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v, std::chars_format::general);
+  if (end != text.data() + text.size()) return NumberText::kNotANumber;
+  if (ec == std::errc::result_out_of_range) {
+    // Overflow or underflow: strtod tells them apart (underflow gives a tiny or zero value).
+    v = std::strtod(std::string(text).c_str(), nullptr);
+  } else if (ec != std::errc()) {
+    return NumberText::kNotANumber;
+  }
+  if (!std::isfinite(v)) return NumberText::kNotFinite;
+  value = v;
+  return Underflows(text, v) ? NumberText::kUnderflow : NumberText::kNumber;
+}
+
+std::optional<CoordinateBeyondLimit> FindCoordinateBeyondLimit(const std::vector<Eigen::Vector3d>& vertices,
+                                                               const Eigen::Vector3d& scale) {
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const double largest = vertices[i].cwiseProduct(scale).cwiseAbs().maxCoeff();
+    if (!(largest <= kMaxMeshCoordinate)) return CoordinateBeyondLimit{i, largest};
+  }
+  return std::nullopt;
+}
+
+std::string CoordinateBeyondLimitText(const std::string& file, double largest, const std::string& scaled) {
+  return file + " has a coordinate of " + FormatRounded(largest) + scaled +
+         ": mesh coordinates must be at most " + FormatNumber(kMaxMeshCoordinate) + " in magnitude";
 }
 
 std::string FormatRounded(double value) { return FormatSignificant(value, 4); }

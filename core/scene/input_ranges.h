@@ -37,8 +37,12 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
 
 namespace nudge {
 
@@ -75,6 +79,27 @@ std::string SceneLengthLimitText(const Scene& scene);
 bool Underflows(std::string_view text, double value);
 /// The words for such a number, after "must be ...": "a number 0 or at least 2.2e-308 in magnitude".
 std::string UnderflowText();
+
+/// What number text holds, by ParseNumberText.
+enum class NumberText { kNumber, kNotFinite, kUnderflow, kNotANumber };
+/// Reads the whole of `text` as a decimal or scientific number (std::from_chars' general
+/// format: a leading '-' but no '+', no spaces, no hex). "inf", "nan" and text that overflows
+/// a double are kNotFinite; non-zero text that underflows (1e-400) is kUnderflow, not 0. Sets
+/// `value` for kNumber and kUnderflow (to 0 or the denormal it read as). The readers strip
+/// what their format adds (a '+', YAML's ".inf") first.
+NumberText ParseNumberText(std::string_view text, double& value);
+
+/// The first vertex whose coordinates, times `scale` (per axis), exceed kMaxMeshCoordinate
+/// in magnitude, and its largest such coordinate.
+struct CoordinateBeyondLimit {
+  std::size_t vertex = 0;
+  double largest = 0.0;
+};
+std::optional<CoordinateBeyondLimit> FindCoordinateBeyondLimit(const std::vector<Eigen::Vector3d>& vertices,
+                                                               const Eigen::Vector3d& scale);
+/// "FILE has a coordinate of 1.2e+16" + `scaled` + ": mesh coordinates must be at most 1e+15 in
+/// magnitude": the message of such a vertex.
+std::string CoordinateBeyondLimitText(const std::string& file, double largest, const std::string& scaled = "");
 
 /// Shortest text that reads back as the same double.
 std::string FormatNumber(double value);

@@ -115,19 +115,17 @@ class ProblemSection {
     std::string_view text = entry.value;
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    // from_chars reports underflow (1e-400) as out of range; strtod then gives what it is.
-    if (ec == std::errc::result_out_of_range && end == text.data() + text.size() && !text.empty())
-      value = std::strtod(std::string(text).c_str(), nullptr);
-    else if (ec != std::errc())
-      value = std::numeric_limits<double>::quiet_NaN();
-    if (text.empty() || end != text.data() + text.size() || !std::isfinite(value))
-      throw InputError(file_, entry.line, key,
-                       "expected a finite number, got \"" + entry.value + "\"");
-    if (ranges::Underflows(text, value))
-      throw InputError(file_, entry.line, key,
-                       "expected a number " + ranges::UnderflowText() + ", got \"" + entry.value + "\"");
-    return value;
+    switch (ranges::ParseNumberText(text, value)) {
+      case ranges::NumberText::kNumber:
+        return value;
+      case ranges::NumberText::kUnderflow:
+        throw InputError(file_, entry.line, key,
+                         "expected a number " + ranges::UnderflowText() + ", got \"" + entry.value + "\"");
+      case ranges::NumberText::kNotFinite:
+      case ranges::NumberText::kNotANumber:
+        break;
+    }
+    throw InputError(file_, entry.line, key, "expected a finite number, got \"" + entry.value + "\"");
   }
 
   /// A coordinate (start.*, goal.*, volume.*): its range is a multiple of the scene's size
@@ -235,13 +233,9 @@ LoadedMesh LoadKeyMesh(const ProblemSection& problem, const std::string& key,
   } catch (const InputError& e) {
     throw InputError(problem.file(), problem.Required(key).line, key, e.what());
   }
-  for (const auto& v : loaded.mesh.vertices)
-    if (!(v.cwiseAbs().maxCoeff() <= ranges::kMaxMeshCoordinate))
-      throw InputError(problem.file(), problem.Required(key).line, key,
-                       mesh_file.string() + " has a coordinate of " +
-                           ranges::FormatRounded(v.cwiseAbs().maxCoeff()) +
-                           ": mesh coordinates must be at most " +
-                           ranges::FormatNumber(ranges::kMaxMeshCoordinate) + " in magnitude");
+  if (const auto beyond = ranges::FindCoordinateBeyondLimit(loaded.mesh.vertices, Eigen::Vector3d::Ones()))
+    throw InputError(problem.file(), problem.Required(key).line, key,
+                     ranges::CoordinateBeyondLimitText(mesh_file.string(), beyond->largest));
   return loaded;
 }
 

@@ -111,7 +111,7 @@ bool IsPlainScalar(const YAML::Node& node) {
   return node.IsScalar() && node.Tag() != "!" && node.Tag() != "tag:yaml.org,2002:str";
 }
 
-enum class NumberText { kNumber, kNotFinite, kUnderflow, kNotANumber };
+using ranges::NumberText;
 
 /// Reads YAML core-schema number text. .inf and .nan in any YAML spelling, and values
 /// that overflow a double, are kNotFinite; non-zero values that underflow (1e-400) are
@@ -127,20 +127,7 @@ NumberText ParseNumber(std::string_view text, double& out) {
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
   if (digits.empty() || digits.front() == '+' || (digits.front() == '-' && digits != text))
     return NumberText::kNotANumber;
-  double value = 0.0;
-  const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), value,
-                                      std::chars_format::general);
-  if (result.ptr != digits.data() + digits.size()) return NumberText::kNotANumber;
-  if (result.ec == std::errc::result_out_of_range) {
-    // Overflow or underflow: strtod tells them apart (underflow gives a tiny or zero value).
-    value = std::strtod(std::string(digits).c_str(), nullptr);
-  } else if (result.ec != std::errc()) {
-    return NumberText::kNotANumber;
-  }
-  if (!std::isfinite(value)) return NumberText::kNotFinite;
-  if (ranges::Underflows(digits, value)) return NumberText::kUnderflow;
-  out = value;
-  return NumberText::kNumber;
+  return ranges::ParseNumberText(digits, out);
 }
 
 /// A body before its meshes are read: every key checked first, meshes loaded last.
@@ -543,17 +530,14 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
     }
     // The coordinate limit of core/scene/input_ranges.h, scale applied: blamed on the scale
     // when there is one (the mesh reads fine without it), else on the mesh.
-    for (const auto& v : loaded.mesh.vertices) {
-      const double largest = v.cwiseProduct(spec.scale).cwiseAbs().maxCoeff();
-      if (largest <= ranges::kMaxMeshCoordinate) continue;
-      const std::string limit = "mesh coordinates must be at most " +
-                                FormatNumber(ranges::kMaxMeshCoordinate) + " in magnitude";
+    if (const auto beyond = ranges::FindCoordinateBeyondLimit(loaded.mesh.vertices, spec.scale)) {
+      const Eigen::Vector3d& v = loaded.mesh.vertices[beyond->vertex];
+      const std::string file = ref.resolved.string();
       if (spec.scale_item && v.cwiseAbs().maxCoeff() <= ranges::kMaxMeshCoordinate)
-        Fail(*spec.scale_item, "scaled by " + FormatList(spec.scale) + ", " + ref.resolved.string() +
-                                   " has a coordinate of " + ranges::FormatRounded(largest) + ": " + limit);
-      Fail(ref.item, ref.resolved.string() + " has a coordinate of " + ranges::FormatRounded(largest) +
-                         (spec.scale_item ? " (scaled by " + FormatList(spec.scale) + ")" : "") + ": " +
-                         limit);
+        Fail(*spec.scale_item, "scaled by " + FormatList(spec.scale) + ", " +
+                                   ranges::CoordinateBeyondLimitText(file, beyond->largest));
+      Fail(ref.item, ranges::CoordinateBeyondLimitText(
+                         file, beyond->largest, spec.scale_item ? " (scaled by " + FormatList(spec.scale) + ")" : ""));
     }
     body.mesh.Append(loaded.mesh);
     body.mesh_files.push_back(ref.resolved);

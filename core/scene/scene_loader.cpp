@@ -22,18 +22,13 @@ ActiveOverride ParseActiveOverride(const std::string& text) {
   ActiveOverride out;
   out.name = text.substr(0, colon);
   const std::string number = text.substr(colon + 1);
-  // from_chars: plain decimal or scientific notation only (no spaces, hex or "inf").
-  const auto [end, error] =
-      std::from_chars(number.data(), number.data() + number.size(), out.play);
-  const bool whole = end == number.data() + number.size();
-  // from_chars calls underflow (1e-400) out of range, like overflow: strtod tells them apart.
-  if (error == std::errc::result_out_of_range && whole) out.play = std::strtod(number.c_str(), nullptr);
-  if ((error != std::errc() && error != std::errc::result_out_of_range) || !whole ||
-      !std::isfinite(out.play) || out.play < 0.0)
+  // Plain decimal or scientific notation only (no '+', spaces, hex or "inf").
+  const ranges::NumberText read = ranges::ParseNumberText(number, out.play);
+  if (read == ranges::NumberText::kNotANumber || read == ranges::NumberText::kNotFinite || out.play < 0.0)
     throw InputError("", std::nullopt, "--active",
                      "play of \"" + out.name + "\" must be a finite number >= 0, got \"" +
                          number + "\"");
-  if (ranges::Underflows(number, out.play))
+  if (read == ranges::NumberText::kUnderflow)
     throw InputError("", std::nullopt, "--active",
                      "play of \"" + out.name + "\" must be " + ranges::UnderflowText() + ", got \"" +
                          number + "\"");

@@ -316,5 +316,40 @@ TEST(InputRangesExtremes, KeepThePlannersArithmeticAndTheCheckerFinite) {
   EXPECT_FALSE(checker->InCollision(space.AtRest(Pose{})));  // at the origin, far from both
 }
 
+TEST(ParseNumberText, ClassifiesTheTextOfEveryReader) {
+  using ranges::NumberText;
+  double v = -1.0;
+  EXPECT_EQ(ranges::ParseNumberText("2.5e3", v), NumberText::kNumber);
+  EXPECT_EQ(v, 2500.0);
+  EXPECT_EQ(ranges::ParseNumberText("-0", v), NumberText::kNumber);
+  EXPECT_EQ(v, 0.0);
+  for (const char* text : {"", "+1", "1 ", " 1", "0x10", "1e", "abc", "--1"}) {
+    v = -1.0;
+    EXPECT_EQ(ranges::ParseNumberText(text, v), NumberText::kNotANumber) << text;
+    EXPECT_EQ(v, -1.0) << text;  // untouched
+  }
+  for (const char* text : {"inf", "-inf", "nan", "1e400", "-1e400"})
+    EXPECT_EQ(ranges::ParseNumberText(text, v), NumberText::kNotFinite) << text;
+  EXPECT_EQ(ranges::ParseNumberText("1e-400", v), NumberText::kUnderflow);
+  EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(ranges::ParseNumberText("0e-400", v), NumberText::kNumber);  // zero text is 0
+}
+
+TEST(FindCoordinateBeyondLimit, FirstVertexOverTheLimitOnceScaled) {
+  const std::vector<Eigen::Vector3d> vertices = {{1, 2, 3}, {0, -2e14, 0}, {3e15, 0, 0}};
+  const auto unscaled = ranges::FindCoordinateBeyondLimit(vertices, Eigen::Vector3d::Ones());
+  ASSERT_TRUE(unscaled.has_value());
+  EXPECT_EQ(unscaled->vertex, 2u);
+  EXPECT_EQ(unscaled->largest, 3e15);
+  const auto scaled = ranges::FindCoordinateBeyondLimit(vertices, Eigen::Vector3d(0.1, 10, 1));
+  ASSERT_TRUE(scaled.has_value());
+  EXPECT_EQ(scaled->vertex, 1u);
+  EXPECT_EQ(scaled->largest, 2e15);
+  EXPECT_FALSE(ranges::FindCoordinateBeyondLimit(vertices, Eigen::Vector3d(0.1, 1, 1)).has_value());
+  EXPECT_EQ(ranges::CoordinateBeyondLimitText("a.stl", 2e15, " (scaled by [1, 10, 1])"),
+            "a.stl has a coordinate of 2e+15 (scaled by [1, 10, 1]): mesh coordinates must be at most "
+            "1e+15 in magnitude");
+}
+
 }  // namespace
 }  // namespace nudge
