@@ -23,9 +23,9 @@ constexpr ChoiceMember Choice() {
 
 using P = PlannerOptions;
 
-const RealRange kTimeLimit{.least = 0.0, .most = ranges::kMaxTimeLimitS, .positive = true,
-                           .zero_means_none = true, .unit_words = " of seconds"};
-const RealRange kStepLength{.least = 0.0, .most = ranges::kMaxStepLength, .positive = true};
+constexpr RealRange kTimeLimit{.least = 0.0, .most = ranges::kMaxTimeLimitS, .positive = true,
+                               .zero_means_none = true, .unit_words = " of seconds"};
+constexpr RealRange kStepLength{.least = 0.0, .most = ranges::kMaxStepLength, .positive = true};
 
 constexpr std::size_t kFieldCount = 18;
 
