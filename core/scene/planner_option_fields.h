@@ -40,7 +40,7 @@ struct RealRange {
   double most = 0.0;
   bool positive = false;
   bool zero_means_none = false;
-  std::string_view unit_words;                 ///< after "a number": " of seconds"
+  std::string_view unit_words = "";            ///< after "a number": " of seconds"
   std::string_view flag_noun = "a number";     ///< the command line's noun: "a probability"
 };
 

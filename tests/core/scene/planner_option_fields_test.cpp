@@ -107,7 +107,7 @@ TEST(PlannerOptionFields, EnhancementSettingsAreThoseOfTheNaivePlanner) {
   for (const PlannerOptionField& field : PlannerOptionFields()) {
     EXPECT_TRUE(SameSetting(field, o, field.enhancement ? naive : base)) << field.key;
     // A setting the naive planner changes is an enhancement setting.
-    if (!SameSetting(field, naive, PlannerOptions{})) EXPECT_TRUE(field.enhancement) << field.key;
+    EXPECT_TRUE(field.enhancement || SameSetting(field, naive, PlannerOptions{})) << field.key;
   }
 }
 
