@@ -9,8 +9,9 @@ The committed copy is models/ (OUTPUT_DIR=models); tests/tools/models_test.cpp r
 script and checks that it reproduces models/ byte for byte. Python 3 standard library only;
 the output depends on nothing but this file.
 
-Each scene folder holds scene.yaml (format 1, ../shared/SCENE-FORMAT.md), meshes/*.stl and
-README.md (ground truth, derivation, and a witness path that achieves it). Meshes are ASCII
+Each scene folder holds scene.yaml (format 1, ../shared/SCENE-FORMAT.md), meshes/*.stl,
+README.md (ground truth, derivation, and a witness path that achieves it) and witness.csv
+(the witness path in path.csv's format, core/path/path_csv.h). Meshes are ASCII
 STL with '%.6f' coordinates, closed and outward-facing:
   - a union of axis-aligned boxes minus boxes (walls, plates, tabs) is written as the
     boundary of its cells on the grid of all box coordinates, so faces meet edge to edge and
@@ -24,13 +25,15 @@ Every mesh is checked closed and outward before it is written.
 is free of passive parts and of the active parts at their witness offsets; at the cut the
 lower bound uses (the robot's reference point in the part's mid-plane), random and locally
 optimised robot poses, rotations included, never need less than the stated minimal play;
-and in rotate-slot, no pose at the cut has the robot turned less than stated.
+and in rotate-slot and key-turn, no pose at the cut has the robot turned less than stated.
+The cut is a plane z = const, or x = const where a part stands in a leg along x.
 """
 
 import math
 import os
 import random
 import sys
+import textwrap
 
 # ---------------------------------------------------------------- numbers and text
 
@@ -446,6 +449,8 @@ from everything. At each binding pose (on the path, at the cut the lower bound
 uses) the part must move `needed there` = minimal play + 0.1 mm along the escape
 direction, and a shorter offset in any direction leaves it touching the robot.
 tests/tools/models_test.cpp checks all of this against the committed meshes.
+`witness.csv` next to this README is the same path in nudge's `path.csv` format (one row
+per step, every active part at its witness offset), which tools and tests can load.
 """
 
 COMMON_SEMANTICS = """\
@@ -919,8 +924,520 @@ needs p = h - g = {p}.
     return s
 
 
+# ---- search-needed scenes: shared pieces --------------------------------------------------
+
+CUBE = 10.0       # half side of the block robot of channel-bends and decoys-16
+CHANNEL = 10.5    # half width of their square channels: 1 mm of clearance across
+
+
+def cube_robot(s):
+    s.robot_name = 'block'
+    s.robot_tris, _ = box_solid([((-CUBE, -CUBE, -CUBE), (CUBE, CUBE, CUBE))])
+    s.robot_convex = box_convex((-CUBE, -CUBE, -CUBE), (CUBE, CUBE, CUBE))
+
+
+def wall_part(name, axis, sign, wall_at, h, centre, half, play):
+    """A box standing on the wall at coordinate wall_at of axis `axis`, whose inside is on
+    the -sign side, intruding h into the channel; elsewhere centre +- half."""
+    lo = [centre[i] - half[i] for i in range(3)]
+    hi = [centre[i] + half[i] for i in range(3)]
+    if sign > 0:
+        lo[axis], hi[axis] = wall_at - h, wall_at
+    else:
+        lo[axis], hi[axis] = wall_at, wall_at + h
+    return box_part(name, tuple(lo), tuple(hi), play)
+
+
+CUBE_BALL = """\
+The block contains the ball of radius 10 about its centre, whatever its rotation, so its
+section by any plane through its centre contains a disc of radius 10 about the centre; a
+disc of radius 10 inside a 21 x 21 square has its centre within 0.5 of the square's centre
+along both axes. So wherever the block's centre crosses a pin's mid-plane inside a leg, the
+block covers the whole segment from the centre to within 10 of each wall, that is to within
+g = 1 of each wall, in that plane.
+"""
+
+
+def cube_pin_bullet(name, p, upper, crossing, plane, leg, wall, h):
+    """The derivation of a pin across a channel of the cube robot, as one wrapped bullet."""
+    text = ('%s, p = h - g = %s. Upper bound: %s Lower bound: %s, so the centre crosses the '
+            'plane %s inside %s, whose section there is a 21 x 21 square walled all round. Take an offset d of the pin with |d| < p: '
+            'the pin is 4 thick across the plane and p < 2, so the displaced pin still meets the plane, '
+            'over the whole width of the channel (|d| < 10.5 along it), with its face more than '
+            'h - p = 1 from its wall (h = %s). The disc in that plane reaches to within 1 of the %s '
+            'wall beside its centre, where the pin is: the block touches it. So every path needs '
+            '|d| >= p there.' % (name, f6(p), upper, crossing, plane, leg, fnum(h), wall))
+    return textwrap.fill(text, width=90, initial_indent='- ', subsequent_indent='  ')
+
+
+# ---- channel-bends -----------------------------------------------------------------------
+
+def channel_bends():
+    s = Scene('channel-bends')
+    s.time_limit_s = 30
+    W, wall, ZB, XC = CHANNEL, 5.0, 80.0, 100.0
+    g = 2 * W - 2 * CUBE
+    cube_robot(s)
+    legs = [((-W, -W, 0.0), (W, W, ZB + W)),                  # A: up from the dead end
+            ((-W, -W, ZB - W), (XC + W, W, ZB + W)),          # B: across
+            ((XC - W, -W, -wall - 1), (XC + W, W, ZB + W))]   # C: down and out
+    outer = ((-W - wall, -W - wall, -wall), (XC + W + wall, W + wall, ZB + W + wall))
+    tris, cells = box_solid([outer], legs)
+    s.parts.append(Part('manifold', tris, [box_convex(*c) for c in cells]))
+    h1, h2, h3, h4 = 1.5, 1.75, 0.6, 0.6
+    p1, p2 = h1 - g, h2 - g
+    s.parts.append(wall_part('pin-1', 0, 1, W, h1, (0, 0, 45), (0, W, 2), 2.0))
+    s.parts.append(wall_part('pin-2', 2, 1, ZB + W, h2, (50, 0, 0), (2, W, 0), 2.0))
+    s.parts.append(wall_part('pin-3', 2, -1, ZB - W, h3, (78, 0, 0), (2, 4, 0), 2.0))
+    s.parts.append(wall_part('pin-4', 0, -1, XC - W, h4, (0, 0, 30), (0, W, 2), 2.0))
+    s.start = ((0, 0, 12.0), (0, 0, 0))
+    s.goal = ((XC, 0, -40.0), (0, 0, 0))
+    s.bounds = ((-15, -15, -50), (XC + 15, 15, 85))
+    s.truth = [('pin-1', True, p1), ('pin-2', True, p2), ('pin-3', False, 0.0), ('pin-4', False, 0.0)]
+    xa = -(g / 2 - 0.1)           # against A's -x wall, 0.1 mm off it
+    zb = ZB - (g / 2 - 0.1)       # against B's floor
+    zb_up = ZB + (g / 2 - 0.3)    # 0.2 mm under B's ceiling, 0.2 mm over pin-3
+    xc = XC + (g / 2 - 0.2)       # 0.2 mm from C's +x wall, 0.2 mm from pin-4
+    s.witness = [(s.start[0], (0, 0, 0)), ((xa, 0, 12), (0, 0, 0)), ((xa, 0, zb), (0, 0, 0)),
+                 ((63, 0, zb), (0, 0, 0)), ((64, 0, zb_up), (0, 0, 0)), ((xc, 0, zb_up), (0, 0, 0)),
+                 ((xc, 0, -40), (0, 0, 0)), (s.goal[0], (0, 0, 0))]
+    s.offsets = {'pin-1': (p1 + 0.2, 0, 0), 'pin-2': (0, 0, p2 + 0.2), 'pin-3': (0, 0, 0), 'pin-4': (0, 0, 0)}
+    s.binding = [('pin-1', (xa, 0, 45), (0, 0, 0), (1, 0, 0), p1 + 0.1),
+                 ('pin-2', (50, 0, zb), (0, 0, 0), (0, 0, 1), p2 + 0.1)]
+    s.cuts = [dict(part='pin-1', piece=0, z=45.0, minimal=p1, x=(-0.6, 0.6), y=(-0.6, 0.6),
+                   yaw_deg=0.0, yaw_spread=3.0, tilt_deg=2.0, samples=1500),
+              dict(part='pin-2', piece=0, axis=0, at=50.0, minimal=p2, u=(-0.6, 0.6), v=(ZB - 0.6, ZB + 0.6),
+                   yaw_deg=0.0, yaw_spread=3.0, tilt_deg=2.0, samples=1500)]
+    s.readme = """\
+# channel-bends
+
+A block (the robot) sits at the dead end of a square channel bored through a manifold: up
+from the dead end (leg A), across (leg B), and down to the exit (leg C), two bends. The
+goal is below the exit, beside the start: the straight line between them runs through
+the manifold, so no straight push solves the scene. Four pins stand in the legs: two of
+them must move, two are decoys that a path through the middle of the channel would touch
+but that no path needs to move.
+
+## Expected outcome
+
+{truth}
+
+`manifold` is passive. pin-3 and pin-4 intrude less than the clearance: never needed.
+
+## Geometry (mm)
+
+- `block` (robot): the cube [-10, 10]^3, reference point at its centre, bounding radius
+  {radius}.
+- `manifold` (passive): the box [-15.5, 115.5] x [-15.5, 15.5] x [-5, 95.5] with the
+  channel of square section 21 x 21 (half width 10.5) inside it: leg A, x, y in
+  [-10.5, 10.5], z from the dead end at 0 up to 90.5; leg B, y in [-10.5, 10.5], z in
+  [69.5, 90.5], x from -10.5 to 110.5; leg C, x in [89.5, 110.5], y in [-10.5, 10.5], from
+  z = 90.5 down through the bottom face z = -5. Nothing else is open: every path leaves
+  through C's exit.
+- pins (active, play 2 each), boxes standing on a wall:
+
+| pin | leg | wall | where | intrusion h | across the channel |
+| --- | --- | --- | --- | --- | --- |
+| pin-1 | A | +x (x = 10.5) | z in [43, 47] | {h1} | whole width (y) |
+| pin-2 | B | ceiling (z = 90.5) | x in [48, 52] | {h2} | whole width (y) |
+| pin-3 | B | floor (z = 69.5) | x in [76, 80] | {h3} | y in [-4, 4] |
+| pin-4 | C | -x (x = 89.5) | z in [28, 32] | {h4} | whole width (y) |
+
+- start (0, 0, 12) at the dead end, goal (100, 0, -40) below the exit, both at identity;
+  bounds [-15, -15, -50] to [115, 15, 85].
+
+## Derivation
+
+{semantics}
+The channel is 21 wide, the block 20: the clearance is g = 1 across every leg. The block
+turns each bend by translation alone (a cube fits the 21 x 21 x 21 junction).
+
+{ball}
+
+{b1}
+{b2}
+- pin-3 and pin-4 are not needed: each intrudes 0.6 < g, and the witness path passes
+  them 0.2 mm away with both at zero offset. A path down the middle of a leg (0.5 mm from
+  every wall) touches them; so does one that stays on B's floor, as the least
+  displacement of pin-2 invites, beyond pin-2.
+- Loopholes, none of them lower the bounds: turning the block only widens its section
+  (the ball argument holds for every rotation); a pin jumping over the block needs more
+  than 10 mm, moving it sideways cannot clear a pin as wide as the channel; offsets into
+  the wall are what the upper bounds use; pin-1 and pin-2 are more than 20 mm along the
+  path from the other pins and from the bends, so the witness passes each on its own.
+
+{witness_text}
+{witness}
+""".format(truth=truth_table(s), radius=f6(robot_radius(s.robot_tris)),
+           h1=fnum(h1), h2=fnum(h2), h3=fnum(h3), h4=fnum(h4), p1=f6(p1), p2=f6(p2), semantics=COMMON_SEMANTICS,
+           ball=CUBE_BALL.strip(),
+           b1=cube_pin_bullet('pin-1', p1, 'the witness below keeps the block against A\'s -x wall (reference '
+                              'x = -0.4) past pin-1; the pin offset by p plus 0.1 mm along +x clears it.',
+                              'the centre starts below pin-1 in leg A, which only opens upwards', 'z = 45',
+                              'leg A', '+x', h1),
+           b2=cube_pin_bullet('pin-2', p2, 'along B the block keeps to the floor (reference z = 79.6) past '
+                              'pin-2; the pin offset by p plus 0.1 mm upwards clears it.',
+                              'the centre starts in leg A (x within 0.5 of 0) and reaches leg C (x within 0.5 '
+                              'of 100) only along leg B', 'x = 50', 'leg B', 'ceiling', h2),
+           witness_text=WITNESS_TEXT, witness=witness_tables(s))
+    return s
+
+
+# ---- key-turn ----------------------------------------------------------------------------
+
+def key_turn():
+    s = Scene('key-turn')
+    s.time_limit_s = 30
+    a, b, half_len = 10.0, 1.5, 20.0          # key half sizes: 20 wide (x), 3 thick (y), 40 long (z)
+    C, z_top, T = 10.5, 42.0, 6.0              # chamber half width and height, top wall thickness
+    sx, sy = 2.0, 10.5                         # slot half sizes
+    h = 1.6
+    s.robot_name = 'key'
+    s.robot_tris, _ = box_solid([((-a, -b, -half_len), (a, b, half_len))])
+    s.robot_convex = box_convex((-a, -b, -half_len), (a, b, half_len))
+    outer = ((-C - 5, -C - 5, -5.0), (C + 5, C + 5, z_top + T))
+    tris, cells = box_solid([outer], [((-C, -C, 0.0), (C, C, z_top)), ((-sx, -sy, z_top), (sx, sy, z_top + T + 1))])
+    s.parts.append(Part('housing', tris, [box_convex(*c) for c in cells]))
+    s.parts.append(box_part('tab', (sx - h, -4.0, z_top), (sx, 4.0, z_top + T), play=1.5))
+    s.parts.append(box_part('detent', (7.4, 7.4, 16.0), (C, C, 26.0), play=1.0))
+    s.start = ((0, 0, 21.0), (0, 0, 0))
+    s.goal = ((0, 0, 80.0), (0, 0, 0))
+    s.bounds = ((-8, -8, 15), (8, 8, 90))
+    zm = z_top + T / 2
+    g = 2 * sx - 2 * b
+    p = h - g
+    alpha = math.atan2(2 * b, 2 * a)
+    psi = math.asin(2 * sx / math.hypot(2 * a, 2 * b)) - alpha
+    corner = math.hypot(a, b)
+    s.truth = [('tab', True, p), ('detent', False, 0.0)]
+    xb = -sx + 0.1 + b
+    turned = (0, 0, 90)
+    s.witness = [(s.start[0], (0, 0, 0)), (s.start[0], turned), ((xb, 0, 21), turned), ((xb, 0, 80), turned),
+                 (s.goal[0], turned), (s.goal[0], (0, 0, 0))]
+    s.offsets = {'tab': (p + 0.2, 0, 0), 'detent': (0, 0, 0)}
+    s.binding = [('tab', (xb, 0, zm), turned, (1, 0, 0), p + 0.1)]
+    s.cuts = [dict(part='tab', piece=0, z=zm, minimal=p, x=(-0.6, 0.6), y=(-0.6, 0.6),
+                   yaw_deg=90.0, yaw_spread=3.0, tilt_deg=4.0, samples=2500)]
+    s.turn = dict(z=zm, max_dev_deg=math.degrees(psi), samples=4000, x=(-0.6, 0.6), y=(-0.6, 0.6))
+    s.readme = """\
+# key-turn
+
+A flat key (the robot) lies in a closed chamber with its wide side across the only exit,
+a slot in the chamber's ceiling: it must turn 90 deg about its long axis inside the
+chamber, where it just has room to, and leave through the slot turned. A tab in the slot
+must move; a detent in a corner of the chamber, which a turn off the chamber's axis
+sweeps over, need not.
+
+## Expected outcome
+
+{truth}
+
+`housing` is passive. Rotation needed: while its reference point crosses the slot's
+mid-plane z = {zm} the key is turned 90 deg about z from its start orientation (modulo
+180 deg), to within {psi} deg at zero tilt. Moved straight up, the key hits the ceiling.
+
+## Geometry (mm)
+
+- `key` (robot): the box [-10, 10] x [-1.5, 1.5] x [-20, 20] (20 wide, 3 thick, 40 long),
+  reference point at its centre, bounding radius {radius}.
+- `housing` (passive): the box [-15.5, 15.5]^2 x [-5, 48] around the closed chamber
+  [-10.5, 10.5]^2 x [0, 42]; the ceiling, z in [42, 48], has the slot x in [-2, 2],
+  y in [-10.5, 10.5] through it, the only opening.
+- `tab` (active, play 1.5): the box x in [0.4, 2], y in [-4, 4], z in [42, 48] on the
+  slot's +x face: it intrudes h = 1.6 over the middle 8 mm of the slot's length, through
+  the ceiling's whole thickness.
+- `detent` (active, play 1): the box x, y in [7.4, 10.5], z in [16, 26] in the chamber's
+  (+x, +y) corner.
+- start (0, 0, 21) in the chamber (the key 1 mm off its floor and ceiling), goal (0, 0, 80)
+  above the housing, both at identity (the 20 mm side along x, across the 4 mm slot);
+  bounds [-8, -8, 15] to [8, 8, 90].
+
+## Derivation
+
+{semantics}
+Room to turn: turned by phi about z at the chamber's axis the key's section is the
+20 x 3 rectangle turned by phi, whose corners are {corner} from the axis: inside the
+21 x 21 chamber (0.388 mm to spare at phi = 8.53 deg) at every phi, and more than
+0.35 mm from the detent, whose nearest edge is 10.465 from the axis.
+
+Rotation: at heights in [42, 48] only the slot is free within the bounds, so while the
+reference point is at z = {zm} the key's part in the ceiling lies in the slot. Its 40 mm
+length cannot lie in the ceiling's plane (the slot's diagonal is 21.4), and at zero tilt
+a turn psi away from 90 deg makes the section 3 cos psi + 20 sin psi wide, at most 4 for
+psi <= {psi} deg (sin(psi + atan(3/20)) = 4 / sqrt(20^2 + 3^2)).
+
+tab: turned, the key is 3 thick in a slot 4 wide, so g = 1 and p = h - g = {p}.
+
+- Upper bound: turn the key 90 deg at the chamber's centre, push it against the slot's
+  -x face (reference x = -0.4, its +x face at 1.1), raise it through the slot and turn it
+  back above; the tab offset by p plus 0.1 mm along +x clears it.
+- Lower bound, for every rotation: the reference point goes from z = 21 to z = 80 and at
+  z = {zm} it is in the slot (within the bounds, the only free space at that height);
+  every point of the key at a height in [42, 48] is joined to it by a segment of the key
+  within those heights, so the key's part there lies in the slot. The key contains the
+  ball of radius 1.5 about each point m of its mid-plane rectangle shrunk by 1.5 (M,
+  17 x 37 about the centre); the plane z = {zm} meets M in a chord through the centre
+  (M cannot lie in the plane: 17 x 37 does not fit the slot) whose halves are at least
+  8.5 long, and every point m of the chord carries a disc of radius 1.5 inside the slot,
+  so m_x is in [-0.5, 0.5] and m_y in [-9, 9]. The chord therefore runs nearly along y
+  (|e_x| <= 1/17 for its direction e) and covers y in [-7.97, 7.97]. Take an offset d of
+  the tab with |d| < p: the displaced tab still meets the plane (it spans the ceiling's
+  thickness, |d_z| < 3), and at m on the chord with m_y = d_y the disc reaches
+  x >= m_x + 1.5 >= 1 > 0.4 + d_x, and x <= -1 < 2 + d_x: the key touches the tab. So
+  every path needs |d| >= p.
+- Loopholes, none of them lower p: the tab jumping over the key along z needs more than
+  20 mm, moving it along y more than 14 mm; offsets into the housing are what the upper
+  bound uses.
+- detent need not move: the path above turns the key on the chamber's axis, 0.35 mm from
+  it, and never comes nearer. A turn with the key's centre 0.4 mm towards the detent's
+  corner touches it.
+
+{witness_text}
+{witness}
+""".format(truth=truth_table(s), zm=fnum(zm), psi='%.2f' % math.degrees(psi),
+           radius=f6(robot_radius(s.robot_tris)), corner='%.3f' % corner, p=f6(p), semantics=COMMON_SEMANTICS,
+           witness_text=WITNESS_TEXT, witness=witness_tables(s))
+    return s
+
+
+# ---- decoys-16 ---------------------------------------------------------------------------
+
+def decoys_16():
+    s = Scene('decoys-16')
+    s.time_limit_s = 30
+    W, wall, ZB, XC, YD, ZT = CHANNEL, 5.0, 80.0, 100.0, 100.0, 160.0
+    g = 2 * W - 2 * CUBE
+    cube_robot(s)
+    legs = [((-W, -W, 0.0), (W, W, ZB + W)),                             # A: up from the dead end
+            ((-W, -W, ZB - W), (XC + W, W, ZB + W)),                     # B: along +x
+            ((XC - W, -W, ZB - W), (XC + W, YD + W, ZB + W)),            # C: along +y
+            ((XC - W, YD - W, ZB - W), (XC + W, YD + W, ZT + 1))]        # D: up and out
+    outer = ((-W - wall, -W - wall, -wall), (XC + W + wall, YD + W + wall, ZT))
+    tris, cells = box_solid([outer], legs)
+    s.parts.append(Part('manifold', tris, [box_convex(*c) for c in cells]))
+    # (leg, wall text, axis, sign, wall coordinate, h, centre, half extents); two are pins
+    # across the whole channel, the others studs 6 mm wide.
+    rows = [('A', '+x', 0, 1, W, 0.6, (0, 0, 32), (0, 3, 2)),
+            ('A', '+y', 1, 1, W, 0.7, (0, 0, 32), (3, 0, 2)),
+            ('A', '-x', 0, -1, -W, 0.55, (0, 0, 62), (0, 3, 2)),
+            ('A/B bend', 'ceiling', 2, 1, ZB + W, 0.6, (0, 0, 0), (3, 3, 0)),
+            ('B', '-y', 1, -1, -W, 0.6, (24, 0, ZB), (2, 0, 3)),
+            ('B', '+y', 1, 1, W, 1.5, (50, 0, ZB), (2, 0, W)),
+            ('B', 'floor', 2, -1, ZB - W, 0.7, (50, 0, 0), (3, 3, 0)),
+            ('B', 'ceiling', 2, 1, ZB + W, 0.65, (78, 0, 0), (2, 3, 0)),
+            ('B/C bend', '+x', 0, 1, XC + W, 0.6, (0, 0, ZB), (0, 3, 3)),
+            ('C', '+x', 0, 1, XC + W, 0.7, (0, 30, ZB), (0, 2, 3)),
+            ('C', 'floor', 2, -1, ZB - W, 0.6, (XC, 30, 0), (3, 2, 0)),
+            ('C', '-x', 0, -1, XC - W, 0.7, (0, 66, ZB), (0, 2, 3)),
+            ('C', 'ceiling', 2, 1, ZB + W, 0.55, (XC, 66, 0), (3, 2, 0)),
+            ('C/D bend', 'floor', 2, -1, ZB - W, 0.6, (XC, YD, 0), (3, 3, 0)),
+            ('D', '-x', 0, -1, XC - W, 1.8, (0, YD, 125), (0, W, 2)),
+            ('D', '+y', 1, 1, YD + W, 0.8, (XC, 0, 125), (3, 0, 2))]
+    table = ['| part | leg | wall | box | intrusion h | minimal play |', '| --- | --- | --- | --- | --- | --- |']
+    for i, (leg, wall_name, axis, sign, at, h, centre, half) in enumerate(rows):
+        name = 'stud-%02d' % (i + 1)
+        part = wall_part(name, axis, sign, at, h, centre, half, 2.0)
+        s.parts.append(part)
+        lo, hi = part.pieces[0].lo, part.pieces[0].hi
+        box = ' x '.join('[%s, %s]' % (fnum(lo[k]), fnum(hi[k])) for k in range(3))
+        s.truth.append((name, h > g, h - g if h > g else 0.0))
+        table.append('| %s | %s | %s | %s | %s | %s |' % (name, leg, wall_name, box, fnum(h),
+                                                          f6(h - g) if h > g else 'not needed'))
+    needed = [(n, m) for n, must, m in s.truth if must]
+    assert len(needed) == 2
+    (n6, p6), (n15, p15) = needed
+    s.start = ((0, 0, 12.0), (0, 0, 0))
+    s.goal = ((XC, YD, 190.0), (0, 0, 0))
+    s.bounds = ((-15, -15, 5), (XC + 15, YD + 15, 195))
+    O = (0, 0, 0)
+    path = [(0, 0, 12), (-0.3, -0.4, 12), (-0.3, -0.4, 47), (0.3, -0.4, 47), (0.3, -0.4, 79.7),
+            (0.3, 0.3, 79.7), (20, 0.3, 79.7), (21, 0.3, 80.4), (37, 0.3, 80.4), (37.5, -0.4, 80.4),
+            (64, -0.4, 80.4), (65, -0.4, 79.6), (99.6, -0.4, 79.6), (99.6, -0.4, 80.3), (99.6, 43, 80.3),
+            (100.4, 48, 79.75), (100.4, 80, 79.75), (100.4, 82, 80.3), (100.4, 99.6, 80.3),
+            (100.4, 99.6, 190), (XC, YD, 190)]
+    s.witness = [(p, O) for p in path]
+    s.offsets = {n: (0, 0, 0) for n, _, _ in s.truth}
+    s.offsets[n6] = (0, p6 + 0.2, 0)
+    s.offsets[n15] = (-(p15 + 0.2), 0, 0)
+    s.binding = [(n6, (50, -0.4, 80.4), O, (0, 1, 0), p6 + 0.1),
+                 (n15, (100.4, 99.6, 125), O, (-1, 0, 0), p15 + 0.1)]
+    s.cuts = [dict(part=n6, piece=0, axis=0, at=50.0, minimal=p6, u=(-0.6, 0.6), v=(ZB - 0.6, ZB + 0.6),
+                   yaw_deg=0.0, yaw_spread=3.0, tilt_deg=2.0, samples=1500),
+              dict(part=n15, piece=0, z=125.0, minimal=p15, x=(XC - 0.6, XC + 0.6), y=(YD - 0.6, YD + 0.6),
+                   yaw_deg=0.0, yaw_spread=3.0, tilt_deg=2.0, samples=1500)]
+    s.readme = """\
+# decoys-16
+
+The block of channel-bends in a longer channel with three bends in three directions (up,
+along +x, along +y, up again and out) and 16 active parts along it, of which exactly 2
+must move: two pins across the whole channel. The other 14 are studs that each intrude
+more than half the clearance, so that a path down the middle of the channel touches every
+one of them, but less than the whole clearance, and placed so that one path clears them
+all. The straight line from start to goal runs through the manifold.
+
+## Expected outcome
+
+{truth}
+
+`manifold` is passive.
+
+## Geometry (mm)
+
+- `block` (robot): the cube [-10, 10]^3, reference point at its centre, bounding radius
+  {radius}.
+- `manifold` (passive): the box [-15.5, 115.5]^2 x [-5, 160] with a channel of square
+  section 21 x 21 inside it: leg A, x, y in [-10.5, 10.5], z from the dead end at 0 up to
+  90.5; leg B, y in [-10.5, 10.5], z in [69.5, 90.5], x from -10.5 to 110.5; leg C, x in
+  [89.5, 110.5], z in [69.5, 90.5], y from -10.5 to 110.5; leg D, x, y in [89.5, 110.5],
+  from z = 69.5 up through the top face z = 160. Nothing else is open.
+- the 16 active parts (play 2 each), in the order the path meets them:
+
+{table}
+
+- start (0, 0, 12) at the dead end, goal (100, 100, 190) above the exit, both at identity;
+  bounds [-15, -15, 5] to [115, 115, 195].
+
+## Derivation
+
+{semantics}
+The clearance is g = 1 across every leg, as in channel-bends, and the block turns each
+bend by translation alone.
+
+{ball}
+
+{b6}
+{b15}
+- The 14 studs are not needed: each intrudes h < g = 1, and the witness path passes every
+  one of them at least 0.2 mm away with all of them at zero offset. Where two studs
+  stand at the same place along a leg they are on perpendicular walls, which the block
+  avoids at once by moving along two axes; studs on opposite walls are more than the
+  block's 20 mm apart along the path, with room between them to cross over. Each
+  intrudes more than g / 2 = 0.5: a path down the middle of the channel touches it.
+- Loopholes, none of them lower the bounds: turning the block only widens its section;
+  a pin jumping over the block needs more than 10 mm, moving it sideways cannot clear a
+  pin as wide as the channel; offsets into the wall are what the upper bounds use.
+
+{witness_text}
+{witness}
+""".format(truth=truth_table(s), radius=f6(robot_radius(s.robot_tris)),
+           table='\n'.join(table), semantics=COMMON_SEMANTICS, ball=CUBE_BALL.strip(), n6=n6, p6=f6(p6),
+           
+           b6=cube_pin_bullet(n6, p6, 'the witness keeps the block 0.1 mm from B\'s -y wall past it.',
+                              'the centre starts in leg A (x within 0.5 of 0) and reaches leg C (x within 0.5 '
+                              'of 100) only along leg B', 'x = 50', 'leg B', '+y', 1.5),
+           b15=cube_pin_bullet(n15, p15, 'the witness keeps the block 0.1 mm from D\'s +x wall past it.',
+                               'the centre leaves the channel only up leg D, from z = 80 to above its top '
+                               'at 160', 'z = 125', 'leg D', '-x', 1.8),
+           witness_text=WITNESS_TEXT, witness=witness_tables(s))
+    return s
+
+
+# ---- bugtrap-flap ------------------------------------------------------------------------
+
+def bugtrap_flap():
+    s = Scene('bugtrap-flap')
+    s.time_limit_s = 30
+    a, half_len = 5.0, 15.0                  # the robot: 10 x 10 x 30
+    Cv, Ht, T = 30.0, 90.0, 5.0              # cavity half width and height, wall thickness
+    ti, to, zm = 5.5, 8.5, 40.0              # tube inner and outer half widths, its mouth's height
+    zf, h = 70.0, 5.5                        # the flap's height and intrusion
+    s.robot_name = 'bug'
+    s.robot_tris, _ = box_solid([((-a, -a, -half_len), (a, a, half_len))])
+    s.robot_convex = box_convex((-a, -a, -half_len), (a, a, half_len))
+    outer = ((-Cv - T, -Cv - T, -T), (Cv + T, Cv + T, Ht + T))
+    cavity = [((-Cv, -Cv, 0.0), (Cv, Cv, zm)),
+              ((-Cv, -Cv, zm), (-to, Cv, Ht)), ((to, -Cv, zm), (Cv, Cv, Ht)),
+              ((-to, -Cv, zm), (to, -to, Ht)), ((-to, to, zm), (to, Cv, Ht)),
+              ((-ti, -ti, zm), (ti, ti, Ht + T + 1))]
+    tris, cells = box_solid([outer], cavity)
+    s.parts.append(Part('trap', tris, [box_convex(*c) for c in cells]))
+    s.parts.append(box_part('flap', (ti - h, -ti, zf - 1), (ti, ti, zf + 1), play=6.0))
+    s.start = ((-19, 0, 70.0), (0, 0, 0))
+    s.goal = ((0, 0, 125.0), (0, 0, 0))
+    s.bounds = ((-25, -25, 15), (25, 25, 130))
+    p = (2 * a - ti) - (ti - h)              # against the -x wall the robot's +x face is at 4.5, the flap's at 0
+    s.truth = [('flap', True, p)]
+    xb = -ti + 0.1 + a
+    s.witness = [(s.start[0], (0, 0, 0)), ((-19, 0, 20), (0, 0, 0)), ((xb, 0, 20), (0, 0, 0)),
+                 ((xb, 0, 125), (0, 0, 0)), (s.goal[0], (0, 0, 0))]
+    s.offsets = {'flap': (p + 0.2, 0, 0)}
+    s.binding = [('flap', (xb, 0, zf), (0, 0, 0), (1, 0, 0), p + 0.1)]
+    s.cuts = [dict(part='flap', piece=0, z=zf, minimal=p, x=(-0.6, 0.6), y=(-0.6, 0.6),
+                   yaw_deg=0.0, yaw_spread=3.0, tilt_deg=2.0, samples=1500)]
+    radius = robot_radius(s.robot_tris)
+    s.readme = """\
+# bugtrap-flap
+
+A bug trap: a closed box whose only exit is a narrow square tube that reaches down into
+the box from its lid, like the neck of a lobster pot. The robot (a 10 x 10 x 30 bar)
+stands in the box beside the tube; to leave, it must first go down, away from the goal,
+below the tube's mouth, line up with it and climb the tube, with 0.5 mm to spare on
+each side. Halfway up, an active flap closes half of the tube and must move. The
+straight line from start to goal runs through the lid.
+
+## Expected outcome
+
+{truth}
+
+`trap` is passive.
+
+## Geometry (mm)
+
+- `bug` (robot): the box [-5, 5]^2 x [-15, 15], reference point at its centre, bounding
+  radius {radius}.
+- `trap` (passive): the box [-35, 35]^2 x [-5, 95] around the cavity [-30, 30]^2 x [0, 90]
+  (5 mm walls, lid z in [90, 95]); the tube, outer section [-8.5, 8.5]^2 (3 mm walls),
+  hangs from the lid down to its mouth at z = 40 and is open at both ends: its inside,
+  [-5.5, 5.5]^2 from z = 40 up through the lid, is the only way out.
+- `flap` (active, play 6): the plate x in [0, 5.5], y in [-5.5, 5.5], z in [69, 71] on
+  the tube's +x wall: it closes the +x half of the tube.
+- start (-19, 0, 70) beside the tube (the bar upright, 5 mm under the lid), goal
+  (0, 0, 125) above the tube, both at identity; bounds [-25, -25, 15] to [25, 25, 130].
+
+## Derivation
+
+{semantics}
+The tube is 11 wide, the bar 10 thick: 0.5 mm of clearance on each side. Standing, the
+bar's centre can be at most 25 high to be clear below the mouth (z = 40), and the cavity
+leaves it 15 to 25 there; the cavity is 60 wide, so the bar can also turn in it.
+
+flap: the bar against the tube's -x wall has its +x face at x = 4.5, the flap's face is
+at x = 0, so p = {p}.
+
+- Upper bound: the witness takes the bar straight down beside the tube to z = 20, under
+  the mouth, across to reference x = -0.4 and up the tube and out; the flap offset by
+  p plus 0.1 mm along +x (into the tube's wall) clears it.
+- Lower bound, for every path and rotation. Let X be the inside of the tube,
+  [-5.5, 5.5]^2 x [40, 95]; at heights in [90, 95] (the lid) X is the only free space
+  within the bounds (|x|, |y| <= 25 < 35).
+  The reference point starts outside X and ends above the lid: the first time it is at
+  z = 92.5 it is in X, and it entered X last before then through the mouth (not through
+  the top, being lower all the while); so it passed z = 70 inside X. Then every point of
+  the bar is within {radius} of it, at a height in [40, 95], and joined to it by a
+  segment of the bar within those heights, which cannot cross the tube's walls: the
+  whole bar is in X. Its width along x, 10 |v_x| + 10 |w_x| + 30 |u_x| (u its long axis,
+  v, w the others), is at most 11, and so along y: |u_x|, |u_y| <= 11/30 and
+  |u_z| >= 0.855. The bar contains the ball of radius 5 about every point c + t u,
+  |t| <= 10, of its axis. Take an offset d of the flap with |d| < p: the plane
+  z = 70 + d_z through the displaced flap meets the axis at |t| <= 4.5 / 0.855 < 10, at
+  a point m whose disc of radius 5 in that plane lies in the tube, so m_x, m_y are in
+  [-0.5, 0.5]. The disc reaches x >= m_x + 5 >= 4.5 > d_x and x <= -4.5 < 5.5 + d_x, at
+  y = m_y, which the displaced flap covers (|d_y| < 4.5): the bar touches the flap. So
+  every path needs |d| >= p.
+- Loopholes, none of them lower p: the flap jumping over the bar along z needs more than
+  15 mm, moving it along y more than 10.5 mm; offsets into the tube's wall are what the
+  upper bound uses.
+
+{witness_text}
+{witness}
+""".format(truth=truth_table(s), radius=f6(radius), p=f6(p),
+           semantics=COMMON_SEMANTICS, witness_text=WITNESS_TEXT, witness=witness_tables(s))
+    return s
+
+
 def all_scenes():
-    return [fig1_screws(), slot_tab()] + [pins(k) for k in (1, 2, 4, 8)] + [rotate_slot()]
+    return ([fig1_screws(), slot_tab()] + [pins(k) for k in (1, 2, 4, 8)] + [rotate_slot()] +
+            [channel_bends(), key_turn(), decoys_16(), bugtrap_flap()])
 
 
 def index_readme(scenes):
@@ -946,12 +1463,38 @@ move and their minimal plays), its derivation, and a witness path. Units are mm.
 # ---------------------------------------------------------------- writing
 
 
+def qnum(v):
+    """A quaternion component: 12 decimals, shortest text ('0.707106781187', '1')."""
+    t = ('%.12f' % v).rstrip('0').rstrip('.')
+    return '0' if t in ('', '-0') else t
+
+
+def witness_csv(scene):
+    """The witness path in path.csv's format (core/path/path_csv.h): index, position,
+    rotation quaternion (w, x, y, z), then each active part's offset, in scene order."""
+    active = scene.active()
+    header = ['index', 'x', 'y', 'z', 'qw', 'qx', 'qy', 'qz']
+    for p in active:
+        header += [p.name + '.dx', p.name + '.dy', p.name + '.dz']
+    rows = [','.join(header)]
+    for i, (pos, rpy) in enumerate(scene.witness):
+        q = quat_rpy_deg(rpy)
+        if q[0] < 0:
+            q = tuple(-c for c in q)
+        fields = [str(i)] + [fnum(v) for v in pos] + [qnum(c) for c in q]
+        for p in active:
+            fields += [fnum(v) for v in scene.offsets[p.name]]
+        rows.append(','.join(fields))
+    return '\n'.join(rows) + '\n'
+
+
 def write_scenes(out_dir):
     scenes = all_scenes()
     files = {'README.md': index_readme(scenes)}
     for s in scenes:
         files[s.name + '/scene.yaml'] = scene_yaml(s)
         files[s.name + '/README.md'] = s.readme
+        files[s.name + '/witness.csv'] = witness_csv(s)
         files[s.name + '/meshes/%s.stl' % s.robot_name] = stl_text(s.robot_name, s.robot_tris)
         for p in s.parts:
             files[s.name + '/meshes/%s.stl' % p.name] = stl_text(p.name, p.tris)
@@ -1029,6 +1572,18 @@ def random_rotation(rng, max_deg):
 
 
 def cut_pose(rng, cut):
+    """A pose with the reference point in the cut plane: coordinate `axis` (default z) at
+    cut['at'] (or cut['z']), the other two drawn from cut['x'] and cut['y'] (axis z) or
+    from cut['u'] and cut['v'] (the next axes after `axis`, cyclically)."""
+    axis = cut.get('axis', 2)
+    if axis != 2:
+        pos = [0.0, 0.0, 0.0]
+        pos[axis] = cut['at']
+        pos[(axis + 1) % 3] = rng.uniform(*cut['u'])
+        pos[(axis + 2) % 3] = rng.uniform(*cut['v'])
+        yaw = cut['yaw_deg'] + rng.uniform(-cut['yaw_spread'], cut['yaw_spread'])
+        q = quat_mul(random_rotation(rng, cut['tilt_deg']), quat_axis_angle((0, 0, 1), math.radians(yaw)))
+        return tuple(pos), q
     x = rng.uniform(*cut['x'])
     y = rng.uniform(*cut['y'])
     if cut.get('free_yaw'):
@@ -1053,8 +1608,9 @@ def check_lower_bound(s, cut, rng):
     best = feasible[0][0]
     for d0, pos, q in feasible[:8]:
         step, step_deg = 0.3, 2.0
+        axis = cut.get('axis', 2)
         for _ in range(150):
-            p2 = (pos[0] + rng.uniform(-step, step), pos[1] + rng.uniform(-step, step), pos[2])
+            p2 = tuple(pos[i] if i == axis else pos[i] + rng.uniform(-step, step) for i in range(3))
             q2 = quat_mul(random_rotation(rng, step_deg), q)
             robot = robot_at(s, p2, q2)
             if free_of_passive(s, robot):
@@ -1071,22 +1627,22 @@ def check_lower_bound(s, cut, rng):
 
 
 def check_turn(s, rng):
-    """rotate-slot: every free pose at the cut has the 40 mm side (local x) turned within
-    the stated angle of y."""
+    """rotate-slot and key-turn: every free pose at the cut has the robot's wide side (local
+    x) turned within the stated angle of y."""
     worst, count = 0.0, 0
     for i in range(s.turn['samples']):
         # half of the turns anywhere, half near 90 deg, where the free poses are
         yaw = rng.uniform(0, 180) if i % 2 else rng.uniform(84, 96)
         q = quat_mul(random_rotation(rng, 6.0), quat_axis_angle((0, 0, 1), math.radians(yaw)))
-        pos = (rng.uniform(-1.5, 1.5), rng.uniform(-3, 3), s.turn['z'])
+        pos = (rng.uniform(*s.turn.get('x', (-1.5, 1.5))), rng.uniform(*s.turn.get('y', (-3, 3))), s.turn['z'])
         if not free_of_passive(s, robot_at(s, pos, q)):
             continue
         count += 1
         side = rotate(quat_matrix(q), (1, 0, 0))
         dev = 90 - math.degrees(math.acos(min(1.0, abs(side[0]) / math.hypot(side[0], side[1]))))
         worst = max(worst, dev)
-    assert count >= 20, ('rotate-slot: too few free poses at the cut', count)
-    assert worst <= s.turn['max_dev_deg'] + 1e-6, ('rotate-slot: a free pose is turned less', worst)
+    assert count >= 20, (s.name, 'too few free poses at the cut', count)
+    assert worst <= s.turn['max_dev_deg'] + 1e-6, (s.name, 'a free pose is turned less', worst)
     return count, worst
 
 
@@ -1105,11 +1661,13 @@ def run_checks():
     for s in all_scenes():
         check_start_goal(s)
         samples = check_witness(s)
-        print('%s: witness path free at %d poses' % (s.name, samples))
+        print('%s: witness path free at %d poses; at its %d binding poses each part needs minimal play + 0.1 '
+              '(to 1e-6)' % (s.name, samples, len(s.binding)))
         for cut in s.cuts:
             n, best = check_lower_bound(s, cut, rng)
-            print('%s: %s at the cut z = %s: %d free poses, least overlap depth %.6f >= minimal play %.6f'
-                  % (s.name, cut['part'], fnum(cut['z']), n, best, cut['minimal']))
+            plane = '%s = %s' % ('xyz'[cut.get('axis', 2)], fnum(cut.get('at', cut.get('z'))))
+            print('%s: %s at the cut %s: %d free poses, least overlap depth %.6f >= minimal play %.6f'
+                  % (s.name, cut['part'], plane, n, best, cut['minimal']))
         if hasattr(s, 'turn'):
             n, worst = check_turn(s, rng)
             print('%s: %d free poses at the cut, turned at most %.3f deg from 90 (stated %.3f)'
