@@ -1231,7 +1231,7 @@ def decoys_16():
             ('C', '-x', 0, -1, XC - W, 0.7, (0, 66, ZB), (0, 2, 3)),
             ('C', 'ceiling', 2, 1, ZB + W, 0.55, (XC, 66, 0), (3, 2, 0)),
             ('C/D bend', 'floor', 2, -1, ZB - W, 0.6, (XC, YD, 0), (3, 3, 0)),
-            ('D', '-x', 0, -1, XC - W, 1.8, (0, YD, 125), (0, W, 2)),
+            ('D', '-x', 0, -1, XC - W, 1.75, (0, YD, 125), (0, W, 2)),
             ('D', '+y', 1, 1, YD + W, 0.8, (XC, 0, 125), (3, 0, 2))]
     table = ['| part | leg | wall | box | intrusion h | minimal play |', '| --- | --- | --- | --- | --- | --- |']
     for i, (leg, wall_name, axis, sign, at, h, centre, half) in enumerate(rows):
@@ -1327,7 +1327,7 @@ bend by translation alone.
                               'of 100) only along leg B', 'x = 50', 'leg B', '+y', 1.5),
            b15=cube_pin_bullet(n15, p15, 'the witness keeps the block 0.1 mm from D\'s +x wall past it.',
                                'the centre leaves the channel only up leg D, from z = 80 to above its top '
-                               'at 160', 'z = 125', 'leg D', '-x', 1.8),
+                               'at 160', 'z = 125', 'leg D', '-x', 1.75),
            witness_text=WITNESS_TEXT, witness=witness_tables(s))
     return s
 

@@ -36,8 +36,9 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab", "pins-1", "pins-2",
-                                          "pins-4",      "pins-8",   "rotate-slot"};
+const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab",      "pins-1",   "pins-2",
+                                          "pins-4",      "pins-8",        "rotate-slot", "channel-bends",
+                                          "key-turn",    "decoys-16",     "bugtrap-flap"};
 
 std::string ReadText(const fs::path& file) {
   std::ifstream in(file);

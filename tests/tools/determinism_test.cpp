@@ -91,6 +91,6 @@ INSTANTIATE_TEST_SUITE_P(Models, Determinism, testing::ValuesIn(BundledScenes())
                            return name;
                          });
 
-TEST(DeterminismScenes, EveryBundledSceneIsCovered) { EXPECT_GE(BundledScenes().size(), 7u); }
+TEST(DeterminismScenes, EveryBundledSceneIsCovered) { EXPECT_GE(BundledScenes().size(), 11u); }
 
 }  // namespace

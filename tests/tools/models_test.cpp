@@ -6,7 +6,9 @@
 // direction, and touching the robot when moved a little less in any of 26 directions.
 //
 // Geometry here is the test's own: an ASCII STL reader for the mesh checks, and exact
-// separating-axis tests between the convex robot and each triangle of a part.
+// separating-axis tests between the convex robot and each triangle of a part. Each scene's
+// witness.csv (the README's witness path in path.csv's format) is read back with
+// ReadPathCsv and judged free by FCL (tests/support/fcl_path_judge.h), a second geometry.
 
 #include <gtest/gtest.h>
 
@@ -32,9 +34,11 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/pose.h"
+#include "core/path/path_csv.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_file.h"
 #include "core/geometry/triangle_mesh.h"
+#include "tests/support/fcl_path_judge.h"
 
 namespace nudge {
 namespace {
@@ -42,8 +46,9 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-const std::vector<std::string> kSceneNames = {"fig1-screws", "slot-tab", "pins-1", "pins-2",
-                                              "pins-4",      "pins-8",   "rotate-slot"};
+const std::vector<std::string> kSceneNames = {"fig1-screws",   "slot-tab", "pins-1",    "pins-2",
+                                              "pins-4",        "pins-8",   "rotate-slot", "channel-bends",
+                                              "key-turn",      "decoys-16", "bugtrap-flap"};
 
 fs::path SourceDir() { return fs::path(NUDGE_SOURCE_DIR); }
 fs::path ModelsDir() { return SourceDir() / "models"; }
@@ -644,6 +649,32 @@ TEST_P(BundledScene, BindingPosesNeedTheStatedDisplacement) {
       EXPECT_TRUE(bound.count(name)) << name << " has no binding pose";
     }
   }
+}
+
+// witness.csv is the README's witness path, row for row, with every active part at its
+// witness offset; path.csv's reader takes it, and FCL finds it free (poses 0.05 mm apart,
+// the judge's tenth of 0.5, where the path keeps 0.1 mm from everything; teleportation:
+// the offsets never change along it).
+TEST_P(BundledScene, WitnessCsvIsTheReadmePathAndFclFindsItFree) {
+  const fs::path file = ModelsDir() / GetParam() / "witness.csv";
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file;
+  const PathTable table = ReadPathCsv(in, file.string());
+  const judge::FclPathJudge judge(scene_);
+  ASSERT_EQ(table.part_names, judge.ActivePartNames());
+  ASSERT_EQ(table.path.size(), readme_.witness.size());
+  for (std::size_t i = 0; i < table.path.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i));
+    const Configuration& c = table.path[i];
+    EXPECT_LT((c.robot.position - readme_.witness[i].position).norm(), 1e-9);
+    EXPECT_LT(c.robot.rotation.angularDistance(readme_.witness[i].rotation), 1e-9);
+    ASSERT_EQ(c.offsets.size(), table.part_names.size());
+    for (std::size_t p = 0; p < c.offsets.size(); ++p)
+      EXPECT_EQ(c.offsets[p], readme_.offsets[table.part_names[p]]) << table.part_names[p];
+  }
+  const judge::PathVerdict verdict = judge.Judge(table.path, ObstacleInterpolation::kTeleport, 0.5);
+  EXPECT_TRUE(verdict.free) << verdict.failure;
+  EXPECT_GT(verdict.poses, 1000u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledScene, ::testing::ValuesIn(kSceneNames),

@@ -42,8 +42,18 @@ using nudge::test::ReadFileText;
 using nudge::test::TestTimeFactor;
 using nlohmann::json;
 
-const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab", "pins-1", "pins-2",
-                                          "pins-4",      "pins-8",   "rotate-slot"};
+const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab",      "pins-1",   "pins-2",
+                                          "pins-4",      "pins-8",        "rotate-slot", "channel-bends",
+                                          "key-turn",    "decoys-16",     "bugtrap-flap"};
+
+// Bundled scenes without a PlanBundledScene case yet, and why (issue 20's search-needed
+// scenes; the planner work is to give them one). Their geometry and truth are tested by
+// tests/tools/models_test.cpp, tests/collision/depth_post_pass_test.cpp and
+// tests/core/path/displacement_minimiser_test.cpp on the README's witness path.
+//  - channel-bends, decoys-16: solved (seeds 1-3 within 30 s), but decoys a path need not
+//    move are reported moved (pin-3 0.45 mm with seed 1; up to 9 of decoys-16's 14 studs).
+//  - bugtrap-flap: not solved within 30 s with seeds 1-3.
+const std::vector<std::string> kNotYetPlanned = {"channel-bends", "decoys-16", "bugtrap-flap"};
 
 // nudge with space-separated words, stdout and stderr to files in the scratch folder (not
 // a terminal).
@@ -62,12 +72,14 @@ json WithoutTimings(json j) {
   return j;
 }
 
-/// A bundled scene and the options it is planned with: the defaults, except slot-tab with
-/// two trees (one tree does not get the peg past the tab within the budget; see
-/// tests/core/plan/planner_test.cpp's SceneCase).
+/// A bundled scene, the options it is planned with and the iteration budget: the defaults,
+/// except slot-tab with two trees (one tree does not get the peg past the tab within the
+/// budget; see tests/core/plan/planner_test.cpp's SceneCase), and key-turn with ten times
+/// the 115,509 iterations its search took with seed 1.
 struct BundledCase {
   std::string scene;
   std::string options;
+  int iterations = 100000;
 };
 
 void PrintTo(const BundledCase& c, std::ostream* out) { *out << c.scene << " " << c.options; }
@@ -79,8 +91,8 @@ TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
   const fs::path dir = FreshScratch("bundled_" + name);
   const fs::path out = dir / "out";
   const Outcome run = RunNudge("plan " + BundledScene(name) + " -o " + out.string() +
-                                   " --seed 1 --max-iterations 100000 --time-limit 0 " +
-                                   GetParam().options,
+                                   " --seed 1 --max-iterations " + std::to_string(GetParam().iterations) +
+                                   " --time-limit 0 " + GetParam().options,
                                dir);
   ASSERT_EQ(run.exit_code, 0) << name << "\n" << run.out << run.err;
   ASSERT_TRUE(fs::exists(out / "report.json")) << name;
@@ -162,7 +174,8 @@ INSTANTIATE_TEST_SUITE_P(Models, PlanBundledScene,
                                            BundledCase{"pins-2", ""}, BundledCase{"pins-4", ""},
                                            BundledCase{"pins-8", ""},
                                            BundledCase{"slot-tab", "--bidirectional"},
-                                           BundledCase{"rotate-slot", ""}),
+                                           BundledCase{"rotate-slot", ""},
+                                           BundledCase{"key-turn", "", 1200000}),
                          [](const auto& info) {
                            std::string n = info.param.scene;
                            for (char& c : n)
@@ -178,6 +191,8 @@ TEST(PlanCommand, EveryBundledSceneHasACase) {
   std::vector<std::string> listed = kScenes;
   std::sort(listed.begin(), listed.end());
   EXPECT_EQ(found, listed) << "add new bundled scenes to kScenes and to PlanBundledScene's cases";
+  for (const std::string& name : kNotYetPlanned)
+    EXPECT_NE(std::find(kScenes.begin(), kScenes.end(), name), kScenes.end()) << name;
 }
 
 TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {

@@ -260,7 +260,8 @@ TEST_P(WitnessTest, MinimisedWitnessPathNeedsWhatTheReadmeSays) {
 
 INSTANTIATE_TEST_SUITE_P(Bundled, WitnessTest,
                          ::testing::Values("fig1-screws", "slot-tab", "pins-1", "pins-2", "pins-4",
-                                           "pins-8", "rotate-slot"),
+                                           "pins-8", "rotate-slot", "channel-bends", "key-turn",
+                                           "decoys-16", "bugtrap-flap"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)

@@ -44,7 +44,18 @@ void ExpectSamePath(const Path& a, const Path& b) {
 // the budgets are about ten times what the searches took when the test was written, and
 // keep the file fast in Release. rotate-slot (a 90 deg turn within 2.9 deg through a slot,
 // plus the tab) is solved thanks to the aligned rotation sampler and push-away
-// (core/plan/rotation_sampler.h, core/plan/search_tuning.h); uniform rotations alone almost never fit.
+// (core/plan/rotation_sampler.h, core/plan/search_tuning.h); uniform rotations alone almost
+// never fit. Issue 20 measured it solved with 10 of 10 seeds (0.13 to 5.0 s); its bidirectional
+// search is not tested only because it took 94,793 iterations with seed 1, ten times more
+// than the budget would allow for the file.
+// The search-needed scenes of issue 20: key-turn is solved by one tree (115,509 iterations
+// with seed 1). The others are left to the planner work: channel-bends is solved by one
+// tree (39,035 iterations), but its raw path clips the bend from leg A into leg B between
+// two checked poses (the FCL judge, at a tenth of the resolution, finds the block touching
+// the manifold on segment 146 of 265, robot at (0.282, 0.028, 79.437)); decoys-16 is
+// solved after about 700,000 iterations (20 s), too long for this file; bugtrap-flap is not
+// solved within 30 s with seeds 1 to 3 (seed 1 took 52 s). Bidirectional did no better:
+// channel-bends and bugtrap-flap unsolved in 30 s, key-turn and decoys-16 slower.
 struct SceneCase {
   const char* name;
   bool one_tree;
@@ -57,7 +68,9 @@ const SceneCase* FindCase(const std::string& name) {
       {"fig1-screws", true, true, 20000},   {"pins-1", true, true, 20000},
       {"pins-2", true, true, 20000},        {"pins-4", true, true, 20000},
       {"pins-8", true, true, 200000},       {"rotate-slot", true, false, 100000},
-      {"slot-tab", false, true, 20000},
+      {"slot-tab", false, true, 20000},     {"key-turn", true, false, 1200000},
+      {"channel-bends", false, false, 0},   {"decoys-16", false, false, 0},
+      {"bugtrap-flap", false, false, 0},
   };
   for (const SceneCase& c : kCases)
     if (name == c.name) return &c;
@@ -76,7 +89,7 @@ TEST(PlannerTest, DefaultsFollowTheirDocumentedFormulas) {
   EXPECT_NEAR(DefaultResolution(fig1), 31.622777 / 100.0, 1e-8);  // R / 100 < 5 / 10
 }
 
-// Every bundled scene is solved; the raw path is valid (every configuration in the space,
+// Every bundled scene with a budget is solved; the raw path is valid (every configuration in the space,
 // every segment free when re-checked in path order) and moves every part the README says
 // must move by at least its minimal play (within the resolution).
 TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
