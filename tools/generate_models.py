@@ -3,7 +3,9 @@
 
 Usage:
   python3 tools/generate_models.py OUTPUT_DIR   writes every scene into OUTPUT_DIR/<scene>/
-  python3 tools/generate_models.py --check      verifies every scene's ground truth numerically
+  python3 tools/generate_models.py --check [SCENE...]
+                                                verifies every scene's ground truth numerically
+                                                (or the named scenes')
 
 The committed copy is models/ (OUTPUT_DIR=models); tests/tools/models_test.cpp runs this
 script and checks that it reproduces models/ byte for byte. Python 3 standard library only;
@@ -1660,9 +1662,19 @@ def check_start_goal(s):
             assert s.bounds[0][i] <= pos[i] <= s.bounds[1][i], (s.name, 'start or goal out of bounds')
 
 
-def run_checks():
-    rng = random.Random(1)
-    for s in all_scenes():
+def run_checks(names=()):
+    """Checks every scene, or those named; each draws from its own RNG seeded by its name,
+    so a scene's check is the same whichever others run."""
+    scenes = all_scenes()
+    unknown = sorted(set(names) - {s.name for s in scenes})
+    if unknown:
+        sys.stderr.write('generate_models.py --check: no scene %s (scenes: %s)\n'
+                         % (', '.join(unknown), ', '.join(s.name for s in scenes)))
+        return 2
+    for s in scenes:
+        if names and s.name not in names:
+            continue
+        rng = random.Random(s.name)
         check_start_goal(s)
         samples = check_witness(s)
         print('%s: witness path free at %d poses; at its %d binding poses each part needs minimal play + 0.1 '
@@ -1678,12 +1690,12 @@ def run_checks():
                   % (s.name, n, worst, s.turn['max_dev_deg']))
         sys.stdout.flush()
     print('all checks passed')
+    return 0
 
 
 def main(argv):
-    if len(argv) == 2 and argv[1] == '--check':
-        run_checks()
-        return 0
+    if len(argv) >= 2 and argv[1] == '--check':
+        return run_checks(argv[2:])
     if len(argv) != 2 or argv[1].startswith('-'):
         sys.stderr.write(__doc__)
         return 2

@@ -39,6 +39,7 @@
 #include "core/scene/scene_file.h"
 #include "core/geometry/triangle_mesh.h"
 #include "tests/support/fcl_path_judge.h"
+#include "tests/tools/nudge_process.h"
 
 namespace nudge {
 namespace {
@@ -139,6 +140,22 @@ TEST(BundledModels, GeneratorReproducesTheCommittedFilesByteForByte) {
   EXPECT_TRUE(not_committed.empty()) << "generated but missing in models/:" << Join(not_committed) << fix;
   EXPECT_TRUE(not_generated.empty()) << "in models/ but not generated:" << Join(not_generated) << fix;
   EXPECT_TRUE(differing.empty()) << "generated and committed files differ:" << Join(differing) << fix;
+}
+
+// The search-needed scenes (issue 20), which the planner tests do not all plan yet: the
+// generator's numeric check of their ground truth (witness path free with exact convex
+// overlap depths, the binding depths to 1e-6, and sampled and locally optimised poses at
+// each lower-bound cut never needing less than the minimal play) must pass. The other
+// scenes' checks run as `python3 tools/generate_models.py --check` (36 s for all).
+TEST(BundledModels, GeneratorCheckHoldsForTheSearchNeededScenes) {
+  const auto [status, output] =
+      RunShell("python3 " + Quote((SourceDir() / "tools" / "generate_models.py").string()) +
+               " --check channel-bends key-turn decoys-16 bugtrap-flap 2>&1");
+  if (status == 127) GTEST_SKIP() << "python3 is not installed: " << output;
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("all checks passed"), std::string::npos) << output;
+  for (const char* name : {"channel-bends", "key-turn", "decoys-16", "bugtrap-flap"})
+    EXPECT_NE(output.find(std::string(name) + ": witness path free"), std::string::npos) << name << "\n" << output;
 }
 
 TEST(BundledModels, TheSceneFoldersAreTheTestedOnes) {
@@ -649,6 +666,17 @@ TEST_P(BundledScene, BindingPosesNeedTheStatedDisplacement) {
       EXPECT_TRUE(bound.count(name)) << name << " has no binding pose";
     }
   }
+}
+
+// `nudge check` reads the scene, finds every mesh closed and start and goal free.
+TEST_P(BundledScene, NudgeCheckFindsItValid) {
+  const test::RunResult run =
+      test::RunNudgeArgs({"check", (ModelsDir() / GetParam() / "scene.yaml").string()},
+                         test::FreshScratch("models_check_" + GetParam()));
+  ASSERT_TRUE(run.exited) << run.Describe();
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  for (const char* line : {"meshes: all closed", "  start: free", "  goal: free"})
+    EXPECT_NE(run.out.find(line), std::string::npos) << line << "\n" << run.out;
 }
 
 // witness.csv is the README's witness path, row for row, with every active part at its
