@@ -45,7 +45,8 @@ void ExpectSamePath(const Path& a, const Path& b) {
 // keep the file fast in Release. rotate-slot (a 90 deg turn within 2.9 deg through a slot,
 // plus the tab) is solved thanks to the aligned rotation sampler and push-away
 // (core/plan/rotation_sampler.h, core/plan/search_tuning.h); uniform rotations alone almost
-// never fit. Issue 20 measured it solved with 10 of 10 seeds (0.13 to 5.0 s); its bidirectional
+// never fit. `nudge plan` solves it with seeds 1 to 10 (issue 20: 0.13 to 5.0 s; 0.35 to
+// 13.1 s at a load of 12 on 2 cores); its bidirectional
 // search is not tested only because it took 94,793 iterations with seed 1, ten times more
 // than the budget would allow for the file.
 // The search-needed scenes of issue 20: key-turn is solved by one tree (115,509 iterations
