@@ -46,9 +46,9 @@ void ExpectSamePath(const Path& a, const Path& b) {
 // plus the tab) is solved thanks to the aligned rotation sampler and push-away
 // (core/plan/rotation_sampler.h, core/plan/search_tuning.h); uniform rotations alone almost
 // never fit. `nudge plan` solves it with seeds 1 to 10 (issue 20: 0.13 to 5.0 s; 0.35 to
-// 13.1 s at a load of 12 on 2 cores); its bidirectional
-// search is not tested only because it took 94,793 iterations with seed 1, ten times more
-// than the budget would allow for the file.
+// 13.1 s at a load of 12 on 2 cores). Its bidirectional search solves it too, but is not
+// tested: it took 94,793 iterations (11 s) with seed 1, and ten times that is more than
+// this file can afford.
 // The search-needed scenes of issue 20: key-turn is solved by one tree (115,509 iterations
 // with seed 1). The others are left to the planner work: channel-bends is solved by one
 // tree (39,035 iterations), but its raw path clips the bend from leg A into leg B between
