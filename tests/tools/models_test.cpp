@@ -6,7 +6,9 @@
 // direction, and touching the robot when moved a little less in any of 26 directions.
 //
 // Geometry here is the test's own: an ASCII STL reader for the mesh checks, and exact
-// separating-axis tests between the convex robot and each triangle of a part.
+// separating-axis tests between the convex robot and each triangle of a part. Each scene's
+// witness.csv (the README's witness path in path.csv's format) is read back with
+// ReadPathCsv and judged free by FCL (tests/support/fcl_path_judge.h), a second geometry.
 
 #include <gtest/gtest.h>
 
@@ -32,9 +34,12 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/pose.h"
+#include "core/path/path_csv.h"
 #include "core/scene/scene.h"
 #include "core/scene/scene_file.h"
 #include "core/geometry/triangle_mesh.h"
+#include "tests/support/fcl_path_judge.h"
+#include "tests/tools/nudge_process.h"
 
 namespace nudge {
 namespace {
@@ -42,8 +47,9 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-const std::vector<std::string> kSceneNames = {"fig1-screws", "slot-tab", "pins-1", "pins-2",
-                                              "pins-4",      "pins-8",   "rotate-slot"};
+const std::vector<std::string> kSceneNames = {"fig1-screws",   "slot-tab", "pins-1",    "pins-2",
+                                              "pins-4",        "pins-8",   "rotate-slot", "channel-bends",
+                                              "key-turn",      "decoys-16", "bugtrap-flap"};
 
 fs::path SourceDir() { return fs::path(NUDGE_SOURCE_DIR); }
 fs::path ModelsDir() { return SourceDir() / "models"; }
@@ -134,6 +140,22 @@ TEST(BundledModels, GeneratorReproducesTheCommittedFilesByteForByte) {
   EXPECT_TRUE(not_committed.empty()) << "generated but missing in models/:" << Join(not_committed) << fix;
   EXPECT_TRUE(not_generated.empty()) << "in models/ but not generated:" << Join(not_generated) << fix;
   EXPECT_TRUE(differing.empty()) << "generated and committed files differ:" << Join(differing) << fix;
+}
+
+// The search-needed scenes (issue 20), which the planner tests do not all plan yet: the
+// generator's numeric check of their ground truth (witness path free with exact convex
+// overlap depths, the binding depths to 1e-6, and sampled and locally optimised poses at
+// each lower-bound cut never needing less than the minimal play) must pass. The other
+// scenes' checks run as `python3 tools/generate_models.py --check` (36 s for all).
+TEST(BundledModels, GeneratorCheckHoldsForTheSearchNeededScenes) {
+  const auto [status, output] =
+      RunShell("python3 " + Quote((SourceDir() / "tools" / "generate_models.py").string()) +
+               " --check channel-bends key-turn decoys-16 bugtrap-flap 2>&1");
+  if (status == 127) GTEST_SKIP() << "python3 is not installed: " << output;
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("all checks passed"), std::string::npos) << output;
+  for (const char* name : {"channel-bends", "key-turn", "decoys-16", "bugtrap-flap"})
+    EXPECT_NE(output.find(std::string(name) + ": witness path free"), std::string::npos) << name << "\n" << output;
 }
 
 TEST(BundledModels, TheSceneFoldersAreTheTestedOnes) {
@@ -644,6 +666,43 @@ TEST_P(BundledScene, BindingPosesNeedTheStatedDisplacement) {
       EXPECT_TRUE(bound.count(name)) << name << " has no binding pose";
     }
   }
+}
+
+// `nudge check` reads the scene, finds every mesh closed and start and goal free.
+TEST_P(BundledScene, NudgeCheckFindsItValid) {
+  const test::RunResult run =
+      test::RunNudgeArgs({"check", (ModelsDir() / GetParam() / "scene.yaml").string()},
+                         test::FreshScratch("models_check_" + GetParam()));
+  ASSERT_TRUE(run.exited) << run.Describe();
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  for (const char* line : {"meshes: all closed", "  start: free", "  goal: free"})
+    EXPECT_NE(run.out.find(line), std::string::npos) << line << "\n" << run.out;
+}
+
+// witness.csv is the README's witness path, row for row, with every active part at its
+// witness offset; path.csv's reader takes it, and FCL finds it free (poses 0.05 mm apart,
+// the judge's tenth of 0.5, where the path keeps 0.1 mm from everything; teleportation:
+// the offsets never change along it).
+TEST_P(BundledScene, WitnessCsvIsTheReadmePathAndFclFindsItFree) {
+  const fs::path file = ModelsDir() / GetParam() / "witness.csv";
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << file;
+  const PathTable table = ReadPathCsv(in, file.string());
+  const judge::FclPathJudge judge(scene_);
+  ASSERT_EQ(table.part_names, judge.ActivePartNames());
+  ASSERT_EQ(table.path.size(), readme_.witness.size());
+  for (std::size_t i = 0; i < table.path.size(); ++i) {
+    SCOPED_TRACE("row " + std::to_string(i));
+    const Configuration& c = table.path[i];
+    EXPECT_LT((c.robot.position - readme_.witness[i].position).norm(), 1e-9);
+    EXPECT_LT(c.robot.rotation.angularDistance(readme_.witness[i].rotation), 1e-9);
+    ASSERT_EQ(c.offsets.size(), table.part_names.size());
+    for (std::size_t p = 0; p < c.offsets.size(); ++p)
+      EXPECT_EQ(c.offsets[p], readme_.offsets[table.part_names[p]]) << table.part_names[p];
+  }
+  const judge::PathVerdict verdict = judge.Judge(table.path, ObstacleInterpolation::kTeleport, 0.5);
+  EXPECT_TRUE(verdict.free) << verdict.failure;
+  EXPECT_GT(verdict.poses, 1000u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledScene, ::testing::ValuesIn(kSceneNames),
