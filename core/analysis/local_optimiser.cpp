@@ -11,7 +11,6 @@
 
 #include "core/path/displacement_minimiser.h"
 #include "core/space/interpolation.h"
-#include "core/util/interrupt_flag.h"
 #include "core/path/path_repair.h"
 #include "core/path/path_travel.h"
 #include "core/path/path_verifier.h"
@@ -68,10 +67,9 @@ Binding FindBinding(const Path& path, const std::vector<double>& weights) {
 class Optimiser {
  public:
   Optimiser(CollisionChecker& checker, const ConfigSpace& space, double resolution, double fine,
-            PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt,
-            LocalOptimiserResult& result)
+            PenetrationDepthAnalyser* analyser, const StopSignal& stop, LocalOptimiserResult& result)
       : checker_(checker), space_(space), resolution_(resolution), fine_(fine), analyser_(analyser),
-        interrupt_(interrupt), result_(result) {}
+        stop_(stop), result_(result) {}
 
   bool SegmentsFree(const Path& path, std::size_t first, std::size_t last) {
     if (path.size() < 2) return true;
@@ -98,7 +96,7 @@ class Optimiser {
     // configurations, a few per segment, where pushing the first contact pose of a segment
     // whose end is in contact too would creep along it a margin at a time.
     for (std::size_t k = 1; k + 1 < path.size(); ++k) {
-      if (Interrupted(interrupt_)) return false;
+      if (stop_.Stopped()) return false;
       const ContactSet contacts = checker_.Contacts(path[k]);
       if (contacts.Empty()) continue;
       if (--budget < 0 || !contacts.OnlyActive()) return false;
@@ -110,7 +108,7 @@ class Optimiser {
     }
     std::size_t i = 0;
     while (i + 1 < path.size()) {
-      if (Interrupted(interrupt_)) return false;
+      if (stop_.Stopped()) return false;
       ++result_.motion_checks;
       const MotionCheck m = checker_.CheckMotion(path[i], path[i + 1], mode, check);
       if (m.free) {
@@ -306,7 +304,7 @@ class Optimiser {
         ++result_.push_rounds;
         return true;
       }
-      if (Interrupted(interrupt_)) return false;
+      if (stop_.Stopped()) return false;
     }
     const std::size_t n = trial.size();
     const bool teleport = space_.InterpolationMode() == ObstacleInterpolation::kTeleport;
@@ -362,7 +360,7 @@ class Optimiser {
   double resolution_;
   double fine_;
   PenetrationDepthAnalyser* analyser_;
-  const std::atomic<bool>* interrupt_;
+  const StopSignal& stop_;
   LocalOptimiserResult& result_;
 };
 
@@ -410,7 +408,7 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   MinimiserOptions minimiser;
   minimiser.tolerance = tolerance;
   const auto minimise = [&](Path& p) {
-    const MinimiserStats s = MinimiseDisplacements(checker, space, p, resolution, minimiser, options.interrupt);
+    const MinimiserStats s = MinimiseDisplacements(checker, space, p, resolution, minimiser, WorkBudget(options.stop));
     result.motion_checks += s.motion_checks;
   };
   minimise(current);
@@ -420,13 +418,13 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   // minima the other does not (pushes move single poses against the walls; rigid moves
   // keep runs of poses together).
   std::vector<Path> accepted{current};
-  Optimiser optimiser(checker, space, resolution, fine, analyser, options.interrupt, result);
+  Optimiser optimiser(checker, space, resolution, fine, analyser, options.stop, result);
   const std::size_t max_size = 4 * current.size() + 256;
   const Path start = current;
   const auto descend = [&](const Path& from, bool push) {
     current = from;
     double eta = 0.25;
-    for (int rounds = 0; rounds < options.max_rounds && !Interrupted(options.interrupt); ++rounds) {
+    for (int rounds = 0; rounds < options.max_rounds && !options.stop.Stopped(); ++rounds) {
       const Binding b = FindBinding(current, weights);
       if (weights[b.slot] <= 0.0 || b.length <= 0.0 || eta * b.length < tolerance) break;
       ++result.rounds;
@@ -449,10 +447,10 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   }
   // Step 3: the run turns, each followed by both descents from the turned path.
   if (analyser != nullptr) {
-    for (int turn = 0; turn < kMaxRunTurns && !Interrupted(options.interrupt); ++turn) {
+    for (int turn = 0; turn < kMaxRunTurns && !options.stop.Stopped(); ++turn) {
       Path turned = *std::min_element(accepted.begin(), accepted.end(), objective_less);
       const RunTurnResult t = TurnBindingRun(checker, space, *analyser, turned, resolution, weights, tolerance,
-                                              400, options.interrupt);
+                                              400, options.stop);
       result.motion_checks += t.motion_checks;
       if (!t.improved) break;
       ++result.run_turns;
@@ -489,7 +487,7 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
       // Touches between the checked poses: grow the offsets back a few fine steps where
       // they do (core/path/path_repair.h), the accepted path itself as the ceiling.
       Path ceiling = candidate;
-      const RepairStats repair = RepairPath(checker, space, candidate, ceiling, fine, {}, options.interrupt);
+      const RepairStats repair = RepairPath(checker, space, candidate, ceiling, fine, {}, options.stop);
       result.motion_checks += repair.motion_checks;
       valid = repair.repaired;
     }

@@ -49,7 +49,7 @@
 //      the round is accepted when every run found one. Accepted rounds are followed by a
 //      new minimisation and let eta grow (x1.5, at most 0.5); a failed round halves eta.
 //      It stops when eta times the binding offset is below the tolerance, after
-//      max_rounds, or on interrupt. Step 2 runs twice from the minimised path of step 1:
+//      max_rounds, or at the stop. Step 2 runs twice from the minimised path of step 1:
 //      with the pushes (when there is an analyser), then with the rigid moves alone (each
 //      descent reaches local minima the other does not: pushes move single poses against
 //      the walls, rigid moves keep runs of poses together); max_rounds is per descent;
@@ -70,7 +70,6 @@
 //      the caller verified).
 // Start and goal poses never move. Deterministic: no random draws.
 
-#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -78,6 +77,7 @@
 #include "core/space/config_space.h"
 #include "core/space/depth_query.h"
 #include "core/space/plan_result.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge {
 
@@ -86,7 +86,10 @@ struct LocalOptimiserOptions {
   /// Smallest length saved per round, scene units; <= 0: resolution / 100.
   double tolerance = 0.0;
   int verification_factor = 10;
-  const std::atomic<bool>* interrupt = nullptr;
+  /// Ends the optimisation at its next check, with the best verified path so far; by
+  /// default none. (The minimal-play search passes its interrupt without the deadline:
+  /// the checker's own stop ends the motion checks there.)
+  StopSignal stop;
 };
 
 struct LocalOptimiserResult {

@@ -53,12 +53,12 @@ json PostProcessJson(const std::optional<PostProcessResult>& post) {
                   {"configurations_inserted", z.configurations_inserted},
                   {"motion_checks", z.motion_checks},
                   {"pose_queries", z.pose_queries},
-                  {"cut_short", z.cut_short},
+                  {"cut_short", z.ended_early},
                   {"time_s", p.zeroing_time_s}};
   const RepairStats& r = p.repair;
   j["verification"] = {{"factor", p.verification_factor},
                        {"resolution", p.verification_resolution},
-                       {"passed", p.verified},
+                       {"passed", p.Verified()},
                        {"failed_before_repair", p.first_fine_verification.defects.size()},
                        {"rounds", r.rounds},
                        {"segments_failed", r.segments_failed},
@@ -123,45 +123,56 @@ std::vector<std::string> ActivePartNames(const Scene& scene) {
   return out;
 }
 
-std::string ReportStatus(PlanStatus search_status, const PostProcessResult* post) {
-  if (search_status != PlanStatus::kSolved) return ToString(search_status);
-  if (post == nullptr) return "unverified";
-  if (post->interrupted) return ToString(PlanStatus::kInterrupted);
-  if (post->timed_out) return ToString(PlanStatus::kTimeout);
-  return post->verified ? ToString(PlanStatus::kSolved) : "unverified";
+PlanStatus ReportStatus(const PlanStages& stages) {
+  if (stages.necessity_interrupted) return PlanStatus::kInterrupted;
+  return FinalStatus(stages.search.status, stages.postprocess ? &*stages.postprocess : nullptr);
+}
+
+const Path& ReportedPath(const PlanStages& stages) {
+  static const Path kNone;
+  const PlanStatus status = FinalStatus(stages.search.status, stages.postprocess ? &*stages.postprocess : nullptr);
+  if (status != PlanStatus::kSolved && status != PlanStatus::kUnverified) return kNone;
+  return stages.postprocess ? stages.postprocess->path : stages.search.path;
 }
 
 PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
-                          const std::string& collision_backend, const PlanResult& result,
-                          std::optional<PostProcessResult> post) {
+                          const std::string& collision_backend, PlanStages stages) {
+  const PlanResult& result = stages.search;
+  std::optional<PostProcessResult>& post = stages.postprocess;
   PlanReport r;
   r.nudge_version = NUDGE_VERSION;
   r.scene_file = scene.source_file.string();
   r.scene_name = scene.name;
   r.units = scene.units;
   r.collision_backend = collision_backend;
-  r.status = ReportStatus(result.status, post ? &*post : nullptr);
+  r.status = ReportStatus(stages);
   r.message = result.message;
-  if (post && !post->verified && r.message.empty()) r.message = post->failure;
+  if (post && !post->Verified() && r.message.empty()) r.message = post->failure;
+  if (stages.depth_pass_timed_out && r.message.empty())
+    r.message = "the time limit ran out before the penetration-depth pass was complete (not reported)";
+  if (stages.necessity_timed_out && !stages.necessity_interrupted)
+    r.message = "the time limit ran out before the necessity test was complete (parts[].needed is null "
+                "where it was not)";
   r.seed = result.seed;
   r.run_seed = effective.seed;
   r.thread = result.thread;
   r.planner = effective;
   r.counters = result.counters;
   r.part_names = ActivePartNames(scene);
-  if (r.status == "solved" || r.status == "unverified")
-    r.path = post ? std::move(post->path) : result.path;
+  r.path = ReportedPath(stages);
   if (post) post->path.clear();
   r.postprocess = std::move(post);
   r.path_length = RobotPathLength(ConfigSpace::FromScene(scene, effective), r.path);
   r.parts = SummariseDisplacements(scene, r.path, effective.resolution.value_or(0.0));
+  r.penetration = std::move(stages.penetration);
+  r.necessity = std::move(stages.necessity);
   return r;
 }
 
 json ToJson(const PlanReport& r) {
   json j;
   j["nudge_version"] = r.nudge_version;
-  j["status"] = r.status;
+  j["status"] = ToString(r.status);
   j["message"] = r.message;
   j["seed"] = r.seed;
   j["run_seed"] = r.run_seed;

@@ -6,11 +6,17 @@
 // ("report.json"); ToJson writes every key on every run (null or zeros where a run did not
 // get that far), so readers need no special cases.
 //
-// Status: "solved" only for a path that passed the re-verification at 10x finer
-// resolution; a solution of the search that failed it and could not be repaired is
-// "unverified" (exit code 1 like "timeout"); otherwise Plan()'s status (ToString of
-// PlanStatus: "timeout", "invalid_start", "invalid_goal", "interrupted", "node_limit").
-// An interrupt during post-processing makes it "interrupted".
+// Built once, by MakePlanReport, from what the stages of the run produced (PlanStages: the
+// search, its post-processing, the penetration-depth pass, the necessity test, and how
+// the later ones ended); nothing patches it afterwards but the command's own fields
+// (scene_file as given, total_time_s) when it is written.
+//
+// Status (a PlanStatus; ToString spells it in report.json): kSolved only for a path that
+// passed the re-verification at 10x finer resolution; a solution of the search that
+// failed it and could not be repaired is kUnverified (exit code 1 like kTimeout);
+// otherwise Plan()'s status (kTimeout, kInvalidStart, kInvalidGoal, kInterrupted,
+// kNodeLimit). An interrupt during post-processing, or during the necessity test, makes it
+// kInterrupted.
 //
 // Timing fields (differ between identical runs): "time_s", "postprocess.time_s",
 // "penetration_depth.time_s", "total_time_s". Everything else is a function of the scene, the options and the seed.
@@ -18,6 +24,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -38,7 +45,7 @@ struct PlanReport {
   std::string scene_name;
   Units units = Units::kUnspecified;
   std::string collision_backend;   ///< "bullet" | "fcl"
-  std::string status;              ///< see the header comment
+  PlanStatus status = PlanStatus::kTimeout;  ///< see the header comment
   std::string message;             ///< why the status (invalid start/goal, failed verification), or empty
   std::uint64_t seed = 0;          ///< the winning thread's seed: rerun with it and one thread
   std::uint64_t run_seed = 0;      ///< options.seed
@@ -47,7 +54,7 @@ struct PlanReport {
   PlannerOptions planner;
   PlanCounters counters;           ///< of the search
   std::optional<PostProcessResult> postprocess;  ///< its path moved into `path`
-  Path path;                       ///< empty unless status is "solved" or "unverified"
+  Path path;                       ///< empty unless status is kSolved or kUnverified
   double path_length = 0.0;        ///< RobotPathLength of `path`
   std::vector<std::string> part_names;  ///< active parts, offset order
   std::vector<PartDisplacement> parts;  ///< one per active part
@@ -64,15 +71,50 @@ struct PlanReport {
   std::vector<std::optional<double>> min_play;
 };
 
-/// The report of a run. `effective` holds the options the run used, with its resolution
-/// (and range, when known) filled in. `post` is the post-processing of result.path (only
-/// when the search solved); its path becomes the report's.
-PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
-                          const std::string& collision_backend, const PlanResult& result,
-                          std::optional<PostProcessResult> post);
+/// What the stages of one run produced, in the order they ran: the report is made of
+/// them once (MakePlanReport). Each stage fills its own field; a stage that did not run
+/// leaves it empty.
+struct PlanStages {
+  PlanStages() = default;
+  /// The search's stages (the later ones still to run, or none).
+  explicit PlanStages(PlanResult search, std::optional<PostProcessResult> postprocess = std::nullopt)
+      : search(std::move(search)), postprocess(std::move(postprocess)) {}
 
-/// The status a report gives a run (see the header comment).
-std::string ReportStatus(PlanStatus search_status, const PostProcessResult* post);
+  PlanResult search;                             ///< Plan()'s result; its path is the raw one
+  /// The post-processing of search.path, only when the search solved; its path becomes
+  /// the report's.
+  std::optional<PostProcessResult> postprocess;
+  /// The penetration-depth pass over the reported path (ReportedPath), when it ran to its
+  /// end (a pass the stop ended is no answer).
+  std::optional<PathPenetration> penetration;
+  /// The depth pass was due but the interrupt (or the deadline) came before or while it
+  /// ran.
+  bool depth_pass_interrupted = false;
+  bool depth_pass_timed_out = false;
+  /// The necessity test (`nudge plan --needed`): empty, or one verdict per active part,
+  /// null where it is not complete.
+  std::vector<std::optional<PartNecessity>> necessity;
+  /// A signal during the necessity test: the run is not complete (status kInterrupted).
+  bool necessity_interrupted = false;
+  /// The deadline ended the necessity test before every verdict was reached.
+  bool necessity_timed_out = false;
+};
+
+/// The status a run's stages give it (see the header comment): FinalStatus of the search
+/// and its post-processing, kInterrupted when the necessity test was interrupted.
+PlanStatus ReportStatus(const PlanStages& stages);
+
+/// The path the report of `stages` carries: the post-processed path (the raw one without
+/// post-processing) when the search and its post-processing ended kSolved or kUnverified
+/// (FinalStatus; a later interrupt keeps it), else none.
+const Path& ReportedPath(const PlanStages& stages);
+
+/// The report of a run made of its stages. `effective` holds the options the run used,
+/// with its resolution (and range, when known) filled in. The message says why the status
+/// (the search's message; the post-processing's failure), else where the deadline ended a
+/// later stage (the depth pass; the necessity test, said last since it ran last).
+PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
+                          const std::string& collision_backend, PlanStages stages);
 
 nlohmann::json ToJson(const PlanReport& report);
 /// ToJson(report).dump(2) plus a final newline.

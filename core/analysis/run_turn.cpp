@@ -8,7 +8,6 @@
 #include <Eigen/Geometry>
 
 #include "core/space/interpolation.h"
-#include "core/util/interrupt_flag.h"
 
 namespace nudge {
 namespace {
@@ -260,7 +259,7 @@ class RunTurner {
 RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space,
                              PenetrationDepthAnalyser& analyser, Path& path, double resolution,
                              const std::vector<double>& weights, double tolerance, int max_evaluations,
-                             const std::atomic<bool>* interrupt) {
+                             const StopSignal& stop) {
   RunTurnResult result;
   struct Best {
     double j;
@@ -283,7 +282,7 @@ RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space
     const double first_step = std::clamp(turner.Length() / turner.Radius(), min_step, 0.5);
     for (const Way way : {Way::kAlongBody, Way::kAlongTravel, Way::kRigid}) {
       if (way == Way::kRigid && widen > 0) continue;  // the rigid turn of the run as it is
-      if (Interrupted(interrupt)) return result;
+      if (stop.Stopped()) return result;
       const bool along = way == Way::kAlongBody || way == Way::kAlongTravel;
       const int budget_end = result.evaluations + max_evaluations;
       Quaterniond turn = Quaterniond::Identity();
@@ -303,7 +302,7 @@ RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space
         bool improved = false;
         for (const Vector3d& axis : turner.Axes()) {
           for (const double sign : {1.0, -1.0}) {
-            if (Interrupted(interrupt)) return result;
+            if (stop.Stopped()) return result;
             const Quaterniond candidate = (Eigen::AngleAxisd(sign * step, axis) * turn).normalized();
             const auto [f, lambda] = turner.Slide(candidate, way, slide, best);
             if (f < best) {

@@ -57,7 +57,6 @@
 // and goal robot poses never move. Nothing is tuned to a scene: axes, angles and lengths
 // come from the path, the contact and the robot's size. Deterministic: no random draws.
 
-#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -65,6 +64,7 @@
 #include "core/space/config_space.h"
 #include "core/space/depth_query.h"
 #include "core/space/plan_result.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge {
 
@@ -87,12 +87,12 @@ struct RunTurnResult {
 /// unchanged.
 /// `path` must be valid at `resolution` for the result to be. `analyser` comes from a scene
 /// with the same active parts in the same order as `space`. `max_evaluations` bounds the
-/// candidates evaluated per way of turning. When `interrupt` (may be null) is set, it stops
+/// candidates evaluated per way of turning. When `stop` is reached, it stops
 /// at the next candidate (the slide of the candidate in hand runs to its end: a few dozen
 /// window checks) and leaves `path` unchanged.
 RunTurnResult TurnBindingRun(CollisionChecker& checker, const ConfigSpace& space,
                              PenetrationDepthAnalyser& analyser, Path& path, double resolution,
                              const std::vector<double>& weights, double tolerance,
-                             int max_evaluations = 400, const std::atomic<bool>* interrupt = nullptr);
+                             int max_evaluations = 400, const StopSignal& stop = {});
 
 }  // namespace nudge

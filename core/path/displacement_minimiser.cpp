@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/space/interpolation.h"
-#include "core/util/interrupt_flag.h"
 
 namespace nudge {
 namespace {
@@ -29,12 +28,11 @@ class Minimiser {
   }
 
   /// One pass over the path; returns whether some offset changed by more than the tolerance.
-  bool Pass(const std::atomic<bool>* interrupt, const WorkBudget* budget, bool with_seeds) {
+  bool Pass(const WorkBudget& budget, bool with_seeds) {
     bool changed = false;
     for (std::size_t j = 0; j < path_.size(); ++j) {
       for (std::size_t p = 0; p < space_.PartCount(); ++p) {
-        if (Interrupted(interrupt)) return false;
-        if (budget && budget->Exhausted(stats_.motion_checks)) return false;
+        if (budget.Exhausted(stats_.motion_checks)) return false;
         changed |= MinimiseOne(j, p, with_seeds);
       }
     }
@@ -181,17 +179,15 @@ class Minimiser {
 
 MinimiserStats MinimiseDisplacements(CollisionChecker& checker, const ConfigSpace& space,
                                      Path& path, double resolution, const MinimiserOptions& options,
-                                     const std::atomic<bool>* interrupt,
-                                     const WorkBudget* budget) {
+                                     const WorkBudget& budget) {
   MinimiserStats stats;
   stats.tolerance = options.tolerance > 0.0 ? options.tolerance : resolution / 20.0;
   if (path.empty() || space.PartCount() == 0) return stats;
   Minimiser minimiser(checker, space, path, resolution, stats.tolerance, stats);
   for (int pass = 0; pass < std::max(1, options.max_passes); ++pass) {
-    if (Interrupted(interrupt)) break;
-    if (budget && budget->Exhausted(stats.motion_checks)) break;
+    if (budget.Exhausted(stats.motion_checks)) break;
     ++stats.passes;
-    if (!minimiser.Pass(interrupt, budget, options.seeds && pass == 0)) break;
+    if (!minimiser.Pass(budget, options.seeds && pass == 0)) break;
   }
   return stats;
 }

@@ -63,13 +63,12 @@ struct MinimiserStats {
 /// Minimises the offsets of `path` in place (see the header comment). `path` must be
 /// valid at `resolution` (core/path/path_verifier.h) for the result to be; only offsets change,
 /// never the robot's poses or the number of configurations. Stops early, leaving a valid
-/// path, when `interrupt` is set or `budget` (may be null) is exhausted (asked before each
+/// path, when `budget` is exhausted, its stop interrupted included (asked before each
 /// (configuration, part), with this call's motion checks); offsets not reached by then keep
 /// their values, so the displacements are then upper bounds of what the path needs.
 MinimiserStats MinimiseDisplacements(CollisionChecker& checker, const ConfigSpace& space,
                                      Path& path, double resolution,
                                      const MinimiserOptions& options = {},
-                                     const std::atomic<bool>* interrupt = nullptr,
-                                     const WorkBudget* budget = nullptr);
+                                     const WorkBudget& budget = WorkBudget());
 
 }  // namespace nudge

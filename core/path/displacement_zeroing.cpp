@@ -12,7 +12,6 @@
 #include <Eigen/Geometry>
 
 #include "core/space/interpolation.h"
-#include "core/util/interrupt_flag.h"
 #include "core/path/path_travel.h"
 
 namespace nudge {
@@ -32,8 +31,7 @@ class Zeroer {
  public:
   Zeroer(CollisionChecker& checker, const ConfigSpace& space, const Path& path, const Path& ceiling,
          std::size_t slot, double resolution, double fine, const ZeroingOptions& options,
-         PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt, const WorkBudget* budget,
-         ZeroingStats& stats)
+         PenetrationDepthAnalyser* analyser, const WorkBudget& budget, ZeroingStats& stats)
       : checker_(checker),
         space_(space),
         original_(path),
@@ -46,7 +44,6 @@ class Zeroer {
         fine_(fine),
         options_(options),
         analyser_(analyser),
-        interrupt_(interrupt),
         budget_(budget),
         stats_(stats),
         teleport_(space.InterpolationMode() == ObstacleInterpolation::kTeleport) {
@@ -160,12 +157,8 @@ class Zeroer {
 
  private:
   bool Stop() {
-    if (Interrupted(interrupt_)) {
-      stats_.cut_short = true;
-      return true;
-    }
-    if (budget_ != nullptr && budget_->Exhausted(stats_.motion_checks)) {
-      stats_.cut_short = true;
+    if (budget_.Exhausted(stats_.motion_checks)) {
+      stats_.ended_early = true;
       return true;
     }
     return false;
@@ -433,8 +426,7 @@ class Zeroer {
   double fine_;
   const ZeroingOptions& options_;
   PenetrationDepthAnalyser* analyser_;
-  const std::atomic<bool>* interrupt_;
-  const WorkBudget* budget_;
+  const WorkBudget& budget_;
   ZeroingStats& stats_;
   bool teleport_;
   std::vector<Vector3d> removed_;  ///< the part's offsets before step 1, parallel to trial_
@@ -457,8 +449,7 @@ class Zeroer {
 
 bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                           std::size_t slot, double resolution, const ZeroingOptions& options,
-                          PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt,
-                          const WorkBudget* budget, ZeroingStats& stats) {
+                          PenetrationDepthAnalyser* analyser, const WorkBudget& budget, ZeroingStats& stats) {
   if (!(resolution > 0.0) || slot >= space.PartCount() || checker.ActiveParts().size() != space.PartCount() ||
       ceiling.size() != path.size()) {
     std::fprintf(stderr, "nudge: ZeroPartDisplacement: bad resolution, slot, checker or ceiling\n");
@@ -467,7 +458,7 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
   if (path.size() < 2) return false;
   const double fine = options.fine_resolution > 0.0 ? options.fine_resolution : resolution / 10.0;
   ++stats.parts_tried;
-  Zeroer zeroer(checker, space, path, ceiling, slot, resolution, fine, options, analyser, interrupt, budget, stats);
+  Zeroer zeroer(checker, space, path, ceiling, slot, resolution, fine, options, analyser, budget, stats);
   if (!zeroer.Run()) return false;
   path = std::move(zeroer.TrialPath());
   ceiling = std::move(zeroer.TrialCeiling());
@@ -481,22 +472,22 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
 ZeroingStats ZeroDisplacements(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                                double resolution, const ZeroingOptions& options,
                                const std::function<PenetrationDepthAnalyser*()>& analyser,
-                               const std::atomic<bool>* interrupt, const WorkBudget* budget) {
+                               const WorkBudget& budget) {
   ZeroingStats stats;
   if (path.size() < 2 || space.PartCount() == 0) return stats;
   PenetrationDepthAnalyser* depth = nullptr;
   bool asked = false;
   for (std::size_t slot = 0; slot < space.PartCount(); ++slot) {
     if (MaxNorm(path, slot) <= resolution) continue;
-    if (Interrupted(interrupt) || (budget != nullptr && budget->Exhausted(stats.motion_checks))) {
-      stats.cut_short = true;
+    if (budget.Exhausted(stats.motion_checks)) {
+      stats.ended_early = true;
       break;
     }
     if (!asked) {
       asked = true;
       if (analyser) depth = analyser();
     }
-    ZeroPartDisplacement(checker, space, path, ceiling, slot, resolution, options, depth, interrupt, budget, stats);
+    ZeroPartDisplacement(checker, space, path, ceiling, slot, resolution, options, depth, budget, stats);
   }
   return stats;
 }

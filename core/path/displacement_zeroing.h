@@ -53,12 +53,11 @@
 // same insertions (offsets interpolated as the path's) and the same robot poses.
 //
 // ZeroDisplacements tries every active part still moved, in slot order, once each.
-// Limits: asks `budget` (core/util/work_budget.h, with this call's motion checks) and the
-// interrupt before each segment check and push; when either stops it the attempt under way
+// Limits: asks `budget` (core/util/work_budget.h, with this call's motion checks; its stop's
+// interrupt included) before each segment check and push; when it stops it the attempt under way
 // is undone, so the path stays as valid as it came. Deterministic: no random draws, every
 // choice in a fixed order.
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -92,9 +91,10 @@ struct ZeroingStats {
   std::size_t configurations_inserted = 0;  ///< in the attempts kept
   std::uint64_t motion_checks = 0; ///< CheckMotion calls, all attempts
   std::uint64_t pose_queries = 0;  ///< single-pose collision queries, all attempts
-  /// The budget or the interrupt stopped an attempt (undone), or the pass before it had
-  /// tried every part still moved.
-  bool cut_short = false;
+  /// The budget (its stop's interrupt included) ended an attempt (undone), or the pass
+  /// before it had tried every part still moved; the path is still valid (report.json's
+  /// postprocess.zeroing.cut_short).
+  bool ended_early = false;
 };
 
 /// Tries to zero the offsets of slot `slot` in `path` (valid at `resolution`), see the
@@ -103,8 +103,7 @@ struct ZeroingStats {
 /// checker's active parts in the same order. Adds its counts into `stats`.
 bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                           std::size_t slot, double resolution, const ZeroingOptions& options,
-                          PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt,
-                          const WorkBudget* budget, ZeroingStats& stats);
+                          PenetrationDepthAnalyser* analyser, const WorkBudget& budget, ZeroingStats& stats);
 
 /// ZeroPartDisplacement for every active part whose largest |offset| along `path` exceeds
 /// `resolution`, in slot order. `analyser` (may be empty, or answer null) is asked at most
@@ -112,7 +111,6 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
 ZeroingStats ZeroDisplacements(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                                double resolution, const ZeroingOptions& options = {},
                                const std::function<PenetrationDepthAnalyser*()>& analyser = {},
-                               const std::atomic<bool>* interrupt = nullptr,
-                               const WorkBudget* budget = nullptr);
+                               const WorkBudget& budget = WorkBudget());
 
 }  // namespace nudge

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <utility>
 
-#include "core/util/interrupt_flag.h"
 #include "core/util/rng.h"
 
 namespace nudge {
@@ -66,58 +65,50 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
   out.resolution = resolution;
   out.verification_factor = std::max(1, options.verification_factor);
   out.verification_resolution = resolution / out.verification_factor;
-  const std::atomic<bool>* interrupt = options.interrupt;
-  WorkBudget budget(StopSignal(interrupt, options.deadline), options.max_motion_checks);
-  auto finish = [&]() {
+  const StopSignal& stop = options.stop;
+  WorkBudget budget(stop, options.max_motion_checks);
+  auto finish = [&](PlanStatus status) {
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.cut_short = budget.CutShort();
-    out.status = out.interrupted ? PlanStatus::kInterrupted
-                 : out.timed_out ? PlanStatus::kTimeout
-                 : out.verified  ? PlanStatus::kSolved
-                                 : PlanStatus::kUnverified;
+    out.ended_early = budget.EndedEarly();
+    out.status = status;
     return std::move(out);
   };
   auto interrupted = [&]() {
-    out.interrupted = true;
-    out.verified = false;
     out.failure = "interrupted during post-processing";
-    return finish();
+    return finish(PlanStatus::kInterrupted);
   };
-  // A verification cut short by the checker's stop: why it stopped names the status.
-  auto cut_short = [&]() {
-    if (Interrupted(interrupt) || checker.Stop().Interrupted()) return interrupted();
-    out.timed_out = true;
-    out.verified = false;
+  // A verification the checker's stop cut short: why it stopped names the status.
+  auto stopped_in_verification = [&]() {
+    if (stop.Interrupted() || checker.Stop().Interrupted()) return interrupted();
     out.failure = "the time limit ran out during post-processing";
-    return finish();
+    return finish(PlanStatus::kTimeout);
   };
 
   if (raw.empty()) {
     out.failure = "the path is empty";
-    return finish();
+    return finish(PlanStatus::kUnverified);
   }
   const auto verify_began = std::chrono::steady_clock::now();
   out.raw_verification = VerifyPath(checker, space, raw, resolution);
   out.raw_valid = out.raw_verification.valid;
-  if (Interrupted(interrupt)) return interrupted();
-  if (out.raw_verification.cut_short) return cut_short();
+  if (stop.Interrupted()) return interrupted();
+  if (out.raw_verification.cut_short) return stopped_in_verification();
   // The reserve for step 3: about `factor` times the poses step 0 checked.
   budget.SetReserve(out.verification_factor *
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_began).count());
 
   if (out.raw_valid && options.shortcut && !budget.Exhausted()) {
     Rng rng(DeriveSeed(seed, kPostProcessStream));
-    out.shortcut = ShortcutPath(checker, space, out.path, resolution, rng, options.shortcut_options,
-                                interrupt, &budget);
+    out.shortcut = ShortcutPath(checker, space, out.path, resolution, rng, options.shortcut_options, budget);
     budget.Charge(out.shortcut.motion_checks);
-    if (Interrupted(interrupt)) return interrupted();
+    if (stop.Interrupted()) return interrupted();
   }
   Path ceiling = out.path;
   if (out.raw_valid && options.minimise && !budget.Exhausted()) {
     out.minimiser = MinimiseDisplacements(checker, space, out.path, resolution,
-                                          options.minimiser_options, interrupt, &budget);
+                                          options.minimiser_options, budget);
     budget.Charge(out.minimiser.motion_checks);
-    if (Interrupted(interrupt)) return interrupted();
+    if (stop.Interrupted()) return interrupted();
     // Not skipped on an exhausted budget: ZeroDisplacements then marks itself cut short
     // when a part is still moved, so the report does not read "nothing left to zero".
     if (options.zero_displacements) {
@@ -125,15 +116,15 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
       ZeroingOptions zeroing = options.zeroing_options;
       if (!(zeroing.fine_resolution > 0.0)) zeroing.fine_resolution = out.verification_resolution;
       out.zeroing = ZeroDisplacements(checker, space, out.path, ceiling, resolution, zeroing, options.analyser,
-                                      interrupt, &budget);
+                                      budget);
       budget.Charge(out.zeroing.motion_checks);
-      if (Interrupted(interrupt)) return interrupted();
+      if (stop.Interrupted()) return interrupted();
       if (out.zeroing.parts_zeroed > 0 && !budget.Exhausted()) {
         const MinimiserStats again = MinimiseDisplacements(checker, space, out.path, resolution,
-                                                           options.minimiser_options, interrupt, &budget);
+                                                           options.minimiser_options, budget);
         budget.Charge(again.motion_checks);
         AddInto(out.minimiser, again);
-        if (Interrupted(interrupt)) return interrupted();
+        if (stop.Interrupted()) return interrupted();
       }
       out.zeroing_time_s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - zeroing_began).count();
@@ -146,12 +137,12 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
     out.repair.final_verification = out.first_fine_verification;
   } else {
     out.repair = RepairPath(checker, space, out.path, ceiling, out.verification_resolution,
-                            options.repair_options, interrupt);
-    if (Interrupted(interrupt)) return interrupted();
+                            options.repair_options, stop);
+    if (stop.Interrupted()) return interrupted();
   }
-  if (out.first_fine_verification.cut_short || out.repair.final_verification.cut_short) return cut_short();
-  out.verified = out.repair.repaired;
-  if (!out.verified) {
+  if (out.first_fine_verification.cut_short || out.repair.final_verification.cut_short)
+    return stopped_in_verification();
+  if (!out.repair.repaired) {
     const PathVerification& v = out.repair.final_verification;
     char r[32];
     std::snprintf(r, sizeof r, "%.6g", out.verification_resolution);
@@ -161,7 +152,7 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
     if (v.defects.size() > 1) out.failure += " (and " + std::to_string(v.defects.size() - 1) + " more)";
     out.failure += "; it could not be repaired";
   }
-  return finish();
+  return finish(out.repair.repaired ? PlanStatus::kSolved : PlanStatus::kUnverified);
 }
 
 }  // namespace nudge

@@ -13,13 +13,14 @@
 //      segments that fail there (core/path/path_repair.h). Re-grown offsets grow back towards
 //      the offsets before step 2.
 // Steps 1 and 2 keep the path valid at r and run only when the raw path is; step 3 runs
-// always. The path is `verified` (may be called solved) only when the final verification
+// always. The path is verified (status kSolved, Verified()) only when the final verification
 // at the finer resolution finds no defect; otherwise `failure` says why, naming the first
 // defect (parts by name).
 //
-// Limits (core/util/work_budget.h). `deadline` is the run's: the time limit covers the search
-// and this post-processing. Steps 1 and 2 only improve a valid path, so they stop early
-// (`cut_short`; the path stays valid at r, shorter or with smaller displacements than the
+// Limits (core/util/work_budget.h). `stop` is the run's (its deadline and interrupt, as the
+// search's StopCondition::Signal() has them): the time limit covers the search and this
+// post-processing. Steps 1 and 2 only improve a valid path, so they stop early
+// (`ended_early`; the path stays valid at r, shorter or with smaller displacements than the
 // raw one but not as short or as small as it would get) once the time left is less than
 // the reserve for step 3, factor times the time step 0 took (the fine verification checks
 // about factor times as many poses as step 0 on a path no longer than the raw one); or
@@ -28,13 +29,12 @@
 // reported only once verified at the finer resolution. The deadline is still hard: a
 // verification the checker's stop cuts short (MotionCheck::cut_short; the commands give
 // the checker the run's deadline and interrupt, CollisionChecker::SetStop) leaves the path
-// unverified, `timed_out`, status kTimeout: never solved.
+// unverified, status kTimeout: never solved.
 //
 // Deterministic for a given input, seed and options (with a deadline: as long as it is
-// not reached). An interrupt stops every step at its next check; the result is then
-// `interrupted` and not verified.
+// not reached). An interrupt stops every step at its next check; the result then has
+// status kInterrupted and is not verified.
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -72,9 +72,8 @@ struct PostProcessOptions {
   /// minimisation; empty or null: none (the zeroing works without it).
   std::function<PenetrationDepthAnalyser*()> analyser;
   RepairOptions repair_options;
-  const std::atomic<bool>* interrupt = nullptr;
-  /// The run's deadline (e.g. StopCondition::Deadline()); nullopt: none.
-  std::optional<WorkBudget::Clock::time_point> deadline;
+  /// The run's deadline and interrupt (e.g. StopCondition::Signal()); by default none.
+  StopSignal stop;
   /// Motion checks steps 1 and 2 may make together; nullopt: no such budget.
   std::optional<std::uint64_t> max_motion_checks;
 };
@@ -82,17 +81,14 @@ struct PostProcessOptions {
 struct PostProcessResult {
   Path path;                   ///< the processed path (the raw one when steps were skipped)
   bool raw_valid = false;      ///< the raw path passed verification at r
-  bool verified = false;       ///< the final path passed verification at r / factor
-  bool interrupted = false;
-  /// The checker's stop cut a verification short at the deadline (see the header
-  /// comment): not verified, status kTimeout.
-  bool timed_out = false;
-  /// Steps 1 and 2 stopped early for the deadline or the check budget (the path is still
-  /// valid at r, and verified as always by step 3).
-  bool cut_short = false;
-  /// kSolved when verified, kInterrupted when interrupted, kTimeout when timed out, else
-  /// kUnverified.
+  /// How it ended, the one record of it: kSolved when the final path passed verification
+  /// at r / factor; kInterrupted when the interrupt stopped a step; kTimeout when the
+  /// checker's stop cut a verification short at the deadline (see the header comment);
+  /// else kUnverified (`failure` says why).
   PlanStatus status = PlanStatus::kUnverified;
+  /// Steps 1 and 2 stopped early for the deadline or the check budget (the path is still
+  /// valid at r, and verified as always by step 3): WorkBudget::EndedEarly().
+  bool ended_early = false;
   std::string failure;         ///< why not verified; empty when verified
   double resolution = 0.0;               ///< r
   double verification_resolution = 0.0;  ///< r / factor
@@ -106,6 +102,10 @@ struct PostProcessResult {
   PathVerification first_fine_verification;  ///< step 3 before repair
   RepairStats repair;
   double time_s = 0.0;
+
+  /// The final path passed verification at r / factor (report.json's
+  /// postprocess.verification.passed).
+  bool Verified() const { return status == PlanStatus::kSolved; }
 };
 
 /// Runs steps 0 to 3 on `raw` (see the header comment). `space` and `checker` must have

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/space/interpolation.h"
-#include "core/util/interrupt_flag.h"
 
 namespace nudge {
 namespace {
@@ -246,7 +245,7 @@ class Repairer {
 
 RepairStats RepairPath(CollisionChecker& checker, const ConfigSpace& space, Path& path,
                        Path& ceiling, double fine_resolution, const RepairOptions& options,
-                       const std::atomic<bool>* interrupt) {
+                       const StopSignal& stop) {
   if (ceiling.size() != path.size()) {
     std::fprintf(stderr, "nudge: RepairPath: ceiling and path differ in length\n");
     std::abort();
@@ -261,14 +260,14 @@ RepairStats RepairPath(CollisionChecker& checker, const ConfigSpace& space, Path
   };
   PathVerification v = verify();
   for (int round = 0; round < std::max(1, options.max_rounds) && !v.valid; ++round) {
-    if (Interrupted(interrupt) || v.cut_short || path.empty()) break;
+    if (stop.Interrupted() || v.cut_short || path.empty()) break;
     ++stats.rounds;
     bool hopeless = false;
     for (const PathDefect& defect : v.defects)
       if (defect.kind == PathDefect::Kind::kOutsideSpace) hopeless = true;
     if (hopeless) break;
     for (auto it = v.defects.rbegin(); it != v.defects.rend(); ++it) {
-      if (Interrupted(interrupt) || checker.Stop().Stopped()) break;
+      if (stop.Interrupted() || checker.Stop().Stopped()) break;
       ++stats.segments_failed;
       const bool ok = it->kind == PathDefect::Kind::kStartInCollision
                           ? repairer.RepairStart(it->contacts)

@@ -28,7 +28,6 @@
 // repeat up to `max_rounds`; the path is repaired when a final verification finds no
 // defect. Deterministic.
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 
@@ -36,6 +35,7 @@
 #include "core/space/config_space.h"
 #include "core/path/path_verifier.h"
 #include "core/space/plan_result.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge {
 
@@ -62,9 +62,11 @@ struct RepairStats {
 /// Repairs `path` in place at `fine_resolution` (see the header comment). `ceiling` must
 /// have as many configurations as `path`, with the same robot poses (the path before
 /// minimisation); it is kept parallel to `path` (detours insert into both). Stops early
-/// when `interrupt` is set (then `repaired` reports the last verification).
+/// when `stop` is interrupted (then `repaired` reports the last verification); its deadline
+/// is not polled here: the repair always runs, and the checker's own stop ends its motion
+/// checks at the deadline (a verification so cut short ends the repair).
 RepairStats RepairPath(CollisionChecker& checker, const ConfigSpace& space, Path& path,
                        Path& ceiling, double fine_resolution, const RepairOptions& options = {},
-                       const std::atomic<bool>* interrupt = nullptr);
+                       const StopSignal& stop = {});
 
 }  // namespace nudge

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/util/interrupt_flag.h"
 #include "core/path/path_length.h"
 
 namespace nudge {
@@ -120,12 +119,11 @@ class Shortener {
   }
 
   /// Removes each waypoint whose neighbours connect directly; returns how many.
-  int RemoveWaypoints(Path& path, const std::atomic<bool>* interrupt, const WorkBudget* budget) {
+  int RemoveWaypoints(Path& path, const WorkBudget& budget) {
     int removed = 0;
     std::size_t i = 0;
     while (i + 2 < path.size()) {
-      if (Interrupted(interrupt)) break;
-      if (budget && budget->Exhausted(stats_.motion_checks)) break;
+      if (budget.Exhausted(stats_.motion_checks)) break;
       const double old_length = space_.RobotDistance(path[i], path[i + 1]) +
                                 space_.RobotDistance(path[i + 1], path[i + 2]);
       const double new_length = space_.RobotDistance(path[i], path[i + 2]);
@@ -150,7 +148,7 @@ class Shortener {
 
 ShortcutStats ShortcutPath(CollisionChecker& checker, const ConfigSpace& space, Path& path,
                            double resolution, Rng& rng, const ShortcutOptions& options,
-                           const std::atomic<bool>* interrupt, const WorkBudget* budget) {
+                           const WorkBudget& budget) {
   ShortcutStats stats;
   stats.waypoints_before = path.size();
   stats.length_before = RobotPathLength(space, path);
@@ -161,8 +159,7 @@ ShortcutStats ShortcutPath(CollisionChecker& checker, const ConfigSpace& space, 
           : std::min(600, 50 + 5 * static_cast<int>(std::min<std::size_t>(path.size(), 1000)));
   int failures_in_a_row = 0;
   for (int k = 0; k < attempts && path.size() >= 3; ++k) {
-    if (Interrupted(interrupt)) break;
-    if (budget && budget->Exhausted(stats.motion_checks)) break;
+    if (budget.Exhausted(stats.motion_checks)) break;
     if (stats.length_before <= 0.0) break;
     ++stats.attempts;
     if (shortener.Attempt(path, rng)) {
@@ -172,7 +169,7 @@ ShortcutStats ShortcutPath(CollisionChecker& checker, const ConfigSpace& space, 
       break;
     }
   }
-  if (options.remove_waypoints) stats.waypoints_removed = shortener.RemoveWaypoints(path, interrupt, budget);
+  if (options.remove_waypoints) stats.waypoints_removed = shortener.RemoveWaypoints(path, budget);
   stats.waypoints_after = path.size();
   stats.length_after = RobotPathLength(space, path);
   return stats;

@@ -22,7 +22,6 @@
 // and last configurations, and never makes it longer. Reproducible: the draws come from
 // the given Rng only (two Uniform draws per attempt).
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 
@@ -57,11 +56,10 @@ struct ShortcutStats {
 };
 
 /// Shortens `path` in place (see the header comment). Stops early, leaving a valid path,
-/// when `interrupt` is set or `budget` (may be null) is exhausted (asked before each random
+/// when `budget` is exhausted, its stop interrupted included (asked before each random
 /// attempt and each waypoint of the removal pass, with this call's motion checks).
 ShortcutStats ShortcutPath(CollisionChecker& checker, const ConfigSpace& space, Path& path,
                            double resolution, Rng& rng, const ShortcutOptions& options = {},
-                           const std::atomic<bool>* interrupt = nullptr,
-                           const WorkBudget* budget = nullptr);
+                           const WorkBudget& budget = WorkBudget());
 
 }  // namespace nudge

@@ -208,7 +208,7 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
                        tuning);
     SearchObserver observer;
     if (progress) observer = [&hub, t](const SearchSnapshot& s) { hub.Publish(t, s); };
-    outcomes[t] = planner.Run(stop, threads > 1 ? &done : nullptr, observer);
+    outcomes[t] = planner.Run(threads > 1 ? stop.WithCancel(&done) : stop, observer);
     if (outcomes[t].status == PlanStatus::kSolved) {
       int expected = -1;
       if (winner.compare_exchange_strong(expected, static_cast<int>(t)))

@@ -153,7 +153,7 @@ bool RrtPlanner::Connect(std::size_t grow, std::size_t x) {
   }
 }
 
-SearchOutcome RrtPlanner::Run(const StopCondition& stop, const std::atomic<bool>* cancel,
+SearchOutcome RrtPlanner::Run(const StopCondition& stop,
                               const SearchObserver& observer) {
   if (ran_) {
     std::fprintf(stderr, "nudge: internal error: RrtPlanner::Run called twice\n");
@@ -193,7 +193,6 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop, const std::atomic<bool>
   }
 
   for (;;) {
-    if (cancel && cancel->load(std::memory_order_relaxed)) return finish(PlanStatus::kInterrupted);
     if (const auto status = stop.Check(iterations, NodeCount())) return finish(*status);
     if (options_.max_iterations && iterations >= *options_.max_iterations)
       return finish(PlanStatus::kTimeout);

@@ -42,8 +42,8 @@
 //
 // Determinism: given the space, options, tuning, start, goal, range, resolution and seed,
 // the path is a function of the seed alone (the checker's answers are exact and
-// deterministic, the Rng's streams fixed); the stop condition and a cancel flag only
-// decide when the search gives up.
+// deterministic, the Rng's streams fixed); the stop condition (with its cancel flag) only
+// decides when the search gives up.
 
 #include <atomic>
 #include <cstdint>
@@ -77,8 +77,8 @@ using SearchObserver = std::function<void(const SearchSnapshot&)>;
 /// The result of one search (PlanResult without the seed, thread and message).
 struct SearchOutcome {
   /// kSolved; kTimeout / kNodeLimit / kInterrupted from the stop condition (or
-  /// options.max_iterations / options.max_nodes); kInterrupted also when the cancel flag
-  /// was raised.
+  /// options.max_iterations / options.max_nodes); kInterrupted also when its cancel flag
+  /// (StopCondition::WithCancel) was raised.
   PlanStatus status = PlanStatus::kTimeout;
   Path path;               ///< start to goal when solved
   PlanCounters counters;   ///< time_s: this search's wall-clock time
@@ -93,13 +93,12 @@ class RrtPlanner {
              const Configuration& start, const Configuration& goal, double range,
              double resolution, std::uint64_t seed, const SearchTuning& tuning = {});
 
-  /// Searches until solved, `stop` says so, options.max_iterations or options.max_nodes
-  /// (kNodeLimit; checked before each iteration, which adds at most a few hundred nodes) is
-  /// reached or `cancel`
-  /// (may be null) becomes true. Iterations and nodes given to `stop` are this search's.
+  /// Searches until solved, `stop` says so (its interrupt, or its cancel flag:
+  /// StopCondition::WithCancel, gives kInterrupted), or options.max_iterations or
+  /// options.max_nodes (kNodeLimit; checked before each iteration, which adds at most a few
+  /// hundred nodes) is reached. Iterations and nodes given to `stop` are this search's.
   /// Call once.
-  SearchOutcome Run(const StopCondition& stop, const std::atomic<bool>* cancel = nullptr,
-                    const SearchObserver& observer = {});
+  SearchOutcome Run(const StopCondition& stop, const SearchObserver& observer = {});
 
   /// The trees after Run (one, or start and goal tree), for tests and diagnostics.
   const std::vector<SearchTree>& Trees() const { return trees_; }

@@ -65,7 +65,7 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
   page.scene_name = r.scene_name;
   page.scene_file = r.scene_file;
   page.nudge_version = r.nudge_version;
-  page.status = r.status;
+  page.status = ToString(r.status);
   page.message = r.message;
   page.units = r.units;
   page.has_path = !r.path.empty();

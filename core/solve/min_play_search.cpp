@@ -16,19 +16,18 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-bool Interrupted(const MinPlaySettings& s) { return s.level.interrupt != nullptr && s.level.interrupt->load(); }
+bool Interrupted(const MinPlaySettings& s) { return s.level.stop.Interrupted(); }
 
 class Searcher {
  public:
   Searcher(const Scene& scene, const PlannerOptions& options, const CheckerFactory& make_checker,
            const MinPlaySettings& settings, PenetrationDepthAnalyser* analyser, MinPlayResult& result)
       : scene_(scene), options_(options), make_checker_(make_checker), settings_(settings),
-        analyser_(analyser), result_(result), began_(Clock::now()), level_settings_(settings.level) {}
+        analyser_(analyser), result_(result), began_(Clock::now()), level_settings_(settings.level),
+        search_stop_(settings.level.stop.Within(settings.time_limit_s)) {}
 
-  bool OutOfTime() const {
-    return (settings_.time_limit_s > 0.0 && Since(began_) >= settings_.time_limit_s) ||
-           settings_.level.RunStop().DeadlinePassed();
-  }
+  /// The command's deadline or the search's own time limit (from its start) passed.
+  bool OutOfTime() const { return search_stop_.DeadlinePassed(); }
   /// A checker for a level's scene, or null when the run's stop ended its building.
   std::unique_ptr<CollisionChecker> Checker(const Scene& scene) const {
     try {
@@ -96,7 +95,7 @@ class Searcher {
         if (checker) {
           const ConfigSpace space = ConfigSpace::FromScene(outcome.scene, options_);
           LocalOptimiserOptions lo_options;
-          lo_options.interrupt = settings_.level.interrupt;
+          lo_options.stop = settings_.level.stop.WithoutDeadline();
           const LocalOptimiserResult local = OptimisePlayLocally(
               *checker, space, outcome.path, *options_.resolution, weights, analyser_, lo_options);
           rec.local_time_s = local.time_s;
@@ -120,7 +119,7 @@ class Searcher {
                 !std::all_of(earlier.begin(), earlier.end(), inside))
               continue;
             LocalOptimiserOptions lo_options;
-            lo_options.interrupt = settings_.level.interrupt;
+            lo_options.stop = settings_.level.stop.WithoutDeadline();
             const LocalOptimiserResult local = OptimisePlayLocally(
                 *checker, space, earlier, *options_.resolution, weights, analyser_, lo_options);
             rec.local_time_s += local.time_s;
@@ -201,6 +200,9 @@ class Searcher {
   MinPlayResult& result_;
   Clock::time_point began_;
   LevelSettings level_settings_;
+  /// The command's stop with its deadline moved to the search's own time limit when that
+  /// comes first (MinPlaySettings::time_limit_s, checked before each level).
+  StopSignal search_stop_;
   std::optional<LevelOutcome> scene_plays_outcome_;  ///< the level at the scene's plays
 };
 
@@ -255,7 +257,7 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
     for (const LevelRecord& l : s.levels)
       if (l.successes > 0)
         for (const TrialRecord& t : l.trial_records)
-          if (t.status == "solved") {
+          if (t.status == PlanStatus::kSolved) {
             slowest = std::max(slowest, t.search_time_s);
             most = std::max(most, t.iterations);
           }
@@ -398,7 +400,7 @@ nlohmann::json ToJson(const PlaySearch& s) {
     nlohmann::json trials = nlohmann::json::array();
     for (const TrialRecord& t : l.trial_records)
       trials.push_back({{"seed", t.seed},
-                        {"status", t.status},
+                        {"status", ToString(t.status)},
                         {"time_s", t.time_s},
                         {"search_time_s", t.search_time_s},
                         {"iterations", t.iterations}});

@@ -70,7 +70,7 @@ struct MinPlaySettings {
   /// divided by the largest play.
   double precision_floor = 0.0;
   /// Whole run (<= 0: none), from the search's start; checked before each level. The
-  /// command's deadline, level.deadline (from the command's start), also ends the trials
+  /// command's deadline, level.stop's (from the command's start), also ends the trials
   /// inside a level: a level it cuts ends the search as out of time, not as failed.
   double time_limit_s = 0.0;
   bool local_optimisation = true;

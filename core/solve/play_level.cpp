@@ -48,7 +48,7 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
   if (!o.resolution) o.resolution = DefaultResolution(scene);  // the original scene's
   CheckResolution(out.scene, o.interpolation, *o.resolution, OriginOfResolution(scene, options, false));
   if (!o.range) o.range = DefaultRange(scene);
-  const StopSignal run_stop = settings.RunStop();
+  const StopSignal& run_stop = settings.stop;
   const auto stopped = [&] {
     if (const auto why = run_stop.Reached()) {
       (*why == PlanStatus::kInterrupted ? out.interrupted : out.out_of_time) = true;
@@ -69,30 +69,28 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
     const auto t0 = std::chrono::steady_clock::now();
     o.seed = DeriveSeed(options.seed, stream, static_cast<std::uint64_t>(r));
     const StopCondition stop(run_stop.Within(o.time_limit_s), o.max_iterations);
-    SolveSettings solve;
-    solve.interrupt = settings.interrupt;
-    SolveOutcome solved = SolveAndAnalyse(out.scene, o, *checker, stop, solve);
+    PlanStages solved = SolveAndAnalyse(out.scene, o, *checker, stop, SolveSettings{});
     TrialRecord t;
     t.seed = o.seed;
-    t.status = solved.report.status;
-    t.iterations = solved.report.counters.iterations;
-    t.search_time_s = solved.report.counters.time_s;
+    t.status = ReportStatus(solved);
+    t.iterations = solved.search.counters.iterations;
+    t.search_time_s = solved.search.counters.time_s;
     t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.iterations += t.iterations;
     out.trials.push_back(t);
-    if (t.status == "interrupted") {
+    if (t.status == PlanStatus::kInterrupted) {
       out.interrupted = true;
       break;
     }
     // A trial the run's deadline ended is no failed trial: the level has no answer.
-    if (t.status != "solved" && run_stop.DeadlinePassed()) {
+    if (t.status != PlanStatus::kSolved && run_stop.DeadlinePassed()) {
       out.out_of_time = true;
       break;
     }
-    if (t.status == "solved") {
+    if (t.status == PlanStatus::kSolved) {
       ++out.successes;
-      out.path = std::move(solved.report.path);
-      out.path_seed = solved.report.seed;
+      out.path = std::move(solved.postprocess->path);  // ReportedPath(solved): verified
+      out.path_seed = solved.search.seed;
       break;
     }
   }

@@ -15,7 +15,6 @@
 // Seeds: trial r of the level with stream index `stream` plans with
 // DeriveSeed(run_seed, stream, r) (and --threads derive from that as Plan() does).
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -44,7 +43,7 @@ std::vector<double> ActivePlays(const Scene& scene);
 
 struct TrialRecord {
   std::uint64_t seed = 0;
-  std::string status;            ///< the plan report's status ("solved", "timeout", ...)
+  PlanStatus status = PlanStatus::kTimeout;  ///< the plan report's status (ReportStatus)
   double time_s = 0.0;           ///< search plus post-processing
   double search_time_s = 0.0;    ///< the search alone
   std::uint64_t iterations = 0;
@@ -55,12 +54,9 @@ struct LevelSettings {
   double trial_time_s = 10.0;    ///< search time per trial (<= 0: none)
   /// Search iterations per trial (tests bound trials this way); nullopt: none.
   std::optional<std::uint64_t> trial_iterations;
-  const std::atomic<bool>* interrupt = nullptr;
-  /// The run's deadline, shared by every trial of every level (a trial stops at the
-  /// earlier of it and its own trial_time_s); nullopt: none.
-  std::optional<StopSignal::Clock::time_point> deadline;
-  /// The interrupt and the run's deadline as one value.
-  StopSignal RunStop() const { return StopSignal(interrupt, deadline); }
+  /// The run's interrupt and deadline, shared by every trial of every level (a trial stops
+  /// at the earlier of its deadline and its own trial_time_s); by default none.
+  StopSignal stop;
 };
 
 struct LevelOutcome {
@@ -71,7 +67,7 @@ struct LevelOutcome {
   double time_s = 0.0;           ///< all trials
   std::uint64_t iterations = 0;  ///< all trials
   bool interrupted = false;
-  /// The run's deadline (LevelSettings::deadline) ended the level before an answer: the
+  /// The run's deadline (LevelSettings::stop's deadline) ended the level before an answer: the
   /// trials it cut are no evidence of failure.
   bool out_of_time = false;
   /// The verified path of the first successful trial (offsets of `scene`'s active parts).

@@ -10,8 +10,8 @@
 
 namespace nudge {
 
-SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
-                             const StopCondition& stop, const SolveSettings& settings) {
+PlanStages SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
+                           const StopCondition& stop, const SolveSettings& settings) {
   if (!options.resolution) {
     std::fprintf(stderr, "SolveAndAnalyse: the options' resolution must be set\n");
     std::abort();
@@ -19,35 +19,31 @@ SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, 
   const auto step = [&](const char* what) {
     if (settings.on_step) settings.on_step(what);
   };
-  SolveOutcome out;
-  // Step 4 is skipped, or its partial answer dropped, once the interrupt is set or the
+  PlanStages out;
+  // Step 3 is skipped, or its partial answer dropped, once the interrupt is set or the
   // checker's stop (the command's deadline) is reached.
   const auto stopped = [&] {
-    const bool interrupt = (settings.interrupt != nullptr && settings.interrupt->load()) || checker.Stop().Interrupted();
-    if (interrupt) out.depth_pass_interrupted = true;
+    if (stop.Signal().Interrupted() || checker.Stop().Interrupted()) out.depth_pass_interrupted = true;
     else if (checker.Stop().DeadlinePassed()) out.depth_pass_timed_out = true;
     return out.depth_pass_interrupted || out.depth_pass_timed_out;
   };
-  const PlanResult result = Plan(scene, options, checker, stop, settings.on_progress);
-  out.search_status = result.status;
-  std::optional<PostProcessResult> post;
-  if (result.status == PlanStatus::kSolved) {
+  out.search = Plan(scene, options, checker, stop, settings.on_progress);
+  if (out.search.status == PlanStatus::kSolved) {
     step("post-processing: shortening the path, minimising displacements, verifying at 10x");
     const ConfigSpace space = ConfigSpace::FromScene(scene, options);
     PostProcessOptions post_options;
-    post_options.interrupt = settings.interrupt != nullptr ? settings.interrupt : stop.Interrupt();
-    post_options.deadline = stop.Deadline();
+    post_options.stop = stop.Signal();
     // The zeroing asks the analyser for escape directions (core/path/displacement_zeroing.h),
     // only where the depth pass will want it anyway: its convex decomposition costs time.
     if (settings.depth_pass != DepthPass::kOff) post_options.analyser = settings.analyser;
-    post = PostProcessPath(checker, space, scene, result.path, *options.resolution, result.seed, post_options);
+    out.postprocess =
+        PostProcessPath(checker, space, scene, out.search.path, *options.resolution, out.search.seed, post_options);
   }
-  out.report = MakePlanReport(scene, options, checker.BackendName(), result, std::move(post));
 
-  const PlanReport& r = out.report;
+  const Path& path = ReportedPath(out);
   const bool due = settings.depth_pass == DepthPass::kReportedPath
-                       ? !r.path.empty()
-                       : settings.depth_pass == DepthPass::kVerifiedPath && r.status == "solved";
+                       ? !path.empty()
+                       : settings.depth_pass == DepthPass::kVerifiedPath && ReportStatus(out) == PlanStatus::kSolved;
   if (!due || !settings.analyser) return out;
   if (stopped()) return out;
   step("penetration depth along the path");
@@ -57,13 +53,13 @@ SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, 
     return out;
   }
   if (stopped()) return out;
-  PathPenetration pass = AnalysePathPenetration(*analyser, scene, out.report.path, options.interpolation,
+  PathPenetration pass = AnalysePathPenetration(*analyser, scene, path, options.interpolation,
                                                 *options.resolution, checker.ContactTolerance(), checker.Stop());
   if (pass.cut_short) {
     stopped();
     return out;
   }
-  out.report.penetration = std::move(pass);
+  out.penetration = std::move(pass);
   return out;
 }
 

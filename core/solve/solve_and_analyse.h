@@ -4,26 +4,26 @@
 //   1. plan (core/plan/planner.h) under the caller's stop condition;
 //   2. when the search solved, post-process the path (core/path/path_postprocess.h: shortcut,
 //      displacement minimisation, re-verification at 10x finer resolution and repair),
-//      with the stop condition's deadline handed on (post_options.deadline =
-//      stop.Deadline(): the time limit covers the search and the post-processing), the
-//      interrupt and, when the depth pass is on, the analyser (the zeroing's escape
-//      directions);
-//   3. the report (core/analysis/plan_report.h MakePlanReport: status, path, displacements);
-//   4. when asked (SolveSettings::depth_pass) and not stopped, the penetration-depth
-//      post-pass (core/analysis/penetration_analysis.h) over the report's path, at the planner's
-//      resolution with the checker's contact tolerance, into report.penetration; a pass
-//      the checker's stop ends leaves report.penetration empty (a pass over part of the
-//      path is no answer) and says why in SolveOutcome.
+//      under the stop condition's signal (post_options.stop = stop.Signal(): the time
+//      limit covers the search and the post-processing; the interrupt) and, when the
+//      depth pass is on, with the analyser (the zeroing's escape directions);
+//   3. when asked (SolveSettings::depth_pass) and not stopped, the penetration-depth
+//      post-pass (core/analysis/penetration_analysis.h) over the path the report will carry
+//      (ReportedPath), at the planner's resolution with the checker's contact tolerance;
+//      a pass the stop ends leaves stages.penetration empty (a pass over part of the path
+//      is no answer) and says why (depth_pass_interrupted / depth_pass_timed_out).
+// It returns the stages' results (core/analysis/plan_report.h PlanStages); the caller
+// makes the report of them once (MakePlanReport), after any stage of its own (the
+// necessity test of `nudge plan --needed`).
 // The hard stop is the checker's (CollisionChecker::SetStop: the commands give it their
-// deadline and interrupt): it ends a long motion check anywhere in steps 1 to 4, and a
-// verification it cuts short makes the status "timeout" or "interrupted", never solved.
+// deadline and interrupt): it ends a long motion check anywhere in steps 1 to 3, and a
+// verification it cuts short makes the status kTimeout or kInterrupted, never solved.
 // The stop condition's own time limit (a trial's, within the run's) ends the search and
 // bounds the post-processing's optional steps, as before.
 // No Bullet type: the checker and the depth analyser are core's interfaces, built by the
 // caller from the scene. Deterministic for a seed when the search is stopped by its
 // iteration limit (as Plan() and PostProcessPath() are).
 
-#include <atomic>
 #include <functional>
 #include <string>
 
@@ -37,15 +37,14 @@
 
 namespace nudge {
 
-/// Which reported paths get the penetration-depth post-pass (step 4).
+/// Which reported paths get the penetration-depth post-pass (step 3).
 enum class DepthPass {
   kOff,
-  kReportedPath,   ///< any path the report carries ("solved" or "unverified"): `nudge plan`
-  kVerifiedPath,   ///< only a "solved" (verified) path: the study's trials
+  kReportedPath,   ///< any path the report carries (kSolved or kUnverified): `nudge plan`
+  kVerifiedPath,   ///< only a kSolved (verified) path: the study's trials
 };
 
 struct SolveSettings {
-  const std::atomic<bool>* interrupt = nullptr;  ///< also the post-processing's
   DepthPass depth_pass = DepthPass::kOff;
   /// The analyser for the scene, asked only when the pass runs or, with the pass on, by the
   /// post-processing's zeroing (built lazily: the convex decomposition costs time; it may be
@@ -57,20 +56,12 @@ struct SolveSettings {
   std::function<void(const std::string&)> on_step;
 };
 
-struct SolveOutcome {
-  PlanStatus search_status = PlanStatus::kTimeout;  ///< Plan()'s status
-  PlanReport report;       ///< with report.penetration when step 4 ran
-  /// Step 4 was due (a path of the kind asked, an analyser) but the interrupt was set
-  /// before or while it ran.
-  bool depth_pass_interrupted = false;
-  /// Step 4 was due but the deadline passed before or while it ran.
-  bool depth_pass_timed_out = false;
-};
-
-/// Runs steps 1 to 4 (see the header comment). `checker` must have been built from
-/// `scene`; `options` must have its resolution set (and its range when the planner needs
-/// one: the callers fill both with the planner's defaults).
-SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
-                             const StopCondition& stop, const SolveSettings& settings);
+/// Runs steps 1 to 3 (see the header comment) and returns their results (necessity left
+/// empty). `checker` must have been built from `scene`; `options` must have its resolution
+/// set (and its range when the planner needs one: the callers fill both with the planner's
+/// defaults). The interrupt and the deadline are `stop`'s (StopCondition::Signal) and the
+/// checker's.
+PlanStages SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
+                           const StopCondition& stop, const SolveSettings& settings);
 
 }  // namespace nudge

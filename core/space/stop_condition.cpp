@@ -3,10 +3,9 @@
 namespace nudge {
 
 StopCondition::StopCondition(double time_limit_s, std::optional<std::uint64_t> max_iterations,
-                             std::optional<std::uint64_t> max_nodes,
-                             const std::atomic<bool>* interrupt)
+                             std::optional<std::uint64_t> max_nodes)
     : start_(Clock::now()),
-      signal_(StopSignal::After(time_limit_s, interrupt, start_)),
+      signal_(StopSignal::After(time_limit_s, nullptr, start_)),
       max_iterations_(max_iterations),
       max_nodes_(max_nodes) {}
 
@@ -21,6 +20,12 @@ std::optional<PlanStatus> StopCondition::Check(std::uint64_t iterations,
   if (max_nodes_ && nodes >= *max_nodes_) return PlanStatus::kNodeLimit;
   if (signal_.DeadlinePassed()) return PlanStatus::kTimeout;
   return std::nullopt;
+}
+
+StopCondition StopCondition::WithCancel(const std::atomic<bool>* cancel) const {
+  StopCondition out = *this;
+  out.signal_ = signal_.WithCancel(cancel);
+  return out;
 }
 
 double StopCondition::ElapsedSeconds() const {

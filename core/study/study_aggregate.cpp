@@ -69,7 +69,7 @@ StudySummary SummariseStudy(const StudySpec& spec, const std::vector<StudyTrialR
         total.push_back(t->total_s);
         iterations.push_back(static_cast<double>(t->iterations));
         checks.push_back(static_cast<double>(t->collision_checks));
-        ++statuses[t->status];
+        ++statuses[ToString(t->status)];
         if (!t->Solved()) continue;
         ++c.solved;
         time_solved.push_back(t->time_s);

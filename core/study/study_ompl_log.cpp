@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
 #include <sstream>
 
 #include "core/plan/planner_variants.h"
@@ -25,12 +24,17 @@ std::string Real(double v) {
 
 }  // namespace
 
-int NudgeStatusCode(const std::string& status) {
-  static const std::map<std::string, int> codes = {{"solved", 0},        {"timeout", 1},       {"node_limit", 2},
-                                                   {"unverified", 3},    {"invalid_start", 4}, {"invalid_goal", 5},
-                                                   {"interrupted", 6}};
-  const auto it = codes.find(status);
-  return it == codes.end() ? 7 : it->second;
+int NudgeStatusCode(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return 0;
+    case PlanStatus::kTimeout: return 1;
+    case PlanStatus::kNodeLimit: return 2;
+    case PlanStatus::kUnverified: return 3;
+    case PlanStatus::kInvalidStart: return 4;
+    case PlanStatus::kInvalidGoal: return 5;
+    case PlanStatus::kInterrupted: return 6;
+  }
+  return 7;
 }
 
 std::string OmplLogText(const StudySpec& spec, const std::vector<StudyTrialRecord>& trials, const OmplLogInfo& info) {

@@ -32,8 +32,8 @@ struct OmplLogInfo {
 };
 
 /// 0 solved, 1 timeout, 2 node_limit, 3 unverified, 4 invalid_start, 5 invalid_goal,
-/// 6 interrupted, 7 anything else.
-int NudgeStatusCode(const std::string& status);
+/// 6 interrupted (7 is left for anything else, none today).
+int NudgeStatusCode(PlanStatus status);
 
 std::string OmplLogText(const StudySpec& spec, const std::vector<StudyTrialRecord>& trials, const OmplLogInfo& info);
 

@@ -11,7 +11,7 @@
 namespace nudge {
 
 StudyRunStats RunStudyTrials(const Scene& scene, const StudySpec& spec, const std::vector<StudyTrialKey>& todo,
-                             int jobs, const StudyBackend& backend, const std::atomic<bool>* interrupt,
+                             int jobs, const StudyBackend& backend, const StopSignal& stop,
                              const std::function<void(const StudyTrialRecord&)>& on_finished) {
   using Clock = std::chrono::steady_clock;
   const auto began = Clock::now();
@@ -32,7 +32,7 @@ StudyRunStats RunStudyTrials(const Scene& scene, const StudySpec& spec, const st
   std::atomic<bool> failed{false};
   std::mutex mutex;  // on_finished, stats, error
   std::exception_ptr error;
-  auto stopped = [&] { return failed.load() || (interrupt != nullptr && interrupt->load()); };
+  auto stopped = [&] { return failed.load() || stop.Interrupted(); };
 
   auto worker = [&] {
     std::vector<std::unique_ptr<CollisionChecker>> own(play_count);
@@ -59,9 +59,9 @@ StudyRunStats RunStudyTrials(const Scene& scene, const StudySpec& spec, const st
             return analysers[p].get();
           };
         const StudyTrialRecord record =
-            RunStudyTrial(play_scene, options, {play, variant, key.run}, *own[p], get_analyser, interrupt);
+            RunStudyTrial(play_scene, options, {play, variant, key.run}, *own[p], get_analyser, stop);
         std::lock_guard<std::mutex> lock(mutex);
-        if (record.status == "interrupted") {
+        if (record.status == PlanStatus::kInterrupted) {
           ++stats.interrupted;
           continue;
         }

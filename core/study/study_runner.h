@@ -10,7 +10,6 @@
 // core/ knows no collision backend: the caller passes the factories
 // (collision/make_checker.h, collision/depth_post_pass.h).
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -41,7 +40,7 @@ struct StudyRunStats {
 /// Runs `todo` (keys into spec.grid) on max(1, jobs) threads (see the header comment).
 /// An exception from on_finished stops every thread and is rethrown.
 StudyRunStats RunStudyTrials(const Scene& scene, const StudySpec& spec, const std::vector<StudyTrialKey>& todo,
-                             int jobs, const StudyBackend& backend, const std::atomic<bool>* interrupt,
+                             int jobs, const StudyBackend& backend, const StopSignal& stop,
                              const std::function<void(const StudyTrialRecord&)>& on_finished);
 
 }  // namespace nudge

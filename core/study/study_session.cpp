@@ -54,7 +54,7 @@ StudySessionResult RunStudy(const Scene& scene, const StudySpec& spec, const Stu
     AsyncTrialJournal writer(journal_file);
     std::size_t count = result.already_done;
     const std::size_t total = shard.size();
-    result.run = RunStudyTrials(scene, spec, todo, options.jobs, backend, options.interrupt,
+    result.run = RunStudyTrials(scene, spec, todo, options.jobs, backend, options.stop,
                                 [&](const StudyTrialRecord& t) {
                                   writer.Push(t);
                                   trials.push_back(t);
@@ -63,14 +63,14 @@ StudySessionResult RunStudy(const Scene& scene, const StudySpec& spec, const Stu
                                     char line[256];
                                     std::snprintf(line, sizeof line, "[%zu/%zu] play %s %s run %d: %s, %.3f s, %llu iterations\n",
                                                   count, total, PlayLevelText(t.play).c_str(), t.variant.c_str(), t.run,
-                                                  t.status.c_str(), t.time_s,
+                                                  ToString(t.status).c_str(), t.time_s,
                                                   static_cast<unsigned long long>(t.iterations));
                                     *options.progress << line << std::flush;
                                   }
                                 });
     writer.Close();  // every finished trial on disk before the summaries
   }
-  result.interrupted = options.interrupt != nullptr && options.interrupt->load();
+  result.interrupted = options.stop.Interrupted();
   result.remaining = todo.size() - result.run.finished;
 
   const auto outputs_began = Clock::now();

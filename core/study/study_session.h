@@ -12,7 +12,6 @@
 //      also after an interrupt (then of the trials that exist).
 // Rerunning after a kill or an interrupt therefore runs exactly the missing trials.
 
-#include <atomic>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -28,7 +27,7 @@ namespace nudge {
 struct StudySessionOptions {
   std::filesystem::path dir;
   int jobs = 1;
-  const std::atomic<bool>* interrupt = nullptr;
+  StopSignal stop;  ///< the interrupt (a study has no deadline of its own)
   std::ostream* progress = nullptr;  ///< one line per finished trial; null: silent
   ChartWriter charts;                ///< empty: no charts
 };

@@ -55,7 +55,7 @@ void CheckTrialResolutions(const Scene& scene, const PlannerOptions& base, const
 StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& options, const StudyTrialIdentity& id,
                           CollisionChecker& checker,
                           const std::function<PenetrationDepthAnalyser*()>& analyser,
-                          const std::atomic<bool>* interrupt) {
+                          const StopSignal& stop) {
   using Clock = std::chrono::steady_clock;
   const auto began = Clock::now();
   StudyTrialRecord r;
@@ -66,16 +66,15 @@ StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& op
   r.resolution = *options.resolution;
   r.range = *options.range;
 
-  const StopCondition stop(options.time_limit_s, options.max_iterations, std::nullopt, interrupt);
+  const StopCondition trial_stop(stop.Within(options.time_limit_s), options.max_iterations);
   SolveSettings solve;
-  solve.interrupt = interrupt;
   solve.depth_pass = DepthPass::kVerifiedPath;
   solve.analyser = analyser;
-  const SolveOutcome outcome = SolveAndAnalyse(play_scene, options, checker, stop, solve);
-  const PlanReport& report = outcome.report;
+  const PlanStages stages = SolveAndAnalyse(play_scene, options, checker, trial_stop, solve);
+  const PlanReport report = MakePlanReport(play_scene, options, checker.BackendName(), stages);
 
   r.status = report.status;
-  r.search_status = ToString(outcome.search_status);
+  r.search_status = stages.search.status;
   r.iterations = report.counters.iterations;
   r.nodes = report.counters.nodes;
   r.collision_checks = report.counters.collision_checks;
@@ -105,8 +104,8 @@ StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& op
       r.parts[i].pd_upper = pass.parts[i].max_upper;
       r.parts[i].pd_exact = pass.parts[i].exact;
     }
-  } else if (outcome.depth_pass_interrupted) {
-    r.status = "interrupted";  // the post-pass did not run: not a complete trial
+  } else if (stages.depth_pass_interrupted) {
+    r.status = PlanStatus::kInterrupted;  // the post-pass did not run: not a complete trial
   }
   r.total_s = std::chrono::duration<double>(Clock::now() - began).count();
   return r;

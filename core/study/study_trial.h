@@ -11,7 +11,6 @@
 // scene when the study does not fix them. Deterministic for a seed when the search is
 // stopped by its iteration limit (one thread).
 
-#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -55,11 +54,12 @@ struct StudyTrialIdentity {
 
 /// Runs one trial. `checker` must have been built from `play_scene`; `analyser` gives the
 /// penetration-depth analyser for that scene (called only when the path is verified; an
-/// empty function or a null answer: the PD bracket stays null). `interrupt` (may be null) stops the search and the post-processing; the record
-/// then has status "interrupted".
+/// empty function or a null answer: the PD bracket stays null). `stop`'s interrupt stops the
+/// search and the post-processing (the trial's own time limit is options.time_limit_s,
+/// within `stop`'s deadline, if any); the record then has status kInterrupted.
 StudyTrialRecord RunStudyTrial(const Scene& play_scene, const PlannerOptions& options, const StudyTrialIdentity& id,
                           CollisionChecker& checker,
                           const std::function<PenetrationDepthAnalyser*()>& analyser,
-                          const std::atomic<bool>* interrupt);
+                          const StopSignal& stop);
 
 }  // namespace nudge

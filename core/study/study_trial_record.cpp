@@ -25,6 +25,12 @@ std::optional<T> GetOptional(const json& j, const char* key) {
   return Get<T>(j, key);
 }
 
+PlanStatus GetStatus(const json& j, const char* key) {
+  const auto status = PlanStatusFromString(Get<std::string>(j, key));
+  if (!status) throw std::invalid_argument(std::string("key \"") + key + "\" is no status");
+  return *status;
+}
+
 json Nullable(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
 }  // namespace
@@ -44,8 +50,8 @@ json ToJson(const StudyTrialRecord& r) {
   j["variant"] = r.variant;
   j["run"] = r.run;
   j["seed"] = r.seed;
-  j["status"] = r.status;
-  j["search_status"] = r.search_status;
+  j["status"] = ToString(r.status);
+  j["search_status"] = ToString(r.search_status);
   j["iterations"] = r.iterations;
   j["nodes"] = r.nodes;
   j["collision_checks"] = r.collision_checks;
@@ -72,8 +78,8 @@ StudyTrialRecord StudyTrialRecordFromJson(const json& j) {
   r.variant = Get<std::string>(j, "variant");
   r.run = Get<int>(j, "run");
   r.seed = Get<std::uint64_t>(j, "seed");
-  r.status = Get<std::string>(j, "status");
-  r.search_status = Get<std::string>(j, "search_status");
+  r.status = GetStatus(j, "status");
+  r.search_status = GetStatus(j, "search_status");
   r.iterations = Get<std::uint64_t>(j, "iterations");
   r.nodes = Get<std::uint64_t>(j, "nodes");
   r.collision_checks = Get<std::uint64_t>(j, "collision_checks");

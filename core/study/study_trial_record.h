@@ -27,6 +27,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/plan_status.h"
+
 namespace nudge {
 
 struct StudyTrialPart {
@@ -44,8 +46,8 @@ struct StudyTrialRecord {
   std::string variant;
   int run = 0;
   std::uint64_t seed = 0;
-  std::string status;
-  std::string search_status;
+  PlanStatus status = PlanStatus::kTimeout;         ///< report.json's (ReportStatus)
+  PlanStatus search_status = PlanStatus::kTimeout;  ///< Plan()'s
   std::uint64_t iterations = 0, nodes = 0, collision_checks = 0, motion_checks = 0;
   double time_s = 0.0;
   double postprocess_s = 0.0;
@@ -60,11 +62,12 @@ struct StudyTrialRecord {
   std::string message;
   std::vector<StudyTrialPart> parts;
 
-  bool Solved() const { return status == "solved"; }
+  bool Solved() const { return status == PlanStatus::kSolved; }
 };
 
 nlohmann::json ToJson(const StudyTrialRecord& record);
-/// Throws std::invalid_argument naming the first missing or mistyped key.
+/// Throws std::invalid_argument naming the first missing or mistyped key (a status not
+/// spelled as ToString spells one is mistyped).
 StudyTrialRecord StudyTrialRecordFromJson(const nlohmann::json& j);
 /// One line of trials.jsonl: the JSON on one line, with a final newline.
 std::string TrialLine(const StudyTrialRecord& record);

@@ -15,4 +15,12 @@ std::string ToString(PlanStatus status) {
   return "unknown";
 }
 
+std::optional<PlanStatus> PlanStatusFromString(const std::string& text) {
+  for (const PlanStatus s : {PlanStatus::kSolved, PlanStatus::kTimeout, PlanStatus::kInvalidStart,
+                             PlanStatus::kInvalidGoal, PlanStatus::kInterrupted, PlanStatus::kNodeLimit,
+                             PlanStatus::kUnverified})
+    if (ToString(s) == text) return s;
+  return std::nullopt;
+}
+
 }  // namespace nudge

@@ -2,6 +2,7 @@
 // How a planning run, or a step of a command, ended: the status every stage reports
 // (core/space/plan_result.h carries it with the path; core/util/stop_signal.h stops with it).
 
+#include <optional>
 #include <string>
 
 namespace nudge {
@@ -20,7 +21,11 @@ enum class PlanStatus {
 };
 
 /// The report's spelling: "solved", "timeout", "invalid_start", "invalid_goal",
-/// "interrupted", "node_limit", "unverified".
+/// "interrupted", "node_limit", "unverified". The one place a status becomes text (JSON,
+/// HTML, the command's summary); code compares the enum.
 std::string ToString(PlanStatus status);
+/// The status spelled `text` by ToString, or nullopt for any other text (reading a
+/// status back from a file written by ToString).
+std::optional<PlanStatus> PlanStatusFromString(const std::string& text);
 
 }  // namespace nudge

@@ -29,6 +29,12 @@ StopSignal StopSignal::WithCancel(const std::atomic<bool>* cancel) const {
   return out;
 }
 
+StopSignal StopSignal::WithoutDeadline() const {
+  StopSignal out = *this;
+  out.deadline_.reset();
+  return out;
+}
+
 std::optional<PlanStatus> StopSignal::Reached() const {
   if (Interrupted()) return PlanStatus::kInterrupted;
   if (DeadlinePassed()) return PlanStatus::kTimeout;

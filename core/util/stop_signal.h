@@ -4,8 +4,12 @@
 // building, the planners, the post-processing and the analyses): the command's deadline,
 // counted from the command's start (--time-limit covers all of its work), and the
 // interrupt flag a signal handler sets (tools/nudge/interrupt.h). Polling it costs an
-// atomic load and a clock reading. The planners' StopCondition (core/space/stop_condition.h)
-// adds the iteration and node limits to it.
+// atomic load and a clock reading. It is the one stop value passed down, as OMPL passes one
+// termination condition to both solve and simplify: the raw interrupt flag enters here
+// and nowhere else. Two wrappers add counts to it and still poll it: the planners'
+// StopCondition (core/space/stop_condition.h: iteration and node limits) and the
+// post-processing's WorkBudget (core/util/work_budget.h: a motion-check budget and a time
+// reserve).
 //
 // StopRequested: thrown by the steps that have no partial answer to return (loading a
 // scene, building the collision structures) when their signal is reached; the command
@@ -39,6 +43,10 @@ class StopSignal {
   /// This signal also stopped, as by the interrupt, by `cancel` (may be null): a planner
   /// thread whose search another thread has already won (core/plan/planner.cpp).
   StopSignal WithCancel(const std::atomic<bool>* cancel) const;
+  /// This signal without its deadline (the interrupt and cancel flags kept): for a step
+  /// that ends only when stopped from outside (the minimal-play search's local
+  /// optimisation, whose motion checks the checker's own stop still ends at the deadline).
+  StopSignal WithoutDeadline() const;
 
   bool Interrupted() const {
     return (interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed)) ||
@@ -53,7 +61,6 @@ class StopSignal {
   void ThrowIfStopped() const;
 
   std::optional<Clock::time_point> Deadline() const { return deadline_; }
-  const std::atomic<bool>* Interrupt() const { return interrupt_; }
 
  private:
   const std::atomic<bool>* interrupt_ = nullptr;

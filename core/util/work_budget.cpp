@@ -17,13 +17,13 @@ bool WorkBudget::Interrupted() const { return stop_.Interrupted(); }
 bool WorkBudget::Exhausted(std::uint64_t running) const {
   if (Interrupted()) return true;
   if (max_motion_checks_ && charged_ + running >= *max_motion_checks_) {
-    cut_short_ = true;
+    ended_early_ = true;
     return true;
   }
   if (const auto deadline = stop_.Deadline()) {
     const auto reserve = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(reserve_s_));
     if (Clock::now() + reserve >= *deadline) {
-      cut_short_ = true;
+      ended_early_ = true;
       return true;
     }
   }

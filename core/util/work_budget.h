@@ -1,6 +1,6 @@
 #pragma once
 // How much work the post-processing of a path may still do (core/path/path_postprocess.h):
-// a StopSignal (core/space/stop_condition.h: the run's deadline and the interrupt flag, as
+// the run's StopSignal (core/util/stop_signal.h: the deadline and the interrupt flag, as
 // StopCondition holds it for the search) plus a budget of motion checks (deterministic:
 // what tests and reproducible limits use). The steps that only improve a valid path (shortcutting, displacement
 // minimisation) ask Exhausted() before each attempt and stop early, leaving the path valid;
@@ -35,15 +35,15 @@ class WorkBudget {
   /// plus `running` (those of the step asking) reached max_motion_checks.
   bool Exhausted(std::uint64_t running = 0) const;
   /// Whether Exhausted() said so because of the deadline or the check budget (not the
-  /// interrupt), at least once.
-  bool CutShort() const { return cut_short_; }
+  /// interrupt), at least once: the steps asking ended early with a valid path.
+  bool EndedEarly() const { return ended_early_; }
 
  private:
   StopSignal stop_;
   std::optional<std::uint64_t> max_motion_checks_;
   double reserve_s_ = 0.0;
   std::uint64_t charged_ = 0;
-  mutable bool cut_short_ = false;
+  mutable bool ended_early_ = false;
 };
 
 }  // namespace nudge

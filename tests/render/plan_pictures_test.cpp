@@ -27,7 +27,7 @@ PlanReport WitnessReport(const Scene& scene) {
   r.scene_name = scene.name;
   r.units = scene.units;
   r.collision_backend = "bullet";
-  r.status = "solved";
+  r.status = PlanStatus::kSolved;
   r.seed = r.run_seed = 1;
   r.planner = scene.planner;
   r.planner.resolution = 0.2;
@@ -156,7 +156,7 @@ TEST(WritePlanReportPage, InterruptStopsAfterThePictureBeingDrawn) {
 TEST(WritePlanPictures, UnsolvedRunGetsOnlyTheOverview) {
   const Scene scene = test::SlotTab();
   PlanReport report = WitnessReport(scene);
-  report.status = "timeout";
+  report.status = PlanStatus::kTimeout;
   report.path.clear();
   report.parts = SummariseDisplacements(scene, report.path, 0.2);
   const fs::path dir = FreshDir("unsolved");

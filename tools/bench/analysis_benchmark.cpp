@@ -76,11 +76,11 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       SolveSettings solve;
       solve.depth_pass = DepthPass::kVerifiedPath;
       solve.analyser = [&analyser]() { return analyser.get(); };
-      const SolveOutcome outcome = SolveAndAnalyse(scene, options, *checker, stop, solve);
-      if (!outcome.report.penetration) continue;
+      const PlanStages outcome = SolveAndAnalyse(scene, options, *checker, stop, solve);
+      if (!outcome.penetration) continue;
       ++solved;
-      const PathPenetration& p = *outcome.report.penetration;
-      const double plan_s = outcome.report.counters.time_s + outcome.report.postprocess->time_s;
+      const PathPenetration& p = *outcome.penetration;
+      const double plan_s = outcome.search.counters.time_s + outcome.postprocess->time_s;
       planning.push_back(plan_s);
       pass.push_back(p.time_s);
       samples.push_back(static_cast<double>(p.samples));

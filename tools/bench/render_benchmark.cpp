@@ -140,17 +140,18 @@ int PlanShare(const RenderBenchOptions& o) {
     if (!options.range) options.range = DefaultRange(scene);
     const auto t0 = Clock::now();
     std::unique_ptr<CollisionChecker> checker = collision::MakeChecker(scene, collision::Backend::kBullet);
-    const StopCondition stop(options.time_limit_s, options.max_iterations, std::nullopt, nullptr);
+    const StopCondition stop(options.time_limit_s, options.max_iterations);
     // The search and post-processing as `nudge plan` runs them (the depth pass is left out:
     // this compares the pictures with the planning).
-    const PlanReport report = SolveAndAnalyse(scene, options, *checker, stop, SolveSettings{}).report;
+    const PlanReport report = MakePlanReport(scene, options, checker->BackendName(),
+                                             SolveAndAnalyse(scene, options, *checker, stop, SolveSettings{}));
     const double plan_s = Since(t0);
     const fs::path scene_dir = dir / scene.name;
     fs::create_directories(scene_dir);
     const auto t1 = Clock::now();
     const auto pictures = render::WritePlanPictures(*renderer, scene, report, scene_dir);
     const double pictures_s = Since(t1);
-    std::printf("%-14s %-10s %10.3f %10.3f %10.3f %7.1f%% %9zu\n", scene.name.c_str(), report.status.c_str(), plan_s,
+    std::printf("%-14s %-10s %10.3f %10.3f %10.3f %7.1f%% %9zu\n", scene.name.c_str(), ToString(report.status).c_str(), plan_s,
                 pictures_s, plan_s + pictures_s, 100.0 * pictures_s / (plan_s + pictures_s), pictures.size());
   }
   std::printf("pictures in %s\n", dir.string().c_str());

@@ -211,8 +211,7 @@ int MinPlayCommand::Run() const {
   settings.level.trials = trials_;
   settings.level.trial_time_s = trial_time_s_;
   settings.level.trial_iterations = options.max_iterations;
-  settings.level.interrupt = &interrupt.Flag();
-  settings.level.deadline = run_stop.Deadline();
+  settings.level.stop = run_stop;
   settings.precision = precision_;
   settings.precision_floor = options.resolution.value_or(0.0);
   settings.time_limit_s = total_limit;

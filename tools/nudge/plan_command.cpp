@@ -37,11 +37,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int ExitCodeOf(const std::string& status) {
-  if (status == "solved") return kExitOk;
-  if (status == "invalid_start" || status == "invalid_goal") return kExitInvalidStartGoal;
-  if (status == "interrupted") return kExitInterrupted;
-  return kExitNotSolved;  // timeout, node_limit, unverified
+int ExitCodeOf(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return kExitOk;
+    case PlanStatus::kInvalidStart:
+    case PlanStatus::kInvalidGoal: return kExitInvalidStartGoal;
+    case PlanStatus::kInterrupted: return kExitInterrupted;
+    case PlanStatus::kTimeout:
+    case PlanStatus::kNodeLimit:
+    case PlanStatus::kUnverified: break;
+  }
+  return kExitNotSolved;
 }
 
 std::string Seconds(double s) {
@@ -69,22 +75,32 @@ void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
   };
   const std::string search = count(c.iterations, "iteration") + ", " + count(c.nodes, "node");
   const double post_s = r.postprocess ? r.postprocess->time_s : 0.0;
-  if (r.status == "solved") {
-    out << "solved in " << Seconds(r.total_time_s) << " (search " << Seconds(c.time_s) << ": "
-        << search << "; post-processing " << Seconds(post_s) << ")\n";
-  } else if (r.status == "unverified") {
-    out << "not solved: the search found a path in " << Seconds(c.time_s) << " (" << search
-        << "), but " << r.message << "\n";
-  } else if (r.status == "timeout" || r.status == "node_limit") {
-    out << "not solved within the limits (" << Seconds(c.time_s) << ", " << search << ")\n";
-  } else if (r.status == "interrupted") {
-    out << "interrupted after " << Seconds(r.total_time_s) << " (" << search << ")\n";
-  } else {
-    out << (r.status == "invalid_start" ? "invalid start" : "invalid goal") << ": " << r.message
-        << "\n";
+  bool told = false;  // the message is said on the status line
+  switch (r.status) {
+    case PlanStatus::kSolved:
+      out << "solved in " << Seconds(r.total_time_s) << " (search " << Seconds(c.time_s) << ": "
+          << search << "; post-processing " << Seconds(post_s) << ")\n";
+      break;
+    case PlanStatus::kUnverified:
+      out << "not solved: the search found a path in " << Seconds(c.time_s) << " (" << search
+          << "), but " << r.message << "\n";
+      told = true;
+      break;
+    case PlanStatus::kTimeout:
+    case PlanStatus::kNodeLimit:
+      out << "not solved within the limits (" << Seconds(c.time_s) << ", " << search << ")\n";
+      break;
+    case PlanStatus::kInterrupted:
+      out << "interrupted after " << Seconds(r.total_time_s) << " (" << search << ")\n";
+      break;
+    case PlanStatus::kInvalidStart:
+    case PlanStatus::kInvalidGoal:
+      out << (r.status == PlanStatus::kInvalidStart ? "invalid start" : "invalid goal") << ": " << r.message
+          << "\n";
+      told = true;
+      break;
   }
   // Where the time limit or a signal stopped the run (before the search, or a later step).
-  const bool told = r.status == "unverified" || r.status == "invalid_start" || r.status == "invalid_goal";
   if (!told && !r.message.empty()) out << "  " << r.message << "\n";
   if (!r.path.empty()) {
     TextTable table({"part", "displacement", "play"});
@@ -196,12 +212,12 @@ int PlanCommand::Run() const {
     if (!prepare_output(nullptr)) return kExitBadInput;
     PlanReport report;
     report.nudge_version = NUDGE_VERSION;
-    report.status = ToString(e.Status());
+    report.status = e.Status();
     report.message = e.Status() == PlanStatus::kInterrupted ? "interrupted while reading the scene"
                                                             : "the time limit ran out while reading the scene";
     report.planner = planner_.Apply(PlannerOptions{});
     report.collision_backend = collision::ToString(planner_.Backend());
-    return Finish(report, *folder, dir, scene, began, interrupt.Flag(), /*pictures=*/false, std::nullopt);
+    return Finish(report, *folder, dir, scene, began, loading_stop, /*pictures_wanted=*/false);
   }
   PlannerOptions options = planner_.Apply(scene.planner);
   try {
@@ -228,8 +244,8 @@ int PlanCommand::Run() const {
                           ? "interrupted while building the collision structures"
                           : "the time limit ran out while building the collision structures";
     stopped.seed = options.seed;
-    PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), stopped, std::nullopt);
-    return Finish(report, *folder, dir, scene, began, interrupt.Flag(), false, std::nullopt);
+    PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), PlanStages{stopped});
+    return Finish(report, *folder, dir, scene, began, run_stop, /*pictures_wanted=*/false);
   }
   const StopCondition stop_condition(run_stop, options.max_iterations);
   ProgressLine progress(isatty(STDERR_FILENO) == 1, UnitsLabel(scene.units));
@@ -238,7 +254,6 @@ int PlanCommand::Run() const {
 
   std::unique_ptr<PenetrationDepthAnalyser> analyser;
   SolveSettings solve;
-  solve.interrupt = &interrupt.Flag();
   solve.depth_pass = no_penetration_depth_ ? DepthPass::kOff : DepthPass::kReportedPath;
   solve.analyser = [&]() -> PenetrationDepthAnalyser* {
     try {
@@ -250,26 +265,22 @@ int PlanCommand::Run() const {
   };
   solve.on_progress = on_progress;
   solve.on_step = [&progress](const std::string& step) { progress.Show(step); };
-  const SolveOutcome solved = SolveAndAnalyse(scene, options, *checker, stop_condition, solve);
-  PlanReport report = solved.report;
-  if (solved.depth_pass_timed_out && report.message.empty())
-    report.message = "the time limit ran out before the penetration-depth pass was complete (not reported)";
-  if (needed_ && report.status == "solved" && !interrupt.Flag().load()) {
+  PlanStages stages = SolveAndAnalyse(scene, options, *checker, stop_condition, solve);
+  if (needed_ && ReportStatus(stages) == PlanStatus::kSolved && !run_stop.Interrupted()) {
     LevelSettings level;
     level.trials = trials_;
     level.trial_time_s = options.time_limit_s;
     level.trial_iterations = options.max_iterations;
-    level.interrupt = &interrupt.Flag();
-    level.deadline = run_stop.Deadline();  // one budget with the search above
+    level.stop = run_stop;  // one budget with the search above
     const CheckerFactory factory = [backend, run_stop](const Scene& s) {
       CheckerOptions o;
       o.stop = run_stop;
       return collision::MakeChecker(s, backend, o);
     };
-    const std::size_t n = report.parts.size();
-    report.necessity.assign(n, std::nullopt);
-    for (std::size_t q = 0; q < n && !run_stop.Stopped(); ++q) {
-      progress.Show("necessity test: " + report.parts[q].name + " fixed");
+    const std::vector<std::string> names = ActivePartNames(scene);
+    stages.necessity.assign(names.size(), std::nullopt);
+    for (std::size_t q = 0; q < names.size() && !run_stop.Stopped(); ++q) {
+      progress.Show("necessity test: " + names[q] + " fixed");
       PartNecessity verdict;
       try {
         verdict = TestNecessity(scene, q, options, factory, level, static_cast<std::uint64_t>(0x100 + q) << 16);
@@ -277,26 +288,23 @@ int PlanCommand::Run() const {
         std::cerr << "nudge plan: " << e.what() << "\n";
         return kExitBadInput;
       }
-      if (verdict.Complete()) report.necessity[q] = verdict;
+      if (verdict.Complete()) stages.necessity[q] = verdict;
     }
-    if (interrupt.Flag().load()) {
-      report.status = "interrupted";
-    } else if (run_stop.DeadlinePassed() &&
-               std::any_of(report.necessity.begin(), report.necessity.end(), [](const auto& v) { return !v; })) {
-      // The path stays solved; the verdicts not reached stay null.
-      report.message = "the time limit ran out before the necessity test was complete (parts[].needed is null "
-                       "where it was not)";
-    }
+    // The path stays solved when the deadline ended the test; the verdicts not reached
+    // stay null.
+    stages.necessity_interrupted = run_stop.Interrupted();
+    stages.necessity_timed_out =
+        !stages.necessity_interrupted && run_stop.DeadlinePassed() &&
+        std::any_of(stages.necessity.begin(), stages.necessity.end(), [](const auto& v) { return !v; });
   }
   progress.Clear();
-  return Finish(report, *folder, dir, scene, began, interrupt.Flag(), !no_pictures_, run_stop.Deadline());
+  PlanReport report = MakePlanReport(scene, options, checker->BackendName(), std::move(stages));
+  return Finish(report, *folder, dir, scene, began, run_stop, !no_pictures_);
 }
 
 int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::filesystem::path& dir,
-                        const Scene& scene,
-                        std::chrono::steady_clock::time_point began, const std::atomic<bool>& interrupt,
-                        bool pictures_wanted,
-                        std::optional<std::chrono::steady_clock::time_point> deadline) const {
+                        const Scene& scene, std::chrono::steady_clock::time_point began, const StopSignal& stop,
+                        bool pictures_wanted) const {
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -312,18 +320,18 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
     return kExitBadInput;
   }
   PrintSummary(report, dir, std::cout);
-  if (pictures_wanted && !interrupt.load()) {
+  if (pictures_wanted && !stop.Interrupted()) {
     // The report is complete without them; a failure to render is said, not fatal.
     try {
       render::PlanPictureOptions pictures;
       pictures.before_write = [&folder](const fs::path& file) { folder.Record({file}); };
-      pictures.stop = StopSignal(&interrupt, deadline);  // no picture is started after it
+      pictures.stop = stop;  // no picture is started after it
       bool cut = false;
       pictures.stopped_early = &cut;
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
       std::cout << "pictures: " << files.size() << " files"
                 << (!cut                ? ""
-                    : interrupt.load() ? " (interrupted: the rest not drawn)"
+                    : stop.Interrupted() ? " (interrupted: the rest not drawn)"
                                        : " (the time limit ran out: the rest not drawn)")
                 << ", page: " << (dir / "report.html").string() << "\n";
     } catch (const std::exception& e) {
@@ -332,7 +340,7 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
   }
   // A signal while the pictures were drawn: report.json is complete with its status, the
   // exit code still says the run was interrupted.
-  return interrupt.load() ? kExitInterrupted : ExitCodeOf(report.status);
+  return stop.Interrupted() ? kExitInterrupted : ExitCodeOf(report.status);
 }
 
 }  // namespace nudge::cli

@@ -26,7 +26,6 @@
 // written: status "timeout" or "interrupted", no path, `message` saying where it stopped.
 // The pictures are drawn after the report, outside the limit.
 
-#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -52,12 +51,11 @@ class PlanCommand {
   int Run() const;
 
  private:
-  /// Writes the report (and the pictures when wanted, not interrupted and until `deadline`,
-  /// the command's time limit), prints the summary; returns the exit code.
-  int Finish(PlanReport& report, ReportFolder& folder, const std::filesystem::path& dir,
-             const Scene& scene,
-             std::chrono::steady_clock::time_point began, const std::atomic<bool>& interrupt,
-             bool pictures_wanted, std::optional<std::chrono::steady_clock::time_point> deadline) const;
+  /// Writes the report with the command's own fields (the scene file as given, the total
+  /// time since `began`), draws the pictures when wanted and `stop` (the command's: its
+  /// interrupt and time limit) allows, prints the summary; returns the exit code.
+  int Finish(PlanReport& report, ReportFolder& folder, const std::filesystem::path& dir, const Scene& scene,
+             std::chrono::steady_clock::time_point began, const StopSignal& stop, bool pictures_wanted) const;
 
   CLI::App* command_ = nullptr;
   SceneOptions scene_;

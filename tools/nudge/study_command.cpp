@@ -147,7 +147,7 @@ int StudyCommand::RunStudyCommand() const {
   StudySessionOptions options;
   options.dir = output_dir_;
   options.jobs = jobs_;
-  options.interrupt = &interrupt.Flag();
+  options.stop = StopSignal(&interrupt.Flag(), std::nullopt);
   options.progress = quiet_ ? nullptr : &std::cerr;
   if (!no_charts_) options.charts = &WriteStudyCharts;
 

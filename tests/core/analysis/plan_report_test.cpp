@@ -138,9 +138,9 @@ TEST(PlanReport, SolvedRunHasEveryKeyAndTheMinimisedAnswer) {
   post_options.zero_displacements = false;
   PostProcessResult post =
       PostProcessPath(*checker, space, scene, result.path, kResolution, result.seed, post_options);
-  ASSERT_TRUE(post.verified) << post.failure;
+  ASSERT_TRUE(post.Verified()) << post.failure;
   const std::size_t processed = post.path.size();
-  const PlanReport report = MakePlanReport(scene, options, "bullet", result, std::move(post));
+  const PlanReport report = MakePlanReport(scene, options, "bullet", PlanStages{result, std::move(post)});
   const json j = json::parse(ReportJsonText(report));
   ExpectSchema(j);
 
@@ -195,7 +195,7 @@ TEST(PlanReport, InvalidStartHasEveryKeyAndNoPath) {
   result.status = PlanStatus::kInvalidStart;
   result.seed = 77;
   result.message = "start: the robot touches passive part 'wall' at (0, 0, 0)";
-  const PlanReport report = MakePlanReport(scene, Effective(), "fcl", result, std::nullopt);
+  const PlanReport report = MakePlanReport(scene, Effective(), "fcl", PlanStages{result});
   const json j = ToJson(report);
   ExpectSchema(j);
   EXPECT_EQ(j["status"], "invalid_start");
@@ -212,19 +212,24 @@ TEST(PlanReport, InvalidStartHasEveryKeyAndNoPath) {
 
 TEST(PlanReport, StatusOfEveryOutcome) {
   PostProcessResult verified;
-  verified.verified = true;
+  verified.status = PlanStatus::kSolved;
   PostProcessResult failed;
   failed.failure = "the path fails verification";
   PostProcessResult interrupted;
-  interrupted.interrupted = true;
-  EXPECT_EQ(ReportStatus(PlanStatus::kSolved, &verified), "solved");
-  EXPECT_EQ(ReportStatus(PlanStatus::kSolved, &failed), "unverified");
-  EXPECT_EQ(ReportStatus(PlanStatus::kSolved, &interrupted), "interrupted");
-  EXPECT_EQ(ReportStatus(PlanStatus::kSolved, nullptr), "unverified");
-  EXPECT_EQ(ReportStatus(PlanStatus::kTimeout, nullptr), "timeout");
-  EXPECT_EQ(ReportStatus(PlanStatus::kInvalidStart, nullptr), "invalid_start");
-  EXPECT_EQ(ReportStatus(PlanStatus::kInvalidGoal, nullptr), "invalid_goal");
-  EXPECT_EQ(ReportStatus(PlanStatus::kInterrupted, nullptr), "interrupted");
+  interrupted.status = PlanStatus::kInterrupted;
+  const auto status = [](PlanStatus search, const std::optional<PostProcessResult>& post) {
+    PlanResult result;
+    result.status = search;
+    return ToString(ReportStatus(PlanStages{result, post}));
+  };
+  EXPECT_EQ(status(PlanStatus::kSolved, verified), "solved");
+  EXPECT_EQ(status(PlanStatus::kSolved, failed), "unverified");
+  EXPECT_EQ(status(PlanStatus::kSolved, interrupted), "interrupted");
+  EXPECT_EQ(status(PlanStatus::kSolved, std::nullopt), "unverified");
+  EXPECT_EQ(status(PlanStatus::kTimeout, std::nullopt), "timeout");
+  EXPECT_EQ(status(PlanStatus::kInvalidStart, std::nullopt), "invalid_start");
+  EXPECT_EQ(status(PlanStatus::kInvalidGoal, std::nullopt), "invalid_goal");
+  EXPECT_EQ(status(PlanStatus::kInterrupted, std::nullopt), "interrupted");
 }
 
 TEST(PlanReport, UnverifiedPathIsReportedWithTheFailure) {
@@ -233,7 +238,7 @@ TEST(PlanReport, UnverifiedPathIsReportedWithTheFailure) {
   post.raw_valid = true;
   post.failure = "the path fails verification at 10x finer resolution (0.005): ...";
   post.path = SolvedResult().path;
-  const PlanReport report = MakePlanReport(scene, Effective(), "bullet", SolvedResult(), std::move(post));
+  const PlanReport report = MakePlanReport(scene, Effective(), "bullet", PlanStages{SolvedResult(), std::move(post)});
   const json j = ToJson(report);
   ExpectSchema(j);
   EXPECT_EQ(j["status"], "unverified");

@@ -121,7 +121,7 @@ TEST_P(MinimiserTest, InterruptLeavesTheOffsetsAlone) {
   Path path = {At(0, 0, -10, {V::Zero(), V::Zero()}), At(0, 0, 10, {V(2, 0, 0), V(1, 0, 0)})};
   const Path before = path;
   const std::atomic<bool> interrupt{true};
-  const MinimiserStats stats = MinimiseDisplacements(*checker, space, path, kResolution, {}, &interrupt);
+  const MinimiserStats stats = MinimiseDisplacements(*checker, space, path, kResolution, {}, WorkBudget(StopSignal(&interrupt, std::nullopt)));
   EXPECT_EQ(stats.evaluations, 0u);
   EXPECT_EQ(path[1].offsets, before[1].offsets);
 }
@@ -247,7 +247,7 @@ TEST_P(WitnessTest, MinimisedWitnessPathNeedsWhatTheReadmeSays) {
     raw.back().offsets = witness;
   }
   const PostProcessResult post = PostProcessPath(*checker, space, scene, raw, resolution, 1, options);
-  ASSERT_TRUE(post.verified) << post.failure;
+  ASSERT_TRUE(post.Verified()) << post.failure;
   for (const PartDisplacement& d : SummariseDisplacements(scene, post.path, resolution)) {
     if (!binding.count(d.name)) {
       EXPECT_EQ(d.max_displacement, 0.0) << d.name;

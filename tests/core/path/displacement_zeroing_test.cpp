@@ -102,7 +102,7 @@ void ExpectZeroedClipKeptPin(Fixture& f, const Path& before, const Path& path, c
                              const ZeroingStats& stats) {
   EXPECT_EQ(stats.parts_tried, 2u);
   EXPECT_EQ(stats.parts_zeroed, 1u);
-  EXPECT_FALSE(stats.cut_short);
+  EXPECT_FALSE(stats.ended_early);
   EXPECT_GT(stats.pushes, 0u);
   EXPECT_GT(stats.motion_checks, 0u);
   EXPECT_EQ(MaxOffset(path, 0), 0.0) << "the clip need not move";
@@ -137,7 +137,7 @@ TEST(DisplacementZeroing, TheRobotPassesAPartItHasRoomForAndTheOtherKeepsItsOffs
   Path clip_only_ceiling = RawPath();
   ZeroingStats clip_stats;
   ASSERT_TRUE(ZeroPartDisplacement(*f.checker, f.space, clip_only, clip_only_ceiling, 0, kResolution, f.Zeroing(),
-                                   nullptr, nullptr, nullptr, clip_stats));
+                                   nullptr, WorkBudget(), clip_stats));
   ExpectSamePath(path, clip_only);
   ExpectSamePath(ceiling, clip_only_ceiling);
 }
@@ -150,7 +150,7 @@ TEST(DisplacementZeroing, APartThatMustMoveLeavesThePathAsItWas) {
   const Path ceiling_before = ceiling;
   ZeroingStats stats;
   EXPECT_FALSE(ZeroPartDisplacement(*f.checker, f.space, path, ceiling, 1, kResolution, f.Zeroing(), nullptr,
-                                    nullptr, nullptr, stats));
+                                    WorkBudget(), stats));
   EXPECT_EQ(stats.parts_tried, 1u);
   EXPECT_EQ(stats.parts_zeroed, 0u);
   EXPECT_EQ(stats.pushes, 0u) << "counted for kept attempts only";
@@ -191,8 +191,8 @@ TEST(DisplacementZeroing, AnExhaustedBudgetOrAnInterruptChangesNothing) {
     Path path = before;
     Path ceiling = RawPath();
     const ZeroingStats stats =
-        ZeroDisplacements(*f.checker, f.space, path, ceiling, kResolution, f.Zeroing(), {}, nullptr, &budget);
-    EXPECT_TRUE(stats.cut_short);
+        ZeroDisplacements(*f.checker, f.space, path, ceiling, kResolution, f.Zeroing(), {}, budget);
+    EXPECT_TRUE(stats.ended_early);
     EXPECT_EQ(stats.parts_zeroed, 0u);
     ExpectSamePath(path, before);
     return stats;
@@ -205,7 +205,7 @@ TEST(DisplacementZeroing, AnExhaustedBudgetOrAnInterruptChangesNothing) {
   Path unbounded_ceiling = RawPath();
   ZeroingStats free_run;
   ASSERT_TRUE(ZeroPartDisplacement(*f.checker, f.space, unbounded, unbounded_ceiling, 0, kResolution, f.Zeroing(),
-                                   nullptr, nullptr, nullptr, free_run));
+                                   nullptr, WorkBudget(), free_run));
   const std::uint64_t full = free_run.motion_checks;
   ASSERT_GT(full, 4u);
   for (const std::uint64_t checks : {std::uint64_t{1}, std::uint64_t{2}, full / 3, full / 2, full - 1}) {
@@ -216,8 +216,8 @@ TEST(DisplacementZeroing, AnExhaustedBudgetOrAnInterruptChangesNothing) {
     Path path = before;
     Path ceiling = RawPath();
     const ZeroingStats stats =
-        ZeroDisplacements(*f.checker, f.space, path, ceiling, kResolution, f.Zeroing(), {}, &interrupt);
-    EXPECT_TRUE(stats.cut_short);
+        ZeroDisplacements(*f.checker, f.space, path, ceiling, kResolution, f.Zeroing(), {}, WorkBudget(StopSignal(&interrupt, std::nullopt)));
+    EXPECT_TRUE(stats.ended_early);
     EXPECT_EQ(stats.parts_tried, 0u);
     ExpectSamePath(path, before);
   }

@@ -47,10 +47,10 @@ TEST(PathPostprocess, TabPathEndsWithExactlyWhatTheTabMustMove) {
   options.zero_displacements = false;
   const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42, options);
   EXPECT_TRUE(r.raw_valid);
-  ASSERT_TRUE(r.verified) << r.failure;
+  ASSERT_TRUE(r.Verified()) << r.failure;
   judge::ExpectJudgedFree(r.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_TRUE(r.failure.empty());
-  EXPECT_FALSE(r.interrupted);
+  EXPECT_NE(r.status, PlanStatus::kInterrupted);
   EXPECT_EQ(r.raw_waypoints, raw.size());
   EXPECT_DOUBLE_EQ(r.verification_resolution, kResolution / 10);
   EXPECT_LE(RobotPathLength(space, r.path), RobotPathLength(space, raw) + 1e-12);
@@ -78,7 +78,7 @@ TEST(PathPostprocess, TheZeroingPassesTheTabWhereTheBoundsLeaveRoom) {
   const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
   const Path raw = RawTabPath();
   const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 42);
-  ASSERT_TRUE(r.verified) << r.failure;
+  ASSERT_TRUE(r.Verified()) << r.failure;
   judge::ExpectJudgedFree(r.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_EQ(r.zeroing.parts_tried, 1u) << "the bystander is minimised to 0 first";
   EXPECT_EQ(r.zeroing.parts_zeroed, 1u);
@@ -105,7 +105,7 @@ TEST(PathPostprocess, SameSeedSameResult) {
                     At(0, 0, 10, {V(2.5, 0, 0), V::Zero()})};
   const PostProcessResult a = PostProcessPath(*checker, space, scene, raw, kResolution, 5);
   const PostProcessResult b = PostProcessPath(*checker, space, scene, raw, kResolution, 5);
-  ASSERT_TRUE(a.verified) << a.failure;
+  ASSERT_TRUE(a.Verified()) << a.failure;
   judge::ExpectJudgedFree(a.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) {
@@ -125,7 +125,7 @@ TEST(PathPostprocess, UnrepairablePathIsNotVerifiedAndTheFailureNamesThePart) {
   const PostProcessResult r =
       PostProcessPath(*checker, space, scene, {At(0, 0, 0, {}), At(10, 0, 0, {})}, 1.0, 1);
   EXPECT_TRUE(r.raw_valid);
-  EXPECT_FALSE(r.verified);
+  EXPECT_FALSE(r.Verified());
   EXPECT_FALSE(r.first_fine_verification.valid);
   EXPECT_NE(r.failure.find("10x finer resolution"), std::string::npos) << r.failure;
   EXPECT_NE(r.failure.find("touches wall"), std::string::npos) << r.failure;
@@ -143,7 +143,7 @@ TEST(PathPostprocess, InvalidRawPathSkipsShortcutAndMinimisation) {
   EXPECT_FALSE(r.raw_valid);
   EXPECT_EQ(r.shortcut.attempts, 0);
   EXPECT_EQ(r.minimiser.evaluations, 0u);
-  EXPECT_FALSE(r.verified) << "no offset to re-grow, no detour around a tab across the travel";
+  EXPECT_FALSE(r.Verified()) << "no offset to re-grow, no detour around a tab across the travel";
   EXPECT_EQ(r.status, PlanStatus::kUnverified);
 }
 
@@ -153,10 +153,10 @@ TEST(PathPostprocess, InterruptStopsAndIsNotVerified) {
   const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
   const std::atomic<bool> interrupt{true};
   PostProcessOptions options;
-  options.interrupt = &interrupt;
+  options.stop = StopSignal(&interrupt, std::nullopt);
   const PostProcessResult r = PostProcessPath(*checker, space, scene, RawTabPath(), kResolution, 1, options);
-  EXPECT_TRUE(r.interrupted);
-  EXPECT_FALSE(r.verified);
+  EXPECT_EQ(r.status, PlanStatus::kInterrupted);
+  EXPECT_FALSE(r.Verified());
   EXPECT_EQ(r.minimiser.evaluations, 0u);
   EXPECT_EQ(r.status, PlanStatus::kInterrupted);
 }
@@ -171,9 +171,9 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
   const Path raw = RawTabPath();
   const PostProcessResult full = PostProcessPath(*checker, space, scene, raw, kResolution, 7);
-  ASSERT_TRUE(full.verified) << full.failure;
+  ASSERT_TRUE(full.Verified()) << full.failure;
   judge::ExpectJudgedFree(full.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
-  EXPECT_FALSE(full.cut_short);
+  EXPECT_FALSE(full.ended_early);
   EXPECT_EQ(full.status, PlanStatus::kSolved);
   const std::uint64_t spent =
       full.shortcut.motion_checks + full.minimiser.motion_checks + full.zeroing.motion_checks;
@@ -182,10 +182,10 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   PostProcessOptions none;
   none.max_motion_checks = 0;
   const PostProcessResult zero = PostProcessPath(*checker, space, scene, raw, kResolution, 7, none);
-  EXPECT_TRUE(zero.cut_short);
+  EXPECT_TRUE(zero.ended_early);
   EXPECT_EQ(zero.shortcut.attempts, 0);
   EXPECT_EQ(zero.minimiser.evaluations, 0u);
-  ASSERT_TRUE(zero.verified) << zero.failure;
+  ASSERT_TRUE(zero.Verified()) << zero.failure;
   judge::ExpectJudgedFree(zero.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_EQ(zero.status, PlanStatus::kSolved);
   EXPECT_GT(zero.first_fine_verification.motion_checks, 0u) << "verification still ran";
@@ -194,8 +194,8 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   PostProcessOptions some;
   some.max_motion_checks = spent / 4;
   const PostProcessResult cut = PostProcessPath(*checker, space, scene, raw, kResolution, 7, some);
-  EXPECT_TRUE(cut.cut_short);
-  ASSERT_TRUE(cut.verified) << cut.failure;
+  EXPECT_TRUE(cut.ended_early);
+  ASSERT_TRUE(cut.Verified()) << cut.failure;
   judge::ExpectJudgedFree(cut.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
   EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution).valid);
   EXPECT_TRUE(VerifyPath(*checker, space, cut.path, kResolution / 10).valid);
@@ -206,7 +206,7 @@ TEST(PathPostprocess, ACheckBudgetCutsImprovementsButNeverVerification) {
   PostProcessOptions plenty;
   plenty.max_motion_checks = spent * 10;
   const PostProcessResult same = PostProcessPath(*checker, space, scene, raw, kResolution, 7, plenty);
-  EXPECT_FALSE(same.cut_short);
+  EXPECT_FALSE(same.ended_early);
   ASSERT_EQ(same.path.size(), full.path.size());
   for (std::size_t i = 0; i < same.path.size(); ++i) {
     EXPECT_EQ(same.path[i].robot.position, full.path[i].robot.position) << i;
@@ -221,12 +221,12 @@ TEST(PathPostprocess, APastDeadlineStillVerifies) {
   const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
   const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
   PostProcessOptions options;
-  options.deadline = WorkBudget::Clock::now() - std::chrono::seconds(1);
+  options.stop = StopSignal(nullptr, StopSignal::Clock::now() - std::chrono::seconds(1));
   const PostProcessResult r = PostProcessPath(*checker, space, scene, RawTabPath(), kResolution, 7, options);
-  EXPECT_TRUE(r.cut_short);
+  EXPECT_TRUE(r.ended_early);
   EXPECT_EQ(r.shortcut.attempts, 0);
   EXPECT_EQ(r.minimiser.evaluations, 0u);
-  EXPECT_TRUE(r.verified) << r.failure;
+  EXPECT_TRUE(r.Verified()) << r.failure;
   EXPECT_EQ(r.status, PlanStatus::kSolved);
   judge::ExpectJudgedFree(r.path, scene, space.InterpolationMode(), kResolution, checker->ContactTolerance());
 }
@@ -250,8 +250,8 @@ TEST(PathPostprocess, ACutShortVerificationIsATimeoutNeverSolved) {
   EXPECT_TRUE(v.defects.empty()) << "a cut check is no defect";
 
   const PostProcessResult r = PostProcessPath(*checker, space, scene, raw, kResolution, 7, {});
-  EXPECT_FALSE(r.verified);
-  EXPECT_TRUE(r.timed_out);
+  EXPECT_FALSE(r.Verified());
+  EXPECT_EQ(r.status, PlanStatus::kTimeout);
   EXPECT_EQ(r.status, PlanStatus::kTimeout);
   EXPECT_EQ(FinalStatus(PlanStatus::kSolved, &r), PlanStatus::kTimeout);
 

@@ -154,7 +154,7 @@ PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed) {
   const ConfigSpace space = ConfigSpace::FromScene(scene, options);
   const double r = DefaultResolution(scene);
   PostProcessResult post = PostProcessPath(*checker, space, scene, result.path, r, result.seed);
-  EXPECT_TRUE(post.verified) << post.failure;
+  EXPECT_TRUE(post.Verified()) << post.failure;
   ExpectValidPath(post.path, scene, space, *checker, r);
 
   // The largest yaw error the resolution admits: 6 cos psi + 40 sin psi = 8 + 2 r.
@@ -338,7 +338,7 @@ TEST(PlannerTest, StopsWithTheStopConditionsStatus) {
     EXPECT_EQ(r.counters.iterations, 200u * static_cast<unsigned>(threads));
     EXPECT_TRUE(r.path.empty());
     std::atomic<bool> interrupt{true};
-    const StopCondition stop(0.0, std::nullopt, std::nullopt, &interrupt);
+    const StopCondition stop(StopSignal(&interrupt, std::nullopt), std::nullopt);
     EXPECT_EQ(Plan(scene, options, *checker, stop).status, PlanStatus::kInterrupted);
   }
 }

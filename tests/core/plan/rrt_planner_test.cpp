@@ -35,7 +35,7 @@ struct Search {
                                            space.AtRest(scene.robot.goal), range, resolution, seed,
                                            tuning);
     const StopCondition stop(0.0, iterations);
-    return planner->Run(stop, cancel, observer);
+    return planner->Run(stop.WithCancel(cancel), observer);
   }
 
   Scene scene;
@@ -204,7 +204,7 @@ TEST(RrtPlannerTest, StopsByIterationsNodesInterruptAndCancel) {
     Search s(scene, o);
     s.planner = std::make_unique<RrtPlanner>(s.space, o, *s.checker, s.space.AtRest(scene.robot.start),
                                              s.space.AtRest(scene.robot.goal), s.range, s.resolution, 1);
-    const StopCondition stop(0.0, std::nullopt, std::nullopt, &interrupt);
+    const StopCondition stop(StopSignal(&interrupt, std::nullopt), std::nullopt);
     EXPECT_EQ(s.planner->Run(stop).status, PlanStatus::kInterrupted);
   }
   {

@@ -90,7 +90,7 @@ TEST(ReportHtml, HoldsSummarySentencesAndPictures) {
   r.scene_name = "fig1 <screws>";
   r.scene_file = "models/fig1-screws/scene.yaml";
   r.units = Units::kMillimetre;
-  r.status = "solved";
+  r.status = PlanStatus::kSolved;
   r.seed = 42;
   r.run_seed = 42;
   r.total_time_s = 1.25;
@@ -124,7 +124,7 @@ TEST(ReportHtml, HoldsSummarySentencesAndPictures) {
 TEST(ReportHtml, NoPathNoClaims) {
   PlanReport r;
   r.scene_name = "s";
-  r.status = "timeout";
+  r.status = PlanStatus::kTimeout;
   PartDisplacement a;
   a.name = "tab";
   a.play = 3;
@@ -139,7 +139,7 @@ TEST(ReportHtml, PlanPageCarriesDepthAndNecessity) {
   PlanReport r;
   r.scene_name = "s";
   r.units = Units::kMillimetre;
-  r.status = "solved";
+  r.status = PlanStatus::kSolved;
   r.path.resize(3);
   PartDisplacement b;
   b.name = "screw-B";

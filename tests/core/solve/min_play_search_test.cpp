@@ -230,7 +230,7 @@ TEST(MinPlaySearch, InterruptStopsWithWhatWasFound) {
   const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "pins-1" / "scene.yaml");
   std::atomic<bool> stop{true};
   MinPlaySettings settings = Settings(4000);
-  settings.level.interrupt = &stop;
+  settings.level.stop = StopSignal(&stop, std::nullopt);
   const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings);
   EXPECT_TRUE(r.interrupted);
   ASSERT_TRUE(r.common.has_value());

@@ -38,8 +38,9 @@ struct Fixture {
     analyser = collision::MakePenetrationAnalyser(scene, *checker);
   }
   StopCondition Stop(const std::atomic<bool>* interrupt = nullptr) const {
-    return StopCondition(options.time_limit_s, options.max_iterations, std::nullopt, interrupt);
+    return StopCondition(StopSignal::After(options.time_limit_s, interrupt), options.max_iterations);
   }
+  PlanReport Report(PlanStages stages) const { return MakePlanReport(scene, options, "bullet", std::move(stages)); }
 };
 
 TEST(SolveAndAnalyse, IsThePlanPostProcessReportAndDepthSequence) {
@@ -49,12 +50,12 @@ TEST(SolveAndAnalyse, IsThePlanPostProcessReportAndDepthSequence) {
   settings.depth_pass = DepthPass::kReportedPath;
   settings.analyser = [&f]() { return f.analyser.get(); };
   settings.on_step = [&steps](const std::string& s) { steps.push_back(s); };
-  const SolveOutcome outcome = SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(), settings);
-  ASSERT_EQ(outcome.search_status, PlanStatus::kSolved);
-  const PlanReport& r = outcome.report;
-  ASSERT_EQ(r.status, "solved");
+  const PlanStages outcome = SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(), settings);
+  ASSERT_EQ(outcome.search.status, PlanStatus::kSolved);
+  const PlanReport r = f.Report(outcome);
+  ASSERT_EQ(r.status, PlanStatus::kSolved);
   ASSERT_TRUE(r.postprocess.has_value());
-  EXPECT_TRUE(r.postprocess->verified);
+  EXPECT_TRUE(r.postprocess->Verified());
   judge::ExpectJudgedFree(r.path, f.scene, f.options.interpolation, *f.options.resolution, f.checker->ContactTolerance());
   EXPECT_EQ(steps.size(), 2u);
 
@@ -64,10 +65,10 @@ TEST(SolveAndAnalyse, IsThePlanPostProcessReportAndDepthSequence) {
   ASSERT_EQ(result.status, PlanStatus::kSolved);
   const ConfigSpace space = ConfigSpace::FromScene(f.scene, f.options);
   PostProcessOptions post_options;
-  post_options.deadline = stop.Deadline();
+  post_options.stop = stop.Signal();
   PostProcessResult post =
       PostProcessPath(*f.checker, space, f.scene, result.path, *f.options.resolution, result.seed, post_options);
-  const PlanReport manual = MakePlanReport(f.scene, f.options, "bullet", result, std::move(post));
+  const PlanReport manual = f.Report(PlanStages{result, std::move(post)});
   ASSERT_EQ(manual.path.size(), r.path.size());
   for (std::size_t j = 0; j < r.path.size(); ++j) {
     EXPECT_EQ(manual.path[j].robot.position, r.path[j].robot.position) << j;
@@ -98,7 +99,7 @@ TEST(SolveAndAnalyse, DepthPassOnlyWhereAsked) {
     return f.analyser.get();
   };
   settings.depth_pass = DepthPass::kOff;
-  EXPECT_FALSE(SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(), settings).report.penetration);
+  EXPECT_FALSE(SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(), settings).penetration);
   EXPECT_EQ(asked, 0);
   // A null analyser skips the pass without calling it interrupted.
   settings.depth_pass = DepthPass::kVerifiedPath;
@@ -106,9 +107,9 @@ TEST(SolveAndAnalyse, DepthPassOnlyWhereAsked) {
     ++asked;
     return nullptr;
   };
-  const SolveOutcome none = SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(), settings);
-  EXPECT_EQ(none.report.status, "solved");
-  EXPECT_FALSE(none.report.penetration);
+  const PlanStages none = SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(), settings);
+  EXPECT_EQ(ReportStatus(none), PlanStatus::kSolved);
+  EXPECT_FALSE(none.penetration);
   EXPECT_FALSE(none.depth_pass_interrupted);
   // Asked by the zeroing (pin-1 must move, so it is still moved after the minimisation)
   // and by the pass.
@@ -119,7 +120,6 @@ TEST(SolveAndAnalyse, InterruptBeforeTheDepthPassIsSaid) {
   Fixture f;
   std::atomic<bool> stop{false};
   SolveSettings settings;
-  settings.interrupt = &stop;
   settings.depth_pass = DepthPass::kVerifiedPath;
   // Ctrl-C while the analyser is built for the pass (after the search and the
   // post-processing, whose zeroing asks for it too).
@@ -129,9 +129,9 @@ TEST(SolveAndAnalyse, InterruptBeforeTheDepthPassIsSaid) {
     if (in_pass) stop = true;
     return f.analyser.get();
   };
-  const SolveOutcome outcome = SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(&stop), settings);
-  EXPECT_EQ(outcome.report.status, "solved");
-  EXPECT_FALSE(outcome.report.penetration);
+  const PlanStages outcome = SolveAndAnalyse(f.scene, f.options, *f.checker, f.Stop(&stop), settings);
+  EXPECT_EQ(ReportStatus(outcome), PlanStatus::kSolved);
+  EXPECT_FALSE(outcome.penetration);
   EXPECT_TRUE(outcome.depth_pass_interrupted);
 }
 

@@ -34,7 +34,7 @@ StudyTrialRecord Trial(double play, const std::string& variant, int run, double 
   t.play = play;
   t.variant = variant;
   t.run = run;
-  t.status = solved ? "solved" : "timeout";
+  t.status = solved ? PlanStatus::kSolved : PlanStatus::kTimeout;
   t.time_s = time;
   t.total_s = time + 0.5;
   t.iterations = static_cast<std::uint64_t>(100 * time);

@@ -20,8 +20,8 @@ StudyTrialRecord Record(int run) {
   t.variant = "+alg2";
   t.run = run;
   t.seed = 18446744073709551557ull;  // above 2^63: must survive JSON as unsigned
-  t.status = "solved";
-  t.search_status = "solved";
+  t.status = PlanStatus::kSolved;
+  t.search_status = PlanStatus::kSolved;
   t.iterations = 10;
   t.time_s = 0.1 + run;
   t.path_length = 1.0 / 3.0;

@@ -207,7 +207,7 @@ StudyTrialRecord Trial(double play, const std::string& variant, int run, bool so
   t.variant = variant;
   t.run = run;
   t.seed = TrialSeed(7, play, variant, run);
-  t.status = solved ? "solved" : "timeout";
+  t.status = solved ? PlanStatus::kSolved : PlanStatus::kTimeout;
   t.search_status = t.status;
   t.iterations = 120 + static_cast<std::uint64_t>(run);
   t.nodes = 40;
@@ -281,10 +281,13 @@ TEST(StudyOmplLog, CheckerRejectsBrokenLogs) {
 }
 
 TEST(StudyOmplLog, StatusCodes) {
-  EXPECT_EQ(NudgeStatusCode("solved"), 0);
-  EXPECT_EQ(NudgeStatusCode("timeout"), 1);
-  EXPECT_EQ(NudgeStatusCode("unverified"), 3);
-  EXPECT_EQ(NudgeStatusCode("whatever"), 7);
+  EXPECT_EQ(NudgeStatusCode(PlanStatus::kSolved), 0);
+  EXPECT_EQ(NudgeStatusCode(PlanStatus::kTimeout), 1);
+  EXPECT_EQ(NudgeStatusCode(PlanStatus::kUnverified), 3);
+  // A status no ToString spells cannot reach a record: reading it back refuses it.
+  nlohmann::json whatever = ToJson(Trial(3.0, "configured", 0, true));
+  whatever["status"] = "whatever";
+  EXPECT_THROW(StudyTrialRecordFromJson(whatever), std::invalid_argument);
 }
 
 }  // namespace
