@@ -2,43 +2,15 @@
 // Exact translational penetration depth of two convex polytopes, with Bullet's GJK/EPA run
 // alongside and checked against it (issue 5, "Penetration depth post-pass").
 //
-// Definitions. For convex A and B, D = A - B = {a - b} (the Minkowski difference) and
-// h_X(u) = max over x in X of u.x (the support function). For a unit u,
-//   depth(u) = h_A(u) + h_B(-u) = h_D(u)
-// is how far B must move along +u to leave A (both touching afterwards), so every depth(u)
-// is an upper bound on the penetration depth PD = min over unit u of depth(u) (the distance
-// from the origin to the boundary of D). For polytopes that minimum is attained at a facet
-// normal of D, and every facet normal of D is a face normal of A, of B, or the cross
-// product of an edge direction of A and one of B. So the minimum of depth(u) over those
-// axes (the separating-axis test, SAT) is PD exactly: it is both a lower bound (it covers
-// every facet) and an upper bound (it is attained by a direction). That is the certified
-// value this file reports.
-//
-// Bullet's EPA (the template of btGjkEpa3.h: the same GJK/EPA as btGjkEpaSolver2, which
-// returns bit-identical numbers on the traps below, but with EPA's own status visible:
-// btGjkEpaSolver2 reports "Penetrating" even when EPA fell back, ran out of vertices or
-// built an invalid hull) runs on every penetrating pair, and its answer is validated, never
-// reported unchecked:
-// - its normal n (in A's frame, which here is the frame both shapes are given in) gives the
-//   upper bound depth(n), computed exactly from the vertices;
-// - if its depth disagrees with depth(n), or its status is not "accuracy reached", it is
-//   retried with a 1e-7 rad rotation jitter of B and with a margin of 1e-4 of the pair's
-//   size (each removed every error measured on CAD-like box grids), and the smallest
-//   validated depth(n) over the tries is kept as EPA's corrected answer;
-// - EPA's raw depth, status, corrected answer and whether it agrees with the certified
-//   value are returned for the record (EpaRecord), so traps are counted, not hidden.
-// Measured traps (double build, margin 0): two axis-aligned boxes overlapping by h along
-// an axis give 0.577 h with a diagonal normal and status "invalid hull"; a box edge pushed
-// into a face at 45 degrees gives about half the depth.
-//
-// Rounded polytopes (the Minkowski sum with a ball of radius r; a sphere is one vertex with
-// a radius): PD = r_A + r_B + PD(cores) when the cores overlap, else
-// max(0, r_A + r_B - distance(cores)); the cores' distance comes from GJK, polished on its
-// final simplex and validated by the separation along the closest direction.
-//
-// Cost: the SAT is O((F_A + F_B + E_A E_B) (V_A + V_B)) with E the distinct edge
-// directions; pairs above DepthOptions::max_sat_work fall back to EPA's validated upper
-// bound with lower bound 0 and `certified` false.
+// Contract: the certified value is the minimum over the separating axes (the face normals
+// of A and of B, the cross products of their edge directions) of depth(u) = h_A(u) + h_B(-u),
+// which for polytopes is the penetration depth exactly; rounded polytopes add their radii.
+// EPA's answer is validated, never reported unchecked: its raw depth, status, corrected
+// answer and whether it agrees with the certified value are returned (EpaRecord). Pairs
+// above DepthOptions::max_sat_work fall back to EPA's validated upper bound with lower
+// bound 0 and `certified` false. Why the separating axes give the exact depth, EPA's
+// measured traps and the cost: docs/algorithms.md, "Exact penetration depth of convex
+// polytopes".
 
 #include <cstdint>
 #include <string>

@@ -5,70 +5,18 @@
 // larger play, it lowers the objective
 //   J(path) = max over configurations j and active parts q of weight_q |offset_jq|
 // (weight 1 for one part: its displacement; weight 1 / play_q for all parts: the common
-// play scale the path needs) while keeping the path valid:
-//   1. the path is densified (segments longer than a quarter of the robot's bounding
-//      radius, and at least 20 resolutions, are split; kept only if it still verifies)
-//      so that robot moves stay local, then its offsets are minimised
-//      (core/path/displacement_minimiser.h);
-//   2. a round takes the (part q, configuration) pair that sets J and clamps every offset
-//      of q longer than (1 - eta) times that to that length. Then, with a penetration-depth
-//      analyser (core/analysis/penetration_analysis.h), robot poses are pushed off the parts along
-//      the contact normal: first every configuration in contact by itself is pushed in
-//      place (as below, no insertion), so that the walk meets only the contacts between
-//      configurations; then the path is checked segment by segment at the fine resolution
-//      (resolution / verification_factor); a segment whose end configuration is in
-//      contact by itself gets that configuration pushed in place first; at the first pose in contact with active parts
-//      only (a passive part or a moved start or goal ends the push: the round fails), a
-//      configuration is inserted there (the path is re-densified where it moved; at t = 1
-//      the configuration itself, at the jump pose path[i] is moved) and its robot position
-//      moved by -(s + resolution / (4 verification_factor)) u, s the exact length the parts
-//      touched must move along the unit direction u to clear the robot there
-//      (PenetrationDepthAnalyser::ClearingAlong), for the u with the smallest s whose pose
-//      is free and inside the bounds among: the binding offset's direction and the depth's
-//      escape direction at the binding configuration; per part touched its offset's
-//      direction there and on the neighbouring configurations, and the depth's escape
-//      direction; the six axis directions. Directions within 60 degrees of the robot's
-//      travel there (over the configurations about the segment spanning a quarter of its
-//      bounding radius), or of the segment's own direction when that segment is at least
-//      that long, are skipped (pushing the robot back along its way only moves the contact a
-//      little further on, a push per fine step). With one part touched, its offset at the inserted configuration
-//      may also turn to u, same length, the push adding to it. A jump pose that no push
-//      clears carries the touched parts' offsets of path[i] on into path[i + 1] (no offset
-//      longer than one the path has; the robot at path[i] is clear with them). The segment before the
-//      moved pose is checked again, and so on to the end; at most 4 n + 256 configurations
-//      (n: after densification). When the push fails, or without an analyser, the older
-//      rigid moves: for each run of clamped
-//      configurations (alone, then with 1 and 3 neighbours each side, then every interior
-//      configuration), the robot's poses there move rigidly:
-//      first against the penetration-depth escape direction of
-//      q at the binding configuration (the part would escape along u, so the robot moves
-//      along -u), then against the offset's own direction,
-//      then along +-x, +-y, +-z and by rotations about the world axes through the robot's
-//      reference point, each by 1, 2 and 0.5 times the length saved. A move is accepted
-//      when every segment it changes is free at the planner's resolution (CheckMotion);
-//      the round is accepted when every run found one. Accepted rounds are followed by a
-//      new minimisation and let eta grow (x1.5, at most 0.5); a failed round halves eta.
-//      It stops when eta times the binding offset is below the tolerance, after
-//      max_rounds, or on interrupt. Step 2 runs twice from the minimised path of step 1:
-//      with the pushes (when there is an analyser), then with the rigid moves alone (each
-//      descent reaches local minima the other does not: pushes move single poses against
-//      the walls, rigid moves keep runs of poses together); max_rounds is per descent;
-//   3. with an analyser, up to 4 run turns (core/analysis/run_turn.h: the run of configurations
-//      about the binding one turned about a common pivot and slid against the escape
-//      direction, which removes a tilt the robot holds while it passes the part; neither
-//      descent can, as both move single poses or rotate runs by tiny angles): each starts
-//      from the accepted path with the smallest J so far; when it lowers J by more than
-//      the tolerance (times the binding weight), the turned path is minimised, kept, and
-//      both descents of step 2 run again from it (their accepted paths kept too); the
-//      turns stop at the first that finds no improvement;
-//   4. all accepted paths are ranked by J, best first, and the best is re-verified at
-//      resolution / verification_factor; if it fails there (a touch between the poses
-//      checked at the resolution), the robot is pushed off the
-//      touches as in 2 (no clamp); if that fails too, its offsets are grown back
-//      where it touches (core/path/path_repair.h, the path itself as the ceiling); if that
-//      fails too, the next best accepted path is tried, down to the input itself (which
-//      the caller verified).
-// Start and goal poses never move. Deterministic: no random draws.
+// play scale the path needs) while keeping the path valid.
+//
+// Contract: the path is densified and its offsets minimised; then descents that clamp the
+// binding offset and move the robot off the parts (pushes, with a penetration-depth
+// analyser; rigid moves of runs of poses) and up to 4 run turns (core/analysis/run_turn.h)
+// each accept a change only when every segment it changes is free at the resolution. The
+// result is the accepted path with the smallest J that passes verification at resolution /
+// verification_factor (after a push off the touches, or a repair, when needed), down to the
+// input itself (which the caller verified). Stops after max_rounds per descent or on
+// interrupt. Start and goal poses never move. Deterministic: no random draws. The steps,
+// the candidate directions and the order of the descents: docs/algorithms.md, "Local
+// optimisation towards a smaller play".
 
 #include <atomic>
 #include <cstdint>

@@ -6,57 +6,21 @@
 // would leave it alone. This step moves the robot instead, locally, and keeps the change
 // only if the path stays valid and no other part moves further.
 //
-// For one active part p (offset slot) still moved (largest |offset| above the resolution):
-//   1. every offset of p is set to 0 (the removed offsets are kept as hints). The segments
-//      that used them change: with teleportation segment j - 1 for a configuration j whose
-//      offset was removed (its poses t > 0 carry path[j]'s offsets), with linear
-//      interpolation segments j - 1 and j. A removed offset at the start or the goal,
-//      where the robot touches p at rest, ends the attempt (start and goal never move).
-//   2. each configuration whose robot touches p at rest is pushed in place (see Push
-//      below), the largest removed offset first (a part that must move fails here, early).
-//   3. the changed segments are walked, lowest first, with CheckMotion, first at
-//      `resolution` (a part that must move fails there, at a tenth of the cost), then, every
-//      segment changed so far marked again, at `fine_resolution` (the post-processing's
-//      final verification resolution, so that its step 3 finds nothing new on them). A
-//      segment touching a passive part ends the attempt. One touching active parts only is
-//      fixed: its end configuration (not the goal) in contact by itself is pushed in place;
-//      a contact at the jump pose (the robot at path[i] with path[i + 1]'s offsets) pushes
-//      path[i] (not the start), or else carries the touched parts' offsets of path[i] on
-//      into path[i + 1] (values the path already has); a contact at 0 < t < 1 inserts the
-//      configuration there (Interpolate: the motion is unchanged) and moves it: by the
-//      shift the segment's end has from its unpushed pose (plus the margin m along that
-//      shift) when that clears it, else by the start's shift, else by Push (after a shift
-//      the motion between them repeats the unpushed one, shifted). The segments next to a moved
-//      configuration are walked again.
-//   Push: the robot pose c touching active parts C (at their offsets in c) moves to the
-//      nearest clear pose among translations by -(s + m) u, u a unit direction (along which
-//      the parts would escape): the attempt's first translation push's direction alone
-//      first (pushes along one direction interpolate into each other, pushes along
-//      different ones cut corners), else the nearest of: p's removed offsets there and on the
-//      neighbouring configurations, each other touched part's offset, the depth analyser's
-//      escape direction of each touched part when there is one, the six axis directions,
-//      skipping those within 60 deg of the robot's travel there (a push back along the way
-//      only moves the contact a little further on); when no translation clears, rotations
-//      by an angle a about the world axes through the robot's reference point (length a R,
-//      R the robot's bounding radius). s is the smallest length (bisected to fine / 8) at
-//      which no part of C touches the robot (CollisionChecker::TouchesPart), searched by
-//      doubling from fine / 2 up to `reach` times p's largest removed offset plus 8 fine
-//      steps. The moved pose must be a point of the space, touch nothing, and at a jump pose
-//      be clear with path[i]'s own offsets too. The margin m is fine / 4, doubled for each
-//      insertion in a row on the segment right after the one before (a contact creeping
-//      along a segment), up to the cap of s; in-place and jump pushes add fine / 4.
-//   4. the attempt is kept when every walked segment is free at both resolutions, no other
-//      part's largest displacement grew, and at most `max_pushes` moves and 4 n + 256
-//      configurations (n: before the attempt) were used. Otherwise the path is left as it
-//      was.
-// `ceiling` (the path before minimisation, for core/path/path_repair.h) is kept parallel: the
-// same insertions (offsets interpolated as the path's) and the same robot poses.
+// Contract: for one active part still moved, its offsets are set to 0 and the robot poses
+// that then touch it are pushed off it (in place, or at configurations inserted on a
+// segment). The attempt is kept only when every segment it walked is free at `resolution`
+// and at `fine_resolution`, no other part's largest displacement grew, and it used at most
+// `max_pushes` moves and 4 n + 256 configurations (n: before the attempt); otherwise the
+// path is left as it was. Start and goal never move. `ceiling` (the path before
+// minimisation, for core/path/path_repair.h) is kept parallel: the same insertions (offsets
+// interpolated as the path's) and the same robot poses.
 //
 // ZeroDisplacements tries every active part still moved, in slot order, once each.
 // Limits: asks `budget` (core/util/work_budget.h, with this call's motion checks) and the
 // interrupt before each segment check and push; when either stops it the attempt under way
 // is undone, so the path stays as valid as it came. Deterministic: no random draws, every
-// choice in a fixed order.
+// choice in a fixed order. The steps and the push: docs/algorithms.md, "Zeroing a part's
+// displacement".
 
 #include <atomic>
 #include <cstddef>

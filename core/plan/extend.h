@@ -1,49 +1,20 @@
 #pragma once
 // The planner's Extend step (the paper's section II.C step 3 and section III.D), on the
 // motion check of the collision layer (CollisionChecker::CheckMotion, which returns the
-// last free configuration and the parts touched at the first contact).
+// last free configuration and the parts touched at the first contact). Three kinds
+// (PlannerOptions::extend): kStandard moves every DOF at once; kManhattan (Algorithm 1,
+// after the ML-RRT) the robot alone, then the active parts it touched; kManhattanWithRobot
+// (Algorithm 2) the same with the robot moving along in the second motion. The switches of
+// core/plan/search_tuning.h add translations and pushes when a motion is blocked.
 //
-// Three kinds (PlannerOptions::extend):
-// - kStandard: every DOF moves at once, from the node towards the shot.
-// - kManhattan (Algorithm 1, after the ML-RRT): first the robot alone, towards
-//   m(node, shot, PT); if that motion stopped at a contact that touches active parts only
-//   (L_C non-empty, L_C subset of SO), then from the node reached, the touched parts alone,
-//   towards m(node, shot, L_C).
-// - kManhattanWithRobot (Algorithm 2): the same, but the second motion moves the robot
-//   with the touched parts: towards m(node, shot, L_C u PT).
-// With SearchTuning::translate_when_blocked (core/plan/search_tuning.h), a robot motion that
-// stopped at a passive part is followed by the robot's translation alone (rotation held)
-// towards the shot's position, and the obstacle step aims at that translated shot. With
-// SearchTuning::push_away (push centres given), an obstacle step stopped again by active
-// parts only is followed by one from the node reached with the touched parts pushed away
-// from the robot by their whole play, and, if they still block, by a slide of the robot away
-// from them and a motion onward from the slid node at the slide's lateral position; a
-// pushed motion stopped by other active parts (met further along) pushes those in turn
-// before any slide (core/plan/search_tuning.h).
-// m is Merge() of core/space/config_space.h (eq. 5). Every motion is first cut to `range`
-// (ConfigSpace::Distance): a target farther than range is replaced by the configuration a
-// fraction range / distance along the interpolation (with teleportation its offsets are
-// the target's). A motion that reaches its target adds the target; one that stops at a
-// contact adds the last free configuration, when it differs from the node (the paper's
-// addEdge after expand): the tree then holds the motion up to the contact.
-//
-// Every edge added is valid as the path will traverse it, checked by CheckMotion in path
-// order (AddEdge): in a forward tree a motion that reached its target was checked exactly
-// as the edge. An edge ending at the last free configuration of a longer motion, pose m
-// of its n = MotionSteps poses, was checked as well when its own MotionSteps is m: its
-// poses t = j / m are the motion's poses j / n, j = 1..m (the same interpolation restricted
-// to [0, m / n]: linear positions and offsets, the slerp along the same arc, teleported
-// offsets from the same jump pose on), equal up to rounding, far below the checker's
-// contact tolerance, so it is added unchecked; this is the usual case (the sweep bound is
-// linear along the motion), and it halves the checks of a motion stopped at a contact.
-// Otherwise the edge is re-checked on its own (its poses are not the first check's); if
-// that fails, which needs a contact between two poses of the first check, the edge is cut
-// again at its own last free configuration, up to kMaxCuts times. In a
-// backward tree the path runs child -> parent, through the via configuration of
-// core/plan/search_tree.h, and those segments are checked before the child is added.
-//
-// An Extender owns no tree; it keeps a copy of the space and uses one checker (not
-// thread-safe: one Extender and one checker per thread).
+// Contract: every motion is first cut to `range` (ConfigSpace::Distance); a motion that
+// reaches its target adds the target, one that stops at a contact adds the last free
+// configuration when it differs from the node. Every edge added is valid as the path will
+// traverse it, checked by CheckMotion in path order (in a backward tree child -> via ->
+// parent, core/plan/search_tree.h). An Extender owns no tree; it keeps a copy of the space
+// and uses one checker (not thread-safe: one Extender and one checker per thread). The
+// steps of each kind, and when an edge cut at a contact needs no second check:
+// docs/algorithms.md, "The Extend step".
 
 #include <cstddef>
 #include <cstdint>
@@ -74,7 +45,8 @@ struct ExtendResult {
 
 class Extender {
  public:
-  /// Most times an edge ending at a last free configuration is cut again (see above).
+  /// Most times an edge ending at a last free configuration is cut again
+  /// (docs/algorithms.md, "The Extend step").
   static constexpr int kMaxCuts = 4;
 
   /// range > 0 in the metric's units; resolution > 0 in scene units (CheckMotion's);

@@ -7,43 +7,13 @@
 // (RRT-Connect style). One thread, one seeded Rng, one checker; core/plan/planner.h runs
 // several of these for --threads and prepares the start and goal.
 //
-// The goal. The problem asks for the robot at its goal pose; the parts' offsets there are
-// free within their balls. So:
-// - a goal-biased shot (probability goal_bias) is the goal *region*: the goal's robot pose
-//   with offsets drawn by the obstacle sampler (a shot with the goal's fixed offsets would
-//   never push a part out of the way, since the touched parts take the shot's offsets);
-// - the goal configuration G of the returned path is `goal` as given (offsets zero, or
-//   the clearing offsets core/plan/planner.h found); the search is solved when a node equal to
-//   G joins the tree through a valid edge;
-// - reaching the goal (one tree): every new node x with RobotDistance(x, G) <= range
-//   (and the start) tries the robot alone to the goal pose, x's offsets held
-//   (x -> (goal pose, x's offsets)), then the parts jump to G's offsets with the robot at
-//   rest ((goal pose, x's offsets) -> G, which with teleportation checks only G, free by
-//   construction); each segment is checked by CheckMotion in path order and added as an
-//   edge;
-// - goal connection (SearchTuning::goal_connect, one tree): once from the start and after
-//   every extend that added nodes, the last node is extended greedily towards a goal-region
-//   shot (one draw per connection): extend steps, each from the node the previous one
-//   added, until one adds nothing; every node added tries to reach the goal as above.
-//
-// Bidirectional. The start tree is a forward tree, the goal tree a backward tree
-// (core/plan/search_tree.h): it grows exactly like a start tree rooted at G, and the path runs
-// its edges child -> via -> parent, each segment checked in that order before the child is
-// added. Each iteration extends one tree (alternating, the start tree first) towards a
-// shot (biased towards the other root's robot pose), and then, if a node x was added, the
-// other tree greedily towards x: extend steps from its node nearest x, each from the node
-// the previous one added, until none is added or a node y reaches x's robot pose. Then x
-// and y are joined by the segment s -> g (s the start-tree node of the two, g the
-// goal-tree node), checked by CheckMotion in path order: with teleportation the robot
-// stands still and the parts jump to g's offsets, so only g is checked, and g is free; with
-// linear obstacle interpolation the parts slide with the robot at rest. A connecting motion
-// is valid exactly when that check answers free; the joined path is then
-// root -> ... -> s -> g -> [via] -> ... -> G, every segment checked in path order.
-//
-// Determinism: given the space, options, tuning, start, goal, range, resolution and seed,
-// the path is a function of the seed alone (the checker's answers are exact and
-// deterministic, the Rng's streams fixed); the stop condition and a cancel flag only
-// decide when the search gives up.
+// Contract: a path found runs from `start` to `goal` as given (the robot at its goal pose,
+// the parts at the goal's offsets), every segment of it checked by CheckMotion in path
+// order. Given the space, options, tuning, start, goal, range, resolution and seed, the
+// path is a function of the seed alone (the checker's answers are exact and deterministic,
+// the Rng's streams fixed); the stop condition and a cancel flag only decide when the
+// search gives up. How a goal-biased shot and the goal connection reach the goal, and how
+// the two trees of the bidirectional search meet: docs/algorithms.md, "The tree search".
 
 #include <atomic>
 #include <cstdint>

@@ -2,43 +2,18 @@
 // The paper's decreasing-play procedure (section IV: "start with a high play, solve, reduce
 // the play and solve again"), automated: `nudge min-play`.
 //
-// Searches, in this order:
-//   1. common: every active part's play scaled by one factor s (level = s; s = 1 is the
-//      scene's plays). Its answer is the smallest s that succeeded; per part s * play.
-//   2. per part q: q's play lowered (level = q's play, scene units), every other part
-//      keeping the scene's play. Its start level also optimises, for q alone, the common
-//      search's best path (valid there: its offsets are within the scene's plays; kept
-//      when that improved it, PlaySearch::best_from_earlier_path). Then whether q must
-//      move: when a level with play L > 0 failed in every trial, that is the evidence
-//      (a path with q fixed would be one at play L: PartNecessity::tested_play = L) and
-//      no level 0 is planned (MinPlaySettings::necessity_from_failed_level); otherwise,
-//      after the bisection, the necessity test proper
-//      (core/solve/part_necessity.h: level 0, the part fixed): a path there means not_needed and
-//      min_play 0; otherwise level 0 is the largest level that failed.
-// Each search: the start level (s = 1, or the part's play) with R trials
-// (core/solve/play_level.h; a per-part search's start level has the scene's plays, as the common
-// search's has: that outcome is reused, LevelRecord::reused). Then bisection between lo (the largest level that failed in every
-// trial below hi; 0 before any: the RRT may fail above the minimal play, and a success
-// below a failed level refutes it) and hi (the smallest level that succeeded), until
-// hi - lo <= max(precision * hi, precision_floor) or the time limit (the next level is the
-// midpoint, except right after a level whose answer came from the local optimisation: then
-// hi minus just under that bracket width, the level just below the local optimum, whose
-// failure closes the bracket at once), each level with R
-// trials and seeds DeriveSeed(run_seed, stream, trial), stream = (search << 16) + level
-// number. Every successful level's path is also optimised locally
-// (core/analysis/local_optimiser.h), which can lower hi below the level that was tried: the
-// smallest play the path needs is max |offset| (common: max |offset_q| / play_q), and
-// that path is valid at any play at least that large. Each search says whether its best
-// answer came from the planner ("planner": the level's own path after the usual
-// post-processing) or from the local optimisation ("local_optimisation").
-//
-// With a depth analyser, every search also has a proven lower bound: each path starts and
-// ends at the robot's start and goal poses, so a part needs at least the exact penetration
-// depth there (PlaySearch::proven_lower_bound; the bisection's lo starts there). A part
-// with a depth > 0 there is needed by proof (PartNecessity::proven), with no level 0.
-//
-// A level that failed is not a proof that no path exists there (an RRT cannot prove the
-// absence of a path); each level records its trials, time and iterations as the evidence.
+// Contract: first a common search (every active part's play scaled by one factor s), then,
+// per active part, a search with that part's play lowered, and whether the part must move
+// (PartNecessity). Each search bisects between the largest level that failed in every trial
+// and the smallest that succeeded, until the bracket is narrower than the precision or the
+// time limit; every successful level's path is also optimised locally
+// (core/analysis/local_optimiser.h), and each search says whether its best answer came from
+// the planner or from the local optimisation. With a depth analyser every search also has
+// a proven lower bound. Seeds: DeriveSeed(run_seed, stream, trial). A level that failed is
+// not a proof that no path exists there (an RRT cannot prove the absence of a path); each
+// level records its trials, time and iterations as the evidence. The order of the
+// searches, the bisection's steps and the streams: docs/algorithms.md, "The min-play
+// search".
 
 #include <cstdint>
 #include <optional>
