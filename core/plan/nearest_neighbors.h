@@ -1,40 +1,17 @@
 #pragma once
 // Exact nearest-neighbour queries over configurations under ConfigSpace::Distance, with
-// one-at-a-time insertion (the RRT adds a node per iteration), fast at 10^5 nodes.
+// one-at-a-time insertion (the RRT adds a node per iteration), fast at 10^5 nodes: the
+// configurations embedded in R^(7 + 3k), in kd-trees kept balanced by Bentley and Saxe's
+// logarithmic method, searched with a lower bound of the distance to a box (how, and why
+// the bound holds: docs/algorithms.md, "Nearest neighbours").
 //
-// Method: every configuration is embedded in R^(7 + 3k) as
-//   e(q) = (p, quat, w * o_1, ..., w * o_k)   (unit quat, sign chosen so that its w >= 0).
-// For an axis-aligned box of that space and a query, a lower bound of the distance to
-// every configuration embedded in the box is
-//   sqrt(gap_p^2 + gap_o^2 + (R * 4 asin(c / 2))^2):
-// gap_p and gap_o are the Euclidean distances from the query's position and weighted
-// offsets to the box's, exact parts of eq. (2); c is the distance from the query's
-// quaternion (the nearer of q and -q) to the box's quaternion coordinates, and a unit
-// quaternion at chord c from q is a rotation by 4 asin(c / 2), so no rotation in the box
-// is nearer (asin is replaced by a truncation of its series, a lower bound within 0.1%).
-// For a single point the bound is the distance itself to within that, so pruning is tight.
-//
-// The embedded points go into kd-trees (split at the median of the widest dimension,
-// quaternion spreads counted as 2R times their size, about the arc they stand for; leaves
-// of at most kLeafSize points stored contiguously), each node keeping the bounding box of
-// its points; a search visits the nearer child first and skips a box whose lower bound
-// cannot beat the current answer. When the offsets can add little to any distance (w times
-// the sum of the balls' diameters below 1e-3 of the bounds' diagonal, as with the default
-// weight) their gaps are left out of the box bounds, which stay lower bounds. Bentley and
-// Saxe's logarithmic method keeps the trees balanced whatever the insertion order: static
-// trees of kBufferSize * 2^i points, merged like a binary counter as points arrive, plus a
-// buffer of fewer than kBufferSize points scanned directly; insertion costs O(log^2 n)
-// amortised. A query skips a box only when its lower bound exceeds the current answer by
-// more than a slack (1e-9 relative plus 1e-10 of the space's size) that covers rounding,
-// and evaluates ConfigSpace::Distance on every point it cannot skip, so the answers are
-// exact.
-//
-// Ties: results are ordered by (distance, index), so among equally distant nodes the
-// earliest inserted comes first, exactly as a brute-force scan with the same rule.
-// Distances are ConfigSpace::Distance(query, node), argument order included.
-//
-// Queries are const and keep no state: several threads may query one structure while
-// none inserts.
+// Contract: the answers are exact (ConfigSpace::Distance is evaluated on every node a
+// query cannot skip; a box is skipped only when its lower bound exceeds the current answer
+// by more than a rounding slack). Ties: results are ordered by (distance, index), so among
+// equally distant nodes the earliest inserted comes first, exactly as a brute-force scan
+// with the same rule. Distances are ConfigSpace::Distance(query, node), argument order
+// included. Insertion costs O(log^2 n) amortised. Queries are const and keep no state:
+// several threads may query one structure while none inserts.
 
 #include <cstddef>
 #include <cstdint>

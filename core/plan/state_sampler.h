@@ -5,36 +5,26 @@
 // Sample() returns the goal with probability goal_bias; otherwise each object is drawn by
 // its sampler:
 // - robot position: uniform in the bounds (RobotSampler::kUniform), or uniform in the
-//   tree's enlarged neighbourhood (kNeighbourhood, below);
+//   tree's enlarged neighbourhood (kNeighbourhood);
 // - robot rotation: by PlannerOptions::rotation_sampler (core/plan/rotation_sampler.h): uniform
-//   (Haar) over SO(3) (kUniform; SO(3) is compact and has no limits that a neighbourhood
-//   would have to approximate), or the mixture with the assembly-aligned rotations of the
+//   (Haar) over SO(3) (kUniform), or the mixture with the assembly-aligned rotations of the
 //   reference rotations given to the constructor (kAligned; the planner passes the robot's
 //   start and goal rotations; none given: the identity);
 // - each active part's offset: uniform in its ball of radius play (ObstacleSampler::
 //   kUniform, section III.A), or uniform in the tree's enlarged neighbourhood intersected
 //   with the ball (kNeighbourhood, the naive baseline of section II).
+// The enlarged neighbourhood is the box the tree's nodes span, widened by a margin on each
+// side and cut to the limits; why it keeps growing wherever the tree can grow:
+// docs/algorithms.md, "The enlarged neighbourhood".
 //
-// The enlarged neighbourhood (section III.A: "an enlarged local neighbourhood around the
-// existing roadmap ... allowed to grow quickly enough"): per axis of each object's
-// position DOFs, the interval [lo, hi] spanned by the tree's nodes is widened on both sides
-// by m = max(enlarge * (hi - lo), min_margin * range), range being the extent of the
-// DOF's limits (bounds max - min; 2 * play for an offset), and cut to the limits. A sample
-// is uniform in that box (for offsets, redrawn until it lies in the ball). The box grows
-// geometrically with the tree: nodes added in the margin widen [lo, hi], and the next box
-// is (1 + 2 enlarge) times as wide, until it reaches the limits, where this sampler equals
-// the uniform one. Since every free path out of the box crosses the margin, which has
-// positive measure, the neighbourhood keeps growing wherever the tree can grow.
-//
-// The sampler keeps the tree's box incrementally: pass the same tree's nodes on every call
-// (e.g. NearestNeighbors::Configurations()), in insertion order, only ever appended. A
-// shorter span than last time is taken as a new tree and the box is recomputed. For a
-// bidirectional planner use one sampler per tree.
-//
-// A sampler is not thread-safe (it caches the tree's box): each thread, and each tree,
-// owns one. Order of the draws (fixed, for reproducibility): one Uniform01 for the goal bias, then
-// the robot position (x, y, z), the rotation (AlignedRotationSampler::Sample's draws), then
-// each offset in order. SampleUniform() draws the rotation uniformly whatever the setting.
+// Contract: the sampler keeps the tree's box incrementally: pass the same tree's nodes on
+// every call (e.g. NearestNeighbors::Configurations()), in insertion order, only ever
+// appended. A shorter span than last time is taken as a new tree and the box is
+// recomputed. For a bidirectional planner use one sampler per tree. A sampler is not
+// thread-safe (it caches the tree's box): each thread, and each tree, owns one. Order of
+// the draws (fixed, for reproducibility): one Uniform01 for the goal bias, then the robot
+// position (x, y, z), the rotation (AlignedRotationSampler::Sample's draws), then each
+// offset in order. SampleUniform() draws the rotation uniformly whatever the setting.
 
 #include <cstddef>
 #include <span>
@@ -50,7 +40,7 @@
 
 namespace nudge {
 
-/// Shape of the enlarged neighbourhood (see the header comment).
+/// Shape of the enlarged neighbourhood (docs/algorithms.md, "The enlarged neighbourhood").
 struct NeighbourhoodSettings {
   double enlarge = 0.5;      ///< >= 0: margin as a fraction of the tree's extent per axis
   double min_margin = 0.05;  ///< > 0: least margin as a fraction of the DOF's range
