@@ -6,8 +6,6 @@
 // is the checker's contact tolerance.
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +16,7 @@
 #include "collision/make_checker.h"
 #include "collision/scene_geometry.h"
 #include "collision/tree_query.h"
+#include "core/util/demand.h"
 
 namespace nudge::collision {
 namespace {
@@ -172,10 +171,7 @@ class BulletChecker final : public CollisionChecker {
 std::unique_ptr<CollisionChecker> MakeBulletChecker(const Scene& scene,
                                                     const CheckerOptions& options) {
   static const std::string problem = BulletBuildProblem();
-  if (!problem.empty()) {
-    std::fprintf(stderr, "nudge: %s\n", problem.c_str());
-    std::abort();
-  }
+  NUDGE_DEMAND(problem.empty(), "MakeBulletChecker: " + problem);
   return std::make_unique<BulletChecker>(scene, options);
 }
 

@@ -9,12 +9,13 @@
 #include <array>
 #include <cassert>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <numeric>
 
 #include <Eigen/Geometry>
+
+#include "core/util/demand.h"
 
 namespace nudge::collision {
 namespace {
@@ -287,10 +288,7 @@ ConvexPolytope ConvexPolytope::Transformed(const Eigen::Matrix3d& R, const Vecto
 }
 
 ConvexPolytope MakeConvexPolytope(const std::vector<Vector3d>& points, double radius) {
-  if (points.empty() || !(radius >= 0.0)) {
-    std::fprintf(stderr, "MakeConvexPolytope: no points or a negative radius\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(!points.empty() && radius >= 0.0, "MakeConvexPolytope: no points or a negative radius");
   ConvexPolytope c;
   c.radius = radius;
   std::vector<Vector3d> distinct;

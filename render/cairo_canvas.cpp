@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include <cairo-ft.h>
 #include <fontconfig/fontconfig.h>
 
+#include "core/util/demand.h"
 #include "render/font.h"
 
 namespace nudge::render {
@@ -56,10 +56,9 @@ const Fonts& LoadedFonts() {
 
 CairoCanvas::CairoCanvas(Image& image) : image_(image) {
   surface_ = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height);
-  if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS) {
-    std::fprintf(stderr, "nudge: cairo cannot create a %dx%d surface\n", image.width, image.height);
-    std::abort();
-  }
+  NUDGE_DEMAND(cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS,
+               "CairoCanvas: cairo cannot create a " + std::to_string(image.width) + "x" +
+                   std::to_string(image.height) + " surface");
   cairo_surface_flush(surface_);
   unsigned char* data = cairo_image_surface_get_data(surface_);
   const int stride = cairo_image_surface_get_stride(surface_);

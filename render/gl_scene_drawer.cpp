@@ -1,9 +1,8 @@
 #include "render/gl_scene_drawer.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <unordered_map>
 #include <map>
 #include <utility>
@@ -12,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/scene/scene.h"
+#include "core/util/demand.h"
 #include "render/gl_api.h"
 #include "render/tessellation.h"
 
@@ -61,10 +61,6 @@ void main() {
 }
 )";
 
-[[noreturn]] void Die(const std::string& what) {
-  std::fprintf(stderr, "nudge: renderer: %s\n", what.c_str());
-  std::abort();
-}
 
 GLuint Compile(const GlApi& gl, GLenum kind, const char* source) {
   const GLuint shader = gl.CreateShader(kind);
@@ -72,11 +68,12 @@ GLuint Compile(const GlApi& gl, GLenum kind, const char* source) {
   gl.CompileShader(shader);
   GLint ok = 0;
   gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
+  const auto compile_log = [&] {
     char log[4096];
     gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
-    Die(std::string("shader does not compile: ") + log);
-  }
+    return std::string("renderer: shader does not compile: ") + log;
+  };
+  NUDGE_DEMAND(ok, compile_log());
   return shader;
 }
 
@@ -121,7 +118,8 @@ Target MakeTarget(const GlApi& gl, int width, int height, int samples) {
     gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
   gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
   const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status != GL_FRAMEBUFFER_COMPLETE) Die("framebuffer incomplete, status " + std::to_string(status));
+  NUDGE_DEMAND(status == GL_FRAMEBUFFER_COMPLETE,
+               "renderer: framebuffer incomplete, status " + std::to_string(status));
   return t;
 }
 
@@ -263,11 +261,12 @@ GlSceneDrawer::GlSceneDrawer(GetProcFunction get_proc) : impl_(std::make_unique<
   gl_.LinkProgram(program_);
   GLint ok = 0;
   gl_.GetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) {
+  const auto link_log = [&] {
     char log[4096];
     gl_.GetProgramInfoLog(program_, sizeof log, nullptr, log);
-    Die(std::string("shaders do not link: ") + log);
-  }
+    return std::string("renderer: shaders do not link: ") + log;
+  };
+  NUDGE_DEMAND(ok, link_log());
   gl_.DeleteShader(vs);
   gl_.DeleteShader(fs);
   impl_->u_model = gl_.GetUniformLocation(program_, "model");
@@ -474,7 +473,8 @@ Image GlSceneDrawer::Impl::Draw(const RenderScene& scene, int width, int height,
   for (int y = 0; y < height; ++y)  // GL's row 0 is the bottom
     std::copy_n(&rows[static_cast<std::size_t>(height - 1 - y) * stride], stride, &image.rgba[y * stride]);
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-  if (const GLenum error = gl_.GetError(); error != GL_NO_ERROR) Die("GL error " + std::to_string(error));
+  const GLenum error = gl_.GetError();
+  NUDGE_DEMAND(error == GL_NO_ERROR, "renderer: GL error " + std::to_string(error));
 
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   for (std::size_t i = 0; i < buffers.size(); ++i)

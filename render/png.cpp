@@ -9,6 +9,7 @@
 #include <spng.h>
 
 #include "core/util/atomic_file.h"
+#include "core/util/demand.h"
 #include "core/util/input_error.h"
 
 namespace nudge::render {
@@ -19,38 +20,36 @@ struct ContextDeleter {
 };
 using Context = std::unique_ptr<spng_ctx, ContextDeleter>;
 
-[[noreturn]] void Abort(const char* what, int code) {
-  std::fprintf(stderr, "nudge: libspng %s failed: %s\n", what, spng_strerror(code));
-  std::abort();
+/// The message of a libspng call that failed where it cannot on a consistent image.
+std::string SpngFailed(const char* what, int code) {
+  return std::string("libspng ") + what + " failed: " + spng_strerror(code);
 }
 
 }  // namespace
 
 std::string EncodePng(const Image& image, const PngOptions& options) {
-  if (image.Empty() || image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-    std::fprintf(stderr, "nudge: EncodePng: empty or inconsistent image\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(!image.Empty() && image.rgba.size() == static_cast<std::size_t>(image.width) * image.height * 4,
+               "EncodePng: empty or inconsistent image");
   Context ctx(spng_ctx_new(SPNG_CTX_ENCODER));
-  if (!ctx) Abort("spng_ctx_new", SPNG_EMEM);
+  NUDGE_DEMAND(ctx != nullptr, SpngFailed("spng_ctx_new", SPNG_EMEM));
   int rc = spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
-  if (rc) Abort("SPNG_ENCODE_TO_BUFFER", rc);
+  NUDGE_DEMAND(rc == 0, SpngFailed("SPNG_ENCODE_TO_BUFFER", rc));
   rc = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.compression_level);
-  if (rc) Abort("SPNG_IMG_COMPRESSION_LEVEL", rc);
+  NUDGE_DEMAND(rc == 0, SpngFailed("SPNG_IMG_COMPRESSION_LEVEL", rc));
   spng_ihdr ihdr{};
   ihdr.width = static_cast<std::uint32_t>(image.width);
   ihdr.height = static_cast<std::uint32_t>(image.height);
   ihdr.bit_depth = 8;
   ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
   rc = spng_set_ihdr(ctx.get(), &ihdr);
-  if (rc) Abort("spng_set_ihdr", rc);
+  NUDGE_DEMAND(rc == 0, SpngFailed("spng_set_ihdr", rc));
   rc = spng_encode_image(ctx.get(), image.rgba.data(), image.rgba.size(), SPNG_FMT_PNG,
                          SPNG_ENCODE_FINALIZE);
-  if (rc) Abort("spng_encode_image", rc);
+  NUDGE_DEMAND(rc == 0, SpngFailed("spng_encode_image", rc));
   std::size_t size = 0;
   int error = 0;
   void* data = spng_get_png_buffer(ctx.get(), &size, &error);
-  if (!data) Abort("spng_get_png_buffer", error);
+  NUDGE_DEMAND(data != nullptr, SpngFailed("spng_get_png_buffer", error));
   std::string out(static_cast<const char*>(data), size);
   std::free(data);
   return out;
@@ -62,7 +61,7 @@ void WritePng(const std::filesystem::path& file, const Image& image, const PngOp
 
 Image DecodePng(const std::string& bytes, const std::string& file_name) {
   Context ctx(spng_ctx_new(0));
-  if (!ctx) Abort("spng_ctx_new", SPNG_EMEM);
+  NUDGE_DEMAND(ctx != nullptr, SpngFailed("spng_ctx_new", SPNG_EMEM));
   // Limits against hostile files: 16k x 16k, 256 MB of chunks.
   spng_set_image_limits(ctx.get(), 16384, 16384);
   spng_set_chunk_limits(ctx.get(), 1u << 28, 1u << 28);

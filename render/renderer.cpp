@@ -1,8 +1,10 @@
 #include "render/renderer.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include "core/util/demand.h"
 
 namespace nudge::render {
 namespace {
@@ -61,11 +63,10 @@ Image Renderer::Render(const RenderScene& scene, const RenderSettings& settings)
   if (settings.samples < 1) throw std::invalid_argument("samples must be >= 1");
   CheckScene(scene);
   Image image = DoRender(scene, settings);
-  if (image.width != settings.width || image.height != settings.height) {
-    std::fprintf(stderr, "nudge: renderer returned %dx%d for %dx%d\n", image.width, image.height,
-                 settings.width, settings.height);
-    std::abort();
-  }
+  NUDGE_DEMAND(image.width == settings.width && image.height == settings.height,
+               "Renderer: the backend returned " + std::to_string(image.width) + "x" +
+                   std::to_string(image.height) + " for " + std::to_string(settings.width) + "x" +
+                   std::to_string(settings.height));
   return image;
 }
 

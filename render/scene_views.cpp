@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "core/space/interpolation.h"
+#include "core/util/demand.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -358,10 +360,8 @@ PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path
   rs.background = Palette::kBackground;
   const Meshes meshes = AddMeshes(scene, rs);
   const int focus_q = ActiveOrdinal(scene, part.part_index);
-  if (focus_q < 0 || path.empty() || part.configuration_at_max >= path.size()) {
-    std::fprintf(stderr, "nudge: CloseUpView: %s is not an active part of the path\n", part.name.c_str());
-    std::abort();
-  }
+  NUDGE_DEMAND(focus_q >= 0 && !path.empty() && part.configuration_at_max < path.size(),
+               "CloseUpView: " + part.name + " is not an active part of the path");
   Configuration c = path[part.configuration_at_max];
   const BindingPose binding = FindBindingPose(scene, path, part, interpolation);
   c.robot = binding.robot;
@@ -513,11 +513,9 @@ PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path
 PictureView ConfigurationView(const Scene& scene, const Configuration& configuration, const std::string& title,
                               const ViewOptions& options) {
   const auto active = scene.ActivePartIndices();
-  if (configuration.offsets.size() != active.size()) {
-    std::fprintf(stderr, "nudge: ConfigurationView: %zu offsets for %zu active parts\n",
-                 configuration.offsets.size(), active.size());
-    std::abort();
-  }
+  NUDGE_DEMAND(configuration.offsets.size() == active.size(),
+               "ConfigurationView: " + std::to_string(configuration.offsets.size()) + " offsets for " +
+                   std::to_string(active.size()) + " active parts");
   PictureView v;
   RenderScene& rs = v.scene;
   rs.background = Palette::kBackground;

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 
@@ -18,12 +21,10 @@ std::vector<PartDisplacement> SummariseDisplacements(const Scene& scene, const P
     out.push_back(d);
   }
   for (std::size_t j = 0; j < path.size(); ++j) {
-    if (path[j].offsets.size() != active.size()) {
-      std::fprintf(stderr, "nudge: SummariseDisplacements: configuration %zu has %zu offsets, "
-                           "the scene %zu active parts\n",
-                   j, path[j].offsets.size(), active.size());
-      std::abort();
-    }
+    NUDGE_DEMAND(path[j].offsets.size() == active.size(),
+                 "SummariseDisplacements: configuration " + std::to_string(j) + " has " +
+                     std::to_string(path[j].offsets.size()) + " offsets, the scene " +
+                     std::to_string(active.size()) + " active parts");
     for (std::size_t q = 0; q < active.size(); ++q) {
       const double n = path[j].offsets[q].norm();
       if (n > out[q].max_displacement) {

@@ -2,20 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/space/interpolation.h"
+#include "core/util/demand.h"
 
 namespace nudge {
 
 PathPenetration AnalysePathPenetration(PenetrationDepthAnalyser& analyser, const Scene& scene,
                                        const Path& path, ObstacleInterpolation mode,
                                        double resolution, double tolerance, const StopSignal& stop) {
-  if (!(resolution > 0.0)) {
-    std::fprintf(stderr, "AnalysePathPenetration: resolution must be positive\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(resolution > 0.0, "AnalysePathPenetration: resolution must be positive");
   const auto start = std::chrono::steady_clock::now();
   PathPenetration out;
   out.resolution = resolution;

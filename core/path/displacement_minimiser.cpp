@@ -1,11 +1,11 @@
 #include "core/path/displacement_minimiser.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
 #include "core/space/interpolation.h"
+#include "core/util/demand.h"
 #include "core/util/interrupt_flag.h"
 
 namespace nudge {
@@ -22,10 +22,8 @@ class Minimiser {
         tolerance_(tolerance),
         teleport_(space.InterpolationMode() == ObstacleInterpolation::kTeleport),
         stats_(stats) {
-    if (checker.ActiveParts().size() != space.PartCount()) {
-      std::fprintf(stderr, "nudge: MinimiseDisplacements: checker and space disagree on the active parts\n");
-      std::abort();
-    }
+    NUDGE_DEMAND(checker.ActiveParts().size() == space.PartCount(),
+                 "MinimiseDisplacements: checker and space disagree on the active parts");
   }
 
   /// One pass over the path; returns whether some offset changed by more than the tolerance.

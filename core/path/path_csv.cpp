@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <string>
 
+#include "core/util/demand.h"
 #include "core/util/input_error.h"
 
 namespace nudge {
@@ -109,11 +111,10 @@ void WritePathCsv(std::ostream& out, const Path& path, const std::vector<std::st
   out << header << "\n";
   for (std::size_t j = 0; j < path.size(); ++j) {
     const Configuration& c = path[j];
-    if (c.offsets.size() != part_names.size()) {
-      std::fprintf(stderr, "nudge: WritePathCsv: configuration %zu has %zu offsets for %zu parts\n",
-                   j, c.offsets.size(), part_names.size());
-      std::abort();
-    }
+    NUDGE_DEMAND(c.offsets.size() == part_names.size(),
+                 "WritePathCsv: configuration " + std::to_string(j) + " has " +
+                     std::to_string(c.offsets.size()) + " offsets for " + std::to_string(part_names.size()) +
+                     " parts");
     const Eigen::Quaterniond& q = c.robot.rotation;
     out << j << "," << Number(c.robot.position.x()) << "," << Number(c.robot.position.y()) << ","
         << Number(c.robot.position.z()) << "," << Number(q.w()) << "," << Number(q.x()) << ","

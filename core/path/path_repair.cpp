@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <utility>
 #include <vector>
 
 #include "core/space/interpolation.h"
+#include "core/util/demand.h"
 #include "core/util/interrupt_flag.h"
 
 namespace nudge {
@@ -247,10 +247,7 @@ class Repairer {
 RepairStats RepairPath(CollisionChecker& checker, const ConfigSpace& space, Path& path,
                        Path& ceiling, double fine_resolution, const RepairOptions& options,
                        const std::atomic<bool>* interrupt) {
-  if (ceiling.size() != path.size()) {
-    std::fprintf(stderr, "nudge: RepairPath: ceiling and path differ in length\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(ceiling.size() == path.size(), "RepairPath: ceiling and path differ in length");
   RepairStats stats;
   Repairer repairer(checker, space, path, ceiling, fine_resolution, options, stats);
   auto verify = [&]() {

@@ -2,20 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <utility>
 #include <vector>
 
 #include "core/space/interpolation.h"
+#include "core/util/demand.h"
 
 namespace nudge {
 namespace {
-
-[[noreturn]] void Abort(const char* message) {
-  std::fprintf(stderr, "nudge: internal error: Extender: %s\n", message);
-  std::abort();
-}
 
 /// out = m(c0, c1, set) (eq. 5), reusing out's storage.
 void MergeInto(const Configuration& c0, const Configuration& c1, const ObjectSet& from_c1,
@@ -38,12 +32,13 @@ Extender::Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKi
       range_(range),
       resolution_(resolution),
       mode_(space.InterpolationMode()) {
-  if (!(range > 0.0) || !std::isfinite(range)) Abort("range must be finite and > 0");
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) Abort("resolution must be finite and > 0");
-  if (checker.ActivePartCount() != space.PartCount())
-    Abort("the checker and the space have different numbers of active parts");
-  if (!push_centres_.empty() && push_centres_.size() != space.PartCount())
-    Abort("push centres must be empty or one per active part");
+  NUDGE_DEMAND(range > 0.0 && std::isfinite(range), "Extender: range must be finite and > 0");
+  NUDGE_DEMAND(resolution > 0.0 && std::isfinite(resolution),
+               "Extender: resolution must be finite and > 0");
+  NUDGE_DEMAND(checker.ActivePartCount() == space.PartCount(),
+               "Extender: the checker and the space have different numbers of active parts");
+  NUDGE_DEMAND(push_centres_.empty() || push_centres_.size() == space.PartCount(),
+               "Extender: push centres must be empty or one per active part");
 }
 
 std::optional<Eigen::Vector3d> Extender::AwayFrom(std::size_t offset_index,
@@ -78,7 +73,7 @@ void Extender::Push(SearchTree& tree, const Configuration& aim,
     Eigen::Vector3d slide = Eigen::Vector3d::Zero();  // sum of the blocking parts' push directions
     for (const std::size_t part : blocking) {
       const std::optional<std::size_t> i = space_.OffsetIndexOfPart(part);
-      if (!i) Abort("a touched active part has no offset");
+      NUDGE_DEMAND(i.has_value(), "Extender: a touched active part has no offset");
       const std::optional<Eigen::Vector3d> away = AwayFrom(*i, at, motion);
       if (is_pushed[*i]) {
         if (away) slide += *away;

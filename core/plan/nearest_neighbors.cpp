@@ -2,20 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
 
+#include "core/util/demand.h"
+
 namespace nudge {
 namespace {
-
-[[noreturn]] void Abort(const std::string& message) {
-  std::fprintf(stderr, "nudge: internal error: %s\n", message.c_str());
-  std::abort();
-}
 
 // Distance from x to [lo, hi] (0 inside).
 inline double Gap(double x, double lo, double hi) { return std::max({lo - x, x - hi, 0.0}); }
@@ -109,11 +104,11 @@ void NearestNeighbors::Clear() {
 }
 
 std::size_t NearestNeighbors::Add(const Configuration& q) {
-  if (q.offsets.size() != space_.PartCount())
-    Abort("NearestNeighbors::Add: configuration has " + std::to_string(q.offsets.size()) +
-          " offsets, the space has " + std::to_string(space_.PartCount()));
-  if (configurations_.size() >= std::numeric_limits<std::uint32_t>::max())
-    Abort("NearestNeighbors::Add: too many nodes");
+  NUDGE_DEMAND(q.offsets.size() == space_.PartCount(),
+               "NearestNeighbors::Add: configuration has " + std::to_string(q.offsets.size()) +
+                   " offsets, the space has " + std::to_string(space_.PartCount()));
+  NUDGE_DEMAND(configurations_.size() < std::numeric_limits<std::uint32_t>::max(),
+               "NearestNeighbors::Add: too many nodes");
   const std::size_t index = configurations_.size();
   configurations_.push_back(q);
   buffer_points_.resize(buffer_points_.size() + dim_);
@@ -262,9 +257,9 @@ void NearestNeighbors::Visit(const KdTree& tree, std::int32_t node_id, const Que
 }
 
 void NearestNeighbors::Search(const Configuration& q, Collector& collector) const {
-  if (q.offsets.size() != space_.PartCount())
-    Abort("NearestNeighbors: query has " + std::to_string(q.offsets.size()) +
-          " offsets, the space has " + std::to_string(space_.PartCount()));
+  NUDGE_DEMAND(q.offsets.size() == space_.PartCount(),
+               "NearestNeighbors: query has " + std::to_string(q.offsets.size()) +
+                   " offsets, the space has " + std::to_string(space_.PartCount()));
   Query query;
   query.q = &q;
   query.e.resize(dim_);
@@ -278,7 +273,7 @@ void NearestNeighbors::Search(const Configuration& q, Collector& collector) cons
 }
 
 Neighbor NearestNeighbors::Nearest(const Configuration& q) const {
-  if (Empty()) Abort("NearestNeighbors::Nearest on an empty structure");
+  NUDGE_DEMAND(!Empty(), "NearestNeighbors::Nearest on an empty structure");
   Collector collector = Collector::K(1);
   Search(q, collector);
   return collector.Take().front();

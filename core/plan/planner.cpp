@@ -4,8 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -16,16 +14,12 @@
 
 #include "core/space/config_space.h"
 #include "core/plan/play_clearance.h"
+#include "core/util/demand.h"
 #include "core/util/rng.h"
 #include "core/plan/rrt_planner.h"
 
 namespace nudge {
 namespace {
-
-[[noreturn]] void Abort(const std::string& message) {
-  std::fprintf(stderr, "nudge: internal error: Plan: %s\n", message.c_str());
-  std::abort();
-}
 
 std::string Vec(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -149,12 +143,13 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
   };
   const double resolution = options.resolution.value_or(DefaultResolution(scene));
   const double range = options.range.value_or(DefaultRange(scene));
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    Abort("resolution must be finite and > 0, got " + std::to_string(resolution));
-  if (!(range > 0.0) || !std::isfinite(range)) Abort("range must be finite and > 0, got " + std::to_string(range));
-  if (checker.ActivePartCount() != scene.ActivePartIndices().size() ||
-      checker.PartCount() != scene.parts.size())
-    Abort("the checker was not built from this scene");
+  NUDGE_DEMAND(resolution > 0.0 && std::isfinite(resolution),
+               "Plan: resolution must be finite and > 0, got " + std::to_string(resolution));
+  NUDGE_DEMAND(range > 0.0 && std::isfinite(range),
+               "Plan: range must be finite and > 0, got " + std::to_string(range));
+  NUDGE_DEMAND(checker.ActivePartCount() == scene.ActivePartIndices().size() &&
+                   checker.PartCount() == scene.parts.size(),
+               "Plan: the checker was not built from this scene");
 
   PlanResult result;
   result.seed = options.seed;

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
+#include <string>
 #include <vector>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 
@@ -14,10 +15,10 @@ PlayClearance FindClearingOffset(CollisionChecker& checker, const Scene& scene,
                                  int directions) {
   const auto& active = checker.ActiveParts();
   const auto slot_it = std::find(active.begin(), active.end(), part_index);
-  if (part_index >= scene.parts.size() || slot_it == active.end() || directions < 1) {
-    std::fprintf(stderr, "nudge: FindClearingOffset: part %zu is not an active part\n", part_index);
-    std::abort();
-  }
+  NUDGE_DEMAND(part_index < scene.parts.size() && slot_it != active.end(),
+               "FindClearingOffset: part " + std::to_string(part_index) + " is not an active part");
+  NUDGE_DEMAND(directions >= 1, "FindClearingOffset: " + std::to_string(directions) +
+                                    " directions to try, at least 1 needed");
   const std::size_t slot = static_cast<std::size_t>(slot_it - active.begin());
   const double play = scene.parts[part_index].play;
 

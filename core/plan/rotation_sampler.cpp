@@ -1,17 +1,12 @@
 #include "core/plan/rotation_sampler.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 namespace {
-
-[[noreturn]] void Abort(const char* message) {
-  std::fprintf(stderr, "nudge: internal error: AlignedRotationSampler: %s\n", message);
-  std::abort();
-}
 
 /// q and -q are the same rotation; unit quaternions compared with a tolerance.
 bool SameRotation(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
@@ -64,16 +59,18 @@ AlignedRotationSampler::AlignedRotationSampler(RotationSampler kind,
                                                std::span<const Eigen::Quaterniond> references,
                                                AlignedRotationSettings settings)
     : kind_(kind), settings_(settings) {
-  if (!(settings.aligned_fraction >= 0.0 && settings.aligned_fraction <= 1.0) ||
-      !(settings.exact_fraction >= 0.0 && settings.exact_fraction <= 1.0))
-    Abort("fractions must be in [0, 1]");
-  if (!(settings.max_perturbation_deg > 0.0) || !std::isfinite(settings.max_perturbation_deg))
-    Abort("the perturbation radius must be finite and > 0");
+  NUDGE_DEMAND(settings.aligned_fraction >= 0.0 && settings.aligned_fraction <= 1.0 &&
+                   settings.exact_fraction >= 0.0 && settings.exact_fraction <= 1.0,
+               "AlignedRotationSampler: fractions must be in [0, 1]");
+  NUDGE_DEMAND(settings.max_perturbation_deg > 0.0 && std::isfinite(settings.max_perturbation_deg),
+               "AlignedRotationSampler: the perturbation radius must be finite and > 0");
   max_perturbation_rad_ = settings.max_perturbation_deg * std::numbers::pi / 180.0;
   if (kind_ == RotationSampler::kUniform) return;
-  if (references.empty()) Abort("the aligned sampler needs at least one reference rotation");
+  NUDGE_DEMAND(!references.empty(),
+               "AlignedRotationSampler: the aligned sampler needs at least one reference rotation");
   for (const Eigen::Quaterniond& r : references) {
-    if (!(std::abs(r.norm() - 1.0) <= 1e-9)) Abort("a reference rotation is not a unit quaternion");
+    NUDGE_DEMAND(std::abs(r.norm() - 1.0) <= 1e-9,
+                 "AlignedRotationSampler: a reference rotation is not a unit quaternion");
     for (const Eigen::Quaterniond& c : CubeRotations()) {
       Eigen::Quaterniond q = c * r;
       q.normalize();

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 namespace {
@@ -38,15 +40,10 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
       rng_(seed),
       extender_(space, checker, options.extend, range, resolution, tuning.translate_when_blocked,
                 PushCentres(tuning)) {
-  if (!space_.Satisfies(start_) || !space_.Satisfies(goal_)) {
-    std::fprintf(stderr, "nudge: internal error: RrtPlanner: start or goal outside the space\n");
-    std::abort();
-  }
-  if (!(options.goal_bias >= 0.0 && options.goal_bias <= 1.0)) {
-    std::fprintf(stderr, "nudge: internal error: RrtPlanner: goal_bias %g outside [0, 1]\n",
-                 options.goal_bias);
-    std::abort();
-  }
+  NUDGE_DEMAND(space_.Satisfies(start_) && space_.Satisfies(goal_),
+               "RrtPlanner: start or goal outside the space");
+  NUDGE_DEMAND(options.goal_bias >= 0.0 && options.goal_bias <= 1.0,
+               "RrtPlanner: goal_bias " + std::to_string(options.goal_bias) + " outside [0, 1]");
   const PlannerOptions sampler_options = SamplerOptions(options);
   // The aligned rotation sampler's references (core/plan/rotation_sampler.h).
   const std::array<Eigen::Quaterniond, 2> references{start_.robot.rotation, goal_.robot.rotation};
@@ -155,10 +152,7 @@ bool RrtPlanner::Connect(std::size_t grow, std::size_t x) {
 
 SearchOutcome RrtPlanner::Run(const StopCondition& stop, const std::atomic<bool>* cancel,
                               const SearchObserver& observer) {
-  if (ran_) {
-    std::fprintf(stderr, "nudge: internal error: RrtPlanner::Run called twice\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(!ran_, "RrtPlanner::Run called twice (a planner runs once)");
   ran_ = true;
   const auto began = std::chrono::steady_clock::now();
   SearchOutcome out;

@@ -1,8 +1,9 @@
 #include "core/plan/search_tree.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
+#include <string>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 
@@ -23,11 +24,8 @@ SearchTree::SearchTree(const ConfigSpace& space, TreeDirection direction,
 }
 
 std::size_t SearchTree::Add(const Configuration& q, std::size_t parent) {
-  if (parent >= parents_.size()) {
-    std::fprintf(stderr, "nudge: internal error: SearchTree::Add: parent %zu of %zu nodes\n",
-                 parent, parents_.size());
-    std::abort();
-  }
+  NUDGE_DEMAND(parent < parents_.size(), "SearchTree::Add: parent " + std::to_string(parent) + " of " +
+                                             std::to_string(parents_.size()) + " nodes");
   const std::size_t index = nn_.Add(q);
   parents_.push_back(parent);
   return index;

@@ -2,17 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 namespace {
-
-[[noreturn]] void Abort(const std::string& message) {
-  std::fprintf(stderr, "nudge: internal error: %s\n", message.c_str());
-  std::abort();
-}
 
 // The interval [lo, hi] of the tree widened by the margin and cut to [limit_lo, limit_hi].
 void Enlarge(double lo, double hi, double limit_lo, double limit_hi,
@@ -38,11 +33,11 @@ StateSampler::StateSampler(const ConfigSpace& space, const PlannerOptions& optio
       rotations_(options.rotation_sampler,
                  reference_rotations.empty() ? std::span<const Eigen::Quaterniond>(&kIdentity, 1)
                                              : reference_rotations) {
-  if (!(goal_bias_ >= 0.0 && goal_bias_ <= 1.0))
-    Abort("StateSampler: goal_bias must be in [0, 1], got " + std::to_string(goal_bias_));
-  if (!(neighbourhood_.enlarge >= 0.0) || !(neighbourhood_.min_margin > 0.0) ||
-      !std::isfinite(neighbourhood_.enlarge) || !std::isfinite(neighbourhood_.min_margin))
-    Abort("StateSampler: neighbourhood needs enlarge >= 0 and min_margin > 0");
+  NUDGE_DEMAND(goal_bias_ >= 0.0 && goal_bias_ <= 1.0,
+               "StateSampler: goal_bias must be in [0, 1], got " + std::to_string(goal_bias_));
+  NUDGE_DEMAND(neighbourhood_.enlarge >= 0.0 && neighbourhood_.min_margin > 0.0 &&
+                   std::isfinite(neighbourhood_.enlarge) && std::isfinite(neighbourhood_.min_margin),
+               "StateSampler: neighbourhood needs enlarge >= 0 and min_margin > 0");
 }
 
 bool StateSampler::UsesTree() const {
@@ -51,23 +46,23 @@ bool StateSampler::UsesTree() const {
 }
 
 void StateSampler::UpdateTreeBox(std::span<const Configuration> tree) {
-  if (tree.empty()) Abort("StateSampler: the neighbourhood sampler needs a non-empty tree");
+  NUDGE_DEMAND(!tree.empty(), "StateSampler: the neighbourhood sampler needs a non-empty tree");
   const std::size_t parts = space_.PartCount();
   if (tree.size() < seen_ || seen_ == 0) {
     seen_ = 0;
     tree_position_min_ = tree_position_max_ = tree[0].robot.position;
     tree_offset_min_.assign(parts, Eigen::Vector3d::Zero());
     tree_offset_max_.assign(parts, Eigen::Vector3d::Zero());
-    if (tree[0].offsets.size() != parts)
-      Abort("StateSampler: tree node with " + std::to_string(tree[0].offsets.size()) +
-            " offsets, the space has " + std::to_string(parts));
+    NUDGE_DEMAND(tree[0].offsets.size() == parts,
+                 "StateSampler: tree node with " + std::to_string(tree[0].offsets.size()) +
+                     " offsets, the space has " + std::to_string(parts));
     for (std::size_t i = 0; i < parts; ++i) tree_offset_min_[i] = tree_offset_max_[i] = tree[0].offsets[i];
   }
   for (std::size_t n = seen_; n < tree.size(); ++n) {
     const Configuration& q = tree[n];
-    if (q.offsets.size() != parts)
-      Abort("StateSampler: tree node with " + std::to_string(q.offsets.size()) +
-            " offsets, the space has " + std::to_string(parts));
+    NUDGE_DEMAND(q.offsets.size() == parts,
+                 "StateSampler: tree node with " + std::to_string(q.offsets.size()) +
+                     " offsets, the space has " + std::to_string(parts));
     tree_position_min_ = tree_position_min_.cwiseMin(q.robot.position);
     tree_position_max_ = tree_position_max_.cwiseMax(q.robot.position);
     for (std::size_t i = 0; i < parts; ++i) {
@@ -123,9 +118,9 @@ Configuration StateSampler::SampleSpace(Rng& rng, std::span<const Configuration>
     // bounded below and the loop ends with probability 1.
     // A box that misses the ball means tree nodes outside their balls: an invariant broken.
     for (int attempt = 0;; ++attempt) {
-      if (attempt == 1000000)
-        Abort("StateSampler: offset neighbourhood misses the ball of offset " + std::to_string(i) +
-              " (tree nodes outside their balls?)");
+      NUDGE_DEMAND(attempt < 1000000,
+                   "StateSampler: offset neighbourhood misses the ball of offset " + std::to_string(i) +
+                       " (tree nodes outside their balls?)");
       Eigen::Vector3d o;
       for (int a = 0; a < 3; ++a) o[a] = rng.Uniform(box.offset_min[i][a], box.offset_max[i][a]);
       if (o.norm() <= play) {

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <string>
 
 #include "core/space/config_space.h"
 #include "core/analysis/local_optimiser.h"
+#include "core/util/demand.h"
 
 namespace nudge {
 namespace {
@@ -219,10 +221,7 @@ nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x
 MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& options,
                                 const CheckerFactory& make_checker, const MinPlaySettings& settings,
                                 PenetrationDepthAnalyser* analyser) {
-  if (!options.resolution) {
-    std::fprintf(stderr, "SearchMinimalPlay: the options' resolution must be set\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(options.resolution.has_value(), "SearchMinimalPlay: the options' resolution must be set");
   MinPlayResult result;
   result.run_seed = options.seed;
   result.plays = ActivePlays(scene);

@@ -1,7 +1,8 @@
 #include "core/solve/part_necessity.h"
 
-#include <cstdio>
-#include <cstdlib>
+#include <string>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 
@@ -9,10 +10,8 @@ PartNecessity TestNecessity(const Scene& scene, std::size_t slot, const PlannerO
                             const CheckerFactory& make_checker, const LevelSettings& settings,
                             std::uint64_t stream, LevelOutcome* level_out) {
   std::vector<double> plays = ActivePlays(scene);
-  if (slot >= plays.size()) {
-    std::fprintf(stderr, "TestNecessity: offset index %zu of %zu\n", slot, plays.size());
-    std::abort();
-  }
+  NUDGE_DEMAND(slot < plays.size(), "TestNecessity: offset index " + std::to_string(slot) + " of " +
+                                        std::to_string(plays.size()));
   plays[slot] = 0.0;
   LevelOutcome level = RunPlayLevel(scene, plays, options, make_checker, settings, stream);
   PartNecessity n;

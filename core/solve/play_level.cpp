@@ -1,11 +1,11 @@
 #include "core/solve/play_level.h"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
+#include <string>
 
 #include "core/analysis/motion_limits.h"
 #include "core/plan/planner.h"
+#include "core/util/demand.h"
 #include "core/util/rng.h"
 #include "core/solve/solve_and_analyse.h"
 #include "core/space/stop_condition.h"
@@ -14,16 +14,12 @@ namespace nudge {
 
 Scene SceneWithPlays(const Scene& scene, const std::vector<double>& plays) {
   const std::vector<std::size_t> active = scene.ActivePartIndices();
-  if (plays.size() != active.size()) {
-    std::fprintf(stderr, "SceneWithPlays: %zu plays for %zu active parts\n", plays.size(), active.size());
-    std::abort();
-  }
+  NUDGE_DEMAND(plays.size() == active.size(), "SceneWithPlays: " + std::to_string(plays.size()) +
+                                                  " plays for " + std::to_string(active.size()) +
+                                                  " active parts");
   Scene out = scene;
   for (std::size_t q = 0; q < active.size(); ++q) {
-    if (!(plays[q] >= 0.0)) {
-      std::fprintf(stderr, "SceneWithPlays: negative play\n");
-      std::abort();
-    }
+    NUDGE_DEMAND(plays[q] >= 0.0, "SceneWithPlays: negative play");
     out.parts[active[q]].play = plays[q];
   }
   return out;

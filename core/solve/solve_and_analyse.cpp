@@ -1,21 +1,17 @@
 #include "core/solve/solve_and_analyse.h"
 
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <utility>
 
 #include "core/space/config_space.h"
 #include "core/path/path_postprocess.h"
+#include "core/util/demand.h"
 
 namespace nudge {
 
 SolveOutcome SolveAndAnalyse(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
                              const StopCondition& stop, const SolveSettings& settings) {
-  if (!options.resolution) {
-    std::fprintf(stderr, "SolveAndAnalyse: the options' resolution must be set\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(options.resolution.has_value(), "SolveAndAnalyse: the options' resolution must be set");
   const auto step = [&](const char* what) {
     if (settings.on_step) settings.on_step(what);
   };

@@ -7,16 +7,9 @@
 #include <cstdlib>
 
 #include "core/space/interpolation.h"
+#include "core/util/demand.h"
 
 namespace nudge {
-namespace {
-
-[[noreturn]] void Abort(const char* what, const char* message) {
-  std::fprintf(stderr, "nudge: CollisionChecker::%s: %s\n", what, message);
-  std::abort();
-}
-
-}  // namespace
 
 double SceneSize(const Scene& scene) {
   Aabb box;
@@ -33,19 +26,20 @@ CollisionChecker::CollisionChecker(const Scene& scene, const CheckerOptions& opt
       skip_free_poses_(options.skip_free_poses),
       stop_(options.stop) {
   contact_tolerance_ = options.contact_tolerance ? *options.contact_tolerance : 1e-9 * SceneSize(scene);
-  if (!(contact_tolerance_ >= 0.0) || !std::isfinite(contact_tolerance_))
-    Abort("CollisionChecker", "contact tolerance must be finite and >= 0");
+  NUDGE_DEMAND(contact_tolerance_ >= 0.0 && std::isfinite(contact_tolerance_),
+               "CollisionChecker: contact tolerance must be finite and >= 0");
 }
 
 void CollisionChecker::CheckConfiguration(const Configuration& c, const char* what) const {
-  if (c.offsets.size() != active_parts_.size())
-    Abort(what, "configuration has a different number of offsets than the scene has active parts");
-  if (!c.robot.position.allFinite() || !c.robot.rotation.coeffs().allFinite())
-    Abort(what, "configuration has a non-finite robot pose");
-  if (std::abs(c.robot.rotation.squaredNorm() - 1.0) > 1e-6)
-    Abort(what, "robot rotation is not a unit quaternion");
+  const auto where = [what] { return std::string("CollisionChecker::") + what + ": "; };
+  NUDGE_DEMAND(c.offsets.size() == active_parts_.size(),
+               where() + "configuration has a different number of offsets than the scene has active parts");
+  NUDGE_DEMAND(c.robot.position.allFinite() && c.robot.rotation.coeffs().allFinite(),
+               where() + "configuration has a non-finite robot pose");
+  NUDGE_DEMAND(std::abs(c.robot.rotation.squaredNorm() - 1.0) <= 1e-6,
+               where() + "robot rotation is not a unit quaternion");
   for (const auto& o : c.offsets)
-    if (!o.allFinite()) Abort(what, "configuration has a non-finite offset");
+    NUDGE_DEMAND(o.allFinite(), where() + "configuration has a non-finite offset");
 }
 
 ContactSet CollisionChecker::Contacts(const Configuration& c) {
@@ -60,13 +54,13 @@ bool CollisionChecker::InCollision(const Configuration& c) {
 
 bool CollisionChecker::TouchesPart(const Configuration& c, std::size_t part_index) {
   CheckConfiguration(c, "TouchesPart");
-  if (part_index >= part_count_) Abort("TouchesPart", "part index out of range");
+  NUDGE_DEMAND(part_index < part_count_, "CollisionChecker::TouchesPart: part index out of range");
   return DoTouchesPart(c, part_index);
 }
 
 std::unique_ptr<CollisionChecker> CollisionChecker::Clone() const {
   auto copy = DoClone();
-  if (!copy) Abort("Clone", "backend returned no checker");
+  NUDGE_DEMAND(copy != nullptr, "CollisionChecker::Clone: backend returned no checker");
   return copy;
 }
 
@@ -78,8 +72,8 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
                                           ObstacleInterpolation mode, double resolution) {
   CheckConfiguration(from, "CheckMotion");
   CheckConfiguration(to, "CheckMotion");
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    Abort("CheckMotion", "resolution must be finite and > 0");
+  NUDGE_DEMAND(resolution > 0.0 && std::isfinite(resolution),
+               "CollisionChecker::CheckMotion: resolution must be finite and > 0");
 
   MotionCheck out;
   // The sweep bound once: the step count (MotionSteps) and the step's sweep both follow it.
@@ -121,7 +115,8 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
       out.free = false;
       out.contact_fraction = 0.0;
       out.contacts = DoContacts(jump);
-      if (out.contacts.Empty()) Abort("CheckMotion", "backend found a contact but no touched part");
+      NUDGE_DEMAND(!out.contacts.Empty(),
+                   "CollisionChecker::CheckMotion: backend found a contact but no touched part");
       out.last_free_fraction = 0.0;
       out.last_free = from;
       return out;
@@ -177,7 +172,8 @@ MotionCheck CollisionChecker::CheckMotion(const Configuration& from, const Confi
       out.free = false;
       out.contact_fraction = t;
       out.contacts = DoContacts(c);
-      if (out.contacts.Empty()) Abort("CheckMotion", "backend found a contact but no touched part");
+      NUDGE_DEMAND(!out.contacts.Empty(),
+                   "CollisionChecker::CheckMotion: backend found a contact but no touched part");
       out.last_free_fraction = static_cast<double>(k - 1) / n;
       out.last_free = Interpolate(from, to, out.last_free_fraction, mode);
       return out;

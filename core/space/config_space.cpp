@@ -2,37 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "core/space/interpolation.h"
+#include "core/util/demand.h"
 
 namespace nudge {
 namespace {
 
-[[noreturn]] void Abort(const std::string& message) {
-  std::fprintf(stderr, "nudge: internal error: %s\n", message.c_str());
-  std::abort();
-}
-
 void CheckOffsetCount(const Configuration& q, std::size_t expected, const char* what) {
-  if (q.offsets.size() != expected)
-    Abort(std::string(what) + ": configuration has " + std::to_string(q.offsets.size()) +
-          " offsets, the space has " + std::to_string(expected) + " active parts");
+  NUDGE_DEMAND(q.offsets.size() == expected,
+               std::string(what) + ": configuration has " + std::to_string(q.offsets.size()) +
+                   " offsets, the space has " + std::to_string(expected) + " active parts");
 }
 
 }  // namespace
 
 Configuration Merge(const Configuration& c0, const Configuration& c1, const ObjectSet& from_c1) {
-  if (c0.offsets.size() != c1.offsets.size())
-    Abort("Merge: configurations with " + std::to_string(c0.offsets.size()) + " and " +
-          std::to_string(c1.offsets.size()) + " offsets");
+  NUDGE_DEMAND(c0.offsets.size() == c1.offsets.size(),
+               "Merge: configurations with " + std::to_string(c0.offsets.size()) + " and " +
+                   std::to_string(c1.offsets.size()) + " offsets");
   Configuration out = c0;
   if (from_c1.robot) out.robot = c1.robot;
   for (const std::size_t i : from_c1.offsets) {
-    if (i >= c0.offsets.size())
-      Abort("Merge: offset index " + std::to_string(i) + " of " + std::to_string(c0.offsets.size()));
+    NUDGE_DEMAND(i < c0.offsets.size(),
+                 "Merge: offset index " + std::to_string(i) + " of " + std::to_string(c0.offsets.size()));
     out.offsets[i] = c1.offsets[i];
   }
   return out;
@@ -40,17 +35,17 @@ Configuration Merge(const Configuration& c0, const Configuration& c1, const Obje
 
 ConfigSpace::ConfigSpace(ConfigSpaceParams params) : params_(std::move(params)) {
   const auto& p = params_;
-  if (!p.bounds_min.allFinite() || !p.bounds_max.allFinite() ||
-      (p.bounds_min.array() > p.bounds_max.array()).any())
-    Abort("ConfigSpace: bounds must be finite with min <= max on every axis");
-  if (!(p.robot_radius >= 0.0) || !std::isfinite(p.robot_radius))
-    Abort("ConfigSpace: robot radius must be finite and >= 0");
+  NUDGE_DEMAND(p.bounds_min.allFinite() && p.bounds_max.allFinite() &&
+                   (p.bounds_min.array() <= p.bounds_max.array()).all(),
+               "ConfigSpace: bounds must be finite with min <= max on every axis");
+  NUDGE_DEMAND(p.robot_radius >= 0.0 && std::isfinite(p.robot_radius),
+               "ConfigSpace: robot radius must be finite and >= 0");
   for (const double play : p.plays)
-    if (!(play > 0.0) || !std::isfinite(play)) Abort("ConfigSpace: every play must be finite and > 0");
-  if (!(p.obstacle_weight >= 0.0) || !std::isfinite(p.obstacle_weight))
-    Abort("ConfigSpace: obstacle weight must be finite and >= 0");
-  if (!p.active_parts.empty() && p.active_parts.size() != p.plays.size())
-    Abort("ConfigSpace: active_parts must be empty or as long as plays");
+    NUDGE_DEMAND(play > 0.0 && std::isfinite(play), "ConfigSpace: every play must be finite and > 0");
+  NUDGE_DEMAND(p.obstacle_weight >= 0.0 && std::isfinite(p.obstacle_weight),
+               "ConfigSpace: obstacle weight must be finite and >= 0");
+  NUDGE_DEMAND(p.active_parts.empty() || p.active_parts.size() == p.plays.size(),
+               "ConfigSpace: active_parts must be empty or as long as plays");
   position_tolerance_ = kTolerance * (p.bounds_max - p.bounds_min).norm();
 }
 
@@ -107,7 +102,7 @@ bool ConfigSpace::Satisfies(const Configuration& q) const {
 
 Configuration ConfigSpace::Clamp(const Configuration& q) const {
   CheckOffsetCount(q, PartCount(), "Clamp");
-  if (!(q.robot.rotation.norm() > 0.0)) Abort("Clamp: zero quaternion");
+  NUDGE_DEMAND(q.robot.rotation.norm() > 0.0, "Clamp: zero quaternion");
   Configuration out = q;
   out.robot.position = q.robot.position.cwiseMax(params_.bounds_min).cwiseMin(params_.bounds_max);
   out.robot.rotation.normalize();
@@ -143,7 +138,7 @@ ObjectSet ConfigSpace::ObjectsOfParts(const std::vector<std::size_t>& scene_part
   set.robot = with_robot;
   for (const std::size_t part : scene_parts) {
     const auto index = OffsetIndexOfPart(part);
-    if (!index) Abort("ObjectsOfParts: scene part " + std::to_string(part) + " is not active");
+    NUDGE_DEMAND(index.has_value(), "ObjectsOfParts: scene part " + std::to_string(part) + " is not active");
     set.offsets.push_back(*index);
   }
   return set;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include "core/util/demand.h"
 
 namespace nudge {
 
@@ -12,20 +14,14 @@ PenetrationDepthAnalyser::PenetrationDepthAnalyser(const Scene& scene)
 
 std::size_t PenetrationDepthAnalyser::CheckedSlot(const Configuration& c, std::size_t part_index,
                                                   const char* what) const {
-  if (c.offsets.size() != active_parts_.size()) {
-    std::fprintf(stderr, "PenetrationDepthAnalyser::%s: %zu offsets for %zu active parts\n", what,
-                 c.offsets.size(), active_parts_.size());
-    std::abort();
-  }
+  const auto where = [what] { return std::string("PenetrationDepthAnalyser::") + what + ": "; };
+  NUDGE_DEMAND(c.offsets.size() == active_parts_.size(),
+               where() + std::to_string(c.offsets.size()) + " offsets for " +
+                   std::to_string(active_parts_.size()) + " active parts");
   const auto it = std::find(active_parts_.begin(), active_parts_.end(), part_index);
-  if (part_index >= part_count_ || it == active_parts_.end()) {
-    std::fprintf(stderr, "PenetrationDepthAnalyser::%s: part %zu is not an active part\n", what, part_index);
-    std::abort();
-  }
-  if (std::abs(c.robot.rotation.norm() - 1.0) > 1e-9) {
-    std::fprintf(stderr, "PenetrationDepthAnalyser::%s: non-unit quaternion\n", what);
-    std::abort();
-  }
+  NUDGE_DEMAND(part_index < part_count_ && it != active_parts_.end(),
+               where() + "part " + std::to_string(part_index) + " is not an active part");
+  NUDGE_DEMAND(!(std::abs(c.robot.rotation.norm() - 1.0) > 1e-9), where() + "non-unit quaternion");
   return static_cast<std::size_t>(it - active_parts_.begin());
 }
 
@@ -37,10 +33,8 @@ PartDepth PenetrationDepthAnalyser::Depth(const Configuration& c, std::size_t pa
 double PenetrationDepthAnalyser::ClearingAlong(const Configuration& c, std::size_t part_index,
                                                const Eigen::Vector3d& u, double cap) {
   const std::size_t slot = CheckedSlot(c, part_index, "ClearingAlong");
-  if (!(std::abs(u.norm() - 1.0) < 1e-9) || !(cap >= 0.0)) {
-    std::fprintf(stderr, "PenetrationDepthAnalyser::ClearingAlong: u must be a unit vector, cap >= 0\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(std::abs(u.norm() - 1.0) < 1e-9 && cap >= 0.0,
+               "PenetrationDepthAnalyser::ClearingAlong: u must be a unit vector, cap >= 0");
   return DoClearingAlong(c, part_index, slot, u, cap);
 }
 

@@ -1,14 +1,13 @@
 #include "core/study/study_trial.h"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/analysis/motion_limits.h"
 #include "core/plan/planner.h"
 #include "core/plan/planner_variants.h"
 #include "core/solve/solve_and_analyse.h"
 #include "core/space/stop_condition.h"
+#include "core/util/demand.h"
 
 namespace nudge {
 
@@ -28,10 +27,8 @@ PlannerOptions TrialOptions(const PlannerOptions& base, const Scene& play_scene,
   PlannerOptions o = base;
   if (variant != kConfiguredVariant) {
     const std::optional<PlannerOptions> v = ApplyPlannerVariant(variant, base);
-    if (!v) {
-      std::fprintf(stderr, "TrialOptions: unknown variant '%s'\n", variant.c_str());
-      std::abort();
-    }
+    NUDGE_DEMAND(v.has_value(), "TrialOptions: unknown variant '" + variant +
+                                    "' (the study's spec was checked against the variants)");
     o = *v;
   }
   o.seed = seed;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "collision/make_checker.h"
+#include "core/util/demand.h"
 #include "core/util/input_error.h"
 #include "core/analysis/motion_limits.h"
 #include "core/scene/scene_loader.h"
@@ -114,9 +115,10 @@ int CollisionCommand::Run() {
         series.push_back(RateSeries{set, v.name, {}, 0, 0});
       }
     const auto checker_of = [&](const std::string& name) -> CollisionChecker& {
-      for (std::size_t i = 0; i < Variants().size(); ++i)
-        if (Variants()[i].name == name) return *checkers[i];
-      std::abort();
+      std::size_t i = 0;
+      while (i < Variants().size() && Variants()[i].name != name) ++i;
+      NUDGE_DEMAND(i < Variants().size(), "nudge-bench collision: no checker variant " + name);
+      return *checkers[i];
     };
     for (int run = -1; run < runs_; ++run) {  // run -1 warms the caches, untimed
       for (std::size_t s = 0; s < series.size(); ++s) {

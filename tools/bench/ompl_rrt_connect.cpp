@@ -4,8 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -20,6 +18,8 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+
+#include "core/util/demand.h"
 
 namespace nudge::bench {
 namespace {
@@ -152,10 +152,7 @@ struct OmplRrtConnect::Impl {
 
 OmplRrtConnect::OmplRrtConnect(const Scene& scene, double resolution, std::optional<double> range)
     : impl_(std::make_unique<Impl>()) {
-  if (!(resolution > 0.0)) {
-    std::fprintf(stderr, "OmplRrtConnect: resolution must be positive\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(resolution > 0.0, "OmplRrtConnect: resolution must be positive");
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   Impl& m = *impl_;
   m.scene = &scene;

@@ -1,7 +1,8 @@
 #include "tools/nudge/interrupt.h"
 
-#include <cstdio>
 #include <cstdlib>
+
+#include "core/util/demand.h"
 
 namespace nudge::cli {
 namespace {
@@ -27,10 +28,7 @@ extern "C" void OnInterrupt(int signal_number) {
 }  // namespace
 
 InterruptHandlers::InterruptHandlers() {
-  if (g_installed.exchange(true)) {
-    std::fprintf(stderr, "nudge: internal error: InterruptHandlers installed twice\n");
-    std::abort();
-  }
+  NUDGE_DEMAND(!g_installed.exchange(true), "InterruptHandlers installed twice (one per process)");
   g_interrupted.store(false);
   g_signal = 0;
   struct sigaction action {};
