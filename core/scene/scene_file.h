@@ -4,7 +4,8 @@
 // (`scene.yaml:14: parts[1].play: must be a non-negative number, got "-2"`).
 // Mesh paths are relative to the scene file; meshes are read with LoadMeshFile. Every
 // number has the range of core/scene/input_ranges.h; the file is read with ReadTextInput
-// (core/util/input_file.h: a regular file of at most 64 MiB).
+// (core/util/input_file.h: a regular file of at most 64 MiB). Before yaml-cpp parses it, the
+// text passes the guards of core/scene/yaml_guards.h.
 
 #include <filesystem>
 #include <string>
@@ -19,11 +20,5 @@ Scene LoadSceneFile(const std::filesystem::path& file);
 /// against base_dir). LoadSceneFile reads the file and calls this.
 Scene ParseSceneYaml(const std::string& text, const std::string& file_name,
                      const std::filesystem::path& base_dir);
-
-/// Whether the reader refuses, before yaml-cpp sees them, the texts that parser is known to
-/// loop or crash on (control characters; a ',' starting a line's value; nesting deeper than
-/// 100 levels): default true. Tests turn
-/// it off to check that the parser's isolation (core/util/isolated_call.h) still catches them.
-void SetYamlPrechecks(bool enabled);
 
 }  // namespace nudge

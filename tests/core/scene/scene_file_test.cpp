@@ -22,6 +22,7 @@
 #include "core/util/input_error.h"
 #include "core/util/isolated_call.h"
 #include "core/scene/scene.h"
+#include "core/scene/yaml_guards.h"
 
 namespace nudge {
 namespace {
