@@ -16,35 +16,26 @@
 // SourceAsset_Format and SourceAsset_FormatVersion). So for COLLADA files the root
 // transform is divided by s, read as the norm of its first column, leaving R.
 //
-// Degenerate triangles: |(b - a) x (c - a)| <= 1e-12 * (longest edge)^2. The cross
-// product of a triangle with collinear corners, computed in double from float input,
-// is below ~1e-15 of that scale, so the test catches exactly collinear corners and
-// repeated points, while a sliver whose height is 1e-12 of its length or more (well
-// below float precision of the input) is kept.
-//
 // Isolation: assimp 5.2 crashes on some damaged files (the mesh fuzz target finds them),
 // so LoadMeshFile and OmplAppReferencePoint read in a child process (core/util/isolated_call.h)
 // and get the result back as raw bytes; a crash or a reader stuck past a generous limit is
-// an InputError naming the file. Without isolation (the fuzz targets) they read here.
+// an InputError naming the file. Without isolation (the fuzz targets) they read here. The
+// answer crosses the pipe as core/scene/mesh_serialisation.h writes it.
 //
-// Linear time: vertices are merged and triangles de-duplicated with open-addressing hash
-// tables of indices (no allocation per element); each vertex of a mesh instance is
-// transformed once, when a triangle first uses it.
+// The cleanup of the triangles read (merging, degenerate triangles, duplicates) is
+// core/scene/mesh_cleanup.h; each vertex of a mesh instance is transformed once, when a
+// triangle first uses it.
 
 #include "core/scene/mesh_loader.h"
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <functional>
-#include <iterator>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -60,7 +51,9 @@
 
 #include "core/util/input_error.h"
 #include "core/util/isolated_call.h"
+#include "core/scene/mesh_cleanup.h"
 #include "core/scene/mesh_file_checks.h"
+#include "core/scene/mesh_serialisation.h"
 
 namespace nudge {
 
@@ -77,7 +70,6 @@ MeshLoadStats& MeshLoadStats::operator+=(const MeshLoadStats& o) {
 
 namespace {
 
-constexpr double kDegenerateRelativeArea = 1e-12;
 constexpr std::uint32_t kUnassigned = std::numeric_limits<std::uint32_t>::max();
 
 [[noreturn]] void Fail(const std::filesystem::path& file, const std::string& message) {
@@ -289,98 +281,6 @@ Eigen::Vector3d Transformed(const Eigen::Matrix4d& transform, const aiVector3D& 
   return out;
 }
 
-std::uint64_t Mix(std::uint64_t h) {  // splitmix64 finaliser
-  h ^= h >> 30;
-  h *= 0xbf58476d1ce4e5b9ULL;
-  h ^= h >> 27;
-  h *= 0x94d049bb133111ebULL;
-  h ^= h >> 31;
-  return h;
-}
-
-std::uint64_t HashPoint(const Eigen::Vector3d& p) {
-  // Adding +0.0 turns -0.0 into +0.0, so coordinates that compare equal hash equal.
-  return Mix(std::bit_cast<std::uint64_t>(p.x() + 0.0) ^
-             Mix(std::bit_cast<std::uint64_t>(p.y() + 0.0) ^
-                 Mix(std::bit_cast<std::uint64_t>(p.z() + 0.0))));
-}
-
-/// Sorted corner indices of a triangle, for duplicate detection.
-struct TriangleKey {
-  std::uint32_t a, b, c;
-  bool operator==(const TriangleKey&) const = default;
-};
-
-std::uint64_t HashTriangle(const TriangleKey& k) {
-  return Mix((static_cast<std::uint64_t>(k.a) << 32 | k.b) ^ Mix(k.c));
-}
-
-/// Open-addressing hash set of indices into an array the caller owns (4 bytes a slot, no
-/// allocation per element); the caller supplies hashes and equality. Grows at half load.
-class IndexTable {
- public:
-  explicit IndexTable(std::size_t expected) {
-    std::size_t capacity = 16;
-    while (capacity < 2 * expected) capacity *= 2;
-    slots_.assign(capacity, kUnassigned);
-  }
-
-  /// The stored index whose element `matches`, else stores `candidate`; the bool tells
-  /// whether it was stored. hash_of(i) gives the hash of stored element i (for growth).
-  template <typename Matches, typename HashOf>
-  std::pair<std::uint32_t, bool> FindOrInsert(std::uint64_t hash, std::uint32_t candidate,
-                                              Matches&& matches, HashOf&& hash_of) {
-    if (2 * (size_ + 1) > slots_.size()) Grow(hash_of);
-    const std::size_t mask = slots_.size() - 1;
-    for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
-      if (slots_[i] == kUnassigned) {
-        slots_[i] = candidate;
-        ++size_;
-        return {candidate, true};
-      }
-      if (matches(slots_[i])) return {slots_[i], false};
-    }
-  }
-
- private:
-  template <typename HashOf>
-  void Grow(HashOf&& hash_of) {
-    std::vector<std::uint32_t> old(2 * slots_.size(), kUnassigned);
-    old.swap(slots_);
-    const std::size_t mask = slots_.size() - 1;
-    for (std::uint32_t index : old) {
-      if (index == kUnassigned) continue;
-      std::size_t i = hash_of(index) & mask;
-      while (slots_[i] != kUnassigned) i = (i + 1) & mask;
-      slots_[i] = index;
-    }
-  }
-
-  std::vector<std::uint32_t> slots_;
-  std::size_t size_ = 0;
-};
-
-/// The sorted key and the winding relative to it (true: an odd permutation of it).
-std::pair<TriangleKey, bool> CanonicalTriangle(const std::array<std::uint32_t, 3>& t) {
-  // Rotate the smallest index first; rotations keep the winding.
-  std::array<std::uint32_t, 3> r = t;
-  if (t[1] < t[0] && t[1] < t[2])
-    r = {t[1], t[2], t[0]};
-  else if (t[2] < t[0] && t[2] < t[1])
-    r = {t[2], t[0], t[1]};
-  const bool odd = r[2] < r[1];
-  if (odd) return {{r[0], r[2], r[1]}, true};
-  return {{r[0], r[1], r[2]}, false};
-}
-
-bool IsDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d ab = b - a;
-  const Eigen::Vector3d ac = c - a;
-  const Eigen::Vector3d bc = c - b;
-  const double longest2 = std::max({ab.squaredNorm(), ac.squaredNorm(), bc.squaredNorm()});
-  return ab.cross(ac).norm() <= kDegenerateRelativeArea * longest2;
-}
-
 LoadedMesh LoadHere(const std::filesystem::path& file) {
   LoadedMesh out;
   MeshLoadStats& stats = out.stats;
@@ -393,21 +293,9 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
     corner_estimate += 3 * static_cast<std::size_t>(scene.mMeshes[m]->mNumFaces);
   });
 
-  std::vector<Eigen::Vector3d> vertices;  // merged, possibly unused by kept triangles
-  std::vector<std::array<std::uint32_t, 3>>& kept = out.mesh.triangles;
-  {  // The hash tables and the per-mesh index map live only while assimp's scene does.
-    // A closed triangle mesh has about half as many vertices as triangles; soups (STL) more.
-    IndexTable vertex_table(corner_estimate / 6);
-    IndexTable triangle_table(corner_estimate / 3);
-    vertices.reserve(corner_estimate / 6);
-    kept.reserve(corner_estimate / 3);
-    const auto vertex_hash = [&](std::uint32_t i) { return HashPoint(vertices[i]); };
-    const auto triangle_hash = [&](std::uint32_t i) {
-      return HashTriangle(CanonicalTriangle(kept[i]).first);
-    };
-
+  MeshCleaner cleaner(file, corner_estimate);
+  {  // The per-mesh index map lives only while assimp's scene does.
     std::vector<std::uint32_t> local_to_global;
-    std::vector<bool> has_reversed_copy;  // per kept triangle
     ForEachMeshInstance(scene, [&](unsigned m, const aiNode& node,
                                    const Eigen::Matrix4d& transform) {
       const aiMesh& mesh = *scene.mMeshes[m];
@@ -416,14 +304,7 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
       auto global = [&](unsigned v) -> std::uint32_t {
         std::uint32_t& g = local_to_global[v];
         if (g != kUnassigned) return g;
-        const Eigen::Vector3d p =
-            Transformed(transform, mesh.mVertices[v], scene, m, v, node, file);
-        if (vertices.size() >= kUnassigned - 1) Fail(file, "too many vertices (over 2^32)");
-        const auto [index, inserted] = vertex_table.FindOrInsert(
-            HashPoint(p), static_cast<std::uint32_t>(vertices.size()),
-            [&](std::uint32_t i) { return vertices[i] == p; }, vertex_hash);
-        if (inserted) vertices.push_back(p);
-        g = index;
+        g = cleaner.AddVertex(Transformed(transform, mesh.mVertices[v], scene, m, v, node, file));
         return g;
       };
       for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
@@ -437,36 +318,7 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
         std::array<std::uint32_t, 3> t = {global(face.mIndices[0]), global(face.mIndices[1]),
                                           global(face.mIndices[2])};
         if (mirrored) std::swap(t[1], t[2]);
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
-            IsDegenerate(vertices[t[0]], vertices[t[1]], vertices[t[2]])) {
-          ++stats.degenerate_dropped;
-          continue;
-        }
-        // Not a structured binding: the lambda below captures key (clang 14 cannot).
-        const std::pair<TriangleKey, bool> canonical = CanonicalTriangle(t);
-        const TriangleKey key = canonical.first;
-        const bool odd = canonical.second;
-        const auto [index, inserted] = triangle_table.FindOrInsert(
-            HashTriangle(key), static_cast<std::uint32_t>(kept.size()),
-            [&](std::uint32_t i) { return CanonicalTriangle(kept[i]).first == key; },
-            triangle_hash);
-        if (!inserted) {
-          if (CanonicalTriangle(kept[index]).second != odd) {
-            ++stats.opposite_duplicates_merged;
-            // The first reversed copy is set aside for the shell analysis (two touching
-            // solids hold one copy each: core/geometry/triangle_mesh.h).
-            if (!has_reversed_copy[index]) {
-              has_reversed_copy[index] = true;
-              out.mesh.reversed_copies.push_back(t);
-            }
-          } else {
-            ++stats.exact_duplicates_dropped;
-          }
-          continue;
-        }
-        if (kept.size() >= kUnassigned - 1) Fail(file, "too many triangles (over 2^32)");
-        kept.push_back(t);
-        has_reversed_copy.push_back(false);
+        cleaner.AddTriangle(t, stats);
       }
     });
   }
@@ -474,27 +326,14 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
   // STL) before the kept vertices are copied out below, so the two never coexist.
   importer.FreeScene();
 
-  stats.triangles_kept = out.mesh.triangles.size();
-  if (out.mesh.triangles.empty()) {
+  stats.triangles_kept = cleaner.TriangleCount();
+  if (stats.triangles_kept == 0) {
     Fail(file, "mesh holds no triangle (" + std::to_string(stats.faces_in_file) +
                    " faces read: " + std::to_string(stats.triangles_read) + " triangles, " +
                    std::to_string(stats.non_triangle_primitives) + " points or lines, " +
                    std::to_string(stats.degenerate_dropped) + " degenerate triangles)");
   }
-
-  // Keep only the vertices kept triangles use, renumbered in first-use order.
-  std::vector<std::uint32_t> renumber(vertices.size(), kUnassigned);
-  out.mesh.vertices.reserve(vertices.size());
-  for (auto& t : out.mesh.triangles)
-    for (std::uint32_t& i : t) {
-      if (renumber[i] == kUnassigned) {
-        renumber[i] = static_cast<std::uint32_t>(out.mesh.vertices.size());
-        out.mesh.vertices.push_back(vertices[i]);
-      }
-      i = renumber[i];
-    }
-  for (auto& t : out.mesh.reversed_copies)  // on the vertices of a kept triangle
-    for (std::uint32_t& i : t) i = renumber[i];
+  out.mesh = std::move(cleaner).Finish();
   return out;
 }
 
@@ -515,67 +354,6 @@ Eigen::Vector3d ReferencePointHere(const std::filesystem::path& file) {
   });
   if (count == 0) Fail(file, "mesh holds no vertex, so it has no OMPL.app reference point");
   return sum / static_cast<double>(count);
-}
-
-// What crosses the pipe from the isolated reader: the raw bytes of the counts and arrays
-// (same process image on both sides, so no byte order or layout question).
-template <typename T>
-void AppendRaw(std::string& out, const T* data, std::size_t count) {
-  out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
-}
-
-template <typename T>
-void ReadRaw(const std::string& in, std::size_t& at, T* data, std::size_t count) {
-  const std::size_t bytes = count * sizeof(T);
-  if (in.size() - at < bytes) throw std::runtime_error("mesh loader: truncated answer");
-  if (bytes == 0) return;  // an empty array's data() may be null, which memcpy may not take
-  std::memcpy(static_cast<void*>(data), in.data() + at, bytes);
-  at += bytes;
-}
-
-std::string Serialise(const LoadedMesh& loaded) {
-  const MeshLoadStats& s = loaded.stats;
-  const std::uint64_t header[] = {s.faces_in_file,
-                                  s.triangles_read,
-                                  s.non_triangle_primitives,
-                                  s.degenerate_dropped,
-                                  s.opposite_duplicates_merged,
-                                  s.exact_duplicates_dropped,
-                                  s.triangles_kept,
-                                  loaded.mesh.vertices.size(),
-                                  loaded.mesh.triangles.size(),
-                                  loaded.mesh.reversed_copies.size()};
-  std::string out;
-  out.reserve(sizeof header + loaded.mesh.vertices.size() * 3 * sizeof(double) +
-              loaded.mesh.triangles.size() * 3 * sizeof(std::uint32_t));
-  AppendRaw(out, header, std::size(header));
-  for (const Eigen::Vector3d& v : loaded.mesh.vertices) AppendRaw(out, v.data(), 3);
-  AppendRaw(out, loaded.mesh.triangles.data(), loaded.mesh.triangles.size());
-  AppendRaw(out, loaded.mesh.reversed_copies.data(), loaded.mesh.reversed_copies.size());
-  return out;
-}
-
-LoadedMesh Deserialise(const std::string& in) {
-  std::uint64_t header[10];
-  std::size_t at = 0;
-  ReadRaw(in, at, header, std::size(header));
-  LoadedMesh loaded;
-  MeshLoadStats& s = loaded.stats;
-  s.faces_in_file = header[0];
-  s.triangles_read = header[1];
-  s.non_triangle_primitives = header[2];
-  s.degenerate_dropped = header[3];
-  s.opposite_duplicates_merged = header[4];
-  s.exact_duplicates_dropped = header[5];
-  s.triangles_kept = header[6];
-  loaded.mesh.vertices.resize(header[7]);
-  for (Eigen::Vector3d& v : loaded.mesh.vertices) ReadRaw(in, at, v.data(), 3);
-  loaded.mesh.triangles.resize(header[8]);
-  ReadRaw(in, at, loaded.mesh.triangles.data(), loaded.mesh.triangles.size());
-  loaded.mesh.reversed_copies.resize(header[9]);
-  ReadRaw(in, at, loaded.mesh.reversed_copies.data(), loaded.mesh.reversed_copies.size());
-  if (at != in.size()) throw std::runtime_error("mesh loader: answer longer than expected");
-  return loaded;
 }
 
 /// The wall-clock limit for reading one mesh in the isolated reader: generous (a clean
@@ -604,21 +382,12 @@ std::string ReadIsolated(const std::filesystem::path& file,
 
 LoadedMesh LoadMeshFile(const std::filesystem::path& file) {
   if (!ParserIsolationEnabled()) return LoadHere(file);
-  return Deserialise(ReadIsolated(file, [&] { return Serialise(LoadHere(file)); }));
+  return DeserialiseMesh(ReadIsolated(file, [&] { return SerialiseMesh(LoadHere(file)); }));
 }
 
 Eigen::Vector3d OmplAppReferencePoint(const std::filesystem::path& file) {
   if (!ParserIsolationEnabled()) return ReferencePointHere(file);
-  const std::string answer = ReadIsolated(file, [&] {
-    const Eigen::Vector3d p = ReferencePointHere(file);
-    std::string out;
-    AppendRaw(out, p.data(), 3);
-    return out;
-  });
-  Eigen::Vector3d p;
-  std::size_t at = 0;
-  ReadRaw(answer, at, p.data(), 3);
-  return p;
+  return DeserialisePoint(ReadIsolated(file, [&] { return SerialisePoint(ReferencePointHere(file)); }));
 }
 
 }  // namespace nudge

@@ -5,7 +5,8 @@
 // node is undone), point and line primitives ignored, degenerate triangles dropped and
 // counted, triangles repeating another with the opposite winding merged.
 //
-// Details of LoadMeshFile (core/scene/mesh_loader.cpp documents the reasons):
+// Details of LoadMeshFile (core/scene/mesh_loader.cpp documents the reasons; the merging,
+// degenerate and duplicate triangles are core/scene/mesh_cleanup.h's):
 // - Before assimp reads a file, its raw structure is checked (core/scene/mesh_file_checks.h): an
 //   STL, OFF, PLY or COLLADA file damaged in a way assimp would read silently, or report
 //   obscurely, is an InputError naming the file and line. A path that is a symbolic link
