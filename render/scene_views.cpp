@@ -353,6 +353,204 @@ BindingPose FindBindingPose(const Scene& scene, const Path& path, const PartDisp
   return best;
 }
 
+namespace {
+
+// What a close-up shows, whatever the view: the configuration (its robot at the binding
+// pose), the part it is about and where that part has to be, the section box, the other
+// active parts that reach into it, and the arrow of the displacement.
+struct CloseUpLayout {
+  Configuration c;
+  BindingPose binding;
+  std::size_t part_index = 0;  // of the part the close-up is about, in the scene
+  Eigen::Vector3d d;           // its displacement in c
+  Pose displaced;              // its pose in c
+  Aabb ghost_box;              // its world box as designed
+  std::vector<Eigen::Vector3d> framed;
+  double size = 0.0;
+  Aabb section;
+  std::vector<std::size_t> near_active;  // ordinals of the other active parts in the section
+  double n_d = 0.0;                      // |d|
+  Eigen::Vector3d u_d;                   // d / |d|, or zero
+  double arrow_length = 0.0;
+  Eigen::Vector3d from, tip;  // of the arrow
+};
+
+CloseUpLayout LayOutCloseUp(const Scene& scene, const Path& path, const PartDisplacement& part,
+                            ObstacleInterpolation interpolation, int focus_q) {
+  CloseUpLayout l;
+  l.part_index = part.part_index;
+  l.c = path[part.configuration_at_max];
+  l.binding = FindBindingPose(scene, path, part, interpolation);
+  l.c.robot = l.binding.robot;
+  const auto active = scene.ActivePartIndices();
+  const Part& focus = scene.parts[part.part_index];
+  l.d = l.c.offsets[focus_q];
+  l.displaced = Displaced(focus, l.d);
+  l.ghost_box = WorldBounds(focus.mesh, focus.pose);
+  const Aabb displaced_box = WorldBounds(focus.mesh, l.displaced);
+
+  Append(l.framed, Corners(l.ghost_box));
+  Append(l.framed, Corners(displaced_box));
+  Append(l.framed, Corners(WorldBounds(scene.robot.mesh, l.c.robot)));
+  l.size = Diagonal(l.framed);
+
+  // The section box: what the close-up is about with room around it. Everything is cut
+  // to it, so a long channel or a far part does not fill the picture.
+  for (const Eigen::Vector3d& p : l.framed) l.section.Extend(p);
+  l.section.min -= Eigen::Vector3d::Constant(0.1 * l.size);
+  l.section.max += Eigen::Vector3d::Constant(0.1 * l.size);
+  // The other active parts that reach into it, at c's offsets.
+  for (std::size_t q = 0; q < active.size(); ++q)
+    if (static_cast<int>(q) != focus_q &&
+        Intersects(WorldBounds(scene.parts[active[q]].mesh, Displaced(scene.parts[active[q]], l.c.offsets[q])),
+                   l.section))
+      l.near_active.push_back(q);
+
+  // The arrow: from the ghost's centre along d; at its true length when that is long
+  // enough to see, otherwise lengthened up to the displaced part's far side (so that it
+  // still ends on the part) or 12% of the view.
+  l.n_d = l.d.norm();
+  l.u_d = l.n_d > 0.0 ? Eigen::Vector3d(l.d / l.n_d) : Eigen::Vector3d::Zero();
+  l.arrow_length = l.n_d;
+  if (l.n_d > 0.0 && l.n_d < 0.06 * l.size) {
+    const Eigen::Vector3d half = 0.5 * l.ghost_box.Size();
+    const double reach =
+        std::abs(l.u_d.x()) * half.x() + std::abs(l.u_d.y()) * half.y() + std::abs(l.u_d.z()) * half.z();
+    l.arrow_length = std::max(l.n_d, std::min(0.12 * l.size, l.n_d + reach));
+  }
+  l.from = l.ghost_box.Centre();
+  l.tip = l.from + l.u_d * l.arrow_length;
+  return l;
+}
+
+struct ViewCandidate {
+  Eigen::Vector3d view;
+  double prior = 0.0;
+};
+
+// The close-up's candidate views ranked by how side-on they see the arrow, from above and
+// obliquely: the best 12 at most.
+std::vector<ViewCandidate> RankViews(const Part& focus, const CloseUpLayout& l) {
+  std::vector<ViewCandidate> candidates;
+  for (const Eigen::Vector3d& view : CandidateViews(focus.mesh, focus.pose, l.u_d)) {
+    const double side_on = l.n_d > 0.0 ? std::sqrt(std::max(0.0, 1.0 - std::pow(view.dot(l.u_d), 2))) : 1.0;
+    if (l.n_d > 0.0 && side_on < 0.85) continue;  // the arrow would be seen foreshortened
+    const double oblique = 1.0 - view.cwiseAbs().maxCoeff();  // 0 along an axis, 0.42 at a corner
+    const double from_above = view.z() < -0.1 ? 1.0 : view.z() <= 0.1 ? 0.5 : 0.0;
+    candidates.push_back({view, 1.0 * side_on + 0.25 * oblique + 0.15 * from_above});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const ViewCandidate& a, const ViewCandidate& b) { return a.prior > b.prior; });
+  if (candidates.size() > 12) candidates.resize(12);
+  return candidates;
+}
+
+// The view direction of a close-up: of the ranked candidates, probe-rendered (96 pixels
+// wide, one sample, the meshes already on the renderer's side), the one that shows most
+// of the displaced part, of the robot and of where they meet; the overview's direction
+// when there is no candidate.
+Eigen::Vector3d ChooseCloseUpView(Renderer& renderer, const Scene& scene, const std::vector<TriangleMesh>& mesh_list,
+                                  const Meshes& meshes, const CloseUpLayout& l, const ViewOptions& options) {
+  const std::vector<ViewCandidate> candidates = RankViews(scene.parts[l.part_index], l);
+  Eigen::Vector3d best_view = -options.overview_from.normalized();
+  if (candidates.empty()) return best_view;
+  const auto active = scene.ActivePartIndices();
+  RenderScene probe;
+  probe.meshes = mesh_list;
+  probe.background = {1, 1, 1, 1};
+  probe.section = l.section;
+  AddObject(probe, meshes.robot, l.c.robot, {0, 0, 1, 1}, Shading::kFlat);
+  for (std::size_t q : l.near_active)
+    AddObject(probe, meshes.parts[active[q]], Displaced(scene.parts[active[q]], l.c.offsets[q]), {0, 1, 0, 1},
+              Shading::kFlat);
+  AddObject(probe, meshes.parts[l.part_index], l.displaced, {1, 0, 0, 1}, Shading::kFlat);
+  RenderSettings probe_settings;
+  probe_settings.width = 96;
+  probe_settings.height = std::max(8, 96 * options.height / std::max(1, options.width));
+  probe_settings.samples = 1;
+  ViewOptions probe_options = options;
+  probe_options.width = probe_settings.width;
+  probe_options.height = probe_settings.height;
+  std::vector<ProbeCounts> counts;
+  ProbeCounts most;
+  for (const ViewCandidate& candidate : candidates) {
+    probe.camera = Frame(l.framed, candidate.view, probe_options, l.section);
+    counts.push_back(CountProbe(renderer.Render(probe, probe_settings)));
+    most.part = std::max(most.part, counts.back().part);
+    most.robot = std::max(most.robot, counts.back().robot);
+    most.contact = std::max(most.contact, counts.back().contact);
+  }
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const auto share = [](int n, int of) { return of > 0 ? static_cast<double>(n) / of : 0.0; };
+    const double score = candidates[k].prior + 0.8 * share(counts[k].part, most.part) +
+                         0.3 * share(counts[k].robot, most.robot) + 0.5 * share(counts[k].contact, most.contact);
+    if (score > best_score + 1e-12) {
+      best_score = score;
+      best_view = candidates[k].view;
+    }
+  }
+  return best_view;
+}
+
+// The objects of a close-up: passive context in the section, the part where it has to be,
+// the other active parts near it, the part as designed (a ghost), the robot, the arrow.
+void AddCloseUpObjects(PictureView& v, const Scene& scene, const Meshes& meshes, CloseUpLayout& l,
+                       const ViewOptions& options) {
+  RenderScene& rs = v.scene;
+  const auto active = scene.ActivePartIndices();
+  const Part& focus = scene.parts[l.part_index];
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    const Part& p = scene.parts[i];
+    if (!p.Active() && Intersects(p.WorldBounds(), l.section))
+      AddObject(rs, meshes.parts[i], p.pose, kPassiveContext, options.shading);
+  }
+  AddObject(rs, meshes.parts[l.part_index], l.displaced, Palette::kActive, options.shading);
+  for (std::size_t q : l.near_active)
+    AddObject(rs, meshes.parts[active[q]], Displaced(scene.parts[active[q]], l.c.offsets[q]), kOtherActive,
+              options.shading);
+  if (l.n_d > 0.0) AddObject(rs, meshes.parts[l.part_index], focus.pose, Palette::kActiveGhost, options.shading, true);
+  AddObject(rs, meshes.robot, l.c.robot, Palette::kRobot, options.shading);
+  if (l.n_d > 0.0) {
+    Arrow a;
+    a.from = l.from;
+    a.to = l.tip;
+    a.colour = Palette::kArrow;
+    a.radius = std::min(0.006 * l.size, 0.08 * l.arrow_length);
+    a.on_top = true;
+    rs.arrows.push_back(a);
+    v.overlay.keep_clear_W.push_back({a.from, a.to});
+    Append(l.framed, {a.from, a.to});
+  }
+}
+
+// The labels, title and legend of a close-up.
+void WriteCloseUpOverlay(Overlay& overlay, const Scene& scene, const Path& path, const CloseUpLayout& l) {
+  const Part& focus = scene.parts[l.part_index];
+  const Eigen::Vector3d& d = l.d;
+  const double n_d = l.n_d;
+  const std::string u = UnitsText(scene.units);
+  if (n_d > 0.0)
+    overlay.labels.push_back({l.tip, DisplacementText(d, scene.units),
+                              l.arrow_length > n_d * 1.001 ? "arrow drawn longer than the move" : "",
+                              Palette::kArrow});
+  overlay.labels.push_back({LabelAnchor(focus.mesh, l.displaced), focus.name,
+                            "where it has to be (play " + Number(focus.play) + " " + u + ")", Palette::kActive});
+  overlay.labels.push_back({LabelAnchor(scene.robot.mesh, l.c.robot), scene.robot.name,
+                            "robot, " + l.binding.where + " of 0 to " + std::to_string(path.size() - 1),
+                            Palette::kRobot});
+  overlay.title = scene.name + ": " + focus.name + " has to move " + DisplacementText(d, scene.units);
+  overlay.subtitle = "so that " + scene.robot.name + " can pass (play " + Number(focus.play) + " " + u +
+                     "); faint orange: " + focus.name + " as designed, solid orange: where it has to be";
+  overlay.legend = Legend(scene, n_d > 0.0, n_d > 0.0, false, false);
+  if (!l.near_active.empty()) overlay.legend.insert(overlay.legend.end() - (n_d > 0.0 ? 2 : 1),
+                                                    LegendEntry{kOtherActive, "other active part"});
+  overlay.units = u;
+  overlay.axes = true;
+}
+
+}  // namespace
+
 PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path, const PartDisplacement& part,
                         ObstacleInterpolation interpolation, const ViewOptions& options) {
   PictureView v;
@@ -362,151 +560,13 @@ PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path
   const int focus_q = ActiveOrdinal(scene, part.part_index);
   NUDGE_DEMAND(focus_q >= 0 && !path.empty() && part.configuration_at_max < path.size(),
                "CloseUpView: " + part.name + " is not an active part of the path");
-  Configuration c = path[part.configuration_at_max];
-  const BindingPose binding = FindBindingPose(scene, path, part, interpolation);
-  c.robot = binding.robot;
-  const auto active = scene.ActivePartIndices();
-  const Part& focus = scene.parts[part.part_index];
-  const Eigen::Vector3d d = c.offsets[focus_q];
-  const Pose displaced = Displaced(focus, d);
-  const Aabb ghost_box = WorldBounds(focus.mesh, focus.pose);
-  const Aabb displaced_box = WorldBounds(focus.mesh, displaced);
-
-  std::vector<Eigen::Vector3d> framed;
-  Append(framed, Corners(ghost_box));
-  Append(framed, Corners(displaced_box));
-  Append(framed, Corners(WorldBounds(scene.robot.mesh, c.robot)));
-  const double size = Diagonal(framed);
-
-  // The section box: what the close-up is about with room around it. Everything is cut
-  // to it, so a long channel or a far part does not fill the picture.
-  Aabb section;
-  for (const Eigen::Vector3d& p : framed) section.Extend(p);
-  section.min -= Eigen::Vector3d::Constant(0.1 * size);
-  section.max += Eigen::Vector3d::Constant(0.1 * size);
-  rs.section = section;
-  // The other active parts that reach into it, at c's offsets.
-  std::vector<std::size_t> near_active;
-  for (std::size_t q = 0; q < active.size(); ++q)
-    if (static_cast<int>(q) != focus_q &&
-        Intersects(WorldBounds(scene.parts[active[q]].mesh, Displaced(scene.parts[active[q]], c.offsets[q])), section))
-      near_active.push_back(q);
-
-  // The arrow: from the ghost's centre along d; at its true length when that is long
-  // enough to see, otherwise lengthened up to the displaced part's far side (so that it
-  // still ends on the part) or 12% of the view.
-  const double n_d = d.norm();
-  const Eigen::Vector3d u_d = n_d > 0.0 ? Eigen::Vector3d(d / n_d) : Eigen::Vector3d::Zero();
-  double arrow_length = n_d;
-  if (n_d > 0.0 && n_d < 0.06 * size) {
-    const Eigen::Vector3d half = 0.5 * ghost_box.Size();
-    const double reach = std::abs(u_d.x()) * half.x() + std::abs(u_d.y()) * half.y() + std::abs(u_d.z()) * half.z();
-    arrow_length = std::max(n_d, std::min(0.12 * size, n_d + reach));
-  }
-  const Eigen::Vector3d from = ghost_box.Centre();
-  const Eigen::Vector3d tip = from + u_d * arrow_length;
-
-  // Choose the view direction: rank the candidates by how side-on they see the arrow,
-  // from above and obliquely; probe-render the best few (96 pixels wide, one sample, the
-  // meshes already on the renderer's side) and keep the one that shows most of the
-  // displaced part, of the robot and of where they meet.
-  struct Candidate {
-    Eigen::Vector3d view;
-    double prior = 0.0;
-  };
-  std::vector<Candidate> candidates;
-  for (const Eigen::Vector3d& view : CandidateViews(focus.mesh, focus.pose, u_d)) {
-    const double side_on = n_d > 0.0 ? std::sqrt(std::max(0.0, 1.0 - std::pow(view.dot(u_d), 2))) : 1.0;
-    if (n_d > 0.0 && side_on < 0.85) continue;  // the arrow would be seen foreshortened
-    const double oblique = 1.0 - view.cwiseAbs().maxCoeff();  // 0 along an axis, 0.42 at a corner
-    const double from_above = view.z() < -0.1 ? 1.0 : view.z() <= 0.1 ? 0.5 : 0.0;
-    candidates.push_back({view, 1.0 * side_on + 0.25 * oblique + 0.15 * from_above});
-  }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.prior > b.prior; });
-  if (candidates.size() > 12) candidates.resize(12);
-  Eigen::Vector3d best_view = -options.overview_from.normalized();
-  if (!candidates.empty()) {
-    RenderScene probe;
-    probe.meshes = rs.meshes;
-    probe.background = {1, 1, 1, 1};
-    probe.section = section;
-    AddObject(probe, meshes.robot, c.robot, {0, 0, 1, 1}, Shading::kFlat);
-    for (std::size_t q : near_active)
-      AddObject(probe, meshes.parts[active[q]], Displaced(scene.parts[active[q]], c.offsets[q]), {0, 1, 0, 1},
-                Shading::kFlat);
-    AddObject(probe, meshes.parts[part.part_index], displaced, {1, 0, 0, 1}, Shading::kFlat);
-    RenderSettings probe_settings;
-    probe_settings.width = 96;
-    probe_settings.height = std::max(8, 96 * options.height / std::max(1, options.width));
-    probe_settings.samples = 1;
-    ViewOptions probe_options = options;
-    probe_options.width = probe_settings.width;
-    probe_options.height = probe_settings.height;
-    std::vector<ProbeCounts> counts;
-    ProbeCounts most;
-    for (const Candidate& candidate : candidates) {
-      probe.camera = Frame(framed, candidate.view, probe_options, section);
-      counts.push_back(CountProbe(renderer.Render(probe, probe_settings)));
-      most.part = std::max(most.part, counts.back().part);
-      most.robot = std::max(most.robot, counts.back().robot);
-      most.contact = std::max(most.contact, counts.back().contact);
-    }
-    double best_score = -std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      const auto share = [](int n, int of) { return of > 0 ? static_cast<double>(n) / of : 0.0; };
-      const double score = candidates[k].prior + 0.8 * share(counts[k].part, most.part) +
-                           0.3 * share(counts[k].robot, most.robot) + 0.5 * share(counts[k].contact, most.contact);
-      if (score > best_score + 1e-12) {
-        best_score = score;
-        best_view = candidates[k].view;
-      }
-    }
-  }
-
-  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
-    const Part& p = scene.parts[i];
-    if (!p.Active() && Intersects(p.WorldBounds(), section))
-      AddObject(rs, meshes.parts[i], p.pose, kPassiveContext, options.shading);
-  }
-  AddObject(rs, meshes.parts[part.part_index], displaced, Palette::kActive, options.shading);
-  for (std::size_t q : near_active)
-    AddObject(rs, meshes.parts[active[q]], Displaced(scene.parts[active[q]], c.offsets[q]), kOtherActive,
-              options.shading);
-  if (n_d > 0.0) AddObject(rs, meshes.parts[part.part_index], focus.pose, Palette::kActiveGhost, options.shading, true);
-  AddObject(rs, meshes.robot, c.robot, Palette::kRobot, options.shading);
-  if (n_d > 0.0) {
-    Arrow a;
-    a.from = from;
-    a.to = tip;
-    a.colour = Palette::kArrow;
-    a.radius = std::min(0.006 * size, 0.08 * arrow_length);
-    a.on_top = true;
-    rs.arrows.push_back(a);
-    v.overlay.keep_clear_W.push_back({a.from, a.to});
-    Append(framed, {a.from, a.to});
-  }
-  v.framed_points_W = framed;
-  rs.camera = Frame(framed, best_view, options, section);
-
-  const std::string u = UnitsText(scene.units);
-  if (n_d > 0.0)
-    v.overlay.labels.push_back({tip, DisplacementText(d, scene.units),
-                                arrow_length > n_d * 1.001 ? "arrow drawn longer than the move" : "",
-                                Palette::kArrow});
-  v.overlay.labels.push_back({LabelAnchor(focus.mesh, displaced), focus.name,
-                              "where it has to be (play " + Number(focus.play) + " " + u + ")", Palette::kActive});
-  v.overlay.labels.push_back({LabelAnchor(scene.robot.mesh, c.robot), scene.robot.name,
-                              "robot, " + binding.where + " of 0 to " + std::to_string(path.size() - 1),
-                              Palette::kRobot});
-  v.overlay.title = scene.name + ": " + focus.name + " has to move " + DisplacementText(d, scene.units);
-  v.overlay.subtitle = "so that " + scene.robot.name + " can pass (play " + Number(focus.play) + " " + u +
-                       "); faint orange: " + focus.name + " as designed, solid orange: where it has to be";
-  v.overlay.legend = Legend(scene, n_d > 0.0, n_d > 0.0, false, false);
-  if (!near_active.empty()) v.overlay.legend.insert(v.overlay.legend.end() - (n_d > 0.0 ? 2 : 1),
-                                                     LegendEntry{kOtherActive, "other active part"});
-  v.overlay.units = u;
-  v.overlay.axes = true;
+  CloseUpLayout layout = LayOutCloseUp(scene, path, part, interpolation, focus_q);
+  rs.section = layout.section;
+  const Eigen::Vector3d view = ChooseCloseUpView(renderer, scene, rs.meshes, meshes, layout, options);
+  AddCloseUpObjects(v, scene, meshes, layout, options);
+  v.framed_points_W = layout.framed;
+  rs.camera = Frame(layout.framed, view, options, layout.section);
+  WriteCloseUpOverlay(v.overlay, scene, path, layout);
   return v;
 }
 
