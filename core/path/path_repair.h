@@ -3,30 +3,15 @@
 // the last step before a path is reported (core/path/path_postprocess.h).
 //
 // A path valid at the planner's resolution r can still touch a part between two checked
-// poses; at r / 10 such a segment fails. Each failing segment i, first contact at fraction
-// t with parts C, is repaired by the first of these that works (r_f: the fine resolution):
-//   1. with teleportation, when C holds active parts only, a delayed jump. The parts
-//      take path[i + 1]'s offsets from t -> 0+ on (CheckMotion checks that jump pose,
-//      core/space/interpolation.h), so they can touch the robot at the segment's first poses,
-//      before it has left them (seen at a finer resolution only). A waypoint is inserted at
-//      fraction s (2, 4, 8, ... times t, at least two fine steps, below 1) with the parts
-//      of C still at path[i]'s offsets: they jump further on, where the robot has left.
-//      It moves no part further, so it is tried first;
-//   2. re-growing offsets, when C holds active parts only: the offsets of those parts on
-//      the configurations whose offsets segment i uses (teleportation: path[i + 1];
-//      linear: path[i] and path[i + 1]) grow back towards `ceiling`, the offsets the path
-//      had before minimisation (and beyond it along its direction, up to the play) by
-//      g = r_f, 2 r_f, 4 r_f, ...; the smallest g after which those parts are no longer
-//      touched first is kept. With teleportation the parts keeping path[i]'s offsets over
-//      the segment (no jump) is the other candidate; of the two that clear the parts, the
-//      one with the shorter offsets is kept. Then the segment is checked again;
-//   3. a detour, when C holds a passive part or nothing above freed the segment: a
-//      waypoint is inserted at the contact, Interpolate(path[i], path[i + 1], t) with the
-//      robot's position moved by m along +-x, +-y, +-z for m = r_f, 2 r_f, ..., 64 r_f
-//      (inside the bounds), the first for which both new segments are free at r_f.
-// Rounds (verify the whole path, repair each failing segment from the last to the first)
-// repeat up to `max_rounds`; the path is repaired when a final verification finds no
-// defect. Deterministic.
+// poses; at r / 10 such a segment fails. Each failing segment is repaired by the first of
+// three moves that works: a delayed jump of the parts (teleportation, active parts only),
+// offsets re-grown towards `ceiling` (the offsets before minimisation, up to the play), or
+// a detour of the robot around the contact (the steps: docs/algorithms.md, "Path repair").
+//
+// Contract: rounds (verify the whole path, repair each failing segment from the last to the
+// first) repeat up to `max_rounds`; the path is repaired when a final verification finds no
+// defect. No offset grows beyond its play, and a detour stays inside the bounds.
+// Deterministic.
 
 #include <atomic>
 #include <cstddef>

@@ -12,21 +12,13 @@
 //
 // The assembly-aligned set: C R for R in the references (the robot's start and goal
 // rotations, core/plan/rrt_planner.h passes them) and C one of the 24 rotations of the cube
-// about the world axes (CubeRotations()), without repeats (q and -q are one rotation).
+// about the world axes (CubeRotations()), without repeats (q and -q are one rotation). Why
+// CAD assemblies call for it: docs/algorithms.md, "Assembly-aligned rotations".
 //
-// Why. CAD parts are modelled and inserted axis-aligned: a slot, a hole, a channel lets a
-// part through at its start or goal rotation turned by quarter turns about the world axes,
-// and in a tight passage only within a few degrees of it (rotate-slot: a plate passes its
-// slot only turned 90 deg about z, within 2.88 deg; about 3 in 20,000 uniform rotations fit,
-// and a blocked motion gives no hint which way to turn). A uniform sampler then almost
-// never shoots a rotation the passage admits, while each of the at most 48 aligned
-// rotations is drawn with probability >= aligned_fraction / 48. The uniform share keeps the
-// sampler dense in SO(3) (the search stays probabilistically complete), and the
-// perturbations cover passages that need an aligned rotation only approximately. The
-// mixture is deterministic in the Rng's stream: draws in a fixed order (see Sample()).
-//
-// An AlignedRotationSampler is a plain value: copy it per tree or thread; the Rng is the
-// caller's.
+// Contract: the mixture is deterministic in the Rng's stream: draws in a fixed order (see
+// Sample()); each aligned rotation is drawn with probability >= aligned_fraction / 48, and
+// the uniform share keeps the sampler dense in SO(3). An AlignedRotationSampler is a plain
+// value: copy it per tree or thread; the Rng is the caller's.
 
 #include <array>
 #include <span>
