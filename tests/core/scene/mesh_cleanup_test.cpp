@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "core/util/input_error.h"
@@ -15,6 +16,13 @@ namespace nudge {
 namespace {
 
 using Triangle = std::array<std::uint32_t, 3>;
+
+/// The merged indices AddVertex gives the points, in order.
+std::vector<std::uint32_t> AddAll(MeshCleaner& cleaner, std::initializer_list<Eigen::Vector3d> points) {
+  std::vector<std::uint32_t> out;
+  for (const Eigen::Vector3d& p : points) out.push_back(cleaner.AddVertex(p));
+  return out;
+}
 
 TEST(MeshCleaner, MergesVerticesByExactEqualityWithNegativeZeroEqualToZero) {
   MeshCleaner cleaner("soup.stl", 6);
@@ -29,10 +37,8 @@ TEST(MeshCleaner, MergesVerticesByExactEqualityWithNegativeZeroEqualToZero) {
 TEST(MeshCleaner, DropsDegenerateTrianglesAndKeepsThinSlivers) {
   MeshCleaner cleaner("soup.stl", 12);
   MeshLoadStats stats;
-  const std::uint32_t o = cleaner.AddVertex({0, 0, 0});
-  const std::uint32_t x = cleaner.AddVertex({1, 0, 0});
-  const std::uint32_t x2 = cleaner.AddVertex({2, 0, 0});
-  const std::uint32_t sliver = cleaner.AddVertex({0.5, 1e-9, 0});
+  const std::vector<std::uint32_t> v = AddAll(cleaner, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0.5, 1e-9, 0}});
+  const std::uint32_t o = v[0], x = v[1], x2 = v[2], sliver = v[3];
   cleaner.AddTriangle({o, x, x2}, stats);      // collinear corners
   cleaner.AddTriangle({o, x, x}, stats);       // a repeated corner
   cleaner.AddTriangle({o, x, sliver}, stats);  // height 1e-9 of its length: kept
@@ -49,9 +55,8 @@ TEST(MeshCleaner, DropsDegenerateTrianglesAndKeepsThinSlivers) {
 TEST(MeshCleaner, MergesReversedCopiesOnceAndDropsExactOnes) {
   MeshCleaner cleaner("soup.stl", 18);
   MeshLoadStats stats;
-  const std::uint32_t a = cleaner.AddVertex({0, 0, 0});
-  const std::uint32_t b = cleaner.AddVertex({1, 0, 0});
-  const std::uint32_t c = cleaner.AddVertex({0, 1, 0});
+  const std::vector<std::uint32_t> v = AddAll(cleaner, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  const std::uint32_t a = v[0], b = v[1], c = v[2];
   cleaner.AddTriangle({a, b, c}, stats);
   cleaner.AddTriangle({b, c, a}, stats);  // a rotation: the same winding
   cleaner.AddTriangle({a, c, b}, stats);  // reversed: set aside

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace nudge {
 namespace {
@@ -18,13 +19,8 @@ LoadedMesh Sample() {
   m.mesh.vertices = {{0, 0, 0}, {1, -0.0, 2.5}, {0, 1, std::numeric_limits<double>::denorm_min()}};
   m.mesh.triangles = {{0, 1, 2}};
   m.mesh.reversed_copies = {{0, 2, 1}};
-  m.stats.faces_in_file = 7;
-  m.stats.triangles_read = 6;
-  m.stats.non_triangle_primitives = 1;
-  m.stats.degenerate_dropped = 2;
-  m.stats.opposite_duplicates_merged = 1;
-  m.stats.exact_duplicates_dropped = 2;
-  m.stats.triangles_kept = 1;
+  // faces, triangles read, points or lines, degenerate, reversed copies, exact copies, kept
+  m.stats = MeshLoadStats{7, 6, 1, 2, 1, 2, 1};
   return m;
 }
 
@@ -35,13 +31,12 @@ TEST(MeshSerialisation, RoundTripGivesBackEveryCountAndArray) {
   EXPECT_TRUE(std::signbit(out.mesh.vertices[1].y()));
   EXPECT_EQ(out.mesh.triangles, in.mesh.triangles);
   EXPECT_EQ(out.mesh.reversed_copies, in.mesh.reversed_copies);
-  EXPECT_EQ(out.stats.faces_in_file, 7u);
-  EXPECT_EQ(out.stats.triangles_read, 6u);
-  EXPECT_EQ(out.stats.non_triangle_primitives, 1u);
-  EXPECT_EQ(out.stats.degenerate_dropped, 2u);
-  EXPECT_EQ(out.stats.opposite_duplicates_merged, 1u);
-  EXPECT_EQ(out.stats.exact_duplicates_dropped, 2u);
-  EXPECT_EQ(out.stats.triangles_kept, 1u);
+  const auto counts = [](const MeshLoadStats& s) {
+    return std::vector<std::size_t>{s.faces_in_file, s.triangles_read, s.non_triangle_primitives,
+                                    s.degenerate_dropped, s.opposite_duplicates_merged,
+                                    s.exact_duplicates_dropped, s.triangles_kept};
+  };
+  EXPECT_EQ(counts(out.stats), (std::vector<std::size_t>{7, 6, 1, 2, 1, 2, 1}));
 }
 
 TEST(MeshSerialisation, EmptyMeshRoundTrips) {
