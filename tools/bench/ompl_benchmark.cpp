@@ -2,12 +2,16 @@
 
 #include "tools/bench/ompl_benchmark.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
+#include <stdexcept>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +19,7 @@
 #include "core/util/input_error.h"
 #include "core/analysis/motion_limits.h"
 #include "core/plan/planner.h"
+#include "core/scene/planner_options_json.h"
 #include "core/util/rng.h"
 #include "core/scene/scene_loader.h"
 #include "core/space/stop_condition.h"
@@ -70,9 +75,15 @@ struct PlannerRuns {
   std::string name;
   std::vector<Run> runs;
 
-  RunStats Stats() const {
+  /// A failure counts as the time limit.
+  std::vector<double> Times(double limit) const {
+    std::vector<double> t;
+    for (const Run& r : runs) t.push_back(r.solved ? r.time_s : limit);
+    return t;
+  }
+  RunStats Stats(double limit) const {
     std::vector<RunTime> t;
-    for (const Run& r : runs) t.push_back({r.time_s, r.solved});
+    for (const Run& r : runs) t.push_back({r.solved ? r.time_s : limit, r.solved});
     return Summarise(t);
   }
   double MedianChecks() const {
@@ -124,79 +135,89 @@ nlohmann::json RunsJson(const PlannerRuns& p) {
   return out;
 }
 
-}  // namespace
+/// "3/5, 1.23 s (0.50-60.0)": solved count, median (">=" when censored), min and max.
+std::string TimesCell(const PlannerRuns& p, double limit) {
+  const RunStats s = p.Stats(limit);
+  const std::vector<double> t = p.Times(limit);
+  const double lo = t.empty() ? 0.0 : *std::min_element(t.begin(), t.end());
+  const double hi = t.empty() ? 0.0 : *std::max_element(t.begin(), t.end());
+  char buffer[128];
+  std::snprintf(buffer, sizeof buffer, "%zu/%zu, %s s (%.2f-%.2f)", s.solved, s.runs,
+                FixedText(s.median_s, 2, s.median_is_lower_bound).c_str(), lo, hi);
+  return buffer;
+}
 
-int RunOmplBenchmark(const OmplBenchOptions& options) {
-  std::vector<std::string> files = options.scenes;
-  if (files.empty()) {
-    const fs::path dir = options.omplapp_dir.empty() ? fs::path(NUDGE_BENCH_OMPLAPP_DIR) : fs::path(options.omplapp_dir);
-    for (const char* name : {"alpha-1.5.cfg", "Twistycool.cfg"}) {
-      const fs::path f = dir / name;
-      if (fs::exists(f))
-        files.push_back(f.string());
-      else
-        std::printf("skipped %s: %s not found (OMPL.app problems absent; --omplapp-dir sets the folder)\n", name,
-                    f.string().c_str());
-    }
-    if (files.empty()) return 0;
+struct OmplProblem {
+  std::string file;
+  Scene scene;
+  double resolution = 0.0;  ///< the equal table's res, and the verification's in both
+};
+
+struct SceneResult {
+  std::string name;
+  std::vector<PlannerRuns> planners;
+};
+
+enum class Table { kEqual, kDefaults };
+
+/// `base` with the keys of the JSON object `keys` (the planner: block's spelling) applied;
+/// empty: `base`. Throws std::exception on bad JSON, an unknown key or a bad value.
+PlannerOptions WithKeys(const PlannerOptions& base, const std::string& keys) {
+  if (keys.empty()) return base;
+  nlohmann::json j = PlannerOptionsJson(base);
+  const nlohmann::json given = nlohmann::json::parse(keys);
+  if (!given.is_object()) throw std::invalid_argument("'" + keys + "' is not a JSON object");
+  for (const auto& [key, value] : given.items()) {
+    if (!j.contains(key)) throw std::invalid_argument("unknown key '" + key + "'");
+    j[key] = value;
   }
+  return PlannerOptionsFromJson(j);
+}
 
-  nlohmann::json report;
-  report["benchmark"] = "ompl";
-  report["seed"] = options.seed;
-  report["runs"] = options.runs;
-  report["time_limit_s"] = options.time_limit_s;
-  report["scenes"] = nlohmann::json::array();
-
-  struct SceneResult {
-    std::string name;
-    std::vector<PlannerRuns> planners;
-  };
-  std::vector<SceneResult> results;
-
-  std::printf("OMPL comparison: %d runs per planner, time limit %.1f s per run, seeds DeriveSeed(%llu, run)\n\n",
-              options.runs, options.time_limit_s, static_cast<unsigned long long>(options.seed));
-  std::printf("| Problem | R (robot radius) | res | OMPL R^3 fraction (segment) | OMPL SO(3) fraction (segment, "
+/// One table: every problem, `runs` runs of each planner interleaved. Appends to `report`.
+void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplBenchOptions& options,
+              const std::vector<std::pair<std::string, PlannerOptions>>& nudges, int runs,
+              nlohmann::json& report) {
+  const PlannerOptions& nudge = nudges.front().second;
+  const bool equal = table == Table::kEqual;
+  const char* title = equal ? "equal checking density" : "each planner at its own defaults";
+  const std::uint64_t seed_base = equal ? 0 : 100;
+  std::printf("## %s: %d runs per planner, time limit %.1f s per run, seeds DeriveSeed(%llu, %llu + run)\n\n", title,
+              runs, options.time_limit_s, static_cast<unsigned long long>(options.seed),
+              static_cast<unsigned long long>(seed_base));
+  std::printf("| Problem | R (robot radius) | nudge res | OMPL R^3 fraction (segment) | OMPL SO(3) fraction (segment, "
               "= angle/2) | OMPL range | nudge range |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
-  for (const std::string& file : files) {
-    Scene scene;
-    try {
-      scene = LoadScene(file);
-    } catch (const std::exception& e) {
-      std::cerr << "nudge-bench ompl: " << e.what() << "\n";
-      return 2;
-    }
-    if (!scene.ActivePartIndices().empty()) {
-      std::cerr << "nudge-bench ompl: " << file << ": the OMPL comparison needs a scene with no active parts\n";
-      return 2;
-    }
-    double resolution = 0.0;
-    try {
-      PlannerOptions teleport;  // the comparison's motions teleport (there are no active parts)
-      teleport.interpolation = ObstacleInterpolation::kTeleport;
-      teleport.resolution = options.resolution;
-      resolution = CheckedResolution(scene, teleport, options.resolution.has_value());
-    } catch (const InputError& e) {
-      std::cerr << "nudge-bench ompl: " << e.what() << "\n";
-      return 2;
-    }
+  nlohmann::json js_table;
+  js_table["table"] = equal ? "equal" : "defaults";
+  js_table["runs"] = runs;
+  js_table["scenes"] = nlohmann::json::array();
+  std::vector<SceneResult> results;
+  for (const OmplProblem& problem : problems) {
+    const Scene& scene = problem.scene;
     std::unique_ptr<CollisionChecker> checker = collision::MakeBulletChecker(scene);
     std::unique_ptr<CollisionChecker> verifier = checker->Clone();
-    OmplRrtConnect ompl(scene, resolution, options.ompl_range);
+    OmplRrtConnect ompl(scene, equal ? std::optional<double>(problem.resolution) : std::nullopt, options.ompl_range);
     const OmplResolution& om = ompl.Resolution();
-    const double our_range = DefaultRange(scene);
+    PlannerOptions base = nudge;
+    base.time_limit_s = options.time_limit_s;
+    if (equal) {
+      base.resolution = problem.resolution;
+      if (!base.range) base.range = DefaultRange(scene);
+    }
+    const double nudge_res = base.resolution.value_or(DefaultResolution(scene));
+    const double nudge_range = base.range.value_or(DefaultRange(scene));
     std::printf("| %s | %.4g | %.4g | %.4g (%.4g) | %.4g (%.4g rad, %.4g x R = %.4g) | %.4g | %.4g |\n",
-                scene.name.c_str(), scene.robot.BoundingRadius(), resolution, om.position_fraction,
+                scene.name.c_str(), scene.robot.BoundingRadius(), nudge_res, om.position_fraction,
                 om.position_segment, om.rotation_fraction, om.rotation_segment, 2 * om.rotation_segment,
-                2 * om.rotation_segment * scene.robot.BoundingRadius(), om.range, our_range);
+                2 * om.rotation_segment * scene.robot.BoundingRadius(), om.range, nudge_range);
     std::fflush(stdout);
 
     SceneResult sr;
     sr.name = scene.name;
-    sr.planners = {{"OMPL RRTConnect+FCL", {}}, {"nudge default", {}}};
-    if (!options.skip_bidirectional) sr.planners.push_back({"nudge bidirectional", {}});
-    for (int run = 0; run < options.runs; ++run) {
-      const std::uint64_t seed = DeriveSeed(options.seed, static_cast<std::uint64_t>(run));
+    sr.planners = {{"OMPL RRTConnect+FCL", {}}};
+    for (const auto& [name, o] : nudges) sr.planners.push_back({name, {}});
+    for (int run = 0; run < runs; ++run) {
+      const std::uint64_t seed = DeriveSeed(options.seed, seed_base + static_cast<std::uint64_t>(run));
       {
         const double cpu0 = ProcessCpuSeconds();
         const OmplRunResult o = ompl.Solve(seed, options.time_limit_s);
@@ -208,16 +229,15 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
         r.checks = o.validity_checks;
         r.motion_checks = o.motion_checks;
         r.path_states = o.path.size();
-        if (o.solved) r.verification = VerifyPath(o.path, *verifier, resolution);
+        if (o.solved) r.verification = VerifyPath(o.path, *verifier, problem.resolution);
         sr.planners[0].runs.push_back(r);
       }
       for (std::size_t p = 1; p < sr.planners.size(); ++p) {
-        PlannerOptions po;
-        po.bidirectional = p == 2;
+        PlannerOptions po = nudges[p - 1].second;
+        po.time_limit_s = base.time_limit_s;
+        po.resolution = base.resolution;
+        if (equal && !po.range) po.range = base.range;
         po.seed = seed;
-        po.resolution = resolution;
-        po.range = our_range;
-        po.time_limit_s = options.time_limit_s;
         const StopCondition stop(options.time_limit_s, std::nullopt);
         const double cpu0 = ProcessCpuSeconds();
         const PlanResult res = Plan(scene, po, *checker, stop);
@@ -232,38 +252,42 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
         if (r.solved) {
           std::vector<Pose> poses;
           for (const Configuration& c : res.path) poses.push_back(c.robot);
-          r.verification = VerifyPath(poses, *verifier, resolution);
+          r.verification = VerifyPath(poses, *verifier, problem.resolution);
         }
         sr.planners[p].runs.push_back(r);
       }
       if (!options.quiet)
         for (const PlannerRuns& p : sr.planners) {
           const Run& r = p.runs.back();
-          std::fprintf(stderr, "  %s %s run %d: %s %.3f s (CPU %.3f s), %llu checks, path %zu states, bad segments %d (res) %d (res/10)\n",
-                       scene.name.c_str(), p.name.c_str(), run, r.solved ? "solved" : "timeout", r.time_s, r.cpu_s,
-                       static_cast<unsigned long long>(r.checks), r.path_states, r.verification.bad_segments,
-                       r.verification.bad_segments_fine);
+          std::fprintf(stderr, "  [%s] %s %s run %d: %s %.3f s (CPU %.3f s), %llu checks, path %zu states, bad segments %d (res) %d (res/10)\n",
+                       equal ? "equal" : "defaults", scene.name.c_str(), p.name.c_str(), run,
+                       r.solved ? "solved" : "timeout", r.time_s, r.cpu_s, static_cast<unsigned long long>(r.checks),
+                       r.path_states, r.verification.bad_segments, r.verification.bad_segments_fine);
         }
     }
 
     nlohmann::json js;
     js["scene"] = scene.name;
-    js["file"] = file;
-    js["resolution"] = resolution;
+    js["file"] = problem.file;
+    js["resolution"] = nudge_res;
+    js["verification_resolution"] = problem.resolution;
     js["robot_radius"] = scene.robot.BoundingRadius();
     js["ompl_position_fraction"] = om.position_fraction;
     js["ompl_rotation_fraction"] = om.rotation_fraction;
     js["ompl_position_segment"] = om.position_segment;
     js["ompl_rotation_segment"] = om.rotation_segment;
     js["ompl_range"] = om.range;
-    js["nudge_range"] = our_range;
+    js["nudge_range"] = nudge_range;
     js["planners"] = nlohmann::json::array();
     for (const PlannerRuns& p : sr.planners) {
-      const RunStats s = p.Stats();
+      const RunStats s = p.Stats(options.time_limit_s);
+      const std::vector<double> t = p.Times(options.time_limit_s);
       js["planners"].push_back({{"planner", p.name},
                                 {"solved", s.solved},
                                 {"mean_s", s.mean_s},
                                 {"median_s", s.median_s},
+                                {"min_s", *std::min_element(t.begin(), t.end())},
+                                {"max_s", *std::max_element(t.begin(), t.end())},
                                 {"stddev_s", s.stddev_s},
                                 {"median_is_lower_bound", s.median_is_lower_bound},
                                 {"median_cpu_s", p.MedianCpu()},
@@ -271,36 +295,116 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
                                 {"paths_failing_at_res_over_10", p.Failing(true)},
                                 {"runs", RunsJson(p)}});
     }
-    report["scenes"].push_back(std::move(js));
+    js_table["scenes"].push_back(std::move(js));
     results.push_back(std::move(sr));
   }
 
-  std::printf("\nTimes in s over all runs, unsolved runs counted at the time they stopped (\">=\": a lower bound). "
-              "Verification: solved paths re-checked with nudge's Bullet checker, every configuration and every "
-              "segment at res and at res/10.\n\n");
-  std::printf("| Problem | Planner | Success | Mean (s) | Median (s) | Std. Dev. (s) | median CPU (s) | median checks | "
-              "us per check | paths failing at res | failing at res/10 |\n");
-  std::printf("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
-  for (const SceneResult& sr : results)
-    for (const PlannerRuns& p : sr.planners) {
-      const RunStats s = p.Stats();
-      std::printf("| %s | %s | %zu/%zu | %s | %s | %s | %.3f | %.0f | %.1f | %d/%d | %d/%d |\n", sr.name.c_str(),
-                  p.name.c_str(), s.solved, s.runs, FixedText(s.mean_s, 3, s.mean_is_lower_bound).c_str(),
-                  FixedText(s.median_s, 3, s.median_is_lower_bound).c_str(), FixedText(s.stddev_s, 3).c_str(),
-                  p.MedianCpu(), p.MedianChecks(), p.UsPerCheck(), p.Failing(false), p.Solved(), p.Failing(true), p.Solved());
-    }
-  std::printf("\n");
+  std::printf("\nTimes in s: success count, median (min-max) over all runs, a failure counted as the time limit "
+              "(\">=\": the median is a failure's).\n\n| Problem |");
+  for (const PlannerRuns& p : results.empty() ? std::vector<PlannerRuns>{} : results.front().planners)
+    std::printf(" %s |", p.name.c_str());
+  std::printf(" median(OMPL) / median(nudge) | target >= 1 |\n| --- |");
+  for (std::size_t i = 0; i < (results.empty() ? 0 : results.front().planners.size()); ++i) std::printf(" ---: |");
+  std::printf(" ---: | --- |\n");
   nlohmann::json targets = nlohmann::json::object();
+  for (const SceneResult& sr : results) {
+    std::printf("| %s |", sr.name.c_str());
+    for (const PlannerRuns& p : sr.planners) std::printf(" %s |", TimesCell(p, options.time_limit_s).c_str());
+    const Ratio r = MedianRatio(sr.planners[0].Stats(options.time_limit_s), sr.planners[1].Stats(options.time_limit_s));
+    const bool pass = MeetsAtLeast(r, 1.0);
+    std::printf(" %s | %s |\n", RatioText(r, 2).c_str(), Verdict(r, pass).c_str());
+    targets[sr.name] = {{"value", r.value}, {"kind", ToString(r.kind)}, {"pass", pass}};
+  }
+  std::printf("\nVerification: solved paths re-checked with nudge's Bullet checker, every configuration and every "
+              "segment at res and at res/10.\n\n");
+  std::printf("| Problem | Planner | median CPU (s) | median checks | us per check | paths failing at res | failing at "
+              "res/10 |\n| --- | --- | ---: | ---: | ---: | ---: | ---: |\n");
   for (const SceneResult& sr : results)
-    for (std::size_t i = 1; i < sr.planners.size(); ++i) {
-      const Ratio r = MedianRatio(sr.planners[0].Stats(), sr.planners[i].Stats());
-      const bool pass = MeetsAtLeast(r, 1.0);
-      std::printf("target %s: median(OMPL) / median(%s) >= 1: %s -> %s\n", sr.name.c_str(),
-                  sr.planners[i].name.c_str(), RatioText(r, 2).c_str(), Verdict(r, pass).c_str());
-      targets[sr.name + ": ompl_over_" + sr.planners[i].name] = {
-          {"value", r.value}, {"kind", ToString(r.kind)}, {"pass", pass}};
+    for (const PlannerRuns& p : sr.planners)
+      std::printf("| %s | %s | %.3f | %.0f | %.1f | %d/%d | %d/%d |\n", sr.name.c_str(), p.name.c_str(), p.MedianCpu(),
+                  p.MedianChecks(), p.UsPerCheck(), p.Failing(false), p.Solved(), p.Failing(true), p.Solved());
+  std::printf("\n");
+  std::fflush(stdout);
+  js_table["targets"] = targets;
+  report["tables"].push_back(std::move(js_table));
+}
+
+}  // namespace
+
+int RunOmplBenchmark(const OmplBenchOptions& options) {
+  if (options.tables != "equal" && options.tables != "defaults" && options.tables != "both") {
+    std::cerr << "nudge-bench ompl: --tables: '" << options.tables << "' is not one of equal | defaults | both\n";
+    return 2;
+  }
+  // The nudge rows: "nudge" (PlannerOptions{} with --nudge-options), then each variant.
+  std::vector<std::pair<std::string, PlannerOptions>> nudges;
+  std::vector<std::string> variants = options.variants;
+  if (options.bidirectional) variants.insert(variants.begin(), R"({"bidirectional": true})");
+  try {
+    nudges.emplace_back("nudge", WithKeys(PlannerOptions{}, options.nudge_options));
+    for (const std::string& v : variants) nudges.emplace_back("nudge " + v, WithKeys(nudges.front().second, v));
+  } catch (const std::exception& e) {
+    std::cerr << "nudge-bench ompl: --nudge-options / --variant: " << e.what() << "\n";
+    return 2;
+  }
+  const PlannerOptions& nudge = nudges.front().second;
+  std::vector<std::string> files = options.scenes;
+  if (files.empty()) {
+    const fs::path dir = options.omplapp_dir.empty() ? fs::path(NUDGE_BENCH_OMPLAPP_DIR) : fs::path(options.omplapp_dir);
+    std::vector<std::string> names = options.problems;
+    if (names.empty()) names.assign(std::begin(kOmplProblems), std::end(kOmplProblems));
+    for (const std::string& name : names) {
+      if (std::find(std::begin(kOmplProblems), std::end(kOmplProblems), name) == std::end(kOmplProblems)) {
+        std::cerr << "nudge-bench ompl: --problems: unknown problem '" << name << "' (known:";
+        for (const char* k : kOmplProblems) std::cerr << " " << k;
+        std::cerr << ")\n";
+        return 2;
+      }
+      const fs::path f = dir / (name + ".cfg");
+      if (fs::exists(f))
+        files.push_back(f.string());
+      else
+        std::printf("skipped %s: %s not found (OMPL.app problems absent; --omplapp-dir sets the folder)\n",
+                    name.c_str(), f.string().c_str());
     }
-  report["targets"] = targets;
+    if (files.empty()) return 0;
+  }
+
+  std::vector<OmplProblem> problems;
+  for (const std::string& file : files) {
+    OmplProblem problem;
+    problem.file = file;
+    try {
+      problem.scene = LoadScene(file);
+    } catch (const std::exception& e) {
+      std::cerr << "nudge-bench ompl: " << e.what() << "\n";
+      return 2;
+    }
+    if (!problem.scene.ActivePartIndices().empty()) {
+      std::cerr << "nudge-bench ompl: " << file << ": the OMPL comparison needs a scene with no active parts\n";
+      return 2;
+    }
+    try {
+      PlannerOptions teleport;  // the comparison's motions teleport (there are no active parts)
+      teleport.interpolation = ObstacleInterpolation::kTeleport;
+      teleport.resolution = options.resolution;
+      problem.resolution = CheckedResolution(problem.scene, teleport, options.resolution.has_value());
+    } catch (const InputError& e) {
+      std::cerr << "nudge-bench ompl: " << e.what() << "\n";
+      return 2;
+    }
+    problems.push_back(std::move(problem));
+  }
+
+  nlohmann::json report;
+  report["benchmark"] = "ompl";
+  report["seed"] = options.seed;
+  report["time_limit_s"] = options.time_limit_s;
+  report["nudge_planner"] = PlannerOptionsJson(nudge);
+  report["tables"] = nlohmann::json::array();
+  std::printf("OMPL comparison, nudge planner options: %s\n\n", PlannerOptionsJson(nudge).dump().c_str());
+  if (options.tables != "defaults") RunTable(Table::kEqual, problems, options, nudges, options.runs, report);
+  if (options.tables != "equal") RunTable(Table::kDefaults, problems, options, nudges, options.defaults_runs, report);
 
   if (!options.json.empty()) {
     std::ofstream out(options.json);
@@ -315,19 +419,38 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
 
 void OmplCommand::Register(CLI::App& app) {
   command_ = app.add_subcommand(
-      "ompl", "nudge's planner vs OMPL RRTConnect + FCL on scenes without active parts (alpha-1.5, Twistycool)");
+      "ompl", "nudge's planner vs OMPL RRTConnect + FCL on scenes without active parts (the OMPL.app problems)");
   command_->add_option("scenes", options_.scenes,
-                       "Scene files (.cfg or .yaml, no active parts); default: alpha-1.5 and Twistycool");
+                       "Scene files (.cfg or .yaml, no active parts); default: the --problems");
+  command_->add_option("--problems", options_.problems,
+                       "OMPL.app problems by name, comma-separated (default: alpha-1.5, alpha-1.2, alpha-1.1, "
+                       "alpha-1.0, Twistycool, Twistycooler, bugtrap, Home, Apartment, cubicles)")
+      ->delimiter(',');
+  command_->add_option("--tables", options_.tables,
+                       "equal (same checking density), defaults (each planner's own) or both (default)");
   command_->add_option("--omplapp-dir", options_.omplapp_dir, "Folder of the OMPL.app problems");
-  command_->add_option("--runs", options_.runs, "Runs per planner and scene")->check(CLI::PositiveNumber);
-  command_->add_option("--time-limit", options_.time_limit_s, "Time limit of each run, s")
+  command_->add_option("--runs", options_.runs, "Runs per planner and scene, equal-density table (default 5)")
       ->check(CLI::PositiveNumber);
-  command_->add_option("--seed", options_.seed, "Benchmark seed; run i uses DeriveSeed(seed, i)");
-  command_->add_option("--resolution", resolution_, "Motion check resolution (scene units); default per scene")
+  command_->add_option("--defaults-runs", options_.defaults_runs,
+                       "Runs per planner and scene, own-defaults table (default 3)")
+      ->check(CLI::PositiveNumber);
+  command_->add_option("--time-limit", options_.time_limit_s, "Time limit of each run, s (default 60)")
+      ->check(CLI::PositiveNumber);
+  command_->add_option("--seed", options_.seed,
+                       "Benchmark seed; run i uses DeriveSeed(seed, i) (equal), DeriveSeed(seed, 100 + i) (defaults)");
+  command_->add_option("--resolution", resolution_,
+                       "Motion check resolution of the equal table (scene units); default per scene")
       ->check(CLI::PositiveNumber);
   command_->add_option("--ompl-range", ompl_range_, "RRTConnect's range; default OMPL's")
       ->check(CLI::PositiveNumber);
-  command_->add_flag("--no-bidirectional", options_.skip_bidirectional, "Do not run nudge's bidirectional planner");
+  command_->add_flag("--bidirectional", options_.bidirectional,
+                     "Also run nudge's bidirectional planner (the variant {\"bidirectional\": true})");
+  command_->add_option("--variant", options_.variants,
+                       "More nudge rows: a JSON object of planner keys applied on top of --nudge-options "
+                       "(repeatable), e.g. '{\"narrow_sampler\": \"off\"}'");
+  command_->add_option("--nudge-options", options_.nudge_options,
+                       "nudge's planner options as a JSON object in the planner: block's keys, e.g. "
+                       "'{\"bidirectional\": true}' (default: PlannerOptions' defaults)");
   command_->add_option("--json", options_.json, "Write the results as JSON to this file");
   command_->add_flag("--quiet", options_.quiet, "No per-run lines on stderr");
   command_->callback([this] {

@@ -150,9 +150,10 @@ struct OmplRrtConnect::Impl {
   }
 };
 
-OmplRrtConnect::OmplRrtConnect(const Scene& scene, double resolution, std::optional<double> range)
+OmplRrtConnect::OmplRrtConnect(const Scene& scene, std::optional<double> resolution,
+                               std::optional<double> range)
     : impl_(std::make_unique<Impl>()) {
-  if (!(resolution > 0.0)) {
+  if (resolution && !(*resolution > 0.0)) {
     std::fprintf(stderr, "OmplRrtConnect: resolution must be positive\n");
     std::abort();
   }
@@ -175,10 +176,13 @@ OmplRrtConnect::OmplRrtConnect(const Scene& scene, double resolution, std::optio
   m.space->setBounds(bounds);
   const double diagonal = (scene.bounds.max - scene.bounds.min).norm();
   const double radius = scene.robot.BoundingRadius();
-  resolution_.position_fraction = std::min(resolution / diagonal, 0.5);
-  resolution_.rotation_fraction = radius > 0 ? std::min(resolution / (M_PI * radius), 0.5) : 0.5;
-  m.space->getSubspace(0)->setLongestValidSegmentFraction(resolution_.position_fraction);
-  m.space->getSubspace(1)->setLongestValidSegmentFraction(resolution_.rotation_fraction);
+  if (resolution) {
+    m.space->getSubspace(0)->setLongestValidSegmentFraction(std::min(*resolution / diagonal, 0.5));
+    m.space->getSubspace(1)->setLongestValidSegmentFraction(
+        radius > 0 ? std::min(*resolution / (M_PI * radius), 0.5) : 0.5);
+  }
+  resolution_.position_fraction = m.space->getSubspace(0)->getLongestValidSegmentFraction();
+  resolution_.rotation_fraction = m.space->getSubspace(1)->getLongestValidSegmentFraction();
 
   m.si = std::make_shared<ob::SpaceInformation>(m.space);
   Impl* impl = impl_.get();

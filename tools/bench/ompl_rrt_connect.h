@@ -21,6 +21,7 @@
 //   A pure translation or a pure rotation is thus checked at exactly nudge's step count;
 //   a mixed motion gets max(translation steps, rotation steps) instead of their sum, so a
 //   robot point may move up to 2 res between two of OMPL's checks (never more).
+//   Without a resolution, OMPL's own default: each subspace's fraction 0.01 of its extent.
 // - RRTConnect's range: OMPL's default (0.2 x the space's maximum extent) unless given.
 // - seeds: the planner's only random source is its state sampler; a SeededSe3Sampler
 //   (uniform position in the bounds, uniform rotation) is installed with
@@ -59,9 +60,10 @@ struct OmplResolution {
 class OmplRrtConnect {
  public:
   /// Builds the FCL geometry of `scene` (active parts are treated at their poses, i.e. as
-  /// passive: the comparison is meant for scenes with none). resolution > 0 as above;
-  /// range: RRTConnect's range, nullopt for OMPL's default.
-  OmplRrtConnect(const Scene& scene, double resolution, std::optional<double> range);
+  /// passive: the comparison is meant for scenes with none). resolution > 0 as above, or
+  /// nullopt for OMPL's default fractions; range: RRTConnect's range, nullopt for OMPL's
+  /// default.
+  OmplRrtConnect(const Scene& scene, std::optional<double> resolution, std::optional<double> range);
   ~OmplRrtConnect();
   OmplRrtConnect(const OmplRrtConnect&) = delete;
   OmplRrtConnect& operator=(const OmplRrtConnect&) = delete;
