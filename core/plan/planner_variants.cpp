@@ -4,8 +4,8 @@ namespace nudge {
 
 std::vector<std::string> PlannerVariantNames() {
   return {"naive",  "+uniform",   "+weights",     "+teleport",     "+manhattan",
-          "+alg2",  "+translate", "+goal-connect", "+aligned",     "+push",  "bidirectional",
-          "2-threads"};
+          "+alg2",  "+translate", "+goal-connect", "+aligned",     "+push",  "+narrow",
+          "bidirectional", "2-threads"};
 }
 
 std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
@@ -29,6 +29,8 @@ std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
   if (name == "+aligned") return o;
   o.push_away = true;
   if (name == "+push") return o;
+  o.narrow_sampler = NarrowSampler::kBridge;
+  if (name == "+narrow") return o;
   o.bidirectional = true;
   if (name == "bidirectional") return o;
   o.threads = 2;
@@ -50,6 +52,7 @@ std::optional<PlannerOptions> ApplyPlannerVariant(const std::string& name, const
   o.goal_connect = v->goal_connect;
   o.rotation_sampler = v->rotation_sampler;
   o.push_away = v->push_away;
+  o.narrow_sampler = v->narrow_sampler;
   o.threads = v->threads;
   return o;
 }

@@ -11,13 +11,15 @@
 //   +translate       SearchTuning::translate_when_blocked
 //   +goal-connect    SearchTuning::goal_connect
 //   +aligned         PlannerOptions::rotation_sampler kAligned (core/plan/rotation_sampler.h)
-//   +push            SearchTuning::push_away (PlannerOptions{}'s enhancement settings)
+//   +push            SearchTuning::push_away
+//   +narrow          PlannerOptions::narrow_sampler kBridge (core/plan/narrow_passage_sampler.h;
+//                    PlannerOptions{}'s enhancement settings)
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
 //
 // A variant fixes the enhancement settings only (the "variant fields": obstacle_sampler,
 // robot_sampler, obstacle_weight, interpolation, extend, bidirectional,
-// translate_when_blocked, goal_connect, rotation_sampler, push_away, threads); time limit, seed, iteration limit,
+// translate_when_blocked, goal_connect, rotation_sampler, push_away, narrow_sampler, threads); time limit, seed, iteration limit,
 // resolution, range and goal bias are the caller's.
 
 #include <optional>

@@ -37,7 +37,8 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
       range_(range),
       rng_(seed),
       extender_(space, checker, options.extend, range, resolution, tuning.translate_when_blocked,
-                PushCentres(tuning)) {
+                PushCentres(tuning)),
+      narrow_(space, options.narrow_sampler) {
   if (!space_.Satisfies(start_) || !space_.Satisfies(goal_)) {
     std::fprintf(stderr, "nudge: internal error: RrtPlanner: start or goal outside the space\n");
     std::abort();
@@ -67,9 +68,13 @@ std::uint64_t RrtPlanner::NodeCount() const {
 
 Configuration RrtPlanner::Shoot(std::size_t tree) {
   const bool biased = rng_.Uniform01() < options_.goal_bias;
-  Configuration shot = samplers_[tree].SampleSpace(rng_, trees_[tree].Configurations());
-  if (biased) shot.robot = (tree == 0 ? goal_ : start_).robot;
-  return shot;
+  if (biased) {
+    Configuration shot = samplers_[tree].SampleSpace(rng_, trees_[tree].Configurations());
+    shot.robot = (tree == 0 ? goal_ : start_).robot;
+    return shot;
+  }
+  return narrow_.Sample(rng_, samplers_[tree], trees_[tree].Configurations(), extender_.Checker(),
+                        narrow_checks_);
 }
 
 void RrtPlanner::NoteNewNodes(std::size_t tree, std::size_t count) {
@@ -167,7 +172,7 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop, const std::atomic<bool>
     out.status = status;
     out.counters.iterations = iterations;
     out.counters.nodes = NodeCount();
-    out.counters.collision_checks = extender_.Counters().collision_checks;
+    out.counters.collision_checks = extender_.Counters().collision_checks + narrow_checks_;
     out.counters.motion_checks = extender_.Counters().motion_checks;
     out.counters.time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

@@ -55,6 +55,7 @@
 #include "core/space/config_space.h"
 #include "core/space/configuration.h"
 #include "core/plan/extend.h"
+#include "core/plan/narrow_passage_sampler.h"
 #include "core/space/plan_result.h"
 #include "core/scene/planner_options.h"
 #include "core/util/rng.h"
@@ -129,6 +130,8 @@ class RrtPlanner {
   Extender extender_;
   std::vector<SearchTree> trees_;       ///< [0] start tree (forward), [1] goal tree (backward)
   std::vector<StateSampler> samplers_;  ///< one per tree (the neighbourhood box is per tree)
+  NarrowPassageSampler narrow_;         ///< PlannerOptions::narrow_sampler
+  std::uint64_t narrow_checks_ = 0;     ///< collision queries of the narrow-passage tests
   double distance_to_goal_ = 0.0;
   Path path_;
   bool ran_ = false;

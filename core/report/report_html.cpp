@@ -99,7 +99,8 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
                    {"translate when blocked", p.translate_when_blocked ? "yes" : "no"},
                    {"goal connect", p.goal_connect ? "yes" : "no"},
                    {"rotation sampler", ToString(p.rotation_sampler)},
-                   {"push away", p.push_away ? "yes" : "no"}};
+                   {"push away", p.push_away ? "yes" : "no"},
+                   {"narrow sampler", ToString(p.narrow_sampler)}};
   for (std::size_t q = 0; q < r.parts.size(); ++q) {
     const PartDisplacement& d = r.parts[q];
     ReportPagePart part;

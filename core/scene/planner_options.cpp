@@ -16,6 +16,8 @@ constexpr Table<RobotSampler, 2> kRobotSamplers{{
     {RobotSampler::kUniform, "uniform"}, {RobotSampler::kNeighbourhood, "neighbourhood"}}};
 constexpr Table<RotationSampler, 2> kRotationSamplers{{
     {RotationSampler::kUniform, "uniform"}, {RotationSampler::kAligned, "aligned"}}};
+constexpr Table<NarrowSampler, 3> kNarrowSamplers{{
+    {NarrowSampler::kOff, "off"}, {NarrowSampler::kGaussian, "gaussian"}, {NarrowSampler::kBridge, "bridge"}}};
 constexpr Table<ObstacleInterpolation, 2> kInterpolations{{
     {ObstacleInterpolation::kTeleport, "teleport"}, {ObstacleInterpolation::kLinear, "linear"}}};
 constexpr Table<ExtendKind, 3> kExtends{{{ExtendKind::kStandard, "standard"},
@@ -56,22 +58,26 @@ PlannerOptions PlannerOptions::NaiveAugmentedRrt() {
   o.goal_connect = false;
   o.rotation_sampler = RotationSampler::kUniform;
   o.push_away = false;
+  o.narrow_sampler = NarrowSampler::kOff;
   return o;
 }
 
 std::string ToString(ObstacleSampler v) { return Name(kObstacleSamplers, v); }
 std::string ToString(RobotSampler v) { return Name(kRobotSamplers, v); }
 std::string ToString(RotationSampler v) { return Name(kRotationSamplers, v); }
+std::string ToString(NarrowSampler v) { return Name(kNarrowSamplers, v); }
 std::string ToString(ObstacleInterpolation v) { return Name(kInterpolations, v); }
 std::string ToString(ExtendKind v) { return Name(kExtends, v); }
 std::optional<ObstacleSampler> ParseObstacleSampler(const std::string& s) { return Parse(kObstacleSamplers, s); }
 std::optional<RobotSampler> ParseRobotSampler(const std::string& s) { return Parse(kRobotSamplers, s); }
 std::optional<RotationSampler> ParseRotationSampler(const std::string& s) { return Parse(kRotationSamplers, s); }
+std::optional<NarrowSampler> ParseNarrowSampler(const std::string& s) { return Parse(kNarrowSamplers, s); }
 std::optional<ObstacleInterpolation> ParseObstacleInterpolation(const std::string& s) { return Parse(kInterpolations, s); }
 std::optional<ExtendKind> ParseExtendKind(const std::string& s) { return Parse(kExtends, s); }
 std::string ChoicesObstacleSampler() { return Choices(kObstacleSamplers); }
 std::string ChoicesRobotSampler() { return Choices(kRobotSamplers); }
 std::string ChoicesRotationSampler() { return Choices(kRotationSamplers); }
+std::string ChoicesNarrowSampler() { return Choices(kNarrowSamplers); }
 std::string ChoicesObstacleInterpolation() { return Choices(kInterpolations); }
 std::string ChoicesExtendKind() { return Choices(kExtends); }
 

@@ -15,6 +15,9 @@ enum class RobotSampler { kUniform, kNeighbourhood };
 /// How the robot's rotation is shot: uniform over SO(3), or the mixture of
 /// core/plan/rotation_sampler.h (uniform plus rotations near the assembly-aligned set).
 enum class RotationSampler { kUniform, kAligned };
+/// Which shots test for narrow passages (core/plan/narrow_passage_sampler.h): none, the
+/// Gaussian test (free poses near an obstacle) or the bridge test (free poses between two).
+enum class NarrowSampler { kOff, kGaussian, kBridge };
 enum class ObstacleInterpolation { kTeleport, kLinear };
 enum class ExtendKind { kStandard, kManhattan, kManhattanWithRobot };
 
@@ -53,6 +56,10 @@ struct PlannerOptions {
   /// that the drawn offsets do not clear is retried with the touched parts pushed away from
   /// the robot by their whole play. Off in the paper's planner.
   bool push_away = true;
+  /// Beyond the paper (core/plan/narrow_passage_sampler.h has the why): half the shots' robot
+  /// poses come from a bridge test (or Gaussian test) against the passive parts, so that the
+  /// tree is pulled into narrow passages. Off in the paper's planner.
+  NarrowSampler narrow_sampler = NarrowSampler::kBridge;
 
   /// The paper's naive augmented RRT: every enhancement off.
   static PlannerOptions NaiveAugmentedRrt();
@@ -62,17 +69,20 @@ struct PlannerOptions {
 std::string ToString(ObstacleSampler v);
 std::string ToString(RobotSampler v);
 std::string ToString(RotationSampler v);
+std::string ToString(NarrowSampler v);
 std::string ToString(ObstacleInterpolation v);
 std::string ToString(ExtendKind v);
 std::optional<ObstacleSampler> ParseObstacleSampler(const std::string& s);
 std::optional<RobotSampler> ParseRobotSampler(const std::string& s);
 std::optional<RotationSampler> ParseRotationSampler(const std::string& s);
+std::optional<NarrowSampler> ParseNarrowSampler(const std::string& s);
 std::optional<ObstacleInterpolation> ParseObstacleInterpolation(const std::string& s);
 std::optional<ExtendKind> ParseExtendKind(const std::string& s);
 /// The accepted spellings of each enum, for error messages ("uniform | neighbourhood").
 std::string ChoicesObstacleSampler();
 std::string ChoicesRobotSampler();
 std::string ChoicesRotationSampler();
+std::string ChoicesNarrowSampler();
 std::string ChoicesObstacleInterpolation();
 std::string ChoicesExtendKind();
 

@@ -39,6 +39,7 @@ json PlannerOptionsJson(const PlannerOptions& o) {
   j["translate_when_blocked"] = o.translate_when_blocked;
   j["goal_connect"] = o.goal_connect;
   j["push_away"] = o.push_away;
+  j["narrow_sampler"] = ToString(o.narrow_sampler);
   return j;
 }
 
@@ -84,6 +85,7 @@ PlannerOptions PlannerOptionsFromJson(const json& j) {
   read("translate_when_blocked", o.translate_when_blocked);
   read("goal_connect", o.goal_connect);
   read("push_away", o.push_away);
+  read_enum("narrow_sampler", o.narrow_sampler, &ParseNarrowSampler);
   // The ranges of core/scene/input_ranges.h: a study.json edited by hand is input like a scene.
   // (A time limit of 0 is --time-limit 0's "none".)
   using ranges::FormatNumber;

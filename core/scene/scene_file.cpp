@@ -51,12 +51,12 @@ constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
 constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
-constexpr std::array<std::string_view, 18> kPlannerKeys = {
+constexpr std::array<std::string_view, 19> kPlannerKeys = {
     "time_limit_s",   "seed",          "threads",         "resolution",
     "range",          "max_iterations", "max_nodes",      "goal_bias",      "obstacle_weight",
     "obstacle_sampler", "robot_sampler", "interpolation", "extend",
     "bidirectional",  "translate_when_blocked", "goal_connect", "rotation_sampler",
-    "push_away"};
+    "push_away", "narrow_sampler"};
 
 std::string JoinNames(KeyList names) {
   std::string out;
@@ -561,6 +561,8 @@ PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
   if (const auto v = map.Get("rotation_sampler"))
     o.rotation_sampler = ReadEnum(*v, &ParseRotationSampler, ChoicesRotationSampler());
   if (const auto v = map.Get("push_away")) o.push_away = ReadBool(*v);
+  if (const auto v = map.Get("narrow_sampler"))
+    o.narrow_sampler = ReadEnum(*v, &ParseNarrowSampler, ChoicesNarrowSampler());
   return o;
 }
 

@@ -102,6 +102,7 @@ std::string OmplLogText(const StudySpec& spec, const std::vector<StudyTrialRecor
           {"goal_connect", o.goal_connect ? "1" : "0"},
           {"rotation_sampler", ToString(o.rotation_sampler)},
           {"push_away", o.push_away ? "1" : "0"},
+          {"narrow_sampler", ToString(o.narrow_sampler)},
           {"threads", std::to_string(o.threads)},
           {"goal_bias", Real(o.goal_bias)},
       };

@@ -59,6 +59,7 @@ std::string OptionOf(const std::string& key) {
       {"planner.goal_connect", "--goal-connect"},
       {"planner.rotation_sampler", "--rotation-sampler"},
       {"planner.push_away", "--push-away"},
+      {"planner.narrow_sampler", "--narrow-sampler"},
       {"planner.max_nodes", "--max-nodes"},
       {"planner.threads", "--threads"},
   };

@@ -87,7 +87,8 @@ void PrintScene(const Scene& scene, std::ostream& out) {
       << (p.bidirectional ? ", bidirectional" : "")
       << (p.translate_when_blocked ? ", translate when blocked" : "")
       << (p.goal_connect ? ", goal connect" : "") << ", rotation sampler "
-      << ToString(p.rotation_sampler) << (p.push_away ? ", push away" : "") << "\n";
+      << ToString(p.rotation_sampler) << (p.push_away ? ", push away" : "") << ", narrow sampler "
+      << ToString(p.narrow_sampler) << "\n";
 }
 
 void PrintOpenMeshes(const Scene& scene, std::ostream& out) {

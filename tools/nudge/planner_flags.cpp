@@ -155,6 +155,13 @@ void PlannerFlags::AddTo(CLI::App& command) {
                        "Manhattan extends: when the drawn offsets do not clear the robot, push "
                        "the touched parts away from it by their whole play (default on; beyond "
                        "the paper)");
+  narrow_sampler_option_ =
+      command.add_option("--narrow-sampler", narrow_sampler_,
+                         "Half the shots' robot poses from a narrow-passage test against the "
+                         "passive parts: bridge (between two obstacles), gaussian (near one) or "
+                         "off (default bridge; beyond the paper)")
+          ->type_name(ChoicesNarrowSampler())
+          ->check(Choice(&ParseNarrowSampler, ChoicesNarrowSampler()));
   command.add_flag("--naive", naive_,
                                    "The paper's naive augmented RRT (section II): every "
                                    "enhancement off; options given with it still apply");
@@ -177,6 +184,7 @@ PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
     o.goal_connect = naive.goal_connect;
     o.rotation_sampler = naive.rotation_sampler;
     o.push_away = naive.push_away;
+    o.narrow_sampler = naive.narrow_sampler;
   }
   if (Given(time_limit_option_)) o.time_limit_s = time_limit_s_;
   if (Given(seed_option_)) o.seed = seed_;
@@ -196,6 +204,7 @@ PlannerOptions PlannerFlags::Apply(const PlannerOptions& base) const {
   if (Given(goal_connect_option_)) o.goal_connect = goal_connect_;
   if (Given(rotation_sampler_option_)) o.rotation_sampler = *ParseRotationSampler(rotation_sampler_);
   if (Given(push_away_option_)) o.push_away = push_away_;
+  if (Given(narrow_sampler_option_)) o.narrow_sampler = *ParseNarrowSampler(narrow_sampler_);
   return o;
 }
 

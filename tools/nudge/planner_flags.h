@@ -56,6 +56,7 @@ class PlannerFlags {
   bool goal_connect_ = true;
   std::string rotation_sampler_;
   bool push_away_ = true;
+  std::string narrow_sampler_;
   bool naive_ = false;
   std::string collision_ = "bullet";
 
@@ -77,6 +78,7 @@ class PlannerFlags {
   CLI::Option* goal_connect_option_ = nullptr;
   CLI::Option* rotation_sampler_option_ = nullptr;
   CLI::Option* push_away_option_ = nullptr;
+  CLI::Option* narrow_sampler_option_ = nullptr;
 };
 
 }  // namespace nudge::cli

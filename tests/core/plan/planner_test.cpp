@@ -136,7 +136,8 @@ TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
 // minimal play (within r), the clip, which need not move, not at all (within r).
 // Plans rotate-slot with `seed` (the budget of its SceneCase), post-processes the path with
 // the defaults and checks it against the README as above; returns the post-processing.
-PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed) {
+PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed,
+                                          NarrowSampler narrow = PlannerOptions{}.narrow_sampler) {
   const std::string name = "rotate-slot";
   const SceneCase* c = FindCase(name);
   EXPECT_NE(c, nullptr);
@@ -148,6 +149,7 @@ PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed) {
   PlannerOptions options;
   options.seed = seed;
   options.bidirectional = !c->one_tree;
+  options.narrow_sampler = narrow;
   const PlanResult result = PlanWith(scene, options, *checker, c->budget);
   EXPECT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
   if (result.status != PlanStatus::kSolved) return {};
@@ -194,11 +196,13 @@ TEST(PlannerTest, RotateSlotTurnsThePlateInTheSlotAndMovesOnlyTheTab) { ExpectRo
 // minimisation alone left it moved (0.57 mm towards +z, along the robot's travel);
 // the post-processing's zeroing (core/path/displacement_zeroing.h) moves the robot off it, so
 // that it does not move at all, and the tab keeps what it needs (at least its minimal play
-// 1.0 within two resolutions).
+// 1.0 within two resolutions). The search is issue 4's, without the narrow-passage shots
+// (narrow_sampler off): with them seed 14 draws other shots and its path does not come
+// near the clip, which would leave the zeroing nothing to do here.
 TEST(PlannerTest, RotateSlotLeavesTheClipInPlaceWhereThePathPassesCloseToIt) {
   for (const std::uint64_t seed : {14u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const PostProcessResult post = ExpectRotateSlotOutcome(seed);
+    const PostProcessResult post = ExpectRotateSlotOutcome(seed, NarrowSampler::kOff);
     ASSERT_FALSE(post.path.empty());
     const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "rotate-slot" / "scene.yaml");
     const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});

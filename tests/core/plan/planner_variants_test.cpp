@@ -9,7 +9,7 @@ namespace {
 
 TEST(PlannerVariants, EachAddsOneEnhancement) {
   const std::vector<std::string> names = PlannerVariantNames();
-  ASSERT_EQ(names.size(), 12u);
+  ASSERT_EQ(names.size(), 13u);
   const PlannerOptions naive = *FindPlannerVariant("naive");
   EXPECT_EQ(naive.extend, ExtendKind::kStandard);
   EXPECT_EQ(naive.interpolation, ObstacleInterpolation::kLinear);
@@ -30,8 +30,11 @@ TEST(PlannerVariants, EachAddsOneEnhancement) {
   EXPECT_EQ(FindPlannerVariant("+aligned")->rotation_sampler, RotationSampler::kAligned);
   EXPECT_FALSE(FindPlannerVariant("+aligned")->push_away);
   EXPECT_TRUE(FindPlannerVariant("+push")->push_away);
-  // +push is PlannerOptions{}'s enhancement settings.
-  const PlannerOptions full = *FindPlannerVariant("+push");
+  EXPECT_EQ(naive.narrow_sampler, NarrowSampler::kOff);
+  EXPECT_EQ(FindPlannerVariant("+push")->narrow_sampler, NarrowSampler::kOff);
+  EXPECT_EQ(FindPlannerVariant("+narrow")->narrow_sampler, NarrowSampler::kBridge);
+  // +narrow is PlannerOptions{}'s enhancement settings.
+  const PlannerOptions full = *FindPlannerVariant("+narrow");
   const PlannerOptions defaults;
   EXPECT_EQ(full.extend, defaults.extend);
   EXPECT_EQ(full.interpolation, defaults.interpolation);
@@ -41,6 +44,7 @@ TEST(PlannerVariants, EachAddsOneEnhancement) {
   EXPECT_EQ(full.goal_connect, defaults.goal_connect);
   EXPECT_EQ(full.rotation_sampler, defaults.rotation_sampler);
   EXPECT_EQ(full.push_away, defaults.push_away);
+  EXPECT_EQ(full.narrow_sampler, defaults.narrow_sampler);
   EXPECT_EQ(full.bidirectional, defaults.bidirectional);
   EXPECT_TRUE(FindPlannerVariant("bidirectional")->bidirectional);
   EXPECT_EQ(FindPlannerVariant("bidirectional")->threads, 1);

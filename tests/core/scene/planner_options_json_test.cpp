@@ -33,6 +33,7 @@ PlannerOptions EverySettingChanged() {
   o.translate_when_blocked = !o.translate_when_blocked;
   o.goal_connect = !o.goal_connect;
   o.push_away = !o.push_away;
+  o.narrow_sampler = o.narrow_sampler == NarrowSampler::kGaussian ? NarrowSampler::kOff : NarrowSampler::kGaussian;
   return o;
 }
 

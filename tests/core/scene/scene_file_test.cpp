@@ -273,7 +273,7 @@ planner:
        "unknown key \"time_limit\" (allowed: time_limit_s, seed, threads, resolution, range, "
        "max_iterations, max_nodes, goal_bias, obstacle_weight, obstacle_sampler, robot_sampler, "
        "interpolation, extend, bidirectional, translate_when_blocked, goal_connect, "
-       "rotation_sampler, push_away)"},
+       "rotation_sampler, push_away, narrow_sampler)"},
 
       {"unknown_key_in_bounds", R"(format: 1
 units: mm
@@ -575,6 +575,12 @@ robot: {mesh: peg.stl, start: {}, goal: {}}
 parts: [{name: frame, mesh: frame.stl}]
 planner: {push_away: sometimes}
 )", 5, "planner.push_away", "must be true or false, got \"sometimes\""},
+      {"bad_narrow_sampler", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+planner: {narrow_sampler: wide}
+)", 5, "planner.narrow_sampler", "must be one of off | gaussian | bridge, got \"wide\""},
 
       {"non_integer_seed", R"(format: 1
 units: mm
@@ -829,6 +835,7 @@ planner:
   goal_connect: false
   rotation_sampler: uniform
   push_away: false
+  narrow_sampler: gaussian
 )";
   const Scene scene = ParseSceneYaml(yaml, "dir/scene.yaml", dir.path());
 
@@ -907,6 +914,7 @@ planner:
   EXPECT_FALSE(p.goal_connect);
   EXPECT_EQ(p.rotation_sampler, RotationSampler::kUniform);
   EXPECT_FALSE(p.push_away);
+  EXPECT_EQ(p.narrow_sampler, NarrowSampler::kGaussian);
 }
 
 TEST(SceneFileTest, RotationFormsAgreeWithHandComputedMatrices) {
