@@ -60,6 +60,8 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
   distance_to_goal_ = space_.RobotDistance(start_, goal_);
 }
 
+bool RrtPlanner::AtNodeLimit() const { return options_.max_nodes && NodeCount() >= *options_.max_nodes; }
+
 std::uint64_t RrtPlanner::NodeCount() const {
   std::uint64_t n = 0;
   for (const SearchTree& t : trees_) n += t.Size();
@@ -116,6 +118,7 @@ std::optional<std::size_t> RrtPlanner::ConnectToGoal(std::size_t x) {
   Configuration shot = samplers_[0].SampleSpace(rng_, trees_[0].Configurations());
   shot.robot = goal_.robot;
   for (int step = 0; step < kMaxConnectSteps; ++step) {
+    if (AtNodeLimit()) return std::nullopt;
     const ExtendResult r = extender_.Extend(trees_[0], x, shot);
     if (r.added == 0) return std::nullopt;
     NoteNewNodes(0, static_cast<std::size_t>(r.added));
@@ -150,7 +153,7 @@ bool RrtPlanner::Connect(std::size_t grow, std::size_t x) {
   for (int step = 0;; ++step) {
     if (SameRobotPose(tree.At(at), target))
       return grow == 0 ? Join(at, x) : Join(x, at);
-    if (step == kMaxConnectSteps) return false;
+    if (step == kMaxConnectSteps || AtNodeLimit()) return false;
     const ExtendResult r = extender_.Extend(tree, at, target);
     if (r.added == 0) return false;
     NoteNewNodes(grow, static_cast<std::size_t>(r.added));

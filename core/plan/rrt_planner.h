@@ -120,6 +120,8 @@ class RrtPlanner {
   bool Join(std::size_t s, std::size_t g);
   void NoteNewNodes(std::size_t tree, std::size_t count);
   std::uint64_t NodeCount() const;
+  /// options.max_nodes reached: greedy connections stop there too, not only the iterations.
+  bool AtNodeLimit() const;
 
   ConfigSpace space_;
   PlannerOptions options_;
