@@ -6,8 +6,8 @@ namespace nudge {
 
 std::vector<std::string> PlannerVariantNames() {
   return {"naive",  "+uniform",   "+weights",     "+teleport",     "+manhattan",
-          "+alg2",  "+translate", "+goal-connect", "+aligned",     "+push",  "bidirectional",
-          "2-threads"};
+          "+alg2",  "+translate", "+goal-connect", "+aligned",     "+push",  "+narrow",
+          "bidirectional", "2-threads"};
 }
 
 std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
@@ -31,6 +31,8 @@ std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
   if (name == "+aligned") return o;
   o.push_away = true;
   if (name == "+push") return o;
+  o.narrow_sampler = NarrowSampler::kBridge;
+  if (name == "+narrow") return o;
   o.bidirectional = true;
   if (name == "bidirectional") return o;
   o.threads = 2;

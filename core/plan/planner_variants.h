@@ -11,7 +11,9 @@
 //   +translate       SearchTuning::translate_when_blocked
 //   +goal-connect    SearchTuning::goal_connect
 //   +aligned         PlannerOptions::rotation_sampler kAligned (core/plan/rotation_sampler.h)
-//   +push            SearchTuning::push_away (PlannerOptions{}'s enhancement settings)
+//   +push            SearchTuning::push_away
+//   +narrow          PlannerOptions::narrow_sampler kBridge (core/plan/narrow_passage_sampler.h;
+//                    PlannerOptions{}'s enhancement settings)
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
 //

@@ -39,7 +39,8 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
       range_(range),
       rng_(seed),
       extender_(space, checker, options.extend, range, resolution, tuning.translate_when_blocked,
-                PushCentres(tuning)) {
+                PushCentres(tuning)),
+      narrow_(space, options.narrow_sampler) {
   NUDGE_DEMAND(space_.Satisfies(start_) && space_.Satisfies(goal_),
                "RrtPlanner: start or goal outside the space");
   NUDGE_DEMAND(options.goal_bias >= 0.0 && options.goal_bias <= 1.0,
@@ -56,6 +57,8 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
   distance_to_goal_ = space_.RobotDistance(start_, goal_);
 }
 
+bool RrtPlanner::AtNodeLimit() const { return options_.max_nodes && NodeCount() >= *options_.max_nodes; }
+
 std::uint64_t RrtPlanner::NodeCount() const {
   std::uint64_t n = 0;
   for (const SearchTree& t : trees_) n += t.Size();
@@ -64,9 +67,13 @@ std::uint64_t RrtPlanner::NodeCount() const {
 
 Configuration RrtPlanner::Shoot(std::size_t tree) {
   const bool biased = rng_.Uniform01() < options_.goal_bias;
-  Configuration shot = samplers_[tree].SampleSpace(rng_, trees_[tree].Configurations());
-  if (biased) shot.robot = (tree == 0 ? goal_ : start_).robot;
-  return shot;
+  if (biased) {
+    Configuration shot = samplers_[tree].SampleSpace(rng_, trees_[tree].Configurations());
+    shot.robot = (tree == 0 ? goal_ : start_).robot;
+    return shot;
+  }
+  return narrow_.Sample(rng_, samplers_[tree], trees_[tree].Configurations(), extender_.Checker(),
+                        narrow_checks_);
 }
 
 void RrtPlanner::NoteNewNodes(std::size_t tree, std::size_t count) {
@@ -108,6 +115,7 @@ std::optional<std::size_t> RrtPlanner::ConnectToGoal(std::size_t x) {
   Configuration shot = samplers_[0].SampleSpace(rng_, trees_[0].Configurations());
   shot.robot = goal_.robot;
   for (int step = 0; step < kMaxConnectSteps; ++step) {
+    if (AtNodeLimit()) return std::nullopt;
     const ExtendResult r = extender_.Extend(trees_[0], x, shot);
     if (r.added == 0) return std::nullopt;
     NoteNewNodes(0, static_cast<std::size_t>(r.added));
@@ -142,7 +150,7 @@ bool RrtPlanner::Connect(std::size_t grow, std::size_t x) {
   for (int step = 0;; ++step) {
     if (SameRobotPose(tree.At(at), target))
       return grow == 0 ? Join(at, x) : Join(x, at);
-    if (step == kMaxConnectSteps) return false;
+    if (step == kMaxConnectSteps || AtNodeLimit()) return false;
     const ExtendResult r = extender_.Extend(tree, at, target);
     if (r.added == 0) return false;
     NoteNewNodes(grow, static_cast<std::size_t>(r.added));
@@ -161,7 +169,7 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop,
     out.status = status;
     out.counters.iterations = iterations;
     out.counters.nodes = NodeCount();
-    out.counters.collision_checks = extender_.Counters().collision_checks;
+    out.counters.collision_checks = extender_.Counters().collision_checks + narrow_checks_;
     out.counters.motion_checks = extender_.Counters().motion_checks;
     out.counters.time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

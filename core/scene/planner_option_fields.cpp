@@ -27,7 +27,7 @@ constexpr RealRange kTimeLimit{.least = 0.0, .most = ranges::kMaxTimeLimitS, .po
                                .zero_means_none = true, .unit_words = " of seconds"};
 constexpr RealRange kStepLength{.least = 0.0, .most = ranges::kMaxStepLength, .positive = true};
 
-constexpr std::size_t kFieldCount = 18;
+constexpr std::size_t kFieldCount = 19;
 
 // Function-local statics: ready whenever first asked for, static initialisers included.
 const std::array<PlannerOptionField, kFieldCount>& Fields() {
@@ -92,6 +92,10 @@ const std::array<PlannerOptionField, kFieldCount>& Fields() {
      "Manhattan extends: when the drawn offsets do not clear the robot, push the touched parts "
      "away from it by their whole play (default on; beyond the paper)",
      &P::push_away, {}, {}, true},
+    {"narrow_sampler", "--narrow-sampler", "",
+     "Half the shots' robot poses from a narrow-passage test against the passive parts: bridge "
+     "(between two obstacles), gaussian (near one) or off (default bridge; beyond the paper)",
+     Choice<&P::narrow_sampler, &ParseNarrowSampler, &ChoicesNarrowSampler>(), {}, {}, true},
   }};
   return fields;
 }
