@@ -14,6 +14,7 @@
 #include "core/util/interrupt_flag.h"
 #include "core/path/path_repair.h"
 #include "core/path/path_travel.h"
+#include "core/path/push_candidates.h"
 #include "core/path/path_verifier.h"
 #include "core/analysis/run_turn.h"
 
@@ -145,7 +146,7 @@ class Optimiser {
         // into path[i + 1] (the robot at path[i] is clear with them; no offset grows
         // beyond one the path already has), and segment i is checked again.
         Configuration carried = path[i + 1];
-        for (const std::size_t part : m.contacts.active) carried.offsets[SlotOf(part)] = path[i].offsets[SlotOf(part)];
+        for (const std::size_t part : m.contacts.active) carried.offsets[SlotOfPart(space_, part)] = path[i].offsets[SlotOfPart(space_, part)];
         if (carried.offsets != path[i + 1].offsets && !checker_.InCollision(JumpPose(path[i], carried))) {
           ++result_.pushes;
           path[i + 1] = std::move(carried);
@@ -177,33 +178,18 @@ class Optimiser {
     // (and its offsets' on the neighbouring configurations) and the depth's escape
     // direction there, then the six axis directions; none nearly along the motion
     // (pushing the robot back along its way only moves the contact a little further on).
-    std::vector<Vector3d> candidates = directions;
     // The segment's own direction counts only when it is long: after pushes the path
     // zig-zags over short segments whose direction is mostly the pushes' own.
     const std::size_t next = std::min(i + 1, path.size() - 1);
     Vector3d step = path[next].robot.position - path[i].robot.position;
     step = step.norm() >= 0.25 * space_.RobotRadius() ? Vector3d(step.normalized()) : Vector3d::Zero();
     const Vector3d travel = TravelDirection(path, i, 0.25 * space_.RobotRadius());
-    for (const std::size_t part : contacts.active) {
-      const std::size_t slot = SlotOf(part);
-      const Vector3d o = contact.offsets[slot];
-      if (o.norm() > 0.0) candidates.push_back(o.normalized());
-      for (std::size_t j = i > 0 ? i - 1 : 0; j <= i + 2 && j < path.size(); ++j)
-        if (path[j].offsets[slot].norm() > 0.0) candidates.push_back(path[j].offsets[slot].normalized());
-      Configuration shifted = contact;
-      shifted.robot.position -= o;
-      const Vector3d e = analyser_->Depth(shifted, part, DepthDetail::kBracket).escape_direction;
-      if (e.norm() > 0.5) candidates.push_back(e.normalized());
-    }
-    for (int axis = 0; axis < 3; ++axis) {
-      candidates.push_back(Vector3d::Unit(axis));
-      candidates.push_back(-Vector3d::Unit(axis));
-    }
+    const std::vector<Vector3d> candidates = PushCandidates(space_, path, i, contact, contacts, directions, analyser_);
     // With one part touched, its offset there may also turn to the candidate direction
     // (same length: the objective does not grow), so that the robot's push adds to it;
     // not at the jump pose, whose offsets are the next configuration's.
     const bool redirect = !jump && contacts.active.size() == 1;
-    const std::size_t redirect_slot = redirect ? SlotOf(contacts.active.front()) : 0;
+    const std::size_t redirect_slot = redirect ? SlotOfPart(space_, contacts.active.front()) : 0;
     double best = cap;
     std::optional<Configuration> chosen;
     for (const Vector3d& u : candidates) {
@@ -227,11 +213,6 @@ class Optimiser {
       }
     }
     return chosen;
-  }
-
-  std::size_t SlotOf(std::size_t part) const {
-    const std::vector<std::size_t>& active = analyser_->ActiveParts();
-    return static_cast<std::size_t>(std::find(active.begin(), active.end(), part) - active.begin());
   }
 
   /// Moves path[lo..hi] rigidly by the candidate moves until segments [first, last] are free.

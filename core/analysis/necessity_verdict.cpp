@@ -13,7 +13,8 @@ nlohmann::json ToJson(const PartNecessity& n) {
           {"interrupted", n.interrupted},
           {"out_of_time", n.out_of_time},
           {"tested_play", n.tested_play},
-          {"proven", n.proven}};
+          {"proven", n.proven},
+          {"from_earlier_path", n.from_earlier_path}};
 }
 
 }  // namespace nudge

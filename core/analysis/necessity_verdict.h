@@ -31,10 +31,14 @@ struct PartNecessity {
   /// Needed by proof, not by failed trials (then trials is 0): the robot penetrates the
   /// part at its start or goal pose (core/solve/min_play_search.h).
   bool proven = false;
+  /// Not needed by a path found before the test (then trials is 0): one along which the
+  /// part never moved, verified again with the part fixed (core/solve/min_play_search.h).
+  bool from_earlier_path = false;
 };
 
 /// {"verdict": "needed" | "not_needed", trials, successes, time_s, iterations,
-/// trial_time_s, trial_iterations, interrupted, out_of_time, tested_play, proven}.
+/// trial_time_s, trial_iterations, interrupted, out_of_time, tested_play, proven,
+/// from_earlier_path}.
 nlohmann::json ToJson(const PartNecessity& n);
 
 }  // namespace nudge

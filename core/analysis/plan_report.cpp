@@ -51,6 +51,8 @@ json PostProcessJson(const std::optional<PostProcessResult>& post) {
                   {"pushes", z.pushes},
                   {"rotation_pushes", z.rotation_pushes},
                   {"configurations_inserted", z.configurations_inserted},
+                  {"second_attempts", z.second_attempts},
+                  {"upright_zeroed", z.upright_zeroed},
                   {"motion_checks", z.motion_checks},
                   {"pose_queries", z.pose_queries},
                   {"cut_short", z.cut_short},

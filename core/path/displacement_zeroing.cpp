@@ -14,6 +14,7 @@
 #include "core/space/interpolation.h"
 #include "core/util/interrupt_flag.h"
 #include "core/path/path_travel.h"
+#include "core/path/push_candidates.h"
 
 namespace nudge {
 namespace {
@@ -33,7 +34,7 @@ class Zeroer {
   Zeroer(CollisionChecker& checker, const ConfigSpace& space, const Path& path, const Path& ceiling,
          std::size_t slot, double resolution, double fine, const ZeroingOptions& options,
          PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt, const WorkBudget* budget,
-         ZeroingStats& stats)
+         ZeroingStats& stats, std::vector<char> robot_changed = {})
       : checker_(checker),
         space_(space),
         original_(path),
@@ -49,7 +50,8 @@ class Zeroer {
         interrupt_(interrupt),
         budget_(budget),
         stats_(stats),
-        teleport_(space.InterpolationMode() == ObstacleInterpolation::kTeleport) {
+        teleport_(space.InterpolationMode() == ObstacleInterpolation::kTeleport),
+        robot_changed_(std::move(robot_changed)) {
     const std::size_t n = path.size();
     max_pushes_ = options.max_pushes > 0 ? static_cast<std::size_t>(options.max_pushes) : 2 * n + 64;
     max_size_ = 4 * n + 256;
@@ -75,6 +77,12 @@ class Zeroer {
       if (j > 0) Mark(j - 1);
       if (!teleport_ && j + 1 < n) Mark(j);
     }
+    // Configurations whose robot pose changed before the attempt: both their segments.
+    for (std::size_t j = 0; j < robot_changed_.size() && j < n; ++j)
+      if (robot_changed_[j]) {
+        if (j > 0) Mark(j - 1);
+        Mark(j);
+      }
     if (!removed_[0].isZero(0.0) && Touches(trial_[0], part_)) return false;
     if (!removed_[n - 1].isZero(0.0) && Touches(trial_[n - 1], part_)) return false;
 
@@ -185,11 +193,6 @@ class Zeroer {
     if (segment < dirty_.size()) dirty_[segment] = changed_[segment] = 1;
   }
 
-  std::size_t SlotOf(std::size_t part) const {
-    const std::vector<std::size_t>& active = checker_.ActiveParts();
-    return static_cast<std::size_t>(std::find(active.begin(), active.end(), part) - active.begin());
-  }
-
   /// Segment i's own direction when it is at least a quarter of the bounding radius long.
   Vector3d Step(std::size_t i) const {
     const std::size_t a = std::min(i, trial_.size() - 2);
@@ -240,33 +243,11 @@ class Zeroer {
   /// own configuration); `margin` added to the clearing length. See the header comment, Push.
   std::optional<Pose> PushPose(const Configuration& c, const Configuration* also, const ContactSet& contacts,
                                std::size_t i, const Vector3d& hint, double margin) {
-    auto build_candidates = [&]() {
-      std::vector<Vector3d> candidates;
-      auto add = [&](const Vector3d& v) {
-        if (!(v.norm() > 0.0) || !v.allFinite()) return;
-        const Vector3d u = v.normalized();
-        for (const Vector3d& w : candidates)
-          if ((u - w).norm() < 1e-9) return;
-        candidates.push_back(u);
-      };
-      add(hint);
-      for (std::size_t j = i > 0 ? i - 1 : 0; j <= i + 2 && j < removed_.size(); ++j) add(removed_[j]);
-      for (const std::size_t q : contacts.active)
-        if (q != part_) add(c.offsets[SlotOf(q)]);
-      if (analyser_ != nullptr) {
-        for (const std::size_t q : contacts.active) {
-          // The depth is at the part's original pose: the robot shifted by -offset is the
-          // same relative placement.
-          Configuration shifted = c;
-          shifted.robot.position -= c.offsets[SlotOf(q)];
-          add(analyser_->Depth(shifted, q, DepthDetail::kBracket).escape_direction);
-        }
-      }
-      for (int axis = 0; axis < 3; ++axis) {
-        add(Vector3d::Unit(axis));
-        add(-Vector3d::Unit(axis));
-      }
-      return candidates;
+    // The hint and p's removed offsets about segment i lead (the way p moved there).
+    const auto build_candidates = [&]() {
+      std::vector<Vector3d> leading{hint};
+      for (std::size_t j = i > 0 ? i - 1 : 0; j <= i + 2 && j < removed_.size(); ++j) leading.push_back(removed_[j]);
+      return PushCandidates(space_, trial_, i, c, contacts, leading, analyser_);
     };
     const Vector3d travel = TravelDirection(trial_, i, 0.25 * space_.RobotRadius());
     const Vector3d step = Step(i);
@@ -366,7 +347,7 @@ class Zeroer {
   bool Carry(std::size_t i, const ContactSet& contacts) {
     if (pushes_ >= max_pushes_) return false;
     Configuration carried = trial_[i + 1];
-    for (const std::size_t q : contacts.active) carried.offsets[SlotOf(q)] = trial_[i].offsets[SlotOf(q)];
+    for (const std::size_t q : contacts.active) carried.offsets[SlotOfPart(space_, q)] = trial_[i].offsets[SlotOfPart(space_, q)];
     if (carried.offsets == trial_[i + 1].offsets || Collides(JumpPose(trial_[i], carried))) return false;
     ++pushes_;
     trial_[i + 1].offsets = std::move(carried.offsets);
@@ -437,6 +418,7 @@ class Zeroer {
   const WorkBudget* budget_;
   ZeroingStats& stats_;
   bool teleport_;
+  std::vector<char> robot_changed_;  ///< per configuration: its robot pose changed before the attempt
   std::vector<Vector3d> removed_;  ///< the part's offsets before step 1, parallel to trial_
   std::vector<char> dirty_;        ///< per segment: still to walk
   std::vector<char> changed_;      ///< per segment: changed by the attempt
@@ -453,6 +435,43 @@ class Zeroer {
   std::optional<Vector3d> preferred_;  ///< the first translation push's direction
 };
 
+/// The second attempt's path: every interior configuration of the stretch where `slot`
+/// is displaced (one configuration more either side) turned to the nearer of the start's
+/// and the goal's rotations, where it is then a point of the space clear of everything
+/// with the part at rest. A tilt the search happened to give the robot is what keeps it
+/// against a part in a narrow passage that it could pass upright. Returns which
+/// configurations changed (none: no second attempt).
+std::vector<char> Straighten(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
+                             std::size_t slot, ZeroingStats& stats) {
+  const std::size_t n = path.size();
+  std::vector<char> changed(n, 0);
+  std::size_t first = n, last = 0;
+  for (std::size_t j = 0; j < n; ++j)
+    if (!path[j].offsets[slot].isZero(0.0)) {
+      first = std::min(first, j);
+      last = j;
+    }
+  if (first == n || n < 3) return {};
+  const Eigen::Quaterniond& start = path.front().robot.rotation;
+  const Eigen::Quaterniond& goal = path.back().robot.rotation;
+  bool any = false;
+  for (std::size_t k = std::max<std::size_t>(1, first > 0 ? first - 1 : 0); k <= std::min(n - 2, last + 1); ++k) {
+    const Eigen::Quaterniond& now = path[k].robot.rotation;
+    const Eigen::Quaterniond& upright = now.angularDistance(start) <= now.angularDistance(goal) ? start : goal;
+    if (now.angularDistance(upright) < 1e-9) continue;
+    Configuration c = path[k];
+    c.robot.rotation = upright;
+    c.offsets[slot].setZero();
+    ++stats.pose_queries;
+    if (!space.Satisfies(c) || checker.InCollision(c)) continue;
+    path[k].robot.rotation = upright;
+    ceiling[k].robot.rotation = upright;
+    changed[k] = 1;
+    any = true;
+  }
+  return any ? changed : std::vector<char>{};
+}
+
 }  // namespace
 
 bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
@@ -467,15 +486,31 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
   if (path.size() < 2) return false;
   const double fine = options.fine_resolution > 0.0 ? options.fine_resolution : resolution / 10.0;
   ++stats.parts_tried;
-  Zeroer zeroer(checker, space, path, ceiling, slot, resolution, fine, options, analyser, interrupt, budget, stats);
+  const auto keep = [&](Zeroer& zeroer) {
+    path = std::move(zeroer.TrialPath());
+    ceiling = std::move(zeroer.TrialCeiling());
+    ++stats.parts_zeroed;
+    stats.pushes += zeroer.Pushes();
+    stats.rotation_pushes += zeroer.RotationPushes();
+    stats.configurations_inserted += zeroer.Inserted();
+    return true;
+  };
+  {
+    Zeroer zeroer(checker, space, path, ceiling, slot, resolution, fine, options, analyser, interrupt, budget, stats);
+    if (zeroer.Run()) return keep(zeroer);
+  }
+  if (!options.rotations || stats.cut_short) return false;
+  // The second attempt: the robot upright about the part first (see Straighten).
+  Path upright = path;
+  Path upright_ceiling = ceiling;
+  std::vector<char> changed = Straighten(checker, space, upright, upright_ceiling, slot, stats);
+  if (changed.empty()) return false;
+  ++stats.second_attempts;
+  Zeroer zeroer(checker, space, upright, upright_ceiling, slot, resolution, fine, options, analyser, interrupt, budget,
+                stats, std::move(changed));
   if (!zeroer.Run()) return false;
-  path = std::move(zeroer.TrialPath());
-  ceiling = std::move(zeroer.TrialCeiling());
-  ++stats.parts_zeroed;
-  stats.pushes += zeroer.Pushes();
-  stats.rotation_pushes += zeroer.RotationPushes();
-  stats.configurations_inserted += zeroer.Inserted();
-  return true;
+  ++stats.upright_zeroed;
+  return keep(zeroer);
 }
 
 ZeroingStats ZeroDisplacements(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
@@ -487,7 +522,7 @@ ZeroingStats ZeroDisplacements(CollisionChecker& checker, const ConfigSpace& spa
   PenetrationDepthAnalyser* depth = nullptr;
   bool asked = false;
   for (std::size_t slot = 0; slot < space.PartCount(); ++slot) {
-    if (MaxNorm(path, slot) <= resolution) continue;
+    if (!(MaxNorm(path, slot) > 0.0)) continue;
     if (Interrupted(interrupt) || (budget != nullptr && budget->Exhausted(stats.motion_checks))) {
       stats.cut_short = true;
       break;

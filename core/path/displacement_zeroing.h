@@ -6,7 +6,7 @@
 // would leave it alone. This step moves the robot instead, locally, and keeps the change
 // only if the path stays valid and no other part moves further.
 //
-// For one active part p (offset slot) still moved (largest |offset| above the resolution):
+// For one active part p (offset slot) with a non-zero offset:
 //   1. every offset of p is set to 0 (the removed offsets are kept as hints). The segments
 //      that used them change: with teleportation segment j - 1 for a configuration j whose
 //      offset was removed (its poses t > 0 carry path[j]'s offsets), with linear
@@ -52,7 +52,15 @@
 // `ceiling` (the path before minimisation, for core/path/path_repair.h) is kept parallel: the
 // same insertions (offsets interpolated as the path's) and the same robot poses.
 //
-// ZeroDisplacements tries every active part still moved, in slot order, once each.
+//   5. when the attempt fails (not for the budget or the interrupt) and rotations are on, a
+//      second attempt runs on the path with the robot turned upright (the nearer of the
+//      start's and the goal's rotations) at every interior configuration of the stretch
+//      where p is displaced, one more either side, where that pose is clear with p at
+//      rest; the segments of those configurations are walked too. A tilt the search
+//      happened to give the robot is what keeps it against a part in a narrow passage
+//      that it passes upright. Kept on the same terms as 4.
+// ZeroDisplacements tries every active part with a non-zero offset, in slot order, once
+// each.
 // Limits: asks `budget` (core/util/work_budget.h, with this call's motion checks) and the
 // interrupt before each segment check and push; when either stops it the attempt under way
 // is undone, so the path stays as valid as it came. Deterministic: no random draws, every
@@ -90,6 +98,9 @@ struct ZeroingStats {
   std::size_t pushes = 0;          ///< robot poses pushed or offsets carried over a jump, attempts kept
   std::size_t rotation_pushes = 0; ///< of them, by a rotation
   std::size_t configurations_inserted = 0;  ///< in the attempts kept
+  /// Second attempts (the robot turned upright about the part first), and of them kept.
+  std::size_t second_attempts = 0;
+  std::size_t upright_zeroed = 0;
   std::uint64_t motion_checks = 0; ///< CheckMotion calls, all attempts
   std::uint64_t pose_queries = 0;  ///< single-pose collision queries, all attempts
   /// The budget or the interrupt stopped an attempt (undone), or the pass before it had
@@ -106,8 +117,9 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
                           PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt,
                           const WorkBudget* budget, ZeroingStats& stats);
 
-/// ZeroPartDisplacement for every active part whose largest |offset| along `path` exceeds
-/// `resolution`, in slot order. `analyser` (may be empty, or answer null) is asked at most
+/// ZeroPartDisplacement for every active part with a non-zero offset along `path` (also
+/// one below the resolution: a part the path need not move ends at exactly 0), in slot
+/// order. `analyser` (may be empty, or answer null) is asked at most
 /// once, when the first attempt starts.
 ZeroingStats ZeroDisplacements(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                                double resolution, const ZeroingOptions& options = {},

@@ -199,7 +199,7 @@ std::string PartSentence(const ReportPagePart& part, Units units, const std::str
       out = part.name + " need not move: a path exists with it fixed in place.";
     } else if (part.moved) {
       out = part.name + " must move " + how + play;
-      if (part.min_play) out += "; it needs a play of at least " + FormatLength(*part.min_play) + " " + u;
+      if (part.min_play) out += "; a play of " + FormatLength(*part.min_play) + " " + u + " was enough";
       out += ".";
     } else {
       out = part.name + " need not move.";

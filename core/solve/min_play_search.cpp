@@ -8,6 +8,8 @@
 
 #include "core/space/config_space.h"
 #include "core/analysis/local_optimiser.h"
+#include "core/path/path_verifier.h"
+#include "core/solve/part_necessity.h"
 
 namespace nudge {
 namespace {
@@ -17,6 +19,39 @@ using Clock = std::chrono::steady_clock;
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 bool Interrupted(const MinPlaySettings& s) { return s.level.interrupt != nullptr && s.level.interrupt->load(); }
+
+/// A verified path a level found, in the original scene's offset order: `plays` has one
+/// entry per active part (a part passive at its level gets its scene play back: its
+/// offsets, zero, fit any play) and every configuration every part's offset. A path
+/// found at one level is a witness for every larger one: part q needs at most its
+/// displacement along it, the others keeping plays no larger than the scene's.
+struct Witness {
+  std::vector<double> plays;
+  Path path;
+  std::string source;  ///< "planner", "local_optimisation" or "necessity_test"
+  /// Per part: the path is the local optimum of an objective that part binds (its
+  /// weighted displacement is the objective's value), so optimising it for that part alone
+  /// again would find no more.
+  std::vector<char> local_optimum;
+};
+
+double Displacement(const Path& path, std::size_t q) {
+  double m = 0.0;
+  for (const Configuration& c : path) m = std::max(m, c.offsets[q].norm());
+  return m;
+}
+
+/// The bracket of one search: hi the smallest level a verified path needs, lo the largest
+/// level below it that failed in every trial (or the proven bound).
+struct Bracket {
+  std::optional<double> known_failed;
+  double proven = 0.0;
+  double lo = 0.0;
+  std::optional<double> hi;
+  std::vector<double> failed;
+  std::uint64_t level_number = 0;
+  bool probe_below = false;  ///< hi came from the local optimisation: probe just below it
+};
 
 class Searcher {
  public:
@@ -29,6 +64,8 @@ class Searcher {
     return (settings_.time_limit_s > 0.0 && Since(began_) >= settings_.time_limit_s) ||
            settings_.level.RunStop().DeadlinePassed();
   }
+  /// Seconds since the search began.
+  double Elapsed() const { return Since(began_); }
   /// A checker for a level's scene, or null when the run's stop ended its building.
   std::unique_ptr<CollisionChecker> Checker(const Scene& scene) const {
     try {
@@ -38,147 +75,402 @@ class Searcher {
     }
   }
   LevelSettings& Level() { return level_settings_; }
+  bool Stopped() const { return Interrupted(settings_) || OutOfTime(); }
 
-  /// One search (see the header comment). `plays_of` maps a level to every part's play;
-  /// `weights` give the objective whose value is the level a path needs.
-  void Run(PlaySearch& search, double start, std::optional<double> known_failed,
-           const std::function<std::vector<double>(double)>& plays_of,
-           const std::vector<double>& weights, std::uint64_t search_index, double floor,
-           const std::function<void(const PlaySearch&)>& after_start = {},
-           const std::vector<Path>& earlier_paths = {}) {
-    const auto t0 = Clock::now();
-    search.start_level = start;
-    search.largest_failed = known_failed;
-    // A proven lower bound (the exact depth at start or goal) closes the bracket from
-    // below as a failed level would, but it is a proof.
-    const double proven = search.proven_lower_bound.value_or(0.0);
-    double lo = std::max(known_failed.value_or(0.0), proven);
-    std::optional<double> hi;
-    std::vector<double> failed;
-    std::uint64_t level_number = 0;
-    bool probe_below = false;  // the last level's success came from the local optimisation
-    const auto try_level = [&](double level) -> bool {
-      if (OutOfTime()) {
-        search.out_of_time = true;
-        return false;
-      }
-      const std::uint64_t stream = (search_index << 16) + level_number++;
-      const std::vector<double> plays = plays_of(level);
-      const bool reuse = scene_plays_outcome_ && plays == result_.plays;
-      LevelOutcome outcome =
-          reuse ? *scene_plays_outcome_ : RunPlayLevel(scene_, plays, options_, make_checker_, level_settings_, stream);
-      if (!reuse && plays == result_.plays && !outcome.interrupted && !outcome.out_of_time)
-        scene_plays_outcome_ = outcome;
-      LevelRecord rec;
-      rec.level = level;
-      rec.plays = outcome.plays;
-      rec.trials = static_cast<int>(outcome.trials.size());
-      rec.successes = outcome.successes;
-      rec.iterations = outcome.iterations;
-      rec.trial_records = outcome.trials;
-      rec.time_s = reuse ? 0.0 : outcome.time_s;
-      rec.reused = reuse;
-      if ((outcome.interrupted || outcome.out_of_time) && !outcome.Solved()) {
-        (outcome.interrupted ? search.interrupted : search.out_of_time) = true;
-        search.levels.push_back(std::move(rec));
-        return false;
-      }
-      probe_below = false;
-      if (outcome.Solved()) {
-        const double planner_level = std::min(level, PlayObjective(outcome.path, weights));
-        rec.achieved_planner = planner_level;
-        Path best = outcome.path;
-        double best_level = planner_level;
-        std::string source = "planner";
-        std::unique_ptr<CollisionChecker> checker;
-        if (settings_.local_optimisation && !Interrupted(settings_) && !OutOfTime())
-          checker = Checker(outcome.scene);
-        if (checker) {
-          const ConfigSpace space = ConfigSpace::FromScene(outcome.scene, options_);
-          LocalOptimiserOptions lo_options;
-          lo_options.interrupt = settings_.level.interrupt;
-          const LocalOptimiserResult local = OptimisePlayLocally(
-              *checker, space, outcome.path, *options_.resolution, weights, analyser_, lo_options);
-          rec.local_time_s = local.time_s;
-          rec.achieved_local = local.objective_after;
-          if (local.objective_after < best_level) {
-            best_level = local.objective_after;
-            best = local.path;
-            source = "local_optimisation";
-          }
-        }
-        // The start level also optimises the paths earlier searches found (valid at its
-        // plays: their offsets are within them), which their own objective had already
-        // pushed against the walls; kept only when the optimisation improved them.
-        bool from_earlier = false;
-        if (level_number == 1 && settings_.local_optimisation && !earlier_paths.empty() && !Interrupted(settings_) &&
-            !OutOfTime() && (checker = Checker(outcome.scene))) {
-          const ConfigSpace space = ConfigSpace::FromScene(outcome.scene, options_);
-          for (const Path& earlier : earlier_paths) {
-            const auto inside = [&](const Configuration& c) { return space.Satisfies(c); };
-            if (earlier.empty() || earlier.front().offsets.size() != weights.size() ||
-                !std::all_of(earlier.begin(), earlier.end(), inside))
-              continue;
-            LocalOptimiserOptions lo_options;
-            lo_options.interrupt = settings_.level.interrupt;
-            const LocalOptimiserResult local = OptimisePlayLocally(
-                *checker, space, earlier, *options_.resolution, weights, analyser_, lo_options);
-            rec.local_time_s += local.time_s;
-            if (local.objective_after < local.objective_before) {
-              rec.achieved_local_from_earlier =
-                  std::min(rec.achieved_local_from_earlier.value_or(local.objective_after), local.objective_after);
-              if (local.objective_after < best_level) {
-                best_level = local.objective_after;
-                best = local.path;
-                source = "local_optimisation";
-                from_earlier = true;
-              }
-            }
-          }
-        }
-        if (!hi || best_level < *hi) {
-          probe_below = source == "local_optimisation";
-          hi = best_level;
-          search.min_play = best_level;
-          search.best_source = source;
-          search.best_from_earlier_path = from_earlier;
-          search.best_scene = outcome.scene;
-          search.best_path = std::move(best);
-        }
-      } else {
-        failed.push_back(level);
-      }
-      // lo: the largest failed level below the smallest success (an RRT can fail above the
-      // minimal play; a success below a failed level refutes that failure as a bound).
-      lo = std::max(known_failed.value_or(0.0), proven);
-      search.largest_failed = known_failed;
-      for (const double f : failed)
-        if (!hi || f < *hi) {
-          lo = std::max(lo, f);
-          search.largest_failed = std::max(search.largest_failed.value_or(f), f);
-        }
-      search.levels.push_back(std::move(rec));
-      return true;
-    };
+  /// Keeps a verified path of the level with `plays` (offsets of that level's scene).
+  void AddWitness(const std::vector<double>& plays, const Path& path, const std::string& source,
+                  const std::vector<double>& optimised_for = {}) {
+    if (path.empty()) return;
+    Witness w;
+    w.plays = plays;
+    w.local_optimum.assign(plays.size(), 0);
+    std::vector<std::size_t> slot_of(plays.size(), plays.size());
+    std::size_t k = 0;
+    for (std::size_t q = 0; q < plays.size(); ++q) {
+      if (plays[q] > 0.0) slot_of[q] = k++;
+      else w.plays[q] = result_.plays[q];
+    }
+    if (path.front().offsets.size() != k) return;
+    for (const Configuration& c : path) {
+      Configuration full = c;
+      full.offsets.assign(plays.size(), Eigen::Vector3d::Zero());
+      for (std::size_t q = 0; q < plays.size(); ++q)
+        if (slot_of[q] < k) full.offsets[q] = c.offsets[slot_of[q]];
+      w.path.push_back(std::move(full));
+    }
+    w.source = source;
+    if (!optimised_for.empty()) {
+      const double j = PlayObjective(w.path, optimised_for);
+      for (std::size_t q = 0; q < plays.size(); ++q)
+        w.local_optimum[q] = optimised_for[q] > 0.0 && optimised_for[q] * Displacement(w.path, q) >= j * (1.0 - 1e-9);
+    }
+    witnesses_.push_back(std::move(w));
+  }
 
-    const bool started = try_level(start);
-    if (after_start) after_start(search);
-    if (started && hi) {
-      while (!search.interrupted) {
-        search.precision = std::max(settings_.precision * *hi, floor);
-        if (*hi - lo <= search.precision) {
-          search.converged = true;
-          break;
-        }
-        // Bisection; after a local optimum, the level just below it (its failure closes
-        // the bracket at once, where bisection from lo would spend several failed levels).
-        double next = 0.5 * (lo + *hi);
-        if (probe_below) next = std::max(next, *hi - 0.999 * search.precision);
-        if (!try_level(next)) break;
+  /// The witness that part q needs the least along (nullptr: none); ties keep the first.
+  const Witness* BestWitness(std::size_t q) const {
+    const Witness* best = nullptr;
+    double least = 0.0;
+    for (const Witness& w : witnesses_) {
+      const double d = Displacement(w.path, q);
+      if (best == nullptr || d < least) {
+        best = &w;
+        least = d;
       }
     }
-    if (hi) search.displacements = SummariseDisplacements(search.best_scene, search.best_path, *options_.resolution);
+    return best;
+  }
+
+  /// Offers a verified path (in `scene`) that needs `level` to the search: the new hi
+  /// when below the old.
+  void Offer(PlaySearch& search, Bracket& b, double level, const Scene& scene, Path path, const std::string& source,
+             bool from_earlier) {
+    if (b.hi && level >= *b.hi) return;
+    b.hi = level;
+    search.min_play = level;
+    search.best_source = source;
+    search.best_from_earlier_path = from_earlier;
+    search.best_scene = scene;
+    search.best_path = std::move(path);
+  }
+
+  /// Offers the pool's best witness for part q (a per-part search).
+  void OfferPool(PlaySearch& search, Bracket& b, std::size_t q) {
+    if (const Witness* w = BestWitness(q))
+      Offer(search, b, Displacement(w->path, q), SceneWithPlays(scene_, w->plays), w->path, w->source, true);
+  }
+
+  /// lo from the failed levels below hi (an RRT can fail above the minimal play; a success
+  /// below a failed level refutes that failure as a bound).
+  void UpdateLo(PlaySearch& search, Bracket& b) const {
+    b.lo = std::max(b.known_failed.value_or(0.0), b.proven);
+    search.largest_failed = b.known_failed;
+    for (const double f : b.failed)
+      if (!b.hi || f < *b.hi) {
+        b.lo = std::max(b.lo, f);
+        search.largest_failed = std::max(search.largest_failed.value_or(f), f);
+      }
+  }
+
+  /// Local optimisation of `path` (verified in `scene`) for `weights`; the result when it
+  /// lowered the objective.
+  std::optional<LocalOptimiserResult> Optimise(const Scene& scene, const Path& path, const std::vector<double>& weights,
+                                               double& time_s) {
+    if (!settings_.local_optimisation || Stopped()) return std::nullopt;
+    const std::unique_ptr<CollisionChecker> checker = Checker(scene);
+    if (!checker) return std::nullopt;
+    const ConfigSpace space = ConfigSpace::FromScene(scene, options_);
+    LocalOptimiserOptions lo_options;
+    lo_options.interrupt = settings_.level.interrupt;
+    LocalOptimiserResult local =
+        OptimisePlayLocally(*checker, space, path, *options_.resolution, weights, analyser_, lo_options);
+    time_s += local.time_s;
+    if (!(local.objective_after < local.objective_before)) return std::nullopt;
+    return local;
+  }
+
+  /// Plans one level (reusing the scene plays' outcome) and feeds the bracket; false when
+  /// the run stopped (interrupt or time) before the level had an answer.
+  bool TryLevel(PlaySearch& search, Bracket& b, double level, const std::function<std::vector<double>(double)>& plays_of,
+                const std::vector<double>& weights, std::uint64_t search_index) {
+    if (OutOfTime()) {
+      search.out_of_time = true;
+      return false;
+    }
+    const std::uint64_t stream = (search_index << 16) + b.level_number++;
+    const std::vector<double> plays = plays_of(level);
+    const bool reuse = scene_plays_outcome_ && plays == result_.plays;
+    LevelOutcome outcome =
+        reuse ? *scene_plays_outcome_ : RunPlayLevel(scene_, plays, options_, make_checker_, level_settings_, stream);
+    if (!reuse && plays == result_.plays && !outcome.interrupted && !outcome.out_of_time)
+      scene_plays_outcome_ = outcome;
+    LevelRecord rec;
+    rec.level = level;
+    rec.plays = outcome.plays;
+    rec.trials = static_cast<int>(outcome.trials.size());
+    rec.successes = outcome.successes;
+    rec.iterations = outcome.iterations;
+    rec.trial_records = outcome.trials;
+    rec.time_s = reuse ? 0.0 : outcome.time_s;
+    rec.reused = reuse;
+    if ((outcome.interrupted || outcome.out_of_time) && !outcome.Solved()) {
+      (outcome.interrupted ? search.interrupted : search.out_of_time) = true;
+      search.levels.push_back(std::move(rec));
+      return false;
+    }
+    b.probe_below = false;
+    if (outcome.Solved()) {
+      if (!reuse) AddWitness(plays, outcome.path, "planner");
+      const double planner_level = std::min(level, PlayObjective(outcome.path, weights));
+      rec.achieved_planner = planner_level;
+      const bool better = !b.hi || planner_level < *b.hi;
+      Offer(search, b, planner_level, outcome.scene, outcome.path, "planner", false);
+      if (std::optional<LocalOptimiserResult> local = Optimise(outcome.scene, outcome.path, weights, rec.local_time_s)) {
+        rec.achieved_local = local->objective_after;
+        AddWitness(plays, local->path, "local_optimisation", weights);
+        if (!b.hi || local->objective_after < *b.hi) {
+          Offer(search, b, local->objective_after, outcome.scene, std::move(local->path), "local_optimisation", false);
+          b.probe_below = true;
+        }
+      } else if (better) {
+        rec.achieved_local = planner_level;
+      }
+    } else {
+      b.failed.push_back(level);
+    }
+    UpdateLo(search, b);
+    search.levels.push_back(std::move(rec));
+    return true;
+  }
+
+  /// Bisection from the bracket until it is within the precision, the time ends, or
+  /// `after_level` (may be empty; called after each level planned) says to stop.
+  void Bisect(PlaySearch& search, Bracket& b, const std::function<std::vector<double>(double)>& plays_of,
+              const std::vector<double>& weights, std::uint64_t search_index, double floor,
+              const std::function<bool()>& after_level = {}) {
+    while (b.hi && !search.interrupted) {
+      search.precision = std::max(settings_.precision * *b.hi, floor);
+      if (*b.hi - b.lo <= search.precision) {
+        search.converged = true;
+        break;
+      }
+      if (Interrupted(settings_)) {
+        search.interrupted = true;
+        break;
+      }
+      // Bisection; after a local optimum, the level just below it (its failure closes
+      // the bracket at once, where bisection from lo would spend several failed levels).
+      double next = 0.5 * (b.lo + *b.hi);
+      if (b.probe_below) next = std::max(next, *b.hi - 0.999 * search.precision);
+      if (!TryLevel(search, b, next, plays_of, weights, search_index)) break;
+      if (after_level && after_level()) break;
+    }
+    if (b.hi) search.precision = std::max(settings_.precision * *b.hi, floor);
+  }
+
+  /// The common search (see the header comment).
+  void RunCommon(PlaySearch& search, const std::vector<double>& weights, double floor,
+                 const std::function<void(const PlaySearch&)>& after_start) {
+    const auto t0 = Clock::now();
+    const auto plays_of = [&](double s) {
+      std::vector<double> p = result_.plays;
+      for (double& v : p) v *= s;
+      return p;
+    };
+    Bracket b;
+    b.proven = search.proven_lower_bound.value_or(0.0);
+    b.lo = b.proven;
+    search.start_level = 1.0;
+    const bool started = TryLevel(search, b, 1.0, plays_of, weights, 1);
+    if (after_start) after_start(search);
+    // Only a starting point: with a time limit, the common search ends at its share.
+    const double share = settings_.time_limit_s > 0.0 ? settings_.common_time_share * settings_.time_limit_s : 0.0;
+    if (started)
+      Bisect(search, b, plays_of, weights, 1, floor, [&] {
+        if (share > 0.0 && Since(t0) >= share) {
+          search.budget_spent = true;
+          return true;
+        }
+        return false;
+      });
+    if (b.hi) search.displacements = SummariseDisplacements(search.best_scene, search.best_path, *options_.resolution);
     search.time_s = Since(t0);
+  }
+
+  /// Whether part q need not move by a witness: a pool path along which it never moves,
+  /// verified again with the part fixed (its level 0). Settles the search when so.
+  bool NotNeededByWitness(PlaySearch& s, std::size_t q) {
+    const Witness* w = BestWitness(q);
+    if (w == nullptr || Displacement(w->path, q) > 0.0 || Stopped()) return false;
+    std::vector<double> plays = w->plays;
+    plays[q] = 0.0;
+    const Scene fixed = SceneWithPlays(scene_, plays);
+    Path path;
+    for (const Configuration& c : w->path) {
+      Configuration d = c;
+      d.offsets.erase(d.offsets.begin() + static_cast<std::ptrdiff_t>(q));
+      path.push_back(std::move(d));
+    }
+    const std::unique_ptr<CollisionChecker> checker = Checker(fixed);
+    if (!checker) return false;
+    const ConfigSpace space = ConfigSpace::FromScene(fixed, options_);
+    const double fine = *options_.resolution / 10.0;
+    if (!VerifyPath(*checker, space, path, fine).valid) return false;
+    PartNecessity n;
+    n.needed = false;
+    n.from_earlier_path = true;
+    s.necessity = n;
+    SettleNotNeeded(s, fixed, std::move(path));
+    return true;
+  }
+
+  void SettleNotNeeded(PlaySearch& s, const Scene& fixed, Path path) {
+    s.min_play = 0.0;
+    s.best_source = "necessity_test";
+    s.best_from_earlier_path = s.necessity && s.necessity->from_earlier_path;
+    s.best_scene = fixed;
+    s.best_path = std::move(path);
+    s.largest_failed.reset();
+    s.converged = true;
+    s.precision = 0.0;
+  }
+
+  /// The necessity test proper (level 0, the part fixed), recorded as a level; true when
+  /// it ended with a verdict.
+  bool TestFixed(PlaySearch& s, std::size_t q) {
+    LevelOutcome fixed;
+    s.necessity = TestNecessity(scene_, q, options_, make_checker_, level_settings_,
+                                (static_cast<std::uint64_t>(0x100 + q) << 16), &fixed);
+    LevelRecord rec;
+    rec.level = 0.0;
+    rec.plays = fixed.plays;
+    rec.trials = static_cast<int>(fixed.trials.size());
+    rec.successes = fixed.successes;
+    rec.time_s = fixed.time_s;
+    rec.iterations = fixed.iterations;
+    rec.trial_records = fixed.trials;
+    if (fixed.Solved()) rec.achieved_planner = 0.0;
+    s.levels.push_back(rec);
+    if (!s.necessity->Complete()) {
+      (s.necessity->interrupted ? s.interrupted : s.out_of_time) = true;
+      s.necessity.reset();
+      return false;
+    }
+    if (!s.necessity->needed) {
+      AddWitness(fixed.plays, fixed.path, "necessity_test");
+      SettleNotNeeded(s, fixed.scene, std::move(fixed.path));
+    }
+    return true;
+  }
+
+  /// The per-part search of part q (see the header comment).
+  void RunPart(PlaySearch& s, std::size_t q, double proven, double floor) {
+    const auto t0 = Clock::now();
+    const std::size_t n = result_.plays.size();
+    std::vector<double> weights(n, 0.0);
+    weights[q] = 1.0;
+    const auto plays_of = [&](double p) {
+      std::vector<double> v = result_.plays;
+      v[q] = p;
+      return v;
+    };
+    const std::uint64_t index = 0x200 + q;
+    Bracket b;
+    b.proven = proven;
+    b.lo = proven;
+    s.start_level = result_.plays[q];
+    // 1. The pool's best path: an upper bound at once, also when no time is left.
+    OfferPool(s, b, q);
+    UpdateLo(s, b);
+    const auto finish = [&] {
+      if (s.min_play && s.best_path.size() > 0 && !s.best_scene.parts.empty())
+        s.displacements = SummariseDisplacements(s.best_scene, s.best_path, *options_.resolution);
+      if (b.hi && !s.converged) s.precision = std::max(settings_.precision * *b.hi, floor);
+      s.time_s = Since(t0);
+    };
+    if (proven > 0.0) {
+      PartNecessity needed;
+      needed.needed = true;
+      needed.proven = true;
+      s.necessity = needed;
+    }
+    if (Stopped()) {
+      s.out_of_time = s.out_of_time || OutOfTime();
+      s.interrupted = s.interrupted || Interrupted(settings_);
+      finish();
+      return;
+    }
+    if (!b.hi) {
+      // No path yet at all: the scene's plays first, as a start level.
+      if (!TryLevel(s, b, result_.plays[q], plays_of, weights, index)) return finish();
+    }
+    // 2. The necessity test first, where a path already settles it: the part never moves along it.
+    if (!s.necessity && NotNeededByWitness(s, q)) return finish();
+    // 3. The pool's best path and the common search's, optimised for this part alone.
+    if (b.hi && *b.hi > 0.0) {
+      // One start, the pool's best path for the part (the common search's paths are in the
+      // pool): optimising each earlier path costs about as much as a level.
+      std::vector<std::pair<std::vector<double>, Path>> starts;  // a copy: the pool grows below
+      const Witness* best = BestWitness(q);
+      if (best != nullptr && best->local_optimum[q]) {
+        // Already the local optimum of an objective q binds (the common search's, when q
+        // is the part that sets its scale): the bisection probes just below it.
+        b.probe_below = true;
+      } else if (best != nullptr) {
+        starts.emplace_back(best->plays, best->path);
+      }
+      for (auto& [plays, path] : starts) {
+        const Scene scene = SceneWithPlays(scene_, plays);
+        double time_s = 0.0;
+        std::optional<LocalOptimiserResult> local = Optimise(scene, path, weights, time_s);
+        s.local_time_s += time_s;
+        if (!local) continue;
+        AddWitness(plays, local->path, "local_optimisation", weights);
+        if (local->objective_after < *b.hi) {
+          Offer(s, b, local->objective_after, scene, std::move(local->path), "local_optimisation", true);
+          b.probe_below = true;
+        }
+      }
+      UpdateLo(s, b);
+      if (!s.necessity && NotNeededByWitness(s, q)) return finish();
+    }
+    ShareTheTimeLeft(q);
+    // 4. The bisection; the necessity test proper as soon as a level below the start
+    // succeeded without a failed level (a part the local optimisation did not settle may
+    // still be free to stay: a success at level 0 ends the search).
+    Bisect(s, b, plays_of, weights, index, floor, [&] {
+      if (s.necessity || Stopped()) return false;
+      const LevelRecord& last = s.levels.back();
+      if (settings_.necessity_from_failed_level && last.successes == 0 && last.trials == settings_.level.trials &&
+          last.level > 0.0) {
+        PartNecessity needed;
+        needed.needed = true;
+        needed.tested_play = last.level;
+        needed.trials = last.trials;
+        needed.time_s = last.time_s;
+        needed.iterations = last.iterations;
+        needed.trial_time_s = level_settings_.trial_time_s > 0.0 ? level_settings_.trial_time_s : 0.0;
+        needed.trial_iterations = level_settings_.trial_iterations;
+        s.necessity = needed;
+        return false;
+      }
+      if (last.successes > 0 && TestFixed(s, q)) {
+        if (!s.necessity->needed) {
+          b.hi = 0.0;
+          return true;
+        }
+        b.failed.push_back(0.0);
+        UpdateLo(s, b);
+      }
+      return false;
+    });
+    if (s.converged && s.min_play && *s.min_play == 0.0) return finish();
+    // 5. No verdict yet: the necessity test proper.
+    if (!s.necessity && !s.interrupted && !Stopped()) {
+      if (TestFixed(s, q) && s.necessity->needed) {
+        b.failed.push_back(0.0);
+        UpdateLo(s, b);
+        if (b.hi) s.converged = *b.hi - b.lo <= std::max(settings_.precision * *b.hi, floor);
+      }
+    } else if (!s.necessity && OutOfTime()) {
+      s.out_of_time = true;
+    }
+    finish();
+  }
+
+  /// With a time limit, the per-trial search time of part q's levels: at most the
+  /// adaptive budget, and at most the part's share of the time left (each part from q on
+  /// gets room for one level of R trials), so that a part late in the order still gets a
+  /// level and with it a bracket and a verdict.
+  void ShareTheTimeLeft(std::size_t q) {
+    if (!(settings_.time_limit_s > 0.0)) return;
+    if (!full_trial_time_s_) full_trial_time_s_ = level_settings_.trial_time_s;
+    const double left = settings_.time_limit_s - Elapsed();
+    const double parts = static_cast<double>(result_.plays.size() - q);
+    const double share = 0.8 * left / (parts * std::max(1, settings_.level.trials));
+    double t = *full_trial_time_s_;
+    if (!(t > 0.0) || share < t) t = share;
+    level_settings_.trial_time_s = std::max(t, 1e-3);
   }
 
   void Finish() {
@@ -202,6 +494,8 @@ class Searcher {
   Clock::time_point began_;
   LevelSettings level_settings_;
   std::optional<LevelOutcome> scene_plays_outcome_;  ///< the level at the scene's plays
+  std::vector<Witness> witnesses_;                   ///< every verified path found, in order
+  std::optional<double> full_trial_time_s_;          ///< the per-trial time before ShareTheTimeLeft
 };
 
 std::string Number(double v) {
@@ -271,18 +565,13 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
     common.name = "common";
     std::vector<double> weights(n);
     for (std::size_t q = 0; q < n; ++q) weights[q] = 1.0 / result.plays[q];
-    const auto plays_of = [&](double s) {
-      std::vector<double> p = result.plays;
-      for (double& v : p) v *= s;
-      return p;
-    };
     // The adaptive per-trial budget is set from the start level's successful trials.
     // The floor in scale units: the resolution relative to the largest play.
     const double largest = *std::max_element(result.plays.begin(), result.plays.end());
     double bound = 0.0;
     for (std::size_t q = 0; q < n; ++q) bound = std::max(bound, proven[q] / result.plays[q]);
     if (bound > 0.0) common.proven_lower_bound = bound;
-    searcher.Run(common, 1.0, std::nullopt, plays_of, weights, 1, settings.precision_floor / largest, adapt);
+    searcher.RunCommon(common, weights, settings.precision_floor / largest, adapt);
     result.common = std::move(common);
   } else if (adaptive) {
     searcher.Level().trial_time_s = std::max(settings.min_trial_time_s, std::min(options.time_limit_s, 10.0));
@@ -295,86 +584,8 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
       PlaySearch s;
       s.name = result.part_names[q];
       s.slot = q;
-      const auto t0 = Clock::now();
-      if (searcher.OutOfTime()) {
-        s.out_of_time = true;
-        result.parts.push_back(std::move(s));
-        continue;
-      }
-      std::vector<double> weights(n, 0.0);
-      weights[q] = 1.0;
-      const auto plays_of = [&](double p) {
-        std::vector<double> v = result.plays;
-        v[q] = p;
-        return v;
-      };
       if (proven[q] > 0.0) s.proven_lower_bound = proven[q];
-      // The bisection first, from the start level (its path and the common search's best
-      // path, both optimised for this part alone).
-      std::vector<Path> earlier;
-      if (result.common && !result.common->best_path.empty() &&
-          result.common->best_scene.ActivePartIndices().size() == n)
-        earlier.push_back(result.common->best_path);
-      searcher.Run(s, result.plays[q], std::nullopt, plays_of, weights, 0x200 + q, settings.precision_floor, {},
-                   earlier);
-      const LevelRecord* failed = nullptr;
-      for (const LevelRecord& l : s.levels)
-        if (s.largest_failed && l.successes == 0 && !l.reused && l.level == *s.largest_failed) failed = &l;
-      if (proven[q] > 0.0) {
-        // The robot penetrates the part at start or goal: with the part fixed no path
-        // exists at all. A proof; no level 0 is planned.
-        PartNecessity needed;
-        needed.needed = true;
-        needed.proven = true;
-        s.necessity = needed;
-      } else if (settings.necessity_from_failed_level && failed != nullptr && failed->trials == settings.level.trials &&
-          *s.largest_failed > 0.0) {
-        // A level that failed in every trial at play L > 0 is the necessity test's evidence
-        // at once: a path with the part fixed would be a path at play L (offset 0 there).
-        PartNecessity needed;
-        needed.needed = true;
-        needed.tested_play = failed->level;
-        needed.trials = failed->trials;
-        needed.successes = 0;
-        needed.time_s = failed->time_s;
-        needed.iterations = failed->iterations;
-        needed.trial_time_s = searcher.Level().trial_time_s > 0.0 ? searcher.Level().trial_time_s : 0.0;
-        needed.trial_iterations = searcher.Level().trial_iterations;
-        s.necessity = needed;
-      } else if (!s.interrupted && !Interrupted(settings) && !searcher.OutOfTime()) {
-        // No level failed: the necessity test proper (level 0, the part fixed).
-        LevelOutcome fixed;
-        s.necessity = TestNecessity(scene, q, options, make_checker, searcher.Level(),
-                                    (static_cast<std::uint64_t>(0x100 + q) << 16), &fixed);
-        LevelRecord rec;
-        rec.level = 0.0;
-        rec.plays = fixed.plays;
-        rec.trials = static_cast<int>(fixed.trials.size());
-        rec.successes = fixed.successes;
-        rec.time_s = fixed.time_s;
-        rec.iterations = fixed.iterations;
-        rec.trial_records = fixed.trials;
-        if (fixed.Solved()) rec.achieved_planner = 0.0;
-        s.levels.push_back(rec);
-        if (!s.necessity->Complete()) {
-          (s.necessity->interrupted ? s.interrupted : s.out_of_time) = true;
-        } else if (!s.necessity->needed) {
-          s.min_play = 0.0;
-          s.best_source = "necessity_test";
-          s.best_from_earlier_path = false;
-          s.best_scene = fixed.scene;
-          s.best_path = std::move(fixed.path);
-          s.largest_failed.reset();
-          s.converged = true;
-          s.displacements = SummariseDisplacements(s.best_scene, s.best_path, *options.resolution);
-        } else {
-          s.largest_failed = std::max(s.largest_failed.value_or(0.0), 0.0);
-          if (s.min_play) s.converged = *s.min_play - *s.largest_failed <= s.precision;
-        }
-      } else if (searcher.OutOfTime()) {
-        s.out_of_time = true;
-      }
-      s.time_s = Since(t0);
+      searcher.RunPart(s, q, proven[q], settings.precision_floor);
       result.parts.push_back(std::move(s));
     }
   }
@@ -433,6 +644,8 @@ nlohmann::json ToJson(const PlaySearch& s) {
           {"proven_lower_bound", OptionalJson(s.proven_lower_bound)},
           {"precision", s.precision},
           {"converged", s.converged},
+          {"budget_spent", s.budget_spent},
+          {"local_optimisation_time_s", s.local_time_s},
           {"out_of_time", s.out_of_time},
           {"interrupted", s.interrupted},
           {"time_s", s.time_s},

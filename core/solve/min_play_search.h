@@ -5,32 +5,41 @@
 // Searches, in this order:
 //   1. common: every active part's play scaled by one factor s (level = s; s = 1 is the
 //      scene's plays). Its answer is the smallest s that succeeded; per part s * play.
+//      Only the per-part searches' starting point: with a time limit it ends once it has
+//      used MinPlaySettings::common_time_share of it (PlaySearch::budget_spent).
 //   2. per part q: q's play lowered (level = q's play, scene units), every other part
-//      keeping the scene's play. Its start level also optimises, for q alone, the common
-//      search's best path (valid there: its offsets are within the scene's plays; kept
-//      when that improved it, PlaySearch::best_from_earlier_path). Then whether q must
-//      move: when a level with play L > 0 failed in every trial, that is the evidence
-//      (a path with q fixed would be one at play L: PartNecessity::tested_play = L) and
-//      no level 0 is planned (MinPlaySettings::necessity_from_failed_level); otherwise,
-//      after the bisection, the necessity test proper
-//      (core/solve/part_necessity.h: level 0, the part fixed): a path there means not_needed and
-//      min_play 0; otherwise level 0 is the largest level that failed.
-// Each search: the start level (s = 1, or the part's play) with R trials
-// (core/solve/play_level.h; a per-part search's start level has the scene's plays, as the common
-// search's has: that outcome is reused, LevelRecord::reused). Then bisection between lo (the largest level that failed in every
-// trial below hi; 0 before any: the RRT may fail above the minimal play, and a success
-// below a failed level refutes it) and hi (the smallest level that succeeded), until
-// hi - lo <= max(precision * hi, precision_floor) or the time limit (the next level is the
-// midpoint, except right after a level whose answer came from the local optimisation: then
-// hi minus just under that bracket width, the level just below the local optimum, whose
-// failure closes the bracket at once), each level with R
-// trials and seeds DeriveSeed(run_seed, stream, trial), stream = (search << 16) + level
-// number. Every successful level's path is also optimised locally
-// (core/analysis/local_optimiser.h), which can lower hi below the level that was tried: the
-// smallest play the path needs is max |offset| (common: max |offset_q| / play_q), and
-// that path is valid at any play at least that large. Each search says whether its best
-// answer came from the planner ("planner": the level's own path after the usual
-// post-processing) or from the local optimisation ("local_optimisation").
+//      keeping the scene's play. Every verified path found so far (any level, any search)
+//      is a witness: part q needs at most its displacement along it, the others keeping
+//      plays no larger than the scene's, so the search starts from the smallest such
+//      displacement without planning (an upper bound at once; when the time limit ends
+//      the run, a part not searched yet still gets it). Then, in this order:
+//      a. the necessity test where a path settles it: a witness along which q never
+//         moves is verified again with q fixed (its level 0) at the fine resolution;
+//         passing, q is not needed (PartNecessity::from_earlier_path, no trial planned);
+//      b. the local optimisation of that witness for q alone (kept when it improved it,
+//         PlaySearch::best_from_earlier_path), and a. again on its result;
+//      c. the bisection (below); after its first level: when it failed in every trial at
+//         play L > 0, that is the necessity verdict (needed, PartNecessity::tested_play =
+//         L: a path with q fixed would be one at play L;
+//         MinPlaySettings::necessity_from_failed_level); when it succeeded, the necessity
+//         test proper (core/solve/part_necessity.h: level 0, the part fixed) runs at once:
+//         a path there means not_needed and min_play 0, otherwise level 0 is a failed level;
+//      d. without a verdict by the end of the bisection, the necessity test proper.
+// Bisection: between lo (the largest level that failed in every trial below hi; 0 before
+// any: the RRT may fail above the minimal play, and a success below a failed level refutes
+// it) and hi (the smallest level a verified path needs), until hi - lo <=
+// max(precision * hi, precision_floor) or the time limit (the next level is the midpoint,
+// except right after hi came from the local optimisation: then hi minus just under that
+// bracket width, the level just below the local optimum, whose failure closes the bracket
+// at once), each level with R trials (core/solve/play_level.h; the level at the scene's plays
+// is planned once and its outcome reused, LevelRecord::reused) and seeds
+// DeriveSeed(run_seed, stream, trial), stream = (search << 16) + level number. Every
+// successful level's path is also optimised locally (core/analysis/local_optimiser.h), which
+// can lower hi below the level that was tried: the smallest play the path needs is
+// max |offset| (common: max |offset_q| / play_q), and that path is valid at any play at
+// least that large. Each search says whether its best answer came from the planner
+// ("planner": the level's own path after the usual post-processing), from the local
+// optimisation ("local_optimisation") or from the necessity test ("necessity_test").
 //
 // With a depth analyser, every search also has a proven lower bound: each path starts and
 // ends at the robot's start and goal poses, so a part needs at least the exact penetration
@@ -80,6 +89,9 @@ struct MinPlaySettings {
   bool necessity_from_failed_level = true;
   bool common = true;
   bool per_part = true;
+  /// With a time limit, the common search ends once it has used this share of it (it is
+  /// only the per-part searches' starting point); without one it runs to the precision.
+  double common_time_share = 0.25;
 };
 
 struct LevelRecord {
@@ -119,6 +131,10 @@ struct PlaySearch {
   bool best_from_earlier_path = false;
   double precision = 0.0;       ///< the absolute bracket width it stopped at or aimed for
   bool converged = false;       ///< hi - lo reached the precision
+  /// The common search ended at its share of the time limit (MinPlaySettings::common_time_share).
+  bool budget_spent = false;
+  /// Per-part searches: the local optimisation of earlier searches' paths before the first level.
+  double local_time_s = 0.0;
   bool out_of_time = false;
   bool interrupted = false;
   Scene best_scene;             ///< the scene of the best path (plays of its level)

@@ -179,6 +179,12 @@ TEST(Limits, MinPlaySharesOneTimeLimit) {
                                       "0.000001", "--time-limit", "3", "-o", (dir / "out").string()},
                                      3.0, 1, dir / "out" / "report.json", dir);
   EXPECT_EQ(report.value("status", std::string()), "time_limit");
+  // When the limit ends the run, every part still gets the bracket found so far: once any
+  // path was found (the common search's), it is an upper bound for every part.
+  if (report.contains("common") && report["common"].is_object() && report["common"]["min_play"].is_number()) {
+    ASSERT_TRUE(report["parts"].is_array());
+    for (const json& p : report["parts"]) EXPECT_TRUE(p["min_play"].is_number()) << p.dump();
+  }
   fs::remove_all(dir);
 }
 

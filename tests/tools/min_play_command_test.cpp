@@ -46,7 +46,7 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
   const fs::path out = dir / "out";
   std::string text;
   const int code = RunNudge("min-play " + BundledScene("fig1-screws") + " -o " + out.string() +
-                           " --seed 1 --max-iterations 4000 --trial-time 600 --trials 2 --precision 0.05",
+                           " --seed 1 --max-iterations 4000 --trial-time 600 --trials 2 --precision 0.05 --time-limit 0",
                        dir, &text);
   ASSERT_EQ(code, 0) << text;
   const json r = json::parse(ReadFileText(out / "report.json"));
@@ -67,7 +67,9 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
       EXPECT_GE(m, 0.98 * 1.590170);
       EXPECT_LT(p["largest_failed"].get<double>(), m);
       // The needed verdict's evidence: the level with the largest play that failed.
-      EXPECT_EQ(p["necessity"]["tested_play"].get<double>(), p["largest_failed"].get<double>());
+      // The failed level that is the evidence (level 0 when the bisection's first level
+      // succeeded and the necessity test proper ran then).
+      EXPECT_LE(p["necessity"]["tested_play"].get<double>(), p["largest_failed"].get<double>());
       EXPECT_TRUE(p["best_source"] == "planner" || p["best_source"] == "local_optimisation");
       EXPECT_NEAR(p["displacement"]["max_displacement"].get<double>(), m, 1e-9);
       EXPECT_TRUE(p["moved"].get<bool>());
@@ -92,7 +94,7 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
   const std::string html = ReadFileText(out / "report.html");
   EXPECT_NE(html.find("screw-A need not move"), std::string::npos);
   EXPECT_NE(html.find("screw-B must move"), std::string::npos);
-  EXPECT_NE(html.find("it needs a play of at least"), std::string::npos);
+  EXPECT_NE(html.find("was enough"), std::string::npos);
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   fs::remove_all(dir);

@@ -107,6 +107,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
             << " trials per level, " << o.min_play_runs << " runs)\n\n"
             << "| scene | median (s) | min (s) | max (s) | common scale (truth) | per part: min play (README truth) / needed | all within 5 % | target |\n"
             << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::vector<std::string> part_rows;
   for (std::size_t si = 0; si < scenes.size(); ++si) {
     const Scene& scene = scenes[si];
     if (!plannable[si]) {
@@ -114,6 +115,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       continue;
     }
     const std::map<std::string, double> truth = ReadmeMinimalPlays(files[si]);
+    const std::vector<ExpectedPart> expected = ReadExpectedOutcome(fs::path(files[si]).parent_path() / "README.md");
     // The common scale's truth: every part needs its minimal play, so s = max minimal / play.
     // A plain double and a flag rather than std::optional: GCC 12 warned that the
     // optional's value "may be used uninitialized" where it is read behind its check.
@@ -135,17 +137,26 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
     std::vector<double> times;
     std::string common, parts;
     bool complete = true;
+    std::vector<std::string>& rows = part_rows;
     for (int r = 0; r < o.min_play_runs; ++r) {
       options.seed = DeriveSeed(o.seed, static_cast<std::uint64_t>(1000 + r));
       MinPlaySettings settings;
       settings.level.trials = o.trials;
       settings.level.trial_time_s = 0.0;  // the adaptive per-trial budget, as `nudge min-play` has by default
       settings.precision = o.precision;
-      settings.precision_floor = *options.resolution;
+      settings.precision_floor = *options.resolution / 100.0;  // as `nudge min-play` has
       settings.time_limit_s = o.min_play_time_limit_s;
+      // As `nudge min-play` runs: the checkers stop at the run's deadline too.
+      const StopSignal run_stop = StopSignal::After(o.min_play_time_limit_s, nullptr, std::chrono::steady_clock::now());
+      settings.level.deadline = run_stop.Deadline();
+      const CheckerFactory stopped_factory = [run_stop](const Scene& s) {
+        CheckerOptions c;
+        c.stop = run_stop;
+        return collision::MakeChecker(s, collision::Backend::kBullet, c);
+      };
       const auto checker = factory(scene);
       const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
-      const MinPlayResult m = SearchMinimalPlay(scene, options, factory, settings, analyser.get());
+      const MinPlayResult m = SearchMinimalPlay(scene, options, stopped_factory, settings, analyser.get());
       times.push_back(m.time_s);
       complete = complete && !m.out_of_time;
       if (r == 0) {
@@ -160,6 +171,22 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
           if (t != truth.end()) parts += " (" + FixedText(t->second, 3) + ")";
           parts += std::string(" / ") + (s.necessity ? (s.necessity->needed ? "needed" : "not needed") : "-");
           all_within = all_within && t != truth.end() && s.min_play && Within5Percent(*s.min_play, t->second);
+          // The per-part row: found (an upper bound; the bracket's lower end beside it),
+          // the truth, the error against it, the verdict against the README's and the time.
+          const ExpectedPart* e = FindExpected(expected, s.name);
+          std::string error = "-";
+          if (s.min_play && e != nullptr)
+            error = e->minimal_play > 0.0 ? FixedText(100.0 * (*s.min_play - e->minimal_play) / e->minimal_play, 2) + " %"
+                                          : FixedText(*s.min_play, 4) + " (abs.)";
+          const std::string verdict = s.necessity ? (s.necessity->needed ? "needed" : "not needed") : "none";
+          const std::string truth_verdict = e == nullptr ? "?" : e->must_move ? "needed" : "not needed";
+          rows.push_back("| " + scene.name + " | " + s.name + " | " +
+                         (s.min_play ? FixedText(*s.min_play, 4) : std::string("none")) + " | " +
+                         (s.largest_failed ? FixedText(*s.largest_failed, 4) : std::string("-")) +
+                         (s.converged ? "" : " (open)") + " | " +
+                         (e != nullptr ? FixedText(e->minimal_play, 4) : std::string("-")) + " | " + error + " | " +
+                         verdict + (e == nullptr ? "" : verdict == truth_verdict ? "" : " (WRONG)") + " | " +
+                         FixedText(s.time_s, 2) + " | " + FixedText(m.time_s, 2) + " |");
         }
       }
       if (!o.quiet) std::fprintf(stderr, "  min-play %s run %d: %.2f s\n", scene.name.c_str(), r, m.time_s);

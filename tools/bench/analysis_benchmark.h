@@ -12,8 +12,11 @@
 //   scale and per-part minimal plays found (first run) next to the hand-derived truth of
 //   the scene's README ("Expected outcome"; the common scale's truth is the largest
 //   minimal play / play) and whether every one is within 5 % of it, against the target
-//   (pins-4 <= 60 s). A scene none of whose post-pass runs was solved gets no min-play run
-//   (it would only measure time limits).
+//   (pins-4 <= 60 s); then a table per part of the first run: found, largest failed,
+//   truth, error, needed (against the README's), the part's search time and the run's. The
+//   time limit (--time-limit, 30 s as `nudge min-play`'s default) also stops the checkers,
+//   as the command's does. A scene none of whose post-pass runs was solved gets no min-play
+//   run (it would only measure time limits).
 // Scenes: the arguments, or every models/*/scene.yaml. Markdown tables on stdout.
 //
 // Wiring (tools/bench/main.cpp): construct an AnalysisCommand, Register(app), and
@@ -33,7 +36,7 @@ struct AnalysisBenchOptions {
   int min_play_runs = 3;        ///< min-play runs per scene (0: skip min-play)
   double precision = 0.05;
   int trials = 3;
-  double min_play_time_limit_s = 300.0;  ///< per min-play run
+  double min_play_time_limit_s = 30.0;  ///< per min-play run (`nudge min-play`'s default)
   std::uint64_t seed = 1;
   bool quiet = false;
 };

@@ -1,5 +1,5 @@
 // nudge-bench: benchmarks of nudge's parts, one subcommand each: `collision`, `plan` (the
-// paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect), `study`, `analysis` and
+// paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect), `study`, `analysis`, `decoys` and
 // `load` (peak memory of loading a million-triangle part).
 
 #include <iostream>
@@ -9,6 +9,7 @@
 
 #include "collision/bullet_self_check.h"
 #include "tools/bench/analysis_benchmark.h"
+#include "tools/bench/decoy_benchmark.h"
 #include "tools/bench/collision_command.h"
 #include "tools/bench/load_benchmark.h"
 #include "tools/bench/ompl_benchmark.h"
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
 
   nudge::bench::AnalysisCommand analysis;
   analysis.Register(app);
+  nudge::bench::DecoyCommand decoys;
+  decoys.Register(app);
   nudge::bench::LoadCommand load;
   load.Register(app);
 
@@ -52,6 +55,7 @@ int main(int argc, char** argv) {
   if (study.Chosen()) return study.Run();
   if (ompl.Chosen()) return ompl.Run();
   if (analysis.Chosen()) return analysis.Run();
+  if (decoys.Chosen()) return decoys.Run();
   if (load.Chosen()) return load.Run();
   return 2;
 }

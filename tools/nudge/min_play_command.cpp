@@ -29,6 +29,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+/// The whole run's limit without --time-limit: the budget goes where it matters (the
+/// necessity tests, then each needed part's bisection, each part its share of the time
+/// left), so a run ends with a bracket and a verdict per part.
+constexpr double kDefaultTimeLimitS = 30.0;
+
 json Optional(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 json Vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
@@ -137,7 +142,7 @@ void MinPlayCommand::Register(CLI::App& app) {
       ->default_val(3);
   command_->add_option("--precision", precision_,
                        "Stop the bisection when the bracket is below this fraction of the "
-                       "smallest play that succeeded (at least the planner's resolution)")
+                       "smallest play that succeeded (at least a hundredth of the planner's resolution)")
       ->check(CLI::Range(1e-6, 1.0))
       ->default_val(0.02);
   command_->add_option("--trial-time", trial_time_s_,
@@ -148,8 +153,8 @@ void MinPlayCommand::Register(CLI::App& app) {
   command_->add_flag("--no-local-optimisation", no_local_,
                      "Use the planner's paths only (no local optimisation of the paths found)");
   command_->footer(
-      "Here --time-limit is the limit of the whole run (default none), --trial-time that of "
-      "one search. Exit codes: 0 every part got a minimal play, 1 not for every part (or the "
+      "Here --time-limit is the limit of the whole run (default 30 s; 0: none), --trial-time that "
+      "of one search; when it ends the run, every part still gets the bracket found so far. Exit codes: 0 every part got a minimal play, 1 not for every part (or the "
       "time limit ended the run), 2 bad input, 130 interrupted (the report is still written).");
 }
 
@@ -159,7 +164,9 @@ int MinPlayCommand::Run() const {
   // --time-limit is the whole run's, from here: reading the scene, building the checkers
   // and the depth analyser, every phase and level (one budget shared by all trials).
   const CLI::Option* total = command_->get_option("--time-limit");
-  const double total_limit = total != nullptr && total->count() > 0 ? planner_.Apply(PlannerOptions{}).time_limit_s : 0.0;
+  // Default kDefaultTimeLimitS; --time-limit 0: none.
+  const double total_limit =
+      total != nullptr && total->count() > 0 ? planner_.Apply(PlannerOptions{}).time_limit_s : kDefaultTimeLimitS;
   const StopSignal run_stop = StopSignal::After(total_limit, &interrupt.Flag(), began);
   Scene scene;
   bool loaded = true;
@@ -214,7 +221,10 @@ int MinPlayCommand::Run() const {
   settings.level.interrupt = &interrupt.Flag();
   settings.level.deadline = run_stop.Deadline();
   settings.precision = precision_;
-  settings.precision_floor = options.resolution.value_or(0.0);
+  // A hundredth of the resolution: the local optimisation's tolerance, below which two
+  // answers are not told apart (the resolution itself would stop the bracket far wider
+  // than the precision on scenes whose plays are a few resolutions).
+  settings.precision_floor = options.resolution.value_or(0.0) / 100.0;
   settings.time_limit_s = total_limit;
   settings.local_optimisation = !no_local_;
 
@@ -269,7 +279,9 @@ int MinPlayCommand::Run() const {
     std::cout << ", largest failed " << (result.common->largest_failed ? FormatLength(*result.common->largest_failed) : "none")
               << "\n";
   }
-  TextTable table({"part", "min play", "largest failed", "needed", "play", "best from"});
+  // The smallest play with a path is an upper bound on the minimal play; "(bracket open)"
+  // when the bisection did not close the bracket to the precision.
+  TextTable table({"part", "path found at", "largest failed", "needed", "play", "best from"});
   bool all = !result.parts.empty() || result.part_names.empty();
   for (std::size_t q = 0; q < result.parts.size(); ++q) {
     const PlaySearch& s = result.parts[q];
@@ -277,7 +289,9 @@ int MinPlayCommand::Run() const {
     const std::string needed = s.necessity && s.necessity->Complete()
                                    ? (s.necessity->needed ? "needed" : "not needed")
                                    : "-";
-    table.AddRow({s.name, s.min_play ? FormatLength(*s.min_play) + " " + u : "none",
+    const std::string found =
+        s.min_play ? FormatLength(*s.min_play) + " " + u + (s.converged ? "" : " (bracket open)") : "none";
+    table.AddRow({s.name, found,
                   s.largest_failed ? FormatLength(*s.largest_failed) + " " + u : "-", needed,
                   FormatNumber(result.plays[q]) + " " + u, s.best_source.empty() ? "-" : s.best_source});
   }

@@ -20,7 +20,7 @@ TEST(PartSentence, SaysMinimalPlayNecessityAndDepth) {
   ReportPagePart b = Part("screw-B", 5, {2.1, 0, 0}, true);
   b.min_play = 1.5902;
   EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
-            "screw-B must move 2.1 mm towards +x (play 5 mm); it needs a play of at least 1.59 mm.");
+            "screw-B must move 2.1 mm towards +x (play 5 mm); a play of 1.59 mm was enough.");
   b.needed = true;
   b.needed_trials = 3;
   b.needed_time_s = 1.5;
@@ -28,7 +28,7 @@ TEST(PartSentence, SaysMinimalPlayNecessityAndDepth) {
   b.depth_lower = b.depth_upper = 1.69;
   b.depth_used = 1.79;
   EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
-            "screw-B must move 2.1 mm towards +x (play 5 mm); it needs a play of at least 1.59 mm. "
+            "screw-B must move 2.1 mm towards +x (play 5 mm); a play of 1.59 mm was enough. "
             "Fixed in place, it blocked every one of 3 searches (1.500 s in all; evidence, not proof). "
             "Without moving, the robot would penetrate it by 1.69 mm (the path moved it 1.79 mm there).");
   b.depth_upper = 1.8;
@@ -212,7 +212,7 @@ TEST(ReportHtml, MinPlayPage) {
   MinPlaySettings settings;
   const std::string html = ReportHtml(MakeMinPlayPage(scene, m, settings, "complete"));
   EXPECT_NE(html.find("screw-A need not move: a path exists with it fixed in place."), std::string::npos) << html;
-  EXPECT_NE(html.find("screw-B must move 1.6 mm towards +x (play 5 mm); it needs a play of at least 1.6 mm. Fixed "
+  EXPECT_NE(html.find("screw-B must move 1.6 mm towards +x (play 5 mm); a play of 1.6 mm was enough. Fixed "
                       "in place, it blocked every one of 3 searches"),
             std::string::npos)
       << html;

@@ -6,6 +6,7 @@
 
 #include "core/solve/min_play_search.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@
 #include "core/plan/planner.h"
 #include "core/scene/scene_file.h"
 #include "tests/core/box_scenes.h"
+#include "tests/core/channel_scene.h"
 #include "tests/core/planner_test_scenes.h"
 #include "tests/support/judged_path.h"
 
@@ -56,6 +58,18 @@ PlannerOptions Options(const Scene& scene, bool bidirectional) {
   return o;
 }
 
+/// The bracket a converged search stops at is as wide as it says: hi - lo <= precision x
+/// hi (the floor is 0 in these settings), lo the largest failed level or the proven bound.
+void ExpectBracketWithinPrecision(const PlaySearch& s, const MinPlaySettings& settings) {
+  SCOPED_TRACE(s.name + " bracket");
+  ASSERT_EQ(settings.precision_floor, 0.0);
+  if (!s.converged || !s.min_play || *s.min_play == 0.0) return;
+  const double lo = std::max(s.largest_failed.value_or(0.0), s.proven_lower_bound.value_or(0.0));
+  EXPECT_LE(*s.min_play - lo, settings.precision * *s.min_play * (1.0 + 1e-12))
+      << "min play " << *s.min_play << ", largest failed " << lo;
+  EXPECT_LE(s.precision, settings.precision * *s.min_play * (1.0 + 1e-12));
+}
+
 class MinPlayBundled : public ::testing::TestWithParam<MinPlayCase> {};
 
 TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
@@ -86,8 +100,10 @@ TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
       EXPECT_EQ(s.necessity->successes, 0);
       // The verdict's evidence is a level that failed in every trial: level 0 itself, or
       // the bisection's largest failed level (a path with the part fixed would be one there).
+      // (level 0 when the bisection's first level succeeded: the necessity test proper ran
+      // then, before the rest of the bisection).
       ASSERT_TRUE(s.largest_failed.has_value());
-      EXPECT_EQ(s.necessity->tested_play, *s.largest_failed);
+      EXPECT_LE(s.necessity->tested_play, *s.largest_failed);
       bool evidence_level = false;
       for (const LevelRecord& l : s.levels)
         if (l.level == s.necessity->tested_play && l.successes == 0 && l.trials == settings.level.trials)
@@ -115,8 +131,11 @@ TEST_P(MinPlayBundled, PerPartMinimalPlayAndNecessityAsTheReadmeSays) {
     } else {
       EXPECT_EQ(*s.min_play, 0.0);
       EXPECT_EQ(s.best_source, "necessity_test");
-      EXPECT_GE(s.necessity->successes, 1);
+      // A trial with the part fixed found a path, or an earlier path along which the part
+      // never moved passed the verification with it fixed.
+      EXPECT_TRUE(s.necessity->successes >= 1 || (s.necessity->from_earlier_path && s.necessity->trials == 0));
     }
+    ExpectBracketWithinPrecision(s, settings);
   }
 }
 
@@ -135,6 +154,43 @@ INSTANTIATE_TEST_SUITE_P(Models, MinPlayBundled,
                            return n;
                          });
 
+// The bend channel (tests/core/channel_scene.h): a search-needed scene (the straight line from
+// start to goal runs through its walls) with two needed pins and two decoys. Every part's
+// answer within 5 % of the hand-derived truth, needed / not needed right, and every
+// converged bracket as wide as it says.
+TEST(MinPlaySearch, BendChannelPerPartAnswersAndBrackets) {
+  const Scene scene = testing::BendChannelScene();
+  MinPlaySettings settings = Settings(20000);
+  const auto checker = collision::MakeBulletChecker(scene);
+  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings, analyser.get());
+  ASSERT_EQ(r.parts.size(), testing::kBendChannelTruth.size());
+  for (std::size_t q = 0; q < r.parts.size(); ++q) {
+    const PlaySearch& s = r.parts[q];
+    const testing::ChannelTruth& truth = testing::kBendChannelTruth[q];
+    SCOPED_TRACE(s.name);
+    ASSERT_EQ(s.name, truth.part);
+    ASSERT_TRUE(s.necessity.has_value());
+    EXPECT_EQ(s.necessity->needed, truth.needed);
+    ASSERT_TRUE(s.min_play.has_value());
+    std::printf("  bend-channel %s: min play %.4f (truth %.4f, from %s), largest failed %s, %zu levels, %.2f s\n",
+                s.name.c_str(), *s.min_play, truth.minimal_play, s.best_source.c_str(),
+                s.largest_failed ? std::to_string(*s.largest_failed).c_str() : "none", s.levels.size(), s.time_s);
+    if (truth.needed) {
+      EXPECT_LE(*s.min_play, 1.05 * truth.minimal_play);
+      EXPECT_GE(*s.min_play, 0.98 * truth.minimal_play);
+      EXPECT_TRUE(s.converged);
+    } else {
+      EXPECT_EQ(*s.min_play, 0.0);
+      // A decoy costs no bisection: at most the one level of its necessity test.
+      int planned = 0;
+      for (const LevelRecord& l : s.levels) planned += l.reused ? 0 : 1;
+      EXPECT_LE(planned, 1);
+    }
+    ExpectBracketWithinPrecision(s, settings);
+  }
+}
+
 // Without the verdict from a failed level, the necessity test proper runs after the
 // bisection: level 0 with pin-1 fixed, every trial failing (pins-1's pin needs 0.5).
 TEST(MinPlaySearch, NecessityTestProperWhenNotInferred) {
@@ -151,9 +207,10 @@ TEST(MinPlaySearch, NecessityTestProperWhenNotInferred) {
   EXPECT_TRUE(s.necessity->needed);
   EXPECT_EQ(s.necessity->tested_play, 0.0);
   EXPECT_EQ(s.necessity->trials, settings.level.trials);
-  ASSERT_FALSE(s.levels.empty());
-  EXPECT_EQ(s.levels.back().level, 0.0);
-  EXPECT_EQ(s.levels.back().successes, 0);
+  bool fixed_level = false;
+  for (const LevelRecord& l : s.levels)
+    if (l.level == 0.0 && l.successes == 0 && l.trials == settings.level.trials) fixed_level = true;
+  EXPECT_TRUE(fixed_level) << "the necessity test proper: level 0, every trial failed";
   ASSERT_TRUE(s.min_play.has_value());
   EXPECT_LE(*s.min_play, 1.05 * 0.5);
   ASSERT_TRUE(s.largest_failed.has_value());
@@ -223,6 +280,7 @@ TEST(MinPlaySearch, CommonScaleOfPins1) {
   }
   EXPECT_TRUE(r.parts.empty());
   EXPECT_FALSE(r.interrupted);
+  ExpectBracketWithinPrecision(*r.common, settings);
 }
 
 // A set interrupt flag stops at once and says so.

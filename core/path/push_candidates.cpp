@@ -1,0 +1,50 @@
+#include "core/path/push_candidates.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace nudge {
+
+using Eigen::Vector3d;
+
+std::size_t SlotOfPart(const ConfigSpace& space, std::size_t part) {
+  const std::optional<std::size_t> slot = space.OffsetIndexOfPart(part);
+  if (!slot) {
+    std::fprintf(stderr, "nudge: SlotOfPart: scene part %zu is not active in the space\n", part);
+    std::abort();
+  }
+  return *slot;
+}
+
+std::vector<Vector3d> PushCandidates(const ConfigSpace& space, const Path& path, std::size_t i,
+                                     const Configuration& contact, const ContactSet& contacts,
+                                     const std::vector<Vector3d>& leading, PenetrationDepthAnalyser* analyser) {
+  std::vector<Vector3d> out;
+  const auto add = [&out](const Vector3d& v) {
+    if (!v.allFinite() || !(v.norm() > 0.0)) return;
+    const Vector3d u = v.normalized();
+    for (const Vector3d& w : out)
+      if ((u - w).norm() < 1e-9) return;
+    out.push_back(u);
+  };
+  for (const Vector3d& v : leading) add(v);
+  for (const std::size_t part : contacts.active) {
+    const std::size_t slot = SlotOfPart(space, part);
+    add(contact.offsets[slot]);
+    for (std::size_t j = i > 0 ? i - 1 : 0; j <= i + 2 && j < path.size(); ++j) add(path[j].offsets[slot]);
+  }
+  if (analyser != nullptr)
+    for (const std::size_t part : contacts.active) {
+      Configuration shifted = contact;
+      shifted.robot.position -= contact.offsets[SlotOfPart(space, part)];
+      const Vector3d e = analyser->Depth(shifted, part, DepthDetail::kBracket).escape_direction;
+      if (e.norm() > 0.5) add(e);
+    }
+  for (int axis = 0; axis < 3; ++axis) {
+    add(Vector3d::Unit(axis));
+    add(-Vector3d::Unit(axis));
+  }
+  return out;
+}
+
+}  // namespace nudge

@@ -1,0 +1,81 @@
+// Parts that need not move end with zero displacement (issue 20): `nudge plan`'s sequence
+// (core/solve/solve_and_analyse.h, with the post-processing's minimisation and zeroing,
+// core/path/path_postprocess.h) on scenes with decoys, at fixed seeds. On the bend channel
+// (tests/core/channel_scene.h) the search tilts the robot in the narrow legs; before the
+// upright second attempt of the zeroing, seeds 4 and 8 left decoy-c moved (0.24 and 0.13 mm)
+// and seed 9 left it 0.012 mm off (below the resolution, so never tried).
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "collision/depth_post_pass.h"
+#include "collision/make_checker.h"
+#include "core/plan/planner.h"
+#include "core/scene/scene_file.h"
+#include "core/solve/solve_and_analyse.h"
+#include "tests/core/channel_scene.h"
+#include "tests/core/planner_test_scenes.h"
+#include "tests/support/judged_path.h"
+
+namespace nudge {
+namespace {
+
+struct Truth {
+  std::string part;
+  bool needed;
+  double minimal_play;
+};
+
+/// Plans `scene` at `seed` as `nudge plan` does and checks every part against `truth`:
+/// a part not needed has every offset exactly 0, a needed one moved at least its minimal
+/// play (less would be a path through it).
+void ExpectDecoysUnmoved(const Scene& scene, std::uint64_t seed, const std::vector<Truth>& truth) {
+  SCOPED_TRACE(scene.name + " seed " + std::to_string(seed));
+  PlannerOptions options = scene.planner;
+  options.seed = seed;
+  options.resolution = DefaultResolution(scene);
+  options.range = DefaultRange(scene);
+  const auto checker = collision::MakeBulletChecker(scene);
+  const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
+  SolveSettings settings;
+  settings.depth_pass = DepthPass::kReportedPath;
+  settings.analyser = [&analyser]() { return analyser.get(); };
+  // The iteration budget stops the search; the time limit is never reached.
+  const StopCondition stop(600.0, std::uint64_t{200000});
+  const SolveOutcome outcome = SolveAndAnalyse(scene, options, *checker, stop, settings);
+  ASSERT_EQ(outcome.report.status, "solved");
+  judge::ExpectJudgedFree(outcome.report.path, scene, options.interpolation, *options.resolution,
+                          checker->ContactTolerance());
+  ASSERT_EQ(outcome.report.parts.size(), truth.size());
+  for (std::size_t q = 0; q < truth.size(); ++q) {
+    const PartDisplacement& d = outcome.report.parts[q];
+    ASSERT_EQ(d.name, truth[q].part);
+    if (truth[q].needed) {
+      EXPECT_TRUE(d.moved) << d.name;
+      EXPECT_GE(d.max_displacement, 0.98 * truth[q].minimal_play) << d.name;
+    } else {
+      EXPECT_EQ(d.max_displacement, 0.0) << d.name << " need not move";
+      EXPECT_FALSE(d.moved) << d.name;
+    }
+  }
+}
+
+TEST(DecoysEndUnmoved, BendChannel) {
+  const Scene scene = testing::BendChannelScene();
+  std::vector<Truth> truth;
+  for (const testing::ChannelTruth& t : testing::kBendChannelTruth) truth.push_back({t.part, t.needed, t.minimal_play});
+  for (const std::uint64_t seed : {1, 4, 8, 9, 10}) ExpectDecoysUnmoved(scene, seed, truth);
+}
+
+TEST(DecoysEndUnmoved, Fig1Screws) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "fig1-screws" / "scene.yaml");
+  std::vector<Truth> truth;
+  for (const auto& e : planner_testing::ReadExpectedOutcome(planner_testing::ModelsDir() / "fig1-screws" / "README.md"))
+    truth.push_back({e.name, e.must_move, e.minimal_play});
+  for (const std::uint64_t seed : {1, 2, 3}) ExpectDecoysUnmoved(scene, seed, truth);
+}
+
+}  // namespace
+}  // namespace nudge
