@@ -227,7 +227,7 @@ class Searcher {
   /// `after_level` (may be empty; called after each level planned) says to stop.
   void Bisect(PlaySearch& search, Bracket& b, const std::function<std::vector<double>(double)>& plays_of,
               const std::vector<double>& weights, std::uint64_t search_index, double floor,
-              const std::function<bool()>& after_level = {}) {
+              const std::function<bool()>& after_level = {}, const std::function<bool()>& before_level = {}) {
     while (b.hi && !search.interrupted) {
       search.precision = std::max(settings_.precision * *b.hi, floor);
       if (*b.hi - b.lo <= search.precision) {
@@ -242,6 +242,7 @@ class Searcher {
       // the bracket at once, where bisection from lo would spend several failed levels).
       double next = 0.5 * (b.lo + *b.hi);
       if (b.probe_below) next = std::max(next, *b.hi - 0.999 * search.precision);
+      if (before_level && before_level()) break;
       if (!TryLevel(search, b, next, plays_of, weights, search_index)) break;
       if (after_level && after_level()) break;
     }
@@ -265,14 +266,22 @@ class Searcher {
     if (after_start) after_start(search);
     // Only a starting point: with a time limit, the common search ends at its share.
     const double share = settings_.time_limit_s > 0.0 ? settings_.common_time_share * settings_.time_limit_s : 0.0;
+    // Its levels' trials fit in what is left of the share; the per-part searches get the
+    // adaptive budget back.
+    const double full = level_settings_.trial_time_s;
     if (started)
-      Bisect(search, b, plays_of, weights, 1, floor, [&] {
-        if (share > 0.0 && Since(t0) >= share) {
+      Bisect(search, b, plays_of, weights, 1, floor, {}, [&] {
+        if (!(share > 0.0)) return false;
+        const double left = share - Since(t0);
+        if (left <= 0.0) {
           search.budget_spent = true;
           return true;
         }
+        const double t = left / std::max(1, settings_.level.trials);
+        level_settings_.trial_time_s = full > 0.0 ? std::min(full, t) : t;
         return false;
       });
+    level_settings_.trial_time_s = full;
     if (b.hi) search.displacements = SummariseDisplacements(search.best_scene, search.best_path, *options_.resolution);
     search.time_s = Since(t0);
   }
@@ -344,7 +353,26 @@ class Searcher {
   }
 
   /// The per-part search of part q (see the header comment).
-  void RunPart(PlaySearch& s, std::size_t q, double proven, double floor) {
+  /// The pool's bound for a part whose search never ran.
+  void OfferPoolOnly(PlaySearch& s, std::size_t q) {
+    Bracket b;
+    OfferPool(s, b, q);
+    if (s.min_play) s.displacements = SummariseDisplacements(s.best_scene, s.best_path, *options_.resolution);
+    s.interrupted = s.interrupted || Interrupted(settings_);
+  }
+
+  /// Step a. of a per-part search alone (see the header comment), before any search runs;
+  /// true when it settled part q as not needed.
+  bool SettleByWitness(PlaySearch& s, std::size_t q) {
+    const auto t0 = Clock::now();
+    s.start_level = result_.plays[q];
+    const bool settled = NotNeededByWitness(s, q);
+    if (settled) s.displacements = SummariseDisplacements(s.best_scene, s.best_path, *options_.resolution);
+    s.time_s = Since(t0);
+    return settled;
+  }
+
+  void RunPart(PlaySearch& s, std::size_t q, double proven, double floor, std::size_t parts_left) {
     const auto t0 = Clock::now();
     const std::size_t n = result_.plays.size();
     std::vector<double> weights(n, 0.0);
@@ -414,7 +442,7 @@ class Searcher {
       UpdateLo(s, b);
       if (!s.necessity && NotNeededByWitness(s, q)) return finish();
     }
-    ShareTheTimeLeft(q);
+    ShareTheTimeLeft(parts_left);
     // 4. The bisection; the necessity test proper as soon as a level below the start
     // succeeded without a failed level (a part the local optimisation did not settle may
     // still be free to stay: a success at level 0 ends the search).
@@ -458,15 +486,15 @@ class Searcher {
     finish();
   }
 
-  /// With a time limit, the per-trial search time of part q's levels: at most the
-  /// adaptive budget, and at most the part's share of the time left (each part from q on
-  /// gets room for one level of R trials), so that a part late in the order still gets a
-  /// level and with it a bracket and a verdict.
-  void ShareTheTimeLeft(std::size_t q) {
+  /// With a time limit, the per-trial search time of a part's levels: at most the
+  /// adaptive budget, and at most the part's share of the time left (each of the
+  /// `parts_left` parts still to search gets room for one level of R trials), so that a
+  /// part late in the order still gets a level and with it a bracket and a verdict.
+  void ShareTheTimeLeft(std::size_t parts_left) {
     if (!(settings_.time_limit_s > 0.0)) return;
     if (!full_trial_time_s_) full_trial_time_s_ = level_settings_.trial_time_s;
     const double left = settings_.time_limit_s - Elapsed();
-    const double parts = static_cast<double>(result_.plays.size() - q);
+    const double parts = static_cast<double>(std::max<std::size_t>(1, parts_left));
     const double share = 0.8 * left / (parts * std::max(1, settings_.level.trials));
     double t = *full_trial_time_s_;
     if (!(t > 0.0) || share < t) t = share;
@@ -579,14 +607,26 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
   result.trial_time_s = searcher.Level().trial_time_s;
   result.trial_iterations = searcher.Level().trial_iterations;
 
-  if (settings.per_part) {
+  if (settings.per_part && !Interrupted(settings)) {
+    // The necessity tests first where a path settles them (no planning: a decoy costs one
+    // verification, before the needed parts' bisections take the time), then the searches.
+    std::vector<PlaySearch> parts(n);
+    std::vector<char> settled(n, 0);
+    for (std::size_t q = 0; q < n; ++q) {
+      parts[q].name = result.part_names[q];
+      parts[q].slot = q;
+      if (proven[q] > 0.0) parts[q].proven_lower_bound = proven[q];
+      else settled[q] = searcher.SettleByWitness(parts[q], q);
+    }
+    std::size_t left = static_cast<std::size_t>(std::count(settled.begin(), settled.end(), 0));
     for (std::size_t q = 0; q < n && !Interrupted(settings); ++q) {
-      PlaySearch s;
-      s.name = result.part_names[q];
-      s.slot = q;
-      if (proven[q] > 0.0) s.proven_lower_bound = proven[q];
-      searcher.RunPart(s, q, proven[q], settings.precision_floor);
-      result.parts.push_back(std::move(s));
+      if (settled[q]) continue;
+      searcher.RunPart(parts[q], q, proven[q], settings.precision_floor, left--);
+    }
+    // A part the interrupt kept from its search gets the pool's bound all the same.
+    for (std::size_t q = 0; q < n; ++q) {
+      if (!settled[q] && parts[q].levels.empty() && !parts[q].min_play) searcher.OfferPoolOnly(parts[q], q);
+      result.parts.push_back(std::move(parts[q]));
     }
   }
   searcher.Finish();
