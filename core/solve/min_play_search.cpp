@@ -277,7 +277,7 @@ class Searcher {
           search.budget_spent = true;
           return true;
         }
-        const double t = left / std::max(1, settings_.level.trials);
+        const double t = std::max(left / std::max(1, settings_.level.trials), settings_.min_trial_time_s);
         level_settings_.trial_time_s = full > 0.0 ? std::min(full, t) : t;
         return false;
       });
@@ -496,9 +496,11 @@ class Searcher {
     const double left = settings_.time_limit_s - Elapsed();
     const double parts = static_cast<double>(std::max<std::size_t>(1, parts_left));
     const double share = 0.8 * left / (parts * std::max(1, settings_.level.trials));
-    double t = *full_trial_time_s_;
-    if (!(t > 0.0) || share < t) t = share;
-    level_settings_.trial_time_s = std::max(t, 1e-3);
+    // Never below the adaptive budget's own floor (a failed level of shorter trials would
+    // be little evidence; with many trials the run then ends at its limit instead).
+    const double full = *full_trial_time_s_;
+    const double least = full > 0.0 ? std::min(full, settings_.min_trial_time_s) : settings_.min_trial_time_s;
+    level_settings_.trial_time_s = full > 0.0 ? std::min(full, std::max(share, least)) : std::max(share, least);
   }
 
   void Finish() {
