@@ -12,7 +12,6 @@
 #include <Eigen/Geometry>
 
 #include "core/space/interpolation.h"
-#include "core/util/interrupt_flag.h"
 #include "core/path/path_travel.h"
 #include "core/path/push_candidates.h"
 
@@ -33,8 +32,8 @@ class Zeroer {
  public:
   Zeroer(CollisionChecker& checker, const ConfigSpace& space, const Path& path, const Path& ceiling,
          std::size_t slot, double resolution, double fine, const ZeroingOptions& options,
-         PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt, const WorkBudget* budget,
-         ZeroingStats& stats, std::vector<char> robot_changed = {})
+         PenetrationDepthAnalyser* analyser, const WorkBudget& budget, ZeroingStats& stats,
+         std::vector<char> robot_changed = {})
       : checker_(checker),
         space_(space),
         original_(path),
@@ -47,7 +46,6 @@ class Zeroer {
         fine_(fine),
         options_(options),
         analyser_(analyser),
-        interrupt_(interrupt),
         budget_(budget),
         stats_(stats),
         teleport_(space.InterpolationMode() == ObstacleInterpolation::kTeleport),
@@ -168,12 +166,8 @@ class Zeroer {
 
  private:
   bool Stop() {
-    if (Interrupted(interrupt_)) {
-      stats_.cut_short = true;
-      return true;
-    }
-    if (budget_ != nullptr && budget_->Exhausted(stats_.motion_checks)) {
-      stats_.cut_short = true;
+    if (budget_.Exhausted(stats_.motion_checks)) {
+      stats_.ended_early = true;
       return true;
     }
     return false;
@@ -414,8 +408,7 @@ class Zeroer {
   double fine_;
   const ZeroingOptions& options_;
   PenetrationDepthAnalyser* analyser_;
-  const std::atomic<bool>* interrupt_;
-  const WorkBudget* budget_;
+  const WorkBudget& budget_;
   ZeroingStats& stats_;
   bool teleport_;
   std::vector<char> robot_changed_;  ///< per configuration: its robot pose changed before the attempt
@@ -476,8 +469,7 @@ std::vector<char> Straighten(CollisionChecker& checker, const ConfigSpace& space
 
 bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                           std::size_t slot, double resolution, const ZeroingOptions& options,
-                          PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt,
-                          const WorkBudget* budget, ZeroingStats& stats) {
+                          PenetrationDepthAnalyser* analyser, const WorkBudget& budget, ZeroingStats& stats) {
   if (!(resolution > 0.0) || slot >= space.PartCount() || checker.ActiveParts().size() != space.PartCount() ||
       ceiling.size() != path.size()) {
     std::fprintf(stderr, "nudge: ZeroPartDisplacement: bad resolution, slot, checker or ceiling\n");
@@ -496,18 +488,18 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
     return true;
   };
   {
-    Zeroer zeroer(checker, space, path, ceiling, slot, resolution, fine, options, analyser, interrupt, budget, stats);
+    Zeroer zeroer(checker, space, path, ceiling, slot, resolution, fine, options, analyser, budget, stats);
     if (zeroer.Run()) return keep(zeroer);
   }
-  if (!options.rotations || stats.cut_short) return false;
+  if (!options.rotations || stats.ended_early) return false;
   // The second attempt: the robot upright about the part first (see Straighten).
   Path upright = path;
   Path upright_ceiling = ceiling;
   std::vector<char> changed = Straighten(checker, space, upright, upright_ceiling, slot, stats);
   if (changed.empty()) return false;
   ++stats.second_attempts;
-  Zeroer zeroer(checker, space, upright, upright_ceiling, slot, resolution, fine, options, analyser, interrupt, budget,
-                stats, std::move(changed));
+  Zeroer zeroer(checker, space, upright, upright_ceiling, slot, resolution, fine, options, analyser, budget, stats,
+                std::move(changed));
   if (!zeroer.Run()) return false;
   ++stats.upright_zeroed;
   return keep(zeroer);
@@ -516,22 +508,31 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
 ZeroingStats ZeroDisplacements(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                                double resolution, const ZeroingOptions& options,
                                const std::function<PenetrationDepthAnalyser*()>& analyser,
-                               const std::atomic<bool>* interrupt, const WorkBudget* budget) {
+                               const WorkBudget& budget) {
   ZeroingStats stats;
   if (path.size() < 2 || space.PartCount() == 0) return stats;
   PenetrationDepthAnalyser* depth = nullptr;
   bool asked = false;
-  for (std::size_t slot = 0; slot < space.PartCount(); ++slot) {
-    if (!(MaxNorm(path, slot) > 0.0)) continue;
-    if (Interrupted(interrupt) || (budget != nullptr && budget->Exhausted(stats.motion_checks))) {
-      stats.cut_short = true;
-      break;
+  // Passes over the parts until one zeroes none (at most 3): a part zeroed later in a pass
+  // can leave room for one that failed before it (the robot pushed off one decoy no longer
+  // has to pass the next one where it did).
+  for (int pass = 0; pass < 3 && !stats.ended_early; ++pass) {
+    const std::size_t zeroed = stats.parts_zeroed;
+    for (std::size_t slot = 0; slot < space.PartCount(); ++slot) {
+      if (!(MaxNorm(path, slot) > 0.0)) continue;
+      if (budget.Exhausted(stats.motion_checks)) {
+        stats.ended_early = true;
+        break;
+      }
+      if (!asked) {
+        asked = true;
+        if (analyser) depth = analyser();
+      }
+      const std::size_t tried = stats.parts_tried;
+      ZeroPartDisplacement(checker, space, path, ceiling, slot, resolution, options, depth, budget, stats);
+      if (pass > 0) stats.parts_tried = tried;  // parts, not attempts: tried in the first pass
     }
-    if (!asked) {
-      asked = true;
-      if (analyser) depth = analyser();
-    }
-    ZeroPartDisplacement(checker, space, path, ceiling, slot, resolution, options, depth, interrupt, budget, stats);
+    if (stats.parts_zeroed == zeroed) break;
   }
   return stats;
 }

@@ -59,14 +59,14 @@
 //      rest; the segments of those configurations are walked too. A tilt the search
 //      happened to give the robot is what keeps it against a part in a narrow passage
 //      that it passes upright. Kept on the same terms as 4.
-// ZeroDisplacements tries every active part with a non-zero offset, in slot order, once
-// each.
-// Limits: asks `budget` (core/util/work_budget.h, with this call's motion checks) and the
-// interrupt before each segment check and push; when either stops it the attempt under way
+// ZeroDisplacements tries every active part with a non-zero offset, in slot order, in
+// passes until one zeroes none (at most 3: a part zeroed later in a pass can leave room for
+// one that failed before it).
+// Limits: asks `budget` (core/util/work_budget.h, with this call's motion checks; its stop's
+// interrupt included) before each segment check and push; when it stops it the attempt under way
 // is undone, so the path stays as valid as it came. Deterministic: no random draws, every
 // choice in a fixed order.
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -93,7 +93,7 @@ struct ZeroingOptions {
 };
 
 struct ZeroingStats {
-  std::size_t parts_tried = 0;     ///< parts still moved that an attempt was made for
+  std::size_t parts_tried = 0;     ///< parts with a non-zero offset that an attempt was made for (first pass)
   std::size_t parts_zeroed = 0;    ///< of them, left with every offset 0
   std::size_t pushes = 0;          ///< robot poses pushed or offsets carried over a jump, attempts kept
   std::size_t rotation_pushes = 0; ///< of them, by a rotation
@@ -103,9 +103,10 @@ struct ZeroingStats {
   std::size_t upright_zeroed = 0;
   std::uint64_t motion_checks = 0; ///< CheckMotion calls, all attempts
   std::uint64_t pose_queries = 0;  ///< single-pose collision queries, all attempts
-  /// The budget or the interrupt stopped an attempt (undone), or the pass before it had
-  /// tried every part still moved.
-  bool cut_short = false;
+  /// The budget (its stop's interrupt included) ended an attempt (undone), or the pass
+  /// before it had tried every part still moved; the path is still valid (report.json's
+  /// postprocess.zeroing.cut_short).
+  bool ended_early = false;
 };
 
 /// Tries to zero the offsets of slot `slot` in `path` (valid at `resolution`), see the
@@ -114,8 +115,7 @@ struct ZeroingStats {
 /// checker's active parts in the same order. Adds its counts into `stats`.
 bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                           std::size_t slot, double resolution, const ZeroingOptions& options,
-                          PenetrationDepthAnalyser* analyser, const std::atomic<bool>* interrupt,
-                          const WorkBudget* budget, ZeroingStats& stats);
+                          PenetrationDepthAnalyser* analyser, const WorkBudget& budget, ZeroingStats& stats);
 
 /// ZeroPartDisplacement for every active part with a non-zero offset along `path` (also
 /// one below the resolution: a part the path need not move ends at exactly 0), in slot
@@ -124,7 +124,6 @@ bool ZeroPartDisplacement(CollisionChecker& checker, const ConfigSpace& space, P
 ZeroingStats ZeroDisplacements(CollisionChecker& checker, const ConfigSpace& space, Path& path, Path& ceiling,
                                double resolution, const ZeroingOptions& options = {},
                                const std::function<PenetrationDepthAnalyser*()>& analyser = {},
-                               const std::atomic<bool>* interrupt = nullptr,
-                               const WorkBudget* budget = nullptr);
+                               const WorkBudget& budget = WorkBudget());
 
 }  // namespace nudge

@@ -10,6 +10,8 @@
 #include "core/analysis/local_optimiser.h"
 #include "core/path/path_verifier.h"
 #include "core/solve/part_necessity.h"
+#include "core/util/number_format.h"
+#include "core/util/json_values.h"
 
 namespace nudge {
 namespace {
@@ -18,7 +20,7 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-bool Interrupted(const MinPlaySettings& s) { return s.level.interrupt != nullptr && s.level.interrupt->load(); }
+bool Interrupted(const MinPlaySettings& s) { return s.level.stop.Interrupted(); }
 
 /// A verified path a level found, in the original scene's offset order: `plays` has one
 /// entry per active part (a part passive at its level gets its scene play back: its
@@ -58,12 +60,11 @@ class Searcher {
   Searcher(const Scene& scene, const PlannerOptions& options, const CheckerFactory& make_checker,
            const MinPlaySettings& settings, PenetrationDepthAnalyser* analyser, MinPlayResult& result)
       : scene_(scene), options_(options), make_checker_(make_checker), settings_(settings),
-        analyser_(analyser), result_(result), began_(Clock::now()), level_settings_(settings.level) {}
+        analyser_(analyser), result_(result), began_(Clock::now()), level_settings_(settings.level),
+        search_stop_(settings.level.stop.Within(settings.time_limit_s)) {}
 
-  bool OutOfTime() const {
-    return (settings_.time_limit_s > 0.0 && Since(began_) >= settings_.time_limit_s) ||
-           settings_.level.RunStop().DeadlinePassed();
-  }
+  /// The command's deadline or the search's own time limit (from its start) passed.
+  bool OutOfTime() const { return search_stop_.DeadlinePassed(); }
   /// Seconds since the search began.
   double Elapsed() const { return Since(began_); }
   /// A checker for a level's scene, or null when the run's stop ended its building.
@@ -161,7 +162,7 @@ class Searcher {
     if (!checker) return std::nullopt;
     const ConfigSpace space = ConfigSpace::FromScene(scene, options_);
     LocalOptimiserOptions lo_options;
-    lo_options.interrupt = settings_.level.interrupt;
+    lo_options.stop = settings_.level.stop.WithoutDeadline();
     LocalOptimiserResult local =
         OptimisePlayLocally(*checker, space, path, *options_.resolution, weights, analyser_, lo_options);
     time_s += local.time_s;
@@ -523,20 +524,15 @@ class Searcher {
   MinPlayResult& result_;
   Clock::time_point began_;
   LevelSettings level_settings_;
+  /// The command's stop with its deadline moved to the search's own time limit when that
+  /// comes first (MinPlaySettings::time_limit_s, checked before each level).
+  StopSignal search_stop_;
   std::optional<LevelOutcome> scene_plays_outcome_;  ///< the level at the scene's plays
   std::vector<Witness> witnesses_;                   ///< every verified path found, in order
   std::optional<double> full_trial_time_s_;          ///< the per-trial time before ShareTheTimeLeft
 };
 
-std::string Number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", v);
-  return buffer;
-}
-
-nlohmann::json OptionalJson(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
-
-nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+std::string Number(double v) { return FormatSignificant(v, 3); }
 
 }  // namespace
 
@@ -579,7 +575,7 @@ MinPlayResult SearchMinimalPlay(const Scene& scene, const PlannerOptions& option
     for (const LevelRecord& l : s.levels)
       if (l.successes > 0)
         for (const TrialRecord& t : l.trial_records)
-          if (t.status == "solved") {
+          if (t.status == PlanStatus::kSolved) {
             slowest = std::max(slowest, t.search_time_s);
             most = std::max(most, t.iterations);
           }
@@ -651,7 +647,7 @@ nlohmann::json ToJson(const PlaySearch& s) {
     nlohmann::json trials = nlohmann::json::array();
     for (const TrialRecord& t : l.trial_records)
       trials.push_back({{"seed", t.seed},
-                        {"status", t.status},
+                        {"status", ToString(t.status)},
                         {"time_s", t.time_s},
                         {"search_time_s", t.search_time_s},
                         {"iterations", t.iterations}});
@@ -663,9 +659,9 @@ nlohmann::json ToJson(const PlaySearch& s) {
                       {"time_s", l.time_s},
                       {"time_per_trial_s", l.trials > 0 ? l.time_s / l.trials : 0.0},
                       {"iterations", l.iterations},
-                      {"achieved_planner", OptionalJson(l.achieved_planner)},
-                      {"achieved_local", OptionalJson(l.achieved_local)},
-                      {"achieved_local_from_earlier", OptionalJson(l.achieved_local_from_earlier)},
+                      {"achieved_planner", OrNull(l.achieved_planner)},
+                      {"achieved_local", OrNull(l.achieved_local)},
+                      {"achieved_local_from_earlier", OrNull(l.achieved_local_from_earlier)},
                       {"local_optimisation_time_s", l.local_time_s},
                       {"reused", l.reused},
                       {"trial_runs", trials}});
@@ -674,16 +670,16 @@ nlohmann::json ToJson(const PlaySearch& s) {
   for (const PartDisplacement& d : s.displacements)
     displacements.push_back({{"name", d.name},
                              {"max_displacement", d.max_displacement},
-                             {"displacement_at_max", Vec(d.displacement_at_max)},
+                             {"displacement_at_max", Vector3Json(d.displacement_at_max)},
                              {"direction_text", DescribeDirection(d.displacement_at_max)},
                              {"moved", d.moved}});
   return {{"name", s.name},
           {"start_level", s.start_level},
-          {"min_play", OptionalJson(s.min_play)},
-          {"largest_failed", OptionalJson(s.largest_failed)},
+          {"min_play", OrNull(s.min_play)},
+          {"largest_failed", OrNull(s.largest_failed)},
           {"best_source", s.best_source.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.best_source)},
           {"best_from_earlier_path", s.best_from_earlier_path},
-          {"proven_lower_bound", OptionalJson(s.proven_lower_bound)},
+          {"proven_lower_bound", OrNull(s.proven_lower_bound)},
           {"precision", s.precision},
           {"converged", s.converged},
           {"budget_spent", s.budget_spent},

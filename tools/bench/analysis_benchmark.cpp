@@ -76,11 +76,11 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       SolveSettings solve;
       solve.depth_pass = DepthPass::kVerifiedPath;
       solve.analyser = [&analyser]() { return analyser.get(); };
-      const SolveOutcome outcome = SolveAndAnalyse(scene, options, *checker, stop, solve);
-      if (!outcome.report.penetration) continue;
+      const PlanStages outcome = SolveAndAnalyse(scene, options, *checker, stop, solve);
+      if (!outcome.penetration) continue;
       ++solved;
-      const PathPenetration& p = *outcome.report.penetration;
-      const double plan_s = outcome.report.counters.time_s + outcome.report.postprocess->time_s;
+      const PathPenetration& p = *outcome.penetration;
+      const double plan_s = outcome.search.counters.time_s + outcome.postprocess->time_s;
       planning.push_back(plan_s);
       pass.push_back(p.time_s);
       samples.push_back(static_cast<double>(p.samples));
@@ -148,7 +148,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
       settings.time_limit_s = o.min_play_time_limit_s;
       // As `nudge min-play` runs: the checkers stop at the run's deadline too.
       const StopSignal run_stop = StopSignal::After(o.min_play_time_limit_s, nullptr, std::chrono::steady_clock::now());
-      settings.level.deadline = run_stop.Deadline();
+      settings.level.stop = run_stop;
       const CheckerFactory stopped_factory = [run_stop](const Scene& s) {
         CheckerOptions c;
         c.stop = run_stop;

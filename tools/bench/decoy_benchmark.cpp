@@ -51,14 +51,15 @@ int RunDecoyBenchmark(const DecoyBenchOptions& o) {
       SolveSettings settings;
       settings.depth_pass = DepthPass::kReportedPath;
       settings.analyser = [&analyser]() { return analyser.get(); };
-      const SolveOutcome outcome =
-          SolveAndAnalyse(scene, options, *checker, StopCondition(options.time_limit_s, std::nullopt), settings);
+      const PlanReport report = MakePlanReport(
+          scene, options, "bullet",
+          SolveAndAnalyse(scene, options, *checker, StopCondition(options.time_limit_s, std::nullopt), settings));
       times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
-      if (outcome.report.status != "solved") continue;
+      if (report.status != PlanStatus::kSolved) continue;
       ++solved;
-      if (outcome.report.postprocess) upright += outcome.report.postprocess->zeroing.upright_zeroed;
+      if (report.postprocess) upright += report.postprocess->zeroing.upright_zeroed;
       double worst = 0.0;
-      for (const PartDisplacement& d : outcome.report.parts)
+      for (const PartDisplacement& d : report.parts)
         if (std::find(decoys.begin(), decoys.end(), d.name) != decoys.end()) worst = std::max(worst, d.max_displacement);
       if (worst > 0.0) ++moved;
       largest = std::max(largest, worst);

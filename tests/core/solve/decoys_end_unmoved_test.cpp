@@ -44,13 +44,13 @@ void ExpectDecoysUnmoved(const Scene& scene, std::uint64_t seed, const std::vect
   settings.analyser = [&analyser]() { return analyser.get(); };
   // The iteration budget stops the search; the time limit is never reached.
   const StopCondition stop(600.0, std::uint64_t{200000});
-  const SolveOutcome outcome = SolveAndAnalyse(scene, options, *checker, stop, settings);
-  ASSERT_EQ(outcome.report.status, "solved");
-  judge::ExpectJudgedFree(outcome.report.path, scene, options.interpolation, *options.resolution,
+  const PlanReport report = MakePlanReport(scene, options, "bullet", SolveAndAnalyse(scene, options, *checker, stop, settings));
+  ASSERT_EQ(report.status, PlanStatus::kSolved);
+  judge::ExpectJudgedFree(report.path, scene, options.interpolation, *options.resolution,
                           checker->ContactTolerance());
-  ASSERT_EQ(outcome.report.parts.size(), truth.size());
+  ASSERT_EQ(report.parts.size(), truth.size());
   for (std::size_t q = 0; q < truth.size(); ++q) {
-    const PartDisplacement& d = outcome.report.parts[q];
+    const PartDisplacement& d = report.parts[q];
     ASSERT_EQ(d.name, truth[q].part);
     if (truth[q].needed) {
       EXPECT_TRUE(d.moved) << d.name;
