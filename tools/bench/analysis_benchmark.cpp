@@ -198,6 +198,11 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
               << FixedText(*std::max_element(times.begin(), times.end()), 2) << " | " << common << " | " << parts
               << " | " << (truth.empty() ? "-" : all_within ? "yes" : "NO") << " | " << (has_target ? (med <= 60.0 ? "PASS (<= 60 s)" : "FAIL (> 60 s)") : "-") << " |\n";
   }
+  std::cout << "\n## min-play per part (first run; found: the smallest play with a path, an upper bound; "
+               "(open): the bracket did not close)\n\n"
+            << "| scene | part | found | largest failed | truth | error | needed | part time (s) | run time (s) |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const std::string& row : part_rows) std::cout << row << "\n";
   return 0;
 }
 
