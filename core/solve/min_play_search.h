@@ -2,17 +2,22 @@
 // The paper's decreasing-play procedure (section IV: "start with a high play, solve, reduce
 // the play and solve again"), automated: `nudge min-play`.
 //
-// Contract: first a common search (every active part's play scaled by one factor s), then,
-// per active part, a search with that part's play lowered, and whether the part must move
-// (PartNecessity). Each search bisects between the largest level that failed in every trial
-// and the smallest that succeeded, until the bracket is narrower than the precision or the
-// time limit; every successful level's path is also optimised locally
-// (core/analysis/local_optimiser.h), and each search says whether its best answer came from
-// the planner or from the local optimisation. With a depth analyser every search also has
-// a proven lower bound. Seeds: DeriveSeed(run_seed, stream, trial). A level that failed is
-// not a proof that no path exists there (an RRT cannot prove the absence of a path); each
-// level records its trials, time and iterations as the evidence. The order of the
-// searches, the bisection's steps and the streams: docs/algorithms.md, "The min-play
+// Contract: first a common search (every active part's play scaled by one factor s), only
+// the per-part searches' starting point, with at most MinPlaySettings::common_time_share of
+// the time limit; then, per active part, whether the part must move (PartNecessity) and a
+// search with that part's play lowered. Every verified path found at any level is a
+// witness: a part needs at most its displacement along it, so every part has an upper
+// bound as soon as one path is found, also when the time limit ends the run; a witness
+// along which a part never moves, verified again with the part fixed, settles that the part
+// is not needed before any of its trials is planned. Each search bisects between the
+// largest level that failed in every trial and the smallest that succeeded, until the
+// bracket is narrower than the precision or the time limit; each search says whether its
+// best answer came from the planner, the local optimisation
+// (core/analysis/local_optimiser.h) or the necessity test. With a depth analyser every
+// search also has a proven lower bound. Seeds: DeriveSeed(run_seed, stream, trial). A level
+// that failed is not a proof that no path exists there (an RRT cannot prove the absence of
+// a path); each level records its trials, time and iterations as the evidence. The order
+// of the searches, the bisection's steps and the streams: docs/algorithms.md, "The min-play
 // search".
 
 #include <cstdint>
@@ -55,6 +60,9 @@ struct MinPlaySettings {
   bool necessity_from_failed_level = true;
   bool common = true;
   bool per_part = true;
+  /// With a time limit, the common search ends once it has used this share of it (it is
+  /// only the per-part searches' starting point); without one it runs to the precision.
+  double common_time_share = 0.25;
 };
 
 struct LevelRecord {
@@ -94,6 +102,10 @@ struct PlaySearch {
   bool best_from_earlier_path = false;
   double precision = 0.0;       ///< the absolute bracket width it stopped at or aimed for
   bool converged = false;       ///< hi - lo reached the precision
+  /// The common search ended at its share of the time limit (MinPlaySettings::common_time_share).
+  bool budget_spent = false;
+  /// Per-part searches: the local optimisation of earlier searches' paths before the first level.
+  double local_time_s = 0.0;
   bool out_of_time = false;
   bool interrupted = false;
   Scene best_scene;             ///< the scene of the best path (plays of its level)
