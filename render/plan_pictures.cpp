@@ -98,8 +98,16 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     writer.Write(dir / file, std::move(image));
   };
   // Asked just before a picture would be drawn, so a stop after the last one leaves none out.
+  // A picture is not started when the longest one drawn so far would end past the deadline:
+  // a picture cannot be stopped half-drawn, so that would overrun the limit by its time.
+  auto longest = StopSignal::Clock::duration::zero();
+  auto began = StopSignal::Clock::now();
   const auto interrupted = [&] {
-    const bool stopped = options.stop.Stopped();
+    const auto now = StopSignal::Clock::now();
+    longest = std::max(longest, now - began);
+    began = now;
+    const auto deadline = options.stop.Deadline();
+    const bool stopped = options.stop.Stopped() || (deadline && now + longest > *deadline);
     if (stopped && options.stopped_early != nullptr) *options.stopped_early = true;
     return stopped;
   };

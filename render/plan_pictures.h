@@ -44,7 +44,9 @@ struct PlanPictureOptions {
   std::function<void(const std::filesystem::path&)> before_write;
   /// Once it is reached (Ctrl-C, or the command's --time-limit), no further picture is
   /// started: those already drawn are finished, written and returned, and the page links
-  /// just them, so a run ends near its limit with the pictures it had time for.
+  /// just them, so a run ends near its limit with the pictures it had time for. Nor is one
+  /// started when the longest picture drawn so far would end past the deadline (a picture
+  /// is not stopped half-drawn).
   StopSignal stop;
   /// When given, set to whether the stop left out a picture that was to be drawn.
   bool* stopped_early = nullptr;
