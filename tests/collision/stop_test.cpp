@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <time.h>
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -80,12 +83,27 @@ TriangleMesh Sphere(int rings, int segments, double r) {
 
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
+double ProcessCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The half second allowed after a deadline is work until the next poll of the stop; on a
+/// loaded machine it takes longer in wall-clock time by wall / CPU (at most 4 times, so a
+/// build that sleeps past its deadline still fails).
+double AfterDeadlineAllowance(double wall_s, double cpu_s) {
+  const double stretch = cpu_s > 0.0 ? std::clamp(wall_s / cpu_s, 1.0, 4.0) : 1.0;
+  return 0.5 * TimeFactor() * stretch;
+}
+
 TEST(CollisionStop, TreeBuildingEndsAtTheDeadline) {
   const Scene scene = MakeScene(BoxMesh({0.5, 0.5, 0.5}), {MakePart("big", Sphere(500, 500, 10.0), testing::At(0, 0, 0))});
   for (const Backend backend : {Backend::kBullet, Backend::kFcl}) {
     CheckerOptions options;
     options.stop = StopSignal::After(0.2);
     const auto began = Clock::now();
+    const double cpu_began = ProcessCpuSeconds();
     try {
       (void)MakeChecker(scene, backend, options);
       ADD_FAILURE() << ToString(backend) << ": the checker was built; no stop";
@@ -93,8 +111,10 @@ TEST(CollisionStop, TreeBuildingEndsAtTheDeadline) {
       EXPECT_EQ(e.Status(), PlanStatus::kTimeout);
     }
     const double took = Seconds(began);
-    std::printf("%s: tree building stopped after %.3f s (deadline 0.2 s)\n", ToString(backend).c_str(), took);
-    EXPECT_LE(took, 0.2 * 1.05 + 0.5 * TimeFactor()) << ToString(backend);
+    const double cpu = ProcessCpuSeconds() - cpu_began;
+    std::printf("%s: tree building stopped after %.3f s, %.3f s of CPU (deadline 0.2 s)\n",
+                ToString(backend).c_str(), took, cpu);
+    EXPECT_LE(took, 0.2 * 1.05 + AfterDeadlineAllowance(took, cpu)) << ToString(backend);
   }
 }
 

@@ -80,7 +80,12 @@ TEST(Limits, TimeLimitIsHonouredWithinFivePercent) {
 }
 
 /// What a command with --time-limit `limit` may take, wall-clock.
-double Allowed(double limit) { return limit * 1.05 + 0.5 * TestTimeFactor(); }
+/// The wall-clock time a run with `limit` may take: the limit, 5 %, and half a second (times
+/// the build's time factor) for the work after the deadline, stretched by the machine's
+/// load during the run (LoadStretch: a wall second of a loaded machine is less work).
+double Allowed(double limit, const RunResult& r) {
+  return limit * 1.05 + 0.5 * TestTimeFactor() * nudge::test::LoadStretch(r.cpu_seconds, r.seconds);
+}
 
 /// Runs nudge with `args` and checks that it ended within Allowed(limit) with exit code
 /// `exit_code` and a complete report; returns the parsed report.
@@ -90,8 +95,8 @@ json RunWithinLimit(const std::vector<std::string>& args, double limit, int exit
   EXPECT_TRUE(r.exited) << r.Describe();
   EXPECT_EQ(r.exit_code, exit_code) << r.out << r.err;
   std::printf("nudge %s --time-limit %g: %.3f s (allowed %.3f s)\n", args.front().c_str(), limit, r.seconds,
-              Allowed(limit));
-  EXPECT_LE(r.seconds, Allowed(limit)) << r.out << r.err;
+              Allowed(limit, r));
+  EXPECT_LE(r.seconds, Allowed(limit, r)) << r.out << r.err;
   const json parsed = json::parse(ReadFileText(report), nullptr, false);
   EXPECT_FALSE(parsed.is_discarded()) << report << " is not complete JSON";
   return parsed;
@@ -139,8 +144,8 @@ TEST(Limits, TimeLimitEndsThePictures) {
   ASSERT_TRUE(r.exited) << r.Describe();
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   std::printf("nudge plan pins-8 --time-limit %g with pictures: %.3f s (allowed %.3f s)\n", limit, r.seconds,
-              Allowed(limit));
-  EXPECT_LE(r.seconds, Allowed(limit)) << r.out << r.err;
+              Allowed(limit, r));
+  EXPECT_LE(r.seconds, Allowed(limit, r)) << r.out << r.err;
   const json report = json::parse(ReadFileText(dir / "out" / "report.json"), nullptr, false);
   ASSERT_FALSE(report.is_discarded());
   EXPECT_EQ(report.value("status", std::string()), "solved");

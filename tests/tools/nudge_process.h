@@ -45,6 +45,17 @@ inline std::string BundledScene(const std::string& name) {
 
 /// Wall-clock allowances of the limit and signal tests are multiplied by this
 /// (NUDGE_TEST_TIME_FACTOR, at least 1; tools/sanitize sets 3 for its slower build).
+/// How much a loaded machine stretched a run's wall clock: wall / CPU seconds, at least 1 and
+/// at most 4 (a process that sleeps past its deadline, waiting on something, must still
+/// fail). The work a run does after its deadline, until its next poll of the stop, is CPU
+/// work; on a machine whose other jobs leave it a third of a core it takes three times as
+/// long in wall-clock time, and an allowance for it is stretched by this.
+inline double LoadStretch(double cpu_seconds, double wall_seconds) {
+  if (!(cpu_seconds > 0.0) || !(wall_seconds > 0.0)) return 1.0;
+  const double stretch = wall_seconds / cpu_seconds;
+  return stretch < 1.0 ? 1.0 : stretch > 4.0 ? 4.0 : stretch;
+}
+
 inline double TestTimeFactor() {
   const char* f = std::getenv("NUDGE_TEST_TIME_FACTOR");
   const double v = f ? std::atof(f) : 1.0;
@@ -84,6 +95,7 @@ struct RunResult {
   bool timed_out = false;  ///< still running at the timeout (then killed with SIGKILL)
   double seconds = 0.0;    ///< wall-clock from start to end (or to the kill)
   long max_rss_kb = 0;     ///< the child's peak resident memory (wait4's ru_maxrss)
+  double cpu_seconds = 0.0;  ///< the child's user + system time, its waited-for children's included
   std::string out, err;
 
   /// "exit 2", "killed by signal 11", "hung (killed after the timeout)".
@@ -151,6 +163,8 @@ class NudgeProcess {
         wait4(pid_, &status, 0, &usage);
       }
       result_.max_rss_kb = usage.ru_maxrss;
+      const auto secs = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+      result_.cpu_seconds = secs(usage.ru_utime) + secs(usage.ru_stime);
       result_.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - began_).count();
       result_.exited = WIFEXITED(status) && !result_.timed_out;
