@@ -137,7 +137,14 @@ class Zeroer {
         dirty_[i] = 0;
         continue;
       }
-      if (!m.contacts.OnlyActive()) return false;
+      // A passive part touched inside the segment: the motion the attempt changed cuts a
+      // wall's edge (its end pushed); the pose there is inserted and pushed off it as off an
+      // active part. At an end, where nothing can be inserted, the attempt ends.
+      if (!m.contacts.OnlyActive()) {
+        if (m.contact_fraction > 0.0 && m.contact_fraction < 1.0 && InsertAndPush(i, m.contact_fraction, m.contacts))
+          continue;
+        return false;
+      }
       const bool end_is_goal = i + 2 == trial_.size();
       if (m.contact_fraction >= 1.0 && end_is_goal) return false;
       if (!end_is_goal) {
@@ -237,31 +244,61 @@ class Zeroer {
   /// about segment i; `also`: offsets the moved pose must be clear with too (a jump pose's
   /// own configuration); `margin` added to the clearing length. See the header comment, Push.
   std::optional<Pose> PushPose(const Configuration& c, const Configuration* also, const ContactSet& contacts,
-                               std::size_t i, const Vector3d& hint, double margin) {
+                               std::size_t i, const Vector3d& hint, double margin, bool at_configuration = false) {
     // The hint and p's removed offsets about segment i lead (the way p moved there).
     const auto build_candidates = [&]() {
       std::vector<Vector3d> leading{hint};
       for (std::size_t j = i > 0 ? i - 1 : 0; j <= i + 2 && j < removed_.size(); ++j) leading.push_back(removed_[j]);
       return PushCandidates(space_, trial_, i, c, contacts, leading, analyser_);
     };
-    const Vector3d travel = TravelDirection(trial_, i, 0.25 * space_.RobotRadius());
+    const double span = 0.25 * space_.RobotRadius();
+    const Vector3d travel = TravelDirection(trial_, i, span);
     const Vector3d step = Step(i);
+    // At configuration i + 1 the robot arrives along segment i and leaves along i + 1: a
+    // push back along one of them is across the other where the path turns (a corner
+    // pushed back along the leg it came up shifts the leg it leaves by), so a direction is
+    // skipped only when it runs along the travel on both sides.
+    const bool corner = at_configuration && i + 2 < trial_.size();
+    const Vector3d travel_after = corner ? TravelDirection(trial_, i + 1, span) : travel;
+    const Vector3d step_after = corner ? Step(i + 1) : step;
+    const auto along_travel = [&](const Vector3d& u) {
+      return (std::abs(u.dot(travel)) >= 0.5 || std::abs(u.dot(step)) >= 0.5) &&
+             (std::abs(u.dot(travel_after)) >= 0.5 || std::abs(u.dot(step_after)) >= 0.5);
+    };
     double best = std::numeric_limits<double>::infinity();
     std::optional<Pose> chosen;
     bool rotated = false;
+    // Every part touched, passive ones too (a segment whose end a push moved can cut a
+    // wall's edge on the way there).
+    std::vector<std::size_t> touched = contacts.active;
+    touched.insert(touched.end(), contacts.passive.begin(), contacts.passive.end());
     auto consider = [&](const auto& move, bool rotation) {
-      const std::optional<double> s = ClearingLength(c, contacts.active, move, best - margin);
+      const std::optional<double> s = ClearingLength(c, touched, move, best - margin);
       if (!s) return;
-      const double length = *s + margin;
-      const Pose pose = move(length);
-      Configuration moved = c;
-      moved.robot = pose;
-      if (!space_.Satisfies(moved) || Collides(moved)) return;
-      if (also != nullptr) {
-        Configuration other = *also;
-        other.robot = pose;
-        if (Collides(other)) return;
+      // The margin halved down to fine / 4 while the pose beyond it touches something: a
+      // margin doubled by a creeping streak must not carry the robot across a gap narrower
+      // than itself (a pin standing opposite a wall).
+      std::optional<Pose> found;
+      double length = 0.0;
+      for (double m = margin;; m *= 0.5) {
+        length = *s + m;
+        const Pose pose = move(length);
+        Configuration moved = c;
+        moved.robot = pose;
+        bool ok = space_.Satisfies(moved) && !Collides(moved);
+        if (ok && also != nullptr) {
+          Configuration other = *also;
+          other.robot = pose;
+          ok = !Collides(other);
+        }
+        if (ok) {
+          found = pose;
+          break;
+        }
+        if (m <= 0.25 * fine_) break;
       }
+      if (!found) return;
+      const Pose pose = *found;
       best = length;
       chosen = pose;
       rotated = rotation;
@@ -275,12 +312,12 @@ class Zeroer {
     };
     // The direction of the attempt's first translation push first, alone: pushes along one
     // direction interpolate into each other, pushes along different ones cut corners.
-    if (preferred_ && std::abs(preferred_->dot(travel)) < 0.5 && std::abs(preferred_->dot(step)) < 0.5)
+    if (preferred_ && !along_travel(*preferred_))
       consider(translate(*preferred_), false);
     Vector3d chosen_direction = chosen ? *preferred_ : Vector3d::Zero();
     if (!chosen) {
       for (const Vector3d& u : build_candidates()) {
-        if (std::abs(u.dot(travel)) >= 0.5 || std::abs(u.dot(step)) >= 0.5) continue;
+        if (along_travel(u)) continue;
         const bool before = chosen.has_value();
         const double best_before = best;
         consider(translate(u), false);
@@ -315,7 +352,7 @@ class Zeroer {
   /// Configuration k (not start or goal) pushed in place.
   bool PushInPlace(std::size_t k, const ContactSet& contacts) {
     if (k == 0 || k + 1 >= trial_.size() || pushes_ >= max_pushes_) return false;
-    const std::optional<Pose> pose = PushPose(trial_[k], nullptr, contacts, k - 1, removed_[k], Margin());
+    const std::optional<Pose> pose = PushPose(trial_[k], nullptr, contacts, k - 1, removed_[k], Margin(), true);
     if (!pose) return false;
     SetRobot(k, *pose);
     Mark(k - 1);
@@ -446,6 +483,7 @@ std::vector<char> Straighten(CollisionChecker& checker, const ConfigSpace& space
       last = j;
     }
   if (first == n || n < 3) return {};
+  const std::size_t part = checker.ActiveParts()[slot];
   const Eigen::Quaterniond& start = path.front().robot.rotation;
   const Eigen::Quaterniond& goal = path.back().robot.rotation;
   bool any = false;
@@ -457,7 +495,13 @@ std::vector<char> Straighten(CollisionChecker& checker, const ConfigSpace& space
     c.robot.rotation = upright;
     c.offsets[slot].setZero();
     ++stats.pose_queries;
-    if (!space.Satisfies(c) || checker.InCollision(c)) continue;
+    if (!space.Satisfies(c)) continue;
+    // Touching the part itself is allowed: the attempt pushes the upright pose off it (a pose
+    // that touches it only because of the tilt is the one that most needs turning).
+    const ContactSet contacts = checker.Contacts(c);
+    if (!contacts.passive.empty() ||
+        std::any_of(contacts.active.begin(), contacts.active.end(), [&](std::size_t q) { return q != part; }))
+      continue;
     path[k].robot.rotation = upright;
     ceiling[k].robot.rotation = upright;
     changed[k] = 1;

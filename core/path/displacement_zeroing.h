@@ -8,7 +8,8 @@
 //
 // Contract: for one active part with a non-zero offset, its offsets are set to 0 and the robot poses
 // that then touch it are pushed off it (in place, or at configurations inserted on a
-// segment). The attempt is kept only when every segment it walked is free at `resolution`
+// segment; a passive part touched inside a walked segment is pushed off the same way). The
+// attempt is kept only when every segment it walked is free at `resolution`
 // and at `fine_resolution`, no other part's largest displacement grew, and it used at most
 // `max_pushes` moves and 4 n + 256 configurations (n: before the attempt); otherwise the
 // path is left as it was. Start and goal never move. `ceiling` (the path before
@@ -18,8 +19,9 @@
 //   5. when the attempt fails (not for the budget or the interrupt) and rotations are on, a
 //      second attempt runs on the path with the robot turned upright (the nearer of the
 //      start's and the goal's rotations) at every interior configuration of the stretch
-//      where p is displaced, one more either side, where that pose is clear with p at
-//      rest; the segments of those configurations are walked too. A tilt the search
+//      where p is displaced, one more either side, where that pose touches nothing but p
+//      at rest (a pose the tilt alone keeps from being pushed off p is the one to turn;
+//      step 2 pushes it off p); the segments of those configurations are walked too. A tilt the search
 //      happened to give the robot is what keeps it against a part in a narrow passage
 //      that it passes upright. Kept on the same terms as 4.
 // ZeroDisplacements tries every active part with a non-zero offset, in slot order, in

@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
@@ -246,6 +249,81 @@ TEST(DisplacementZeroing, TheAnalyserIsAskedOnceAndOnlyWhenAPartStillMoves) {
       ZeroDisplacements(*f.checker, f.space, still, still_ceiling, kResolution, f.Zeroing(), provide);
   EXPECT_EQ(asked, 0);
   EXPECT_EQ(none.parts_tried, 0u);
+}
+
+// The robot comes up a channel along z and turns along +x at a bend whose ceiling holds a
+// stud: the channel's legs are 2.5 wide (0.25 of room each side), leg A is x, y in
+// [-1.25, 1.25] up to the ceiling z = 6.25, leg B is y in [-1.25, 1.25], z in [3.75, 6.25]
+// along +x. `stud` (active, play 2), x, y in [-0.5, 0.5], z in [6.1, 6.25], intrudes 0.15:
+// the corner at z = 5.2 touches it at rest, lowered below z = 5.1 it passes (the floor of
+// leg B is 1.45 below). The only way off the stud is down, back along the leg the robot
+// came up (sideways the stud spans more than the room) and across the leg it leaves by.
+Scene BendScene() {
+  return BoxScene({1, 1, 1},
+                  {BoxPart("stud", {-0.5, -0.5, 6.1}, {0.5, 0.5, 6.25}, 2.0),
+                   BoxPart("a-minus-x", {-3, -3, -12}, {-1.25, 3, 8}),
+                   BoxPart("b-floor", {1.25, -3, -12}, {14, 3, 3.75}),
+                   BoxPart("ceiling", {-3, -3, 6.25}, {14, 3, 8}),
+                   BoxPart("minus-y", {-3, -3, -12}, {14, -1.25, 8}),
+                   BoxPart("plus-y", {-3, 1.25, -12}, {14, 3, 8})},
+                  {-2, -2, -12}, {12, 2, 7});
+}
+
+TEST(DisplacementZeroing, ACornerIsPushedBackAlongTheLegItCameUp) {
+  const Scene scene = BendScene();
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions());
+  const V up(0, 0, 0.3);
+  const Path before = {At(0, 0, -10, {V::Zero()}), At(0, 0, 5.2, {up}), At(10, 0, 5.0, {up})};
+  ASSERT_TRUE(VerifyPath(*checker, space, before, kResolution).valid);
+  Path path = before;
+  Path ceiling = before;
+  ZeroingOptions options;
+  options.fine_resolution = kFine;
+  ZeroingStats stats;
+  ASSERT_TRUE(ZeroPartDisplacement(*checker, space, path, ceiling, 0, kResolution, options, nullptr, WorkBudget(), stats));
+  EXPECT_EQ(MaxOffset(path, 0), 0.0);
+  EXPECT_TRUE(VerifyPath(*checker, space, path, kResolution).valid);
+  EXPECT_TRUE(VerifyPath(*checker, space, path, kFine).valid);
+  EXPECT_LT(path[1].robot.position.z(), 5.1) << "the corner lowered";
+  EXPECT_EQ(stats.second_attempts, 0u);
+}
+
+// A channel along z 2.2 wide along x (walls at x = +-1.1, 0.1 of room each side of the
+// upright robot), with `stud` (active, play 2), x in [0.95, 1.1], z in [-0.5, 0.5], across
+// the whole of y. The path's middle configuration has the robot turned 3 degrees about y:
+// its x extent is then cos 3 + sin 3 = 1.051 either side, so it touches the stud at rest
+// and no push clears both the stud and the opposite wall; upright, it touches the stud at
+// rest too, but pushed 0.05 along -x it passes both. The second attempt must turn such a
+// pose upright (it touches the part being zeroed, which the attempt pushes it off).
+TEST(DisplacementZeroing, APoseTiltedAgainstThePartIsTurnedUprightThoughItTouchesThePart) {
+  const Scene scene = BoxScene({1, 1, 1},
+                               {BoxPart("stud", {0.95, -3, -0.5}, {1.1, 3, 0.5}, 2.0),
+                                BoxPart("minus-x", {-3, -3, -3}, {-1.1, 3, 3}),
+                                BoxPart("plus-x", {1.1, -3, -3}, {3, 3, 3})},
+                               {-2, -2, -12}, {2, 2, 12});
+  const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
+  const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions());
+  const V away(0.2, 0, 0);
+  Configuration tilted = At(0, 0, 0, {away});
+  tilted.robot.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(3.0 * M_PI / 180.0, V::UnitY()));
+  const Path before = {At(0, 0, -10, {V::Zero()}), tilted, At(0, 0, 10, {away})};
+  ASSERT_TRUE(VerifyPath(*checker, space, before, kResolution).valid);
+  Configuration upright = tilted;
+  upright.robot.rotation = Eigen::Quaterniond::Identity();
+  upright.offsets = {V::Zero()};
+  ASSERT_TRUE(checker->TouchesPart(upright, 0)) << "upright at rest it touches the stud";
+  Path path = before;
+  Path ceiling = before;
+  ZeroingOptions options;
+  options.fine_resolution = kFine;
+  ZeroingStats stats;
+  ASSERT_TRUE(ZeroPartDisplacement(*checker, space, path, ceiling, 0, kResolution, options, nullptr, WorkBudget(), stats));
+  EXPECT_EQ(stats.second_attempts, 1u);
+  EXPECT_EQ(stats.upright_zeroed, 1u);
+  EXPECT_EQ(MaxOffset(path, 0), 0.0);
+  EXPECT_TRUE(VerifyPath(*checker, space, path, kResolution).valid);
+  EXPECT_TRUE(VerifyPath(*checker, space, path, kFine).valid);
 }
 
 }  // namespace
