@@ -269,6 +269,15 @@ Scene BendScene() {
                   {-2, -2, -12}, {12, 2, 7});
 }
 
+// Zeroes slot 0 of `path` (ceiling: the path itself) at kResolution and kFine, with no depth
+// analyser; returns whether the attempt was kept.
+bool ZeroFirstPart(CollisionChecker& checker, const ConfigSpace& space, Path& path, ZeroingStats& stats) {
+  Path ceiling = path;
+  ZeroingOptions options;
+  options.fine_resolution = kFine;
+  return ZeroPartDisplacement(checker, space, path, ceiling, 0, kResolution, options, nullptr, WorkBudget(), stats);
+}
+
 TEST(DisplacementZeroing, ACornerIsPushedBackAlongTheLegItCameUp) {
   const Scene scene = BendScene();
   const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
@@ -277,11 +286,8 @@ TEST(DisplacementZeroing, ACornerIsPushedBackAlongTheLegItCameUp) {
   const Path before = {At(0, 0, -10, {V::Zero()}), At(0, 0, 5.2, {up}), At(10, 0, 5.0, {up})};
   ASSERT_TRUE(VerifyPath(*checker, space, before, kResolution).valid);
   Path path = before;
-  Path ceiling = before;
-  ZeroingOptions options;
-  options.fine_resolution = kFine;
   ZeroingStats stats;
-  ASSERT_TRUE(ZeroPartDisplacement(*checker, space, path, ceiling, 0, kResolution, options, nullptr, WorkBudget(), stats));
+  ASSERT_TRUE(ZeroFirstPart(*checker, space, path, stats));
   EXPECT_EQ(MaxOffset(path, 0), 0.0);
   EXPECT_TRUE(VerifyPath(*checker, space, path, kResolution).valid);
   EXPECT_TRUE(VerifyPath(*checker, space, path, kFine).valid);
@@ -314,11 +320,8 @@ TEST(DisplacementZeroing, APoseTiltedAgainstThePartIsTurnedUprightThoughItTouche
   upright.offsets = {V::Zero()};
   ASSERT_TRUE(checker->TouchesPart(upright, 0)) << "upright at rest it touches the stud";
   Path path = before;
-  Path ceiling = before;
-  ZeroingOptions options;
-  options.fine_resolution = kFine;
   ZeroingStats stats;
-  ASSERT_TRUE(ZeroPartDisplacement(*checker, space, path, ceiling, 0, kResolution, options, nullptr, WorkBudget(), stats));
+  ASSERT_TRUE(ZeroFirstPart(*checker, space, path, stats));
   EXPECT_EQ(stats.second_attempts, 1u);
   EXPECT_EQ(stats.upright_zeroed, 1u);
   EXPECT_EQ(MaxOffset(path, 0), 0.0);
