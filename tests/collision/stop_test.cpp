@@ -11,17 +11,16 @@
 
 #include <time.h>
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <thread>
 
 #include "collision/convex_decomposition.h"
 #include "collision/make_checker.h"
 #include "core/space/stop_condition.h"
 #include "tests/collision/test_scenes.h"
+#include "tests/support/test_time.h"
 
 namespace nudge::collision {
 namespace {
@@ -31,11 +30,7 @@ using testing::MakePart;
 using testing::MakeScene;
 using Clock = std::chrono::steady_clock;
 
-double TimeFactor() {
-  const char* text = std::getenv("NUDGE_TEST_TIME_FACTOR");
-  const double f = text != nullptr ? std::atof(text) : 1.0;
-  return f >= 1.0 ? f : 1.0;
-}
+using test::TestTimeFactor;
 
 /// A closed torus (radii R > r) of 2 * n * m triangles.
 TriangleMesh Torus(int n, int m, double R, double r) {
@@ -89,12 +84,10 @@ double ProcessCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-/// The half second allowed after a deadline is work until the next poll of the stop; on a
-/// loaded machine it takes longer in wall-clock time by wall / CPU (at most 4 times, so a
-/// build that sleeps past its deadline still fails).
+/// The half second allowed after a deadline is work until the next poll of the stop,
+/// stretched by the machine's load (test::LoadStretch).
 double AfterDeadlineAllowance(double wall_s, double cpu_s) {
-  const double stretch = cpu_s > 0.0 ? std::clamp(wall_s / cpu_s, 1.0, 4.0) : 1.0;
-  return 0.5 * TimeFactor() * stretch;
+  return 0.5 * TestTimeFactor() * test::LoadStretch(cpu_s, wall_s);
 }
 
 TEST(CollisionStop, TreeBuildingEndsAtTheDeadline) {
@@ -136,7 +129,7 @@ TEST(CollisionStop, TreeBuildingEndsOnTheInterrupt) {
   }
   signaller.join();
   EXPECT_TRUE(stopped);
-  EXPECT_LE(Seconds(began), 0.2 + 1.0 * TimeFactor());
+  EXPECT_LE(Seconds(began), 0.2 + 1.0 * TestTimeFactor());
 }
 
 TEST(CollisionStop, ConvexDecompositionEndsAtTheDeadline) {
@@ -151,7 +144,7 @@ TEST(CollisionStop, ConvexDecompositionEndsAtTheDeadline) {
   }
   const double took = Seconds(began);
   std::printf("convex decomposition stopped after %.3f s (deadline 0.2 s)\n", took);
-  EXPECT_LE(took, 0.2 * 1.05 + 0.5 * TimeFactor());
+  EXPECT_LE(took, 0.2 * 1.05 + 0.5 * TestTimeFactor());
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/test_time.h"
 #include "core/report/report_folder.h"
 #include "tests/core/file_text.h"
 
@@ -41,25 +42,6 @@ inline fs::path ModelsDir() { return fs::path(NUDGE_SOURCE_DIR) / "models"; }
 /// The scene file of bundled model `name` (models/NAME/scene.yaml).
 inline std::string BundledScene(const std::string& name) {
   return (ModelsDir() / name / "scene.yaml").string();
-}
-
-/// Wall-clock allowances of the limit and signal tests are multiplied by this
-/// (NUDGE_TEST_TIME_FACTOR, at least 1; tools/sanitize sets 3 for its slower build).
-/// How much a loaded machine stretched a run's wall clock: wall / CPU seconds, at least 1 and
-/// at most 4 (a process that sleeps past its deadline, waiting on something, must still
-/// fail). The work a run does after its deadline, until its next poll of the stop, is CPU
-/// work; on a machine whose other jobs leave it a third of a core it takes three times as
-/// long in wall-clock time, and an allowance for it is stretched by this.
-inline double LoadStretch(double cpu_seconds, double wall_seconds) {
-  if (!(cpu_seconds > 0.0) || !(wall_seconds > 0.0)) return 1.0;
-  const double stretch = wall_seconds / cpu_seconds;
-  return stretch < 1.0 ? 1.0 : stretch > 4.0 ? 4.0 : stretch;
-}
-
-inline double TestTimeFactor() {
-  const char* f = std::getenv("NUDGE_TEST_TIME_FACTOR");
-  const double v = f ? std::atof(f) : 1.0;
-  return v >= 1.0 ? v : 1.0;
 }
 
 /// The names of the files in a report folder but its manifest, sorted.
