@@ -44,6 +44,15 @@ foreach(stage IN LISTS NUDGE_CORE_STAGES)
 endforeach()
 target_compile_definitions(nudge_util PUBLIC NUDGE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(nudge_scene PRIVATE assimp::assimp yaml-cpp)  # the readers
+# The report page's 3D viewer copies three.js from Debian's libjs-three beside the page
+# (core/report/report_viewer.h); without it the page says so and links path.glb.
+find_path(NUDGE_THREE_JS_DIR build/three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+          DOC "Folder of three.js (libjs-three) for the report page's 3D viewer")
+if(NUDGE_THREE_JS_DIR)
+  target_compile_definitions(nudge_report PRIVATE NUDGE_THREE_JS_DIR="${NUDGE_THREE_JS_DIR}")
+else()
+  message(WARNING "nudge: no three.js (Debian package libjs-three): report pages get no 3D view")
+endif()
 
 # All of core/, for collision/, render/, tools/ and the tests.
 add_library(nudge_core INTERFACE)

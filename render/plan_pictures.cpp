@@ -8,6 +8,7 @@
 
 #include "core/util/atomic_file.h"
 #include "core/util/number_format.h"
+#include "core/report/report_viewer.h"
 #include "render/chart.h"
 #include "render/picture_view.h"
 
@@ -42,6 +43,7 @@ std::vector<std::string> PlanReportPageFileNames(const Scene& scene) {
     names.push_back("closeup-" + f + ".png");
     names.push_back("depth-" + f + ".png");
   }
+  for (const std::string& name : ViewerFileNames()) names.push_back(name);
   names.push_back("report.html");
   return names;
 }
@@ -168,8 +170,13 @@ std::vector<std::filesystem::path> WritePlanReportPage(const Scene& scene, const
   const std::vector<ReportPagePicture> pictures = WritePlanPictures(*renderer, scene, report, dir, options);
   std::vector<std::filesystem::path> files;
   for (const ReportPagePicture& p : pictures) files.push_back(dir / p.file);
+  ReportPage page = MakeReportPage(report, pictures);
+  if (options.path_glb != nullptr) {
+    for (const auto& file : WriteViewerFiles(dir, *options.path_glb, options.before_write)) files.push_back(file);
+    page.viewer_html = ViewerSection(ViewerUnavailableReason());
+  }
   if (options.before_write) options.before_write(dir / "report.html");
-  WriteFileAtomically(dir / "report.html", ReportHtml(MakeReportPage(report, pictures)));
+  WriteFileAtomically(dir / "report.html", ReportHtml(page));
   files.push_back(dir / "report.html");
   return files;
 }

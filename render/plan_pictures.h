@@ -10,6 +10,8 @@
 //                              zero: depth (band between its bounds), used displacement
 //                              and play along the path (render/chart.h)
 //   report.html                the page (core/report/report_html.h) linking all of them
+//   path-glb.js, three*.js     the page's 3D viewer of path.glb (core/report/report_viewer.h),
+//                              when PlanPictureOptions::path_glb is given
 // NAME is the part's name with every character outside [A-Za-z0-9._-] replaced by '_'
 // (and "-2", "-3", ... appended should two names collide, in the scene's order of the
 // active parts; a part keeps its fragment for both its files), so the names a run may
@@ -50,6 +52,9 @@ struct PlanPictureOptions {
   StopSignal stop;
   /// When given, set to whether the stop left out a picture that was to be drawn.
   bool* stopped_early = nullptr;
+  /// The bytes of the report's path.glb (render/gltf_export.h): when given, the page gets
+  /// the 3D viewer and its files (core/report/report_viewer.h) beside it.
+  const std::string* path_glb = nullptr;
 };
 
 /// Renders and writes the pictures and the chart for `report` (of a run on `scene`) into
@@ -60,7 +65,8 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
                                                  const PlanPictureOptions& options = {});
 
 /// What `nudge plan` calls after writing report.json: WritePlanPictures with an OSMesa
-/// renderer, then dir/report.html. Returns the files written (pictures, then the page).
+/// renderer, the viewer's files (with options.path_glb), then dir/report.html. Returns the
+/// files written (pictures, the viewer's, then the page).
 /// Throws std::runtime_error when no renderer can be created and
 /// std::filesystem::filesystem_error when a file cannot be written; the caller decides
 /// whether that fails the run (report.json is already there).

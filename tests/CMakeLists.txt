@@ -47,7 +47,9 @@ target_link_libraries(nudge_fcl_path_judge PUBLIC nudge_core PRIVATE fcl)
 # Core tests may use a real collision backend (planner tests on bundled scenes).
 nudge_add_test_folder(core nudge_core nudge_collision nudge_fcl_path_judge)
 nudge_add_test_folder(collision nudge_collision PkgConfig::BULLET_F64 fcl Threads::Threads)
-nudge_add_test_folder(tools nudge_core nudge_fcl_path_judge)
+# tinygltf reads path.glb back (tests/support/gltf_reading.h) in the render and tools tests.
+find_package(TinyGLTF REQUIRED)
+nudge_add_test_folder(tools nudge_core nudge_fcl_path_judge TinyGLTF::TinyGLTF)
 nudge_add_test_folder(support nudge_fcl_path_judge)
 nudge_add_test_folder(render nudge_render nudge_core)
 if(TARGET nudge_tools_tests)
@@ -69,6 +71,16 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME layering_check_fails_on_planted_includes
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.py
                    ${PROJECT_SOURCE_DIR})
+endif()
+
+# The report page's 3D viewer in headless Chromium (tests/tools/viewer_browser_test.py):
+# skipped, with a message, where chromium is not installed.
+if(Python3_Interpreter_FOUND AND TARGET nudge)
+  add_test(NAME report_viewer_in_browser
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_browser_test.py
+                   $<TARGET_FILE:nudge> ${PROJECT_SOURCE_DIR}/models/slot-tab/scene.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser_test)
+  set_tests_properties(report_viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # Fuzz targets: their corpora replay as ordinary tests in every build; the libFuzzer

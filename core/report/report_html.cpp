@@ -248,6 +248,7 @@ std::string ReportHtml(const ReportPage& page) {
     o << "</ul>\n";
   }
   for (const std::string& note : page.notes) o << "<p>" << HtmlEscape(note) << "</p>\n";
+  o << page.viewer_html;
 
   if (!page.pictures.empty()) {
     o << "<h2>Pictures</h2>\n";

@@ -68,6 +68,9 @@ struct ReportPage {
   std::vector<ReportPagePicture> pictures;
   /// Paragraphs after the sentences (e.g. min-play's "a failure is not a proof").
   std::vector<std::string> notes;
+  /// HTML of the 3D viewer's section (core/report/report_viewer.h), shown after the notes;
+  /// empty: none.
+  std::string viewer_html;
 };
 
 /// The page's data from a plan report (pictures added by the caller).

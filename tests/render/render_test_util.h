@@ -51,6 +51,21 @@ inline TriangleMesh Box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return m;
 }
 
+/// A flat square of side `size` centred on the origin at z = 0, as an n x n grid of
+/// squares of two triangles each: a mesh with many triangles.
+inline TriangleMesh Sheet(int n, double size = 1.0) {
+  TriangleMesh m;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) m.vertices.emplace_back(size * (double(i) / n - 0.5), size * (double(j) / n - 0.5), 0.0);
+  const auto v = [&](int a, int b) { return static_cast<std::uint32_t>(a * (n + 1) + b); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      m.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
+      m.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
+    }
+  return m;
+}
+
 /// Three boxes side by side along x, 20 apart: the robot (a 10-cube at x = -25), an
 /// active part (a 10-cube at 0, play 3) and a passive one (a 10-cube at 25).
 inline Scene ThreeBoxes() {

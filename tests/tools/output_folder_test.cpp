@@ -129,7 +129,8 @@ TEST(OutputFolderLock, ASecondRunExitsAtOnceAndTheFirstReportIsWhollyItsOwn) {
                                        dir, 600.0 * TestTimeFactor());
   ASSERT_TRUE(third.exited && third.exit_code == 0) << third.Describe() << third.out << third.err;
   EXPECT_EQ(json::parse(ReadFileText(out / "report.json"))["run_seed"], 3);
-  EXPECT_EQ(nudge::test::ReportFolderFiles(out), (std::vector<std::string>{"path.csv", "report.json"}));
+  EXPECT_EQ(nudge::test::ReportFolderFiles(out),
+            (std::vector<std::string>{"path.csv", "path.glb", "report.json"}));
   fs::remove_all(dir);
 }
 
@@ -188,7 +189,7 @@ TEST(OutputFolderUsersFiles, AreRefusedBeforeAnythingIsWrittenAndLeftAsTheyWere)
   const RunResult r = RunNudgeArgs(no_pictures, dir, 600.0 * TestTimeFactor());
   ASSERT_TRUE(r.exited && r.exit_code == 0) << r.Describe() << r.out << r.err;
   EXPECT_EQ(ReadFileText(out / "report.html"), "<p>my own notes on this assembly</p>\n");
-  EXPECT_EQ(nudge::test::ManifestNames(out), (std::vector<std::string>{"path.csv", "report.json"}));
+  EXPECT_EQ(nudge::test::ManifestNames(out), (std::vector<std::string>{"path.csv", "path.glb", "report.json"}));
 
   // A picture's name, in a folder nudge has written to before (its files are in the
   // manifest), and a per-part path of min-play.

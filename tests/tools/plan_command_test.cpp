@@ -251,7 +251,8 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
   // The folder's manifest lists every file the run wrote, pictures included, so a rerun
   // without pictures leaves none of the first run's.
   EXPECT_EQ(nudge::test::ManifestNames(out), nudge::test::ReportFolderFiles(out));
-  for (const char* file : {"overview.png", "closeup-screw-B.png", "report.html"})
+  for (const char* file : {"overview.png", "closeup-screw-B.png", "report.html", "path.glb", "path-glb.js",
+                           "three.min.js"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   const Outcome again = RunNudge("plan " + BundledScene("fig1-screws") + " -o " + out.string() +
                                      " --seed 1 --max-iterations 100000 --no-pictures",
@@ -260,7 +261,8 @@ TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
   std::vector<std::string> left;
   for (const auto& entry : fs::directory_iterator(out)) left.push_back(entry.path().filename().string());
   std::sort(left.begin(), left.end());
-  EXPECT_EQ(left, (std::vector<std::string>{nudge::ReportFolder::kManifest, "path.csv", "report.json"}));
+  EXPECT_EQ(left,
+            (std::vector<std::string>{nudge::ReportFolder::kManifest, "path.csv", "path.glb", "report.json"}));
   fs::remove_all(dir);
 }
 

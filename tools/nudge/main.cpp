@@ -10,6 +10,7 @@
 #include "collision/bullet_self_check.h"
 #include "tools/nudge/check_command.h"
 #include "tools/nudge/exit_codes.h"
+#include "tools/nudge/export_command.h"
 #include "tools/nudge/min_play_command.h"
 #include "tools/nudge/plan_command.h"
 #include "tools/nudge/render_command.h"
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
   study.Register(app);
   MinPlayCommand min_play;
   min_play.Register(app);
+  ExportCommand export_command;
+  export_command.Register(app);
 
   // CLI11 reports a mistyped command as "A subcommand is required"; name the word instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -79,5 +82,6 @@ int main(int argc, char** argv) {
   if (render.Chosen()) return render.Run();
   if (study.Chosen()) return study.Run();
   if (min_play.Chosen()) return min_play.Run();
+  if (export_command.Chosen()) return export_command.Run();
   return kExitBadInput;
 }

@@ -26,6 +26,7 @@
 #include "core/report/report_folder.h"
 #include "core/solve/solve_and_analyse.h"
 #include "core/space/stop_condition.h"
+#include "render/gltf_export.h"
 #include "render/plan_pictures.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
@@ -181,7 +182,7 @@ int PlanCommand::Run() const {
     try {
       held.emplace(dir);
       folder.emplace(dir);
-      std::vector<std::string> names = {"report.json", "path.csv"};
+      std::vector<std::string> names = {"report.json", "path.csv", "path.glb"};
       if (scene_for_pictures != nullptr)
         for (const std::string& name : render::PlanReportPageFileNames(*scene_for_pictures))
           names.push_back(name);
@@ -301,9 +302,13 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  // The scene and the path in 3D (render/gltf_export.h), when the scene was read.
+  const bool has_scene = !scene.robot.mesh.Empty();
+  const std::string glb = has_scene ? render::PathGlb(scene, report.path, report.planner.interpolation) : "";
   try {
     folder.Stage("report.json", ReportJsonText(report));
     folder.Stage("path.csv", PathCsv(report.path, report.part_names));
+    if (has_scene) folder.Stage("path.glb", glb);
     folder.Commit();
   } catch (const fs::filesystem_error& e) {
     std::cerr << "nudge plan: cannot write the report: " << e.what() << "\n";
@@ -321,6 +326,7 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
       pictures.stop = stop;  // no picture is started after it
       bool cut = false;
       pictures.stopped_early = &cut;
+      if (has_scene) pictures.path_glb = &glb;
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
       std::cout << "pictures: " << files.size() << " files"
                 << (!cut                ? ""
