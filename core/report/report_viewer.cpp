@@ -156,7 +156,7 @@ constexpr const char* kViewerScript = R"js(
     var radius = Math.max(bounds.getSize(new THREE.Vector3()).length() / 2, 1e-9);
     camera.near = radius / 100;
     camera.far = radius * 100;
-    camera.position.copy(centre).add(new THREE.Vector3(1.0, 0.7, 1.3).normalize().multiplyScalar(radius * 3.2));
+    camera.position.copy(centre).add(new THREE.Vector3(1.0, 0.7, 1.3).normalize().multiplyScalar(radius * 2.4));
     camera.updateProjectionMatrix();
     controls.target.copy(centre);
     controls.update();

@@ -113,7 +113,7 @@ TEST(ExportCommand, BadInputAndNoPath) {
   const fs::path dir = FreshScratch("export_bad");
   auto run = RunNudge("export " + (dir / "missing").string() + " --format csv -o " + (dir / "x").string(), dir);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("missing/report.json"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("export_bad/missing: cannot open the file"), std::string::npos) << run.err;
   run = RunNudge("export " + dir.string() + " --format gltf -o " + (dir / "x").string(), dir);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("--format"), std::string::npos) << run.err;
