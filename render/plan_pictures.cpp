@@ -171,7 +171,12 @@ std::vector<std::filesystem::path> WritePlanReportPage(const Scene& scene, const
   std::vector<std::filesystem::path> files;
   for (const ReportPagePicture& p : pictures) files.push_back(dir / p.file);
   ReportPage page = MakeReportPage(report, pictures);
-  if (options.path_glb != nullptr) {
+  // The 3D view copies three.js (about 1 MB, each file synced to disk): like a picture, it
+  // is not started once the stop is reached, and the page then says so.
+  if (options.path_glb != nullptr && options.stop.Stopped()) {
+    page.viewer_html = ViewerSection(options.stop.Interrupted() ? "the run was interrupted before it was written"
+                                                                : "the time limit ran out before it was written");
+  } else if (options.path_glb != nullptr) {
     for (const auto& file : WriteViewerFiles(dir, *options.path_glb, options.before_write)) files.push_back(file);
     page.viewer_html = ViewerSection(ViewerUnavailableReason());
   }

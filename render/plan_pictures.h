@@ -11,7 +11,8 @@
 //                              and play along the path (render/chart.h)
 //   report.html                the page (core/report/report_html.h) linking all of them
 //   path-glb.js, three*.js     the page's 3D viewer of path.glb (core/report/report_viewer.h),
-//                              when PlanPictureOptions::path_glb is given
+//                              when PlanPictureOptions::path_glb is given and the stop has
+//                              not been reached (else the page says why there is none)
 // NAME is the part's name with every character outside [A-Za-z0-9._-] replaced by '_'
 // (and "-2", "-3", ... appended should two names collide, in the scene's order of the
 // active parts; a part keeps its fragment for both its files), so the names a run may

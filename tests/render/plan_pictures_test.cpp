@@ -94,7 +94,10 @@ TEST(PlanReportPageFileNames, ListEveryFileWrittenAndOneFragmentPerPart) {
   const PlanReport report = WitnessReport(scene);
   const fs::path dir = FreshDir("names");
   const std::vector<std::string> names = PlanReportPageFileNames(scene);
-  for (const fs::path& f : WritePlanReportPage(scene, report, dir, SmallPictures()))
+  PlanPictureOptions with_viewer = SmallPictures();
+  const std::string glb = "glTF";  // the viewer's files too (the bytes are not read here)
+  with_viewer.path_glb = &glb;
+  for (const fs::path& f : WritePlanReportPage(scene, report, dir, with_viewer))
     EXPECT_NE(std::find(names.begin(), names.end(), f.filename().string()), names.end()) << f;
   fs::remove_all(dir);
 
@@ -105,7 +108,8 @@ TEST(PlanReportPageFileNames, ListEveryFileWrittenAndOneFragmentPerPart) {
   two.parts.back().name = "t/b";
   EXPECT_EQ(PlanReportPageFileNames(two),
             (std::vector<std::string>{"overview.png", "displacement.png", "closeup-t_b.png", "depth-t_b.png",
-                                      "closeup-t_b-2.png", "depth-t_b-2.png", "report.html"}));
+                                      "closeup-t_b-2.png", "depth-t_b-2.png", "path-glb.js", "three.min.js",
+                                      "three-GLTFLoader.js", "three-OrbitControls.js", "report.html"}));
 }
 
 // nudge plan lists each file in the folder's manifest in this call, so a run killed while
@@ -115,6 +119,8 @@ TEST(WritePlanReportPage, AnnouncesEachFileBeforeWritingIt) {
   const PlanReport report = WitnessReport(scene);
   const fs::path dir = FreshDir("announce");
   PlanPictureOptions options = SmallPictures();
+  const std::string glb = "glTF";
+  options.path_glb = &glb;
   std::vector<fs::path> announced;
   options.before_write = [&](const fs::path& file) {
     EXPECT_FALSE(fs::exists(file)) << file << " was announced after it was written";
@@ -139,6 +145,8 @@ TEST(WritePlanReportPage, InterruptStopsAfterThePictureBeingDrawn) {
   options.stop = StopSignal(&interrupt, std::nullopt);
   bool stopped_early = false;
   options.stopped_early = &stopped_early;
+  const std::string glb = "glTF";
+  options.path_glb = &glb;  // the 3D view is not started after the stop either
   options.before_write = [&](const fs::path& file) {
     if (file.filename() == "closeup-tab.png") interrupt = true;
   };
@@ -150,6 +158,8 @@ TEST(WritePlanReportPage, InterruptStopsAfterThePictureBeingDrawn) {
   const std::string html = nudge::test::ReadFileText(dir / "report.html");
   EXPECT_NE(html.find("<img src=\"closeup-tab.png\""), std::string::npos) << html;
   EXPECT_EQ(html.find("displacement.png"), std::string::npos) << html;
+  EXPECT_FALSE(fs::exists(dir / "three.min.js"));
+  EXPECT_NE(html.find("No 3D view here: the run was interrupted before it was written"), std::string::npos);
   fs::remove_all(dir);
 }
 
