@@ -126,6 +126,17 @@ double CheckedResolution(const Scene& scene, const PlannerOptions& options, bool
   return resolution;
 }
 
+std::string ActiveResolutionNote(const Scene& scene, const PlannerOptions& options, const ResolutionOrigin& origin) {
+  if (origin.key != "--active" || options.resolution) return "";
+  const double resolution = DefaultResolution(scene);
+  const double robot_default = scene.robot.BoundingRadius() / 100.0;
+  if (!(resolution < robot_default)) return "";
+  const std::string u = UnitsName(scene.units);
+  return "--active lowers the default resolution to " + Number(resolution) + " " + u + " (" + origin.how +
+         ") from " + Number(robot_default) + " " + u + " (the robot's radius / 100): the search checks " +
+         Number(robot_default / resolution) + " times finer and may take that much longer; give --resolution to choose";
+}
+
 std::string DescribeResolution(const Scene& scene, const PlannerOptions& options, const ResolutionOrigin& origin) {
   const std::string u = UnitsName(scene.units);
   const double resolution = options.resolution.value_or(DefaultResolution(scene));

@@ -69,6 +69,12 @@ void CheckResolution(const Scene& scene, ObstacleInterpolation mode, double reso
 double CheckedResolution(const Scene& scene, const PlannerOptions& options,
                          bool resolution_on_command_line, const std::string& plays_key = "");
 
+/// A note for `plan` and `check` when `--active` gave the play that sets the default
+/// resolution (play / 10) finer than the robot's radius / 100 would be: the search then
+/// checks finer and may take much longer (issue 22: alpha-1.5 with `--active world:1`
+/// went from 0.69 s to a timeout, said only in report.json). "" otherwise.
+std::string ActiveResolutionNote(const Scene& scene, const PlannerOptions& options, const ResolutionOrigin& origin);
+
 /// One line for `nudge check`: the resolution, what set it, and the finest allowed.
 std::string DescribeResolution(const Scene& scene, const PlannerOptions& options,
                                const ResolutionOrigin& origin);

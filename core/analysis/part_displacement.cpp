@@ -35,7 +35,10 @@ std::vector<PartDisplacement> SummariseDisplacements(const Scene& scene, const P
       }
     }
   }
-  for (auto& d : out) d.moved = d.max_displacement > resolution;
+  for (auto& d : out) {
+    d.moved = d.max_displacement > 0.0;
+    d.below_resolution = d.moved && d.max_displacement <= resolution;
+  }
   return out;
 }
 

@@ -6,8 +6,11 @@
 // The displacement of part p along a path is the largest |offset| over its configurations
 // (with linear interpolation the offsets between two configurations are convex
 // combinations, never longer; with teleportation a segment holds its end's offsets). A
-// part moved when that maximum exceeds the resolution: smaller displacements are below
-// what the path's checking can tell from zero.
+// part moved when that maximum is not zero (the post-processing sets the offsets of a
+// part it finds not needed to exactly zero): "moved" is never compared with the
+// resolution, so a path that uses 0.83 of a play never says the part did not move. A
+// displacement at most the resolution is flagged (below_resolution): the path's checks
+// cannot tell it from zero, and the summary says so next to the number.
 
 #include <cstddef>
 #include <string>
@@ -27,7 +30,8 @@ struct PartDisplacement {
   double max_displacement = 0.0;  ///< max over the path of |offset|
   Eigen::Vector3d displacement_at_max = Eigen::Vector3d::Zero();  ///< the offset there
   std::size_t configuration_at_max = 0;  ///< its configuration index (0 on an empty path)
-  bool moved = false;             ///< max_displacement > resolution
+  bool moved = false;             ///< max_displacement > 0
+  bool below_resolution = false;  ///< moved, but max_displacement <= the resolution
 };
 
 /// One entry per active part of `scene`, in Scene::ActivePartIndices() order (the order

@@ -72,18 +72,40 @@ json PostProcessJson(const std::optional<PostProcessResult>& post) {
   return j;
 }
 
+json ConfigurationJson(const Configuration& c, const std::vector<std::string>& names) {
+  json offsets = json::object();
+  for (std::size_t q = 0; q < c.offsets.size() && q < names.size(); ++q) offsets[names[q]] = Vector3Json(c.offsets[q]);
+  const Eigen::Quaterniond& r = c.robot.rotation;
+  const AxisAngleDeg turn = AxisAngleDegFromRotation(r);
+  return {{"position", Vector3Json(c.robot.position)},
+          {"quaternion", json::array({r.w(), r.x(), r.y(), r.z()})},
+          {"angle_deg", turn.degrees},
+          {"axis", Vector3Json(turn.axis)},
+          {"offsets", std::move(offsets)}};
+}
+
 json PathJson(const Path& path, const std::vector<std::string>& names) {
   json out = json::array();
-  for (const Configuration& c : path) {
-    json offsets = json::object();
-    for (std::size_t q = 0; q < c.offsets.size() && q < names.size(); ++q)
-      offsets[names[q]] = Vector3Json(c.offsets[q]);
-    const Eigen::Quaterniond& r = c.robot.rotation;
-    out.push_back({{"position", Vector3Json(c.robot.position)},
-                   {"quaternion", json::array({r.w(), r.x(), r.y(), r.z()})},
-                   {"offsets", std::move(offsets)}});
-  }
+  for (const Configuration& c : path) out.push_back(ConfigurationJson(c, names));
   return out;
+}
+
+json DiagnosisJson(const std::optional<FailureDiagnosis>& d, const std::vector<std::string>& names) {
+  if (!d) return nullptr;
+  json contacts = json::array();
+  for (const DiagnosedContact& c : d->contacts)
+    contacts.push_back({{"name", c.name},
+                        {"role", c.active ? "active" : "passive"},
+                        {"play", c.play},
+                        {"offset", c.offset},
+                        {"at_play_limit", c.at_play_limit}});
+  return {{"closest", ConfigurationJson(d->closest, names)},
+          {"distance", d->distance},
+          {"contacts", std::move(contacts)},
+          {"next_step", ToString(d->next)},
+          {"part", d->part},
+          {"suggested_play", d->suggested_play},
+          {"suggestion", d->suggestion}};
 }
 
 json PartsJson(const PlanReport& r) {
@@ -99,6 +121,8 @@ json PartsJson(const PlanReport& r) {
     // A json value, not a std::optional<double>: GCC 12 warned falsely that the optional's
     // value may be used uninitialized once inlined into the initializer list below.
     const json min_play = q < r.min_play.size() && r.min_play[q] ? json(*r.min_play[q]) : json(nullptr);
+    const json least = q < r.least_displacement.size() && r.least_displacement[q] ? json(*r.least_displacement[q])
+                                                                                  : json(nullptr);
     out.push_back({{"name", d.name},
                    {"play", d.play},
                    {"max_displacement", d.max_displacement},
@@ -108,6 +132,8 @@ json PartsJson(const PlanReport& r) {
                    {"direction_text", DescribeDirection(d.displacement_at_max)},
                    {"configuration_at_max", d.configuration_at_max},
                    {"moved", d.moved},
+                   {"below_resolution", d.below_resolution},
+                   {"least_displacement", least},
                    {"penetration_depth", pd},
                    {"needed", necessity ? json(necessity->needed ? "needed" : "not_needed") : json(nullptr)},
                    {"necessity", necessity ? ToJson(*necessity) : json(nullptr)},
@@ -167,6 +193,8 @@ PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
   r.parts = SummariseDisplacements(scene, r.path, effective.resolution.value_or(0.0));
   r.penetration = std::move(stages.penetration);
   r.necessity = std::move(stages.necessity);
+  r.least_displacement = std::move(stages.least_displacement);
+  r.diagnosis = std::move(stages.diagnosis);
   return r;
 }
 
@@ -191,6 +219,7 @@ json ToJson(const PlanReport& r) {
   j["waypoints"] = r.path.size();
   j["path"] = PathJson(r.path, r.part_names);
   j["parts"] = PartsJson(r);
+  j["diagnosis"] = DiagnosisJson(r.diagnosis, r.part_names);
   j["penetration_depth"] =
       r.penetration ? json{{"ran", true},
                            {"samples", r.penetration->samples},

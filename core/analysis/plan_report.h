@@ -29,6 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/analysis/failure_diagnosis.h"
 #include "core/analysis/part_displacement.h"
 #include "core/analysis/necessity_verdict.h"
 #include "core/path/path_postprocess.h"
@@ -69,6 +70,13 @@ struct PlanReport {
   /// parts[].min_play when a minimal-play search computed it (`nudge min-play`); empty or
   /// one per active part. Null otherwise.
   std::vector<std::optional<double>> min_play;
+  /// parts[].least_displacement: `nudge plan`'s quick least displacement along the found
+  /// path (core/analysis/least_displacement.h), an upper bound on the least play; empty or
+  /// one per active part, null where it was not computed.
+  std::vector<std::optional<double>> least_displacement;
+  /// "diagnosis": where a search that found no path came closest to the goal
+  /// (core/analysis/failure_diagnosis.h); null when it did not run.
+  std::optional<FailureDiagnosis> diagnosis;
 };
 
 /// What the stages of one run produced, in the order they ran: the report is made of
@@ -98,6 +106,10 @@ struct PlanStages {
   bool necessity_interrupted = false;
   /// The deadline ended the necessity test before every verdict was reached.
   bool necessity_timed_out = false;
+  /// The quick least displacement of the reported path (PlanReport::least_displacement).
+  std::vector<std::optional<double>> least_displacement;
+  /// The diagnosis of a search that found no path (PlanReport::diagnosis).
+  std::optional<FailureDiagnosis> diagnosis;
 };
 
 /// The status a run's stages give it (see the header comment): FinalStatus of the search

@@ -65,4 +65,16 @@ Eigen::Vector3d RpyDegFromRotation(const Eigen::Quaterniond& rotation) {
   return Eigen::Vector3d(roll, pitch, yaw) / kDegToRad;
 }
 
+AxisAngleDeg AxisAngleDegFromRotation(const Eigen::Quaterniond& rotation) {
+  // q and -q are one rotation: w >= 0 gives the turn of at most 180 degrees.
+  const Eigen::Quaterniond q = rotation.w() < 0.0 ? Eigen::Quaterniond(-rotation.coeffs()) : rotation;
+  const double s = q.vec().norm();
+  AxisAngleDeg out;
+  if (!(s > 0.0)) return out;
+  out.axis = q.vec() / s;
+  // atan2 keeps full precision at small angles, where acos(w) does not.
+  out.degrees = 2.0 * std::atan2(s, q.w()) * 180.0 / std::numbers::pi;
+  return out;
+}
+
 }  // namespace nudge

@@ -30,4 +30,12 @@ Eigen::Quaterniond RotationFromWxyz(double w, double x, double y, double z);
 /// pitch in [-90, 90].
 Eigen::Vector3d RpyDegFromRotation(const Eigen::Quaterniond& rotation);
 
+/// A rotation as a turn of `degrees` in [0, 180] about the unit `axis` (right-handed);
+/// the identity is 0 degrees about +z.
+struct AxisAngleDeg {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double degrees = 0.0;
+};
+AxisAngleDeg AxisAngleDegFromRotation(const Eigen::Quaterniond& rotation);
+
 }  // namespace nudge

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/geometry/pose.h"
 #include "core/util/demand.h"
 #include "core/util/input_error.h"
 #include "core/util/number_format.h"
@@ -14,6 +15,8 @@ namespace nudge {
 namespace {
 
 constexpr const char* kRobotColumns[] = {"index", "x", "y", "z", "qw", "qx", "qy", "qz"};
+/// After kRobotColumns since issue 22; files without them are still read.
+constexpr const char* kAngleColumns[] = {"angle_deg", "axis_x", "axis_y", "axis_z"};
 constexpr const char* kOffsetSuffixes[] = {".dx", ".dy", ".dz"};
 
 std::string Quote(const std::string& field) {
@@ -29,6 +32,12 @@ std::string Quote(const std::string& field) {
 std::string Number(double v) {
   if (v == 0.0) return "0";  // also -0
   return FormatSignificant(v, 17);
+}
+
+/// The angle columns: for the eye, so 6 significant digits, and 0 below 1e-9.
+std::string Rounded(double v) {
+  if (std::abs(v) < 1e-9) return "0";
+  return FormatSignificant(v, 6);
 }
 
 /// Splits one CSV record; a quoted field may hold commas, doubled quotes and line breaks
@@ -102,6 +111,10 @@ void WritePathCsv(std::ostream& out, const Path& path, const std::vector<std::st
     if (!header.empty()) header += ',';
     header += c;
   }
+  for (const char* c : kAngleColumns) {
+    header += ',';
+    header += c;
+  }
   for (const auto& name : part_names)
     for (const char* s : kOffsetSuffixes) {
       header += ',';
@@ -118,6 +131,9 @@ void WritePathCsv(std::ostream& out, const Path& path, const std::vector<std::st
     out << j << "," << Number(c.robot.position.x()) << "," << Number(c.robot.position.y()) << ","
         << Number(c.robot.position.z()) << "," << Number(q.w()) << "," << Number(q.x()) << ","
         << Number(q.y()) << "," << Number(q.z());
+    const AxisAngleDeg turn = AxisAngleDegFromRotation(q);
+    out << "," << Rounded(turn.degrees) << "," << Rounded(turn.axis.x()) << "," << Rounded(turn.axis.y()) << ","
+        << Rounded(turn.axis.z());
     for (const auto& o : c.offsets)
       out << "," << Number(o.x()) << "," << Number(o.y()) << "," << Number(o.z());
     out << "\n";
@@ -136,14 +152,18 @@ PathTable ReadPathCsv(std::istream& in, const std::string& file_name) {
   int line = 0;
   if (!ReadRecord(in, fields, line, file_name))
     throw InputError(file_name, std::nullopt, "", "empty file; expected a header line");
-  const std::size_t robot_columns = std::size(kRobotColumns);
+  const std::size_t pose_columns = std::size(kRobotColumns);
+  const bool angles = fields.size() > pose_columns && fields[pose_columns] == kAngleColumns[0];
+  const std::size_t robot_columns = pose_columns + (angles ? std::size(kAngleColumns) : 0);
   if (fields.size() < robot_columns || (fields.size() - robot_columns) % 3 != 0)
-    throw InputError(file_name, line, "", "expected a header of 8 + 3 per part columns, got " +
-                                              std::to_string(fields.size()));
-  for (std::size_t c = 0; c < robot_columns; ++c)
-    if (fields[c] != kRobotColumns[c])
+    throw InputError(file_name, line, "", "expected a header of " + std::to_string(robot_columns) +
+                                              " + 3 per part columns, got " + std::to_string(fields.size()));
+  for (std::size_t c = 0; c < robot_columns; ++c) {
+    const char* expected = c < pose_columns ? kRobotColumns[c] : kAngleColumns[c - pose_columns];
+    if (fields[c] != expected)
       throw InputError(file_name, line, "column " + std::to_string(c + 1),
-                       "expected \"" + std::string(kRobotColumns[c]) + "\", got \"" + fields[c] + "\"");
+                       "expected \"" + std::string(expected) + "\", got \"" + fields[c] + "\"");
+  }
   for (std::size_t c = robot_columns; c < fields.size(); c += 3) {
     const std::string& first = fields[c];
     const std::string suffix = kOffsetSuffixes[0];
@@ -165,7 +185,8 @@ PathTable ReadPathCsv(std::istream& in, const std::string& file_name) {
                                                 std::to_string(fields.size()));
     std::vector<double> v(columns);
     for (std::size_t c = 0; c < columns; ++c) {
-      const std::string column = c < robot_columns ? kRobotColumns[c]
+      const std::string column = c < pose_columns    ? kRobotColumns[c]
+                                 : c < robot_columns ? kAngleColumns[c - pose_columns]
                                                    : table.part_names[(c - robot_columns) / 3] +
                                                          kOffsetSuffixes[(c - robot_columns) % 3];
       v[c] = ParseNumber(fields[c], file_name, line, column);

@@ -228,6 +228,11 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
     result.thread = w;
   } else {
     result.status = outcomes[0].status;
+    const auto nearest = std::min_element(outcomes.begin(), outcomes.end(), [](const auto& a, const auto& b) {
+      return a.closest_distance < b.closest_distance;
+    });
+    result.closest = nearest->closest;
+    result.closest_distance = nearest->closest_distance;
   }
   result.counters.time_s = elapsed();
   return result;

@@ -80,7 +80,10 @@ void RrtPlanner::NoteNewNodes(std::size_t tree, std::size_t count) {
   if (tree != 0) return;
   const SearchTree& t = trees_[0];
   for (std::size_t i = t.Size() - count; i < t.Size(); ++i)
-    distance_to_goal_ = std::min(distance_to_goal_, space_.RobotDistance(t.At(i), goal_));
+    if (const double d = space_.RobotDistance(t.At(i), goal_); d < distance_to_goal_) {
+      distance_to_goal_ = d;
+      closest_node_ = i;
+    }
 }
 
 std::optional<std::size_t> RrtPlanner::TryReachGoal(std::size_t x) {
@@ -174,6 +177,8 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop,
     out.counters.time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     if (status == PlanStatus::kSolved) out.path = std::move(path_);
+    out.closest = trees_[0].At(closest_node_);
+    out.closest_distance = distance_to_goal_;
     return out;
   };
   auto solved_at = [&](std::size_t goal_node) {

@@ -53,6 +53,10 @@ struct SearchOutcome {
   PlanStatus status = PlanStatus::kTimeout;
   Path path;               ///< start to goal when solved
   PlanCounters counters;   ///< time_s: this search's wall-clock time
+  /// The start tree's node nearest the goal (ConfigSpace::RobotDistance) and that
+  /// distance: where the search came closest (a failed run's diagnosis).
+  Configuration closest;
+  double closest_distance = 0.0;
 };
 
 class RrtPlanner {
@@ -104,6 +108,7 @@ class RrtPlanner {
   NarrowPassageSampler narrow_;         ///< PlannerOptions::narrow_sampler
   std::uint64_t narrow_checks_ = 0;     ///< collision queries of the narrow-passage tests
   double distance_to_goal_ = 0.0;
+  std::size_t closest_node_ = 0;  ///< start-tree node at distance_to_goal_
   Path path_;
   bool ran_ = false;
 };

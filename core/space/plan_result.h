@@ -4,6 +4,7 @@
 // the post-processing of paths and the report writer.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ struct PlanResult {
   int thread = 0;          ///< the winning thread's index (0 with one thread)
   /// Why the start or goal is invalid (names the part), empty otherwise.
   std::string message;
+  /// When the search ran and did not solve: the configuration of the start tree nearest
+  /// the goal (robot-wise, ConfigSpace::RobotDistance) and that distance, where the
+  /// search came closest (core/analysis/failure_diagnosis.h).
+  std::optional<Configuration> closest;
+  double closest_distance = 0.0;
 };
 
 }  // namespace nudge

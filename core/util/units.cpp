@@ -32,4 +32,9 @@ std::optional<double> MetresPerUnit(Units units) {
   return std::nullopt;
 }
 
+std::string WithUnits(const std::string& number, Units units) {
+  if (units == Units::kUnspecified) return number + (number == "1" || number == "-1" ? " unit" : " units");
+  return number + " " + UnitsName(units);
+}
+
 }  // namespace nudge

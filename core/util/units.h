@@ -20,6 +20,9 @@ enum class Units {
 std::optional<Units> ParseUnits(std::string_view text);
 /// The scene-format spelling ("mm", ...); "units" for kUnspecified.
 std::string UnitsName(Units units);
+/// A printed number with its unit: "1.5 mm"; for kUnspecified "1 unit" when the number
+/// is "1", else "0.5 units" (never "1 units").
+std::string WithUnits(const std::string& number, Units units);
 /// Metres per unit; nullopt for kUnspecified.
 std::optional<double> MetresPerUnit(Units units);
 

@@ -315,7 +315,7 @@ TEST(PlanCommand, IterationLimitIsExitOneWithATimeoutReport) {
   EXPECT_TRUE(report["parts"].empty()) << "no active part left";
   EXPECT_EQ(report["postprocess"]["ran"], false);
   EXPECT_NE(run.out.find("not solved"), std::string::npos) << run.out;
-  EXPECT_EQ(ReadFileText(dir / "out" / "path.csv"), "index,x,y,z,qw,qx,qy,qz\n");
+  EXPECT_EQ(ReadFileText(dir / "out" / "path.csv"), "index,x,y,z,qw,qx,qy,qz,angle_deg,axis_x,axis_y,axis_z\n");
   fs::remove_all(dir);
 }
 

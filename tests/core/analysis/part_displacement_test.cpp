@@ -40,7 +40,12 @@ TEST(PartDisplacement, MaximumOverThePathWithItsVectorAndConfiguration) {
   EXPECT_EQ(parts[1].part_index, 2u);
   EXPECT_DOUBLE_EQ(parts[1].max_displacement, 0.002);
   EXPECT_EQ(parts[1].configuration_at_max, 2u);
-  EXPECT_FALSE(parts[1].moved) << "0.002 is below the resolution 0.01";
+  // Issue 22: "moved" is never compared with the resolution (the summary once said "world
+  // did not move" of a path that used 0.83 of its play, resolution 1.97); a displacement
+  // below the resolution is flagged instead.
+  EXPECT_TRUE(parts[1].moved) << "0.002 is not zero";
+  EXPECT_TRUE(parts[1].below_resolution) << "0.002 is below the resolution 0.01";
+  EXPECT_FALSE(parts[0].below_resolution);
 }
 
 TEST(PartDisplacement, EmptyPathMovesNothing) {
@@ -50,6 +55,7 @@ TEST(PartDisplacement, EmptyPathMovesNothing) {
     EXPECT_EQ(p.max_displacement, 0.0);
     EXPECT_EQ(p.displacement_at_max, V::Zero());
     EXPECT_FALSE(p.moved);
+    EXPECT_FALSE(p.below_resolution);
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include "core/path/path_csv.h"
 
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -35,8 +36,31 @@ TEST(PathCsv, HeaderAndRows) {
   c.offsets = {V(0, 0, 0), V(1.5, 0, -0.25)};
   const std::string text = PathCsv({c}, {"screw-A", "screw-B"});
   EXPECT_EQ(text,
-            "index,x,y,z,qw,qx,qy,qz,screw-A.dx,screw-A.dy,screw-A.dz,screw-B.dx,screw-B.dy,screw-B.dz\n"
-            "0,0.5,0,110,1,0,0,0,0,0,0,1.5,0,-0.25\n");
+            "index,x,y,z,qw,qx,qy,qz,angle_deg,axis_x,axis_y,axis_z,screw-A.dx,screw-A.dy,screw-A.dz,screw-B.dx,"
+            "screw-B.dy,screw-B.dz\n"
+            "0,0.5,0,110,1,0,0,0,0,0,0,1,0,0,0,1.5,0,-0.25\n");
+}
+
+// Issue 22: the rotation also as degrees about an axis, for reading by eye.
+TEST(PathCsv, RotationAsDegreesAboutAnAxis) {
+  Configuration c;
+  c.robot.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, V::UnitZ()));
+  Configuration d;  // -q is the same turn: written as 120 degrees, never 240
+  d.robot.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(2 * std::numbers::pi / 3, V(0, -1, 0)));
+  d.robot.rotation.coeffs() *= -1.0;
+  const std::string text = PathCsv({c, d}, {});
+  EXPECT_NE(text.find(",90,0,0,1\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(",120,0,-1,0\n"), std::string::npos) << text;
+}
+
+TEST(PathCsv, ReadsTheOlderLayoutWithoutAngles) {
+  std::istringstream in("index,x,y,z,qw,qx,qy,qz,a.dx,a.dy,a.dz\n0,1,2,3,0,0,0,1,0.5,0,0\n");
+  const PathTable table = ReadPathCsv(in);
+  ASSERT_EQ(table.part_names, std::vector<std::string>{"a"});
+  ASSERT_EQ(table.path.size(), 1u);
+  EXPECT_EQ(table.path[0].robot.position, V(1, 2, 3));
+  EXPECT_EQ(table.path[0].robot.rotation.z(), 1.0);
+  EXPECT_EQ(table.path[0].offsets[0], V(0.5, 0, 0));
 }
 
 TEST(PathCsv, RoundTripsBitForBit) {
@@ -74,6 +98,8 @@ TEST(PathCsv, MalformedFilesNameLineAndColumn) {
   const std::string header = "index,x,y,z,qw,qx,qy,qz,a.dx,a.dy,a.dz\n";
   EXPECT_EQ(ErrorOf(""), "p.csv: empty file; expected a header line");
   EXPECT_EQ(ErrorOf("index,x,y\n"), "p.csv:1: expected a header of 8 + 3 per part columns, got 3");
+  EXPECT_EQ(ErrorOf("index,x,y,z,qw,qx,qy,qz,angle_deg,axis_x,axis_y,ax_z\n"),
+            "p.csv:1: column 12: expected \"axis_z\", got \"ax_z\"");
   EXPECT_EQ(ErrorOf("index,x,y,z,qw,qx,qy,qz,a.dx,a.dy,b.dz\n"),
             "p.csv:1: column 11: expected \"a.dz\", got \"b.dz\"");
   EXPECT_EQ(ErrorOf(header + "0,1,2,3,1,0,0,0,0,0\n"), "p.csv:2: expected 11 fields, got 10");
