@@ -37,7 +37,7 @@ std::map<std::size_t, std::string> PartFileFragments(const Scene& scene) {
 }
 
 std::vector<std::string> PlanReportPageFileNames(const Scene& scene) {
-  std::vector<std::string> names = {"overview.png", "displacement.png"};
+  std::vector<std::string> names = {"overview.png", "closest.png", "displacement.png"};
   for (const auto& [part, f] : PartFileFragments(scene)) {
     names.push_back("closeup-" + f + ".png");
     names.push_back("depth-" + f + ".png");
@@ -121,6 +121,16 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
                                          "along the path (translucent), the trace of its reference point, and red "
                                          "arrows where the moved parts have to go (drawn longer than the move)."});
   }
+  if (report.diagnosis && report.path.empty() && !interrupted()) {
+    const FailureDiagnosis& d = *report.diagnosis;
+    std::string way;
+    for (const DiagnosedContact& c : d.contacts) way += (way.empty() ? "" : ", ") + c.name;
+    const std::string title = scene.name + ": closest to the goal, " + FormatLength(d.position_distance) + " " + u +
+                              " away" + (way.empty() ? "" : "; in the way: " + way);
+    write("closest.png", RenderPicture(renderer, ConfigurationView(scene, d.closest, title, options.view), settings));
+    out.push_back({"closest.png", "Where the search came closest to the goal: the robot there, the active parts at "
+                                  "their offsets there. " + DescribeDiagnosis(d, scene.units)[1]});
+  }
   const std::map<std::size_t, std::string> fragment = PartFileFragments(scene);
   const auto fragment_of = [&](std::size_t part_index, const std::string& name) {
     const auto it = fragment.find(part_index);
@@ -132,10 +142,10 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
     const std::string file = "closeup-" + fragment_of(d.part_index, d.name) + ".png";
     const PictureView view = CloseUpView(renderer, scene, report.path, d, report.planner.interpolation, options.view);
     write(file, RenderPicture(renderer, view, settings));
-    out.push_back({file, d.name + " has to move " + FormatLength(d.max_displacement) + " " + u + " towards " +
-                             DescribeDirection(d.displacement_at_max) +
-                             ": as designed (faint orange), where it has to be (solid orange, the red arrow "
-                             "between them) and the robot where it needs the room."});
+    out.push_back({file, "This path moved " + d.name + " " + FormatLength(d.max_displacement) + " " + u + " towards " +
+                             DescribeDirection(d.displacement_at_max) + " (at most its play " + FormatLength(d.play) +
+                             " " + u + "): as designed (faint orange), where this path puts it (solid orange, the "
+                             "red arrow between them) and the robot where it takes the room."});
   }
   if (options.charts && !report.path.empty() && !report.parts.empty() && !interrupted()) {
     const ChartSpec spec = DisplacementChart(scene, report.path, report.planner.interpolation);

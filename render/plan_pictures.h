@@ -2,6 +2,8 @@
 // The pictures of one `nudge plan` run and its report page, written into the report
 // folder next to report.json:
 //   overview.png               the whole scene along the path (render/scene_views.h)
+//   closest.png                when no path was found: the configuration where the search
+//                              came closest to the goal (PlanReport::diagnosis)
 //   closeup-NAME.png           per active part that moved, at its largest displacement
 //   displacement.png           the displacement chart (render/chart.h), when there is a
 //                              path and an active part

@@ -285,7 +285,13 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
   rs.camera = Frame(framed, -options.overview_from, options, rs.WorldBounds());
 
   // Labels: the robot at start, then every part.
-  v.overlay.labels.push_back({LabelAnchor(scene.robot.mesh, poses.front()), scene.robot.name, "robot, start", Palette::kRobot});
+  // The poses numbered from the start, so a long path's translucent poses can be followed.
+  const bool numbered = !path.empty() && poses.size() > 1;
+  v.overlay.labels.push_back({LabelAnchor(scene.robot.mesh, poses.front()), scene.robot.name,
+                              numbered ? "robot, start (pose 1)" : "robot, start", Palette::kRobot});
+  for (std::size_t k = 1; numbered && k < poses.size(); ++k)
+    v.overlay.labels.push_back({LabelAnchor(scene.robot.mesh, poses[k]), "pose " + std::to_string(k + 1),
+                                k + 1 == poses.size() ? "goal" : "", Palette::kRobot});
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const Part& part = scene.parts[i];
     std::string detail = part.Active() ? "active, play " + FormatLength(part.play) + " " + UnitsText(scene.units) : "passive";
@@ -297,7 +303,8 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
   }
   v.overlay.title = scene.name + ": overview";
   v.overlay.subtitle = path.empty() ? "start and goal of the robot (no path)"
-                                    : std::to_string(path.size()) + " configurations from start to goal" +
+                                    : std::to_string(path.size()) + " configurations from start to goal, " +
+                                          std::to_string(poses.size()) + " poses numbered from the start" +
                                           (any_arrow ? "; red arrows: where each moved part has to go (drawn longer "
                                                        "than the move, see the labels)"
                                                      : "");
@@ -531,7 +538,8 @@ void WriteCloseUpOverlay(Overlay& overlay, const Scene& scene, const Path& path,
   overlay.labels.push_back({LabelAnchor(scene.robot.mesh, l.c.robot), scene.robot.name,
                             "robot, " + l.binding.where + " of 0 to " + std::to_string(path.size() - 1),
                             Palette::kRobot});
-  overlay.title = scene.name + ": " + focus.name + " has to move " + DisplacementText(d, scene.units);
+  overlay.title = scene.name + ": this path moved " + focus.name + " " + DisplacementText(d, scene.units) +
+                  " (at most the play)";
   overlay.subtitle = "so that " + scene.robot.name + " can pass (play " + FormatLength(focus.play) + " " + u +
                      "); faint orange: " + focus.name + " as designed, solid orange: where it has to be";
   overlay.legend = Legend(scene, n_d > 0.0, n_d > 0.0, false, false);

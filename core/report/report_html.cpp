@@ -13,15 +13,49 @@ std::string Seconds(double s) { return FormatSeconds(s, 3); }
 
 std::string Number(double v) { return FormatSignificant(v, 6); }
 
-std::string StatusText(const std::string& status) {
-  if (status == "solved") return "solved: a path exists with the displacements below (verified at 10x finer resolution)";
-  if (status == "unverified") return "not solved: the path found failed the re-verification at finer resolution";
-  if (status == "timeout") return "not solved within the time or iteration limit";
-  if (status == "node_limit") return "not solved: the search tree reached its node limit";
-  if (status == "interrupted") return "interrupted before a verified path was found";
-  if (status == "invalid_start") return "invalid start: the robot's start pose touches a part";
-  if (status == "invalid_goal") return "invalid goal: the robot's goal pose touches a part";
-  return status;
+std::string StatusText(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved:
+      return "solved: a path exists with the displacements below (verified at 10x finer resolution)";
+    case PlanStatus::kUnverified: return "not solved: the path found failed the re-verification at finer resolution";
+    case PlanStatus::kTimeout: return "not solved within the time or iteration limit";
+    case PlanStatus::kNodeLimit: return "not solved: the search tree reached its node limit";
+    case PlanStatus::kInterrupted: return "interrupted before a verified path was found";
+    case PlanStatus::kInvalidStart: return "invalid start: the robot's start pose is outside the bounds or touches a part";
+    case PlanStatus::kInvalidGoal: return "invalid goal: the robot's goal pose is outside the bounds or touches a part";
+  }
+  return ToString(status);
+}
+
+std::string StatusText(MinPlayStatus status, bool every_part_has_a_path) {
+  const std::string paths = every_part_has_a_path ? "a path was found for every part"
+                                                  : "not every part has a path";
+  switch (status) {
+    case MinPlayStatus::kComplete: return "complete: every part's search ran to its end; " + paths;
+    case MinPlayStatus::kTimeLimit: return "the time limit ended the search; " + paths;
+    case MinPlayStatus::kInterrupted: return "interrupted; " + paths;
+  }
+  return ToString(status);
+}
+
+std::vector<std::pair<std::string, std::string>> SettingsRows(const PlannerOptions& p, Units units) {
+  return {{"time limit", FormatSignificant(p.time_limit_s, 6) + " s"},
+          {"threads", std::to_string(p.threads)},
+          {"resolution", p.resolution ? FormatLength(*p.resolution) + " " + UnitsName(units) : "default"},
+          {"range", p.range ? FormatLength(*p.range) + " " + UnitsName(units) : "default"},
+          {"max iterations", p.max_iterations ? std::to_string(*p.max_iterations) : "none"},
+          {"goal bias", FormatSignificant(p.goal_bias, 6)},
+          {"obstacle weight", FormatSignificant(p.obstacle_weight, 6)},
+          {"obstacle sampler", ToString(p.obstacle_sampler)},
+          {"robot sampler", ToString(p.robot_sampler)},
+          {"interpolation", ToString(p.interpolation)},
+          {"extend", ToString(p.extend)},
+          {"bidirectional", p.bidirectional ? "yes" : "no"},
+          {"translate when blocked", p.translate_when_blocked ? "yes" : "no"},
+          {"goal connect", p.goal_connect ? "yes" : "no"},
+          {"rotation sampler", ToString(p.rotation_sampler)},
+          {"push away", p.push_away ? "yes" : "no"},
+          {"narrow sampler", ToString(p.narrow_sampler)}};
 }
 
 std::string Direction(const Eigen::Vector3d& d) { return DescribeDirection(d); }
@@ -50,9 +84,17 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
   page.scene_file = r.scene_file;
   page.nudge_version = r.nudge_version;
   page.status = ToString(r.status);
+  page.status_text = StatusText(r.status);
   page.message = r.message;
   page.units = r.units;
   page.has_path = !r.path.empty();
+  page.path = !page.has_path                      ? PagePath::kNone
+              : r.status == PlanStatus::kSolved ? PagePath::kVerified
+                                                : PagePath::kUnverified;
+  if (r.diagnosis) page.diagnosis = DescribeDiagnosis(*r.diagnosis, r.units);
+  page.path_size = r.path.size();
+  for (std::size_t j = 0; j < r.path.size() && j < kPagePoses; ++j)
+    page.poses.push_back({r.path[j].robot.position, AxisAngleDegFromRotation(r.path[j].robot.rotation)});
   const PlanCounters& c = r.counters;
   page.summary = {{"total time", Seconds(r.total_time_s)},
                   {"search time", Seconds(c.time_s)},
@@ -67,24 +109,7 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
                   {"path", std::to_string(r.path.size()) + " configurations, robot path length " +
                                FormatLength(r.path_length)},
                   {"collision backend", r.collision_backend}};
-  const PlannerOptions& p = r.planner;
-  page.settings = {{"time limit", Number(p.time_limit_s) + " s"},
-                   {"threads", std::to_string(p.threads)},
-                   {"resolution", p.resolution ? FormatLength(*p.resolution) + " " + UnitsName(r.units) : "default"},
-                   {"range", p.range ? FormatLength(*p.range) : "default"},
-                   {"max iterations", p.max_iterations ? std::to_string(*p.max_iterations) : "none"},
-                   {"goal bias", Number(p.goal_bias)},
-                   {"obstacle weight", Number(p.obstacle_weight)},
-                   {"obstacle sampler", ToString(p.obstacle_sampler)},
-                   {"robot sampler", ToString(p.robot_sampler)},
-                   {"interpolation", ToString(p.interpolation)},
-                   {"extend", ToString(p.extend)},
-                   {"bidirectional", p.bidirectional ? "yes" : "no"},
-                   {"translate when blocked", p.translate_when_blocked ? "yes" : "no"},
-                   {"goal connect", p.goal_connect ? "yes" : "no"},
-                   {"rotation sampler", ToString(p.rotation_sampler)},
-                   {"push away", p.push_away ? "yes" : "no"},
-                   {"narrow sampler", ToString(p.narrow_sampler)}};
+  page.settings = SettingsRows(r.planner, r.units);
   for (std::size_t q = 0; q < r.parts.size(); ++q) {
     const PartDisplacement& d = r.parts[q];
     ReportPagePart part;
@@ -93,6 +118,7 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
     part.max_displacement = d.max_displacement;
     part.displacement_at_max = d.displacement_at_max;
     part.moved = d.moved;
+    if (q < r.least_displacement.size()) part.least_displacement = r.least_displacement[q];
     if (q < r.min_play.size()) part.min_play = r.min_play[q];
     if (q < r.necessity.size() && r.necessity[q]) {
       part.needed = r.necessity[q]->needed;
@@ -117,11 +143,15 @@ ReportPage MakeReportPage(const PlanReport& r, std::vector<ReportPagePicture> pi
                             std::to_string(r.penetration->samples) + " configurations, " +
                                 Seconds(r.penetration->time_s)});
   page.pictures = std::move(pictures);
+  const bool any_moved = std::any_of(page.parts.begin(), page.parts.end(), [](const auto& p) { return p.moved; });
+  if (page.path == PagePath::kVerified && any_moved && r.min_play.empty())
+    page.notes.push_back("The displacements are this path's, each at most the part's play: another path may "
+                         "need less. Run `nudge min-play` for the least play.");
   return page;
 }
 
-ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
-                           const MinPlaySettings& settings, const std::string& status) {
+ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result, const MinPlaySettings& settings,
+                           MinPlayStatus status, const PlannerOptions& options) {
   ReportPage page;
   page.scene_name = scene.name;
   page.scene_file = scene.source_file.string();
@@ -129,10 +159,14 @@ ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
   page.units = scene.units;
   bool all = !result.parts.empty();
   for (const PlaySearch& s : result.parts) all = all && s.min_play.has_value();
-  page.status = status == "complete" && all ? "solved" : status;
+  page.status = ToString(status);  // report.json's word: "complete", never "solved"
+  page.status_text = StatusText(status, all);
   page.has_path = all;
-  if (status == "interrupted") page.message = "Interrupted: what was found until then.";
-  if (status == "time_limit") page.message = "The total time limit ended the search: what was found until then.";
+  page.path = all ? PagePath::kVerified : PagePath::kNone;
+  page.settings = SettingsRows(options, scene.units);
+  if (status == MinPlayStatus::kInterrupted) page.message = "Interrupted: what was found until then.";
+  if (status == MinPlayStatus::kTimeLimit)
+    page.message = "The total time limit ended the search: what was found until then.";
   page.summary = {{"total time", Seconds(result.time_s)},
                   {"run seed", std::to_string(result.run_seed)},
                   {"trials per level", std::to_string(settings.level.trials)},
@@ -174,16 +208,20 @@ ReportPage MakeMinPlayPage(const Scene& scene, const MinPlayResult& result,
   return page;
 }
 
-std::string PartSentence(const ReportPagePart& part, Units units, const std::string& status) {
+std::string PartSentence(const ReportPagePart& part, Units units, PagePath path) {
   const std::string u = UnitsName(units);
   const std::string how = FormatLength(part.max_displacement) + " " + u + " towards " + Direction(part.displacement_at_max);
   const std::string play = " (play " + FormatLength(part.play) + " " + u + ")";
-  if (status == "solved") {
+  if (path == PagePath::kVerified) {
     std::string out;
     if (part.needed && !*part.needed) {
       out = part.name + " need not move: a path exists with it fixed in place.";
     } else if (part.moved) {
-      out = part.name + " must move " + how + play;
+      out = "This path moved " + part.name + " " + how + " (at most its play " + FormatLength(part.play) + " " + u +
+            ")";
+      if (part.least_displacement && *part.least_displacement < part.max_displacement)
+        out += "; this path needs at least " + FormatLength(*part.least_displacement) + " " + u +
+               " of it, an upper bound on the least play";
       if (part.min_play) out += "; a play of " + FormatLength(*part.min_play) + " " + u + " was enough";
       out += ".";
     } else {
@@ -208,10 +246,11 @@ std::string PartSentence(const ReportPagePart& part, Units units, const std::str
     }
     return out;
   }
-  if (status == "unverified")
+  if (path == PagePath::kUnverified)
     return part.moved ? "The unverified path moves " + part.name + " " + how + play + "."
                       : "The unverified path does not move " + part.name + ".";
-  return "No path was found, so nothing can be said about " + part.name + ".";
+  return "No path was found: how far " + part.name + " must move is not known (play " + FormatLength(part.play) +
+         " " + u + ").";
 }
 
 std::string ReportHtml(const ReportPage& page) {
@@ -234,9 +273,13 @@ std::string ReportHtml(const ReportPage& page) {
        "</style>\n</head>\n<body>\n";
   o << "<h1>" << HtmlEscape(page.scene_name) << "</h1>\n";
   o << "<p>Scene file: <code>" << HtmlEscape(page.scene_file) << "</code></p>\n";
-  o << "<p class=\"status " << (page.status == "solved" ? "solved" : "unsolved") << "\">"
-    << HtmlEscape(StatusText(page.status)) << "</p>\n";
+  o << "<p class=\"status " << (page.path == PagePath::kVerified ? "solved" : "unsolved") << "\">"
+    << HtmlEscape(page.status_text.empty() ? page.status : page.status_text) << "</p>\n";
   if (!page.message.empty()) o << "<p>" << HtmlEscape(page.message) << "</p>\n";
+  if (!page.diagnosis.empty()) {
+    o << "<h2>Where the search came closest</h2>\n";
+    for (const std::string& line : page.diagnosis) o << "<p>" << HtmlEscape(line) << "</p>\n";
+  }
 
   o << "<h2>What to change</h2>\n";
   if (page.parts.empty()) {
@@ -244,7 +287,7 @@ std::string ReportHtml(const ReportPage& page) {
   } else {
     o << "<ul class=\"parts\">\n";
     for (const ReportPagePart& part : page.parts)
-      o << "<li>" << HtmlEscape(PartSentence(part, page.units, page.has_path ? page.status : "none")) << "</li>\n";
+      o << "<li>" << HtmlEscape(PartSentence(part, page.units, page.path)) << "</li>\n";
     o << "</ul>\n";
   }
   for (const std::string& note : page.notes) o << "<p>" << HtmlEscape(note) << "</p>\n";
@@ -261,7 +304,7 @@ std::string ReportHtml(const ReportPage& page) {
   for (const auto& [k, v] : page.summary) row(k, v);
   o << "</table>\n";
   if (!page.parts.empty()) {
-    o << "<h2>Active parts</h2>\n<table>\n<tr><th>part</th><th>play</th><th>largest displacement</th>"
+    o << "<h2>Active parts</h2>\n<table>\n<tr><th>part</th><th>play</th><th>this path moved (largest)</th>"
          "<th>direction</th><th>moved</th></tr>\n";
     const std::string u = UnitsName(page.units);
     for (const ReportPagePart& part : page.parts) {
@@ -270,6 +313,25 @@ std::string ReportHtml(const ReportPage& page) {
         << "</td><td>" << FormatLength(part.max_displacement) << " " << HtmlEscape(u) << "</td><td>"
         << HtmlEscape(Direction(d)) << " [" << FormatLength(d.x()) << ", " << FormatLength(d.y()) << ", "
         << FormatLength(d.z()) << "]</td><td>" << (part.moved ? "yes" : "no") << "</td></tr>\n";
+    }
+    o << "</table>\n";
+  }
+  if (!page.poses.empty()) {
+    const std::string u = HtmlEscape(UnitsName(page.units));
+    o << "<h2>Path</h2>\n<p>" << page.path_size << " configurations"
+      << (page.path_size > page.poses.size() ? " (the first " + std::to_string(page.poses.size()) + " here; all in path.csv)"
+                                             : "")
+      << ": the robot's position and its rotation from the scene's axes as a turn about an axis.</p>\n"
+      << "<table>\n<tr><th>#</th><th>position (" << u << ")</th><th>rotation</th></tr>\n";
+    for (std::size_t j = 0; j < page.poses.size(); ++j) {
+      const ReportPagePose& pose = page.poses[j];
+      const Eigen::Vector3d& a = pose.turn.axis;
+      o << "<tr><td>" << j << "</td><td>[" << FormatLength(pose.position.x()) << ", " << FormatLength(pose.position.y())
+        << ", " << FormatLength(pose.position.z()) << "]</td><td>"
+        << (pose.turn.degrees < 5e-4 ? std::string("none")
+                                     : FormatSignificant(pose.turn.degrees, 4) + "&deg; about [" + FormatLength(a.x()) +
+                                           ", " + FormatLength(a.y()) + ", " + FormatLength(a.z()) + "]")
+        << "</td></tr>\n";
     }
     o << "</table>\n";
   }

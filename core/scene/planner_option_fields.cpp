@@ -47,7 +47,8 @@ const std::array<PlannerOptionField, kFieldCount>& Fields() {
      "(default: from the scene, see the README)",
      &P::resolution, kStepLength},
     {"range", "--range", "R",
-     "Longest edge of one extend step, metric units (default: a fifth of the space's extent)",
+     "Longest edge of one extend step, scene units (of the robot's distance: its translation and "
+     "its turn counted at its bounding radius; default: a fifth of the space's extent)",
      &P::range, kStepLength},
     {"max_iterations", "--max-iterations", "N", "Stop the search after N iterations",
      &P::max_iterations, {}, {1, ranges::kMaxCount}},

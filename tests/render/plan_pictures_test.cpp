@@ -76,7 +76,8 @@ TEST(WritePlanReportPage, SlotTabWritesPicturesChartAndPage) {
     EXPECT_EQ(image.height, 1200);
   }
   const std::string html = nudge::test::ReadFileText(dir / "report.html");
-  EXPECT_NE(html.find("tab must move 1.7 mm towards +x (play 3 mm)."), std::string::npos) << html;
+  EXPECT_NE(html.find("This path moved tab 1.7 mm towards +x (at most its play 3 mm)"), std::string::npos) << html;
+  EXPECT_EQ(html.find("must move"), std::string::npos) << "a path's displacement is not what a part must move";
   EXPECT_NE(html.find("<img src=\"closeup-tab.png\""), std::string::npos);
   EXPECT_NE(html.find("<img src=\"overview.png\""), std::string::npos);
   // Keep a copy for people to look at.
@@ -104,7 +105,7 @@ TEST(PlanReportPageFileNames, ListEveryFileWrittenAndOneFragmentPerPart) {
   two.parts[tab].name = "t?b";
   two.parts.back().name = "t/b";
   EXPECT_EQ(PlanReportPageFileNames(two),
-            (std::vector<std::string>{"overview.png", "displacement.png", "closeup-t_b.png", "depth-t_b.png",
+            (std::vector<std::string>{"overview.png", "closest.png", "displacement.png", "closeup-t_b.png", "depth-t_b.png",
                                       "closeup-t_b-2.png", "depth-t_b-2.png", "report.html"}));
 }
 

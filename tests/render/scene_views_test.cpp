@@ -185,6 +185,21 @@ TEST(OverviewView, NothingFramedIsClipped) {
   ExpectBorderFree(test::SharedRenderer().Render(view.scene));
 }
 
+// Issue 22: the overview of a long path was a tangle of translucent poses; each is numbered.
+TEST(OverviewView, NumbersItsPosesFromTheStart) {
+  const Scene scene = test::SlotTab();
+  const Path path = test::SlotTabPath();
+  ViewOptions options;
+  options.robot_poses = 4;
+  const PictureView view = OverviewView(scene, path, SummariseDisplacements(scene, path, 0.01), options);
+  std::vector<std::string> numbers;
+  for (const Label& label : view.overlay.labels)
+    if (label.text.rfind("pose ", 0) == 0) numbers.push_back(label.text + (label.detail.empty() ? "" : " " + label.detail));
+  EXPECT_EQ(numbers, (std::vector<std::string>{"pose 2", "pose 3", "pose 4 goal"}));
+  EXPECT_EQ(view.overlay.labels[0].detail, "robot, start (pose 1)");
+  EXPECT_NE(view.overlay.subtitle.find("4 poses numbered from the start"), std::string::npos) << view.overlay.subtitle;
+}
+
 TEST(DisplacementText, WordsAndUnits) {
   EXPECT_EQ(DisplacementText(Eigen::Vector3d(1.6, 0, 0), Units::kMillimetre), "1.6 mm towards +x");
   EXPECT_EQ(DisplacementText(Eigen::Vector3d(0, -0.0123, 0), Units::kUnspecified), "0.0123 units towards -y");

@@ -93,7 +93,8 @@ TEST(MinPlayCommand, Fig1ScrewsAsTheReadmeSays) {
   EXPECT_TRUE(fs::exists(out / "path.csv"));
   const std::string html = ReadFileText(out / "report.html");
   EXPECT_NE(html.find("screw-A need not move"), std::string::npos);
-  EXPECT_NE(html.find("screw-B must move"), std::string::npos);
+  EXPECT_NE(html.find("This path moved screw-B"), std::string::npos) << html;
+  EXPECT_NE(html.find("<th>status</th><td>complete</td>"), std::string::npos) << "report.json's word, not \"solved\"";
   EXPECT_NE(html.find("was enough"), std::string::npos);
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();

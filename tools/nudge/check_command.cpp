@@ -6,9 +6,11 @@
 
 #include "collision/make_checker.h"
 #include "core/space/collision_checker.h"
+#include "core/space/config_space.h"
 #include "core/util/input_error.h"
 #include "core/geometry/mesh_closure.h"
 #include "core/analysis/motion_limits.h"
+#include "core/analysis/size_mismatch.h"
 #include "core/plan/play_clearance.h"
 #include "core/plan/planner.h"
 #include "core/scene/scene.h"
@@ -129,6 +131,17 @@ bool CheckEnd(const char* which, const Pose& pose, const Scene& scene, Collision
   Configuration c;
   c.robot = pose;
   c.offsets.assign(checker.ActivePartCount(), Eigen::Vector3d::Zero());
+  // As `nudge plan` tests it first (core/plan/planner.cpp): a pose outside the bounds is
+  // invalid however free it is.
+  const ConfigSpace space = ConfigSpace::FromScene(scene, scene.planner);
+  if (!space.Satisfies(c)) {
+    out << "  " << which << ": outside the bounds (the robot's reference point at " << FormatVector(pose.position)
+        << ", bounds " << FormatVector(scene.bounds.min) << " to " << FormatVector(scene.bounds.max) << ")\n";
+    if (error.empty())
+      error = std::string(which) + " pose: the robot's reference point " + FormatVector(pose.position) +
+              " is outside the bounds " + FormatVector(scene.bounds.min) + " to " + FormatVector(scene.bounds.max);
+    return false;
+  }
   const ContactSet contacts = checker.Contacts(c);
   if (contacts.Empty()) {
     out << "  " << which << ": free\n";
@@ -173,6 +186,10 @@ void CheckCommand::Register(CLI::App& app) {
   scene_.AddTo(*command_);
   command_->add_option("--collision", backend_, "Collision backend: " + collision::ChoicesBackend())
       ->capture_default_str();
+  // Only the codes `check` can give (it never plans, so never 1 or 130).
+  command_->footer(
+      "Exit codes: 0 the scene is valid, 2 bad input, 3 invalid start or goal (outside the bounds, or "
+      "touching a part that its play cannot clear), 4 broken installation.");
 }
 
 int CheckCommand::Run() const {
@@ -188,6 +205,10 @@ int CheckCommand::Run() const {
                     origin);
     PrintScene(scene, std::cout);
     std::cout << "resolution: " << DescribeResolution(scene, scene.planner, origin) << "\n";
+    if (const std::string note = ActiveResolutionNote(scene, scene.planner, origin); !note.empty())
+      std::cout << "  note: " << note << "\n";
+    if (const std::string warning = SizeMismatchWarning(scene); !warning.empty())
+      std::cout << "warning: " << warning << "\n";
     PrintOpenMeshes(scene, std::cout);
     const auto checker = collision::MakeChecker(scene, *backend);
     std::cout << "\nstart and goal (" << checker->BackendName() << " collision checks):\n";

@@ -9,6 +9,7 @@
 
 #include "collision/bullet_self_check.h"
 #include "tools/nudge/check_command.h"
+#include "tools/nudge/cli_help.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/min_play_command.h"
 #include "tools/nudge/plan_command.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
       "play; nudge finds a path in which they get out of the way and reports which parts "
       "had to move, in which direction and by how much.",
       "nudge"};
+  app.formatter(std::make_shared<HelpFormatter>());  // before the commands: they copy it
   app.set_version_flag("--version", std::string("nudge ") + NUDGE_VERSION);
   app.require_subcommand(1);
   app.footer(
@@ -64,8 +66,18 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "nudge: " << e.what() << "\n";
-    std::cerr << "Run 'nudge --help' for usage.\n";
+    // Said by the command the line is for ("nudge plan: ..."), with the nearest option to
+    // each unknown one, pointing to that command's help.
+    const CLI::App* command = nullptr;
+    for (const CLI::App* c : app.get_subcommands([](CLI::App*) { return true; }))
+      if (argc > 1 && c->get_name() == argv[1]) command = c;
+    const std::string who = command != nullptr ? "nudge " + command->get_name() : "nudge";
+    std::cerr << who << ": " << e.what() << "\n";
+    if (command != nullptr)
+      for (const std::string& unknown : UnknownOptions(*command, argc, argv))
+        if (const std::string near = NearestOption(unknown, LongOptionNames(*command)); !near.empty())
+          std::cerr << who << ": unknown option " << unknown << ": did you mean " << near << "?\n";
+    std::cerr << "Run '" << who << " --help' for usage.\n";
     return kExitBadInput;
   }
 

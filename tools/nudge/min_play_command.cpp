@@ -12,6 +12,7 @@
 #include "collision/make_checker.h"
 #include "core/util/input_error.h"
 #include "core/analysis/motion_limits.h"
+#include "core/solve/min_play_status.h"
 #include "core/solve/min_play_search.h"
 #include "core/report/output_folder.h"
 #include "core/path/path_csv.h"
@@ -37,12 +38,6 @@ using nlohmann::json;
 constexpr double kDefaultTimeLimitS = 30.0;
 
 
-std::string Status(const MinPlayResult& r) {
-  if (r.interrupted) return "interrupted";
-  if (r.out_of_time) return "time_limit";
-  return "complete";
-}
-
 std::string PathFileOf(const std::string& part) {
   std::string safe;
   for (char c : part) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
@@ -57,7 +52,7 @@ json ReportJson(const Scene& scene, const std::string& scene_file, const Planner
   json j;
   j["nudge_version"] = NUDGE_VERSION;
   j["command"] = "min-play";
-  j["status"] = Status(r);
+  j["status"] = ToString(StatusOf(r));
   j["scene"] = {{"file", scene_file},
                 {"name", scene.name},
                 {"units", scene.units == Units::kUnspecified ? "unspecified" : UnitsName(scene.units)}};
@@ -244,7 +239,7 @@ int MinPlayCommand::Run() const {
     (e.Status() == PlanStatus::kInterrupted ? result.interrupted : result.out_of_time) = true;
   }
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();  // the command's
-  const std::string status = Status(result);
+  const MinPlayStatus status = StatusOf(result);
 
   try {
     folder->Stage("report.json", ReportJson(scene, scene_.scene_file, options, collision::ToString(backend),
@@ -255,7 +250,7 @@ int MinPlayCommand::Run() const {
       folder->Stage("path.csv", PathCsv(result.common->best_path, NamesOf(result.common->best_scene)));
     for (const PlaySearch& s : result.parts)
       if (!s.best_path.empty()) folder->Stage(PathFileOf(s.name), PathCsv(s.best_path, NamesOf(s.best_scene)));
-    ReportPage page = MakeMinPlayPage(scene, result, settings, status);
+    ReportPage page = MakeMinPlayPage(scene, result, settings, status, options);
     page.scene_file = scene_.scene_file;
     folder->Stage("report.html", ReportHtml(page));
     folder->Commit();
@@ -268,7 +263,7 @@ int MinPlayCommand::Run() const {
   }
 
   const std::string u = scene.units == Units::kUnspecified ? "units" : UnitsName(scene.units);
-  std::cout << "min-play " << status << " in " << FormatNumber(result.time_s) << " s\n";
+  std::cout << "min-play " << ToString(status) << " in " << FormatNumber(result.time_s) << " s\n";
   if (result.common) {
     std::cout << "  common play scale: ";
     if (result.common->min_play)
@@ -297,8 +292,8 @@ int MinPlayCommand::Run() const {
   if (!result.parts.empty()) table.Print(std::cout, "  ");
   std::cout << "  " << FailureDisclaimer(result, settings) << "\n";
   std::cout << "report: " << (dir / "report.json").string() << ", page: " << (dir / "report.html").string() << "\n";
-  if (status == "interrupted") return kExitInterrupted;
-  return all && status == "complete" ? kExitOk : kExitNotSolved;
+  if (status == MinPlayStatus::kInterrupted) return kExitInterrupted;
+  return all && status == MinPlayStatus::kComplete ? kExitOk : kExitNotSolved;
 }
 
 }  // namespace nudge::cli

@@ -17,7 +17,9 @@
 #include "collision/make_checker.h"
 #include "core/space/config_space.h"
 #include "core/util/input_error.h"
+#include "core/analysis/least_displacement.h"
 #include "core/analysis/motion_limits.h"
+#include "core/analysis/size_mismatch.h"
 #include "core/report/output_folder.h"
 #include "core/path/path_csv.h"
 #include "core/solve/part_necessity.h"
@@ -60,8 +62,33 @@ std::string UnitsLabel(Units units) {
   return units == Units::kUnspecified ? "units" : UnitsName(units);
 }
 
+/// The quick least displacement of a solved path (bounded to a tenth of the time limit,
+/// at least a second, within the run's deadline), or the diagnosis of a search that found
+/// none (core/analysis/least_displacement.h, core/analysis/failure_diagnosis.h).
+void AddQuickAnalyses(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
+                      const StopSignal& run_stop, PlanStages& stages, ProgressLine& progress) {
+  if (run_stop.Interrupted()) return;
+  const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+  const double resolution = options.resolution.value_or(DefaultResolution(scene));
+  const PlanStatus status = ReportStatus(stages);
+  if (status == PlanStatus::kSolved) {
+    progress.Show("quick least displacement");
+    const double fine = stages.postprocess ? stages.postprocess->verification_resolution : resolution;
+    const LeastDisplacement least =
+        FindLeastDisplacements(checker, space, ReportedPath(stages), resolution, fine > 0.0 ? fine : resolution,
+                               run_stop.Within(std::max(1.0, 0.1 * options.time_limit_s)));
+    stages.least_displacement = least.caps;
+  } else if ((status == PlanStatus::kTimeout || status == PlanStatus::kNodeLimit) && stages.search.closest) {
+    const StopSignal callers_stop = checker.Stop();
+    checker.SetStop(StopSignal());  // one motion check: the answer of a run that is over
+    stages.diagnosis = DiagnoseFailure(scene, space, checker, *stages.search.closest,
+                                       stages.search.closest_distance, resolution);
+    checker.SetStop(callers_stop);
+  }
+}
+
 void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
-  const std::string u = UnitsLabel(r.units);
+  const auto in_units = [&r](const std::string& number) { return WithUnits(number, r.units); };
   const PlanCounters& c = r.counters;
   auto count = [](std::uint64_t n, const char* noun) {
     return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
@@ -95,24 +122,46 @@ void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
   }
   // Where the time limit or a signal stopped the run (before the search, or a later step).
   if (!told && !r.message.empty()) out << "  " << r.message << "\n";
+  if (r.diagnosis)
+    for (const std::string& line : DescribeDiagnosis(*r.diagnosis, r.units)) out << "  " << line << "\n";
   if (!r.path.empty()) {
-    TextTable table({"part", "displacement", "play"});
-    for (const PartDisplacement& d : r.parts) {
-      const std::string what =
-          d.moved ? "moved " + Length(d.max_displacement) + " " + u + " towards " +
-                        DescribeDirection(d.displacement_at_max)
-                  : "did not move";
-      table.AddRow({d.name, what, FormatNumber(d.play) + " " + u});
+    // What this path moved (at most the play), never what a part must move: another path
+    // may need less (issue 22).
+    TextTable table({"part", "this path moved", "play", "needs at least"});
+    bool any_least = false;
+    for (std::size_t q = 0; q < r.parts.size(); ++q) {
+      const PartDisplacement& d = r.parts[q];
+      std::string what = d.moved ? in_units(Length(d.max_displacement)) + " towards " +
+                                       DescribeDirection(d.displacement_at_max)
+                                 : "did not move";
+      if (d.below_resolution)
+        what += " (below the resolution " + in_units(Length(r.planner.resolution.value_or(0.0))) + ")";
+      // A pointer, not a std::optional<double> copy: GCC 12 warned falsely that the copy's
+      // value may be used uninitialized.
+      const double* least = q < r.least_displacement.size() && r.least_displacement[q]
+                                ? &*r.least_displacement[q]
+                                : nullptr;
+      any_least = any_least || (least != nullptr && d.moved);
+      table.AddRow({d.name, what, in_units(FormatNumber(d.play)),
+                    least != nullptr && d.moved ? in_units(Length(*least)) : "-"});
     }
-    if (!r.parts.empty()) table.Print(out, "  ");
+    if (!r.parts.empty()) {
+      table.Print(out, "  ");
+      out << "  (this path's displacements, at most the play"
+          << (any_least ? "; \"needs at least\": the least this path's robot motion passes with, an upper "
+                          "bound on the least play"
+                        : "")
+          << "; run `nudge min-play` for the least play)\n";
+    }
     if (r.parts.empty()) out << "  (no active parts)\n";
   }
   if (r.penetration) {
     for (const PartPenetration& p : r.penetration->parts) {
       if (p.max_upper <= 0.0) continue;
-      out << "  penetration depth of " << p.name << " at its own pose: " << Length(p.max_lower);
-      if (p.max_upper - p.max_lower > 1e-9 * std::max(1.0, p.max_upper)) out << " to " << Length(p.max_upper);
-      out << " " << u << " (the path used " << Length(p.used_displacement) << " " << u << " there; "
+      std::string depth = Length(p.max_lower);
+      if (p.max_upper - p.max_lower > 1e-9 * std::max(1.0, p.max_upper)) depth += " to " + Length(p.max_upper);
+      out << "  penetration depth of " << p.name << " at its own pose: " << in_units(depth) << " (the path used "
+          << in_units(Length(p.used_displacement)) << " there; "
           << (p.bound_holds ? "depth <= used <= play holds" : "BOUND VIOLATED: depth > used or used > play")
           << ")\n";
     }
@@ -213,6 +262,13 @@ int PlanCommand::Run() const {
     return Finish(report, *folder, dir, scene, began, loading_stop, /*pictures_wanted=*/false);
   }
   PlannerOptions options = planner_.Apply(scene.planner);
+  // Said before the search, not only in report.json: a slowdown or a unit slip.
+  if (const std::string note = ActiveResolutionNote(scene, options,
+                                                    OriginOfResolution(scene, options, planner_.ResolutionGiven()));
+      !note.empty())
+    std::cerr << "nudge plan: note: " << note << "\n";
+  if (const std::string warning = SizeMismatchWarning(scene); !warning.empty())
+    std::cerr << "nudge plan: warning: " << warning << "\n";
   try {
     options.resolution = CheckedResolution(scene, options, planner_.ResolutionGiven());
   } catch (const InputError& e) {
@@ -259,6 +315,7 @@ int PlanCommand::Run() const {
   solve.on_progress = on_progress;
   solve.on_step = [&progress](const std::string& step) { progress.Show(step); };
   PlanStages stages = SolveAndAnalyse(scene, options, *checker, stop_condition, solve);
+  AddQuickAnalyses(scene, options, *checker, run_stop, stages, progress);
   if (needed_ && ReportStatus(stages) == PlanStatus::kSolved && !run_stop.Interrupted()) {
     LevelSettings level;
     level.trials = trials_;

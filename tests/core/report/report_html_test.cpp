@@ -19,29 +19,29 @@ ReportPagePart Part(const std::string& name, double play, Eigen::Vector3d d, boo
 TEST(PartSentence, SaysMinimalPlayNecessityAndDepth) {
   ReportPagePart b = Part("screw-B", 5, {2.1, 0, 0}, true);
   b.min_play = 1.5902;
-  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
-            "screw-B must move 2.1 mm towards +x (play 5 mm); a play of 1.59 mm was enough.");
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, PagePath::kVerified),
+            "This path moved screw-B 2.1 mm towards +x (at most its play 5 mm); a play of 1.59 mm was enough.");
   b.needed = true;
   b.needed_trials = 3;
   b.needed_time_s = 1.5;
   b.has_depth = true;
   b.depth_lower = b.depth_upper = 1.69;
   b.depth_used = 1.79;
-  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
-            "screw-B must move 2.1 mm towards +x (play 5 mm); a play of 1.59 mm was enough. "
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, PagePath::kVerified),
+            "This path moved screw-B 2.1 mm towards +x (at most its play 5 mm); a play of 1.59 mm was enough. "
             "Fixed in place, it blocked every one of 3 searches (1.500 s in all; evidence, not proof). "
             "Without moving, the robot would penetrate it by 1.69 mm (the path moved it 1.79 mm there).");
   b.depth_upper = 1.8;
   b.depth_bound_holds = false;
   b.needed.reset();
   b.min_play.reset();
-  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
-            "screw-B must move 2.1 mm towards +x (play 5 mm). Without moving, the robot would penetrate "
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, PagePath::kVerified),
+            "This path moved screw-B 2.1 mm towards +x (at most its play 5 mm). Without moving, the robot would penetrate "
             "it by 1.69 to 1.8 mm (the path moved it 1.79 mm there; the bound depth <= displacement <= "
             "play does NOT hold).");
   ReportPagePart a = Part("screw-A", 5, {0.4, 0, 0}, true);
   a.needed = false;
-  EXPECT_EQ(PartSentence(a, Units::kMillimetre, "solved"),
+  EXPECT_EQ(PartSentence(a, Units::kMillimetre, PagePath::kVerified),
             "screw-A need not move: a path exists with it fixed in place.");
 }
 
@@ -52,26 +52,26 @@ TEST(PartSentence, SaysWhichEvidenceMadeAPartNeeded) {
   b.needed_trials = 3;
   b.needed_time_s = 0.15;
   b.needed_tested_play = 0.251;
-  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
-            "pin-1 must move 0.5 mm towards +x (play 3 mm). With its play limited to 0.251 mm, it "
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, PagePath::kVerified),
+            "This path moved pin-1 0.5 mm towards +x (at most its play 3 mm). With its play limited to 0.251 mm, it "
             "blocked every one of 3 searches (0.150 s in all; a path with it fixed would pass there "
             "too; evidence, not proof).");
   b.needed_proven = true;
   b.needed_trials = 0;
-  EXPECT_EQ(PartSentence(b, Units::kMillimetre, "solved"),
-            "pin-1 must move 0.5 mm towards +x (play 3 mm). It must move: the robot overlaps it at "
+  EXPECT_EQ(PartSentence(b, Units::kMillimetre, PagePath::kVerified),
+            "This path moved pin-1 0.5 mm towards +x (at most its play 3 mm). It must move: the robot overlaps it at "
             "its start or goal pose (a proof).");
 }
 
 TEST(PartSentence, SaysWhatToChange) {
-  EXPECT_EQ(PartSentence(Part("screw-B", 3, {1.6, 0, 0}, true), Units::kMillimetre, "solved"),
-            "screw-B must move 1.6 mm towards +x (play 3 mm).");
-  EXPECT_EQ(PartSentence(Part("screw-A", 3, {0, 0, 0}, false), Units::kMillimetre, "solved"),
+  EXPECT_EQ(PartSentence(Part("screw-B", 3, {1.6, 0, 0}, true), Units::kMillimetre, PagePath::kVerified),
+            "This path moved screw-B 1.6 mm towards +x (at most its play 3 mm).");
+  EXPECT_EQ(PartSentence(Part("screw-A", 3, {0, 0, 0}, false), Units::kMillimetre, PagePath::kVerified),
             "screw-A need not move.");
-  EXPECT_EQ(PartSentence(Part("pin", 2, {0, 0, -0.5}, true), Units::kInch, "unverified"),
+  EXPECT_EQ(PartSentence(Part("pin", 2, {0, 0, -0.5}, true), Units::kInch, PagePath::kUnverified),
             "The unverified path moves pin 0.5 in towards -z (play 2 in).");
-  EXPECT_EQ(PartSentence(Part("pin", 2, {0, 0, 0}, false), Units::kMillimetre, "timeout"),
-            "No path was found, so nothing can be said about pin.");
+  EXPECT_EQ(PartSentence(Part("pin", 2, {0, 0, 0}, false), Units::kMillimetre, PagePath::kNone),
+            "No path was found: how far pin must move is not known (play 2 mm).");
 }
 
 TEST(HtmlEscape, EscapesMarkup) {
@@ -111,8 +111,10 @@ TEST(ReportHtml, HoldsSummarySentencesAndPictures) {
   const std::string html = ReportHtml(page);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_NE(html.find("<h1>fig1 &lt;screws&gt;</h1>"), std::string::npos);
-  EXPECT_NE(html.find("screw-B must move 1.6 mm towards +x (play 3 mm)."), std::string::npos);
+  EXPECT_NE(html.find("This path moved screw-B 1.6 mm towards +x (at most its play 3 mm)."), std::string::npos);
   EXPECT_NE(html.find("screw-A need not move."), std::string::npos);
+  EXPECT_NE(html.find("Run `nudge min-play` for the least play."), std::string::npos) << html;
+  EXPECT_EQ(html.find("must move"), std::string::npos) << html;
   EXPECT_NE(html.find("<img src=\"overview.png\" alt=\"The whole scene\">"), std::string::npos);
   EXPECT_NE(html.find("<th>seed</th><td>42</td>"), std::string::npos);
   EXPECT_NE(html.find("<th>iterations</th><td>321</td>"), std::string::npos);
@@ -129,9 +131,25 @@ TEST(ReportHtml, NoPathNoClaims) {
   a.name = "tab";
   a.play = 3;
   r.parts = {a};
+  FailureDiagnosis d;
+  d.position_distance = 12.5;
+  d.turn_deg = 90;
+  d.distance = 20;
+  d.contacts = {{"tab", 0, true, 3.0, 2.9, true}};
+  d.next = NextStep::kLargerPlay;
+  d.suggestion = "a larger play for tab";
+  r.diagnosis = d;
+  r.units = Units::kMillimetre;
   const std::string html = ReportHtml(MakeReportPage(r));
-  EXPECT_NE(html.find("No path was found, so nothing can be said about tab."), std::string::npos);
+  EXPECT_NE(html.find("No path was found: how far tab must move is not known (play 3 mm)."), std::string::npos);
   EXPECT_EQ(html.find("need not move"), std::string::npos);
+  // Issue 22: a failed run says where the search came closest and what to try.
+  EXPECT_NE(html.find("<h2>Where the search came closest</h2>"), std::string::npos) << html;
+  EXPECT_NE(html.find("The search came closest to the goal 12.5 mm from its position and 90 degrees"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("tab (active, moved 2.9 mm of its play 3 mm: at its play)"), std::string::npos) << html;
+  EXPECT_NE(html.find("Next step: a larger play for tab."), std::string::npos) << html;
 }
 
 // A report's depth and necessity reach the page's sentences.
@@ -164,7 +182,7 @@ TEST(ReportHtml, PlanPageCarriesDepthAndNecessity) {
   n.time_s = 2.0;
   r.necessity = {n};
   const std::string html = ReportHtml(MakeReportPage(r));
-  EXPECT_NE(html.find("screw-B must move 1.7 mm towards +x (play 5 mm). Fixed in place, it blocked every one of 3 "
+  EXPECT_NE(html.find("This path moved screw-B 1.7 mm towards +x (at most its play 5 mm). Fixed in place, it blocked every one of 3 "
                       "searches (2.000 s in all; evidence, not proof). Without moving, the robot would penetrate it "
                       "by 1.6 mm (the path moved it 1.7 mm there)."),
             std::string::npos)
@@ -210,9 +228,17 @@ TEST(ReportHtml, MinPlayPage) {
   b.displacements = {d};
   m.parts = {a, b};
   MinPlaySettings settings;
-  const std::string html = ReportHtml(MakeMinPlayPage(scene, m, settings, "complete"));
+  PlannerOptions options;
+  options.resolution = 0.25;
+  const std::string html = ReportHtml(MakeMinPlayPage(scene, m, settings, MinPlayStatus::kComplete, options));
+  // Issue 22: the page said "status solved" where report.json says "complete", and had
+  // an empty Settings table.
+  EXPECT_NE(html.find("<th>status</th><td>complete</td>"), std::string::npos) << html;
+  EXPECT_EQ(html.find("<td>solved</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<th>resolution</th><td>0.25 mm</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<th>extend</th><td>"), std::string::npos) << html;
   EXPECT_NE(html.find("screw-A need not move: a path exists with it fixed in place."), std::string::npos) << html;
-  EXPECT_NE(html.find("screw-B must move 1.6 mm towards +x (play 5 mm); a play of 1.6 mm was enough. Fixed "
+  EXPECT_NE(html.find("This path moved screw-B 1.6 mm towards +x (at most its play 5 mm); a play of 1.6 mm was enough. Fixed "
                       "in place, it blocked every one of 3 searches"),
             std::string::npos)
       << html;
