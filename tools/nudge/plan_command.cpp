@@ -63,8 +63,8 @@ std::string UnitsLabel(Units units) {
 }
 
 /// The quick least displacement of a solved path (bounded to a tenth of the time limit,
-/// at least a second, within the run's deadline), or the diagnosis of a search that found
-/// none (core/analysis/least_displacement.h, core/analysis/failure_diagnosis.h).
+/// or a second without one, within the run's deadline: the pictures keep their time), or
+/// the diagnosis of a search that found none (core/analysis/least_displacement.h, core/analysis/failure_diagnosis.h).
 void AddQuickAnalyses(const Scene& scene, const PlannerOptions& options, CollisionChecker& checker,
                       const StopSignal& run_stop, PlanStages& stages, ProgressLine& progress) {
   if (run_stop.Interrupted()) return;
@@ -76,7 +76,7 @@ void AddQuickAnalyses(const Scene& scene, const PlannerOptions& options, Collisi
     const double fine = stages.postprocess ? stages.postprocess->verification_resolution : resolution;
     const LeastDisplacement least =
         FindLeastDisplacements(checker, space, ReportedPath(stages), resolution, fine > 0.0 ? fine : resolution,
-                               run_stop.Within(std::max(1.0, 0.1 * options.time_limit_s)));
+                               run_stop.Within(options.time_limit_s > 0.0 ? 0.1 * options.time_limit_s : 1.0));
     stages.least_displacement = least.caps;
   } else if ((status == PlanStatus::kTimeout || status == PlanStatus::kNodeLimit) && stages.search.closest) {
     const StopSignal callers_stop = checker.Stop();
