@@ -39,6 +39,26 @@ const std::array<Eigen::Vector3d, 8>& RayDirections() {
   return dirs;
 }
 
+/// Whether the ray p + s d, s >= 0, meets the node's box grown by `slack` (slabs in the
+/// box's frame; a direction parallel to a slab meets it only from inside).
+bool RayMeetsBox(const TreeNode& box, const Eigen::Vector3d& p, const Eigen::Vector3d& d, double slack) {
+  const Eigen::Vector3d q = box.aligned ? Eigen::Vector3d(p - box.box_centre) : Eigen::Vector3d(box.axes.transpose() * (p - box.box_centre));
+  const Eigen::Vector3d e = box.aligned ? d : Eigen::Vector3d(box.axes.transpose() * d);
+  double t_near = 0.0, t_far = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    const double h = box.box_half[k] + slack;
+    if (e[k] == 0.0) {
+      if (std::abs(q[k]) > h) return false;
+      continue;
+    }
+    const double t1 = (-h - q[k]) / e[k], t2 = (h - q[k]) / e[k];
+    t_near = std::max(t_near, std::min(t1, t2));
+    t_far = std::min(t_far, std::max(t1, t2));
+    if (t_far < t_near) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes, const StopSignal& stop) {
@@ -90,11 +110,9 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes, const StopSign
   closure_.shell_of.clear();
   closure_.shell_of.shrink_to_fit();
 
-  corners_.reserve(3 * triangles_.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (const auto& t : triangles_)
     for (int k = 0; k < 3; ++k) {
-      corners_.push_back(vertices_[t[k]]);
       lo = lo.cwiseMin(vertices_[t[k]]);
       hi = hi.cwiseMax(vertices_[t[k]]);
     }
@@ -125,6 +143,7 @@ struct BuildNode {
   Eigen::Vector3d lo, hi;
   std::array<std::int32_t, 2> child{-1, -1};
   std::int32_t triangle = -1;
+  std::int32_t count = 1;  ///< triangles in the subtree
 };
 
 /// Bullet's btDbvt measure of a box for bottom-up merging: volume plus the sum of edges.
@@ -154,6 +173,7 @@ void MeshTree::BuildTree(const StopSignal& stop) {
     node.lo = build[static_cast<std::size_t>(a)].lo.cwiseMin(build[static_cast<std::size_t>(b)].lo);
     node.hi = build[static_cast<std::size_t>(a)].hi.cwiseMax(build[static_cast<std::size_t>(b)].hi);
     node.child = {a, b};
+    node.count = build[static_cast<std::size_t>(a)].count + build[static_cast<std::size_t>(b)].count;
     build.push_back(node);
     return static_cast<std::int32_t>(build.size() - 1);
   };
@@ -262,8 +282,12 @@ void MeshTree::BuildTree(const StopSignal& stop) {
   };
   const std::int32_t root = top_down(top_down, 0, n);
 
-  // Flatten depth first: (build node, index of the node whose second child it is, or -1).
-  nodes_.reserve(2 * n - 1);
+  // Flatten depth first: (build node, index of the node whose second child it is, or -1);
+  // a subtree of at most kLeafTriangles triangles becomes one leaf, its triangles next in
+  // `leaf_order`.
+  std::vector<std::uint32_t> leaf_order;
+  leaf_order.reserve(n);
+  std::vector<std::int32_t> below;
   std::vector<std::pair<std::int32_t, std::int32_t>> stack{{root, -1}};
   while (!stack.empty()) {
     const auto [b, parent] = stack.back();
@@ -272,19 +296,45 @@ void MeshTree::BuildTree(const StopSignal& stop) {
     const auto index = static_cast<std::int32_t>(nodes_.size());
     if (parent >= 0) nodes_[static_cast<std::size_t>(parent)].second_child = index;
     TreeNode node;
-    node.centre = 0.5 * (from.lo + from.hi);
-    node.half = (0.5 * (from.hi - from.lo)).cwiseMax(0.0);
+    node.box_centre = 0.5 * (from.lo + from.hi);
+    node.box_half = (0.5 * (from.hi - from.lo)).cwiseMax(0.0);
     // The half extents are rounded up so that the box still holds its corners exactly.
-    node.half += node.half.cwiseAbs() * 1e-15 + node.centre.cwiseAbs() * 1e-15;
-    node.box_centre = node.centre;
-    node.box_half = node.half;
-    node.triangle = from.triangle;
+    node.box_half += node.box_half.cwiseAbs() * 1e-15 + node.box_centre.cwiseAbs() * 1e-15;
+    if (index == 0) {
+      root_centre_ = node.box_centre;
+      root_half_ = node.box_half;
+    }
+    const bool leaf = from.count <= kLeafTriangles;
+    if (leaf) {
+      node.triangle = static_cast<std::int32_t>(leaf_order.size());
+      node.count = from.count;
+      below.assign(1, b);
+      while (!below.empty()) {  // the subtree's triangles, first child first
+        const BuildNode& x = build[static_cast<std::size_t>(below.back())];
+        below.pop_back();
+        if (x.triangle >= 0) {
+          leaf_order.push_back(static_cast<std::uint32_t>(x.triangle));
+        } else {
+          below.push_back(x.child[1]);
+          below.push_back(x.child[0]);
+        }
+      }
+    }
     nodes_.push_back(node);
-    if (from.triangle < 0) {
+    if (!leaf) {
       stack.push_back({from.child[1], index});  // popped after the first child's subtree
       stack.push_back({from.child[0], -1});
     }
   }
+  nodes_.shrink_to_fit();
+  std::vector<std::array<std::uint32_t, 3>> triangles(n);
+  std::vector<std::array<std::uint32_t, 2>> shells(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    triangles[k] = triangles_[leaf_order[k]];
+    shells[k] = solid_shells_[leaf_order[k]];
+  }
+  triangles_ = std::move(triangles);
+  solid_shells_ = std::move(shells);
 }
 
 void MeshTree::FitOrientedBoxes(const StopSignal& stop) {
@@ -301,9 +351,10 @@ void MeshTree::FitOrientedBoxes(const StopSignal& stop) {
     points.clear();
     for (std::size_t j = i; j < end[i]; ++j)
       if (nodes_[j].Leaf())
-        for (int k = 0; k < 3; ++k) points.push_back(&Corner(static_cast<std::size_t>(nodes_[j].triangle), k));
+        for (std::int32_t t = nodes_[j].triangle; t < nodes_[j].triangle + nodes_[j].count; ++t)
+          for (int k = 0; k < 3; ++k) points.push_back(&Corner(static_cast<std::size_t>(t), k));
     Eigen::Matrix3d axes;
-    if (node.Leaf()) {
+    if (node.Leaf() && node.count == 1) {
       // The triangle's own frame: longest edge, in-plane normal to it, triangle normal.
       const Eigen::Vector3d e[3] = {*points[1] - *points[0], *points[2] - *points[1], *points[0] - *points[2]};
       int longest = 0;
@@ -334,7 +385,7 @@ void MeshTree::FitOrientedBoxes(const StopSignal& stop) {
       hi = hi.cwiseMax(q);
     }
     const Eigen::Vector3d half = (0.5 * (hi - lo)).array() + pad;
-    const Eigen::Vector3d aligned_half = node.half.array() + pad;
+    const Eigen::Vector3d aligned_half = node.box_half.array() + pad;  // still the aligned box
     if (half.prod() < aligned_half.prod() * 0.98) {
       node.axes = axes;
       node.box_centre = axes * (0.5 * (lo + hi));
@@ -346,7 +397,6 @@ void MeshTree::FitOrientedBoxes(const StopSignal& stop) {
 
 int MeshTree::CrossShells(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
                           std::vector<std::uint32_t>& crossed) const {
-  const Eigen::Vector3d inv = d.cwiseInverse();
   const double slack = 1e-12 * scale_;
   const double bary_eps = 1e-9;
   crossed.clear();
@@ -357,42 +407,40 @@ int MeshTree::CrossShells(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
     const TreeNode& node = nodes_[static_cast<std::size_t>(stack.back())];
     const std::int32_t index = stack.back();
     stack.pop_back();
-    const Eigen::Vector3d t1 = (node.centre - node.half.array().matrix() - Eigen::Vector3d::Constant(slack) - p).cwiseProduct(inv);
-    const Eigen::Vector3d t2 = (node.centre + node.half + Eigen::Vector3d::Constant(slack) - p).cwiseProduct(inv);
-    const double t_near = t1.cwiseMin(t2).maxCoeff();
-    const double t_far = t1.cwiseMax(t2).minCoeff();
-    if (t_far < std::max(t_near, 0.0)) continue;
+    if (!RayMeetsBox(node, p, d, slack)) continue;
     if (!node.Leaf()) {
       stack.push_back(node.second_child);
       stack.push_back(index + 1);
       continue;
     }
-    const auto t = static_cast<std::size_t>(node.triangle);
-    const std::array<std::uint32_t, 2>& shells = solid_shells_[t];
-    if (shells[0] == kNoShell) continue;  // only open shells hold it: no volume to count
-    const Eigen::Vector3d& a = Corner(t, 0);
-    const Eigen::Vector3d e1 = Corner(t, 1) - a, e2 = Corner(t, 2) - a;
-    const Eigen::Vector3d pvec = d.cross(e2);
-    const double det = e1.dot(pvec);
-    const Eigen::Vector3d tvec = p - a;
-    const Eigen::Vector3d normal = e1.cross(e2);
-    const double plane_distance = normal.dot(tvec) / normal.norm();
-    if (std::abs(det) <= 1e-12 * e1.norm() * e2.norm()) {
-      // Ray parallel to the triangle's plane: it can only graze it.
-      if (std::abs(plane_distance) <= slack) return -1;
-      continue;
+    for (std::int32_t leaf_t = node.triangle; leaf_t < node.triangle + node.count; ++leaf_t) {
+      const auto t = static_cast<std::size_t>(leaf_t);
+      const std::array<std::uint32_t, 2>& shells = solid_shells_[t];
+      if (shells[0] == kNoShell) continue;  // only open shells hold it: no volume to count
+      const Eigen::Vector3d& a = Corner(t, 0);
+      const Eigen::Vector3d e1 = Corner(t, 1) - a, e2 = Corner(t, 2) - a;
+      const Eigen::Vector3d pvec = d.cross(e2);
+      const double det = e1.dot(pvec);
+      const Eigen::Vector3d tvec = p - a;
+      const Eigen::Vector3d normal = e1.cross(e2);
+      const double plane_distance = normal.dot(tvec) / normal.norm();
+      if (std::abs(det) <= 1e-12 * e1.norm() * e2.norm()) {
+        // Ray parallel to the triangle's plane: it can only graze it.
+        if (std::abs(plane_distance) <= slack) return -1;
+        continue;
+      }
+      const double inv_det = 1.0 / det;
+      const double u = tvec.dot(pvec) * inv_det;
+      const Eigen::Vector3d qvec = tvec.cross(e1);
+      const double v = d.dot(qvec) * inv_det;
+      if (u < -bary_eps || v < -bary_eps || u + v > 1.0 + bary_eps) continue;
+      if (std::abs(plane_distance) <= slack) return -2;  // p on the triangle
+      const double s = e2.dot(qvec) * inv_det;
+      if (s <= 0.0) continue;
+      if (u < bary_eps || v < bary_eps || u + v > 1.0 - bary_eps) return -1;  // edge or vertex
+      for (std::uint32_t shell : shells)
+        if (shell != kNoShell) crossed.push_back(shell);
     }
-    const double inv_det = 1.0 / det;
-    const double u = tvec.dot(pvec) * inv_det;
-    const Eigen::Vector3d qvec = tvec.cross(e1);
-    const double v = d.dot(qvec) * inv_det;
-    if (u < -bary_eps || v < -bary_eps || u + v > 1.0 + bary_eps) continue;
-    if (std::abs(plane_distance) <= slack) return -2;  // p on the triangle
-    const double s = e2.dot(qvec) * inv_det;
-    if (s <= 0.0) continue;
-    if (u < bary_eps || v < bary_eps || u + v > 1.0 - bary_eps) return -1;  // edge or vertex
-    for (std::uint32_t shell : shells)
-      if (shell != kNoShell) crossed.push_back(shell);
   }
   return 0;
 }

@@ -6,7 +6,10 @@
 // (top-down splits at the box centre, greedy bottom-up merges in ranges of at most 128
 // triangles) but in O(n log n): btDbvt's incremental inserts and cubic bottom-up merges
 // took 25 s for a million triangles. It is stored as a flat array in depth-first order for
-// traversal: node i's first child is i + 1, its second `second_child`.
+// traversal: node i's first child is i + 1, its second `second_child`. A subtree of at
+// most kLeafTriangles triangles is one leaf holding them (contiguous in Triangles(), which
+// are ordered by leaf): a node is 136 bytes (one box: the axis-aligned one is not kept
+// beside the oriented one), so one leaf per triangle would cost 272 bytes per triangle.
 // Triangles repeated with either winding
 // (SketchUp exports hold every triangle twice; TriangleMesh::reversed_copies) are kept
 // once; zero-area ones are dropped. Every copy still counts for the shells
@@ -30,18 +33,23 @@
 namespace nudge::collision {
 
 struct TreeNode {
-  Eigen::Vector3d centre;  ///< axis-aligned box centre, local frame
-  Eigen::Vector3d half;    ///< axis-aligned box half extents (>= 0)
-  /// The box the pair tests use: oriented (axes = columns, local frame) when that is
-  /// smaller than the axis-aligned box, else the axis-aligned box (aligned = true).
+  /// The node's box (it holds every corner of the node's triangles): oriented (axes =
+  /// columns, local frame) when that is smaller than the axis-aligned box, else the
+  /// axis-aligned box (aligned = true, axes the identity).
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
   Eigen::Vector3d box_centre;
   Eigen::Vector3d box_half;
   bool aligned = true;
   std::int32_t second_child = -1;  ///< internal node: index of the second child
-  std::int32_t triangle = -1;      ///< leaf: index into MeshTree::Triangles(); -1 when internal
+  /// Leaf: its first triangle, an index into MeshTree::Triangles(); -1 when internal.
+  std::int32_t triangle = -1;
+  std::int32_t count = 0;          ///< leaf: its triangles, [triangle, triangle + count)
   bool Leaf() const { return triangle >= 0; }
 };
+
+/// At most this many triangles in a leaf (fewer where the bottom-up merge pairs a
+/// subtree of more with another).
+constexpr std::int32_t kLeafTriangles = 4;
 
 class MeshTree {
  public:
@@ -51,12 +59,15 @@ class MeshTree {
 
   const std::vector<TreeNode>& Nodes() const { return nodes_; }
   const TreeNode& Root() const { return nodes_.front(); }
+  /// The axis-aligned box of all triangles (local frame): centre and half extents.
+  const Eigen::Vector3d& RootCentre() const { return root_centre_; }
+  const Eigen::Vector3d& RootHalf() const { return root_half_; }
   /// Welded vertices.
   const std::vector<Eigen::Vector3d>& Vertices() const { return vertices_; }
   /// Triangles as indices into Vertices().
   const std::vector<std::array<std::uint32_t, 3>>& Triangles() const { return triangles_; }
-  /// Corner k of triangle t, stored next to the triangle's other corners.
-  const Eigen::Vector3d& Corner(std::size_t t, int k) const { return corners_[3 * t + k]; }
+  /// Corner k of triangle t.
+  const Eigen::Vector3d& Corner(std::size_t t, int k) const { return vertices_[triangles_[t][k]]; }
   std::size_t TriangleCount() const { return triangles_.size(); }
   std::size_t DuplicatesRemoved() const { return duplicates_removed_; }
   std::size_t DegeneratesRemoved() const { return degenerates_removed_; }
@@ -76,7 +87,8 @@ class MeshTree {
   bool ContainsPoint(const Eigen::Vector3d& p) const;
 
  private:
-  /// nodes_ from triangles_ and corners_ (see the top of this file).
+  /// nodes_ from triangles_ (see the top of this file); reorders triangles_ and
+  /// solid_shells_ by leaf.
   void BuildTree(const StopSignal& stop);
   void FitOrientedBoxes(const StopSignal& stop);
   /// The closed shells the ray p + s d, s > 0, crosses, one entry per crossing, in
@@ -87,7 +99,6 @@ class MeshTree {
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
-  std::vector<Eigen::Vector3d> corners_;
   std::vector<TreeNode> nodes_;
   std::vector<std::uint32_t> representatives_;
   /// Per triangle: the closed shells its copies belong to (kNoShell where there is none).
@@ -96,6 +107,8 @@ class MeshTree {
   std::size_t duplicates_removed_ = 0;
   std::size_t degenerates_removed_ = 0;
   double scale_ = 1.0;  ///< size of the mesh, for relative tolerances
+  Eigen::Vector3d root_centre_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d root_half_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace nudge::collision

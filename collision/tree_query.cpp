@@ -86,14 +86,18 @@ bool TreeQuery::Descend(const MeshTree& part, const RelativePose& X_PR, LeafPair
     stack_.pop_back();
     const TreeNode& a = rn[static_cast<std::size_t>(ri)];
     const TreeNode& b = pn[static_cast<std::size_t>(pi)];
-    if (a.Leaf() && b.Leaf()) {
-      RobotCorners(static_cast<std::size_t>(a.triangle), X_PR, r);
-      const auto pt = static_cast<std::size_t>(b.triangle);
-      const Eigen::Vector3d p[3] = {part.Corner(pt, 0), part.Corner(pt, 1), part.Corner(pt, 2)};
-      ++triangle_tests;
-      if (touches(r, p)) {
-        last_contact_ = ContactHint{a.triangle, b.triangle};
-        return true;
+    if (a.Leaf() && b.Leaf()) {  // every triangle pair of the two leaves
+      for (std::int32_t rt = a.triangle; rt < a.triangle + a.count; ++rt) {
+        RobotCorners(static_cast<std::size_t>(rt), X_PR, r);
+        for (std::int32_t ptri = b.triangle; ptri < b.triangle + b.count; ++ptri) {
+          const auto pt = static_cast<std::size_t>(ptri);
+          const Eigen::Vector3d p[3] = {part.Corner(pt, 0), part.Corner(pt, 1), part.Corner(pt, 2)};
+          ++triangle_tests;
+          if (touches(r, p)) {
+            last_contact_ = ContactHint{rt, ptri};
+            return true;
+          }
+        }
       }
       continue;
     }

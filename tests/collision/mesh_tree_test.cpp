@@ -5,6 +5,7 @@
 #include "collision/mesh_tree.h"
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -32,14 +33,16 @@ TriangleMesh WavyGrid(int n) {
 }
 
 /// Subtree of node i: the nodes [i, end) in depth-first order; returns end and checks that
-/// every corner below lies in node i's boxes (axis-aligned and the one the tests use).
+/// every corner below lies in node i's box (and in the root's axis-aligned box).
 std::size_t CheckSubtree(const MeshTree& tree, std::size_t i, int depth, int& max_depth,
                          std::vector<int>& leaf_count) {
   const TreeNode& node = tree.Nodes()[i];
   max_depth = std::max(max_depth, depth);
   std::size_t end = i + 1;
   if (node.Leaf()) {
-    ++leaf_count.at(static_cast<std::size_t>(node.triangle));
+    EXPECT_GE(node.count, 1) << "node " << i;
+    EXPECT_LE(node.count, kLeafTriangles) << "node " << i;
+    for (std::int32_t t = node.triangle; t < node.triangle + node.count; ++t) ++leaf_count.at(static_cast<std::size_t>(t));
   } else {
     EXPECT_EQ(node.triangle, -1);
     const std::size_t first_end = CheckSubtree(tree, i + 1, depth + 1, max_depth, leaf_count);
@@ -49,9 +52,9 @@ std::size_t CheckSubtree(const MeshTree& tree, std::size_t i, int depth, int& ma
   for (std::size_t j = i; j < end; ++j) {
     const TreeNode& below = tree.Nodes()[j];
     if (!below.Leaf()) continue;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d p = tree.Corner(static_cast<std::size_t>(below.triangle), k);
-      EXPECT_TRUE(((p - node.centre).cwiseAbs().array() <= node.half.array()).all()) << "node " << i;
+    for (int k = 0; k < 3 * below.count; ++k) {
+      const Eigen::Vector3d p = tree.Corner(static_cast<std::size_t>(below.triangle + k / 3), k % 3);
+      if (i == 0) EXPECT_TRUE(((p - tree.RootCentre()).cwiseAbs().array() <= tree.RootHalf().array()).all());
       const Eigen::Vector3d q = node.axes.transpose() * (p - node.box_centre);
       EXPECT_TRUE((q.cwiseAbs().array() <= node.box_half.array()).all()) << "node " << i;
     }
@@ -66,14 +69,18 @@ TEST(MeshTree, EveryTriangleInOneLeafAndEveryBoxHoldsItsSubtree) {
     const std::size_t triangles = mesh.triangles.size();
     ASSERT_EQ(tree.TriangleCount(), triangles);
     EXPECT_EQ(tree.Vertices().size(), static_cast<std::size_t>((n + 1) * (n + 1)));
-    EXPECT_EQ(tree.Nodes().size(), 2 * triangles - 1);
+    const auto leaves = static_cast<std::size_t>(
+        std::count_if(tree.Nodes().begin(), tree.Nodes().end(), [](const TreeNode& x) { return x.Leaf(); }));
+    EXPECT_EQ(tree.Nodes().size(), 2 * leaves - 1);  // a binary tree
+    EXPECT_GE(leaves * kLeafTriangles, triangles);
     std::vector<int> leaf_count(triangles, 0);
     int max_depth = 0;
     EXPECT_EQ(CheckSubtree(tree, 0, 0, max_depth, leaf_count), tree.Nodes().size());
     for (std::size_t t = 0; t < triangles; ++t) EXPECT_EQ(leaf_count[t], 1) << "triangle " << t;
-    // Centre splits of an even grid halve it; the bottom-up ranges (128 triangles) add a few levels.
+    // Centre splits of an even grid halve it; the bottom-up ranges (128 triangles) add a
+    // few levels, the leaves of up to kLeafTriangles take two off.
     const int log2n = static_cast<int>(std::ceil(std::log2(static_cast<double>(triangles))));
-    EXPECT_GE(max_depth, log2n);
+    EXPECT_GE(max_depth, log2n - 2);
     EXPECT_LE(max_depth, 2 * log2n + 4) << triangles << " triangles";
   }
 }
