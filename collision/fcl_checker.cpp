@@ -36,9 +36,9 @@ std::shared_ptr<FclModel> BuildModel(const MeshTree& tree) {
 struct FclShared {
   FclShared(const Scene& scene, const StopSignal& stop) : geometry(scene, stop) {
     robot = BuildModel(geometry.robot);
-    for (const auto& part : geometry.parts) {
+    for (std::size_t i = 0; i < geometry.parts.size(); ++i) {
       stop.ThrowIfStopped();
-      parts.push_back(BuildModel(part));
+      parts.push_back(BuildModel(geometry.parts[i]));
     }
   }
   SceneGeometry geometry;

@@ -1,7 +1,9 @@
 #include "collision/scene_geometry.h"
 
-#include <cstdio>
-#include <cstdlib>
+#include <unordered_map>
+#include <utility>
+
+#include "collision/mesh_identity.h"
 
 namespace nudge::collision {
 namespace {
@@ -12,14 +14,31 @@ bool InBox(const TreeNode& box, const Eigen::Vector3d& p) {
 
 }  // namespace
 
+PartTrees::PartTrees(const std::vector<Part>& parts, const StopSignal& stop) {
+  std::unordered_multimap<std::size_t, std::size_t> first_with_hash;  // hash -> part index
+  trees_.reserve(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    stop.ThrowIfStopped();
+    const TriangleMesh& mesh = parts[i].mesh;
+    const std::size_t hash = MeshHash(mesh);
+    std::shared_ptr<const MeshTree> tree;
+    const auto [begin, end] = first_with_hash.equal_range(hash);
+    for (auto it = begin; it != end && !tree; ++it)
+      if (SameMesh(parts[it->second].mesh, mesh)) tree = trees_[it->second];
+    if (!tree) {
+      tree = std::make_shared<const MeshTree>(mesh, true, stop);
+      first_with_hash.emplace(hash, i);
+      ++distinct_;
+    }
+    trees_.push_back(std::move(tree));
+  }
+}
+
 SceneGeometry::SceneGeometry(const Scene& scene, const StopSignal& stop)
-    : robot(scene.robot.mesh, true, stop), robot_radius(scene.robot.BoundingRadius()) {
-  parts.reserve(scene.parts.size());
+    : robot(scene.robot.mesh, true, stop), parts(scene.parts, stop), robot_radius(scene.robot.BoundingRadius()) {
   const auto active = scene.ActivePartIndices();
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
-    stop.ThrowIfStopped();
     const Part& part = scene.parts[i];
-    parts.emplace_back(part.mesh, true, stop);
     PartPlacement placement;
     placement.R_WP = part.pose.rotation.normalized().toRotationMatrix();
     placement.p_WP = part.pose.position;
@@ -53,9 +72,8 @@ Aabb SceneGeometry::RobotBox(const Pose& X_WR) const {
   Aabb box;
   if (robot.Nodes().empty()) return box;
   const Eigen::Matrix3d R = X_WR.rotation.toRotationMatrix();
-  const TreeNode& root = robot.Root();
-  const Eigen::Vector3d c = R * root.centre + X_WR.position;
-  const Eigen::Vector3d h = R.cwiseAbs() * root.half;
+  const Eigen::Vector3d c = R * robot.RootCentre() + X_WR.position;
+  const Eigen::Vector3d h = R.cwiseAbs() * robot.RootHalf();
   const Eigen::Vector3d slack = (c.cwiseAbs() + h).array() * 1e-14;
   const Eigen::Vector3d r = Eigen::Vector3d::Constant(robot_radius * (1 + 1e-14));
   box.min = (c - h - slack).cwiseMax(X_WR.position - r);

@@ -3,6 +3,7 @@
 // per body, each part's placement, and the relative poses a query needs.
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,14 +24,34 @@ struct PartPlacement {
   Aabb world_box;                  ///< exact world box at the original pose
 };
 
+/// The parts' trees, index-aligned with Scene::parts. Parts whose meshes are equal (the same
+/// vertices, triangles and reversed copies, bit for bit: one file placed many times) share
+/// one tree, built once: an assembly of 200 screws costs one screw's tree.
+class PartTrees {
+ public:
+  const MeshTree& operator[](std::size_t i) const { return *trees_[i]; }
+  std::size_t size() const { return trees_.size(); }
+  bool empty() const { return trees_.empty(); }
+  /// How many trees were built (at most size()).
+  std::size_t DistinctCount() const { return distinct_; }
+  PartTrees() = default;
+  /// A tree per part of `parts`: the tree of an earlier part with an equal mesh, else a new
+  /// one; `stop` is polled between parts and inside each build.
+  PartTrees(const std::vector<Part>& parts, const StopSignal& stop);
+
+ private:
+  std::vector<std::shared_ptr<const MeshTree>> trees_;
+  std::size_t distinct_ = 0;
+};
+
 struct SceneGeometry {
-  /// Builds a MeshTree per body; `stop` is polled between bodies and inside each build
-  /// (StopRequested: a scene of thousands of parts, or of a mesh of a million triangles,
-  /// takes seconds).
+  /// Builds a MeshTree per distinct body mesh (PartTrees); `stop` is polled between bodies
+  /// and inside each build (StopRequested: a scene of thousands of parts, or of a mesh of a
+  /// million triangles, takes seconds).
   explicit SceneGeometry(const Scene& scene, const StopSignal& stop = {});
 
   MeshTree robot;
-  std::vector<MeshTree> parts;            ///< index-aligned with Scene::parts
+  PartTrees parts;                        ///< index-aligned with Scene::parts
   std::vector<PartPlacement> placements;  ///< index-aligned with Scene::parts
   double robot_radius = 0.0;
 

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <span>
@@ -228,6 +229,11 @@ class SceneReader {
 
   std::string file_;
   std::filesystem::path base_dir_;
+  /// Mesh files named by more than one body: how many loads are still to come, and the
+  /// file as read once (dropped after its last use), so that one file placed many times is
+  /// read once.
+  mutable std::map<std::filesystem::path, int> loads_left_;
+  mutable std::map<std::filesystem::path, LoadedMesh> shared_meshes_;
   /// Positions, bounds and plays as read, each with its key and line: their range is a
   /// multiple of the scene's size (core/scene/input_ranges.h), known once the meshes are read.
   std::vector<std::pair<Item, double>> lengths_;
@@ -517,14 +523,17 @@ PlannerOptions SceneReader::ReadPlanner(const Item& item) const {
 void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
   body.name = spec.name;
   for (const MeshRef& ref : spec.meshes) {
-    LoadedMesh loaded;
+    const auto left = loads_left_.find(ref.resolved);
+    const auto cached = shared_meshes_.find(ref.resolved);
+    LoadedMesh read;
     try {
-      loaded = LoadMeshFile(ref.resolved);
+      if (cached == shared_meshes_.end()) read = LoadMeshFile(ref.resolved);
     } catch (const InputError& e) {
       const std::string message =
           e.file().empty() ? ref.resolved.string() + ": " + e.what() : std::string(e.what());
       Fail(ref.item, message);
     }
+    const LoadedMesh& loaded = cached == shared_meshes_.end() ? read : cached->second;
     // The coordinate limit of core/scene/input_ranges.h, scale applied: blamed on the scale
     // when there is one (the mesh reads fine without it), else on the mesh.
     if (const auto beyond = ranges::FindCoordinateBeyondLimit(loaded.mesh.vertices, spec.scale)) {
@@ -539,6 +548,10 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
     body.mesh.Append(loaded.mesh);
     body.mesh_files.push_back(ref.resolved);
     body.stats += loaded.stats;
+    if (left != loads_left_.end()) {
+      if (--left->second == 0) shared_meshes_.erase(ref.resolved);
+      else if (cached == shared_meshes_.end()) shared_meshes_.emplace(ref.resolved, std::move(read));
+    }
   }
   if (spec.scale != Eigen::Vector3d::Ones()) body.mesh.Scale(spec.scale);
 }
@@ -651,6 +664,10 @@ Scene SceneReader::Read(const std::string& file_text) {
   }
 
   // Every key is valid: read the meshes, then check the lengths against their size.
+  for (const MeshRef& ref : robot_spec.meshes) ++loads_left_[ref.resolved];
+  for (const BodySpec& spec : part_specs)
+    for (const MeshRef& ref : spec.meshes) ++loads_left_[ref.resolved];
+  std::erase_if(loads_left_, [](const auto& entry) { return entry.second < 2; });
   LoadBody(robot_spec, scene.robot);
   for (std::size_t i = 0; i < part_specs.size(); ++i) LoadBody(part_specs[i], scene.parts[i]);
   CheckSceneLengths(scene);

@@ -7,8 +7,9 @@
 //   with `--resolution 1e-5 --range 100` one motion check makes millions of poses
 //   (seconds each, below the 1e8 poses a motion may have), so only a stop polled inside
 //   CheckMotion ends it in time;
-// - ManyPartsScene: hundreds or thousands of small passive parts (one mesh file, parsed
-//   for each part in its own child process: 10 ms to 80 ms a part), so reading the scene
+// - ManyPartsScene: hundreds or thousands of small passive parts (a mesh file each, the
+//   same box: a file named by several parts is read once, core/scene/scene_file.cpp;
+//   each is parsed in its own child process: 10 ms to 80 ms a part), so reading the scene
 //   alone takes tens of seconds.
 // Header-only: every tests/tools/*_test.cpp links into one executable.
 
@@ -57,7 +58,7 @@ inline std::filesystem::path SlabScene(const std::filesystem::path& dir) {
 /// dir/many.yaml with `parts` small boxes on a grid beside the robot's straight path.
 inline std::filesystem::path ManyPartsScene(const std::filesystem::path& dir, int parts) {
   WriteBoxStl(dir / "cube.stl", 0.5, 0.5, 0.5);
-  WriteBoxStl(dir / "small.stl", 0.2, 0.2, 0.2);
+  for (int i = 0; i < parts; ++i) WriteBoxStl(dir / ("small" + std::to_string(i) + ".stl"), 0.2, 0.2, 0.2);
   const std::filesystem::path scene = dir / "many.yaml";
   std::ofstream out(scene);
   out << "format: 1\nname: many\nunits: mm\n"
@@ -65,7 +66,7 @@ inline std::filesystem::path ManyPartsScene(const std::filesystem::path& dir, in
          "  start:\n    position: [0, 0, -5]\n  goal:\n    position: [0, 0, 5]\n"
          "parts:\n";
   for (int i = 0; i < parts; ++i)
-    out << "  - name: p" << i << "\n    mesh: small.stl\n    pose:\n      position: [" << 10 + (i % 60) << ", "
+    out << "  - name: p" << i << "\n    mesh: small" << i << ".stl\n    pose:\n      position: [" << 10 + (i % 60) << ", "
         << (i / 60) % 60 << ", " << i / 3600 << "]\n";
   out << "bounds:\n  min: [-5, -5, -10]\n  max: [80, 70, 10]\n";
   return scene;
