@@ -101,6 +101,10 @@ Cell Clip(const Cell& cell, const Plane& plane, double eps) {
 
 Plane Flipped(const Plane& p) { return Plane{-p.n, -p.c}; }
 
+/// Nodes of at least this many polygons poll the stop once per candidate plane too: the
+/// top nodes of a mesh of a million triangles take most of a second each.
+constexpr std::size_t kPollAbove = 4096;
+
 class Bsp {
  public:
   Bsp(double eps, double min_volume, int candidates, const StopSignal& stop, ConvexDecomposition& out)
@@ -173,6 +177,7 @@ class Bsp {
     const std::size_t n = polygons.size();
     const std::size_t k = std::min(n, kPeelSamples);
     for (std::size_t c = 0; c < k; ++c) {
+      if (n >= kPollAbove) stop_.ThrowIfStopped();  // each sample scans every polygon
       const Plane& plane = polygons[c * n / k].plane;
       const bool known = std::any_of(planes.begin(), planes.end(), [&](const Plane& q) {
         return (q.n - plane.n).norm() <= 1e-12 && std::abs(q.c - plane.c) <= eps_;
@@ -204,6 +209,7 @@ class Bsp {
     std::size_t best = 0;
     long best_score = -1;
     for (std::size_t c = 0; c < k; ++c) {
+      if (n >= kPollAbove) stop_.ThrowIfStopped();  // each candidate scans every polygon
       const std::size_t index = c * n / k;
       const Plane& plane = polygons[index].plane;
       long spans = 0, fronts = 0, backs = 0;

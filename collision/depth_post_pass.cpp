@@ -4,8 +4,13 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
+
+#include "collision/mesh_identity.h"
 
 namespace nudge::collision {
 namespace {
@@ -53,11 +58,30 @@ struct Body {
   Aabb box;
 };
 
-Body Decompose(const TriangleMesh& mesh, const DecompositionOptions& options) {
-  Body body;
-  body.pieces = DecomposeConvex(mesh, options).pieces;
-  for (const ConvexPolytope& p : body.pieces) body.box.Extend(p.box);
-  return body;
+/// A body's convex pieces, decomposed on first use: until then its mesh (a copy, released
+/// once decomposed) and a box that holds every piece the decomposition can give (the
+/// mesh's box, grown by a millionth of its diagonal for the rounding of cut vertices).
+/// Bodies of equal meshes share one.
+struct LazyBody {
+  std::string name;  ///< the first body's name, for on_decompose
+  std::unique_ptr<const TriangleMesh> mesh;
+  std::size_t triangles = 0;
+  Aabb bound;
+  std::optional<Body> body;
+};
+
+std::shared_ptr<LazyBody> MakeLazy(const std::string& name, const TriangleMesh& mesh) {
+  auto lazy = std::make_shared<LazyBody>();
+  lazy->name = name;
+  lazy->triangles = mesh.TriangleCount();
+  lazy->bound = mesh.Bounds();
+  if (!lazy->bound.Empty()) {
+    const double pad = 1e-6 * lazy->bound.Size().norm() + 1e-300;
+    lazy->bound.min.array() -= pad;
+    lazy->bound.max.array() += pad;
+  }
+  lazy->mesh = std::make_unique<const TriangleMesh>(mesh);
+  return lazy;
 }
 
 class DepthPostPass final : public PenetrationDepthAnalyser {
@@ -65,13 +89,21 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
   DepthPostPass(const Scene& scene, const CollisionChecker& checker, const PostPassOptions& options)
       : PenetrationDepthAnalyser(scene), options_(options), checker_(checker.Clone()) {
     // The checker's stop (the command's deadline and interrupt) ends the decomposition too.
-    DecompositionOptions decomposition = options.decomposition;
-    decomposition.stop = checker.Stop();
-    robot_ = Decompose(scene.robot.mesh, decomposition);
+    options_.decomposition.stop = checker.Stop();
+    robot_ = MakeLazy(scene.robot.name, scene.robot.mesh);
     parts_.resize(scene.parts.size());
     poses_.resize(scene.parts.size());
+    std::unordered_multimap<std::size_t, std::size_t> first_with_hash;  // mesh hash -> part
     for (const std::size_t i : ActiveParts()) {
-      parts_[i] = Decompose(scene.parts[i].mesh, decomposition);
+      const TriangleMesh& mesh = scene.parts[i].mesh;
+      const std::size_t hash = MeshHash(mesh);
+      const auto [begin, end] = first_with_hash.equal_range(hash);
+      for (auto it = begin; it != end && !parts_[i]; ++it)
+        if (SameMesh(scene.parts[it->second].mesh, mesh)) parts_[i] = parts_[it->second];
+      if (!parts_[i]) {
+        parts_[i] = MakeLazy(scene.parts[i].name, mesh);
+        first_with_hash.emplace(hash, i);
+      }
       poses_[i] = scene.parts[i].pose;
     }
     tolerance_ = checker_->ContactTolerance();
@@ -84,22 +116,28 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
     DepthOptions depth_options = options_.depth;
     depth_options.run_epa = depth_options.run_epa && detail == DepthDetail::kFull;
     PartDepth out;
-    const Body& part = parts_[part_index];
     const Pose& X_WP = poses_[part_index];
     const Matrix3d R_WP = X_WP.rotation.toRotationMatrix();
     const Matrix3d R_PR = R_WP.transpose() * c.robot.rotation.toRotationMatrix();
     const Vector3d p_PR = R_WP.transpose() * (c.robot.position - X_WP.position);
 
     // A cheap rejection on the whole body first (most samples of a path are far from most
-    // parts): the robot's box moved into the part's frame, 8 corners' worth of work.
-    if (!BoxesOverlap(BoxUnder(robot_.box, R_PR, p_PR), part.box)) return out;
+    // parts): the robot's box moved into the part's frame, 8 corners' worth of work; the
+    // bodies' bounds until they are decomposed, so that a part the path never comes near
+    // is never decomposed.
+    if (!BoxesOverlap(BoxUnder(Bound(*robot_), R_PR, p_PR), Bound(*parts_[part_index]))) return out;
+    const Body* robot = Decomposed(*robot_);
+    const Body* decomposed = robot ? Decomposed(*parts_[part_index]) : nullptr;
+    if (!decomposed) return Unknown();
+    const Body& part = *decomposed;
+    if (!BoxesOverlap(BoxUnder(robot->box, R_PR, p_PR), part.box)) return out;
     PlaceRobot(R_PR, p_PR);
 
     double lower = 0.0;
     std::vector<Vector3d> candidates;
     Vector3d single_direction = Vector3d::Zero();
     double single_upper = 0.0;
-    for (std::size_t ia = 0; ia < robot_.pieces.size(); ++ia) {
+    for (std::size_t ia = 0; ia < robot->pieces.size(); ++ia) {
       if (!BoxesOverlap(robot_boxes_[ia], part.box)) continue;
       const ConvexPolytope& a = Placed(ia);
       if (!BoxesOverlap(a.box, part.box)) continue;
@@ -128,7 +166,7 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
 
     double upper = kInf;
     Vector3d direction = Vector3d::Zero();
-    if (out.penetrating_pairs == 1 && robot_.pieces.size() == 1 && part.pieces.size() == 1) {
+    if (out.penetrating_pairs == 1 && robot->pieces.size() == 1 && part.pieces.size() == 1) {
       upper = single_upper;
       direction = single_direction;
     } else {
@@ -141,6 +179,8 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
       slabs_.clear();
       slab_index_.assign(robot_in_part_.size() * part.pieces.size(), -1);
       for (const Vector3d& u : candidates) {
+        // A part of many pieces takes a while per direction: the stop is polled here too.
+        if (options_.decomposition.stop.Stopped()) return Unknown();
         const double s = ClearingLength(part, u, upper);
         if (s < upper) {
           upper = s;
@@ -159,28 +199,62 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
   /// (its box under the motion) first, the piece itself only where that box reaches the
   /// part (or, in ClearingLength, the part's swept box).
   void PlaceRobot(const Matrix3d& R_PR, const Vector3d& p_PR) {
+    const Body& robot = *robot_->body;
     R_PR_ = R_PR;
     p_PR_ = p_PR;
-    robot_boxes_.resize(robot_.pieces.size());
-    robot_in_part_.resize(robot_.pieces.size());
-    placed_.assign(robot_.pieces.size(), 0);
-    for (std::size_t ia = 0; ia < robot_.pieces.size(); ++ia)
-      robot_boxes_[ia] = BoxUnder(robot_.pieces[ia].box, R_PR, p_PR);
+    robot_boxes_.resize(robot.pieces.size());
+    robot_in_part_.resize(robot.pieces.size());
+    placed_.assign(robot.pieces.size(), 0);
+    for (std::size_t ia = 0; ia < robot.pieces.size(); ++ia)
+      robot_boxes_[ia] = BoxUnder(robot.pieces[ia].box, R_PR, p_PR);
+  }
+
+  /// A box holding the body's pieces: their own box once decomposed, else its bound.
+  static const Aabb& Bound(const LazyBody& lazy) { return lazy.body ? lazy.body->box : lazy.bound; }
+
+  /// The body's pieces, decomposed now if they were not yet; null when the stop ended the
+  /// decomposition (the body stays undecomposed).
+  const Body* Decomposed(LazyBody& lazy) {
+    if (lazy.body) return &*lazy.body;
+    if (options_.on_decompose) options_.on_decompose(lazy.name, lazy.triangles);
+    try {
+      Body body;
+      body.pieces = DecomposeConvex(*lazy.mesh, options_.decomposition).pieces;
+      for (const ConvexPolytope& p : body.pieces) body.box.Extend(p.box);
+      lazy.body = std::move(body);
+    } catch (const StopRequested&) {
+      return nullptr;
+    }
+    lazy.mesh.reset();
+    return &*lazy.body;
+  }
+
+  /// The answer of a query the stop cut short (its body could not be decomposed): nothing
+  /// known, [0, infinity), unconfirmed. The caller polls the same stop and drops it.
+  static PartDepth Unknown() {
+    PartDepth out;
+    out.upper = kInf;
+    out.confirmed = false;
+    return out;
   }
 
   /// The part displaced by its offset is the part at its pose with the robot moved by
   /// minus the offset (a translation): the robot is placed at c.robot.position - offset.
   double DoClearingAlong(const Configuration& c, std::size_t part_index, std::size_t slot,
                          const Vector3d& u, double cap) override {
-    const Body& part = parts_[part_index];
     const Pose& X_WP = poses_[part_index];
     const Matrix3d R_WP = X_WP.rotation.toRotationMatrix();
     const Matrix3d R_PR = R_WP.transpose() * c.robot.rotation.toRotationMatrix();
     const Vector3d p_PR = R_WP.transpose() * (c.robot.position - c.offsets[slot] - X_WP.position);
     const Vector3d u_P = R_WP.transpose() * u;
-    // Nothing to clear unless some robot piece's box meets the part's box swept along u.
-    const Aabb robot_box = BoxUnder(robot_.box, R_PR, p_PR);
-    if (!SweptBoxesMeet(robot_box, part.box, u_P, 0.0)) return 0.0;
+    // Nothing to clear unless some robot piece's box meets the part's box swept along u
+    // (the bounds first: a body far from the query is never decomposed).
+    if (!SweptBoxesMeet(BoxUnder(Bound(*robot_), R_PR, p_PR), Bound(*parts_[part_index]), u_P, 0.0)) return 0.0;
+    const Body* robot = Decomposed(*robot_);
+    const Body* decomposed = robot ? Decomposed(*parts_[part_index]) : nullptr;
+    if (!decomposed) return cap;  // stopped: no clearing is known below cap
+    const Body& part = *decomposed;
+    if (!SweptBoxesMeet(BoxUnder(robot->box, R_PR, p_PR), part.box, u_P, 0.0)) return 0.0;
     PlaceRobot(R_PR, p_PR);
     slabs_.clear();
     slab_index_.assign(robot_in_part_.size() * part.pieces.size(), -1);
@@ -220,7 +294,7 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
   /// Robot piece `ia` in the part's frame of the current query (placed on first use).
   const ConvexPolytope& Placed(std::size_t ia) {
     if (!placed_[ia]) {
-      robot_in_part_[ia] = robot_.pieces[ia].Transformed(R_PR_, p_PR_);
+      robot_in_part_[ia] = robot_->body->pieces[ia].Transformed(R_PR_, p_PR_);
       placed_[ia] = 1;
     }
     return robot_in_part_[ia];
@@ -259,8 +333,8 @@ class DepthPostPass final : public PenetrationDepthAnalyser {
 
   PostPassOptions options_;
   std::unique_ptr<CollisionChecker> checker_;
-  Body robot_;
-  std::vector<Body> parts_;  ///< index-aligned with Scene::parts (empty for passive parts)
+  std::shared_ptr<LazyBody> robot_;
+  std::vector<std::shared_ptr<LazyBody>> parts_;  ///< index-aligned with Scene::parts (null: passive)
   std::vector<Pose> poses_;
   double tolerance_ = 0.0;
   double scene_size_ = 1.0;

@@ -2,8 +2,12 @@
 // The penetration-depth post-pass's per-configuration depth on Bullet (implements
 // core/space/depth_query.h; AnalysePathPenetration in core/analysis/penetration_analysis.h walks the path).
 //
-// The robot and every active part are decomposed once into convex pieces
-// (collision/convex_decomposition.h: exact, union = the solid). At a configuration the
+// The robot and the active parts are decomposed into convex pieces
+// (collision/convex_decomposition.h: exact, union = the solid), each on the first query
+// whose configuration brings the robot's box into the part's box (the bodies' mesh boxes
+// until then): a part the path never comes near is never decomposed, the decomposition
+// growing as n^1.6 in a body's triangles (17.8 s for 204,800). Parts of equal meshes share
+// one decomposition (collision/mesh_identity.h). At a configuration the
 // robot's pieces are placed in the part's frame (the part at its original pose), piece
 // pairs whose boxes overlap get their exact pairwise depth with Bullet's EPA checked
 // against it (collision/penetration_depth.h), and:
@@ -31,7 +35,10 @@
 // With the used offset as a candidate, upper <= |used offset| wherever that offset clears
 // the part, so lower <= PD <= upper <= used displacement <= play on a valid path.
 
+#include <cstddef>
+#include <functional>
 #include <memory>
+#include <string>
 
 #include "collision/convex_decomposition.h"
 #include "collision/penetration_depth.h"
@@ -47,11 +54,18 @@ struct PostPassOptions {
   /// Confirm each upper bound with the checker's exact query (and search with it when the
   /// pieces' answer does not clear).
   bool confirm = true;
+  /// Called before a body (the robot, or an active part by the first of its name) is
+  /// decomposed, with its triangle count: for progress lines, and for tests.
+  std::function<void(const std::string& body, std::size_t triangles)> on_decompose;
 };
 
 /// An analyser for `scene`; `checker` (built from the same scene) is cloned for the
-/// confirmation queries. Decomposes the robot and every active part (once); the checker's
-/// stop (CollisionChecker::SetStop) ends that with StopRequested.
+/// confirmation queries. Copies the robot's and the active parts' meshes, decomposed when a
+/// query first needs them (above). The checker's stop at construction (the command's
+/// deadline and interrupt) ends a decomposition, or a query's search over the escape
+/// directions: the query answers "nothing known" (depth
+/// in [0, infinity), unconfirmed; ClearingAlong: `cap`), and the body is decomposed by a
+/// later query if the stop allows; the callers poll the same stop and drop such answers.
 std::unique_ptr<PenetrationDepthAnalyser> MakePenetrationAnalyser(const Scene& scene,
                                                                   const CollisionChecker& checker,
                                                                   const PostPassOptions& options = {});
