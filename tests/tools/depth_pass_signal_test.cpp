@@ -10,9 +10,13 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
+
+#include <unistd.h>
 
 #include "tests/tools/long_scenes.h"
 #include "tests/tools/nudge_process.h"
@@ -27,6 +31,20 @@ using nudge::test::NudgeProcess;
 using nudge::test::ReadFileText;
 using nudge::test::RunResult;
 using nudge::test::TestTimeFactor;
+
+/// User and system CPU seconds of process `pid` so far (/proc/PID/stat), 0 when unknown.
+double ProcessCpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t close = text.rfind(')');  // after the command name, which may hold spaces
+  if (close == std::string::npos) return 0.0;
+  std::istringstream fields(text.substr(close + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int k = 3; k <= 15 && fields >> field; ++k)  // utime and stime are fields 14 and 15
+    if (k >= 14) ticks += std::stod(field);
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
 
 TEST(InterruptDuringTheDepthPass, EndsWithinASecond) {
   const fs::path dir = FreshScratch("signal_depth_pass");
@@ -46,8 +64,11 @@ TEST(InterruptDuringTheDepthPass, EndsWithinASecond) {
   ASSERT_TRUE(process.Running());
   for (int i = 0; i < 1200 && !fs::exists(out); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   ASSERT_TRUE(fs::exists(out)) << "nudge plan never created its output folder";
-  // The trees take a fraction of a second, the decomposition seconds.
-  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(1500 * TestTimeFactor())));
+  // The trees take a few tenths of a second of CPU, the decomposition seconds: the signal
+  // goes once the process has worked for 1.5 s of CPU (of its own: mesh files are read in
+  // children), however loaded the machine.
+  for (int i = 0; i < 1200 && ProcessCpuSeconds(process.Pid()) < 1.5; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const double sent_at = process.Elapsed();
   ASSERT_TRUE(process.Signal(SIGTERM));
   const RunResult r = process.Wait(60.0);
@@ -56,7 +77,7 @@ TEST(InterruptDuringTheDepthPass, EndsWithinASecond) {
   const json report = json::parse(ReadFileText(out / "report.json"), nullptr, false);
   ASSERT_FALSE(report.is_discarded()) << "report.json is not complete JSON";
   if (report.value("message", std::string()).find("building the collision structures") != std::string::npos)
-    GTEST_SKIP() << "the signal arrived while the trees were still built (a slow machine): not the depth pass";
+    GTEST_SKIP() << "the signal arrived while the trees were still built: not the depth pass";
   EXPECT_EQ(r.exit_code, 130);
   EXPECT_LE(r.seconds - sent_at, (1.0 + 0.5) * TestTimeFactor()) << "from the signal to the exit";
   EXPECT_EQ(report.value("status", std::string()), "interrupted") << report.dump();

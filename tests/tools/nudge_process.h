@@ -126,6 +126,8 @@ class NudgeProcess {
 
   bool Running() const { return pid_ > 0; }
   bool Signal(int signal_number) const { return pid_ > 0 && kill(pid_, signal_number) == 0; }
+  /// The process id (-1 when it did not start).
+  pid_t Pid() const { return pid_; }
 
   /// Waits up to timeout_s for the process to end (killing it after that) and returns what
   /// happened. Polls every 5 ms, so `seconds` is good to about that.
