@@ -2,13 +2,17 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <exception>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <system_error>
 #include <vector>
 
+#include "tools/bench/assembly_measurement.h"
+#include "tools/bench/benchmark_assembly.h"
 #include "tools/bench/load_measurement.h"
 #include "tools/bench/run_statistics.h"
 
@@ -34,6 +38,62 @@ bool Measure(const std::filesystem::path& scene, std::size_t triangles, int runs
   return true;
 }
 
+const char* Verdict(bool pass) { return pass ? "PASS" : "FAIL"; }
+
+int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path& dir) {
+  const auto began = std::chrono::steady_clock::now();
+  const WrittenAssembly written = WriteAssemblyMeshes(GearboxLayout(o.assembly_triangles, o.assembly_parts),
+                                                     o.assembly_dir.empty() ? dir / "assembly" : std::filesystem::path(o.assembly_dir));
+  const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  std::vector<double> load, build, check, check_peak, plan, search, post, depth, plan_peak, decomposed, solved;
+  int active = 0;
+  std::size_t decomposed_triangles = 0;
+  for (int r = 0; r < o.runs; ++r) {
+    const AssemblyMeasurement c = MeasureAssembly(written.scene, false, o.time_limit_s, o.seed);
+    const AssemblyMeasurement p = MeasureAssembly(written.scene, true, o.time_limit_s, o.seed + static_cast<std::uint64_t>(r));
+    if (!c.ok || !p.ok) {
+      std::fprintf(stderr, "nudge-bench load: measuring %s failed\n", written.scene.c_str());
+      return 1;
+    }
+    load.push_back(c.load_s);
+    build.push_back(c.build_s);
+    check.push_back(c.total_s);
+    check_peak.push_back(static_cast<double>(c.peak_rss_kb) * 1024.0);
+    plan.push_back(p.total_s);
+    search.push_back(p.search_s);
+    post.push_back(p.post_s);
+    depth.push_back(p.depth_s);
+    plan_peak.push_back(static_cast<double>(p.peak_rss_kb) * 1024.0);
+    decomposed.push_back(p.decomposed);
+    solved.push_back(p.solved);
+    active = p.active_parts;
+    decomposed_triangles = p.decomposed_triangles;
+  }
+  const auto all = static_cast<double>(written.triangles), unique = static_cast<double>(written.unique_triangles);
+  std::printf("A generated gearbox-like assembly (tools/bench/benchmark_assembly.h): %zu parts, %zu triangles as\n"
+              "placed, %zu in %zu distinct binary STL files (written in %.1f s); %d active parts. Medians of %d\n"
+              "runs, each stage sequence in a fresh child process.\n\n",
+              written.parts, written.triangles, written.unique_triangles, written.files, write_s, active, o.runs);
+  std::printf("| figure | value | target |\n| --- | ---: | --- |\n");
+  std::printf("| load (LoadScene: YAML, assimp, cleanup) | %.2f s | |\n", Median(load));
+  std::printf("| collision trees (Bullet checker) | %.2f s | |\n", Median(build));
+  std::printf("| load and check, in all | %.2f s | <= 20 s: %s |\n", Median(check), Verdict(Median(check) <= 20.0));
+  std::printf("| peak RSS, load and check | %.0f MiB | |\n", Median(check_peak) / 1048576.0);
+  std::printf("| bytes per triangle as placed, load and check | %.0f | <= 250: %s |\n", Median(check_peak) / all,
+              Verdict(Median(check_peak) / all <= 250.0));
+  std::printf("| bytes per distinct triangle, load and check | %.0f | |\n", Median(check_peak) / unique);
+  std::printf("| plan, in all (load to depth pass; solved %.0f of %d) | %.2f s | <= 60 s: %s |\n",
+              [&] { double n = 0; for (double s : solved) n += s; return n; }(), o.runs, Median(plan),
+              Verdict(Median(plan) <= 60.0));
+  std::printf("| search | %.2f s | |\n| post-processing | %.2f s | |\n", Median(search), Median(post));
+  std::printf("| penetration-depth pass | %.2f s | <= 10 s: %s |\n", Median(depth), Verdict(Median(depth) <= 10.0));
+  std::printf("| bodies decomposed (robot and active parts) | %.0f of %d (%zu triangles) | near the path only |\n",
+              Median(decomposed), active + 1, decomposed_triangles);
+  std::printf("| peak RSS, plan | %.0f MiB (%.0f bytes per triangle) | <= 250: %s |\n", Median(plan_peak) / 1048576.0,
+              Median(plan_peak) / all, Verdict(Median(plan_peak) / all <= 250.0));
+  return 0;
+}
+
 }  // namespace
 
 int RunLoadBenchmark(const LoadBenchOptions& o) {
@@ -44,6 +104,16 @@ int RunLoadBenchmark(const LoadBenchOptions& o) {
   if (ec) {
     std::fprintf(stderr, "nudge-bench load: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
     return 1;
+  }
+  if (o.assembly) {
+    int code = 1;
+    try {
+      code = RunAssemblyBenchmark(o, dir);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "nudge-bench load: %s\n", e.what());
+    }
+    fs::remove_all(dir, ec);
+    return code;
   }
   // A UV sphere has 2 (rings - 1) segments triangles: 1000 segments and the rings nearest
   // the count asked, met within 1000 (the option starts at 10^4: below that, the few
@@ -81,6 +151,16 @@ void LoadCommand::Register(CLI::App& app) {
   command_->add_option("--triangles", options_.triangles, "About how many triangles the part has")
       ->check(CLI::Range(static_cast<std::size_t>(10000), static_cast<std::size_t>(100000000)));
   command_->add_option("--runs", options_.runs, "Loads per scene (medians are printed)")->check(CLI::PositiveNumber);
+  command_->add_flag("--assembly", options_.assembly,
+                     "The generated gearbox-like assembly instead: load, check, plan and depth pass");
+  command_->add_option("--assembly-triangles", options_.assembly_triangles, "About how many triangles the assembly has")
+      ->check(CLI::Range(static_cast<std::size_t>(100000), static_cast<std::size_t>(100000000)));
+  command_->add_option("--parts", options_.assembly_parts, "Parts of the assembly")
+      ->check(CLI::Range(static_cast<std::size_t>(180), static_cast<std::size_t>(100000)));
+  command_->add_option("--time-limit", options_.time_limit_s, "Seconds for the assembly's plan")->check(CLI::PositiveNumber);
+  command_->add_option("--seed", options_.seed, "Seed of the assembly's plan (run r uses seed + r)");
+  command_->add_option("--assembly-dir", options_.assembly_dir,
+                       "Write the assembly (scene.yaml, meshes/) into this folder and keep it");
 }
 
 }  // namespace nudge::bench

@@ -8,10 +8,20 @@
 // vertex per triangle), and the load time. The files go to a scratch folder under the
 // system's temporary directory, removed afterwards.
 //
+// With --assembly: the generated gearbox-like assembly of about 200 parts and 5 million
+// triangles (--parts, --assembly-triangles), loaded and checked, then planned with the
+// penetration-depth pass (--time-limit, --seed), R times each in a fresh child: medians
+// of the load, check and plan times, of the depth pass's and of the peak resident memory,
+// in bytes per triangle of the assembly as placed and of its distinct meshes, against
+// issue 21's targets (load and check 20 s, 250 bytes per triangle, plan 60 s, depth
+// pass 10 s).
+//
 // Wiring (tools/bench/main.cpp): construct a LoadCommand, call Register(app) beside the
 // other commands, and `if (load.Chosen()) return load.Run();` after parsing.
 
 #include <cstddef>
+#include <cstdint>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +30,15 @@ namespace nudge::bench {
 struct LoadBenchOptions {
   std::size_t triangles = 1000000;  ///< about; the sphere's count is printed
   int runs = 3;
+  /// The generated gearbox-like assembly instead (tools/bench/benchmark_assembly.h,
+  /// tools/bench/assembly_measurement.h): load and check, then plan with the depth pass.
+  bool assembly = false;
+  std::size_t assembly_triangles = 5000000;
+  std::size_t assembly_parts = 200;
+  double time_limit_s = 60.0;
+  std::uint64_t seed = 1;
+  /// Where the assembly is written and kept; empty: a scratch folder, removed afterwards.
+  std::string assembly_dir;
 };
 
 int RunLoadBenchmark(const LoadBenchOptions& options);
