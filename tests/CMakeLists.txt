@@ -51,8 +51,10 @@ nudge_add_test_folder(tools nudge_core nudge_fcl_path_judge)
 nudge_add_test_folder(support nudge_fcl_path_judge)
 nudge_add_test_folder(render nudge_render nudge_core)
 if(TARGET nudge_tools_tests)
-  # The limits test measures loading's peak memory as `nudge-bench load` does.
-  target_sources(nudge_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/load_measurement.cpp)
+  # The limits test measures loading's peak memory as `nudge-bench load` does; the
+  # primitive meshes test checks the solids of its generated assembly.
+  target_sources(nudge_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/load_measurement.cpp
+                                           ${PROJECT_SOURCE_DIR}/tools/bench/primitive_meshes.cpp)
 endif()
 foreach(tests nudge_tools_tests nudge_render_tests)
   if(TARGET ${tests} AND TARGET nudge)
