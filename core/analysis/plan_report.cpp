@@ -25,6 +25,8 @@ json PostProcessJson(const std::optional<PostProcessResult>& post) {
   j["time_s"] = p.time_s;
   j["raw_waypoints"] = p.raw_waypoints;
   j["raw_valid"] = p.raw_valid;
+  j["region_trim"] = {{"trimmed", p.region_trim.trimmed},
+                      {"configurations_removed", p.region_trim.configurations_removed}};
   const ShortcutStats& s = p.shortcut;
   j["shortcut"] = {{"attempts", s.attempts},
                    {"accepted", s.accepted},
@@ -167,6 +169,11 @@ PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
   r.parts = SummariseDisplacements(scene, r.path, effective.resolution.value_or(0.0));
   r.penetration = std::move(stages.penetration);
   r.necessity = std::move(stages.necessity);
+  if (scene.removal) {
+    const RemovalRegion region = RemovalRegion::FromScene(scene);
+    r.removal = RemovalGoalReport{region.Direction(), region.Margin(), std::nullopt};
+    if (!r.path.empty()) r.removal->reached = r.path.back().robot;
+  }
   return r;
 }
 
@@ -198,6 +205,16 @@ json ToJson(const PlanReport& r) {
                            {"tolerance", r.penetration->tolerance},
                            {"time_s", r.penetration->time_s}}
                     : json{{"ran", false}};
+  if (r.removal) {
+    const std::optional<Pose>& reached = r.removal->reached;
+    const Eigen::Quaterniond q = reached ? reached->rotation : Eigen::Quaterniond::Identity();
+    j["goal"] = {{"remove",
+                  {{"direction", r.removal->direction ? Vector3Json(*r.removal->direction) : json(nullptr)},
+                   {"margin", r.removal->margin}}},
+                 {"reached", reached ? json{{"position", Vector3Json(reached->position)},
+                                            {"quaternion", json::array({q.w(), q.x(), q.y(), q.z()})}}
+                                     : json(nullptr)}};
+  }
   j["total_time_s"] = r.total_time_s;
   return j;
 }

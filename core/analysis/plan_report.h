@@ -39,6 +39,13 @@
 
 namespace nudge {
 
+/// A removal goal (scene.removal) as the report gives it: report.json's "goal".
+struct RemovalGoalReport {
+  std::optional<Eigen::Vector3d> direction;  ///< none: `remove: {}`
+  double margin = 0.0;
+  std::optional<Pose> reached;  ///< the robot's pose at the reported path's end; none without a path
+};
+
 struct PlanReport {
   std::string nudge_version;       ///< NUDGE_VERSION
   std::string scene_file;          ///< as given on the command line
@@ -69,6 +76,9 @@ struct PlanReport {
   /// parts[].min_play when a minimal-play search computed it (`nudge min-play`); empty or
   /// one per active part. Null otherwise.
   std::vector<std::optional<double>> min_play;
+  /// Set for a removal goal: report.json's "goal" ({"remove": {direction, margin}, "reached":
+  /// {position, quaternion}}); absent for a goal pose.
+  std::optional<RemovalGoalReport> removal;
 };
 
 /// What the stages of one run produced, in the order they ran: the report is made of

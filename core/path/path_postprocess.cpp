@@ -96,6 +96,10 @@ PostProcessResult PostProcessPath(CollisionChecker& checker, const ConfigSpace& 
   budget.SetReserve(out.verification_factor *
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - verify_began).count());
 
+  if (out.raw_valid && scene.removal) {
+    out.region_trim = TrimAtGoalRegion(checker, space, RemovalRegion::FromScene(scene), out.path, resolution);
+    budget.Charge(out.region_trim.motion_checks);
+  }
   if (out.raw_valid && options.shortcut && !budget.Exhausted()) {
     Rng rng(DeriveSeed(seed, kPostProcessStream));
     out.shortcut = ShortcutPath(checker, space, out.path, resolution, rng, options.shortcut_options, budget);

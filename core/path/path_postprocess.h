@@ -1,6 +1,8 @@
 #pragma once
 // What happens to a raw path of the search (core/plan/planner.h) before it is reported:
 //   0. the raw path is verified at the planner's resolution r (core/path/path_verifier.h);
+//   0b. with a removal goal (scene.removal), the path is cut where it first enters the goal
+//      region (core/path/region_trim.h): the last configuration may move within the region;
 //   1. shortcutting of the robot path (core/path/path_shortcut.h), with an Rng seeded
 //      DeriveSeed(seed, kPostProcessStream) from the run's (winning) seed;
 //   2. displacement minimisation (core/path/displacement_minimiser.h); then every active part
@@ -47,6 +49,7 @@
 #include "core/path/path_repair.h"
 #include "core/path/path_shortcut.h"
 #include "core/path/path_verifier.h"
+#include "core/path/region_trim.h"
 #include "core/space/depth_query.h"
 #include "core/space/plan_result.h"
 #include "core/scene/scene.h"
@@ -95,6 +98,7 @@ struct PostProcessResult {
   int verification_factor = 10;
   std::size_t raw_waypoints = 0;
   PathVerification raw_verification;     ///< step 0
+  RegionTrimStats region_trim;  ///< step 0b (removal goals only)
   ShortcutStats shortcut;
   MinimiserStats minimiser;   ///< both minimisations of step 2
   ZeroingStats zeroing;       ///< step 2's zeroing

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -198,9 +199,13 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
   const StopSignal callers_stop = checker.Stop();
   if (threads > 1)
     for (CollisionChecker* c : checkers) c->SetStop(c->Stop().WithCancel(&done));
+  // A removal goal: any pose of its region ends a path (core/scene/removal_goal.h).
+  const std::optional<RemovalRegion> region =
+      scene.removal ? std::optional(RemovalRegion::FromScene(scene)) : std::nullopt;
   auto search = [&](std::size_t t) {
     RrtPlanner planner(space, options, *checkers[t], start, goal, range, resolution, seeds[t],
                        tuning);
+    if (region) planner.SetGoalRegion(&*region);
     SearchObserver observer;
     if (progress) observer = [&hub, t](const SearchSnapshot& s) { hub.Publish(t, s); };
     outcomes[t] = planner.Run(threads > 1 ? stop.WithCancel(&done) : stop, observer);

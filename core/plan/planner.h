@@ -57,7 +57,8 @@ double DefaultResolution(const Scene& scene);
 double DefaultRange(const Scene& scene);
 
 /// Searches a path from scene.robot.start to scene.robot.goal (offsets zero at both ends,
-/// or the clearing offsets found for a start/goal that touches active parts). `checker`
+/// or the clearing offsets found for a start/goal that touches active parts); with a removal
+/// goal (scene.removal) to any pose of its region (RrtPlanner::SetGoalRegion). `checker`
 /// must have been built from `scene`; it is used by the first thread and cloned for the
 /// others. Stops when `stop` says so (its iteration and node limits apply to each thread's
 /// search, as does options.max_iterations). Never throws on planning outcomes.

@@ -65,11 +65,20 @@ std::uint64_t RrtPlanner::NodeCount() const {
   return n;
 }
 
+Configuration RrtPlanner::GoalFor(const Configuration& q) const {
+  if (region_ == nullptr) return goal_;
+  Configuration goal = goal_;
+  if (const std::optional<Pose> pose = region_->Towards(q.robot)) goal.robot = *pose;
+  return goal;
+}
+
 Configuration RrtPlanner::Shoot(std::size_t tree) {
   const bool biased = rng_.Uniform01() < options_.goal_bias;
   if (biased) {
     Configuration shot = samplers_[tree].SampleSpace(rng_, trees_[tree].Configurations());
     shot.robot = (tree == 0 ? goal_ : start_).robot;
+    if (tree == 0 && region_ != nullptr)
+      if (const std::optional<Pose> pose = region_->Sample(rng_, goal_.robot.rotation)) shot.robot = *pose;
     return shot;
   }
   return narrow_.Sample(rng_, samplers_[tree], trees_[tree].Configurations(), extender_.Checker(),
@@ -79,29 +88,35 @@ Configuration RrtPlanner::Shoot(std::size_t tree) {
 void RrtPlanner::NoteNewNodes(std::size_t tree, std::size_t count) {
   if (tree != 0) return;
   const SearchTree& t = trees_[0];
-  for (std::size_t i = t.Size() - count; i < t.Size(); ++i)
-    distance_to_goal_ = std::min(distance_to_goal_, space_.RobotDistance(t.At(i), goal_));
+  for (std::size_t i = t.Size() - count; i < t.Size(); ++i) {
+    distance_to_goal_ = std::min(distance_to_goal_, space_.RobotDistance(t.At(i), GoalFor(t.At(i))));
+    if (region_ != nullptr && !region_node_ && region_->Contains(t.At(i).robot)) region_node_ = i;
+  }
 }
 
 std::optional<std::size_t> RrtPlanner::TryReachGoal(std::size_t x) {
   SearchTree& tree = trees_[0];
-  if (SameConfiguration(tree.At(x), goal_)) return x;
-  if (space_.RobotDistance(tree.At(x), goal_) > range_) return std::nullopt;
+  // In the region already: the goal's offsets are tried below, but the node is a goal.
+  const std::optional<std::size_t> in_region =
+      region_ != nullptr && region_->Contains(tree.At(x).robot) ? std::optional(x) : std::nullopt;
+  const Configuration goal = GoalFor(tree.At(x));
+  if (SameConfiguration(tree.At(x), goal)) return x;
+  if (space_.RobotDistance(tree.At(x), goal) > range_) return in_region;
   std::size_t at = x;
-  if (!SameRobotPose(tree.At(x), goal_)) {
+  if (!SameRobotPose(tree.At(x), goal)) {
     Configuration arrived = tree.At(x);
-    arrived.robot = goal_.robot;
-    if (!extender_.CheckSegment(tree.At(x), arrived).free) return std::nullopt;
+    arrived.robot = goal.robot;
+    if (!extender_.CheckSegment(tree.At(x), arrived).free) return in_region;
     const auto added = extender_.AddEdge(tree, x, std::move(arrived), /*checked_as_edge=*/true);
-    if (!added) return std::nullopt;
+    if (!added) return in_region;
     at = *added;
     NoteNewNodes(0, 1);
-    if (SameConfiguration(tree.At(at), goal_)) return at;
+    if (SameConfiguration(tree.At(at), goal)) return at;
   }
-  if (!extender_.CheckSegment(tree.At(at), goal_).free) return std::nullopt;
-  const auto reached = extender_.AddEdge(tree, at, goal_, /*checked_as_edge=*/true);
+  if (!extender_.CheckSegment(tree.At(at), goal).free) return region_ != nullptr && at != x ? std::optional(at) : in_region;
+  const auto reached = extender_.AddEdge(tree, at, goal, /*checked_as_edge=*/true);
   if (reached) NoteNewNodes(0, 1);
-  return reached;
+  return reached ? reached : in_region;
 }
 
 std::optional<std::size_t> RrtPlanner::TryReachGoalFromNew(std::size_t count) {
@@ -113,7 +128,7 @@ std::optional<std::size_t> RrtPlanner::TryReachGoalFromNew(std::size_t count) {
 
 std::optional<std::size_t> RrtPlanner::ConnectToGoal(std::size_t x) {
   Configuration shot = samplers_[0].SampleSpace(rng_, trees_[0].Configurations());
-  shot.robot = goal_.robot;
+  shot.robot = GoalFor(trees_[0].At(x)).robot;
   for (int step = 0; step < kMaxConnectSteps; ++step) {
     if (AtNodeLimit()) return std::nullopt;
     const ExtendResult r = extender_.Extend(trees_[0], x, shot);
@@ -215,6 +230,9 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop,
         solved_at(*g);
         return finish(PlanStatus::kSolved);
       }
+    } else if (region_node_) {
+      solved_at(*region_node_);
+      return finish(PlanStatus::kSolved);
     } else if (r.added > 0 && Connect(1 - a, r.last)) {
       return finish(PlanStatus::kSolved);
     }

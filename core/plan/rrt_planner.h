@@ -14,6 +14,12 @@
 // the Rng's streams fixed); the stop condition and a cancel flag only decide when the
 // search gives up. How a goal-biased shot and the goal connection reach the goal, and how
 // the two trees of the bidirectional search meet: docs/algorithms.md, "The tree search".
+//
+// With a goal region (SetGoalRegion: a removal goal, core/scene/removal_goal.h) a path ends
+// at the first node whose robot pose lies in the region; the goal-biased shots draw their
+// robot pose from the region (RemovalRegion::Sample), and the goal connection of node x
+// aims at the region's pose Towards x's robot pose (with the goal's offsets) instead of the
+// one goal pose. `goal` is then one pose of the region (the bidirectional goal tree's root).
 
 #include <atomic>
 #include <cstdint>
@@ -28,6 +34,7 @@
 #include "core/plan/narrow_passage_sampler.h"
 #include "core/space/plan_result.h"
 #include "core/scene/planner_options.h"
+#include "core/scene/removal_goal.h"
 #include "core/util/rng.h"
 #include "core/plan/search_tree.h"
 #include "core/plan/search_tuning.h"
@@ -71,11 +78,17 @@ class RrtPlanner {
   /// Call once.
   SearchOutcome Run(const StopCondition& stop, const SearchObserver& observer = {});
 
+  /// A goal region (see the header comment), before Run; it must outlive the planner and hold
+  /// `goal`. Null: the goal is the one configuration `goal`.
+  void SetGoalRegion(const RemovalRegion* region) { region_ = region; }
+
   /// The trees after Run (one, or start and goal tree), for tests and diagnostics.
   const std::vector<SearchTree>& Trees() const { return trees_; }
 
  private:
   Configuration Shoot(std::size_t tree);
+  /// The goal a connection from q aims at: goal_, or the region's pose Towards q's.
+  Configuration GoalFor(const Configuration& q) const;
   /// Goal connection from node x of the (single) tree; the index of G when it joined.
   std::optional<std::size_t> TryReachGoal(std::size_t x);
   /// TryReachGoal for the last `count` nodes of the single tree.
@@ -104,6 +117,8 @@ class RrtPlanner {
   NarrowPassageSampler narrow_;         ///< PlannerOptions::narrow_sampler
   std::uint64_t narrow_checks_ = 0;     ///< collision queries of the narrow-passage tests
   double distance_to_goal_ = 0.0;
+  const RemovalRegion* region_ = nullptr;
+  std::optional<std::size_t> region_node_;  ///< the first start-tree node in the region
   Path path_;
   bool ran_ = false;
 };

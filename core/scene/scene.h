@@ -11,6 +11,7 @@
 
 #include "core/scene/mesh_loader.h"
 #include "core/scene/planner_options.h"
+#include "core/scene/removal_goal.h"
 #include "core/geometry/pose.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/util/units.h"
@@ -27,6 +28,8 @@ struct Body {
 
 struct Robot : Body {
   Pose start;  ///< X_W(robot) at start
+  /// X_W(robot) at the goal; with a removal goal (Scene::removal) the pose of the region
+  /// nearest the start (RemovalGoalPose), which the pictures and `check` show.
   Pose goal;
   /// Radius about the robot's reference point (its local origin) of the ball holding it;
   /// bounds the motion of any robot point under a rotation.
@@ -63,6 +66,10 @@ struct Scene {
   std::vector<Part> parts;
   Bounds bounds;
   PlannerOptions planner;  ///< the file's `planner:` block over the defaults
+  /// `goal: {remove: ...}`: any pose of the removal region is a goal (core/scene/removal_goal.h).
+  std::optional<RemovalGoal> removal;
+  /// `suspects: {except: [...]}`: the parts `--suspects all:PLAY` leaves as they are.
+  std::vector<std::string> suspects_except;
   /// Where the values that set the resolution were given, for a message refusing it after
   /// reading (core/analysis/motion_limits.h): by key path, "robot.mesh", "robot.scale",
   /// "parts[i].play", "planner.resolution", when the file has them (a play that

@@ -24,6 +24,7 @@
 
 #include "core/util/input_error.h"
 #include "core/util/input_file.h"
+#include "core/util/number_format.h"
 #include "core/scene/input_ranges.h"
 #include "core/scene/mesh_loader.h"
 #include "core/scene/planner_option_fields.h"
@@ -42,14 +43,17 @@ const std::string kScaleRange = "from " + ranges::FormatNumber(ranges::kMinScale
 
 using KeyList = std::span<const std::string_view>;
 
-constexpr std::array<std::string_view, 7> kSceneKeys = {"format", "name",   "units",  "robot",
-                                                        "parts",  "bounds", "planner"};
+constexpr std::array<std::string_view, 8> kSceneKeys = {"format", "name",   "units",   "robot",
+                                                        "parts",  "bounds", "planner", "suspects"};
 constexpr std::array<std::string_view, 5> kRobotKeys = {"name", "mesh", "scale", "start", "goal"};
 constexpr std::array<std::string_view, 5> kPartKeys = {"name", "mesh", "scale", "pose", "play"};
 constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
 constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
+constexpr std::array<std::string_view, 1> kRemovalGoalKeys = {"remove"};
+constexpr std::array<std::string_view, 2> kRemoveKeys = {"direction", "margin"};
+constexpr std::array<std::string_view, 2> kSuspectsKeys = {"all", "except"};
 
 std::string JoinNames(KeyList names) {
   std::string out;
@@ -215,6 +219,15 @@ class SceneReader {
   }
 
   Pose ReadPose(const Item& item);
+  /// robot.goal: a pose, or `{remove: {...}}` (then `removal` is set, the pose left as is).
+  Pose ReadGoal(const Item& item, std::optional<RemovalGoal>& removal);
+  RemovalGoal ReadRemoval(const Item& item);
+  /// `suspects:`: gives every part without a `play` of its own the play of `all`, except
+  /// the parts named in `except`.
+  void ReadSuspects(const Item& item, const Item& parts,
+                    std::vector<bool>& play_given, Scene& scene);
+  /// The removal goal's pose (robot.goal) and the bounds: see docs/scene-format.md.
+  void PlaceRemovalGoal(Scene& scene, const std::optional<Bounds>& bounds, const Item& goal_item) const;
   Eigen::Vector3d ReadPosition(const Item& item);
   Eigen::Quaterniond ReadRotation(const Item& item) const;
   Eigen::Vector3d ReadScale(const Item& item) const;
@@ -384,6 +397,84 @@ Pose SceneReader::ReadPose(const Item& item) {
   if (const auto position = map.Get("position")) pose.position = ReadPosition(*position);
   if (const auto rotation = map.Get("rotation")) pose.rotation = ReadRotation(*rotation);
   return pose;
+}
+
+Pose SceneReader::ReadGoal(const Item& item, std::optional<RemovalGoal>& removal) {
+  if (!item.node.IsMap() || !item.node["remove"]) return ReadPose(item);
+  const MapView map = ReadMap(item, kRemovalGoalKeys, /*check_unknown=*/false);
+  for (const MapView::Entry& entry : map.entries())
+    if (entry.key != "remove")
+      Fail(Item{entry.value.node, entry.value.path, entry.key_line},
+           "\"" + entry.key + "\" cannot be given with \"remove\": a removal goal is a region, not a pose "
+           "(give either remove or position/rotation)");
+  removal = ReadRemoval(*map.Get("remove"));
+  return Pose{};
+}
+
+RemovalGoal SceneReader::ReadRemoval(const Item& item) {
+  if (!item.node.IsMap())
+    FailExpected(item, "a map with keys " + JoinNames(kRemoveKeys) + " ({} for any direction)");
+  const MapView map = ReadMap(item, kRemoveKeys);
+  RemovalGoal goal;
+  goal.line = item.line;
+  if (const auto direction = map.Get("direction")) {
+    const Eigen::Vector3d d = ReadVector3(*direction, "[x, y, z]");
+    const double largest = d.cwiseAbs().maxCoeff();
+    if (largest == 0.0) Fail(*direction, "must be a non-zero vector, got " + FormatList(d));
+    goal.direction = (d / largest).normalized();  // scaled first: normalising cannot overflow
+  }
+  if (const auto margin = map.Get("margin")) {
+    goal.margin = ReadNumberWhere(*margin, "a number > 0 (scene units)", [](double v) { return v > 0.0; });
+    lengths_.emplace_back(*margin, *goal.margin);
+  }
+  return goal;
+}
+
+void SceneReader::ReadSuspects(const Item& item, const Item& parts,
+                               std::vector<bool>& play_given, Scene& scene) {
+  const MapView map = ReadMap(item, kSuspectsKeys);
+  const Item all = Require(map, "all");
+  const double play = ReadNumberWhere(all, "a number > 0 (the play of every suspect, scene units)",
+                                      [](double v) { return v > 0.0; });
+  lengths_.emplace_back(all, play);
+  std::vector<bool> excepted(scene.parts.size(), false);
+  if (const auto except = map.Get("except")) {
+    if (!except->node.IsSequence()) FailExpected(*except, "a list of part names");
+    for (const Item& name_item : Elements(*except)) {
+      const std::string name = ReadName(name_item);
+      const int index = scene.FindPart(name);
+      if (index < 0) {
+        std::string names;
+        for (const Part& part : scene.parts) names += (names.empty() ? "" : ", ") + part.name;
+        Fail(name_item, "no part named \"" + name + "\" (parts: " + names + ")");
+      }
+      excepted[static_cast<std::size_t>(index)] = true;
+      scene.suspects_except.push_back(name);
+    }
+  }
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    if (excepted[i] || play_given[i]) continue;
+    scene.parts[i].play = play;
+    scene.origins[IndexPath(parts.path, i) + ".play"] = {all.path, all.line};
+  }
+}
+
+void SceneReader::PlaceRemovalGoal(Scene& scene, const std::optional<Bounds>& bounds, const Item& goal_item) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d lo = bounds ? bounds->min : Eigen::Vector3d::Constant(-inf);
+  const Eigen::Vector3d hi = bounds ? bounds->max : Eigen::Vector3d::Constant(inf);
+  const std::optional<Pose> pose = RemovalGoalPose(scene, lo, hi);
+  if (!pose) {
+    const RemovalGoal& goal = *scene.removal;
+    const double margin = goal.margin.value_or(RemovalRegion::DefaultMargin(scene.robot.mesh.Bounds()));
+    const std::string along = goal.direction ? " along " + FormatList(*goal.direction) : "";
+    Fail(Item{goal_item.node, goal_item.path + ".remove", goal.line},
+         "the bounds " + FormatList(lo) + " to " + FormatList(hi) +
+             " cannot hold the robot clear of the assembly" + along + " by the margin " + FormatSignificant(margin, 5) +
+             ": no translation of the start inside them takes it out; enlarge the bounds, or leave them out "
+             "(the default bounds hold the removal region)");
+  }
+  scene.robot.goal = *pose;
 }
 
 Eigen::Quaterniond SceneReader::ReadRotation(const Item& item) const {
@@ -607,7 +698,8 @@ Scene SceneReader::Read(const std::string& file_text) {
     note(*scale);
   }
   scene.robot.start = ReadPose(Require(robot, "start"));
-  scene.robot.goal = ReadPose(Require(robot, "goal"));
+  const Item goal_item = Require(robot, "goal");
+  scene.robot.goal = ReadGoal(goal_item, scene.removal);
 
   // Parts.
   const Item parts = Require(map, "parts");
@@ -615,6 +707,7 @@ Scene SceneReader::Read(const std::string& file_text) {
     FailExpected(parts, "a non-empty list of parts");
   std::vector<BodySpec> part_specs;
   std::vector<Item> part_name_items;
+  std::vector<bool> play_given;
   for (const Item& part_item : Elements(parts)) {
     const MapView part = ReadMap(part_item, kPartKeys);
     BodySpec spec;
@@ -639,10 +732,13 @@ Scene SceneReader::Read(const std::string& file_text) {
       lengths_.emplace_back(*play, out.play);
       note(*play);
     }
+    play_given.push_back(part.Get("play").has_value());
     part_specs.push_back(std::move(spec));
     part_name_items.push_back(name_item);
   }
 
+  for (std::size_t i = 0; i < part_specs.size(); ++i) scene.parts[i].name = part_specs[i].name;
+  if (const auto item = map.Get("suspects")) ReadSuspects(*item, parts, play_given, scene);
   std::optional<Bounds> bounds;
   if (const auto item = map.Get("bounds")) bounds = ReadBounds(*item);
   if (const auto item = map.Get("planner")) {
@@ -655,6 +751,7 @@ Scene SceneReader::Read(const std::string& file_text) {
   for (std::size_t i = 0; i < part_specs.size(); ++i) LoadBody(part_specs[i], scene.parts[i]);
   CheckSceneLengths(scene);
 
+  if (scene.removal) PlaceRemovalGoal(scene, bounds, goal_item);
   scene.bounds = bounds ? *bounds : DefaultBounds(scene);
   return scene;
 }

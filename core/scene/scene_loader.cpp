@@ -1,5 +1,6 @@
 #include "core/scene/scene_loader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -51,6 +52,32 @@ void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overr
                            ", got " + ranges::FormatNumber(o.play));
     scene.parts[static_cast<std::size_t>(index)].play = o.play;
     scene.origins["parts[" + std::to_string(index) + "].play"] = {"--active", std::nullopt};
+  }
+}
+
+double ParseSuspectsAll(const std::string& text) {
+  const std::string prefix = "all:";
+  double play = 0.0;
+  const std::string number = text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : std::string();
+  const ranges::NumberText read =
+      number.empty() ? ranges::NumberText::kNotANumber : ranges::ParseNumberText(number, play);
+  if (read != ranges::NumberText::kNumber || !(play > 0.0))
+    throw InputError("", std::nullopt, "--suspects",
+                     "expected all:PLAY with PLAY a number > 0 (for example all:2), got \"" + text + "\"");
+  return play;
+}
+
+void ApplySuspectsAll(Scene& scene, double play) {
+  if (!(play <= ranges::MaxSceneLength(scene)))
+    throw InputError(scene.source_file.string(), std::nullopt, "--suspects",
+                     "the play must be " + ranges::SceneLengthLimitText(scene) + ", got " + ranges::FormatNumber(play));
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    Part& part = scene.parts[i];
+    if (std::find(scene.suspects_except.begin(), scene.suspects_except.end(), part.name) !=
+        scene.suspects_except.end())
+      continue;
+    part.play = play;
+    scene.origins["parts[" + std::to_string(i) + "].play"] = {"--suspects", std::nullopt};
   }
 }
 

@@ -25,6 +25,15 @@ ActiveOverride ParseActiveOverride(const std::string& text);
 /// name (listing the names that exist).
 void ApplyActiveOverrides(Scene& scene, const std::vector<ActiveOverride>& overrides);
 
+/// Parses `--suspects all:PLAY` (PLAY a finite number > 0): the play. Throws InputError with
+/// key "--suspects" on anything else.
+double ParseSuspectsAll(const std::string& text);
+
+/// `--suspects all:PLAY`: every part gets this play except those the scene's
+/// `suspects: {except: [...]}` names (Scene::suspects_except). Apply before --active, so
+/// that `--active NAME:PLAY` still sets one part's play.
+void ApplySuspectsAll(Scene& scene, double play);
+
 /// Reads `.cfg` files with LoadOmplCfg, anything else with LoadSceneFile. `stop` ends the
 /// reading (StopRequested) at the next mesh or within 100 ms of a mesh's parse
 /// (core/util/isolated_call.h IsolationStop).

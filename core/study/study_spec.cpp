@@ -15,6 +15,7 @@ json Arguments(const StudySpec& s) {
   json j;
   j["scene_file"] = s.scene_file;
   j["active"] = s.active;
+  j["suspects"] = s.suspects;
   j["plays"] = s.grid.plays;
   j["variants"] = s.grid.variants;
   j["runs"] = s.grid.runs;
@@ -38,7 +39,7 @@ json SceneJson(const StudySpec& s) {
 std::string OptionOf(const std::string& key) {
   static const std::map<std::string, std::string> names = [] {
     std::map<std::string, std::string> out = {
-        {"scene_file", "SCENE"}, {"active", "--active"}, {"plays", "--plays"},
+        {"scene_file", "SCENE"}, {"active", "--active"}, {"suspects", "--suspects"}, {"plays", "--plays"},
         {"variants", "--variants"}, {"runs", "--runs"},   {"seed", "--seed"},
         {"shard", "--shard"},     {"collision", "--collision"},
     };
@@ -100,6 +101,7 @@ StudySpec StudySpecFromJson(const json& j, const std::string& file) {
     const json& a = j.at("arguments");
     s.scene_file = a.at("scene_file").get<std::string>();
     s.active = a.at("active").get<std::vector<std::string>>();
+    s.suspects = a.value("suspects", std::string());  // absent before --suspects existed
     s.grid.plays = a.at("plays").get<std::vector<double>>();
     s.grid.variants = a.at("variants").get<std::vector<std::string>>();
     s.grid.runs = a.at("runs").get<int>();

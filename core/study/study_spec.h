@@ -5,7 +5,7 @@
 //
 // study.json:
 //   {"format": "nudge-study 1",
-//    "arguments": {scene_file, active, plays, variants, runs, seed, shard, collision,
+//    "arguments": {scene_file, active, suspects, plays, variants, runs, seed, shard, collision,
 //                  planner: {time_limit_s, max_iterations, resolution, range, goal_bias,
 //                            obstacle_weight, obstacle_sampler, robot_sampler,
 //                            interpolation, extend, bidirectional, translate_when_blocked,
@@ -35,6 +35,7 @@ struct StudyPart {
 struct StudySpec {
   std::string scene_file;
   std::vector<std::string> active;  ///< --active NAME:PLAY as given
+  std::string suspects;             ///< --suspects all:PLAY as given; empty: not given
   StudyGrid grid;
   Shard shard;
   std::string collision = "bullet";

@@ -13,10 +13,12 @@
 
 #include "collision/make_checker.h"
 #include "core/path/path_postprocess.h"
+#include "core/path/path_verifier.h"
 #include "core/util/rng.h"
 #include "core/plan/search_tree.h"
 #include "core/scene/scene_file.h"
 #include "tests/core/planner_test_scenes.h"
+#include "tests/core/removal_test_scenes.h"
 
 namespace nudge {
 namespace {
@@ -400,6 +402,32 @@ TEST(PlannerTest, ProgressReportsSaneCounters) {
     EXPECT_LE(seen[i].nodes, r.counters.nodes);
     EXPECT_GE(seen[i].elapsed_s, 0.25 * static_cast<double>(i + 1) - 1e-9);
     EXPECT_GT(seen[i].distance_to_goal, 0.0);
+  }
+}
+
+// A removal goal is a region (core/scene/removal_goal.h): the cube comes out of the cup
+// (tests/core/removal_test_scenes.h) straight up, or by any way out, with the lid pushed
+// aside; the path ends at its first node in the region, verified at 10x finer resolution.
+TEST(PlannerTest, RemovalGoalsAreReachedAsARegion) {
+  for (const std::optional<Eigen::Vector3d>& direction :
+       {std::optional<Eigen::Vector3d>(Eigen::Vector3d::UnitZ()), std::optional<Eigen::Vector3d>()}) {
+    SCOPED_TRACE(direction ? "along +z" : "any direction");
+    const Scene scene = removal_testing::CupScene(direction);
+    const auto checker = collision::MakeBulletChecker(scene);
+    PlannerOptions options;
+    options.seed = 1;
+    const PlanResult result = PlanWith(scene, options, *checker, 20000);
+    ASSERT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
+    const RemovalRegion region = RemovalRegion::FromScene(scene);
+    ASSERT_GE(result.path.size(), 2u);
+    EXPECT_EQ(result.path.front().robot.position, scene.robot.start.position);
+    EXPECT_TRUE(region.Contains(result.path.back().robot));
+    for (std::size_t i = 0; i + 1 < result.path.size(); ++i)
+      EXPECT_FALSE(region.Contains(result.path[i].robot) && i + 2 < result.path.size())
+          << "configuration " << i << " is in the region already";
+    const ConfigSpace space = ConfigSpace::FromScene(scene, options);
+    EXPECT_TRUE(VerifyPath(*checker, space, result.path, DefaultResolution(scene)).valid);
+    EXPECT_GE(MaxDisplacement(result.path, 0), 0.5 - 1e-9) << "the lid must have moved";
   }
 }
 

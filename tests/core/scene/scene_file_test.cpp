@@ -127,7 +127,7 @@ struct BadScene {
 
 std::ostream& operator<<(std::ostream& os, const BadScene& c) { return os << c.name; }
 
-const std::string kAllowedTop = "(allowed: format, name, units, robot, parts, bounds, planner)";
+const std::string kAllowedTop = "(allowed: format, name, units, robot, parts, bounds, planner, suspects)";
 const std::string kAllowedPart = "(allowed: name, mesh, scale, pose, play)";
 
 std::vector<BadScene> BadScenes() {
@@ -725,8 +725,102 @@ units: mm: cm
       {"not_a_map", R"(- format: 1
 - units: mm
 )", 1, "",
-       "a scene must be a map with keys format, name, units, robot, parts, bounds, planner, got "
+       "a scene must be a map with keys format, name, units, robot, parts, bounds, planner, suspects, got "
        "a list of 2 items"},
+
+      {"remove_with_position", R"(format: 1
+units: mm
+robot:
+  mesh: peg.stl
+  start: {}
+  goal:
+    remove: {}
+    position: [0, 0, 5]
+parts: [{name: frame, mesh: frame.stl}]
+)", 8, "robot.goal.position",
+       "\"position\" cannot be given with \"remove\": a removal goal is a region, not a pose (give either "
+       "remove or position/rotation)"},
+
+      {"remove_not_a_map", R"(format: 1
+units: mm
+robot:
+  mesh: peg.stl
+  start: {}
+  goal: {remove: up}
+parts: [{name: frame, mesh: frame.stl}]
+)", 6, "robot.goal.remove", "must be a map with keys direction, margin ({} for any direction), got \"up\""},
+
+      {"remove_unknown_key", R"(format: 1
+units: mm
+robot:
+  mesh: peg.stl
+  start: {}
+  goal:
+    remove:
+      dir: [0, 0, 1]
+parts: [{name: frame, mesh: frame.stl}]
+)", 8, "robot.goal.remove.dir", "unknown key \"dir\" (allowed: direction, margin)"},
+
+      {"remove_zero_direction", R"(format: 1
+units: mm
+robot:
+  mesh: peg.stl
+  start: {}
+  goal:
+    remove: {direction: [0, 0, 0]}
+parts: [{name: frame, mesh: frame.stl}]
+)", 7, "robot.goal.remove.direction", "must be a non-zero vector, got [0, 0, 0]"},
+
+      {"remove_margin_zero", R"(format: 1
+units: mm
+robot:
+  mesh: peg.stl
+  start: {}
+  goal:
+    remove:
+      direction: [0, 0, 1]
+      margin: 0
+parts: [{name: frame, mesh: frame.stl}]
+)", 9, "robot.goal.remove.margin", "must be a number > 0 (scene units), got \"0\""},
+
+      {"remove_beyond_bounds", R"(format: 1
+units: mm
+robot:
+  mesh: peg.stl
+  start: {}
+  goal:
+    remove: {direction: [0, 0, 1]}
+parts: [{name: frame, mesh: frame.stl}]
+bounds: {min: [-5, -5, -5], max: [5, 5, 2]}
+)", 7, "robot.goal.remove",
+       "the bounds [-5, -5, -5] to [5, 5, 2] cannot hold the robot clear of the assembly along [0, 0, 1] by "
+       "the margin 0.34641: no translation of the start inside them takes it out; enlarge the bounds, or "
+       "leave them out (the default bounds hold the removal region)"},
+
+      {"suspects_without_all", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+suspects:
+  except: [frame]
+)", 6, "suspects.all", "required key is missing"},
+
+      {"suspects_all_zero", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+suspects: {all: 0}
+)", 5, "suspects.all", "must be a number > 0 (the play of every suspect, scene units), got \"0\""},
+
+      {"suspects_except_unknown_part", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl}]
+suspects:
+  all: 2
+  except:
+    - housing
+)", 8, "suspects.except[0]", "no part named \"housing\" (parts: frame)"},
 
       {"two_documents", R"(format: 1
 units: mm
@@ -1277,6 +1371,66 @@ TEST(SceneFile, InputTheYamlParserHangsOnIsRefusedWhenTheLimitPasses) {
     ++checked;
   }
   EXPECT_GE(checked, 13);
+}
+
+// A removal goal: the direction normalised, robot.goal the start moved straight out along it
+// until the robot's box (peg [-1, 1]^3) is clear of the frame's box (z up to 1) by the margin,
+// and the default bounds holding that pose.
+TEST(SceneFile, RemovalGoalIsReadAndItsPoseLiesClearAlongTheDirection) {
+  TempDir dir;
+  WriteBoxStl(dir.path() / "peg.stl", {-1, -1, -1}, {1, 1, 1});
+  WriteBoxStl(dir.path() / "frame.stl", {-10, -10, -1}, {10, 10, 1});
+  const Scene scene = ParseSceneYaml(R"(format: 1
+units: mm
+robot:
+  mesh: peg.stl
+  start: {position: [2, 3, 0]}
+  goal: {remove: {direction: [0, 0, 2], margin: 0.5}}
+parts: [{name: frame, mesh: frame.stl}]
+)", "scene.yaml", dir.path());
+  ASSERT_TRUE(scene.removal.has_value());
+  ASSERT_TRUE(scene.removal->direction.has_value());
+  EXPECT_EQ(*scene.removal->direction, Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(scene.removal->margin, std::optional<double>(0.5));
+  EXPECT_EQ(scene.removal->line, std::optional<int>(6));
+  // Robot box bottom at z - 1 >= 1 + 0.5: z = 2.5 (plus the region's slack of 1e-6 margin).
+  EXPECT_NEAR(scene.robot.goal.position.z(), 2.5, 1e-5);
+  EXPECT_GE(scene.robot.goal.position.z(), 2.5);
+  EXPECT_EQ(scene.robot.goal.position.x(), 2.0);
+  EXPECT_EQ(scene.robot.goal.position.y(), 3.0);
+  EXPECT_FALSE(scene.bounds.from_file);
+  EXPECT_TRUE(RemovalRegion::FromScene(scene).Contains(scene.robot.goal));
+  EXPECT_GE(scene.bounds.max.z(), scene.robot.goal.position.z());
+}
+
+// `suspects`: every part gets the play of `all`, except the named ones and those with a play
+// of their own; the plays' origins name the key.
+TEST(SceneFile, SuspectsMakeEveryPartActiveExceptTheNamedOnes) {
+  TempDir dir;
+  WriteBoxStl(dir.path() / "peg.stl", {-1, -1, -1}, {1, 1, 1});
+  WriteBoxStl(dir.path() / "box.stl", {5, 5, 5}, {6, 6, 6});
+  const Scene scene = ParseSceneYaml(R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {remove: {}}}
+parts:
+  - {name: housing, mesh: box.stl}
+  - {name: a, mesh: box.stl}
+  - {name: b, mesh: box.stl, play: 0.5}
+  - {name: c, mesh: box.stl}
+suspects: {all: 2, except: [housing]}
+)", "scene.yaml", dir.path());
+  ASSERT_EQ(scene.parts.size(), 4u);
+  EXPECT_EQ(scene.parts[0].play, 0.0);
+  EXPECT_EQ(scene.parts[1].play, 2.0);
+  EXPECT_EQ(scene.parts[2].play, 0.5);
+  EXPECT_EQ(scene.parts[3].play, 2.0);
+  EXPECT_EQ(scene.suspects_except, std::vector<std::string>{"housing"});
+  EXPECT_EQ(scene.origins.at("parts[1].play").key, "suspects.all");
+  EXPECT_EQ(scene.origins.at("parts[1].play").line, std::optional<int>(9));
+  ASSERT_TRUE(scene.removal.has_value());
+  EXPECT_FALSE(scene.removal->direction.has_value());
+  // The robot at the origin is already clear of every part's box: the goal is the start.
+  EXPECT_EQ(scene.robot.goal.position, Eigen::Vector3d::Zero());
 }
 
 }  // namespace

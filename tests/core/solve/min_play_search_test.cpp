@@ -16,6 +16,7 @@
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
+#include "core/scene/scene_loader.h"
 #include "core/space/config_space.h"
 #include "core/analysis/local_optimiser.h"
 #include "core/path/path_verifier.h"
@@ -24,6 +25,7 @@
 #include "tests/core/box_scenes.h"
 #include "tests/core/channel_scene.h"
 #include "tests/core/planner_test_scenes.h"
+#include "tests/core/removal_test_scenes.h"
 #include "tests/support/judged_path.h"
 
 namespace nudge {
@@ -367,6 +369,29 @@ TEST(LocalOptimiser, LowersPins4Pin1AndTheCommonScaleToTheirMinimalPlays) {
   EXPECT_GE(scale.objective_after, 1.25 / 3.0 * 0.98);
   EXPECT_TRUE(p.VerifiedFinely(scale.path));
   EXPECT_NEAR(PlayObjective(scale.path, common), scale.objective_after, 1e-12);
+}
+
+// Every part a suspect (`--suspects all:PLAY`): of the lid and four far boxes, all active
+// with play 1.5 (the cup excepted), min-play names the lid alone as needed (it blocks half the
+// cup's opening: tests/core/removal_test_scenes.h), with a removal goal.
+TEST(MinPlaySearch, WithEveryPartASuspectOnlyTheNeededPartIsNamed) {
+  Scene scene = removal_testing::CupScene(Eigen::Vector3d::UnitZ(), 0.0, 4, 0.0);
+  scene.suspects_except = {"cup"};
+  ApplySuspectsAll(scene, 1.5);
+  ASSERT_EQ(scene.ActivePartIndices().size(), 5u);
+  MinPlaySettings settings = Settings(1000);
+  settings.common = false;
+  settings.precision = 0.1;
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings);
+  ASSERT_EQ(r.parts.size(), 5u);
+  for (const PlaySearch& s : r.parts) {
+    SCOPED_TRACE(s.name);
+    ASSERT_TRUE(s.necessity.has_value());
+    EXPECT_EQ(s.necessity->needed, s.name == "lid");
+  }
+  ASSERT_TRUE(r.parts[0].min_play.has_value());
+  EXPECT_GE(*r.parts[0].min_play, 0.5 * 0.98);
+  EXPECT_LE(*r.parts[0].min_play, 0.5 * 1.15);
 }
 
 }  // namespace
