@@ -22,6 +22,10 @@ RegionTrimStats TrimAtGoalRegion(CollisionChecker& checker, const ConfigSpace& s
     if (!VerifyPath(checker, space, last_segment, resolution).valid) return stats;
     trimmed.push_back(std::move(end));
   }
+  const Pose& was = path.back().robot;
+  const Pose& now = trimmed.back().robot;
+  if (trimmed.size() == path.size() && was.position == now.position && was.rotation.coeffs() == now.rotation.coeffs())
+    return stats;  // the same path
   stats.trimmed = true;
   stats.configurations_removed = path.size() - trimmed.size();
   path = std::move(trimmed);

@@ -1,6 +1,6 @@
 // nudge-bench: benchmarks of nudge's parts, one subcommand each: `collision`, `plan` (the
-// paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect), `study`, `analysis`, `decoys` and
-// `load` (peak memory of loading a million-triangle part).
+// paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect), `study`, `analysis`, `decoys`,
+// `load` (peak memory of loading a million-triangle part) and `suspects` (every part a suspect).
 
 #include <iostream>
 #include <string>
@@ -16,6 +16,7 @@
 #include "tools/bench/plan_benchmark.h"
 #include "tools/bench/render_benchmark.h"
 #include "tools/bench/study_benchmark.h"
+#include "tools/bench/suspects_benchmark.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"nudge-bench: benchmarks of nudge's collision layer, planners and reports", "nudge-bench"};
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
   decoys.Register(app);
   nudge::bench::LoadCommand load;
   load.Register(app);
+  nudge::bench::SuspectsCommand suspects;
+  suspects.Register(app);
 
   try {
     app.parse(argc, argv);
@@ -57,5 +60,6 @@ int main(int argc, char** argv) {
   if (analysis.Chosen()) return analysis.Run();
   if (decoys.Chosen()) return decoys.Run();
   if (load.Chosen()) return load.Run();
+  if (suspects.Chosen()) return suspects.Run();
   return 2;
 }

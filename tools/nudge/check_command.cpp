@@ -51,7 +51,16 @@ void PrintScene(const Scene& scene, std::ostream& out) {
   out << "robot " << robot.name << ": " << MeshNote(robot) << "\n";
   for (const auto& f : robot.mesh_files) out << "  mesh   " << f.string() << "\n";
   out << "  start  " << FormatPose(robot.start) << "\n";
-  out << "  goal   " << FormatPose(robot.goal) << "\n";
+  if (scene.removal) {
+    const RemovalRegion region = RemovalRegion::FromScene(scene);
+    out << "  goal   removal: the robot's box clear of "
+        << (region.Direction() ? "the whole assembly along " + FormatVector(*region.Direction())
+                               : std::string("every part's box"))
+        << " by " << FormatNumber(region.Margin()) << " " << u << "\n";
+    out << "         nearest such pose to the start " << FormatPose(robot.goal) << "\n";
+  } else {
+    out << "  goal   " << FormatPose(robot.goal) << "\n";
+  }
   out << "  bounding radius " << FormatNumber(robot.BoundingRadius()) << " " << u
       << " about its reference point\n\n";
 

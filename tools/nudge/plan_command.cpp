@@ -106,6 +106,8 @@ void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
     }
     if (!r.parts.empty()) table.Print(out, "  ");
     if (r.parts.empty()) out << "  (no active parts)\n";
+    if (r.removal && r.removal->reached)
+      out << "  the robot came out at " << FormatPose(*r.removal->reached) << " (removal goal)\n";
   }
   if (r.penetration) {
     for (const PartPenetration& p : r.penetration->parts) {

@@ -2,6 +2,8 @@
 
 #include "core/scene/scene_loader.h"
 
+#include <optional>
+
 namespace nudge::cli {
 
 void SceneOptions::AddTo(CLI::App& command) {
@@ -14,12 +16,22 @@ void SceneOptions::AddTo(CLI::App& command) {
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
+  AddSuspectsOption(command, suspects);
+}
+
+void AddSuspectsOption(CLI::App& command, std::string& suspects) {
+  command.add_option("--suspects", suspects,
+                     "Make every part active with this play (all:PLAY, scene units), except the parts "
+                     "the scene's suspects.except names; --active then sets single parts")
+      ->type_name("all:PLAY");
 }
 
 Scene SceneOptions::Load(const StopSignal& stop) const {
   std::vector<ActiveOverride> overrides;
   for (const auto& text : active) overrides.push_back(ParseActiveOverride(text));
+  const std::optional<double> all = suspects.empty() ? std::nullopt : std::optional(ParseSuspectsAll(suspects));
   Scene scene = LoadScene(scene_file, stop);
+  if (all) ApplySuspectsAll(scene, *all);
   ApplyActiveOverrides(scene, overrides);
   return scene;
 }

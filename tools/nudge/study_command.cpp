@@ -50,6 +50,7 @@ void StudyCommand::Register(CLI::App& app) {
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
+  AddSuspectsOption(*command_, suspects_);
   command_->add_option("--plays", plays_,
                        "Play levels, comma-separated, scene units: each sets every active part's play")
       ->type_name("P1,P2,...");
@@ -113,6 +114,7 @@ int StudyCommand::RunStudyCommand() const {
     SceneOptions scene_options;
     scene_options.scene_file = scene_file_;
     scene_options.active = active_;
+    scene_options.suspects = suspects_;
     scene = scene_options.Load();
   } catch (const InputError& e) {
     std::cerr << "nudge study: " << e.what() << "\n";
@@ -120,6 +122,7 @@ int StudyCommand::RunStudyCommand() const {
   }
   spec.scene_file = scene_file_;
   spec.active = active_;
+  spec.suspects = suspects_;
   spec.planner = planner_.Apply(scene.planner);
   spec.grid.seed = spec.planner.seed;
   spec.collision = collision::ToString(planner_.Backend());

@@ -37,6 +37,7 @@ class StudyCommand {
   CLI::App* merge_ = nullptr;
   std::string scene_file_;
   std::vector<std::string> active_;
+  std::string suspects_;  ///< --suspects all:PLAY
   std::string plays_;
   std::string variants_ = "configured";
   int runs_ = 10;

@@ -1176,7 +1176,7 @@ TEST(SceneFileTest, EmptyOrCommentOnlyFileIsAClearError) {
     EXPECT_EQ(e.line(), std::nullopt);
     EXPECT_EQ(e.message(),
               "the scene file is empty; expected a map with keys format, name, units, robot, "
-              "parts, bounds, planner")
+              "parts, bounds, planner, suspects")
         << "text: " << text;
   }
 }
@@ -1186,7 +1186,7 @@ TEST(SceneFileTest, ScalarFileIsNotAScene) {
       ExpectInputError([&] { ParseSceneYaml("\n\njust words\n", "words.yaml", "."); });
   EXPECT_EQ(std::string(e.what()),
             "words.yaml:3: a scene must be a map with keys format, name, units, robot, parts, "
-            "bounds, planner, got \"just words\"");
+            "bounds, planner, suspects, got \"just words\"");
 }
 
 TEST(SceneFileTest, MeshErrorsAreCheckedAfterEveryKey) {
