@@ -1,5 +1,6 @@
 #include "tools/bench/suspects_benchmark.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -32,8 +33,11 @@ struct CountRow {
   std::vector<double> cpu, checks, iterations;
 };
 
-CountRow PlanRuns(int far, const SuspectsBenchOptions& o) {
-  const Scene scene = SuspectsAssembly(far, kPlay);
+/// `bounds_far`: the far-part count whose default bounds every count plans in, so that the
+/// counts differ in their far suspects only (more far parts would widen the bounds).
+CountRow PlanRuns(int far, int bounds_far, const SuspectsBenchOptions& o) {
+  Scene scene = SuspectsAssembly(far, kPlay);
+  scene.bounds = SuspectsAssembly(bounds_far, kPlay).bounds;
   PlannerOptions options = OptionsFor(scene);
   options.goal_connect = !o.no_goal_connect;
   const auto checker = collision::MakeChecker(scene, collision::Backend::kBullet);
@@ -96,12 +100,14 @@ int MinPlayRun(const SuspectsBenchOptions& o) {
 
 int RunSuspectsBenchmark(const SuspectsBenchOptions& o) {
   std::cout << "## Plan time with far-away suspects (search and post-processing, no depth pass"
-            << (o.no_goal_connect ? ", no goal connection" : "") << "; seeds 1 .. " << o.seeds << ")\n\n"
+            << (o.no_goal_connect ? ", no goal connection" : "") << "; seeds 1 .. " << o.seeds
+            << "; every count in the bounds of the largest)\n\n"
             << "| far suspects | solved | median wall (s) | median CPU (s) | median collision checks | median "
                "iterations | wall vs " << o.far.front() << " far |\n| --- | --- | --- | --- | --- | --- | --- |\n";
   RunStats baseline;
+  const int bounds_far = *std::max_element(o.far.begin(), o.far.end());
   for (std::size_t k = 0; k < o.far.size(); ++k) {
-    const CountRow row = PlanRuns(o.far[k], o);
+    const CountRow row = PlanRuns(o.far[k], bounds_far, o);
     const RunStats stats = Summarise(row.wall);
     if (k == 0) baseline = stats;
     std::cout << "| " << row.far << " | " << stats.solved << "/" << stats.runs << " | " << FixedText(stats.median_s, 3)

@@ -3,7 +3,8 @@
 // assembly of tools/bench/suspects_assembly.h (a cube out of a cup past two lids, both
 // needed, among far-away cubes; every part but the cup active with play 1).
 //   1. Plan time with few vs many far suspects: `nudge plan`'s search and post-processing
-//      (no depth pass) for each --far count, seeds 1 .. --seeds, in one process; the median
+//      (no depth pass) for each --far count, seeds 1 .. --seeds, in one process, every count
+//      in the default bounds of the largest (so only the far suspects differ); the median
 //      wall-clock and CPU time, collision checks and iterations, and each count's median
 //      time as a ratio to the first count's (the baseline, same script).
 //   2. min-play on the assembly with --min-play-far far parts (default 198: 200 parts): the
