@@ -106,8 +106,9 @@ class BulletChecker final : public CollisionChecker {
     if (it != candidates_.end()) std::iter_swap(candidates_.begin(), it);
   }
 
-  bool DoInCollision(const Configuration& c) override {
-    Candidates(c, ContactTolerance());
+  /// Whether the robot touches one of candidates_ at c, the part touched last first;
+  /// stops at the first contact.
+  bool AnyCandidateTouches(const Configuration& c) {
     LastTouchedFirst();
     for (std::size_t i : candidates_)
       if (PairTouches(i, c)) {
@@ -115,6 +116,17 @@ class BulletChecker final : public CollisionChecker {
         return true;
       }
     return false;
+  }
+
+  bool DoInCollision(const Configuration& c) override {
+    Candidates(c, ContactTolerance());
+    return AnyCandidateTouches(c);
+  }
+
+  bool DoTouchesPassive(const Configuration& c) override {
+    Candidates(c, ContactTolerance());
+    std::erase_if(candidates_, [&](std::size_t i) { return G().placements[i].slot >= 0; });
+    return AnyCandidateTouches(c);
   }
 
   bool DoTouchesPart(const Configuration& c, std::size_t part_index) override {

@@ -91,6 +91,12 @@ class FclChecker final : public CollisionChecker {
     return false;
   }
 
+  bool DoTouchesPassive(const Configuration& c) override {
+    for (std::size_t i = 0; i < G().parts.size(); ++i)
+      if (G().placements[i].slot < 0 && PairTouches(i, c)) return true;
+    return false;
+  }
+
   bool DoTouchesPart(const Configuration& c, std::size_t part_index) override {
     return PairTouches(part_index, c);
   }

@@ -14,9 +14,8 @@ bool NarrowPassageSampler::Blocked(CollisionChecker& checker, const Configuratio
   ++checks;
   // Without active parts every contact is a passive one, and InCollision stops at the first.
   if (space_.PartCount() == 0) return checker.InCollision(q);
-  Configuration at_rest = q;
-  for (Eigen::Vector3d& o : at_rest.offsets) o.setZero();
-  return checker.Contacts(at_rest).TouchesPassive();
+  // Passive parts do not depend on the offsets: the query stops at the first passive contact.
+  return checker.TouchesPassive(q);
 }
 
 Configuration NarrowPassageSampler::Perturbed(Rng& rng, const Configuration& q) const {

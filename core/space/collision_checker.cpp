@@ -58,6 +58,13 @@ bool CollisionChecker::TouchesPart(const Configuration& c, std::size_t part_inde
   return DoTouchesPart(c, part_index);
 }
 
+bool CollisionChecker::TouchesPassive(const Configuration& c) {
+  CheckConfiguration(c, "TouchesPassive");
+  return DoTouchesPassive(c);
+}
+
+bool CollisionChecker::DoTouchesPassive(const Configuration& c) { return DoContacts(c).TouchesPassive(); }
+
 std::unique_ptr<CollisionChecker> CollisionChecker::Clone() const {
   auto copy = DoClone();
   NUDGE_DEMAND(copy != nullptr, "CollisionChecker::Clone: backend returned no checker");

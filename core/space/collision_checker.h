@@ -85,6 +85,9 @@ class CollisionChecker {
   bool InCollision(const Configuration& c);
   /// Whether the robot touches part `part_index` (an index into Scene::parts) at c.
   bool TouchesPart(const Configuration& c, std::size_t part_index);
+  /// Whether the robot touches some passive part at c (Contacts(c).TouchesPassive(), but
+  /// stopping at the first passive contact; active parts are not looked at).
+  bool TouchesPassive(const Configuration& c);
   /// Checks the motion from `from` to `to` under `mode` (core/space/interpolation.h) at
   /// MotionSteps(from, to, robot radius, resolution, mode) poses, and first at the jump pose
   /// when there is one (MotionCheck); between two checked poses no robot point moves more
@@ -125,6 +128,8 @@ class CollisionChecker {
   virtual ContactSet DoContacts(const Configuration& c) = 0;
   virtual bool DoInCollision(const Configuration& c) = 0;
   virtual bool DoTouchesPart(const Configuration& c, std::size_t part_index) = 0;
+  /// The default asks DoContacts; backends stop at the first passive contact.
+  virtual bool DoTouchesPassive(const Configuration& c);
   virtual std::unique_ptr<CollisionChecker> DoClone() const = 0;
   /// Contact at c, or a clearance bound: the robot is at least lower_bound away from every
   /// part. A backend may stop refining once the bound is below `useful` (then it may

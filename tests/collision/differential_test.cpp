@@ -234,6 +234,7 @@ void Compare(const Scene& scene, const std::string& label, bool near_passage, in
       }
     }
     ASSERT_EQ(any, checker->InCollision(c)) << label << " pose " << q;
+    ASSERT_EQ(ours.TouchesPassive(), checker->TouchesPassive(c)) << label << " pose " << q;
   }
   std::printf("[ counts   ] %-28s %-12s poses %ld  pairs %ld  oracle contacts %ld (contained %ld)  "
               "FP %ld  FN %ld  touching %ld\n",

@@ -151,6 +151,7 @@ TEST_P(CheckerTest, ContactsNameEveryTouchedPartPassiveAndActive) {
   contacts = checker->Contacts(c);
   EXPECT_EQ(contacts.passive, (std::vector<std::size_t>{0}));
   EXPECT_EQ(contacts.active, (std::vector<std::size_t>{3}));
+  EXPECT_TRUE(checker->TouchesPassive(c));
   EXPECT_FALSE(checker->TouchesPart(c, 2));
   EXPECT_TRUE(checker->TouchesPart(c, 3));
   EXPECT_TRUE(checker->TouchesPart(c, 0));
@@ -161,6 +162,7 @@ TEST_P(CheckerTest, ContactsNameEveryTouchedPartPassiveAndActive) {
   contacts = checker->Contacts(c);
   EXPECT_TRUE(contacts.OnlyActive()) << contacts.passive.size() << " " << contacts.active.size();
   EXPECT_TRUE(checker->InCollision(c));
+  EXPECT_FALSE(checker->TouchesPassive(c)) << "the active part touched first must not count";
 }
 
 TEST_P(CheckerTest, AMotionOfTooManyPosesIsNeverFree) {
