@@ -23,14 +23,31 @@ struct RelativePose {
   Eigen::Vector3d ApplyInverse(const Eigen::Vector3d& p_P) const { return R.transpose() * (p_P - t); }
 };
 
-/// A robot node's box placed in the part frame: axes (columns) and centre.
+/// A robot node's box placed in the part frame: axes (columns) and centre, and the half
+/// extents of the axis-aligned box (part frame, about the same centre) that holds it.
 struct PlacedBox {
   Eigen::Matrix3d axes;
   Eigen::Vector3d centre;
+  Eigen::Vector3d extent;
 };
 
 inline PlacedBox Place(const TreeNode& robot, const RelativePose& X) {
-  return PlacedBox{X.R * robot.axes, X.Apply(robot.box_centre)};
+  PlacedBox out{X.R * robot.axes, X.Apply(robot.box_centre), Eigen::Vector3d::Zero()};
+  // |axes| + 1e-12 as in BoxesSeparated: rounding can only make the hull larger.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out.extent[i] += (std::abs(out.axes(i, j)) + 1e-12) * robot.box_half[j];
+  return out;
+}
+
+/// The placed robot box's axis-aligned hull against a part node's axis-aligned box (both in
+/// the part frame): true when they are more than `tolerance` apart along an axis. Three
+/// comparisons, no rotation: a cheap first test before the 15 axes, exact in the same
+/// way (each box holds what it bounds).
+inline bool HullsSeparated(const PlacedBox& robot, const TreeNode& part, double tolerance) {
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(robot.centre[i] - part.centre[i]) > part.half[i] + robot.extent[i] + tolerance)
+      return true;
+  return false;
 }
 
 namespace detail {

@@ -41,9 +41,11 @@ const PlacedBox& TreeQuery::Placed(std::int32_t node, const RelativePose& X_PR) 
 bool TreeQuery::Separated(std::int32_t robot_node, const TreeNode& part_node,
                           const RelativePose& X_PR, double tolerance) {
   ++node_tests;
+  const PlacedBox& placed = Placed(robot_node, X_PR);
+  if (HullsSeparated(placed, part_node, tolerance)) return true;
   Eigen::Matrix3d R;
   Eigen::Vector3d T;
-  InPartBox(Placed(robot_node, X_PR), part_node, R, T);
+  InPartBox(placed, part_node, R, T);
   return BoxesSeparated(R, T, part_node.box_half,
                         robot_->Nodes()[static_cast<std::size_t>(robot_node)].box_half, tolerance);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Robot tree against one part tree under a relative pose: the exact surface query of the
-// Bullet backend. Node pairs are culled by the 15-axis box test (box_separation.h), leaf
+// Bullet backend. Node pairs are culled by the 15-axis box test (box_separation.h), after
+// a three-comparison test of axis-aligned hulls in the part frame (HullsSeparated), leaf
 // pairs answered by the exact triangle test (triangle_separation.h). Owns the scratch
 // memory of one checker (robot vertices transformed into the part frame, the traversal
 // stack), so one TreeQuery serves one thread.
