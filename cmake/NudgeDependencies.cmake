@@ -18,3 +18,26 @@ if(NUDGE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(fcl 0.7 REQUIRED)
 endif()
+
+# OpenCASCADE (Debian's libocct-*-dev 7.6): the STEP/IGES reader in core/scene/step_reader.cpp
+# and the STEP writer of the bundled gearbox (tools/step); nudge_occt_read and nudge_occt_write
+# name what each links, and only those two targets link them. The libraries are found one by
+# one rather than through OpenCASCADEConfig.cmake: its targets name every OCCT module's
+# link dependencies (TBB's, FreeImage's, Tcl's development files), which none of these need.
+find_path(NUDGE_OCCT_INCLUDE_DIR Standard_Version.hxx PATH_SUFFIXES opencascade REQUIRED)
+set(nudge_occt_read_libraries TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase
+    TKMesh TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
+set(nudge_occt_write_libraries TKPrim TKBO TKBool TKShHealing)
+foreach(library IN LISTS nudge_occt_read_libraries nudge_occt_write_libraries)
+  find_library(NUDGE_OCCT_${library} ${library} REQUIRED)
+endforeach()
+add_library(nudge_occt_read INTERFACE)
+target_include_directories(nudge_occt_read SYSTEM INTERFACE ${NUDGE_OCCT_INCLUDE_DIR})
+foreach(library IN LISTS nudge_occt_read_libraries)
+  target_link_libraries(nudge_occt_read INTERFACE ${NUDGE_OCCT_${library}})
+endforeach()
+add_library(nudge_occt_write INTERFACE)
+target_link_libraries(nudge_occt_write INTERFACE nudge_occt_read)
+foreach(library IN LISTS nudge_occt_write_libraries)
+  target_link_libraries(nudge_occt_write INTERFACE ${NUDGE_OCCT_${library}})
+endforeach()

@@ -44,6 +44,8 @@ foreach(stage IN LISTS NUDGE_CORE_STAGES)
 endforeach()
 target_compile_definitions(nudge_util PUBLIC NUDGE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(nudge_scene PRIVATE assimp::assimp yaml-cpp)  # the readers
+# OCCT for core/scene/step_reader.cpp only (its headers reach no other file of core/).
+target_link_libraries(nudge_scene PRIVATE nudge_occt_read)
 
 # All of core/, for collision/, render/, tools/ and the tests.
 add_library(nudge_core INTERFACE)

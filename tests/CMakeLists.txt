@@ -101,3 +101,8 @@ if(NUDGE_SANITIZE)
   add_test(NAME leak_check_survives_dynamic_tls
            COMMAND nudge_dynamic_tls_probe $<TARGET_FILE:nudge_dynamic_tls_block>)
 endif()
+
+# The STEP reader's tests write their CAD files with tools/step's writer.
+if(TARGET nudge_core_tests)
+  target_link_libraries(nudge_core_tests PRIVATE nudge_step_writer)
+endif()

@@ -20,3 +20,12 @@ if(NUDGE_BENCH_SOURCES)
       "Folder of the OMPL.app problems nudge-bench ompl runs by default")
   target_compile_definitions(nudge-bench PRIVATE NUDGE_BENCH_OMPLAPP_DIR="${NUDGE_BENCH_OMPLAPP_DIR}")
 endif()
+
+# The STEP writer (tools/step): the generator of the bundled gearbox (nudge-bench
+# gearbox-step) and of the STEP reader's test files. OCCT's modelling and writing libraries
+# are linked here only.
+add_library(nudge_step_writer STATIC ${CMAKE_CURRENT_SOURCE_DIR}/step/step_assembly_writer.cpp)
+target_link_libraries(nudge_step_writer PUBLIC nudge_core PRIVATE nudge_occt_write)
+if(TARGET nudge-bench)
+  target_link_libraries(nudge-bench PRIVATE nudge_step_writer)
+endif()

@@ -144,6 +144,9 @@ PlanReport MakePlanReport(const Scene& scene, const PlannerOptions& effective,
   r.nudge_version = NUDGE_VERSION;
   r.scene_file = scene.source_file.string();
   r.scene_name = scene.name;
+  for (const CadMeshSource& source : scene.robot.cad_sources) r.cad_meshes.emplace_back(scene.robot.name, source);
+  for (const Part& part : scene.parts)
+    for (const CadMeshSource& source : part.cad_sources) r.cad_meshes.emplace_back(part.name, source);
   r.units = scene.units;
   r.collision_backend = collision_backend;
   r.status = ReportStatus(stages);
@@ -179,6 +182,15 @@ json ToJson(const PlanReport& r) {
   j["run_seed"] = r.run_seed;
   j["thread"] = r.thread;
   j["scene"] = {{"file", r.scene_file}, {"name", r.scene_name}, {"units", UnitsText(r.units)}};
+  json cad = json::array();
+  for (const auto& [body, source] : r.cad_meshes)
+    cad.push_back({{"body", body},
+                   {"file", source.file.string()},
+                   {"product", source.product ? json(*source.product) : json(nullptr)},
+                   {"file_length_unit", source.file_length_unit},
+                   {"linear", source.linear},
+                   {"angular_deg", source.angular_deg}});
+  j["scene"]["cad_meshes"] = cad;
   j["collision_backend"] = r.collision_backend;
   j["planner"] = PlannerOptionsJson(r.planner);
   j["time_s"] = r.counters.time_s;

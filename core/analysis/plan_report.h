@@ -36,6 +36,7 @@
 #include "core/space/plan_result.h"
 #include "core/scene/planner_options.h"
 #include "core/scene/scene.h"
+#include "core/scene/step_reader.h"
 
 namespace nudge {
 
@@ -43,6 +44,9 @@ struct PlanReport {
   std::string nudge_version;       ///< NUDGE_VERSION
   std::string scene_file;          ///< as given on the command line
   std::string scene_name;
+  /// The bodies whose meshes are CAD files (STEP, IGES), with the tessellation used: body name,
+  /// source (core/scene/step_reader.h).
+  std::vector<std::pair<std::string, CadMeshSource>> cad_meshes;
   Units units = Units::kUnspecified;
   std::string collision_backend;   ///< "bullet" | "fcl"
   PlanStatus status = PlanStatus::kTimeout;  ///< see the header comment

@@ -11,6 +11,7 @@
 
 #include "core/scene/mesh_loader.h"
 #include "core/scene/planner_options.h"
+#include "core/scene/step_reader.h"
 #include "core/geometry/pose.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/util/units.h"
@@ -23,6 +24,7 @@ struct Body {
   TriangleMesh mesh;                            ///< local frame, scale applied
   std::vector<std::filesystem::path> mesh_files;  ///< as resolved (absolute or relative to cwd)
   MeshLoadStats stats;                          ///< summed over mesh_files
+  std::vector<CadMeshSource> cad_sources;       ///< the mesh_files that are STEP/IGES, tessellated
 };
 
 struct Robot : Body {

@@ -27,6 +27,7 @@
 #include "core/scene/input_ranges.h"
 #include "core/scene/mesh_loader.h"
 #include "core/scene/planner_option_fields.h"
+#include "core/scene/step_reader.h"
 #include "core/scene/yaml_guards.h"
 
 namespace nudge {
@@ -50,6 +51,9 @@ constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
 constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
+// A mesh given as a map: a CAD file (STEP, IGES) with its selector and tessellation.
+constexpr std::array<std::string_view, 3> kCadMeshKeys = {"file", "product", "tessellation"};
+constexpr std::array<std::string_view, 2> kTessellationKeys = {"linear", "angular_deg"};
 
 std::string JoinNames(KeyList names) {
   std::string out;
@@ -131,6 +135,8 @@ NumberText ParseNumber(std::string_view text, double& out) {
 struct MeshRef {
   Item item;
   std::filesystem::path resolved;
+  std::optional<std::string> product;  ///< a CAD file's selector
+  StepTessellation tessellation;       ///< a CAD file's tessellation
 };
 
 struct BodySpec {
@@ -219,6 +225,7 @@ class SceneReader {
   Eigen::Quaterniond ReadRotation(const Item& item) const;
   Eigen::Vector3d ReadScale(const Item& item) const;
   std::vector<MeshRef> ReadMeshes(const Item& item) const;
+  MeshRef ReadCadMesh(const Item& item) const;
   std::string ReadName(const Item& item) const;
   Bounds ReadBounds(const Item& item);
   PlannerOptions ReadPlanner(const Item& item) const;
@@ -228,6 +235,7 @@ class SceneReader {
 
   std::string file_;
   std::filesystem::path base_dir_;
+  Units units_ = Units::kUnspecified;  ///< the scene's, once read: CAD files convert to them
   /// Positions, bounds and plays as read, each with its key and line: their range is a
   /// multiple of the scene's size (core/scene/input_ranges.h), known once the meshes are read.
   std::vector<std::pair<Item, double>> lengths_;
@@ -447,9 +455,9 @@ Eigen::Vector3d SceneReader::ReadScale(const Item& item) const {
 }
 
 std::vector<MeshRef> SceneReader::ReadMeshes(const Item& item) const {
-  const std::string expectation = "a mesh file path or a non-empty list of them";
+  const std::string expectation = "a mesh file path, a CAD mesh map or a non-empty list of them";
   std::vector<Item> paths;
-  if (item.node.IsScalar()) {
+  if (item.node.IsScalar() || item.node.IsMap()) {
     paths.push_back(item);
   } else if (item.node.IsSequence() && item.node.size() > 0) {
     paths = Elements(item);
@@ -458,12 +466,37 @@ std::vector<MeshRef> SceneReader::ReadMeshes(const Item& item) const {
   }
   std::vector<MeshRef> out;
   for (const Item& path_item : paths) {
+    if (path_item.node.IsMap()) {
+      out.push_back(ReadCadMesh(path_item));
+      continue;
+    }
     const std::string text = ReadString(path_item, "a mesh file path");
     if (text.empty()) FailExpected(path_item, "a mesh file path");
     const std::filesystem::path path(text);
     out.push_back({path_item, path.is_absolute() ? path : base_dir_ / path});
   }
   return out;
+}
+
+MeshRef SceneReader::ReadCadMesh(const Item& item) const {
+  const MapView map = ReadMap(item, kCadMeshKeys);
+  const Item file_item = Require(map, "file");
+  const std::string text = ReadString(file_item, "a STEP or IGES file path");
+  const std::filesystem::path path(text);
+  if (text.empty() || !IsCadFile(path))
+    FailExpected(file_item, "a STEP or IGES file path (.step, .stp, .igs, .iges)");
+  MeshRef ref{file_item, path.is_absolute() ? path : base_dir_ / path, std::nullopt, {}};
+  if (const auto product = map.Get("product")) ref.product = ReadName(*product);
+  if (const auto tessellation = map.Get("tessellation")) {
+    const MapView t = ReadMap(*tessellation, kTessellationKeys);
+    const auto positive = [](double v) { return v > 0.0; };
+    if (const auto linear = t.Get("linear"))
+      ref.tessellation.linear = ReadNumberWhere(*linear, "a positive length", positive);
+    if (const auto angular = t.Get("angular_deg"))
+      ref.tessellation.angular_deg = ReadNumberWhere(
+          *angular, "a number of degrees above 0 and below 180", [](double v) { return v > 0.0 && v < 180.0; });
+  }
+  return ref;
 }
 
 std::string SceneReader::ReadName(const Item& item) const {
@@ -519,7 +552,13 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
   for (const MeshRef& ref : spec.meshes) {
     LoadedMesh loaded;
     try {
-      loaded = LoadMeshFile(ref.resolved);
+      if (IsCadFile(ref.resolved)) {
+        StepMesh cad = LoadStepMesh(ref.resolved, ref.product, units_, ref.tessellation);
+        loaded = std::move(cad.loaded);
+        body.cad_sources.push_back(std::move(cad.source));
+      } else {
+        loaded = LoadMeshFile(ref.resolved);
+      }
     } catch (const InputError& e) {
       const std::string message =
           e.file().empty() ? ref.resolved.string() + ": " + e.what() : std::string(e.what());
@@ -591,6 +630,7 @@ Scene SceneReader::Read(const std::string& file_text) {
   const std::optional<Units> parsed_units = ParseUnits(units_text);
   if (!parsed_units) FailExpected(units, "one of mm | cm | m | in");
   scene.units = *parsed_units;
+  units_ = scene.units;
 
   // Robot.
   const MapView robot = ReadMap(Require(map, "robot"), kRobotKeys);

@@ -1,6 +1,7 @@
 // nudge-bench: benchmarks of nudge's parts, one subcommand each: `collision`, `plan` (the
 // paper's ablation), `render`, `ompl` (nudge vs OMPL RRTConnect), `study`, `analysis`, `decoys` and
-// `load` (peak memory of loading a million-triangle part).
+// `load` (peak memory of loading a million-triangle part), and `gearbox-step`, the generator
+// of the bundled STEP assembly (models/gearbox).
 
 #include <iostream>
 #include <string>
@@ -10,6 +11,7 @@
 #include "collision/bullet_self_check.h"
 #include "tools/bench/analysis_benchmark.h"
 #include "tools/bench/decoy_benchmark.h"
+#include "tools/bench/gearbox_model.h"
 #include "tools/bench/collision_command.h"
 #include "tools/bench/load_benchmark.h"
 #include "tools/bench/ompl_benchmark.h"
@@ -39,6 +41,8 @@ int main(int argc, char** argv) {
   decoys.Register(app);
   nudge::bench::LoadCommand load;
   load.Register(app);
+  nudge::bench::GearboxStepCommand gearbox;
+  gearbox.Register(app);
 
   try {
     app.parse(argc, argv);
@@ -57,5 +61,6 @@ int main(int argc, char** argv) {
   if (analysis.Chosen()) return analysis.Run();
   if (decoys.Chosen()) return decoys.Run();
   if (load.Chosen()) return load.Run();
+  if (gearbox.Chosen()) return gearbox.Run();
   return 2;
 }

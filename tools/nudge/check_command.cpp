@@ -41,6 +41,25 @@ std::string MeshNote(const Body& body) {
   return out.str();
 }
 
+/// The bodies read from CAD files: the file, the product selected, the unit the file
+/// declares and the tessellation used.
+void PrintCadMeshes(const Scene& scene, std::ostream& out) {
+  const std::string u = UnitsName(scene.units);
+  bool any = false;
+  const auto print = [&](const Body& body) {
+    for (const CadMeshSource& s : body.cad_sources) {
+      if (!any) out << "CAD meshes (tessellated by OpenCASCADE):\n";
+      any = true;
+      out << "  " << body.name << ": " << s.file.filename().string()
+          << (s.product ? ", product " + *s.product : std::string(", whole file")) << "; file unit "
+          << s.file_length_unit << "; tessellation linear " << FormatNumber(s.linear) << " " << u
+          << ", angular " << FormatNumber(s.angular_deg) << " deg\n";
+    }
+  };
+  print(scene.robot);
+  for (const Part& part : scene.parts) print(part);
+}
+
 void PrintScene(const Scene& scene, std::ostream& out) {
   const std::string u = UnitsName(scene.units);
   const Robot& robot = scene.robot;
@@ -71,6 +90,7 @@ void PrintScene(const Scene& scene, std::ostream& out) {
     if (s.triangles_read != s.triangles_kept || s.non_triangle_primitives)
       out << "  " << part.name << ": " << MeshNote(part) << "\n";
   }
+  PrintCadMeshes(scene, out);
   out << "\n";
 
   out << "bounds of the robot's reference point: " << FormatVector(scene.bounds.min) << " to "

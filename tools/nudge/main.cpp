@@ -10,6 +10,7 @@
 #include "collision/bullet_self_check.h"
 #include "tools/nudge/check_command.h"
 #include "tools/nudge/exit_codes.h"
+#include "tools/nudge/import_command.h"
 #include "tools/nudge/min_play_command.h"
 #include "tools/nudge/plan_command.h"
 #include "tools/nudge/render_command.h"
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
   study.Register(app);
   MinPlayCommand min_play;
   min_play.Register(app);
+  ImportCommand import_command;
+  import_command.Register(app);
 
   // CLI11 reports a mistyped command as "A subcommand is required"; name the word instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
   if (plan.Chosen()) return plan.Run();
   if (render.Chosen()) return render.Run();
   if (study.Chosen()) return study.Run();
+  if (import_command.Chosen()) return import_command.Run();
   if (min_play.Chosen()) return min_play.Run();
   return kExitBadInput;
 }

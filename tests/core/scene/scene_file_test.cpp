@@ -673,7 +673,7 @@ robot:
   start: {}
   goal: {}
 parts: [{name: frame, mesh: frame.stl}]
-)", 4, "robot.mesh", "must be a mesh file path or a non-empty list of them, got an empty list"},
+)", 4, "robot.mesh", "must be a mesh file path, a CAD mesh map or a non-empty list of them, got an empty list"},
 
       {"mesh_list_with_a_list", R"(format: 1
 units: mm
