@@ -106,3 +106,8 @@ endif()
 if(TARGET nudge_core_tests)
   target_link_libraries(nudge_core_tests PRIVATE nudge_step_writer)
 endif()
+# The bundled gearbox's test regenerates its STEP file with the generator nudge-bench runs.
+if(TARGET nudge_tools_tests)
+  target_sources(nudge_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/gearbox_model.cpp)
+  target_link_libraries(nudge_tools_tests PRIVATE nudge_step_writer CLI11::CLI11)
+endif()

@@ -41,6 +41,9 @@
 #include <Bnd_Box.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESCAFControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Quantity_Color.hxx>
 #include <STEPCAFControl_Reader.hxx>
@@ -286,6 +289,8 @@ StepAssembly ReadHere(const std::filesystem::path& file, Units units,
   CheckHeader(file);
   const double to_scene = 1e-3 / MetresPerUnit(units).value_or(1e-3);
   try {
+    // OCCT's parser prints its syntax complaints on stdout; what is wrong is the InputError.
+    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
     Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
     Handle(TDocStd_Document) doc;
     app->NewDocument("MDTV-XCAF", doc);

@@ -121,7 +121,10 @@ TEST(BundledModels, GeneratorReproducesTheCommittedFilesByteForByte) {
   ASSERT_EQ(status, 0) << output;
 
   const std::set<std::string> generated = FilesUnder(out);
-  const std::set<std::string> committed = FilesUnder(ModelsDir());
+  // models/gearbox is a STEP assembly, written by `nudge-bench gearbox-step` and `nudge import`,
+  // not by the Python generator (tests/tools/gearbox_model_test.cpp checks it).
+  std::set<std::string> committed = FilesUnder(ModelsDir());
+  std::erase_if(committed, [](const std::string& file) { return file.rfind("gearbox/", 0) == 0; });
   std::vector<std::string> not_committed, not_generated, differing;
   for (const auto& file : generated) {
     if (!committed.count(file)) {
