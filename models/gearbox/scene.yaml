@@ -4,15 +4,15 @@
 # The goal moves the robot out of the assembly's box through its nearest face.
 #
 # instance, product, size (mm, x y z of its box), triangles, colour (sRGB):
-#   housing, housing, 100 x 100 x 80, 1376 triangles, colour 0.62 0.64 0.67
-#   shaft, shaft, 15 x 15 x 40, 188 triangles, colour 0.8 0.8 0.82
-#   bearing, bearing, 31 x 30.9545 x 16, 424 triangles, colour 0.85 0.7 0.3
-#   cover, cover, 60 x 60 x 20, 12 triangles, colour 0.2 0.4 0.8
-#   screw-1, screw, 10 x 10 x 26, 380 triangles, colour 0.15 0.15 0.15
-#   screw-2, screw, 10 x 10 x 26, 380 triangles, colour 0.15 0.15 0.15
-#   screw-3, screw, 10 x 10 x 26, 380 triangles, colour 0.15 0.15 0.15
-#   screw-4, screw, 10 x 10 x 26, 380 triangles, colour 0.15 0.15 0.15
-#   screw-5, screw, 26 x 10 x 10, 380 triangles, colour 0.15 0.15 0.15
+#   housing, housing, 100 x 100 x 80, 1376 triangles
+#   shaft, shaft, 15 x 15 x 40, 188 triangles
+#   bearing, bearing, 31 x 30.9545 x 16, 424 triangles
+#   cover, cover, 60 x 60 x 20, 12 triangles
+#   screw-1, screw, 10 x 10 x 26, 380 triangles
+#   screw-2, screw, 10 x 10 x 26, 380 triangles
+#   screw-3, screw, 10 x 10 x 26, 380 triangles
+#   screw-4, screw, 10 x 10 x 26, 380 triangles
+#   screw-5, screw, 26 x 10 x 10, 380 triangles
 # assembly box: [-50, -50, 0] to [54, 50, 84]
 format: 1
 name: "gearbox"

@@ -165,6 +165,7 @@ TEST(BundledModels, TheSceneFoldersAreTheTestedOnes) {
   std::set<std::string> folders;
   for (const auto& entry : fs::directory_iterator(ModelsDir()))
     if (entry.is_directory()) folders.insert(entry.path().filename().string());
+  folders.erase("gearbox");  // the STEP assembly: tests/tools/gearbox_model_test.cpp
   EXPECT_EQ(folders, std::set<std::string>(kSceneNames.begin(), kSceneNames.end()));
 }
 

@@ -16,12 +16,15 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <IFSelect_ReturnStatus.hxx>
+#include <IGESCAFControl_Writer.hxx>
+#include <IGESControl_Controller.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
 #include <Quantity_Color.hxx>
 #include <STEPCAFControl_Writer.hxx>
+#include <STEPControl_Controller.hxx>
 #include <STEPControl_StepModelType.hxx>
 #include <STEPControl_Writer.hxx>
 #include <Standard_Failure.hxx>
@@ -85,10 +88,8 @@ const char* UnitName(StepUnit unit) {
   return "MM";
 }
 
-}  // namespace
-
-void WriteStepAssembly(const AssemblySpec& assembly, const std::filesystem::path& file, StepUnit unit) {
-  try {
+/// The XCAF document of `assembly`, in mm.
+Handle(TDocStd_Document) BuildDocument(const AssemblySpec& assembly) {
     Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
     Handle(TDocStd_Document) doc;
     app->NewDocument("MDTV-XCAF", doc);
@@ -114,14 +115,24 @@ void WriteStepAssembly(const AssemblySpec& assembly, const std::filesystem::path
       TDataStd_Name::Set(component, assembly.products[instance.product].name.c_str());
     }
     shapes->UpdateAssemblies();
+    return doc;
+}
 
+}  // namespace
+
+void WriteStepAssembly(const AssemblySpec& assembly, const std::filesystem::path& file, StepUnit unit) {
+  try {
+    Handle(TDocStd_Document) doc = BuildDocument(assembly);
     // OCCT's writer prints its transfer statistics on stdout otherwise.
     Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+    // The parameters first: a writer reads them when it is made (set after, they would take
+    // effect for the next file written).
+    STEPControl_Controller::Init();
+    Interface_Static::SetCVal("write.step.schema", "AP214IS");
+    Interface_Static::SetCVal("write.step.unit", UnitName(unit));
     STEPCAFControl_Writer writer;
     writer.SetNameMode(Standard_True);
     writer.SetColorMode(Standard_True);
-    Interface_Static::SetCVal("write.step.schema", "AP214IS");
-    Interface_Static::SetCVal("write.step.unit", UnitName(unit));
     if (!writer.Transfer(doc, STEPControl_AsIs))
       throw std::runtime_error("OCCT could not transfer the assembly to STEP");
     APIHeaderSection_MakeHeader header(writer.ChangeWriter().Model());
@@ -133,9 +144,27 @@ void WriteStepAssembly(const AssemblySpec& assembly, const std::filesystem::path
     header.SetPreprocessorVersion(new TCollection_HAsciiString("OpenCASCADE"));
     if (writer.Write(file.c_str()) != IFSelect_RetDone)
       throw std::runtime_error("OCCT could not write " + file.string());
-    app->Close(doc);
+    XCAFApp_Application::GetApplication()->Close(doc);
   } catch (const Standard_Failure& failure) {
     throw std::runtime_error(std::string("OCCT failed writing STEP: ") + failure.GetMessageString());
+  }
+}
+
+void WriteIgesAssembly(const AssemblySpec& assembly, const std::filesystem::path& file, StepUnit unit) {
+  try {
+    Handle(TDocStd_Document) doc = BuildDocument(assembly);
+    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+    IGESControl_Controller::Init();
+    Interface_Static::SetCVal("write.iges.unit", UnitName(unit));
+    Interface_Static::SetIVal("write.iges.brep.mode", 1);  // solids as BRep entities (186)
+    IGESCAFControl_Writer writer;
+    writer.SetNameMode(Standard_True);
+    writer.SetColorMode(Standard_True);
+    if (!writer.Transfer(doc)) throw std::runtime_error("OCCT could not transfer the assembly to IGES");
+    if (!writer.Write(file.c_str())) throw std::runtime_error("OCCT could not write " + file.string());
+    XCAFApp_Application::GetApplication()->Close(doc);
+  } catch (const Standard_Failure& failure) {
+    throw std::runtime_error(std::string("OCCT failed writing IGES: ") + failure.GetMessageString());
   }
 }
 

@@ -60,4 +60,8 @@ enum class StepUnit { kMillimetre, kInch, kMetre };
 void WriteStepAssembly(const AssemblySpec& assembly, const std::filesystem::path& file,
                        StepUnit unit = StepUnit::kMillimetre);
 
+/// The same as IGES (5.3, solids as BRep entities), for the IGES reader's test.
+void WriteIgesAssembly(const AssemblySpec& assembly, const std::filesystem::path& file,
+                       StepUnit unit = StepUnit::kMillimetre);
+
 }  // namespace nudge::step

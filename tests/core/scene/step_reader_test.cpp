@@ -5,7 +5,9 @@
 
 #include "core/scene/step_reader.h"
 
+#include <cctype>
 #include <cmath>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -69,7 +71,7 @@ TEST(StepReader, ReadsTheProductTreeWithNamesPlacementsAndExactMillimetres) {
   EXPECT_EQ(a.instances[1].name, "block-2");
   EXPECT_EQ(a.instances[2].name, "pin");
   EXPECT_EQ(a.products[a.instances[2].product].name, "pin");
-  EXPECT_NE(a.file_length_unit.find("MILLI"), std::string::npos) << a.file_length_unit;
+  EXPECT_EQ(a.file_length_unit, "millimetre");
   const TriangleMesh& block = a.products[a.instances[0].product].mesh.mesh;
   const Aabb box = block.Bounds();
   EXPECT_LT((box.min - Vector3d(0, 0, 0)).norm(), 1e-9);
@@ -104,8 +106,9 @@ TEST(StepReader, ConvertsInchAndMetreFilesToTheSceneUnitsExactly) {
   for (const step::StepUnit unit : {step::StepUnit::kInch, step::StepUnit::kMetre}) {
     SCOPED_TRACE(static_cast<int>(unit));
     const StepAssembly& mm = ReadStepAssembly(FileIn(unit), Units::kMillimetre, {});
-    EXPECT_NE(mm.file_length_unit.find(unit == step::StepUnit::kInch ? "INCH" : "METRE"), std::string::npos)
-        << mm.file_length_unit;
+    std::string unit_name = mm.file_length_unit;  // OCCT: "INCH" (a conversion-based unit), "metre"
+    for (char& c : unit_name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    EXPECT_EQ(unit_name, unit == step::StepUnit::kInch ? "inch" : "metre");
     const Aabb box = mm.products[0].mesh.mesh.Bounds();
     EXPECT_LT((box.max - Vector3d(10, 20, 30)).norm(), 1e-9);
     EXPECT_LT((mm.instances[1].placement.position - Vector3d(100, 0, 0)).norm(), 1e-9);
@@ -114,7 +117,8 @@ TEST(StepReader, ConvertsInchAndMetreFilesToTheSceneUnitsExactly) {
     EXPECT_LT((box_in.max - Vector3d(10, 20, 30) / 25.4).norm(), 1e-12);
     EXPECT_LT((inches.instances[1].placement.position - Vector3d(100 / 25.4, 0, 0)).norm(), 1e-12);
     const StepAssembly& metres = ReadStepAssembly(FileIn(unit), Units::kMetre, {});
-    EXPECT_NEAR(Volume(metres.products[0].mesh.mesh), 6000e-9, 1e-18);
+    // The file holds 13 significant digits (an inch file: 0.3937007874016 for 10 mm).
+    EXPECT_NEAR(Volume(metres.products[0].mesh.mesh), 6000e-9, 6000e-9 * 1e-9);
   }
 }
 
@@ -126,10 +130,11 @@ TEST(StepReader, SelectorPicksOneProductInItsOwnFrameAndWholeFileIsPlaced) {
   EXPECT_EQ(pin.source.product, std::optional<std::string>("pin"));
   // An instance name selects its product.
   EXPECT_NEAR(Volume(LoadStepMesh(file, std::string("block-2"), Units::kMillimetre, {}).loaded.mesh), 6000.0, 1e-6);
-  // No selector: everything placed; the pin turned about x lies along -y from y = 50.
+  // No selector: everything placed; the pin turned about x lies along -y from y = 50 (not
+  // turned, its radius would reach y = 52).
   const Aabb all = LoadStepMesh(file, std::nullopt, Units::kMillimetre, {}).loaded.mesh.Bounds();
   EXPECT_NEAR(all.max.x(), 110.0, 1e-9);
-  EXPECT_NEAR(all.max.y(), 50.0 + 2.0, 1e-9);
+  EXPECT_NEAR(all.max.y(), 50.0, 1e-9);
   try {
     LoadStepMesh(file, std::string("nothing"), Units::kMillimetre, {});
     FAIL() << "no error";
@@ -151,6 +156,18 @@ TEST(StepReader, TessellationSettingsAreUsedAndRecorded) {
   EXPECT_EQ(dense.source.angular_deg, 5.0);
   EXPECT_GT(dense.loaded.mesh.TriangleCount(), coarse.loaded.mesh.TriangleCount());
   EXPECT_NEAR(Volume(dense.loaded.mesh), std::numbers::pi * 40.0, std::numbers::pi * 40.0 * 0.005);
+}
+
+TEST(StepReader, ReadsIgesThroughTheSameTreeAndConvertsItsUnit) {
+  const fs::path file = Scratch("fixture.igs");
+  step::WriteIgesAssembly(BlocksAndPin(), file, step::StepUnit::kInch);
+  const StepMesh all = LoadStepMesh(file, std::nullopt, Units::kMillimetre, {});
+  const Aabb box = all.loaded.mesh.Bounds();
+  EXPECT_LT((box.min - Vector3d(-2, 0, 0)).norm(), 1e-6);  // the pin's radius about x = 0
+  EXPECT_NEAR(box.max.x(), 110.0, 1e-6);  // the second block at x = 100
+  EXPECT_NEAR(box.max.y(), 50.0, 1e-6);   // the pin turned about x, along -y from y = 50
+  EXPECT_NEAR(box.max.z(), 30.0, 1e-6);
+  EXPECT_TRUE(AnalyseClosure(all.loaded.mesh).closed);
 }
 
 std::string ErrorOf(const fs::path& file) {
