@@ -44,7 +44,7 @@ using nlohmann::json;
 
 const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab",      "pins-1",   "pins-2",
                                           "pins-4",      "pins-8",        "rotate-slot", "channel-bends",
-                                          "key-turn",    "decoys-16",     "bugtrap-flap"};
+                                          "key-turn",    "decoys-16",     "bugtrap-flap", "gearbox"};
 
 // Bundled scenes without a PlanBundledScene case yet, and why (issue 20's search-needed
 // scenes; the planner work is to give them one). Their geometry and truth are tested by
@@ -175,7 +175,7 @@ INSTANTIATE_TEST_SUITE_P(Models, PlanBundledScene,
                                            BundledCase{"pins-8", ""},
                                            BundledCase{"slot-tab", "--bidirectional"},
                                            BundledCase{"rotate-slot", ""},
-                                           BundledCase{"key-turn", "", 1200000}),
+                                           BundledCase{"key-turn", "", 1200000}, BundledCase{"gearbox", ""}),
                          [](const auto& info) {
                            std::string n = info.param.scene;
                            for (char& c : n)

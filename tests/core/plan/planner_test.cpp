@@ -71,7 +71,7 @@ const SceneCase* FindCase(const std::string& name) {
       {"pins-8", true, true, 200000},       {"rotate-slot", true, false, 100000},
       {"slot-tab", false, true, 20000},     {"key-turn", true, false, 1200000},
       {"channel-bends", false, false, 0},   {"decoys-16", false, false, 0},
-      {"bugtrap-flap", false, false, 0},
+      {"bugtrap-flap", false, false, 0},   {"gearbox", true, true, 20000},
   };
   for (const SceneCase& c : kCases)
     if (name == c.name) return &c;
