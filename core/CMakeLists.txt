@@ -53,6 +53,8 @@ if(NUDGE_THREE_JS_DIR)
 else()
   message(WARNING "nudge: no three.js (Debian package libjs-three): report pages get no 3D view")
 endif()
+# OCCT for core/scene/step_reader.cpp only (its headers reach no other file of core/).
+target_link_libraries(nudge_scene PRIVATE nudge_occt_read)
 
 # All of core/, for collision/, render/, tools/ and the tests.
 add_library(nudge_core INTERFACE)

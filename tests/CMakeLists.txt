@@ -115,3 +115,13 @@ if(NUDGE_SANITIZE)
   add_test(NAME leak_check_survives_dynamic_tls
            COMMAND nudge_dynamic_tls_probe $<TARGET_FILE:nudge_dynamic_tls_block>)
 endif()
+
+# The STEP reader's tests write their CAD files with tools/step's writer.
+if(TARGET nudge_core_tests)
+  target_link_libraries(nudge_core_tests PRIVATE nudge_step_writer)
+endif()
+# The bundled gearbox's test regenerates its STEP file with the generator nudge-bench runs.
+if(TARGET nudge_tools_tests)
+  target_sources(nudge_tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/gearbox_model.cpp)
+  target_link_libraries(nudge_tools_tests PRIVATE nudge_step_writer CLI11::CLI11)
+endif()

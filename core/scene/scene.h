@@ -12,6 +12,7 @@
 #include "core/scene/mesh_loader.h"
 #include "core/scene/planner_options.h"
 #include "core/scene/removal_goal.h"
+#include "core/scene/step_reader.h"
 #include "core/geometry/pose.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/util/units.h"
@@ -24,6 +25,7 @@ struct Body {
   TriangleMesh mesh;                            ///< local frame, scale applied
   std::vector<std::filesystem::path> mesh_files;  ///< as resolved (absolute or relative to cwd)
   MeshLoadStats stats;                          ///< summed over mesh_files
+  std::vector<CadMeshSource> cad_sources;       ///< the mesh_files that are STEP/IGES, tessellated
 };
 
 struct Robot : Body {

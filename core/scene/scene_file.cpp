@@ -29,6 +29,7 @@
 #include "core/scene/input_ranges.h"
 #include "core/scene/mesh_loader.h"
 #include "core/scene/planner_option_fields.h"
+#include "core/scene/step_reader.h"
 #include "core/scene/yaml_guards.h"
 
 namespace nudge {
@@ -55,6 +56,9 @@ constexpr std::array<std::string_view, 2> kBoundsKeys = {"min", "max"};
 constexpr std::array<std::string_view, 1> kRemovalGoalKeys = {"remove"};
 constexpr std::array<std::string_view, 2> kRemoveKeys = {"direction", "margin"};
 constexpr std::array<std::string_view, 2> kSuspectsKeys = {"all", "except"};
+// A mesh given as a map: a CAD file (STEP, IGES) with its selector and tessellation.
+constexpr std::array<std::string_view, 3> kCadMeshKeys = {"file", "product", "tessellation"};
+constexpr std::array<std::string_view, 2> kTessellationKeys = {"linear", "angular_deg"};
 
 std::string JoinNames(KeyList names) {
   std::string out;
@@ -136,6 +140,8 @@ NumberText ParseNumber(std::string_view text, double& out) {
 struct MeshRef {
   Item item;
   std::filesystem::path resolved;
+  std::optional<std::string> product;  ///< a CAD file's selector
+  StepTessellation tessellation;       ///< a CAD file's tessellation
 };
 
 struct BodySpec {
@@ -233,6 +239,7 @@ class SceneReader {
   Eigen::Quaterniond ReadRotation(const Item& item) const;
   Eigen::Vector3d ReadScale(const Item& item) const;
   std::vector<MeshRef> ReadMeshes(const Item& item) const;
+  MeshRef ReadCadMesh(const Item& item) const;
   std::string ReadName(const Item& item) const;
   Bounds ReadBounds(const Item& item);
   PlannerOptions ReadPlanner(const Item& item) const;
@@ -247,6 +254,7 @@ class SceneReader {
   /// read once.
   mutable std::map<std::filesystem::path, int> loads_left_;
   mutable std::map<std::filesystem::path, LoadedMesh> shared_meshes_;
+  Units units_ = Units::kUnspecified;  ///< the scene's, once read: CAD files convert to them
   /// Positions, bounds and plays as read, each with its key and line: their range is a
   /// multiple of the scene's size (core/scene/input_ranges.h), known once the meshes are read.
   std::vector<std::pair<Item, double>> lengths_;
@@ -544,9 +552,9 @@ Eigen::Vector3d SceneReader::ReadScale(const Item& item) const {
 }
 
 std::vector<MeshRef> SceneReader::ReadMeshes(const Item& item) const {
-  const std::string expectation = "a mesh file path or a non-empty list of them";
+  const std::string expectation = "a mesh file path, a CAD mesh map or a non-empty list of them";
   std::vector<Item> paths;
-  if (item.node.IsScalar()) {
+  if (item.node.IsScalar() || item.node.IsMap()) {
     paths.push_back(item);
   } else if (item.node.IsSequence() && item.node.size() > 0) {
     paths = Elements(item);
@@ -555,12 +563,37 @@ std::vector<MeshRef> SceneReader::ReadMeshes(const Item& item) const {
   }
   std::vector<MeshRef> out;
   for (const Item& path_item : paths) {
+    if (path_item.node.IsMap()) {
+      out.push_back(ReadCadMesh(path_item));
+      continue;
+    }
     const std::string text = ReadString(path_item, "a mesh file path");
     if (text.empty()) FailExpected(path_item, "a mesh file path");
     const std::filesystem::path path(text);
     out.push_back({path_item, path.is_absolute() ? path : base_dir_ / path});
   }
   return out;
+}
+
+MeshRef SceneReader::ReadCadMesh(const Item& item) const {
+  const MapView map = ReadMap(item, kCadMeshKeys);
+  const Item file_item = Require(map, "file");
+  const std::string text = ReadString(file_item, "a STEP or IGES file path");
+  const std::filesystem::path path(text);
+  if (text.empty() || !IsCadFile(path))
+    FailExpected(file_item, "a STEP or IGES file path (.step, .stp, .igs, .iges)");
+  MeshRef ref{file_item, path.is_absolute() ? path : base_dir_ / path, std::nullopt, {}};
+  if (const auto product = map.Get("product")) ref.product = ReadName(*product);
+  if (const auto tessellation = map.Get("tessellation")) {
+    const MapView t = ReadMap(*tessellation, kTessellationKeys);
+    const auto positive = [](double v) { return v > 0.0; };
+    if (const auto linear = t.Get("linear"))
+      ref.tessellation.linear = ReadNumberWhere(*linear, "a positive length", positive);
+    if (const auto angular = t.Get("angular_deg"))
+      ref.tessellation.angular_deg = ReadNumberWhere(
+          *angular, "a number of degrees above 0 and below 180", [](double v) { return v > 0.0 && v < 180.0; });
+  }
+  return ref;
 }
 
 std::string SceneReader::ReadName(const Item& item) const {
@@ -618,7 +651,15 @@ void SceneReader::LoadBody(const BodySpec& spec, Body& body) const {
     const auto cached = shared_meshes_.find(ref.resolved);
     LoadedMesh read;
     try {
-      if (cached == shared_meshes_.end()) read = LoadMeshFile(ref.resolved);
+      if (cached != shared_meshes_.end()) {
+        // read once already (a mesh file, never a CAD file: see below)
+      } else if (IsCadFile(ref.resolved)) {
+        StepMesh cad = LoadStepMesh(ref.resolved, ref.product, units_, ref.tessellation);
+        read = std::move(cad.loaded);
+        body.cad_sources.push_back(std::move(cad.source));
+      } else {
+        read = LoadMeshFile(ref.resolved);
+      }
     } catch (const InputError& e) {
       const std::string message =
           e.file().empty() ? ref.resolved.string() + ": " + e.what() : std::string(e.what());
@@ -695,6 +736,7 @@ Scene SceneReader::Read(const std::string& file_text) {
   const std::optional<Units> parsed_units = ParseUnits(units_text);
   if (!parsed_units) FailExpected(units, "one of mm | cm | m | in");
   scene.units = *parsed_units;
+  units_ = scene.units;
 
   // Robot.
   const MapView robot = ReadMap(Require(map, "robot"), kRobotKeys);
@@ -763,7 +805,9 @@ Scene SceneReader::Read(const std::string& file_text) {
   for (const MeshRef& ref : robot_spec.meshes) ++loads_left_[ref.resolved];
   for (const BodySpec& spec : part_specs)
     for (const MeshRef& ref : spec.meshes) ++loads_left_[ref.resolved];
-  std::erase_if(loads_left_, [](const auto& entry) { return entry.second < 2; });
+  // A CAD file holds many products, each body selecting one, so the mesh depends on more than
+  // the file: it is not shared here (the STEP reader reads each file once on its own).
+  std::erase_if(loads_left_, [](const auto& entry) { return entry.second < 2 || IsCadFile(entry.first); });
   LoadBody(robot_spec, scene.robot);
   for (std::size_t i = 0; i < part_specs.size(); ++i) LoadBody(part_specs[i], scene.parts[i]);
   CheckSceneLengths(scene);

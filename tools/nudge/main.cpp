@@ -12,6 +12,7 @@
 #include "tools/nudge/cli_help.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/export_command.h"
+#include "tools/nudge/import_command.h"
 #include "tools/nudge/min_play_command.h"
 #include "tools/nudge/plan_command.h"
 #include "tools/nudge/render_command.h"
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   min_play.Register(app);
   ExportCommand export_command;
   export_command.Register(app);
+  ImportCommand import_command;
+  import_command.Register(app);
 
   // CLI11 reports a mistyped command as "A subcommand is required"; name the word instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
   if (plan.Chosen()) return plan.Run();
   if (render.Chosen()) return render.Run();
   if (study.Chosen()) return study.Run();
+  if (import_command.Chosen()) return import_command.Run();
   if (min_play.Chosen()) return min_play.Run();
   if (export_command.Chosen()) return export_command.Run();
   return kExitBadInput;
