@@ -39,9 +39,11 @@ std::string PoseYaml(const Pose& pose, const std::string& indent) {
   return out;
 }
 
-/// The robot's goal in scene.yaml: the one place that says what the goal is (a pose now;
-/// a removal goal, `goal: {remove: {}}`, once the scene format has one).
-std::string GoalYaml(const Pose& goal) { return "  goal:\n" + PoseYaml(goal, "    "); }
+/// The robot's goal in scene.yaml: a removal goal along `direction` (docs/scene-format.md,
+/// "Removal goals"; its margin the scene format's default, a tenth of the robot's size).
+std::string GoalYaml(const Eigen::Vector3d& direction) {
+  return "  goal:\n    remove: {direction: " + List(direction) + "}\n";
+}
 
 /// A YAML double-quoted string.
 std::string Quoted(const std::string& text) {
@@ -87,14 +89,13 @@ std::string SceneYaml(const StepAssembly& a, const std::filesystem::path& step_i
   Aabb assembly;
   for (const StepInstance& i : a.instances) assembly.Extend(PlacedBounds(a.products[i.product].mesh.mesh, i.placement));
   const Aabb robot_box = PlacedBounds(robot_mesh, r.placement);
-  const double robot_size = robot_box.Size().maxCoeff();
-  const Pose goal = RemovalGoal(r.placement, robot_box, assembly, 0.1 * robot_size);
+  const Eigen::Vector3d out_along = RemovalDirection(robot_box, assembly);
 
   std::ostringstream out;
   out << "# Written by `nudge import " << source_name << "`: one part per product instance of the\n"
       << "# assembly, each posed at its placement, its mesh the product in the STEP file.\n"
       << "# The file's length unit: " << a.file_length_unit << "; this scene's: " << u << ".\n"
-      << "# The goal moves the robot out of the assembly's box through its nearest face.\n#\n"
+      << "# The goal: the robot out of the assembly's box through its nearest face.\n#\n"
       << "# instance, product, size (" << u << ", x y z of its box), triangles, colour (sRGB):\n";
   for (const StepInstance& i : a.instances) {
     const StepProduct& p = a.products[i.product];
@@ -117,7 +118,7 @@ std::string SceneYaml(const StepAssembly& a, const std::filesystem::path& step_i
       << "  name: " << Quoted(r.name) << "\n"
       << "  mesh: " << mesh(r) << "\n"
       << "  start:\n"
-      << PoseYaml(r.placement, "    ") << GoalYaml(goal) << "parts:\n";
+      << PoseYaml(r.placement, "    ") << GoalYaml(out_along) << "parts:\n";
   for (std::size_t k = 0; k < a.instances.size(); ++k) {
     if (k == robot) continue;
     const StepInstance& i = a.instances[k];
@@ -132,7 +133,7 @@ std::string SceneYaml(const StepAssembly& a, const std::filesystem::path& step_i
 
 }  // namespace
 
-Pose RemovalGoal(const Pose& start, const Aabb& robot, const Aabb& assembly, double margin) {
+Eigen::Vector3d RemovalDirection(const Aabb& robot, const Aabb& assembly) {
   int best_axis = 2;
   double best_sign = 1.0, best_gap = std::numeric_limits<double>::infinity();
   for (int axis : {2, 0, 1}) {  // z first: on a tie, out of the top
@@ -145,12 +146,9 @@ Pose RemovalGoal(const Pose& start, const Aabb& robot, const Aabb& assembly, dou
       }
     }
   }
-  // Far enough that the robot's near side passes the assembly's far side by the margin.
-  const double travel = best_sign > 0 ? assembly.max[best_axis] - robot.min[best_axis] + margin
-                                      : robot.max[best_axis] - assembly.min[best_axis] + margin;
-  Pose goal = start;
-  goal.position[best_axis] += best_sign * travel;
-  return goal;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  direction[best_axis] = best_sign;
+  return direction;
 }
 
 void ImportCommand::Register(CLI::App& app) {

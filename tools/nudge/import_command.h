@@ -11,8 +11,8 @@
 // the instance --robot names (default: the first instance not named by --frame), its start
 // its placement. Parts named by --frame are passive; every other part is active with play
 // P (default: a tenth of the robot's largest box side), so a following `nudge min-play`
-// tells which of them must move. The goal: the robot moved out of the assembly's box
-// through its nearest face, clear of it by a tenth of the robot's size (RemovalGoal). A
+// tells which of them must move. The goal is a removal goal (`goal: {remove: {direction:
+// ...}}`) out of the assembly's box through the face nearest the robot (RemovalDirection). A
 // comment block lists every part with its product, size, colour and triangle count.
 //
 // Exit codes: 0 written; 2 bad input (an unreadable or bad CAD file, a --robot or --frame
@@ -29,10 +29,10 @@
 
 namespace nudge::cli {
 
-/// The import's goal: the robot at `start` translated along the one axis direction (of
-/// +-x, +-y, +-z) in which its world box `robot` is nearest a face of the assembly's box
-/// `assembly`, so far that it is clear of `assembly` by `margin`.
-Pose RemovalGoal(const Pose& start, const Aabb& robot, const Aabb& assembly, double margin);
+/// The import's removal direction: the one axis direction (of +-x, +-y, +-z) in which the
+/// robot's world box `robot` is nearest a face of the assembly's box `assembly` (z first on
+/// a tie).
+Eigen::Vector3d RemovalDirection(const Aabb& robot, const Aabb& assembly);
 
 class ImportCommand {
  public:
