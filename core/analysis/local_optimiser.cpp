@@ -25,6 +25,8 @@ using Eigen::Vector3d;
 
 /// Run turns per optimisation at most (step 3 of the header comment).
 constexpr int kMaxRunTurns = 4;
+/// Accepted paths verified at the finer resolution at most once the stop has come.
+constexpr int kMaxCandidatesAfterStop = 2;
 
 
 /// Splits segments longer than `max_length` (robot distance) into equal pieces; the new
@@ -228,6 +230,7 @@ class Optimiser {
     const double radius = std::max(space_.RobotRadius(), 1e-12);
     const Path original = path;
     for (const double factor : {1.0, 2.0, 0.5}) {
+      if (stop_.Stopped()) break;
       const double length = factor * saved;
       for (std::size_t m = 0; m < translations.size() + 6; ++m) {
         for (std::size_t j = lo; j <= hi; ++j) {
@@ -300,6 +303,7 @@ class Optimiser {
     int moves = 0, escape_moves = 0;
     // Runs of consecutive clamped configurations.
     for (std::size_t r = 0; r < clamped.size();) {
+      if (stop_.Stopped()) return false;
       std::size_t e = r;
       while (e + 1 < clamped.size() && clamped[e + 1] == clamped[e] + 1) ++e;
       const std::size_t ja = clamped[r], jb = clamped[e];
@@ -443,9 +447,13 @@ LocalOptimiserResult OptimisePlayLocally(CollisionChecker& checker, const Config
   // Step 4: best first (stable: ties keep the order found).
   std::stable_sort(accepted.begin(), accepted.end(), objective_less);
 
-  // The finer verification, from the best accepted path on.
+  // The finer verification, from the best accepted path on; once the stop ended the
+  // descents, of the best kMaxCandidatesAfterStop only (each is a whole path's check).
+  int tried = 0;
   for (auto it = accepted.begin(); it != accepted.end(); ++it) {
     if (PlayObjective(*it, weights) >= result.objective_before) break;
+    if (options.stop.Stopped() && tried >= kMaxCandidatesAfterStop) break;
+    ++tried;
     const PathVerification v = VerifyPath(checker, space, *it, fine);
     result.motion_checks += v.motion_checks;
     Path candidate = *it;

@@ -34,9 +34,11 @@ struct LocalOptimiserOptions {
   /// Smallest length saved per round, scene units; <= 0: resolution / 100.
   double tolerance = 0.0;
   int verification_factor = 10;
-  /// Ends the optimisation at its next check, with the best verified path so far; by
-  /// default none. (The minimal-play search passes its interrupt without the deadline:
-  /// the checker's own stop ends the motion checks there.)
+  /// Ends the descents and turns at their next check (every round, run and move), then
+  /// at most two accepted paths get the finer verification: the result is the best
+  /// verified path so far. By default none. The minimal-play search passes its interrupt
+  /// and a deadline of its own, the optimisation's share of the time limit; the checker's
+  /// own stop (the run's deadline) ends the motion checks.
   StopSignal stop;
 };
 

@@ -155,16 +155,45 @@ class Searcher {
       }
   }
 
-  /// Local optimisation of `path` (verified in `scene`) for `weights`; the result when it
-  /// lowered the objective.
-  std::optional<LocalOptimiserResult> Optimise(const Scene& scene, const Path& path, const std::vector<double>& weights,
-                                               double& time_s) {
+  /// Tells the progress callback where `search` is.
+  void Progress(const PlaySearch& search, const std::string& phase, double level, int trial) const {
+    if (!settings_.on_progress) return;
+    MinPlayProgress p;
+    p.search = search.name;
+    p.phase = phase;
+    p.level = level;
+    p.trial = trial;
+    p.trials = settings_.level.trials;
+    p.best = search.min_play;
+    p.largest_failed = search.largest_failed;
+    p.elapsed_s = Elapsed();
+    settings_.on_progress(p);
+  }
+
+  /// The search now running gets until `end` (with a time limit; see
+  /// MinPlaySettings::local_time_share).
+  void SetSearchEnd(Clock::time_point end) { search_end_ = end; }
+
+  /// The time one local optimisation may take (<= 0: no limit of its own).
+  double OptimisationBudget() const {
+    if (!(settings_.time_limit_s > 0.0) || !search_end_) return 0.0;
+    const double left = std::chrono::duration<double>(*search_end_ - Clock::now()).count();
+    // A little at least: the optimisation of the first path is often the best answer.
+    return std::max(settings_.local_time_share * left, 0.02 * settings_.time_limit_s);
+  }
+
+  /// Local optimisation of `path` (verified in `scene`) for `weights` within the
+  /// optimisation's budget; the result when it lowered the objective.
+  std::optional<LocalOptimiserResult> Optimise(const PlaySearch& search, const Scene& scene, const Path& path,
+                                               const std::vector<double>& weights, double& time_s) {
     if (!settings_.local_optimisation || Stopped()) return std::nullopt;
+    Progress(search, "local optimisation", PlayObjective(path, weights), 0);
     const std::unique_ptr<CollisionChecker> checker = Checker(scene);
     if (!checker) return std::nullopt;
     const ConfigSpace space = ConfigSpace::FromScene(scene, options_);
     LocalOptimiserOptions lo_options;
-    lo_options.stop = settings_.level.stop.WithoutDeadline();
+    const double budget = OptimisationBudget();
+    lo_options.stop = budget > 0.0 ? search_stop_.Within(budget) : search_stop_;
     LocalOptimiserResult local =
         OptimisePlayLocally(*checker, space, path, *options_.resolution, weights, analyser_, lo_options);
     time_s += local.time_s;
@@ -183,8 +212,10 @@ class Searcher {
     const std::uint64_t stream = (search_index << 16) + b.level_number++;
     const std::vector<double> plays = plays_of(level);
     const bool reuse = scene_plays_outcome_ && plays == result_.plays;
+    level_settings_.on_trial = [&](int r) { Progress(search, "planning", level, r + 1); };
     LevelOutcome outcome =
         reuse ? *scene_plays_outcome_ : RunPlayLevel(scene_, plays, options_, make_checker_, level_settings_, stream);
+    level_settings_.on_trial = nullptr;
     if (!reuse && plays == result_.plays && !outcome.interrupted && !outcome.out_of_time)
       scene_plays_outcome_ = outcome;
     LevelRecord rec;
@@ -208,7 +239,7 @@ class Searcher {
       rec.achieved_planner = planner_level;
       const bool better = !b.hi || planner_level < *b.hi;
       Offer(search, b, planner_level, outcome.scene, outcome.path, "planner", false);
-      if (std::optional<LocalOptimiserResult> local = Optimise(outcome.scene, outcome.path, weights, rec.local_time_s)) {
+      if (std::optional<LocalOptimiserResult> local = Optimise(search, outcome.scene, outcome.path, weights, rec.local_time_s)) {
         rec.achieved_local = local->objective_after;
         AddWitness(plays, local->path, "local_optimisation", weights);
         if (!b.hi || local->objective_after < *b.hi) {
@@ -265,10 +296,11 @@ class Searcher {
     b.proven = search.proven_lower_bound.value_or(0.0);
     b.lo = b.proven;
     search.start_level = 1.0;
+    const double share = settings_.time_limit_s > 0.0 ? settings_.common_time_share * settings_.time_limit_s : 0.0;
+    SetSearchEnd(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share)));
     const bool started = TryLevel(search, b, 1.0, plays_of, weights, 1);
     if (after_start) after_start(search);
     // Only a starting point: with a time limit, the common search ends at its share.
-    const double share = settings_.time_limit_s > 0.0 ? settings_.common_time_share * settings_.time_limit_s : 0.0;
     // Its levels' trials fit in what is left of the share; the per-part searches get the
     // adaptive budget back.
     const double full = level_settings_.trial_time_s;
@@ -331,8 +363,10 @@ class Searcher {
   /// it ended with a verdict.
   bool TestFixed(PlaySearch& s, std::size_t q) {
     LevelOutcome fixed;
+    level_settings_.on_trial = [&](int r) { Progress(s, "necessity test", 0.0, r + 1); };
     s.necessity = TestNecessity(scene_, q, options_, make_checker_, level_settings_,
                                 (static_cast<std::uint64_t>(0x100 + q) << 16), &fixed);
+    level_settings_.on_trial = nullptr;
     LevelRecord rec;
     rec.level = 0.0;
     rec.plays = fixed.plays;
@@ -386,6 +420,12 @@ class Searcher {
       return v;
     };
     const std::uint64_t index = 0x200 + q;
+    // The part's share of the time left (its local optimisations take part of it).
+    if (settings_.time_limit_s > 0.0) {
+      const double left = std::max(0.0, settings_.time_limit_s - Elapsed());
+      SetSearchEnd(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                            left / static_cast<double>(std::max<std::size_t>(1, parts_left)))));
+    }
     Bracket b;
     b.proven = proven;
     b.lo = proven;
@@ -433,7 +473,7 @@ class Searcher {
       for (auto& [plays, path] : starts) {
         const Scene scene = SceneWithPlays(scene_, plays);
         double time_s = 0.0;
-        std::optional<LocalOptimiserResult> local = Optimise(scene, path, weights, time_s);
+        std::optional<LocalOptimiserResult> local = Optimise(s, scene, path, weights, time_s);
         s.local_time_s += time_s;
         if (!local) continue;
         AddWitness(plays, local->path, "local_optimisation", weights);
@@ -532,6 +572,7 @@ class Searcher {
   std::optional<LevelOutcome> scene_plays_outcome_;  ///< the level at the scene's plays
   std::vector<Witness> witnesses_;                   ///< every verified path found, in order
   std::optional<double> full_trial_time_s_;          ///< the per-trial time before ShareTheTimeLeft
+  std::optional<Clock::time_point> search_end_;      ///< the running search's share ends (time limit)
 };
 
 std::string Number(double v) { return FormatSignificant(v, 3); }

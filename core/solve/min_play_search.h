@@ -21,6 +21,7 @@
 // search".
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,18 @@
 #include "core/solve/play_level.h"
 
 namespace nudge {
+
+/// Where a running search is (MinPlaySettings::on_progress): what a progress line shows.
+struct MinPlayProgress {
+  std::string search;           ///< "common" or the part's name
+  std::string phase;            ///< "planning", "local optimisation" or "necessity test"
+  double level = 0.0;           ///< the level tried (s for the common search, else the part's play)
+  int trial = 0;                ///< 1-based, while planning
+  int trials = 0;               ///< of the level
+  std::optional<double> best;   ///< the search's smallest level with a path so far
+  std::optional<double> largest_failed;
+  double elapsed_s = 0.0;       ///< since the search began
+};
 
 struct MinPlaySettings {
   LevelSettings level;          ///< trials, per-trial budget, interrupt
@@ -63,6 +76,14 @@ struct MinPlaySettings {
   /// With a time limit, the common search ends once it has used this share of it (it is
   /// only the per-part searches' starting point); without one it runs to the precision.
   double common_time_share = 0.25;
+  /// With a time limit, one local optimisation ends at this share of the time its search
+  /// has left (the common search: of what is left of its share; a per-part search: of
+  /// its share of the time left, that time over the parts still to search), with the best
+  /// path verified by then. Without one it runs to its own rounds' end.
+  double local_time_share = 0.5;
+  /// Called before each trial and each local optimisation (may be empty; from the thread
+  /// that called SearchMinimalPlay).
+  std::function<void(const MinPlayProgress&)> on_progress;
 };
 
 struct LevelRecord {

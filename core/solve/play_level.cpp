@@ -62,6 +62,7 @@ LevelOutcome RunPlayLevel(const Scene& scene, const std::vector<double>& plays,
   }
   for (int r = 0; r < settings.trials; ++r) {
     if (stopped()) break;
+    if (settings.on_trial) settings.on_trial(r);
     const auto t0 = std::chrono::steady_clock::now();
     o.seed = DeriveSeed(options.seed, stream, static_cast<std::uint64_t>(r));
     const StopCondition stop(run_stop.Within(o.time_limit_s), o.max_iterations);

@@ -57,6 +57,8 @@ struct LevelSettings {
   /// The run's interrupt and deadline, shared by every trial of every level (a trial stops
   /// at the earlier of its deadline and its own trial_time_s); by default none.
   StopSignal stop;
+  /// Called before each trial with its index r (0-based; may be empty): a progress line.
+  std::function<void(int)> on_trial;
 };
 
 struct LevelOutcome {
