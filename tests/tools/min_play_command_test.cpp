@@ -109,6 +109,33 @@ TEST(MinPlayCommand, BadInputIsExitTwo) {
   fs::remove_all(dir);
 }
 
+// The progress line (tools/nudge/min_play_progress.h): on stderr under a pseudo-terminal
+// (util-linux's script(1)), erased before the summary; absent when stderr is a file.
+TEST(MinPlayCommand, ProgressLineOnATerminalOnly) {
+  const fs::path dir = FreshScratch("tty");
+  const std::string args = "min-play " + BundledScene("pins-1") +
+                           " --seed 1 --max-iterations 2000 --trial-time 600 --trials 1 --precision 0.05 --time-limit 0";
+  std::string text;
+  ASSERT_EQ(RunNudge(args + " -o " + (dir / "file").string(), dir, &text), 0) << text;
+  EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+  EXPECT_EQ(text.find("best so far"), std::string::npos) << text;
+  EXPECT_EQ(text.find("\033["), std::string::npos) << text;
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) not found";
+  const std::string command = "script -qec \"" + NudgeBinary() + " " + args + " -o " + (dir / "tty").string() +
+                              "\" /dev/null > " + (dir / "tty.txt").string();
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status));
+  const std::string tty = ReadFileText(dir / "tty.txt");
+  // The level, the part, the trial and the best so far.
+  EXPECT_NE(tty.find("\rmin-play "), std::string::npos) << tty;
+  EXPECT_NE(tty.find("pin-1, planning play "), std::string::npos) << tty;
+  EXPECT_NE(tty.find(", trial 1/1"), std::string::npos) << tty;
+  EXPECT_NE(tty.find(", best so far "), std::string::npos) << tty;
+  EXPECT_NE(tty.find("\r\033[K"), std::string::npos) << "the line is erased before the summary";
+  EXPECT_NE(tty.find("min-play complete in "), std::string::npos) << tty;
+  fs::remove_all(dir);
+}
+
 // SIGTERM during the search: exit 130, a complete report marked interrupted.
 TEST(MinPlayCommand, SigtermWritesAnInterruptedReport) {
   const fs::path dir = FreshScratch("sigterm");

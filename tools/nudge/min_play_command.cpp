@@ -1,5 +1,7 @@
 #include "tools/nudge/min_play_command.h"
 
+#include <unistd.h>
+
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +24,8 @@
 #include "core/util/number_format.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
+#include "tools/nudge/min_play_progress.h"
+#include "tools/nudge/progress_line.h"
 #include "tools/nudge/text_format.h"
 #include "core/util/json_values.h"
 
@@ -226,6 +230,13 @@ int MinPlayCommand::Run() const {
   settings.precision_floor = options.resolution.value_or(0.0) / 100.0;
   settings.time_limit_s = total_limit;
   settings.local_optimisation = !no_local_;
+  // On a terminal only: where the search is (the search, level, trial, best so far).
+  ProgressLine progress(isatty(STDERR_FILENO) == 1, "");
+  const std::string units = scene.units == Units::kUnspecified ? "units" : UnitsName(scene.units);
+  if (progress.Enabled())
+    settings.on_progress = [&progress, &units](const MinPlayProgress& p) {
+      progress.Show(FormatMinPlayProgress(p, units));
+    };
 
   MinPlayResult result;
   try {
@@ -243,6 +254,7 @@ int MinPlayCommand::Run() const {
     result.part_names = NamesOf(scene);
     (e.Status() == PlanStatus::kInterrupted ? result.interrupted : result.out_of_time) = true;
   }
+  progress.Clear();
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();  // the command's
   const std::string status = Status(result);
 
