@@ -53,6 +53,27 @@ TEST(LocalOptimiser, TurnsATiltedPlateBackThroughRotateSlot) {
   EXPECT_NEAR(PlayObjective(r.path, weights), r.objective_after, 1e-12);
 }
 
+// A stop already reached (the budget min-play gives an optimisation, spent): no round, no
+// run turn, and what comes back is still a verified path no worse than the input.
+TEST(LocalOptimiser, AStopReachedEndsTheDescentsWithAVerifiedPath) {
+  const planner_testing::TiltedPlatePath t = planner_testing::TiltedPlateThroughRotateSlot(2.0);
+  const ConfigSpace space = ConfigSpace::FromScene(t.scene, t.options);
+  const auto checker = collision::MakeBulletChecker(t.scene);
+  const auto analyser = collision::MakePenetrationAnalyser(t.scene, *checker);
+  std::vector<double> weights(2, 0.0);
+  weights[t.tab] = 1.0;
+  LocalOptimiserOptions options;
+  options.stop = StopSignal(nullptr, StopSignal::Clock::now());
+  const LocalOptimiserResult r =
+      OptimisePlayLocally(*checker, space, t.path, *t.options.resolution, weights, analyser.get(), options);
+  EXPECT_EQ(r.rounds, 0);
+  EXPECT_EQ(r.run_turns, 0);
+  EXPECT_LE(r.objective_after, r.objective_before);
+  EXPECT_GT(r.objective_after, t.needed - 0.05) << "no descent ran, so no turn back below the tilt's need";
+  EXPECT_TRUE(VerifyPath(*checker, space, r.path, *t.options.resolution / 10).valid);
+  EXPECT_NEAR(PlayObjective(r.path, weights), r.objective_after, 1e-12);
+}
+
 }  // namespace
 }  // namespace nudge
 
