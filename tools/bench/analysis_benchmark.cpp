@@ -59,7 +59,6 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
   std::cout << "## Penetration-depth post-pass (medians over " << o.runs << " runs)\n\n"
             << "| scene | solved | planning (s) | post-pass (s) | configurations | per configuration (us) | share of planning | target <= 10 % |\n"
             << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  std::vector<char> plannable(scenes.size(), 0);
   for (std::size_t si = 0; si < scenes.size(); ++si) {
     const Scene& scene = scenes[si];
     PlannerOptions options = scene.planner;
@@ -90,7 +89,6 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
         std::fprintf(stderr, "  %s run %d: planning %.4f s, post-pass %.4f s (%zu configurations)\n",
                      scene.name.c_str(), r, plan_s, p.time_s, p.samples);
     }
-    plannable[si] = solved > 0;
     if (solved == 0) {
       std::cout << "| " << scene.name << " | 0/" << o.runs << " | - | - | - | - | - | - |\n";
       continue;
@@ -110,10 +108,6 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
   std::vector<std::string> part_rows;
   for (std::size_t si = 0; si < scenes.size(); ++si) {
     const Scene& scene = scenes[si];
-    if (!plannable[si]) {
-      std::cout << "| " << scene.name << " | - | - | - | - | not run: the planner solved none of the post-pass runs | - | - |\n";
-      continue;
-    }
     const std::map<std::string, double> truth = ReadmeMinimalPlays(files[si]);
     const std::vector<ExpectedPart> expected = ReadExpectedOutcome(fs::path(files[si]).parent_path() / "README.md");
     // The common scale's truth: every part needs its minimal play, so s = max minimal / play.

@@ -15,8 +15,8 @@
 //   (pins-4 <= 60 s); then a table per part of the first run: found, largest failed,
 //   truth, error, needed (against the README's), the part's search time and the run's. The
 //   time limit (--time-limit, 30 s as `nudge min-play`'s default) also stops the checkers,
-//   as the command's does. A scene none of whose post-pass runs was solved gets no min-play
-//   run (it would only measure time limits).
+//   as the command's does. Every scene gets its min-play runs, also one none of whose
+//   post-pass runs was solved (min-play plans its own levels within its own limit).
 // Scenes: the arguments, or every models/*/scene.yaml. Markdown tables on stdout.
 //
 // Wiring (tools/bench/main.cpp): construct an AnalysisCommand, Register(app), and
