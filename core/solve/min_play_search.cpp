@@ -170,11 +170,17 @@ class Searcher {
     settings_.on_progress(p);
   }
 
-  /// The time one local optimisation may take (<= 0: no limit of its own): a share of
-  /// the run's time left (MinPlaySettings::local_time_share).
+  /// The search now running has until `end` (with a time limit; see
+  /// MinPlaySettings::local_time_share).
+  void SetSearchEnd(Clock::time_point end) { search_end_ = end; }
+
+  /// The time one local optimisation may take (<= 0: no limit of its own): a share of the
+  /// run's time left for the run's first, of its search's time left for the others
+  /// (MinPlaySettings::local_time_share).
   double OptimisationBudget() const {
     if (!(settings_.time_limit_s > 0.0)) return 0.0;
-    const double left = settings_.time_limit_s - Elapsed();
+    double left = settings_.time_limit_s - Elapsed();
+    if (optimised_ && search_end_) left = std::min(left, std::chrono::duration<double>(*search_end_ - Clock::now()).count());
     // A little at least: the optimisation of a path is often the best answer there is.
     return std::max(settings_.local_time_share * left, 0.02 * settings_.time_limit_s);
   }
@@ -190,6 +196,7 @@ class Searcher {
     const ConfigSpace space = ConfigSpace::FromScene(scene, options_);
     LocalOptimiserOptions lo_options;
     const double budget = OptimisationBudget();
+    optimised_ = true;
     lo_options.stop = budget > 0.0 ? search_stop_.Within(budget) : search_stop_;
     LocalOptimiserResult local =
         OptimisePlayLocally(*checker, space, path, *options_.resolution, weights, analyser_, lo_options);
@@ -293,10 +300,11 @@ class Searcher {
     b.proven = search.proven_lower_bound.value_or(0.0);
     b.lo = b.proven;
     search.start_level = 1.0;
+    const double share = settings_.time_limit_s > 0.0 ? settings_.common_time_share * settings_.time_limit_s : 0.0;
+    SetSearchEnd(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(share)));
     const bool started = TryLevel(search, b, 1.0, plays_of, weights, 1);
     if (after_start) after_start(search);
     // Only a starting point: with a time limit, the common search ends at its share.
-    const double share = settings_.time_limit_s > 0.0 ? settings_.common_time_share * settings_.time_limit_s : 0.0;
     // Its levels' trials fit in what is left of the share; the per-part searches get the
     // adaptive budget back.
     const double full = level_settings_.trial_time_s;
@@ -416,6 +424,12 @@ class Searcher {
       return v;
     };
     const std::uint64_t index = 0x200 + q;
+    // The part's share of the time left (its local optimisations take part of it).
+    if (settings_.time_limit_s > 0.0) {
+      const double left = std::max(0.0, settings_.time_limit_s - Elapsed());
+      SetSearchEnd(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                            left / static_cast<double>(std::max<std::size_t>(1, parts_left)))));
+    }
     Bracket b;
     b.proven = proven;
     b.lo = proven;
@@ -562,6 +576,8 @@ class Searcher {
   std::optional<LevelOutcome> scene_plays_outcome_;  ///< the level at the scene's plays
   std::vector<Witness> witnesses_;                   ///< every verified path found, in order
   std::optional<double> full_trial_time_s_;          ///< the per-trial time before ShareTheTimeLeft
+  std::optional<Clock::time_point> search_end_;      ///< the running search's share ends (time limit)
+  bool optimised_ = false;                           ///< a local optimisation has run
 };
 
 std::string Number(double v) { return FormatSignificant(v, 3); }

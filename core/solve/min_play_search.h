@@ -76,11 +76,12 @@ struct MinPlaySettings {
   /// With a time limit, the common search ends once it has used this share of it (it is
   /// only the per-part searches' starting point); without one it runs to the precision.
   double common_time_share = 0.25;
-  /// With a time limit, one local optimisation ends at this share of the run's time left
-  /// (at least 2 % of the limit), with the best path verified by then: the optimisation of
-  /// the first path found is often the best answer there is (its result is a witness for
-  /// every part), and the rest of the run keeps the other share. Without one it runs to
-  /// its own rounds' end.
+  /// With a time limit, one local optimisation ends at this share of the time left (at
+  /// least 2 % of the limit), with the best path verified by then: the run's first of the
+  /// run's time left (its result is a witness for every part, often the best answer there
+  /// is), every later one of its search's time left (the common search's share, or a
+  /// part's share: the time left over the parts still to search). Without a time limit it
+  /// runs to its own rounds' end.
   double local_time_share = 0.5;
   /// Called before each trial and each local optimisation (may be empty; from the thread
   /// that called SearchMinimalPlay).
