@@ -1,6 +1,7 @@
 #include "core/plan/extend.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -23,11 +24,12 @@ void MergeInto(const Configuration& c0, const Configuration& c1, const ObjectSet
 
 Extender::Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKind kind,
                    double range, double resolution, bool translate_when_blocked,
-                   std::vector<Eigen::Vector3d> push_centres)
+                   std::vector<Eigen::Vector3d> push_centres, bool slide_when_blocked)
     : space_(space),
       checker_(checker),
       kind_(kind),
       translate_when_blocked_(translate_when_blocked),
+      slide_when_blocked_(slide_when_blocked),
       push_centres_(std::move(push_centres)),
       range_(range),
       resolution_(resolution),
@@ -116,6 +118,34 @@ void Extender::Push(SearchTree& tree, const Configuration& aim,
     Move(tree, slid_node, space_.Clamp(onward), result);
     return;
   }
+}
+
+ContactSet Extender::Slide(SearchTree& tree, const Configuration& aim, ExtendResult& result,
+                           Configuration& axis_aim) {
+  const Eigen::Matrix3d axes = tree.At(result.last).robot.rotation.toRotationMatrix();
+  const Eigen::Vector3d local =
+      axes.transpose() * (aim.robot.position - tree.At(result.last).robot.position);
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return std::abs(local[a]) > std::abs(local[b]); });
+  for (const int k : order) {
+    const Configuration& at = tree.At(result.last);
+    // What is left of this axis's share (an earlier axis motion may have moved along it
+    // too, up to rounding: the frame is the node's, held).
+    const double left = (axes.col(k)).dot(aim.robot.position - at.robot.position);
+    if (!(std::abs(left) > resolution_)) continue;
+    axis_aim = at;
+    axis_aim.robot.position += left * axes.col(k);
+    axis_aim = space_.Clamp(axis_aim);
+    const std::size_t from = result.last;
+    const std::optional<MotionCheck> check = Move(tree, from, axis_aim, result);
+    if (!check || check->free) continue;
+    if (check->contacts.OnlyActive()) {
+      axis_aim.offsets.assign(aim.offsets.begin(), aim.offsets.end());
+      return check->contacts;
+    }
+  }
+  return ContactSet{};
 }
 
 std::optional<MotionCheck> Extender::Move(SearchTree& tree, std::size_t from,
@@ -217,6 +247,14 @@ ExtendResult Extender::Extend(SearchTree& tree, std::size_t node, const Configur
     contacts = ContactSet{};
     if (std::optional<MotionCheck> check = Move(tree, from, merged_, result); check && !check->free)
       contacts = std::move(check->contacts);
+  }
+
+  // SearchTuning::slide_when_blocked: still stopped by a passive part, move along the
+  // robot's own axes, one at a time, towards aim's position; the obstacle step then aims
+  // at the axis motion that active parts stopped.
+  if (slide_when_blocked_ && contacts.TouchesPassive()) {
+    contacts = Slide(tree, *aim, result, axis_aim_);
+    if (!contacts.active.empty()) aim = &axis_aim_;
   }
 
   // Lines 8-14: the touched parts (Algorithm 2: with the robot), when every touched part is

@@ -55,7 +55,7 @@ class Extender {
   /// else empty (no push); any other length aborts.
   Extender(const ConfigSpace& space, CollisionChecker& checker, ExtendKind kind, double range,
            double resolution, bool translate_when_blocked = false,
-           std::vector<Eigen::Vector3d> push_centres = {});
+           std::vector<Eigen::Vector3d> push_centres = {}, bool slide_when_blocked = false);
 
   /// One extend step from node `node` of `tree` towards `shot` (a configuration of the
   /// space, not a reference into `tree`, whose nodes move when it grows); adds 0 to 3
@@ -105,6 +105,13 @@ class Extender {
   /// position, and the push ends.
   void Push(SearchTree& tree, const Configuration& aim, const std::vector<std::size_t>& touched,
             bool with_robot, ExtendResult& result);
+  /// SearchTuning::slide_when_blocked from node result.last: the robot's remaining
+  /// translation towards aim's position, in the robot's own frame, one axis at a time
+  /// (largest component first), rotation held, the node's offsets kept. Returns the
+  /// contacts of the last axis motion when active parts alone stopped it (then `axis_aim`
+  /// holds that motion's target with aim's offsets, for the obstacle step), else none.
+  ContactSet Slide(SearchTree& tree, const Configuration& aim, ExtendResult& result,
+                   Configuration& axis_aim);
   /// u of SearchTuning::push_away for offset `offset_index`: the unit vector from
   /// robot_position to the part's push centre, its component along `motion` (unit or zero)
   /// removed unless that leaves nothing; nullopt when the two points coincide.
@@ -116,13 +123,14 @@ class Extender {
   CollisionChecker& checker_;
   ExtendKind kind_;
   bool translate_when_blocked_;
+  bool slide_when_blocked_;
   std::vector<Eigen::Vector3d> push_centres_;
   double range_;
   double resolution_;
   ObstacleInterpolation mode_;
   ExtendCounters counters_;
   // Scratch buffers, reused across calls (their offset vectors keep their capacity).
-  Configuration merged_, target_, held_, pushed_;
+  Configuration merged_, target_, held_, pushed_, axis_aim_;
 };
 
 }  // namespace nudge

@@ -186,7 +186,8 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
   std::atomic<bool> done{false};
   std::atomic<int> winner{-1};
   std::vector<SearchOutcome> outcomes(threads);
-  SearchTuning tuning{options.translate_when_blocked, options.goal_connect, options.push_away, {}};
+  SearchTuning tuning{options.translate_when_blocked, options.goal_connect, options.push_away, {},
+                      options.slide_when_blocked};
   if (options.push_away)
     for (const std::size_t part : scene.ActivePartIndices()) {
       const Aabb box = scene.parts[part].WorldBounds();

@@ -7,7 +7,7 @@ namespace nudge {
 std::vector<std::string> PlannerVariantNames() {
   return {"naive",  "+uniform",   "+weights",     "+teleport",     "+manhattan",
           "+alg2",  "+translate", "+goal-connect", "+aligned",     "+push",  "+narrow",
-          "bidirectional", "2-threads"};
+          "+slide", "bidirectional", "2-threads"};
 }
 
 std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
@@ -33,6 +33,8 @@ std::optional<PlannerOptions> FindPlannerVariant(const std::string& name) {
   if (name == "+push") return o;
   o.narrow_sampler = NarrowSampler::kBridge;
   if (name == "+narrow") return o;
+  o.slide_when_blocked = true;
+  if (name == "+slide") return o;
   o.bidirectional = true;
   if (name == "bidirectional") return o;
   o.threads = 2;

@@ -12,8 +12,8 @@
 //   +goal-connect    SearchTuning::goal_connect
 //   +aligned         PlannerOptions::rotation_sampler kAligned (core/plan/rotation_sampler.h)
 //   +push            SearchTuning::push_away
-//   +narrow          PlannerOptions::narrow_sampler kBridge (core/plan/narrow_passage_sampler.h;
-//                    PlannerOptions{}'s enhancement settings)
+//   +narrow          PlannerOptions::narrow_sampler kBridge (core/plan/narrow_passage_sampler.h)
+//   +slide           SearchTuning::slide_when_blocked (PlannerOptions{}'s enhancement settings)
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
 //

@@ -39,7 +39,7 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
       range_(range),
       rng_(seed),
       extender_(space, checker, options.extend, range, resolution, tuning.translate_when_blocked,
-                PushCentres(tuning)),
+                PushCentres(tuning), tuning.slide_when_blocked),
       narrow_(space, options.narrow_sampler) {
   NUDGE_DEMAND(space_.Satisfies(start_) && space_.Satisfies(goal_),
                "RrtPlanner: start or goal outside the space");

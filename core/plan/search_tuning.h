@@ -3,8 +3,9 @@
 // past it"; every enhancement switchable). All are on by default; with all off the
 // search is exactly the paper's (sections II and III) with the extensions PlannerOptions
 // names (bidirectional, threads). The switches live in PlannerOptions
-// (translate_when_blocked, goal_connect, push_away: YAML keys and
-// --[no-]translate-when-blocked, --[no-]goal-connect, --[no-]push-away); Plan() hands them
+// (translate_when_blocked, goal_connect, push_away, slide_when_blocked: YAML keys and
+// --[no-]translate-when-blocked, --[no-]goal-connect, --[no-]push-away,
+// --[no-]slide-when-blocked); Plan() hands them
 // to the tree search as this struct. (The rotation sampler, the other enhancement beyond
 // the paper, belongs to the Shoot step: core/plan/rotation_sampler.h.)
 
@@ -67,9 +68,23 @@ struct SearchTuning {
   /// The world centre (of the bounding box at rest) of each active part, in offset order;
   /// push_away acts only when this has one entry per active part (Plan() fills it).
   std::vector<Eigen::Vector3d> push_centres;
+  /// Manhattan extends: when the robot's motion (and the translation of translate_when_blocked,
+  /// if it ran) is still stopped by a passive part, the rest of the way to the aimed position
+  /// is tried along the robot's own axes, one at a time, largest share first, from wherever
+  /// the previous axis motion got to (rotation held, the node's offsets kept). When active
+  /// parts alone stop an axis motion, the obstacle step (and push_away) aims at that axis
+  /// motion. Why: in a tight channel (the bundled channels and tubes leave 0.5 mm per side)
+  /// a motion towards a uniformly drawn position drifts sideways into the wall within
+  /// clearance / tan(angle) of travel, so the tree crept along a channel by about a
+  /// millimetre per successful extend (channel-bends at main: 105,000 iterations for 821
+  /// nodes, 40 collision checks per iteration, most extends adding nothing). A robot that fits
+  /// a passage tightly is aligned with it, so the passage runs along one of its own axes; the
+  /// motion along that axis is free to the next bend. The same decomposition of a motion into
+  /// per-DOF moves is the paper's (section III.D) for the obstacles.
+  bool slide_when_blocked = true;
 
   /// All off: the paper's search.
-  static SearchTuning Paper() { return SearchTuning{false, false, false, {}}; }
+  static SearchTuning Paper() { return SearchTuning{false, false, false, {}, false}; }
 };
 
 }  // namespace nudge

@@ -27,7 +27,7 @@ constexpr RealRange kTimeLimit{.least = 0.0, .most = ranges::kMaxTimeLimitS, .po
                                .zero_means_none = true, .unit_words = " of seconds"};
 constexpr RealRange kStepLength{.least = 0.0, .most = ranges::kMaxStepLength, .positive = true};
 
-constexpr std::size_t kFieldCount = 19;
+constexpr std::size_t kFieldCount = 20;
 
 // Function-local statics: ready whenever first asked for, static initialisers included.
 const std::array<PlannerOptionField, kFieldCount>& Fields() {
@@ -96,6 +96,10 @@ const std::array<PlannerOptionField, kFieldCount>& Fields() {
      "Half the shots' robot poses from a narrow-passage test against the passive parts: bridge "
      "(between two obstacles), gaussian (near one) or off (default bridge; beyond the paper)",
      Choice<&P::narrow_sampler, &ParseNarrowSampler, &ChoicesNarrowSampler>(), {}, {}, true},
+    {"slide_when_blocked", "--slide-when-blocked", "",
+     "Manhattan extends: when a passive part still stops the robot, go on along the robot's own "
+     "axes, one at a time (default on; beyond the paper)",
+     &P::slide_when_blocked, {}, {}, true},
   }};
   return fields;
 }

@@ -59,6 +59,7 @@ PlannerOptions PlannerOptions::NaiveAugmentedRrt() {
   o.rotation_sampler = RotationSampler::kUniform;
   o.push_away = false;
   o.narrow_sampler = NarrowSampler::kOff;
+  o.slide_when_blocked = false;
   return o;
 }
 

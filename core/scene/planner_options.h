@@ -60,6 +60,10 @@ struct PlannerOptions {
   /// poses come from a bridge test (or Gaussian test) against the passive parts, so that the
   /// tree is pulled into narrow passages. Off in the paper's planner.
   NarrowSampler narrow_sampler = NarrowSampler::kBridge;
+  /// Beyond the paper (core/plan/search_tuning.h has the why): a Manhattan extend that a passive
+  /// part still stops goes on along the robot's own axes, one at a time. Off in the paper's
+  /// planner.
+  bool slide_when_blocked = true;
 
   /// The paper's naive augmented RRT: every enhancement off.
   static PlannerOptions NaiveAugmentedRrt();

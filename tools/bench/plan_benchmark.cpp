@@ -112,7 +112,7 @@ int RunPlanBenchmark(const PlanBenchOptions& options) {
     if (files.empty())
       for (const int k : {1, 2, 4, 8})
         files.push_back((BundledModelsDir() / ("pins-" + std::to_string(k)) / "scene.yaml").string());
-    if (variants.empty()) variants = {"+narrow", "bidirectional"};
+    if (variants.empty()) variants = {"+slide", "bidirectional"};
   }
   if (variants.empty()) variants = PlanBenchVariants();
   for (const std::string& v : variants)
@@ -366,7 +366,7 @@ void PlanCommand::Register(CLI::App& app) {
   command_->add_option("--json", options_.json, "Write the results as JSON to this file");
   command_->add_flag("--quiet", options_.quiet, "No per-run lines on stderr");
   command_->add_option("--scaling", options_.scaling,
-                       "pins: the pins-k scaling (models/pins-{1,2,4,8}; variants default +narrow "
+                       "pins: the pins-k scaling (models/pins-{1,2,4,8}; variants default +slide "
                        "and bidirectional), median per k and t(8)/t(1) against the target <= 8")
       ->check(CLI::IsMember({"pins"}));
   command_->callback([this] {

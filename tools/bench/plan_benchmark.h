@@ -13,9 +13,10 @@
 //   +aligned         PlannerOptions::rotation_sampler kAligned (core/plan/rotation_sampler.h)
 //   +push            SearchTuning::push_away
 //   +narrow          PlannerOptions::narrow_sampler bridge
+//   +slide           SearchTuning::slide_when_blocked
 //   bidirectional    a start and a goal tree
 //   2-threads        the same on 2 threads (first solution wins)
-// (core/plan/planner_variants.h defines them.) "+narrow" is PlannerOptions{} (the `nudge plan`
+// (core/plan/planner_variants.h defines them.) "+slide" is PlannerOptions{} (the `nudge plan`
 // defaults). Every variant runs
 // `runs` times with seeds DeriveSeed(seed, run) (the same seeds for every variant and
 // scene), each run stopped by the time limit.
@@ -36,7 +37,7 @@
 //   scaling t(pins-8) / t(pins-1) <= 8, each with PASS / FAIL (a miss does not change the
 //   exit code).
 // Scaling mode (`--scaling pins`): the scenes are models/pins-{1,2,4,8}, the variants
-// (default: +narrow and bidirectional) as given; it prints median time per k and
+// (default: +slide and bidirectional) as given; it prints median time per k and
 // t(8) / t(1) against the target.
 // The JSON (--json FILE) has every run (seed, status, time, counters) and the summaries.
 //

@@ -273,6 +273,41 @@ TEST(ExtendTest, ABlockedRobotMotionIsFollowedByItsTranslationWhenTuned) {
   }
 }
 
+// SearchTuning::slide_when_blocked: the cube in the channel between passive walls at
+// |y| >= 1.2, shot at (10, 1, 0) at its own rotation. The straight motion drifts 1 / 10 in
+// y per unit of x and stops when the cube's side reaches the wall, y = 0.2 at x = 2; the
+// translation of translate_when_blocked is that same motion (the rotation is the shot's).
+// Slid along the robot's axes, largest share first: x to 10 (free, y held), then y (at the
+// wall at once).
+TEST(ExtendTest, ABlockedMotionSlidesAlongTheRobotsAxesWhenTuned) {
+  std::vector<Part> parts;
+  parts.push_back(BoxPart("wall+", {12, 1, 2}, {5, 2.2, 0}));
+  parts.push_back(BoxPart("wall-", {12, 1, 2}, {5, -2.2, 0}));
+  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), std::move(parts), {-2, -1, -1}, {12, 1, 1}));
+  const Configuration shot = Robot(f.space, 10, 1);
+  for (const bool tuned : {false, true}) {
+    SCOPED_TRACE(tuned ? "tuned" : "without the slide");
+    Extender extender(f.space, *f.checker, ExtendKind::kManhattanWithRobot, kRange, kResolution,
+                      /*translate_when_blocked=*/true, {}, /*slide_when_blocked=*/tuned);
+    SearchTree tree(f.space, TreeDirection::kForward, Robot(f.space, 0));
+    const ExtendResult r = extender.Extend(tree, 0, shot);
+    const Configuration& stopped = tree.At(1);
+    EXPECT_NEAR(stopped.robot.position.x(), 2.0, 0.02);
+    EXPECT_NEAR(stopped.robot.position.y(), 0.2, 0.002);
+    if (!tuned) {
+      EXPECT_EQ(r.added, 1);
+      continue;
+    }
+    ASSERT_GE(r.added, 2);
+    const Configuration& slid = tree.At(2);
+    EXPECT_EQ(tree.Parent(2), 1u);
+    EXPECT_NEAR(slid.robot.position.x(), 10.0, 1e-9);
+    EXPECT_EQ(slid.robot.position.y(), stopped.robot.position.y());
+    EXPECT_EQ(slid.robot.rotation.coeffs(), stopped.robot.rotation.coeffs());
+    EXPECT_FALSE(f.checker->InCollision(tree.At(r.last)));
+  }
+}
+
 // SearchTuning::push_away: a pin (the box x in [4.5, 5.5], y in [0.1, 3.1], |z| <= 1.5)
 // intrudes 0.9 into the cube's path along +x; the shot leaves it at offset 0, so Algorithm
 // 2's step cannot move. Pushed away by its play (1) along +y (from the robot's reference

@@ -33,8 +33,11 @@ TEST(PlannerVariants, EachAddsOneEnhancement) {
   EXPECT_EQ(naive.narrow_sampler, NarrowSampler::kOff);
   EXPECT_EQ(FindPlannerVariant("+push")->narrow_sampler, NarrowSampler::kOff);
   EXPECT_EQ(FindPlannerVariant("+narrow")->narrow_sampler, NarrowSampler::kBridge);
-  // +narrow is PlannerOptions{}'s enhancement settings.
-  const PlannerOptions full = *FindPlannerVariant("+narrow");
+  EXPECT_FALSE(naive.slide_when_blocked);
+  EXPECT_FALSE(FindPlannerVariant("+narrow")->slide_when_blocked);
+  EXPECT_TRUE(FindPlannerVariant("+slide")->slide_when_blocked);
+  // +slide is PlannerOptions{}'s enhancement settings.
+  const PlannerOptions full = *FindPlannerVariant("+slide");
   const PlannerOptions defaults;
   EXPECT_EQ(full.extend, defaults.extend);
   EXPECT_EQ(full.interpolation, defaults.interpolation);
@@ -45,6 +48,7 @@ TEST(PlannerVariants, EachAddsOneEnhancement) {
   EXPECT_EQ(full.rotation_sampler, defaults.rotation_sampler);
   EXPECT_EQ(full.push_away, defaults.push_away);
   EXPECT_EQ(full.narrow_sampler, defaults.narrow_sampler);
+  EXPECT_EQ(full.slide_when_blocked, defaults.slide_when_blocked);
   EXPECT_EQ(full.bidirectional, defaults.bidirectional);
   EXPECT_TRUE(FindPlannerVariant("bidirectional")->bidirectional);
   EXPECT_EQ(FindPlannerVariant("bidirectional")->threads, 1);

@@ -34,6 +34,7 @@ PlannerOptions EverySettingChanged() {
   o.goal_connect = !o.goal_connect;
   o.push_away = !o.push_away;
   o.narrow_sampler = o.narrow_sampler == NarrowSampler::kGaussian ? NarrowSampler::kOff : NarrowSampler::kGaussian;
+  o.slide_when_blocked = !o.slide_when_blocked;
   return o;
 }
 

@@ -274,7 +274,7 @@ planner:
        "unknown key \"time_limit\" (allowed: time_limit_s, seed, threads, resolution, range, "
        "max_iterations, max_nodes, goal_bias, obstacle_weight, obstacle_sampler, robot_sampler, "
        "interpolation, extend, bidirectional, translate_when_blocked, goal_connect, "
-       "rotation_sampler, push_away, narrow_sampler)"},
+       "rotation_sampler, push_away, narrow_sampler, slide_when_blocked)"},
 
       {"unknown_key_in_bounds", R"(format: 1
 units: mm
@@ -837,6 +837,7 @@ planner:
   rotation_sampler: uniform
   push_away: false
   narrow_sampler: gaussian
+  slide_when_blocked: false
 )";
   const Scene scene = ParseSceneYaml(yaml, "dir/scene.yaml", dir.path());
 
@@ -916,6 +917,7 @@ planner:
   EXPECT_EQ(p.rotation_sampler, RotationSampler::kUniform);
   EXPECT_FALSE(p.push_away);
   EXPECT_EQ(p.narrow_sampler, NarrowSampler::kGaussian);
+  EXPECT_FALSE(p.slide_when_blocked);
 }
 
 TEST(SceneFileTest, RotationFormsAgreeWithHandComputedMatrices) {
