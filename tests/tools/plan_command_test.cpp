@@ -42,19 +42,6 @@ using nudge::test::ReadFileText;
 using nudge::test::TestTimeFactor;
 using nlohmann::json;
 
-const std::vector<std::string> kScenes = {"fig1-screws", "slot-tab",      "pins-1",   "pins-2",
-                                          "pins-4",      "pins-8",        "rotate-slot", "channel-bends",
-                                          "key-turn",    "decoys-16",     "bugtrap-flap"};
-
-// Bundled scenes without a PlanBundledScene case yet, and why (issue 20's search-needed
-// scenes; the planner work is to give them one). Their geometry and truth are tested by
-// tests/tools/models_test.cpp, tests/collision/depth_post_pass_test.cpp and
-// tests/core/path/displacement_minimiser_test.cpp on the README's witness path.
-//  - channel-bends, decoys-16: solved (seeds 1-3 within 30 s), but decoys a path need not
-//    move are reported moved (pin-3 0.45 mm with seed 1; up to 9 of decoys-16's 14 studs).
-//  - bugtrap-flap: not solved within 30 s with seeds 1-3.
-const std::vector<std::string> kNotYetPlanned = {"channel-bends", "decoys-16", "bugtrap-flap"};
-
 // nudge with space-separated words, stdout and stderr to files in the scratch folder (not
 // a terminal).
 using Outcome = nudge::test::RunResult;
@@ -74,8 +61,10 @@ json WithoutTimings(json j) {
 
 /// A bundled scene, the options it is planned with and the iteration budget: the defaults,
 /// except slot-tab with two trees (one tree does not get the peg past the tab within the
-/// budget; see tests/core/plan/planner_test.cpp's SceneCase), and key-turn with ten times
-/// the 115,509 iterations its search took with seed 1.
+/// budget; see tests/core/plan/planner_test.cpp's SceneCase). The search-needed scenes
+/// (issue 20) take few iterations with seed 1 since slide_when_blocked (channel-bends 28,
+/// decoys-16 3, bugtrap-flap 727, key-turn 2,983; at main 105,000+ unsolved, unsolved,
+/// unsolved, 115,509); their budgets are ten times that or more.
 struct BundledCase {
   std::string scene;
   std::string options;
@@ -83,6 +72,21 @@ struct BundledCase {
 };
 
 void PrintTo(const BundledCase& c, std::ostream* out) { *out << c.scene << " " << c.options; }
+
+/// One case per bundled scene (EveryBundledSceneHasACase compares the list with models/).
+std::vector<BundledCase> BundledCases() {
+  return {BundledCase{"fig1-screws", ""},
+          BundledCase{"pins-1", ""},
+          BundledCase{"pins-2", ""},
+          BundledCase{"pins-4", ""},
+          BundledCase{"pins-8", ""},
+          BundledCase{"slot-tab", "--bidirectional"},
+          BundledCase{"rotate-slot", ""},
+          BundledCase{"key-turn", "", 30000},
+          BundledCase{"channel-bends", "", 10000},
+          BundledCase{"decoys-16", "", 10000},
+          BundledCase{"bugtrap-flap", "", 10000}};
+}
 
 class PlanBundledScene : public ::testing::TestWithParam<BundledCase> {};
 
@@ -113,7 +117,7 @@ TEST_P(PlanBundledScene, SolvedWithTheReadmesAnswer) {
       EXPECT_GE(d, t.minimal_play) << name << ": " << part_name << " must move at least its minimal play";
       EXPECT_TRUE(part["moved"].get<bool>()) << name << ": " << part_name;
     } else {
-      EXPECT_LE(d, resolution) << name << ": " << part_name << " need not move";
+      EXPECT_EQ(d, 0.0) << name << ": " << part_name << " need not move (zeroing leaves it at rest)";
       EXPECT_FALSE(part["moved"].get<bool>()) << name << ": " << part_name;
     }
     // The penetration-depth post-pass (on by default): PD <= used displacement <= play at
@@ -170,12 +174,7 @@ TEST(PlanCommand, PenetrationDepthOffAndNecessityOn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, PlanBundledScene,
-                         ::testing::Values(BundledCase{"fig1-screws", ""}, BundledCase{"pins-1", ""},
-                                           BundledCase{"pins-2", ""}, BundledCase{"pins-4", ""},
-                                           BundledCase{"pins-8", ""},
-                                           BundledCase{"slot-tab", "--bidirectional"},
-                                           BundledCase{"rotate-slot", ""},
-                                           BundledCase{"key-turn", "", 1200000}),
+                         ::testing::ValuesIn(BundledCases()),
                          [](const auto& info) {
                            std::string n = info.param.scene;
                            for (char& c : n)
@@ -188,11 +187,10 @@ TEST(PlanCommand, EveryBundledSceneHasACase) {
   for (const auto& entry : fs::directory_iterator(ModelsDir()))
     if (fs::exists(entry.path() / "scene.yaml")) found.push_back(entry.path().filename().string());
   std::sort(found.begin(), found.end());
-  std::vector<std::string> listed = kScenes;
+  std::vector<std::string> listed;
+  for (const BundledCase& c : BundledCases()) listed.push_back(c.scene);
   std::sort(listed.begin(), listed.end());
-  EXPECT_EQ(found, listed) << "add new bundled scenes to kScenes and to PlanBundledScene's cases";
-  for (const std::string& name : kNotYetPlanned)
-    EXPECT_NE(std::find(kScenes.begin(), kScenes.end(), name), kScenes.end()) << name;
+  EXPECT_EQ(found, listed) << "add new bundled scenes to BundledCases()";
 }
 
 TEST(PlanCommand, DefaultSceneSummaryReportAndCsvAgree) {
