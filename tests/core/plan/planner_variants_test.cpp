@@ -9,7 +9,7 @@ namespace {
 
 TEST(PlannerVariants, EachAddsOneEnhancement) {
   const std::vector<std::string> names = PlannerVariantNames();
-  ASSERT_EQ(names.size(), 13u);
+  ASSERT_EQ(names.size(), 14u);
   const PlannerOptions naive = *FindPlannerVariant("naive");
   EXPECT_EQ(naive.extend, ExtendKind::kStandard);
   EXPECT_EQ(naive.interpolation, ObstacleInterpolation::kLinear);
