@@ -49,14 +49,11 @@ void ExpectSamePath(const Path& a, const Path& b) {
 // 13.1 s at a load of 12 on 2 cores). Its bidirectional search solves it too, but is not
 // tested: it took 94,793 iterations (11 s) with seed 1, and ten times that is more than
 // this file can afford.
-// The search-needed scenes of issue 20: key-turn is solved by one tree (115,509 iterations
-// with seed 1). The others are left to the planner work: channel-bends is solved by one
-// tree (39,035 iterations), but its raw path clips the bend from leg A into leg B between
-// two checked poses (the FCL judge, at a tenth of the resolution, finds the block touching
-// the manifold on segment 146 of 265, robot at (0.282, 0.028, 79.437)); decoys-16 is
-// solved after about 700,000 iterations (20 s), too long for this file; bugtrap-flap is not
-// solved within 30 s with seeds 1 to 3 (seed 1 took 52 s). Bidirectional did no better:
-// channel-bends and bugtrap-flap unsolved in 30 s, key-turn and decoys-16 slower.
+// The search-needed scenes of issue 20 are solved by one tree since slide_when_blocked
+// (core/plan/search_tuning.h; seed 1 with `nudge plan`: channel-bends 28 iterations,
+// decoys-16 3, bugtrap-flap 727, key-turn 2,983; before it: 39,035, about 700,000, not
+// within 30 s, 115,509), with budgets of ten times that or more. Their bidirectional
+// searches are not tested (before the slide they did no better than one tree).
 struct SceneCase {
   const char* name;
   bool one_tree;
@@ -69,9 +66,9 @@ const SceneCase* FindCase(const std::string& name) {
       {"fig1-screws", true, true, 20000},   {"pins-1", true, true, 20000},
       {"pins-2", true, true, 20000},        {"pins-4", true, true, 20000},
       {"pins-8", true, true, 200000},       {"rotate-slot", true, false, 100000},
-      {"slot-tab", false, true, 20000},     {"key-turn", true, false, 1200000},
-      {"channel-bends", false, false, 0},   {"decoys-16", false, false, 0},
-      {"bugtrap-flap", false, false, 0},
+      {"slot-tab", false, true, 20000},     {"key-turn", true, false, 30000},
+      {"channel-bends", true, false, 10000}, {"decoys-16", true, false, 10000},
+      {"bugtrap-flap", true, false, 10000},
   };
   for (const SceneCase& c : kCases)
     if (name == c.name) return &c;
