@@ -148,7 +148,8 @@ TEST(PlannerTest, SolvesEveryBundledSceneWithAValidPath) {
 // Plans rotate-slot with `seed` (the budget of its SceneCase), post-processes the path with
 // the defaults and checks it against the README as above; returns the post-processing.
 PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed,
-                                          NarrowSampler narrow = PlannerOptions{}.narrow_sampler) {
+                                          NarrowSampler narrow = PlannerOptions{}.narrow_sampler,
+                                          bool slide = PlannerOptions{}.slide_when_blocked) {
   const std::string name = "rotate-slot";
   const SceneCase* c = FindCase(name);
   EXPECT_NE(c, nullptr);
@@ -161,6 +162,7 @@ PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed,
   options.seed = seed;
   options.bidirectional = !c->one_tree;
   options.narrow_sampler = narrow;
+  options.slide_when_blocked = slide;
   const PlanResult result = PlanWith(scene, options, *checker, c->budget);
   EXPECT_EQ(result.status, PlanStatus::kSolved) << result.counters.iterations << " iterations";
   if (result.status != PlanStatus::kSolved) return {};
@@ -208,12 +210,13 @@ TEST(PlannerTest, RotateSlotTurnsThePlateInTheSlotAndMovesOnlyTheTab) { ExpectRo
 // the post-processing's zeroing (core/path/displacement_zeroing.h) moves the robot off it, so
 // that it does not move at all, and the tab keeps what it needs (at least its minimal play
 // 1.0 within two resolutions). The search is issue 4's, without the narrow-passage shots
-// (narrow_sampler off): with them seed 14 draws other shots and its path does not come
-// near the clip, which would leave the zeroing nothing to do here.
+// (narrow_sampler off) and the axis slides (slide_when_blocked off): with either, seed 14
+// grows another tree and its path does not come near the clip, which would leave the
+// zeroing nothing to do here.
 TEST(PlannerTest, RotateSlotLeavesTheClipInPlaceWhereThePathPassesCloseToIt) {
   for (const std::uint64_t seed : {14u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const PostProcessResult post = ExpectRotateSlotOutcome(seed, NarrowSampler::kOff);
+    const PostProcessResult post = ExpectRotateSlotOutcome(seed, NarrowSampler::kOff, /*slide=*/false);
     ASSERT_FALSE(post.path.empty());
     const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "rotate-slot" / "scene.yaml");
     const ConfigSpace space = ConfigSpace::FromScene(scene, PlannerOptions{});
