@@ -163,7 +163,12 @@ TEST(MinPlaySearch, BendChannelPerPartAnswersAndBrackets) {
   MinPlaySettings settings = Settings(20000);
   const auto checker = collision::MakeBulletChecker(scene);
   const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
-  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings, analyser.get());
+  // Without the axis slides (slide_when_blocked, issue 20): with them each of the
+  // bisection's failing levels, which run the whole 20,000-iteration budget, costs several
+  // times more per iteration, and the test ran over 25 minutes on a loaded machine.
+  PlannerOptions options = Options(scene, false);
+  options.slide_when_blocked = false;
+  const MinPlayResult r = SearchMinimalPlay(scene, options, Bullet(), settings, analyser.get());
   ASSERT_EQ(r.parts.size(), testing::kBendChannelTruth.size());
   for (std::size_t q = 0; q < r.parts.size(); ++q) {
     const PlaySearch& s = r.parts[q];
