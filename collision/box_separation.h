@@ -39,14 +39,20 @@ inline PlacedBox Place(const TreeNode& robot, const RelativePose& X) {
   return out;
 }
 
-/// The placed robot box's axis-aligned hull against a part node's axis-aligned box (both in
-/// the part frame): true when they are more than `tolerance` apart along an axis. Three
-/// comparisons, no rotation: a cheap first test before the 15 axes, exact in the same
-/// way (each box holds what it bounds).
+/// The placed robot box's axis-aligned hull against the axis-aligned hull of a part node's
+/// box (both in the part frame; the node's own box when it is axis-aligned): true when they
+/// are more than `tolerance` apart along an axis. Three comparisons: a cheap first test
+/// before the 15 axes, exact in the same way (each hull holds the box it bounds; the nodes
+/// keep one box each, collision/mesh_tree.h, so an oriented node's hull is made here).
 inline bool HullsSeparated(const PlacedBox& robot, const TreeNode& part, double tolerance) {
-  for (int i = 0; i < 3; ++i)
-    if (std::abs(robot.centre[i] - part.centre[i]) > part.half[i] + robot.extent[i] + tolerance)
-      return true;
+  for (int i = 0; i < 3; ++i) {
+    double part_half = part.box_half[i];
+    if (!part.aligned) {
+      part_half = 0.0;
+      for (int j = 0; j < 3; ++j) part_half += (std::abs(part.axes(i, j)) + 1e-12) * part.box_half[j];
+    }
+    if (std::abs(robot.centre[i] - part.box_centre[i]) > part_half + robot.extent[i] + tolerance) return true;
+  }
   return false;
 }
 

@@ -19,6 +19,10 @@ if(NUDGE_BENCH_SOURCES)
   set(NUDGE_BENCH_OMPLAPP_DIR "${PROJECT_SOURCE_DIR}/../shared/models/omplapp" CACHE PATH
       "Folder of the OMPL.app problems nudge-bench ompl runs by default")
   target_compile_definitions(nudge-bench PRIVATE NUDGE_BENCH_OMPLAPP_DIR="${NUDGE_BENCH_OMPLAPP_DIR}")
+  # The bundled scenes it runs by default (tools/bench/bundled_scenes.h): the source tree's
+  # models/, named here rather than found from __FILE__, which a compiler launcher such as
+  # ccache with base_dir makes relative.
+  target_compile_definitions(nudge-bench PRIVATE NUDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The STEP writer (tools/step): the generator of the bundled gearbox (nudge-bench

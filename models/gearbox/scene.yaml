@@ -1,7 +1,7 @@
 # Written by `nudge import gearbox.step`: one part per product instance of the
 # assembly, each posed at its placement, its mesh the product in the STEP file.
 # The file's length unit: millimetre; this scene's: mm.
-# The goal moves the robot out of the assembly's box through its nearest face.
+# The goal: the robot out of the assembly's box through its nearest face.
 #
 # instance, product, size (mm, x y z of its box), triangles, colour (sRGB):
 #   housing, housing, 100 x 100 x 80, 1376 triangles
@@ -23,7 +23,7 @@ robot:
   start:
     position: [0, 0, 60]
   goal:
-    position: [0, 0, 100]
+    remove: {direction: [0, 0, 1]}
 parts:
   - name: "housing"
     mesh: {file: "gearbox.step", product: "housing"}

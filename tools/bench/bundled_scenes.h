@@ -10,10 +10,8 @@
 
 namespace nudge::bench {
 
-/// models/ of the source tree this file belongs to.
-inline std::filesystem::path BundledModelsDir() {
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "models";
-}
+/// models/ of the source tree nudge-bench was built from (NUDGE_SOURCE_DIR, tools/CMakeLists.txt).
+inline std::filesystem::path BundledModelsDir() { return std::filesystem::path(NUDGE_SOURCE_DIR) / "models"; }
 
 /// Every models/NAME/scene.yaml, sorted; empty when models/ is absent.
 inline std::vector<std::string> BundledSceneFiles() {

@@ -1,5 +1,7 @@
 #include "tools/bench/study_benchmark.h"
 
+#include "tools/bench/bundled_scenes.h"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -50,8 +52,7 @@ StudySessionResult RunInto(const Scene& scene, const StudySpec& spec, int jobs, 
 
 int RunStudyBenchmark(const StudyBenchOptions& options) {
   const std::string file = options.scene.empty()
-                               ? (fs::path(__FILE__).parent_path().parent_path().parent_path() / "models" /
-                                  "slot-tab" / "scene.yaml")
+                               ? (BundledModelsDir() / "slot-tab" / "scene.yaml")
                                      .string()
                                : options.scene;
   Scene scene;

@@ -162,12 +162,13 @@ INSTANTIATE_TEST_SUITE_P(Models, MinPlayBundled,
 // converged bracket as wide as it says.
 TEST(MinPlaySearch, BendChannelPerPartAnswersAndBrackets) {
   const Scene scene = testing::BendChannelScene();
-  MinPlaySettings settings = Settings(20000);
+  MinPlaySettings settings = Settings(12000);
   const auto checker = collision::MakeBulletChecker(scene);
   const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
   // Without the axis slides (slide_when_blocked, issue 20): with them each of the
-  // bisection's failing levels, which run the whole 20,000-iteration budget, costs several
-  // times more per iteration, and the test ran over 25 minutes on a loaded machine.
+  // bisection's failing levels, which run the whole iteration budget, costs several times
+  // more per iteration (2,000 iterations with the slides: 31 s; 12,000 without: 12 s, the
+  // answers within 0.3 % either way; 8,000 without found no path for pin-a).
   PlannerOptions options = Options(scene, false);
   options.slide_when_blocked = false;
   const MinPlayResult r = SearchMinimalPlay(scene, options, Bullet(), settings, analyser.get());
