@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -134,6 +135,8 @@ TEST(MinPlayCommand, ProgressLineOnATerminalOnly) {
   EXPECT_NE(tty.find(", best so far "), std::string::npos) << tty;
   EXPECT_NE(tty.find("\r\033[K"), std::string::npos) << "the line is erased before the summary";
   EXPECT_NE(tty.find("min-play complete in "), std::string::npos) << tty;
+  // The run's time as the other commands print one ("8.67 s"), not at 17 digits.
+  EXPECT_TRUE(std::regex_search(tty, std::regex("min-play complete in [0-9]+(\\.[0-9]{1,2})? s\\r?\\n"))) << tty;
   fs::remove_all(dir);
 }
 

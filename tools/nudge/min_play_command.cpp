@@ -275,7 +275,7 @@ int MinPlayCommand::Run() const {
   }
 
   const std::string u = scene.units == Units::kUnspecified ? "units" : UnitsName(scene.units);
-  std::cout << "min-play " << ToString(status) << " in " << FormatNumber(result.time_s) << " s\n";
+  std::cout << "min-play " << ToString(status) << " in " << FormatSeconds(result.time_s, 2) << "\n";
   if (result.common) {
     std::cout << "  common play scale: ";
     if (result.common->min_play)
