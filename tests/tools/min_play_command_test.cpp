@@ -111,6 +111,20 @@ TEST(MinPlayCommand, BadInputIsExitTwo) {
   fs::remove_all(dir);
 }
 
+// A problem without units (an OMPL.app .cfg): the table says "1 unit", never "1 units"
+// (issue 22), and "0 units" for a part that need not move.
+TEST(MinPlayCommand, UnitlessProblemSaysUnitOrUnits) {
+  const fs::path dir = FreshScratch("unitless");
+  const std::string cfg = (fs::path(NUDGE_SOURCE_DIR) / "tests" / "data" / "cfg" / "good.cfg").string();
+  std::string text;
+  ASSERT_EQ(RunNudge("min-play " + cfg + " --active world:1 --time-limit 10 -o " + (dir / "o").string(), dir, &text), 0)
+      << text;
+  EXPECT_NE(text.find("not needed  1 unit "), std::string::npos) << text;
+  EXPECT_NE(text.find("0 units"), std::string::npos) << text;
+  EXPECT_EQ(text.find("1 units"), std::string::npos) << text;
+  fs::remove_all(dir);
+}
+
 // The progress line (tools/nudge/min_play_progress.h): on stderr under a pseudo-terminal
 // (util-linux's script(1)), erased before the summary; absent when stderr is a file.
 TEST(MinPlayCommand, ProgressLineOnATerminalOnly) {

@@ -46,7 +46,6 @@ std::string MeshNote(const Body& body) {
 /// The bodies read from CAD files: the file, the product selected, the unit the file
 /// declares and the tessellation used.
 void PrintCadMeshes(const Scene& scene, std::ostream& out) {
-  const std::string u = UnitsName(scene.units);
   bool any = false;
   const auto print = [&](const Body& body) {
     for (const CadMeshSource& s : body.cad_sources) {
@@ -54,7 +53,7 @@ void PrintCadMeshes(const Scene& scene, std::ostream& out) {
       any = true;
       out << "  " << body.name << ": " << s.file.filename().string()
           << (s.product ? ", product " + *s.product : std::string(", whole file")) << "; file unit "
-          << s.file_length_unit << "; tessellation linear " << FormatNumber(s.linear) << " " << u
+          << s.file_length_unit << "; tessellation linear " << WithUnits(FormatNumber(s.linear), scene.units)
           << ", angular " << FormatNumber(s.angular_deg) << " deg\n";
     }
   };
@@ -77,12 +76,12 @@ void PrintScene(const Scene& scene, std::ostream& out) {
     out << "  goal   removal: the robot's box clear of "
         << (region.Direction() ? "the whole assembly along " + FormatVector(*region.Direction())
                                : std::string("every part's box"))
-        << " by " << FormatNumber(region.Margin()) << " " << u << "\n";
+        << " by " << WithUnits(FormatNumber(region.Margin()), scene.units) << "\n";
     out << "         nearest such pose to the start " << FormatPose(robot.goal) << "\n";
   } else {
     out << "  goal   " << FormatPose(robot.goal) << "\n";
   }
-  out << "  bounding radius " << FormatNumber(robot.BoundingRadius()) << " " << u
+  out << "  bounding radius " << WithUnits(FormatNumber(robot.BoundingRadius()), scene.units)
       << " about its reference point\n\n";
 
   const auto active = scene.ActivePartIndices();
@@ -184,18 +183,17 @@ bool CheckEnd(const char* which, const Pose& pose, const Scene& scene, Collision
               scene.parts[index].name + "\"";
     valid = false;
   }
-  const std::string u = UnitsName(scene.units);
   for (std::size_t index : contacts.active) {
     const Part& part = scene.parts[index];
     const PlayClearance clearance = FindClearingOffset(checker, scene, c, index);
     out << "  " << which << ": touches active part " << part.name;
     if (clearance.cleared) {
       out << "; displacing it by " << FormatVector(clearance.offset) << " ("
-          << FormatNumber(clearance.offset.norm()) << " " << u << ", play "
+          << WithUnits(FormatNumber(clearance.offset.norm()), scene.units) << ", play "
           << FormatNumber(part.play) << ") clears it\n";
     } else {
       out << "; none of " << clearance.offsets_tried
-          << " displacements tried within its play " << FormatNumber(part.play) << " " << u
+          << " displacements tried within its play " << WithUnits(FormatNumber(part.play), scene.units)
           << " clears it\n";
       if (error.empty())
         error = std::string(which) + " pose: the robot touches active part \"" + part.name +

@@ -274,7 +274,6 @@ int MinPlayCommand::Run() const {
     return kExitBadInput;
   }
 
-  const std::string u = scene.units == Units::kUnspecified ? "units" : UnitsName(scene.units);
   std::cout << "min-play " << ToString(status) << " in " << FormatSeconds(result.time_s, 2) << "\n";
   if (result.common) {
     std::cout << "  common play scale: ";
@@ -296,10 +295,10 @@ int MinPlayCommand::Run() const {
                                    ? (s.necessity->needed ? "needed" : "not needed")
                                    : "-";
     const std::string found =
-        s.min_play ? FormatLength(*s.min_play) + " " + u + (s.converged ? "" : " (bracket open)") : "none";
+        s.min_play ? WithUnits(FormatLength(*s.min_play), scene.units) + (s.converged ? "" : " (bracket open)") : "none";
     table.AddRow({s.name, found,
-                  s.largest_failed ? FormatLength(*s.largest_failed) + " " + u : "-", needed,
-                  FormatNumber(result.plays[q]) + " " + u, s.best_source.empty() ? "-" : s.best_source});
+                  s.largest_failed ? WithUnits(FormatLength(*s.largest_failed), scene.units) : "-", needed,
+                  WithUnits(FormatNumber(result.plays[q]), scene.units), s.best_source.empty() ? "-" : s.best_source});
   }
   if (!result.parts.empty()) table.Print(std::cout, "  ");
   std::cout << "  " << FailureDisclaimer(result, settings) << "\n";
