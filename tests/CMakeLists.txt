@@ -1,5 +1,5 @@
 # Tests mirror the tree: tests/core/plan/x_test.cpp tests core/plan/x.cpp, and so on.
-include(GoogleTest)
+include(${PROJECT_SOURCE_DIR}/cmake/NudgeGtestSuites.cmake)
 
 # Where the read-only OMPL.app problems live; tests that need them skip with a message
 # when the folder is absent.
@@ -20,6 +20,10 @@ function(nudge_test_code_optimisation target)
   endif()
 endfunction()
 
+# googletest's main, but a run whose every test skipped exits with 77 (ctest: skipped).
+add_library(nudge_test_main STATIC support/test_main.cpp)
+target_link_libraries(nudge_test_main PUBLIC GTest::gtest)
+
 function(nudge_add_test_folder folder)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   if(NOT sources)
@@ -29,13 +33,13 @@ function(nudge_add_test_folder folder)
   add_executable(${target} ${sources})
   nudge_unity(${target})
   nudge_test_code_optimisation(${target})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${ARGN} nudge_test_main)
   target_compile_definitions(${target} PRIVATE
     NUDGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NUDGE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NUDGE_OMPLAPP_DIR="${NUDGE_OMPLAPP_DIR}"
     NUDGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  nudge_discover_test_suites(${target})  # one ctest test per suite (cmake/NudgeGtestSuites.cmake)
 endfunction()
 
 # The independent judge of planned paths (tests/support/fcl_path_judge.h): FCL and the
