@@ -53,8 +53,20 @@ if(NUDGE_THREE_JS_DIR)
 else()
   message(WARNING "nudge: no three.js (Debian package libjs-three): report pages get no 3D view")
 endif()
-# OCCT for core/scene/step_reader.cpp only (its headers reach no other file of core/).
-target_link_libraries(nudge_scene PRIVATE nudge_occt_read)
+# OCCT only in a module of its own, core/scene/occt/ (core/scene/occt_reading.h says why):
+# libnudge_occt_reading.so beside the nudge executable, which the STEP reader opens with
+# dlopen when it reads a CAD file. It includes the one header occt_reading.h of core/ and
+# links nothing of nudge.
+add_library(nudge_occt_reading MODULE scene/occt/occt_reading.cpp)
+target_include_directories(nudge_occt_reading PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(nudge_occt_reading PRIVATE nudge_occt_read)
+set_target_properties(nudge_occt_reading PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(nudge_scene nudge_occt_reading)  # whatever reads scenes gets the module
+set_property(SOURCE scene/occt_module.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS NUDGE_OCCT_MODULE="$<TARGET_FILE:nudge_occt_reading>")
+target_link_libraries(nudge_scene PRIVATE ${CMAKE_DL_LIBS})
 
 # All of core/, for collision/, render/, tools/ and the tests.
 add_library(nudge_core INTERFACE)

@@ -54,7 +54,7 @@ def check(root: Path) -> list[str]:
             here = rel.parts[0]
             stage = None
             if here == "core":
-                if len(rel.parts) != 3 or rel.parts[1] not in rank:
+                if len(rel.parts) < 3 or rel.parts[1] not in rank:  # core/<stage>/[sub/]file
                     breaches.append(f"{rel}:1: not in a stage folder of core/ "
                                     f"(NUDGE_CORE_STAGES: {' '.join(stages)})")
                     continue
@@ -74,7 +74,7 @@ def check(root: Path) -> list[str]:
                     if parts[0] != "core":
                         breaches.append(f"{where}: core/ includes {target}: core/ must not "
                                         f"depend on {parts[0]}/")
-                    elif len(parts) == 3 and parts[1] in rank and rank[parts[1]] > rank[stage]:
+                    elif len(parts) >= 3 and parts[1] in rank and rank[parts[1]] > rank[stage]:
                         breaches.append(f"{where}: upward include: core/{stage} includes "
                                         f"{target} (stage {parts[1]} is above {stage})")
                 elif parts[0] not in ALLOWED[here]:

@@ -1,21 +1,12 @@
 // CAD assemblies through OpenCASCADE's XDE (see core/scene/step_reader.h for the contract).
 //
-// Reading: STEPCAFControl_Reader (or IGESCAFControl_Reader) fills an XCAF document with
-// names and colours on; the document's length unit is set to millimetres before the
-// transfer, so OCCT scales the file's unit (declared in the file: a STEP
-// representation context, an IGES global section) to mm; the factor mm -> scene unit is
-// then applied here, once, to every coordinate and placement. The file's own unit name
-// is read back (STEPControl_Reader::FileUnits) for the report.
-//
-// The tree: free shapes are the roots; an assembly label's components are references to
-// other labels with a location each; a label that is not an assembly is a product (a leaf).
-// A product's shape is tessellated once, however many instances place it.
-//
-// Tessellation: BRepMesh_IncrementalMesh meshes the faces so that neighbouring faces share
-// the nodes of their common edges, so the triangles of a solid close up once the
-// coincident nodes are merged (MeshCleaner merges by exact equality; OCCT writes the
-// same 3D point for an edge node into both faces' triangulations). Face orientation
-// REVERSED swaps two corners, so the mesh keeps outward normals.
+// OCCT itself runs in a module of its own (core/scene/occt/occt_reading.cpp, opened by
+// core/scene/occt_module.h), which returns the product tree as plain data: names,
+// colours, instance placements in millimetres, every product's face triangulations. Here
+// the factor mm -> scene unit is applied, once, to every coordinate and placement; the
+// nodes that neighbouring faces share are merged (MeshCleaner merges by exact equality,
+// and OCCT writes the same 3D point for an edge node into both faces' triangulations), so
+// the triangles of a solid close up; instances are named.
 //
 // Isolation: the whole read runs in a child process; the answer crosses the pipe as the
 // byte strings below (same process image on both sides, not a file format).
@@ -29,48 +20,14 @@
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <stdexcept>
 #include <system_error>
 #include <tuple>
 #include <utility>
 
-#include <BRepBndLib.hxx>
-#include <BRepMesh_IncrementalMesh.hxx>
-#include <BRep_Tool.hxx>
-#include <Bnd_Box.hxx>
-#include <IFSelect_ReturnStatus.hxx>
-#include <IGESCAFControl_Reader.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <Message_PrinterOStream.hxx>
-#include <Poly_Triangulation.hxx>
-#include <Quantity_Color.hxx>
-#include <STEPCAFControl_Reader.hxx>
-#include <STEPControl_Reader.hxx>
-#include <Standard_Failure.hxx>
-#include <TColStd_SequenceOfAsciiString.hxx>
-#include <TCollection_AsciiString.hxx>
-#include <TDF_Label.hxx>
-#include <TDF_LabelSequence.hxx>
-#include <TDataStd_Name.hxx>
-#include <TDF_Tool.hxx>
-#include <TDocStd_Document.hxx>
-#include <TopExp_Explorer.hxx>
-#include <TopLoc_Location.hxx>
-#include <TopoDS.hxx>
-#include <TopoDS_Face.hxx>
-#include <TopoDS_Shape.hxx>
-#include <UnitsMethods_LengthUnit.hxx>
-#include <XCAFApp_Application.hxx>
-#include <XCAFDoc_ColorTool.hxx>
-#include <XCAFDoc_DocumentTool.hxx>
-#include <XCAFDoc_ShapeTool.hxx>
-#include <gp_Quaternion.hxx>
-#include <gp_Trsf.hxx>
-
 #include "core/scene/mesh_cleanup.h"
 #include "core/scene/mesh_serialisation.h"
+#include "core/scene/occt_module.h"
 #include "core/util/input_error.h"
 #include "core/util/isolated_call.h"
 
@@ -92,13 +49,6 @@ bool IsIges(const std::filesystem::path& file) {
   return ext == ".igs" || ext == ".iges";
 }
 
-std::string LabelName(const TDF_Label& label) {
-  Handle(TDataStd_Name) name;
-  if (!label.FindAttribute(TDataStd_Name::GetID(), name)) return "";
-  const TCollection_AsciiString ascii(name->Get(), '?');
-  return ascii.ToCString();
-}
-
 /// The first bytes of the file must look like the format its name claims: OCCT's STEP
 /// parser reads some other text without a word and returns an empty model.
 void CheckHeader(const std::filesystem::path& file) {
@@ -113,223 +63,77 @@ void CheckHeader(const std::filesystem::path& file) {
     Fail(file, "not a STEP file: a STEP file (ISO 10303-21) begins with \"ISO-10303-21;\"");
 }
 
-/// A rigid placement from an OCCT location, or nullopt when it scales or mirrors.
-std::optional<Pose> RigidPose(const gp_Trsf& trsf, double to_scene) {
-  if (std::abs(trsf.ScaleFactor() - 1.0) > 1e-9 || trsf.IsNegative()) return std::nullopt;
-  const gp_Quaternion q = trsf.GetRotation();
-  Pose pose;
-  pose.rotation = Eigen::Quaterniond(q.W(), q.X(), q.Y(), q.Z()).normalized();
-  const gp_XYZ t = trsf.TranslationPart();
-  pose.position = Eigen::Vector3d(t.X(), t.Y(), t.Z()) * to_scene;
-  return pose;
+/// Product names, numbered "-1", "-2", ... where a product is placed more than once, made
+/// unique against every other name.
+void NameInstances(StepAssembly& a) {
+  std::map<std::size_t, std::size_t> placed, seen;
+  for (const StepInstance& instance : a.instances) ++placed[instance.product];
+  std::map<std::string, int> used;
+  for (StepInstance& instance : a.instances) {
+    const std::string& base = a.products[instance.product].name;
+    std::string name = base;
+    if (placed[instance.product] > 1) name += "-" + std::to_string(++seen[instance.product]);
+    // Two products of one name (or a name like "screw-1" given outright): number again.
+    for (int k = 2; used.count(name); ++k) name = base + "-" + std::to_string(k);
+    ++used[name];
+    instance.name = name;
+  }
 }
 
-class TreeReader {
- public:
-  TreeReader(std::filesystem::path file, double to_scene, StepTessellation tessellation,
-             Handle(XCAFDoc_ShapeTool) shapes, Handle(XCAFDoc_ColorTool) colours)
-      : file_(std::move(file)), to_scene_(to_scene), tessellation_(tessellation),
-        shapes_(std::move(shapes)), colours_(std::move(colours)) {}
-
-  StepAssembly Read() {
-    TDF_LabelSequence roots;
-    shapes_->GetFreeShapes(roots);
-    if (roots.Length() == 0) Fail(file_, "the CAD file holds no shape (no product to read)");
-    for (Standard_Integer i = 1; i <= roots.Length(); ++i) Visit(roots.Value(i), gp_Trsf(), 0);
-    if (out_.instances.empty()) Fail(file_, "the CAD file holds no product with a shape");
-    NameInstances();
-    return std::move(out_);
+/// A product's mesh from its face triangulations: scaled to the scene, shared nodes merged.
+LoadedMesh ProductMesh(const std::filesystem::path& file, const OcctProduct& product, double to_scene) {
+  LoadedMesh out;
+  MeshLoadStats& stats = out.stats;
+  MeshCleaner cleaner(file, 3 * product.triangles.size());
+  std::vector<std::uint32_t> index;
+  index.reserve(product.nodes_mm.size());
+  for (const std::array<double, 3>& p : product.nodes_mm)
+    index.push_back(cleaner.AddVertex(Eigen::Vector3d(p[0], p[1], p[2]) * to_scene));
+  for (const std::array<std::uint32_t, 3>& t : product.triangles) {
+    ++stats.faces_in_file;
+    ++stats.triangles_read;
+    cleaner.AddTriangle({index[t[0]], index[t[1]], index[t[2]]}, stats);
   }
-
- private:
-  void Visit(const TDF_Label& label, const gp_Trsf& X_WL, int depth) {
-    if (depth > 64) Fail(file_, "the product tree is deeper than 64 levels (a cycle?)");
-    if (XCAFDoc_ShapeTool::IsAssembly(label)) {
-      TDF_LabelSequence components;
-      XCAFDoc_ShapeTool::GetComponents(label, components);
-      if (components.Length() == 0)
-        Fail(file_, "the assembly \"" + LabelName(label) + "\" is empty: it has no component");
-      for (Standard_Integer i = 1; i <= components.Length(); ++i) {
-        const TDF_Label& component = components.Value(i);
-        TDF_Label referred;
-        if (!XCAFDoc_ShapeTool::GetReferredShape(component, referred))
-          Fail(file_, "the component \"" + LabelName(component) + "\" of \"" + LabelName(label) +
-                          "\" refers to no product");
-        gp_Trsf X_WC = X_WL;
-        X_WC.Multiply(XCAFDoc_ShapeTool::GetLocation(component).Transformation());
-        Visit(referred, X_WC, depth + 1);
-      }
-      return;
-    }
-    const std::size_t product = Product(label);
-    // A product's own location (a free simple shape may carry one) is part of its placement.
-    gp_Trsf X_WP = X_WL;
-    X_WP.Multiply(XCAFDoc_ShapeTool::GetShape(label).Location().Transformation());
-    const std::optional<Pose> pose = RigidPose(X_WP, to_scene_);
-    if (!pose)
-      Fail(file_, "an instance of \"" + out_.products[product].name +
-                      "\" is placed with a scale or a mirror; nudge's poses are rigid motions");
-    out_.instances.push_back({"", product, *pose});
-  }
-
-  std::size_t Product(const TDF_Label& label) {
-    TCollection_AsciiString entry;
-    TDF_Tool::Entry(label, entry);
-    const auto [it, inserted] = product_index_.try_emplace(entry.ToCString(), out_.products.size());
-    if (!inserted) return it->second;
-    StepProduct& product = out_.products.emplace_back();
-    product.name = LabelName(label);
-    if (product.name.empty()) product.name = "product-" + std::to_string(out_.products.size());
-    TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(label);
-    if (shape.IsNull()) Fail(file_, "the product \"" + product.name + "\" is empty: it has no shape");
-    shape.Location(TopLoc_Location());  // the product's own frame; Visit places it
-    for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) ++product.solids;
-    if (product.solids == 0) {
-      const bool faces = TopExp_Explorer(shape, TopAbs_FACE).More();
-      Fail(file_, "the product \"" + product.name + "\" holds no solid" +
-                      (faces ? " (only surfaces, which enclose no volume)" : " (it is empty)") +
-                      ": nudge needs closed solids");
-    }
-    Quantity_Color colour;
-    if (colours_->GetColor(label, XCAFDoc_ColorSurf, colour) ||
-        colours_->GetColor(label, XCAFDoc_ColorGen, colour) ||
-        colours_->GetColor(shape, XCAFDoc_ColorSurf, colour)) {
-      Standard_Real r = 0, g = 0, b = 0;
-      colour.Values(r, g, b, Quantity_TOC_sRGB);
-      product.colour = std::array<double, 3>{r, g, b};
-    }
-    Tessellate(shape, product);
-    return out_.products.size() - 1;
-  }
-
-  void Tessellate(const TopoDS_Shape& shape, StepProduct& product) const {
-    Bnd_Box box;
-    BRepBndLib::Add(shape, box);
-    if (box.IsVoid()) Fail(file_, "the product \"" + product.name + "\" has no extent");
-    const double diagonal_mm = std::sqrt(box.SquareExtent());
-    product.linear = tessellation_.linear.value_or(StepTessellation::kDefaultLinearFraction *
-                                                   diagonal_mm * to_scene_);
-    product.angular_deg = tessellation_.angular_deg.value_or(StepTessellation::kDefaultAngularDeg);
-    BRepMesh_IncrementalMesh mesher(shape, product.linear / to_scene_, Standard_False,
-                                    product.angular_deg * std::numbers::pi / 180.0, Standard_False);
-    if (!mesher.IsDone()) Fail(file_, "OCCT could not tessellate the product \"" + product.name + "\"");
-
-    MeshLoadStats& stats = product.mesh.stats;
-    MeshCleaner cleaner(file_, 0);
-    for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) {
-      const TopoDS_Face& face = TopoDS::Face(e.Current());
-      TopLoc_Location location;
-      const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
-      if (triangulation.IsNull())
-        Fail(file_, "OCCT left a face of the product \"" + product.name + "\" untessellated");
-      const gp_Trsf trsf = location.Transformation();
-      std::vector<std::uint32_t> index(static_cast<std::size_t>(triangulation->NbNodes()) + 1);
-      for (Standard_Integer n = 1; n <= triangulation->NbNodes(); ++n) {
-        const gp_Pnt p = triangulation->Node(n).Transformed(trsf);
-        index[static_cast<std::size_t>(n)] =
-            cleaner.AddVertex(Eigen::Vector3d(p.X(), p.Y(), p.Z()) * to_scene_);
-      }
-      const bool reversed = face.Orientation() == TopAbs_REVERSED;
-      for (Standard_Integer t = 1; t <= triangulation->NbTriangles(); ++t) {
-        Standard_Integer a = 0, b = 0, c = 0;
-        triangulation->Triangle(t).Get(a, b, c);
-        if (reversed) std::swap(b, c);
-        ++stats.faces_in_file;
-        ++stats.triangles_read;
-        cleaner.AddTriangle({index[static_cast<std::size_t>(a)], index[static_cast<std::size_t>(b)],
-                             index[static_cast<std::size_t>(c)]},
-                            stats);
-      }
-    }
-    stats.triangles_kept = cleaner.TriangleCount();
-    if (stats.triangles_kept == 0)
-      Fail(file_, "the product \"" + product.name + "\" tessellates to no triangle");
-    product.mesh.mesh = std::move(cleaner).Finish();
-  }
-
-  /// Product names, numbered "-1", "-2", ... where a product is placed more than once, made
-  /// unique against every other name.
-  void NameInstances() {
-    std::map<std::size_t, std::size_t> placed, seen;
-    for (const StepInstance& instance : out_.instances) ++placed[instance.product];
-    std::map<std::string, int> used;
-    for (StepInstance& instance : out_.instances) {
-      const std::string& base = out_.products[instance.product].name;
-      std::string name = base;
-      if (placed[instance.product] > 1) name += "-" + std::to_string(++seen[instance.product]);
-      // Two products of one name (or a name like "screw-1" given outright): number again.
-      for (int k = 2; used.count(name); ++k) name = base + "-" + std::to_string(k);
-      ++used[name];
-      instance.name = name;
-    }
-  }
-
-  std::filesystem::path file_;
-  double to_scene_;
-  StepTessellation tessellation_;
-  Handle(XCAFDoc_ShapeTool) shapes_;
-  Handle(XCAFDoc_ColorTool) colours_;
-  std::map<std::string, std::size_t> product_index_;  // by label entry ("0:1:1:3")
-  StepAssembly out_;
-};
-
-std::string FileLengthUnit(STEPControl_Reader& reader) {
-  TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
-  reader.FileUnits(lengths, angles, solid_angles);
-  std::string out;
-  for (Standard_Integer i = 1; i <= lengths.Length(); ++i) {
-    const std::string name = lengths.Value(i).ToCString();
-    if (out.find(name) == std::string::npos) out += (out.empty() ? "" : ", ") + name;
-  }
+  stats.triangles_kept = cleaner.TriangleCount();
+  if (stats.triangles_kept == 0) Fail(file, "the product \"" + product.name + "\" tessellates to no triangle");
+  out.mesh = std::move(cleaner).Finish();
   return out;
 }
 
 StepAssembly ReadHere(const std::filesystem::path& file, Units units,
                       const StepTessellation& tessellation) {
   CheckHeader(file);
-  const double to_scene = 1e-3 / MetresPerUnit(units).value_or(1e-3);
-  try {
-    // OCCT's parser prints its syntax complaints on stdout; what is wrong is the InputError.
-    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
-    Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
-    Handle(TDocStd_Document) doc;
-    app->NewDocument("MDTV-XCAF", doc);
-    XCAFDoc_DocumentTool::SetLengthUnit(doc, 1.0, UnitsMethods_LengthUnit_Millimeter);
-    std::string file_unit;
-    if (IsIges(file)) {
-      IGESCAFControl_Reader reader;
-      reader.SetNameMode(Standard_True);
-      reader.SetColorMode(Standard_True);
-      if (reader.ReadFile(file.c_str()) != IFSelect_RetDone)
-        Fail(file, "OCCT cannot read this IGES file (damaged, truncated or not IGES)");
-      if (!reader.Transfer(doc)) Fail(file, "OCCT read the IGES file but transferred no shape");
-      file_unit = "from the IGES global section";
-    } else {
-      STEPCAFControl_Reader reader;
-      reader.SetNameMode(Standard_True);
-      reader.SetColorMode(Standard_True);
-      if (reader.ReadFile(file.c_str()) != IFSelect_RetDone)
-        Fail(file, "OCCT cannot read this STEP file (damaged, truncated or not STEP)");
-      if (reader.ChangeReader().NbRootsForTransfer() == 0)
-        Fail(file, "the STEP file holds no product to transfer (truncated, or no geometry)");
-      file_unit = FileLengthUnit(reader.ChangeReader());
-      if (file_unit.empty()) Fail(file, "the STEP file declares no length unit");
-      if (!reader.Transfer(doc)) Fail(file, "OCCT read the STEP file but transferred no shape");
-    }
-    double doc_unit_mm = 0.0;
-    if (!XCAFDoc_DocumentTool::GetLengthUnit(doc, doc_unit_mm, UnitsMethods_LengthUnit_Millimeter) ||
-        std::abs(doc_unit_mm - 1.0) > 1e-12)
-      Fail(file, "OCCT did not convert the file to millimetres (document unit " +
-                     std::to_string(doc_unit_mm) + " mm)");
-    TreeReader tree(file, to_scene, tessellation, XCAFDoc_DocumentTool::ShapeTool(doc->Main()),
-                    XCAFDoc_DocumentTool::ColorTool(doc->Main()));
-    StepAssembly out = tree.Read();
-    out.file_length_unit = file_unit;
-    app->Close(doc);
-    return out;
-  } catch (const Standard_Failure& failure) {
-    Fail(file, std::string("OCCT failed reading the file: ") + failure.GetMessageString());
+  OcctReadRequest request;
+  request.file = file.string();
+  request.iges = IsIges(file);
+  request.to_scene = 1e-3 / MetresPerUnit(units).value_or(1e-3);
+  request.linear = tessellation.linear;
+  request.linear_fraction = StepTessellation::kDefaultLinearFraction;
+  request.angular_deg = tessellation.angular_deg.value_or(StepTessellation::kDefaultAngularDeg);
+  const OcctReadResult read = ReadWithOcct(request);
+  if (!read.error.empty()) Fail(file, read.error);
+
+  StepAssembly out;
+  out.file_length_unit = read.file_length_unit;
+  for (const OcctProduct& p : read.products) {
+    StepProduct& product = out.products.emplace_back();
+    product.name = p.name;
+    product.linear = p.linear;
+    product.angular_deg = p.angular_deg;
+    product.solids = p.solids;
+    product.colour = p.colour;
+    product.mesh = ProductMesh(file, p, request.to_scene);
   }
+  for (const OcctInstance& i : read.instances) {
+    StepInstance& instance = out.instances.emplace_back();
+    instance.product = i.product;
+    const auto& [w, x, y, z] = i.rotation_wxyz;
+    instance.placement.rotation = Eigen::Quaterniond(w, x, y, z).normalized();
+    const auto& [tx, ty, tz] = i.translation_mm;
+    instance.placement.position = Eigen::Vector3d(tx, ty, tz) * request.to_scene;
+  }
+  NameInstances(out);
+  return out;
 }
 
 // --- The bytes across the pipe. -------------------------------------------------------

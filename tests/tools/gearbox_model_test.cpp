@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -142,6 +143,22 @@ TEST(GearboxModel, ImportRefusesBadInputWithExitTwoNamingTheProblem) {
   run = RunNudgeArgs({"import", GearboxStep().string(), "-o", (dir / "c").string()}, dir);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("exists (pass --force to overwrite it)"), std::string::npos) << run.err;
+  fs::remove_all(dir);
+}
+
+// OpenCASCADE is a module that nudge opens only to read a CAD file
+// (core/scene/occt_reading.h): without it, reading one is a broken installation, exit 4,
+// said with where nudge looked; nothing is written.
+TEST(GearboxModel, WithoutItsOpenCascadeModuleImportSaysTheInstallationIsBroken) {
+  const fs::path dir = FreshScratch("gearbox_no_module");
+  const fs::path missing = dir / "libnudge_occt_reading.so";
+  ASSERT_EQ(setenv("NUDGE_OCCT_MODULE", missing.c_str(), 1), 0);
+  const test::RunResult run = RunNudgeArgs({"import", GearboxStep().string(), "-o", (dir / "d").string()}, dir);
+  unsetenv("NUDGE_OCCT_MODULE");
+  EXPECT_EQ(run.exit_code, 4) << run.err;
+  EXPECT_NE(run.err.find("nudge import: broken installation"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(missing.string()), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "d"));
   fs::remove_all(dir);
 }
 

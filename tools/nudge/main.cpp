@@ -2,6 +2,7 @@
 // parts (active obstacles) get out of the way within a play, and reporting which had to
 // move, where and by how much.
 
+#include <exception>
 #include <iostream>
 #include <string>
 
@@ -92,12 +93,19 @@ int main(int argc, char** argv) {
     return kExitInternal;
   }
 
-  if (check.Chosen()) return check.Run();
-  if (plan.Chosen()) return plan.Run();
-  if (render.Chosen()) return render.Run();
-  if (study.Chosen()) return study.Run();
-  if (import_command.Chosen()) return import_command.Run();
-  if (min_play.Chosen()) return min_play.Run();
-  if (export_command.Chosen()) return export_command.Run();
+  // A command reports bad input itself; what escapes it is a fault of nudge or of its
+  // installation (e.g. its OpenCASCADE module missing): said, with exit code 4, never an abort.
+  try {
+    if (check.Chosen()) return check.Run();
+    if (plan.Chosen()) return plan.Run();
+    if (render.Chosen()) return render.Run();
+    if (study.Chosen()) return study.Run();
+    if (import_command.Chosen()) return import_command.Run();
+    if (min_play.Chosen()) return min_play.Run();
+    if (export_command.Chosen()) return export_command.Run();
+  } catch (const std::exception& e) {
+    std::cerr << "nudge " << argv[1] << ": " << e.what() << "\n";
+    return kExitInternal;
+  }
   return kExitBadInput;
 }
