@@ -20,6 +20,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "tests/support/sanitized_build.h"
 #include "collision/make_checker.h"
 #include "core/space/interpolation.h"
 #include "core/geometry/mesh_closure.h"
@@ -346,9 +347,10 @@ TEST(Differential, TouchingShellsScene) {
 void CompareFile(const std::filesystem::path& file, const std::vector<ActiveOverride>& active = {}) {
   Scene s = LoadScene(file);
   ApplyActiveOverrides(s, active);
-  Compare(s, "uniform", false, 10000);
-  Compare(s, "near-passage", true, 10000);
-  CompareMotions(s, 500);
+  // A tenth of the samples in the sanitized build (tests/support/sanitized_build.h).
+  Compare(s, "uniform", false, test::SampleCount(10000));
+  Compare(s, "near-passage", true, test::SampleCount(10000));
+  CompareMotions(s, test::SampleCount(500));
 }
 
 TEST(Differential, OmplAppAlpha15) {

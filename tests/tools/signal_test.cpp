@@ -271,7 +271,9 @@ TEST(InterruptWhileDrawing, KeepsTheReportAndThePicturesDrawn) {
   SCOPED_TRACE("stdout:\n" + r.out + "\nstderr:\n" + r.err);
   ASSERT_TRUE(r.exited) << r.Describe();
   EXPECT_EQ(r.exit_code, 130);
-  EXPECT_LE(r.seconds - sent_at, (1.0 + 0.5) * TestTimeFactor());
+  // Finishing the picture being drawn is CPU work: stretched by the machine's load as the
+  // limit tests' allowances are (LoadStretch).
+  EXPECT_LE(r.seconds - sent_at, (1.0 + 0.5) * TestTimeFactor() * nudge::test::LoadStretch(r.cpu_seconds, r.seconds));
   EXPECT_NE(r.out.find("(interrupted: the rest not drawn)"), std::string::npos);
   const json report = ParseJson(out / "report.json");
   ASSERT_FALSE(report.is_discarded());
