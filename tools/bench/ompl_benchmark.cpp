@@ -23,6 +23,7 @@
 #include "core/util/rng.h"
 #include "core/scene/scene_loader.h"
 #include "core/space/stop_condition.h"
+#include "tools/bench/bundled_scenes.h"
 #include "tools/bench/ompl_rrt_connect.h"
 #include "tools/bench/run_statistics.h"
 
@@ -41,19 +42,18 @@ struct Verification {
   int bad_segments = 0;        ///< segments not free at res
   int bad_segments_fine = 0;   ///< segments not free at res / 10
   std::uint64_t poses_fine = 0;
+  int rejected_by_other = 0;   ///< nudge's path configurations OMPL's checker rejects
 };
 
-Verification VerifyPath(const std::vector<Pose>& poses, CollisionChecker& checker, double resolution) {
+/// `path` re-checked with `checker`, its segments moving the active parts by `interpolation`.
+Verification VerifyPath(const std::vector<Configuration>& path, CollisionChecker& checker, double resolution,
+                        ObstacleInterpolation interpolation) {
   Verification v;
-  std::vector<Configuration> path;
-  for (const Pose& p : poses) path.push_back(Configuration{p, {}});
   for (const Configuration& c : path)
     if (checker.InCollision(c)) ++v.bad_states;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    if (!checker.CheckMotion(path[i], path[i + 1], ObstacleInterpolation::kTeleport, resolution).free)
-      ++v.bad_segments;
-    const MotionCheck fine =
-        checker.CheckMotion(path[i], path[i + 1], ObstacleInterpolation::kTeleport, resolution / 10.0);
+    if (!checker.CheckMotion(path[i], path[i + 1], interpolation, resolution).free) ++v.bad_segments;
+    const MotionCheck fine = checker.CheckMotion(path[i], path[i + 1], interpolation, resolution / 10.0);
     v.poses_fine += static_cast<std::uint64_t>(fine.steps);
     if (!fine.free) ++v.bad_segments_fine;
   }
@@ -151,7 +151,12 @@ struct OmplProblem {
   std::string file;
   Scene scene;
   double resolution = 0.0;  ///< the equal table's res, and the verification's in both
+  bool active = false;      ///< has active parts: OMPL plans the naive augmented space
 };
+
+/// The target ratio median(OMPL) / median(nudge): no slower on the rigid problems, 10x
+/// faster on the active-obstacle ones (issue 20), where every nudge run must also succeed.
+double TargetRatio(const OmplProblem& problem) { return problem.active ? 10.0 : 1.0; }
 
 struct SceneResult {
   std::string name;
@@ -221,6 +226,9 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
       {
         const double cpu0 = ProcessCpuSeconds();
         const OmplRunResult o = ompl.Solve(seed, options.time_limit_s);
+        if (o.invalid_endpoint)
+          std::fprintf(stderr, "  %s: OMPL's start or goal (offsets 0) is not valid: counted as a failure\n",
+                       scene.name.c_str());
         Run r;
         r.cpu_s = ProcessCpuSeconds() - cpu0;
         r.seed = seed;
@@ -229,7 +237,11 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
         r.checks = o.validity_checks;
         r.motion_checks = o.motion_checks;
         r.path_states = o.path.size();
-        if (o.solved) r.verification = VerifyPath(o.path, *verifier, problem.resolution);
+        if (o.solved) {
+          std::vector<Configuration> path;
+          for (std::size_t i = 0; i < o.path.size(); ++i) path.push_back(Configuration{o.path[i], o.offsets[i]});
+          r.verification = VerifyPath(path, *verifier, problem.resolution, ObstacleInterpolation::kLinear);
+        }
         sr.planners[0].runs.push_back(r);
       }
       for (std::size_t p = 1; p < sr.planners.size(); ++p) {
@@ -250,19 +262,20 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
         r.motion_checks = res.counters.motion_checks;
         r.path_states = res.path.size();
         if (r.solved) {
-          std::vector<Pose> poses;
-          for (const Configuration& c : res.path) poses.push_back(c.robot);
-          r.verification = VerifyPath(poses, *verifier, problem.resolution);
+          r.verification = VerifyPath(res.path, *verifier, problem.resolution, po.interpolation);
+          for (const Configuration& c : res.path)
+            if (!ompl.IsValid(c.robot, c.offsets)) ++r.verification.rejected_by_other;
         }
         sr.planners[p].runs.push_back(r);
       }
       if (!options.quiet)
         for (const PlannerRuns& p : sr.planners) {
           const Run& r = p.runs.back();
-          std::fprintf(stderr, "  [%s] %s %s run %d: %s %.3f s (CPU %.3f s), %llu checks, path %zu states, bad segments %d (res) %d (res/10)\n",
+          std::fprintf(stderr, "  [%s] %s %s run %d: %s %.3f s (CPU %.3f s), %llu checks, path %zu states, bad segments %d (res) %d (res/10), states OMPL rejects %d\n",
                        equal ? "equal" : "defaults", scene.name.c_str(), p.name.c_str(), run,
                        r.solved ? "solved" : "timeout", r.time_s, r.cpu_s, static_cast<unsigned long long>(r.checks),
-                       r.path_states, r.verification.bad_segments, r.verification.bad_segments_fine);
+                       r.path_states, r.verification.bad_segments, r.verification.bad_segments_fine,
+                       r.verification.rejected_by_other);
         }
     }
 
@@ -303,17 +316,21 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
               "(\">=\": the median is a failure's).\n\n| Problem |");
   for (const PlannerRuns& p : results.empty() ? std::vector<PlannerRuns>{} : results.front().planners)
     std::printf(" %s |", p.name.c_str());
-  std::printf(" median(OMPL) / median(nudge) | target >= 1 |\n| --- |");
+  std::printf(" median(OMPL) / median(nudge) | target (>= 1) |\n| --- |");
   for (std::size_t i = 0; i < (results.empty() ? 0 : results.front().planners.size()); ++i) std::printf(" ---: |");
   std::printf(" ---: | --- |\n");
   nlohmann::json targets = nlohmann::json::object();
-  for (const SceneResult& sr : results) {
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const SceneResult& sr = results[i];
+    const double target = TargetRatio(problems[i]);
     std::printf("| %s |", sr.name.c_str());
     for (const PlannerRuns& p : sr.planners) std::printf(" %s |", TimesCell(p, options.time_limit_s).c_str());
     const Ratio r = MedianRatio(sr.planners[0].Stats(options.time_limit_s), sr.planners[1].Stats(options.time_limit_s));
-    const bool pass = MeetsAtLeast(r, 1.0);
-    std::printf(" %s | %s |\n", RatioText(r, 2).c_str(), Verdict(r, pass).c_str());
-    targets[sr.name] = {{"value", r.value}, {"kind", ToString(r.kind)}, {"pass", pass}};
+    const bool all_solved = sr.planners[1].Solved() == static_cast<int>(sr.planners[1].runs.size());
+    const bool pass = MeetsAtLeast(r, target) && (!problems[i].active || all_solved);
+    std::printf(" %s | %s%s |\n", RatioText(r, 2).c_str(), Verdict(r, pass).c_str(),
+                problems[i].active ? " (>= 10, nudge 100 %)" : "");
+    targets[sr.name] = {{"value", r.value}, {"kind", ToString(r.kind)}, {"target", target}, {"pass", pass}};
   }
   std::printf("\nVerification: solved paths re-checked with nudge's Bullet checker, every configuration and every "
               "segment at res and at res/10.\n\n");
@@ -354,13 +371,16 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
     std::vector<std::string> names = options.problems;
     if (names.empty()) names.assign(std::begin(kOmplProblems), std::end(kOmplProblems));
     for (const std::string& name : names) {
-      if (std::find(std::begin(kOmplProblems), std::end(kOmplProblems), name) == std::end(kOmplProblems)) {
+      const bool search = std::find(std::begin(kOmplActiveProblems), std::end(kOmplActiveProblems), name) !=
+                          std::end(kOmplActiveProblems);
+      if (!search && std::find(std::begin(kOmplProblems), std::end(kOmplProblems), name) == std::end(kOmplProblems)) {
         std::cerr << "nudge-bench ompl: --problems: unknown problem '" << name << "' (known:";
         for (const char* k : kOmplProblems) std::cerr << " " << k;
+        for (const char* k : kOmplActiveProblems) std::cerr << " " << k;
         std::cerr << ")\n";
         return 2;
       }
-      const fs::path f = dir / (name + ".cfg");
+      const fs::path f = search ? BundledModelsDir() / name / "scene.yaml" : dir / (name + ".cfg");
       if (fs::exists(f))
         files.push_back(f.string());
       else
@@ -380,12 +400,9 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
       std::cerr << "nudge-bench ompl: " << e.what() << "\n";
       return 2;
     }
-    if (!problem.scene.ActivePartIndices().empty()) {
-      std::cerr << "nudge-bench ompl: " << file << ": the OMPL comparison needs a scene with no active parts\n";
-      return 2;
-    }
+    problem.active = !problem.scene.ActivePartIndices().empty();
     try {
-      PlannerOptions teleport;  // the comparison's motions teleport (there are no active parts)
+      PlannerOptions teleport;  // nudge's motions teleport the active parts (its default)
       teleport.interpolation = ObstacleInterpolation::kTeleport;
       teleport.resolution = options.resolution;
       problem.resolution = CheckedResolution(problem.scene, teleport, options.resolution.has_value());
@@ -419,12 +436,13 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
 
 void OmplCommand::Register(CLI::App& app) {
   command_ = app.add_subcommand(
-      "ompl", "nudge's planner vs OMPL RRTConnect + FCL on scenes without active parts (the OMPL.app problems)");
-  command_->add_option("scenes", options_.scenes,
-                       "Scene files (.cfg or .yaml, no active parts); default: the --problems");
+      "ompl", "nudge's planner vs OMPL RRTConnect + FCL (the OMPL.app problems; with active parts, OMPL on the "
+              "naive augmented space SE3 x R^3k)");
+  command_->add_option("scenes", options_.scenes, "Scene files (.cfg or .yaml); default: the --problems");
   command_->add_option("--problems", options_.problems,
-                       "OMPL.app problems by name, comma-separated (default: alpha-1.5, alpha-1.2, alpha-1.1, "
-                       "alpha-1.0, Twistycool, Twistycooler, bugtrap, Home, Apartment, cubicles)")
+                       "Problems by name, comma-separated: OMPL.app's (default: alpha-1.5, alpha-1.2, alpha-1.1, "
+                       "alpha-1.0, Twistycool, Twistycooler, bugtrap, Home, Apartment, cubicles) or the bundled "
+                       "active-obstacle scenes (channel-bends, decoys-16, bugtrap-flap, key-turn, rotate-slot)")
       ->delimiter(',');
   command_->add_option("--tables", options_.tables,
                        "equal (same checking density), defaults (each planner's own) or both (default)");

@@ -1,9 +1,12 @@
 #pragma once
 // `nudge-bench ompl`: nudge's planner against OMPL's RRTConnect with FCL
-// (tools/bench/ompl_rrt_connect.h) on scenes with no active parts, by default the ten
-// OMPL.app problems of kOmplProblems (read from --omplapp-dir, default the build's
-// NUDGE_BENCH_OMPLAPP_DIR; a missing problem is skipped with a message; --problems picks
-// rows by name, positional scene files replace them).
+// (tools/bench/ompl_rrt_connect.h), by default on the ten OMPL.app problems of
+// kOmplProblems (read from --omplapp-dir, default the build's NUDGE_BENCH_OMPLAPP_DIR; a
+// missing problem is skipped with a message; --problems picks rows by name, also the
+// bundled active-obstacle scenes of kOmplActiveProblems; positional scene files replace
+// them). On a scene with active parts OMPL plans the naive augmented space SE3 x R^3k
+// (ompl_rrt_connect.h), its paths verified with the active parts moving linearly, and the
+// target is "OMPL / nudge >= 10 and every nudge run solved" (issue 20).
 //
 // Two tables (--tables equal | defaults | both):
 // - equal: both planners at the same motion-check density res (default
@@ -44,6 +47,10 @@ namespace nudge::bench {
 inline constexpr const char* kOmplProblems[] = {"alpha-1.5", "alpha-1.2", "alpha-1.1", "alpha-1.0",
                                                 "Twistycool", "Twistycooler", "bugtrap", "Home",
                                                 "Apartment", "cubicles"};
+/// The bundled search-needed scenes with active parts (models/NAME/scene.yaml), which
+/// --problems also names: OMPL plans them on the naive augmented space.
+inline constexpr const char* kOmplActiveProblems[] = {"channel-bends", "decoys-16", "bugtrap-flap", "key-turn",
+                                                      "rotate-slot"};
 
 struct OmplBenchOptions {
   std::vector<std::string> scenes;    ///< scene files; empty: `problems` in omplapp_dir
@@ -63,8 +70,8 @@ struct OmplBenchOptions {
   bool quiet = false;
 };
 
-/// Returns 0, or 2 on bad input (a scene that does not load or has active parts, an unknown
-/// problem name or table, bad --nudge-options).
+/// Returns 0, or 2 on bad input (a scene that does not load, an unknown problem name or
+/// table, bad --nudge-options).
 int RunOmplBenchmark(const OmplBenchOptions& options);
 
 class OmplCommand {

@@ -29,6 +29,22 @@
 //   seed alone.
 // Time: the wall-clock time of planner->solve() (its lazy setup included), the FCL trees
 // built beforehand (once per scene, as nudge's checker).
+//
+// Scenes with k > 0 active parts: the naive augmented space (what a designer would write
+// with OMPL alone, issue 20's "Active-obstacle problems OMPL cannot do"):
+// - space: ompl::base::CompoundStateSpace SE3 x (R^3)^k, subspace weights 1, each R^3 the
+//   world-frame offset of one active part (Scene::ActivePartIndices() order) with bounds
+//   [-play, play] per axis; start and goal: the robot's start / goal pose, every offset 0;
+// - validity: the robot against every passive part at its pose and every active part at
+//   its pose translated by its offset, as above (active parts are never checked against
+//   each other or the passive parts, core/space/collision_checker.h), and each offset
+//   inside the ball of radius play (|offset| <= play), the box corners being outside;
+// - motions: straight lines in the compound space (an active part slides along with the
+//   robot; nudge's teleportation is not something OMPL knows); each R^3's longest valid
+//   segment is `res` as for the robot's position (fraction res / (2 sqrt(3) play)), so the
+//   step count is the max of the robot's and every part's;
+// - sampling: the SE(3) component as above, each offset uniform in its box (the ball
+//   constraint rejects the corners), each component from its own seeded RNG.
 
 #include <cstdint>
 #include <memory>
@@ -44,6 +60,8 @@ struct OmplRunResult {
   bool solved = false;       ///< an exact solution within the time limit
   double time_s = 0.0;
   std::vector<Pose> path;    ///< RRTConnect's raw path (not simplified), start to goal
+  std::vector<std::vector<Eigen::Vector3d>> offsets;  ///< per path state, the active parts' offsets
+  bool invalid_endpoint = false;  ///< start or goal (offsets 0) is not valid: nothing planned
   std::uint64_t validity_checks = 0;  ///< state validity checker calls
   std::uint64_t motion_checks = 0;    ///< checkMotion calls (valid + invalid)
 };
@@ -59,14 +77,20 @@ struct OmplResolution {
 
 class OmplRrtConnect {
  public:
-  /// Builds the FCL geometry of `scene` (active parts are treated at their poses, i.e. as
-  /// passive: the comparison is meant for scenes with none). resolution > 0 as above, or
+  /// Builds the FCL geometry of `scene` and its space (SE(3), or the augmented space when
+  /// the scene has active parts, see above). resolution > 0 as above, or
   /// nullopt for OMPL's default fractions; range: RRTConnect's range, nullopt for OMPL's
   /// default.
   OmplRrtConnect(const Scene& scene, std::optional<double> resolution, std::optional<double> range);
   ~OmplRrtConnect();
   OmplRrtConnect(const OmplRrtConnect&) = delete;
   OmplRrtConnect& operator=(const OmplRrtConnect&) = delete;
+
+  /// Active parts of the space (0: the plain SE(3) problem).
+  std::size_t ActiveCount() const;
+  /// OMPL's validity checker at the robot pose `robot` with the active parts at `offsets`
+  /// (ActiveCount() of them), counted in no run: cross-checks the two planners' checkers.
+  bool IsValid(const Pose& robot, const std::vector<Eigen::Vector3d>& offsets) const;
 
   /// One run from scene.robot.start to scene.robot.goal with a fresh planner.
   OmplRunResult Solve(std::uint64_t seed, double time_limit_s);

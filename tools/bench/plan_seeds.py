@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """`nudge plan` at its defaults over seeds 1..N of bundled scenes, one run after another.
 
-Usage: plan_seeds.py NUDGE_BINARY OUT.json SCENE[,SCENE...] [SEEDS=10] [LIMIT_S=30]
+Usage: plan_seeds.py NUDGE_BINARY OUT.json SCENE[,SCENE...] [SEEDS=10] [LIMIT_S=30] [PLAN_ARGS]
+
+PLAN_ARGS: more `nudge plan` options as one argument, e.g. '--bidirectional' (default none).
 
 Per run (printed as a JSON line and written to OUT.json): status, search time (report.json's
 time_s), wall and CPU time of the process, iterations, nodes, collision checks, and the
@@ -39,6 +41,7 @@ def main():
     binary, out_json, scenes = sys.argv[1], sys.argv[2], sys.argv[3].split(',')
     seeds = int(sys.argv[4]) if len(sys.argv) > 4 else 10
     limit = sys.argv[5] if len(sys.argv) > 5 else '30'
+    extra = sys.argv[6].split() if len(sys.argv) > 6 else []
     needed = needed_parts()
     rows = []
     scratch = tempfile.mkdtemp(prefix='plan_seeds_')
@@ -48,7 +51,7 @@ def main():
             before = resource.getrusage(resource.RUSAGE_CHILDREN)
             t0 = time.time()
             p = subprocess.run([binary, 'plan', os.path.join(MODELS, scene, 'scene.yaml'), '-o', out,
-                                '--seed', str(seed), '--time-limit', limit, '--no-pictures'],
+                                '--seed', str(seed), '--time-limit', limit, '--no-pictures'] + extra,
                                capture_output=True, text=True)
             wall = time.time() - t0
             after = resource.getrusage(resource.RUSAGE_CHILDREN)
