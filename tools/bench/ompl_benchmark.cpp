@@ -328,7 +328,12 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
     const Ratio r = MedianRatio(sr.planners[0].Stats(options.time_limit_s), sr.planners[1].Stats(options.time_limit_s));
     const bool all_solved = sr.planners[1].Solved() == static_cast<int>(sr.planners[1].runs.size());
     const bool pass = MeetsAtLeast(r, target) && (!problems[i].active || all_solved);
-    std::printf(" %s | %s%s |\n", RatioText(r, 2).c_str(), Verdict(r, pass).c_str(),
+    // OMPL's median at the limit and nudge's not: the ratio is only a lower bound, so a miss
+    // says the limit was too short to show the target, not that nudge is too slow.
+    const std::string verdict = !pass && r.kind == RatioKind::kLowerBound && (!problems[i].active || all_solved)
+                                    ? "FAIL (undecided: OMPL's median at the time limit)"
+                                    : Verdict(r, pass);
+    std::printf(" %s | %s%s |\n", RatioText(r, 2).c_str(), verdict.c_str(),
                 problems[i].active ? " (>= 10, nudge 100 %)" : "");
     targets[sr.name] = {{"value", r.value}, {"kind", ToString(r.kind)}, {"target", target}, {"pass", pass}};
   }
