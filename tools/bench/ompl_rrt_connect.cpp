@@ -279,8 +279,6 @@ OmplRrtConnect::OmplRrtConnect(const Scene& scene, std::optional<double> resolut
 
 OmplRrtConnect::~OmplRrtConnect() = default;
 
-std::size_t OmplRrtConnect::ActiveCount() const { return impl_->active.size(); }
-
 bool OmplRrtConnect::IsValid(const Pose& robot, const std::vector<Eigen::Vector3d>& offsets) const {
   Impl& m = *impl_;
   NUDGE_DEMAND(offsets.size() == m.active.size(), "OmplRrtConnect::IsValid: wrong offset count");

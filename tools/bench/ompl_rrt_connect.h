@@ -86,10 +86,8 @@ class OmplRrtConnect {
   OmplRrtConnect(const OmplRrtConnect&) = delete;
   OmplRrtConnect& operator=(const OmplRrtConnect&) = delete;
 
-  /// Active parts of the space (0: the plain SE(3) problem).
-  std::size_t ActiveCount() const;
   /// OMPL's validity checker at the robot pose `robot` with the active parts at `offsets`
-  /// (ActiveCount() of them), counted in no run: cross-checks the two planners' checkers.
+  /// (one per active part), counted in no run: cross-checks the two planners' checkers.
   bool IsValid(const Pose& robot, const std::vector<Eigen::Vector3d>& offsets) const;
 
   /// One run from scene.robot.start to scene.robot.goal with a fresh planner.
