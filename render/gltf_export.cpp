@@ -6,6 +6,7 @@
 #include <limits>
 #include <type_traits>
 #include <sstream>
+#include <utility>
 
 #include <tiny_gltf.h>
 
@@ -20,10 +21,15 @@ namespace {
 constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT;
 constexpr int kUint = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
 
+/// Throws StopRequested once `stop` is reached, asked every 65,536th `i`.
+void PollExportStop(std::size_t i, const StopSignal& stop) {
+  if ((i & 0xffff) == 0xffff) stop.ThrowIfStopped();
+}
+
 /// The model under construction with its one binary buffer.
 class ModelBuilder {
  public:
-  ModelBuilder() {
+  explicit ModelBuilder(StopSignal stop) : stop_(std::move(stop)) {
     model_.asset.version = "2.0";
     model_.asset.generator = std::string("nudge ") + NUDGE_VERSION;
     model_.buffers.emplace_back();
@@ -71,16 +77,22 @@ class ModelBuilder {
     std::vector<float> positions;
     positions.reserve(3 * mesh.vertices.size());
     std::vector<double> min(3, std::numeric_limits<double>::infinity()), max(3, -min[0]);
-    for (const Eigen::Vector3d& v : mesh.vertices)
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+      PollExportStop(i, stop_);
+      const Eigen::Vector3d& v = mesh.vertices[i];
       for (int a = 0; a < 3; ++a) {
         const auto f = static_cast<float>(v[a]);
         positions.push_back(f);
         min[a] = std::min<double>(min[a], f);
         max[a] = std::max<double>(max[a], f);
       }
+    }
     std::vector<std::uint32_t> indices;
     indices.reserve(3 * mesh.triangles.size());
-    for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      PollExportStop(i, stop_);
+      indices.insert(indices.end(), mesh.triangles[i].begin(), mesh.triangles[i].end());
+    }
     tinygltf::Primitive primitive;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
     primitive.material = material;
@@ -97,6 +109,7 @@ class ModelBuilder {
   tinygltf::Model& Model() { return model_; }
 
  private:
+  StopSignal stop_;
   tinygltf::Model model_;
 };
 
@@ -140,7 +153,9 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
   for (const Part& p : scene.parts) bodies.push_back(&p);
   for (const Body* b : bodies) counted.triangles_in += b->mesh.TriangleCount();
 
-  ModelBuilder builder;
+  const StopSignal& stop = options.stop;
+  stop.ThrowIfStopped();
+  ModelBuilder builder(stop);
   const int robot_material = builder.Material("robot", Palette::kRobot);
   const int active_material = builder.Material("active part", Palette::kActive);
   const int passive_material = builder.Material("passive part", Palette::kPassive);
@@ -155,6 +170,7 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
                                            : path.front();
   std::vector<int> part_node(scene.parts.size(), -1);
   for (std::size_t b = 0; b < bodies.size(); ++b) {
+    stop.ThrowIfStopped();
     const Body& body = *bodies[b];
     const bool is_robot = b == 0;
     const Part* part = is_robot ? nullptr : &scene.parts[b - 1];
@@ -163,7 +179,7 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
                                        static_cast<double>(body.mesh.TriangleCount()) /
                                        static_cast<double>(std::max<std::size_t>(counted.triangles_in, 1))));
     const bool over = counted.triangles_in > options.triangle_budget && body.mesh.TriangleCount() > share;
-    const ClusteredMesh shown = over ? ClusterToTriangleCount(body.mesh, share) : ClusteredMesh{body.mesh, 0.0};
+    const ClusteredMesh shown = over ? ClusterToTriangleCount(body.mesh, share, stop) : ClusteredMesh{body.mesh, 0.0};
     counted.triangles_out += shown.mesh.TriangleCount();
     const int material = is_robot ? robot_material : part->Active() ? active_material : passive_material;
     tinygltf::Node node;
@@ -205,7 +221,9 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
         builder.Accessor(key_times, TINYGLTF_TYPE_SCALAR, 1, 0, {key_times.front()}, {key_times.back()});
     std::vector<float> translations, rotations;
     Eigen::Quaterniond previous = path.front().robot.rotation;
-    for (const Configuration& c : path) {
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      PollExportStop(i, stop);
+      const Configuration& c = path[i];
       for (int a = 0; a < 3; ++a) translations.push_back(static_cast<float>(c.robot.position[a]));
       Eigen::Quaterniond q = c.robot.rotation;
       if (q.dot(previous) < 0.0) q.coeffs() = -q.coeffs();
@@ -249,6 +267,7 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
   }
   model.buffers[0].data.resize((model.buffers[0].data.size() + 3) / 4 * 4, 0);
 
+  stop.ThrowIfStopped();  // the serialisation: about 50 ms for a 10 MB file, not polled
   std::ostringstream out;
   tinygltf::TinyGLTF writer;
   NUDGE_DEMAND(writer.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/false, /*writeBinary=*/true),

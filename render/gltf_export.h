@@ -33,11 +33,16 @@
 
 #include "core/scene/scene.h"
 #include "core/space/plan_result.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge::render {
 
 struct GltfExportOptions {
   std::size_t triangle_budget = 400'000;
+  /// Asked before each body and every 65,536 vertices, triangles or keys (a scene with a
+  /// million-triangle part takes seconds): once it is reached, PathGlb throws StopRequested
+  /// and nothing is returned (`nudge plan` then writes no path.glb: docs/report-format.md).
+  StopSignal stop;
 };
 
 struct GltfExportStats {
@@ -48,6 +53,7 @@ struct GltfExportStats {
 
 /// The bytes of the .glb file. The path's configurations must have one offset per active
 /// part (else it aborts); an empty path gives the scene at the start pose, no animation.
+/// Throws StopRequested when options.stop is reached before the file is complete.
 std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation mode,
                     const GltfExportOptions& options = {}, GltfExportStats* stats = nullptr);
 

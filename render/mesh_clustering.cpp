@@ -13,8 +13,13 @@ struct Cluster {
   std::uint32_t index = 0;
 };
 
+/// Throws StopRequested once `stop` is reached, asked every 65,536th `i`.
+void PollClusteringStop(std::size_t i, const StopSignal& stop) {
+  if ((i & 0xffff) == 0xffff) stop.ThrowIfStopped();
+}
+
 /// The mesh on a grid of `cells` cells along the box's longest side.
-ClusteredMesh Clustered(const TriangleMesh& mesh, const Aabb& box, int cells) {
+ClusteredMesh Clustered(const TriangleMesh& mesh, const Aabb& box, int cells, const StopSignal& stop) {
   const double extent = std::max(box.Size().maxCoeff(), 1e-300);
   const double cell = extent / cells;
   const auto key_of = [&](const Eigen::Vector3d& v) {
@@ -29,6 +34,7 @@ ClusteredMesh Clustered(const TriangleMesh& mesh, const Aabb& box, int cells) {
   for (const auto& t : mesh.triangles)
     for (const std::uint32_t v : t) used[v] = true;
   for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    PollClusteringStop(v, stop);
     if (!used[v]) continue;
     vertex_key[v] = key_of(mesh.vertices[v]);
     Cluster& c = clusters[vertex_key[v]];
@@ -42,7 +48,9 @@ ClusteredMesh Clustered(const TriangleMesh& mesh, const Aabb& box, int cells) {
     out.mesh.vertices.push_back(c.sum / c.count);
   }
   std::vector<std::array<std::uint32_t, 3>> sorted;  // to drop repeats, whatever their winding
-  for (const auto& t : mesh.triangles) {
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    PollClusteringStop(i, stop);
+    const auto& t = mesh.triangles[i];
     const std::array<std::uint32_t, 3> m = {clusters[vertex_key[t[0]]].index, clusters[vertex_key[t[1]]].index,
                                             clusters[vertex_key[t[2]]].index};
     if (m[0] == m[1] || m[1] == m[2] || m[0] == m[2]) continue;
@@ -55,6 +63,7 @@ ClusteredMesh Clustered(const TriangleMesh& mesh, const Aabb& box, int cells) {
     std::sort(t.begin(), t.end());
     return t;
   };
+  stop.ThrowIfStopped();
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const auto ca = canonical(a), cb = canonical(b);
     return ca != cb ? ca < cb : a < b;
@@ -71,16 +80,17 @@ ClusteredMesh Clustered(const TriangleMesh& mesh, const Aabb& box, int cells) {
 
 }  // namespace
 
-ClusteredMesh ClusterToTriangleCount(const TriangleMesh& mesh, std::size_t max_triangles) {
+ClusteredMesh ClusterToTriangleCount(const TriangleMesh& mesh, std::size_t max_triangles,
+                                     const StopSignal& stop) {
   if (mesh.TriangleCount() <= max_triangles) return {mesh, 0.0};
   max_triangles = std::max<std::size_t>(max_triangles, 1);
   const Aabb box = mesh.Bounds();
   // The finest grid that fits, to within 5 % of its cell count: doubling from 8 cells until
   // a grid is too fine, then bisection (one cell per axis leaves nothing, which fits).
   int low = 1, high = 8;
-  ClusteredMesh best = Clustered(mesh, box, low);
+  ClusteredMesh best = Clustered(mesh, box, low, stop);
   for (;;) {
-    ClusteredMesh m = Clustered(mesh, box, high);
+    ClusteredMesh m = Clustered(mesh, box, high, stop);
     if (m.mesh.TriangleCount() > max_triangles) break;
     low = high;
     best = std::move(m);
@@ -89,7 +99,7 @@ ClusteredMesh ClusterToTriangleCount(const TriangleMesh& mesh, std::size_t max_t
   }
   while (high - low > std::max(1, low / 20)) {
     const int mid = low + (high - low) / 2;
-    ClusteredMesh m = Clustered(mesh, box, mid);
+    ClusteredMesh m = Clustered(mesh, box, mid, stop);
     if (m.mesh.TriangleCount() <= max_triangles) {
       low = mid;
       best = std::move(m);

@@ -9,6 +9,7 @@
 #include <cstddef>
 
 #include "core/geometry/triangle_mesh.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge::render {
 
@@ -20,6 +21,9 @@ struct ClusteredMesh {
 /// `mesh` itself when it has at most `max_triangles` triangles; otherwise the finest grid
 /// (cells per axis of the box's longest side, found by bisection) whose clustered mesh has
 /// at most `max_triangles` (at least 1). Reversed copies are dropped; unused vertices too.
-ClusteredMesh ClusterToTriangleCount(const TriangleMesh& mesh, std::size_t max_triangles);
+/// `stop` is polled every 65,536 vertices or triangles (a million-triangle mesh takes
+/// seconds): once it is reached, StopRequested is thrown.
+ClusteredMesh ClusterToTriangleCount(const TriangleMesh& mesh, std::size_t max_triangles,
+                                     const StopSignal& stop = StopSignal());
 
 }  // namespace nudge::render

@@ -2,8 +2,9 @@
 // The pictures of one `nudge plan` run and its report page, written into the report
 // folder next to report.json:
 //   overview.png               the whole scene along the path (render/scene_views.h)
-//   closest.png                when no path was found: the configuration where the search
-//                              came closest to the goal (PlanReport::diagnosis)
+//   closest.png                when no path was found: a close-up of the configuration where
+//                              the search came closest to the goal and of the parts in the
+//                              way there (PlanReport::diagnosis; ClosestView)
 //   closeup-NAME.png           per active part that moved, at its largest displacement
 //   displacement.png           the displacement chart (render/chart.h), when there is a
 //                              path and an active part

@@ -305,9 +305,7 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
   v.overlay.subtitle = path.empty() ? "start and goal of the robot (no path)"
                                     : std::to_string(path.size()) + " configurations from start to goal, " +
                                           std::to_string(poses.size()) + " poses numbered from the start" +
-                                          (any_arrow ? "; red arrows: where each moved part has to go (drawn longer "
-                                                       "than the move, see the labels)"
-                                                     : "");
+                                          (any_arrow ? "; red arrows: where the moved parts go (drawn longer)" : "");
   v.overlay.legend = Legend(scene, false, any_arrow, path.size() >= 2, true);
   v.overlay.units = UnitsText(scene.units);
   v.overlay.axes = true;
@@ -567,6 +565,111 @@ PictureView CloseUpView(Renderer& renderer, const Scene& scene, const Path& path
   v.framed_points_W = layout.framed;
   rs.camera = Frame(layout.framed, view, options, layout.section);
   WriteCloseUpOverlay(v.overlay, scene, path, layout);
+  return v;
+}
+
+PictureView ClosestView(const Scene& scene, const Configuration& closest, const std::vector<std::size_t>& contacts,
+                        const std::string& title, const ViewOptions& options) {
+  const auto active = scene.ActivePartIndices();
+  NUDGE_DEMAND(closest.offsets.size() == active.size(), "ClosestView: one offset per active part");
+  PictureView v;
+  RenderScene& rs = v.scene;
+  rs.background = Palette::kBackground;
+  const Meshes meshes = AddMeshes(scene, rs);
+  const auto pose_of = [&](std::size_t i) {
+    const int q = ActiveOrdinal(scene, i);
+    return q < 0 ? scene.parts[i].pose : Displaced(scene.parts[i], closest.offsets[q]);
+  };
+  // Framed: the robot, and each contact part's box cut to the robot's box grown by half its
+  // middle extent (a long peg's width, not its length) on every side.
+  const Aabb robot_box = WorldBounds(scene.robot.mesh, closest.robot);
+  Eigen::Vector3d extent = robot_box.Size();
+  std::sort(extent.data(), extent.data() + 3);
+  Aabb near = robot_box;
+  const double margin = std::max(0.5 * extent[1], 1e-9);
+  near.min -= Eigen::Vector3d::Constant(margin);
+  near.max += Eigen::Vector3d::Constant(margin);
+  std::vector<Eigen::Vector3d> framed = Corners(robot_box);
+  for (const std::size_t i : contacts) {
+    Aabb box = WorldBounds(scene.parts[i].mesh, pose_of(i));
+    box.min = box.min.cwiseMax(near.min);
+    box.max = box.max.cwiseMin(near.max);
+    if ((box.max - box.min).minCoeff() >= 0.0) Append(framed, Corners(box));
+  }
+  const double size = Diagonal(framed);
+  Aabb section;
+  for (const Eigen::Vector3d& p : framed) section.Extend(p);
+  section.min -= Eigen::Vector3d::Constant(0.1 * size);
+  section.max += Eigen::Vector3d::Constant(0.1 * size);
+  rs.section = section;
+  const auto in_contact = [&](std::size_t i) { return std::find(contacts.begin(), contacts.end(), i) != contacts.end(); };
+  bool any_ghost = false;
+  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    const Part& p = scene.parts[i];
+    const Pose pose = pose_of(i);
+    if (!Intersects(WorldBounds(p.mesh, pose), section)) continue;
+    if (!p.Active()) {
+      AddObject(rs, meshes.parts[i], pose, in_contact(i) ? Palette::kPassive : kPassiveContext, options.shading);
+      continue;
+    }
+    AddObject(rs, meshes.parts[i], pose, in_contact(i) ? Palette::kActive : kOtherActive, options.shading);
+    if ((pose.position - p.pose.position).norm() > 0.0) {
+      AddObject(rs, meshes.parts[i], p.pose, Palette::kActiveGhost, options.shading, true);
+      any_ghost = true;
+    }
+  }
+  AddObject(rs, meshes.robot, closest.robot, Palette::kRobot, options.shading);
+  const bool goal_shown = Intersects(WorldBounds(scene.robot.mesh, scene.robot.goal), section);
+  if (goal_shown) AddObject(rs, meshes.robot, scene.robot.goal, Palette::kRobotGhost, options.shading);
+  // Towards the goal: from the robot's box centre, at most a third of the view.
+  const Eigen::Vector3d to_goal = scene.robot.goal.position - closest.robot.position;
+  if (to_goal.norm() > 1e-9 * (1.0 + size)) {
+    Arrow a;
+    a.from = robot_box.Centre();
+    a.to = a.from + to_goal.normalized() * std::min(to_goal.norm(), size / 3.0);
+    a.colour = Palette::kTrace;
+    a.radius = 0.003 * size;
+    a.on_top = true;
+    rs.arrows.push_back(a);
+    v.overlay.keep_clear_W.push_back({a.from, a.to});
+    Append(framed, {a.from, a.to});
+    v.overlay.labels.push_back({a.to, "to the goal", FormatLength(to_goal.norm()) + " " + UnitsText(scene.units),
+                                Palette::kTrace});
+  }
+  v.framed_points_W = framed;
+  // From the overview's direction, but from below when the robot is below the parts in its
+  // way (seen from above, a plate would hide it).
+  Eigen::Vector3d view = -options.overview_from;
+  Aabb contact_box;
+  for (const std::size_t i : contacts) {
+    const Aabb b = WorldBounds(scene.parts[i].mesh, pose_of(i));
+    contact_box.Extend(b.min.cwiseMax(section.min));
+    contact_box.Extend(b.max.cwiseMin(section.max));
+  }
+  if (!contacts.empty() && robot_box.Centre().z() < contact_box.Centre().z() - 1e-9 * size)
+    view.z() = std::abs(view.z());
+  rs.camera = Frame(framed, view, options, section);
+  v.overlay.labels.push_back(
+      {LabelAnchor(scene.robot.mesh, closest.robot), scene.robot.name, "robot, closest to the goal", Palette::kRobot});
+  for (const std::size_t i : contacts) {
+    const Part& p = scene.parts[i];
+    const int q = ActiveOrdinal(scene, i);
+    const std::string detail =
+        q < 0 ? "in the way (passive)"
+              : "in the way (active, moved " + DisplacementText(closest.offsets[q], scene.units) + " of play " +
+                    FormatLength(p.play) + " " + UnitsText(scene.units) + ")";
+    Aabb shown = WorldBounds(p.mesh, pose_of(i));
+    shown.min = shown.min.cwiseMax(section.min);
+    shown.max = shown.max.cwiseMin(section.max);
+    v.overlay.labels.push_back({shown.Centre(), p.name, detail, q < 0 ? Colour{0.35, 0.35, 0.38, 1.0} : Palette::kActive});
+  }
+  v.overlay.title = title;
+  v.overlay.subtitle = "a close-up: the robot where the search came closest to the goal and the parts in its way there";
+  v.overlay.legend = Legend(scene, any_ghost, false, false, false);
+  if (goal_shown) v.overlay.legend.insert(v.overlay.legend.begin() + 1, {Palette::kRobotGhost, "robot at its goal"});
+  v.overlay.legend.push_back({Palette::kTrace, "towards the goal", true});
+  v.overlay.units = UnitsText(scene.units);
+  v.overlay.axes = true;
   return v;
 }
 

@@ -82,6 +82,20 @@ BindingPose FindBindingPose(const Scene& scene, const Path& path, const PartDisp
 PictureView ConfigurationView(const Scene& scene, const Configuration& configuration, const std::string& title,
                               const ViewOptions& options = {});
 
+/// The close-up of a failed search's closest configuration (core/analysis/failure_diagnosis.h,
+/// closest.png): the robot there (blue), the parts in contact there (`contacts`, scene part
+/// indices: passive ones opaque grey, active ones orange at their offsets with their
+/// ghosts), framed on the robot and on the pieces of those parts within half the robot's
+/// middle extent of its box (a large plate or housing does not fill the picture; a long
+/// peg lying across one still shows its length); a section box 10% of
+/// that size larger on every side cuts everything else (other parts faint). The robot at
+/// its goal pose is a translucent ghost when it lies in the section, and a dark blue arrow
+/// points from the robot towards the goal position (at most a third of the view,
+/// labelled with the distance). Labels: the robot, each part in contact ("in the way").
+/// Seen from the overview's direction.
+PictureView ClosestView(const Scene& scene, const Configuration& closest, const std::vector<std::size_t>& contacts,
+                        const std::string& title, const ViewOptions& options = {});
+
 /// "1.6 mm towards +x" (3 significant digits; units "units" for an OMPL.app problem).
 std::string DisplacementText(const Eigen::Vector3d& displacement, Units units);
 

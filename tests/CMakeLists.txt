@@ -83,6 +83,18 @@ if(Python3_Interpreter_FOUND AND TARGET nudge)
                    $<TARGET_FILE:nudge> ${PROJECT_SOURCE_DIR}/models/slot-tab/scene.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser_test)
   set_tests_properties(report_viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # The same for `nudge min-play`'s page: its witness's pictures and 3D view.
+  add_test(NAME min_play_viewer_in_browser
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_browser_test.py
+                   $<TARGET_FILE:nudge> ${PROJECT_SOURCE_DIR}/models/slot-tab/scene.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/min_play_viewer_browser_test min-play)
+  set_tests_properties(min_play_viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # path.glb against the glTF 2.0 specification's rules (Debian packages no validator).
+  add_test(NAME path_glb_structure
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/glb_structure.py
+                   $<TARGET_FILE:nudge> ${PROJECT_SOURCE_DIR}/models/slot-tab/scene.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/glb_structure_test)
+  set_tests_properties(path_glb_structure PROPERTIES TIMEOUT 120)
 endif()
 
 # Fuzz targets: their corpora replay as ordinary tests in every build; the libFuzzer

@@ -256,6 +256,8 @@ json ToJson(const PlanReport& r) {
                                             {"quaternion", json::array({q.w(), q.x(), q.y(), q.z()})}}
                                      : json(nullptr)}};
   }
+  j["path_glb"] = r.path_glb_missing.empty() ? json("path.glb") : json(nullptr);
+  j["path_glb_missing"] = r.path_glb_missing.empty() ? json(nullptr) : json(r.path_glb_missing);
   j["total_time_s"] = r.total_time_s;
   return j;
 }

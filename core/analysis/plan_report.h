@@ -91,6 +91,10 @@ struct PlanReport {
   /// Set for a removal goal: report.json's "goal" ({"remove": {direction, margin}, "reached":
   /// {position, quaternion}}); absent for a goal pose.
   std::optional<RemovalGoalReport> removal;
+  /// Why the report folder has no path.glb (report.json's "path_glb" is then null and
+  /// "path_glb_missing" says this), or empty when it was written: the time limit or an
+  /// interrupt came before or while it was built, or the scene was not read.
+  std::string path_glb_missing;
 };
 
 /// What the stages of one run produced, in the order they ran: the report is made of

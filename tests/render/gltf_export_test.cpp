@@ -4,6 +4,7 @@
 
 #include "render/gltf_export.h"
 
+#include <atomic>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -146,6 +147,37 @@ TEST(GltfExport, ABodyAboveItsShareOfTheBudgetIsSimplified) {
   const tinygltf::Accessor& positions = model.accessors.at(mesh.primitives[0].attributes.at("POSITION"));
   EXPECT_NEAR(positions.minValues[0], -5.0, 0.5);
   EXPECT_NEAR(positions.maxValues[1], 5.0, 0.5);
+}
+
+// The export asks the stop (issue 22: `nudge plan` builds path.glb after its search, and a
+// million-triangle part takes seconds): once it is reached, nothing is returned.
+TEST(GltfExport, AReachedStopEndsTheExportWithoutAFile) {
+  Scene scene = test::ThreeBoxes();
+  scene.parts[1].mesh = test::Sheet(200, 10.0);  // 80,000 triangles: simplified, polled inside
+  std::atomic<bool> interrupt{true};
+  GltfExportOptions options;
+  options.triangle_budget = 2000;
+  options.stop = StopSignal(&interrupt, std::nullopt);
+  try {
+    (void)PathGlb(scene, TurningPath(), ObstacleInterpolation::kTeleport, options);
+    ADD_FAILURE() << "PathGlb returned although its stop was reached";
+  } catch (const StopRequested& e) {
+    EXPECT_EQ(e.Status(), PlanStatus::kInterrupted);
+  }
+  options.stop = StopSignal(nullptr, StopSignal::Clock::now());  // the deadline passed
+  try {
+    (void)PathGlb(scene, {}, ObstacleInterpolation::kTeleport, options);
+    ADD_FAILURE() << "PathGlb returned past its deadline";
+  } catch (const StopRequested& e) {
+    EXPECT_EQ(e.Status(), PlanStatus::kTimeout);
+  }
+  // Not reached: the same file as without a stop.
+  interrupt = false;
+  options.stop = StopSignal(&interrupt, std::nullopt);
+  GltfExportOptions unstopped;
+  unstopped.triangle_budget = 2000;
+  EXPECT_EQ(PathGlb(scene, TurningPath(), ObstacleInterpolation::kTeleport, options),
+            PathGlb(scene, TurningPath(), ObstacleInterpolation::kTeleport, unstopped));
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include "render/mesh_clustering.h"
 
+#include <atomic>
+
 #include <gtest/gtest.h>
 
 #include "tests/render/render_test_util.h"
@@ -32,6 +34,15 @@ TEST(MeshClustering, ALargeMeshFitsItsCountAndItsBox) {
     for (const auto& t : c.mesh.triangles)
       EXPECT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
   }
+}
+
+// Polled inside one grid's pass, not only between grids: a million triangles take seconds.
+TEST(MeshClustering, AReachedStopThrowsWithinTheFirstGrid) {
+  const TriangleMesh sheet = Sheet(200);  // 80,000 triangles, 40,401 vertices
+  std::atomic<bool> interrupt{true};
+  EXPECT_THROW(ClusterToTriangleCount(sheet, 1000, StopSignal(&interrupt, std::nullopt)), StopRequested);
+  interrupt = false;
+  EXPECT_LE(ClusterToTriangleCount(sheet, 1000, StopSignal(&interrupt, std::nullopt)).mesh.TriangleCount(), 1000u);
 }
 
 TEST(MeshClustering, RepeatedTrianglesAreKeptOnce) {

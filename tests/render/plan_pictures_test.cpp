@@ -12,6 +12,7 @@
 #include "core/analysis/part_displacement.h"
 #include "render/png.h"
 #include "tests/core/file_text.h"
+#include "tests/render/picture_test_util.h"
 #include "tests/render/render_test_util.h"
 
 namespace nudge::render {
@@ -37,21 +38,9 @@ PlanReport WitnessReport(const Scene& scene) {
   return r;
 }
 
-// An empty scratch folder for one test.
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("nudge_plan_pictures_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path FreshDir(const std::string& name) { return test::FreshPictureDir("plan_pictures", name); }
 
-// Pictures small enough to draw quickly.
-PlanPictureOptions SmallPictures() {
-  PlanPictureOptions options;
-  options.view.width = 400;
-  options.view.height = 300;
-  return options;
-}
+using test::SmallPictures;
 
 TEST(FileNameFragment, ReplacesUnsafeCharacters) {
   EXPECT_EQ(FileNameFragment("screw-B"), "screw-B");

@@ -200,6 +200,39 @@ TEST(OverviewView, NumbersItsPosesFromTheStart) {
   EXPECT_NE(view.overlay.subtitle.find("4 poses numbered from the start"), std::string::npos) << view.overlay.subtitle;
 }
 
+// closest.png (issue 22): a close-up of the robot and of the parts in its way, not the
+// whole scene: a large plate in contact is framed only near the robot.
+TEST(ClosestView, FramesTheRobotAndTheNearPieceOfALargePartInTheWay) {
+  const Scene scene = test::SlotTab();
+  Configuration c;
+  c.offsets = {Eigen::Vector3d(1.0, 0, 0)};
+  // The peg upright beside the tab, its top into the plate's underside.
+  c.robot.position = Eigen::Vector3d(20, 0, 0);
+  const Aabb peg = WorldBounds(scene.robot.mesh, c.robot);
+  c.robot.position.z() = -5.0 - peg.max.z() + 2.0;
+  const std::size_t plate = static_cast<std::size_t>(scene.FindPart("plate"));
+  const std::size_t tab = static_cast<std::size_t>(scene.FindPart("tab"));
+  const PictureView view = ClosestView(scene, c, {plate, tab}, "slot-tab: closest", {});
+  const Image image = RenderPicture(test::SharedRenderer(), view);
+  test::SaveForInspection(image, "slot_tab_closest.png");
+  Aabb framed;
+  for (const Eigen::Vector3d& p : view.framed_points_W) framed.Extend(p);
+  const double plate_size = scene.parts[plate].WorldBounds().Size().head<2>().norm();
+  EXPECT_LT(framed.Size().head<2>().norm(), 0.5 * plate_size) << "the whole plate is framed: no close-up";
+  ASSERT_TRUE(view.scene.section.has_value());
+  const std::map<Role, int> n = RoleCounts(image);
+  EXPECT_GT(n.count(Role::kRobot) ? n.at(Role::kRobot) : 0, 1000) << "the robot is hidden";
+  bool plate_label = false, tab_label = false;
+  for (const auto& label : view.overlay.labels) {
+    plate_label = plate_label || (label.text == "plate" && label.detail == "in the way (passive)");
+    tab_label = tab_label || (label.text == "tab" && label.detail.find("moved 1 mm towards +x of play 3 mm") !=
+                                                          std::string::npos);
+  }
+  EXPECT_TRUE(plate_label);
+  EXPECT_TRUE(tab_label);
+  ExpectFramed(view, 1600, 1200);
+}
+
 TEST(DisplacementText, WordsAndUnits) {
   EXPECT_EQ(DisplacementText(Eigen::Vector3d(1.6, 0, 0), Units::kMillimetre), "1.6 mm towards +x");
   EXPECT_EQ(DisplacementText(Eigen::Vector3d(0, -0.0123, 0), Units::kUnspecified), "0.0123 units towards -y");

@@ -37,9 +37,11 @@ TEST(HonestWords, ATypoGetsTheNearestOptionAndTheCommandsHelp) {
       << run.err;
   EXPECT_NE(run.err.find("Run 'nudge plan --help' for usage."), std::string::npos) << run.err;
   EXPECT_EQ(run.err.find("Run 'nudge --help'"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("not expected"), std::string::npos) << "said once, as an unknown option: " << run.err;
   const Said far = Nudge("check " + SlotTab() + " --frobnicate", "typo-far");
   EXPECT_EQ(far.exit_code, 2);
   EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << "nothing is near: " << far.err;
+  EXPECT_NE(far.err.find("nudge check: unknown option --frobnicate\n"), std::string::npos) << far.err;
   EXPECT_NE(far.err.find("Run 'nudge check --help'"), std::string::npos) << far.err;
 }
 

@@ -317,6 +317,35 @@ TEST(PlanCommand, IterationLimitIsExitOneWithATimeoutReport) {
   EXPECT_EQ(report["postprocess"]["ran"], false);
   EXPECT_NE(run.out.find("not solved"), std::string::npos) << run.out;
   EXPECT_EQ(ReadFileText(dir / "out" / "path.csv"), "index,x,y,z,qw,qx,qy,qz,angle_deg,axis_x,axis_y,axis_z\n");
+  // An iteration limit is no stop: the scene at start is in path.glb.
+  EXPECT_EQ(report["path_glb"], "path.glb");
+  EXPECT_TRUE(report["path_glb_missing"].is_null());
+  EXPECT_TRUE(fs::exists(dir / "out" / "path.glb"));
+  fs::remove_all(dir);
+}
+
+// Nothing is built once the time limit is reached (issue 22: path.glb of a scene with a
+// million-triangle part took seconds past the limit): a run the deadline ended has no
+// path.glb, says so in report.json and the summary, and leaves neither the previous run's
+// glb nor a temporary behind. Driven by the stop (the search ends at the deadline), not
+// timed.
+TEST(PlanCommand, TheTimeLimitLeavesNoPathGlb) {
+  const fs::path dir = FreshScratch("limit_glb");
+  const std::string base = "plan " + BundledScene("slot-tab") + " --active tab:0 --no-pictures -o " + (dir / "out").string();
+  const Outcome first = RunNudge(base + " --max-iterations 20", dir);
+  ASSERT_EQ(first.exit_code, 1) << first.out << first.err;
+  ASSERT_TRUE(fs::exists(dir / "out" / "path.glb"));
+  const Outcome run = RunNudge(base + " --time-limit 0.3", dir);
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  const json report = ReadReport(dir / "out");
+  EXPECT_EQ(report["status"], "timeout");
+  EXPECT_TRUE(report["path_glb"].is_null());
+  EXPECT_EQ(report["path_glb_missing"], "the time limit ran out before it was written");
+  EXPECT_FALSE(fs::exists(dir / "out" / "path.glb")) << "the previous run's path.glb was left";
+  EXPECT_NE(run.out.find("no path.glb: the time limit ran out before it was written"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("--format glb"), std::string::npos) << run.out;
+  for (const auto& e : fs::directory_iterator(dir / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "temporary left: " << e.path();
   fs::remove_all(dir);
 }
 
@@ -488,6 +517,8 @@ void InterruptRun(int signal_number, const std::string& tag) {
   EXPECT_GT(report["iterations"].get<std::uint64_t>(), 0u);
   EXPECT_LT(report["time_s"].get<double>(), 600.0);
   EXPECT_TRUE(fs::exists(out / "path.csv"));
+  EXPECT_FALSE(fs::exists(out / "path.glb")) << "nothing is built after the interrupt";
+  EXPECT_EQ(report["path_glb_missing"], "the run was interrupted before it was written");
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "temporary left: " << e.path();
   EXPECT_NE(ReadFileText(out_file).find("interrupted"), std::string::npos) << ReadFileText(out_file);

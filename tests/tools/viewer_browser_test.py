@@ -8,7 +8,11 @@ Chromium is driven over the DevTools protocol on a pipe (--remote-debugging-pipe
 and events as NUL-terminated JSON on file descriptors 3 and 4), so only Python's standard
 library is needed. Skips (exit code 77, ctest's SKIP_RETURN_CODE) when chromium is absent.
 
-usage: viewer_browser_test.py NUDGE_BINARY SCENE SCRATCH_DIR
+With COMMAND min-play, the page is `nudge min-play`'s (iteration-capped, no time limit):
+its witness path's pictures (overview, the needed part's close-up) must be on the page and
+beside it, and its path.glb must pass tests/tools/glb_structure.py's check.
+
+usage: viewer_browser_test.py NUDGE_BINARY SCENE SCRATCH_DIR [plan|min-play]
 """
 
 import base64
@@ -21,6 +25,9 @@ import subprocess
 import sys
 import time
 import zlib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from glb_structure import glb_problems  # noqa: E402
 
 SKIP = 77
 
@@ -165,10 +172,11 @@ def hue_saturation(r, g, b):
 
 
 def main():
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (4, 5):
         print(__doc__)
         return 2
-    nudge, scene, scratch = sys.argv[1:]
+    nudge, scene, scratch = sys.argv[1:4]
+    command = sys.argv[4] if len(sys.argv) == 5 else "plan"
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None:
         print("SKIP: chromium is not installed (Debian package chromium; CI installs it)")
@@ -176,14 +184,32 @@ def main():
     shutil.rmtree(scratch, ignore_errors=True)
     os.makedirs(scratch)
     out = os.path.join(scratch, "report")
-    plan = subprocess.run([nudge, "plan", scene, "-o", out, "--seed", "1", "--max-iterations", "100000",
-                           "--time-limit", "0", "--no-penetration-depth"],
-                          capture_output=True, text=True)
-    if plan.returncode != 0:
-        fail("nudge plan exited %d:\n%s%s" % (plan.returncode, plan.stdout, plan.stderr))
-    for name in ("path.glb", "path-glb.js", "three.min.js", "three-GLTFLoader.js", "three-OrbitControls.js"):
+    if command == "plan":
+        args = [nudge, "plan", scene, "-o", out, "--seed", "1", "--max-iterations", "100000",
+                "--time-limit", "0", "--no-penetration-depth"]
+    else:
+        args = [nudge, "min-play", scene, "-o", out, "--seed", "1", "--trials", "1", "--precision", "0.2",
+                "--max-iterations", "4000", "--time-limit", "0"]
+    run = subprocess.run(args, capture_output=True, text=True)
+    if run.returncode not in (0, 1) or (command == "plan" and run.returncode != 0):
+        fail("nudge %s exited %d:\n%s%s" % (command, run.returncode, run.stdout, run.stderr))
+    for name in ("path.glb", "path-glb.js", "three.min.js", "three-GLTFLoader.js", "three-OrbitControls.js",
+                 "overview.png"):
         if not os.path.isfile(os.path.join(out, name)):
-            fail(name + " is not in the report folder")
+            fail(name + " is not in the report folder:\n" + run.stdout + run.stderr)
+    if command == "min-play":
+        with open(os.path.join(out, "report.html"), encoding="utf-8") as f:
+            page = f.read()
+        closeups = [n for n in os.listdir(out) if n.startswith("closeup-") and n.endswith(".png")]
+        if not closeups:
+            fail("min-play drew no close-up of a needed part:\n" + run.stdout)
+        for name in ["overview.png"] + closeups:
+            if '<img src="%s"' % name not in page:
+                fail(name + " is not on the min-play page")
+        with open(os.path.join(out, "path.glb"), "rb") as f:
+            problems = glb_problems(f.read())
+        if problems:
+            fail("min-play's path.glb breaks the glTF rules:\n  " + "\n  ".join(problems))
 
     began = time.time()
     tools = DevTools(chromium, os.path.join(scratch, "browser-profile"))

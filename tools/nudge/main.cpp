@@ -78,11 +78,16 @@ int main(int argc, char** argv) {
     for (const CLI::App* c : app.get_subcommands([](CLI::App*) { return true; }))
       if (argc > 1 && c->get_name() == argv[1]) command = c;
     const std::string who = command != nullptr ? "nudge " + command->get_name() : "nudge";
-    std::cerr << who << ": " << e.what() << "\n";
-    if (command != nullptr)
-      for (const std::string& unknown : UnknownOptions(*command, argc, argv))
-        if (const std::string near = NearestOption(unknown, LongOptionNames(*command)); !near.empty())
-          std::cerr << who << ": unknown option " << unknown << ": did you mean " << near << "?\n";
+    // An unknown option is said once, as such, with the nearest known one: not also in
+    // CLI11's words ("The following arguments were not expected: 3 --timelimit", the
+    // option's value first).
+    const std::vector<std::string> unknown =
+        command != nullptr ? UnknownOptions(*command, argc, argv) : std::vector<std::string>{};
+    if (unknown.empty() || dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) std::cerr << who << ": " << e.what() << "\n";
+    for (const std::string& option : unknown) {
+      const std::string near = NearestOption(option, LongOptionNames(*command));
+      std::cerr << who << ": unknown option " << option << (near.empty() ? "" : ": did you mean " + near + "?") << "\n";
+    }
     std::cerr << "Run '" << who << " --help' for usage.\n";
     return kExitBadInput;
   }

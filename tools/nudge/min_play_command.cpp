@@ -29,6 +29,8 @@
 #include "tools/nudge/progress_line.h"
 #include "tools/nudge/text_format.h"
 #include "core/util/json_values.h"
+#include "render/gltf_export.h"
+#include "render/min_play_pictures.h"
 
 namespace nudge::cli {
 namespace {
@@ -198,8 +200,9 @@ int MinPlayCommand::Run() const {
   try {
     held.emplace(dir);
     folder.emplace(dir);
-    std::vector<std::string> names = {"report.json", "path.csv", "report.html"};
+    std::vector<std::string> names = {"report.json", "path.csv", "path.glb"};
     for (const std::size_t i : scene.ActivePartIndices()) names.push_back(PathFileOf(scene.parts[i].name));
+    for (const std::string& name : render::MinPlayReportPageFileNames(scene)) names.push_back(name);
     folder->Claim(names);
   } catch (const InputError& e) {
     std::cerr << "nudge min-play: " << e.what() << "\n";
@@ -253,18 +256,42 @@ int MinPlayCommand::Run() const {
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();  // the command's
   const MinPlayStatus status = StatusOf(result);
 
+  // The witness path in 3D (path.csv's path, render/gltf_export.h), as `nudge plan` builds
+  // its own: not once the stop is reached (report.json then says why there is none).
+  const PlaySearch* witness = render::MinPlayWitness(result);
+  std::optional<std::string> glb;
+  std::string glb_missing = witness == nullptr ? "no path was found" : "";
+  if (witness != nullptr) {
+    render::GltfExportOptions export_options;
+    export_options.stop = run_stop;
+    try {
+      glb = render::PathGlb(witness->best_scene, witness->best_path, options.interpolation, export_options);
+    } catch (const StopRequested& e) {
+      glb_missing = e.Status() == PlanStatus::kInterrupted ? "the run was interrupted before it was written"
+                                                           : "the time limit ran out before it was written";
+    }
+  }
+  ReportPage page = MakeMinPlayPage(scene, result, settings, status, options);
+  page.scene_file = scene_.scene_file;
   try {
-    folder->Stage("report.json", ReportJson(scene, scene_.scene_file, options, collision::ToString(backend),
-                                            result, settings, !(trial_time_s_ > 0.0))
-                                         .dump(2) +
-                                     "\n");
+    json j = ReportJson(scene, scene_.scene_file, options, collision::ToString(backend), result, settings,
+                        !(trial_time_s_ > 0.0));
+    j["path_glb"] = glb ? json("path.glb") : json(nullptr);
+    j["path_glb_missing"] = glb ? json(nullptr) : json(glb_missing);
+    folder->Stage("report.json", j.dump(2) + "\n");
     if (result.common && !result.common->best_path.empty())
       folder->Stage("path.csv", PathCsv(result.common->best_path, NamesOf(result.common->best_scene)));
     for (const PlaySearch& s : result.parts)
       if (!s.best_path.empty()) folder->Stage(PathFileOf(s.name), PathCsv(s.best_path, NamesOf(s.best_scene)));
-    ReportPage page = MakeMinPlayPage(scene, result, settings, status, options);
-    page.scene_file = scene_.scene_file;
-    folder->Stage("report.html", ReportHtml(page));
+    if (glb) folder->Stage("path.glb", *glb);
+    // The page without pictures first, so that a run whose pictures fail or are stopped
+    // still has one; the pictures' page below replaces it.
+    ReportPage plain = page;
+    if (run_stop.Stopped())
+      plain.notes.push_back(std::string(run_stop.Interrupted() ? "Interrupted" : "The time limit ran out") +
+                            " before the pictures and the 3D view were drawn: `nudge render --report " +
+                            (dir / "report.json").string() + "` draws the witness path.");
+    folder->Stage("report.html", ReportHtml(plain));
     folder->Commit();
   } catch (const fs::filesystem_error& e) {
     std::cerr << "nudge min-play: cannot write the report: " << e.what() << "\n";
@@ -274,6 +301,27 @@ int MinPlayCommand::Run() const {
     return kExitBadInput;
   }
 
+  // The pictures and the 3D view of the witness (render/min_play_pictures.h), within the
+  // same stop: none is started after it. A failure to render is said, not fatal.
+  std::string pictures_line;
+  if (!run_stop.Stopped()) {
+    try {
+      render::PlanPictureOptions pictures;
+      pictures.before_write = [&folder](const fs::path& file) { folder->Record({file}); };
+      pictures.stop = run_stop;
+      bool cut = false;
+      pictures.stopped_early = &cut;
+      if (glb) pictures.path_glb = &*glb;
+      const auto files =
+          render::WriteMinPlayReportPage(scene, result, options.interpolation, page, dir, pictures);
+      pictures_line = "pictures: " + std::to_string(files.size()) + " files" +
+                      (!cut                     ? ""
+                       : run_stop.Interrupted() ? " (interrupted: the rest not drawn)"
+                                                : " (the time limit ran out: the rest not drawn)");
+    } catch (const std::exception& e) {
+      std::cerr << "nudge min-play: pictures not written: " << e.what() << "\n";
+    }
+  }
   std::cout << "min-play " << ToString(status) << " in " << FormatSeconds(result.time_s, 2) << "\n";
   if (result.common) {
     std::cout << "  common play scale: ";
@@ -303,6 +351,8 @@ int MinPlayCommand::Run() const {
   if (!result.parts.empty()) table.Print(std::cout, "  ");
   std::cout << "  " << FailureDisclaimer(result, settings) << "\n";
   std::cout << "report: " << (dir / "report.json").string() << ", page: " << (dir / "report.html").string() << "\n";
+  if (!pictures_line.empty()) std::cout << pictures_line << "\n";
+  if (!glb) std::cout << "  no path.glb: " << glb_missing << "\n";
   if (status == MinPlayStatus::kInterrupted) return kExitInterrupted;
   return all && status == MinPlayStatus::kComplete ? kExitOk : kExitNotSolved;
 }

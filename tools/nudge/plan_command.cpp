@@ -177,6 +177,9 @@ void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
   }
   out << "report: " << (dir / "report.json").string() << ", path: " << (dir / "path.csv").string()
       << " (" << r.path.size() << " configurations)\n";
+  if (!r.path_glb_missing.empty())
+    out << "  no path.glb: " << r.path_glb_missing << " (`nudge export " << (dir / "report.json").string()
+        << " --format glb -o FILE` writes it)\n";
 }
 
 }  // namespace
@@ -361,13 +364,28 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
   report.scene_file = scene_.scene_file;
   report.total_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  // The scene and the path in 3D (render/gltf_export.h), when the scene was read.
-  const bool has_scene = !scene.robot.mesh.Empty();
-  const std::string glb = has_scene ? render::PathGlb(scene, report.path, report.planner.interpolation) : "";
+  // The scene and the path in 3D (render/gltf_export.h), when the scene was read and the
+  // stop is not reached before it is complete: like a picture, nothing is built after the
+  // time limit or an interrupt (a scene with a million-triangle part takes seconds), and
+  // report.json and the summary say why there is none (docs/report-format.md).
+  std::optional<std::string> glb;
+  if (scene.robot.mesh.Empty()) {
+    report.path_glb_missing = "the scene was not read";
+  } else {
+    render::GltfExportOptions export_options;
+    export_options.stop = stop;
+    try {
+      glb = render::PathGlb(scene, report.path, report.planner.interpolation, export_options);
+    } catch (const StopRequested& e) {
+      report.path_glb_missing = e.Status() == PlanStatus::kInterrupted
+                                    ? "the run was interrupted before it was written"
+                                    : "the time limit ran out before it was written";
+    }
+  }
   try {
     folder.Stage("report.json", ReportJsonText(report));
     folder.Stage("path.csv", PathCsv(report.path, report.part_names));
-    if (has_scene) folder.Stage("path.glb", glb);
+    if (glb) folder.Stage("path.glb", *glb);
     folder.Commit();
   } catch (const fs::filesystem_error& e) {
     std::cerr << "nudge plan: cannot write the report: " << e.what() << "\n";
@@ -385,7 +403,7 @@ int PlanCommand::Finish(PlanReport& report, ReportFolder& folder, const std::fil
       pictures.stop = stop;  // no picture is started after it
       bool cut = false;
       pictures.stopped_early = &cut;
-      if (has_scene) pictures.path_glb = &glb;
+      if (glb) pictures.path_glb = &*glb;
       const auto files = render::WritePlanReportPage(scene, report, dir, pictures);
       std::cout << "pictures: " << files.size() << " files"
                 << (!cut                ? ""
