@@ -156,9 +156,13 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
   const StopSignal& stop = options.stop;
   stop.ThrowIfStopped();
   ModelBuilder builder(stop);
-  const int robot_material = builder.Material("robot", Palette::kRobot);
-  const int active_material = builder.Material("active part", Palette::kActive);
-  const int passive_material = builder.Material("passive part", Palette::kPassive);
+  // One material per role, made when a body first needs it (a scene without passive parts
+  // has no unused material, which validators point out).
+  int robot_material = -1, active_material = -1, passive_material = -1;
+  const auto material_of = [&](int& made, const char* name, const Colour& colour) {
+    if (made < 0) made = builder.Material(name, colour);
+    return made;
+  };
   tinygltf::Model& model = builder.Model();
   tinygltf::Node root;
   root.name = "world (z up)";
@@ -181,10 +185,13 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
     const bool over = counted.triangles_in > options.triangle_budget && body.mesh.TriangleCount() > share;
     const ClusteredMesh shown = over ? ClusterToTriangleCount(body.mesh, share, stop) : ClusteredMesh{body.mesh, 0.0};
     counted.triangles_out += shown.mesh.TriangleCount();
-    const int material = is_robot ? robot_material : part->Active() ? active_material : passive_material;
     tinygltf::Node node;
     node.name = body.name;
-    if (!shown.mesh.Empty()) node.mesh = builder.Mesh(body.name, shown.mesh, material);
+    if (!shown.mesh.Empty())
+      node.mesh = builder.Mesh(body.name, shown.mesh,
+                               is_robot         ? material_of(robot_material, "robot", Palette::kRobot)
+                               : part->Active() ? material_of(active_material, "active part", Palette::kActive)
+                                                : material_of(passive_material, "passive part", Palette::kPassive));
     tinygltf::Value::Object extras;
     extras["nudge_role"] = tinygltf::Value(std::string(is_robot ? "robot" : part->Active() ? "active" : "passive"));
     if (part != nullptr) extras["play"] = tinygltf::Value(part->play);
