@@ -12,7 +12,7 @@
 //   report.html            the page (core/report/report_html.h MakeMinPlayPage), with them
 // NAME as for plan's pictures (render/plan_pictures.h FileNameFragment). No picture is
 // started once the stop is reached (PlanPictureOptions::stop): a run that its time limit
-// ended gets its page without them, saying so (`nudge render --report` draws them later).
+// ended gets its page without them, saying so (`nudge render SCENE --report` draws the witness later).
 
 #include <filesystem>
 #include <string>

@@ -60,6 +60,11 @@ std::vector<std::pair<std::string, std::string>> SettingsRows(const PlannerOptio
 
 std::string Direction(const Eigen::Vector3d& d) { return DescribeDirection(d); }
 
+/// "every one of 3 searches", "the one search" (min-play with --trials 1).
+std::string BlockedSearches(int trials) {
+  return trials == 1 ? std::string("the one search") : "every one of " + std::to_string(trials) + " searches";
+}
+
 }  // namespace
 
 std::string HtmlEscape(std::string_view text) {
@@ -231,11 +236,10 @@ std::string PartSentence(const ReportPagePart& part, Units units, PagePath path)
       out += " It must move: the robot overlaps it at its start or goal pose (a proof).";
     else if (part.needed && *part.needed && part.needed_tested_play > 0.0)
       out += " With its play limited to " + FormatLength(part.needed_tested_play) + " " + u +
-             ", it blocked every one of " + std::to_string(part.needed_trials) +
-             " searches (" + Seconds(part.needed_time_s) +
+             ", it blocked " + BlockedSearches(part.needed_trials) + " (" + Seconds(part.needed_time_s) +
              " in all; a path with it fixed would pass there too; evidence, not proof).";
     else if (part.needed && *part.needed)
-      out += " Fixed in place, it blocked every one of " + std::to_string(part.needed_trials) + " searches (" +
+      out += " Fixed in place, it blocked " + BlockedSearches(part.needed_trials) + " (" +
              Seconds(part.needed_time_s) + " in all; evidence, not proof).";
     if (part.has_depth && part.depth_upper > 0.0) {
       out += " Without moving, the robot would penetrate it by " + FormatLength(part.depth_lower);

@@ -289,8 +289,8 @@ int MinPlayCommand::Run() const {
     ReportPage plain = page;
     if (run_stop.Stopped())
       plain.notes.push_back(std::string(run_stop.Interrupted() ? "Interrupted" : "The time limit ran out") +
-                            " before the pictures and the 3D view were drawn: `nudge render --report " +
-                            (dir / "report.json").string() + "` draws the witness path.");
+                            " before the pictures and the 3D view were drawn: `nudge render " + scene_.scene_file +
+                            " --report " + (dir / "report.json").string() + " -o FILE.png` draws the witness path.");
     folder->Stage("report.html", ReportHtml(plain));
     folder->Commit();
   } catch (const fs::filesystem_error& e) {

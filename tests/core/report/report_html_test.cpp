@@ -56,6 +56,9 @@ TEST(PartSentence, SaysWhichEvidenceMadeAPartNeeded) {
             "This path moved pin-1 0.5 mm towards +x (at most its play 3 mm). With its play limited to 0.251 mm, it "
             "blocked every one of 3 searches (0.150 s in all; a path with it fixed would pass there "
             "too; evidence, not proof).");
+  b.needed_trials = 1;  // min-play --trials 1: not "every one of 1 searches"
+  EXPECT_NE(PartSentence(b, Units::kMillimetre, PagePath::kVerified).find("it blocked the one search (0.150 s"),
+            std::string::npos);
   b.needed_proven = true;
   b.needed_trials = 0;
   EXPECT_EQ(PartSentence(b, Units::kMillimetre, PagePath::kVerified),
