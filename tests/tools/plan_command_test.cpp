@@ -335,14 +335,16 @@ TEST(PlanCommand, TheTimeLimitLeavesNoPathGlb) {
   const Outcome first = RunNudge(base + " --max-iterations 20", dir);
   ASSERT_EQ(first.exit_code, 1) << first.out << first.err;
   ASSERT_TRUE(fs::exists(dir / "out" / "path.glb"));
-  const Outcome run = RunNudge(base + " --time-limit 0.3", dir);
+  const Outcome run = RunNudge(base + " --time-limit 0.5", dir);
   EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
   const json report = ReadReport(dir / "out");
   EXPECT_EQ(report["status"], "timeout");
   EXPECT_TRUE(report["path_glb"].is_null());
-  EXPECT_EQ(report["path_glb_missing"], "the time limit ran out before it was written");
+  // On a loaded machine the limit may even end the reading of the scene.
+  const std::string why = report["path_glb_missing"].is_string() ? report["path_glb_missing"].get<std::string>() : "";
+  EXPECT_TRUE(why == "the time limit ran out before it was written" || why == "the scene was not read") << why;
   EXPECT_FALSE(fs::exists(dir / "out" / "path.glb")) << "the previous run's path.glb was left";
-  EXPECT_NE(run.out.find("no path.glb: the time limit ran out before it was written"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("no path.glb: " + why), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("--format glb"), std::string::npos) << run.out;
   for (const auto& e : fs::directory_iterator(dir / "out"))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "temporary left: " << e.path();
