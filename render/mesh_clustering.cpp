@@ -63,8 +63,11 @@ ClusteredMesh Clustered(const TriangleMesh& mesh, const Aabb& box, int cells, co
     std::sort(t.begin(), t.end());
     return t;
   };
-  stop.ThrowIfStopped();
+  // The sort of a million triangles takes a good part of a second: asked inside it too
+  // (a comparison that throws leaves `order` unspecified, and it is dropped).
+  std::size_t comparisons = 0;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    PollClusteringStop(comparisons++, stop);
     const auto ca = canonical(a), cb = canonical(b);
     return ca != cb ? ca < cb : a < b;
   });
