@@ -212,8 +212,14 @@ TEST(ClosestView, FramesTheRobotAndTheNearPieceOfALargePartInTheWay) {
   c.robot.position.z() = -5.0 - peg.max.z() + 2.0;
   const std::size_t plate = static_cast<std::size_t>(scene.FindPart("plate"));
   const std::size_t tab = static_cast<std::size_t>(scene.FindPart("tab"));
-  const PictureView view = ClosestView(scene, c, {plate, tab}, "slot-tab: closest", {});
-  const Image image = RenderPicture(test::SharedRenderer(), view);
+  ViewOptions small;  // quick: a quarter of the pixels
+  small.width = 800;
+  small.height = 600;
+  const PictureView view = ClosestView(scene, c, {plate, tab}, "slot-tab: closest", small);
+  RenderSettings settings;
+  settings.width = 800;
+  settings.height = 600;
+  const Image image = RenderPicture(test::SharedRenderer(), view, settings);
   test::SaveForInspection(image, "slot_tab_closest.png");
   Aabb framed;
   for (const Eigen::Vector3d& p : view.framed_points_W) framed.Extend(p);
@@ -221,7 +227,7 @@ TEST(ClosestView, FramesTheRobotAndTheNearPieceOfALargePartInTheWay) {
   EXPECT_LT(framed.Size().head<2>().norm(), 0.5 * plate_size) << "the whole plate is framed: no close-up";
   ASSERT_TRUE(view.scene.section.has_value());
   const std::map<Role, int> n = RoleCounts(image);
-  EXPECT_GT(n.count(Role::kRobot) ? n.at(Role::kRobot) : 0, 1000) << "the robot is hidden";
+  EXPECT_GT(n.count(Role::kRobot) ? n.at(Role::kRobot) : 0, 5000) << "the robot is hidden";
   bool plate_label = false, tab_label = false;
   for (const auto& label : view.overlay.labels) {
     plate_label = plate_label || (label.text == "plate" && label.detail == "in the way (passive)");
@@ -230,7 +236,7 @@ TEST(ClosestView, FramesTheRobotAndTheNearPieceOfALargePartInTheWay) {
   }
   EXPECT_TRUE(plate_label);
   EXPECT_TRUE(tab_label);
-  ExpectFramed(view, 1600, 1200);
+  ExpectFramed(view, 800, 600);
 }
 
 TEST(DisplacementText, WordsAndUnits) {
