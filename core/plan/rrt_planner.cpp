@@ -132,6 +132,12 @@ std::optional<std::size_t> RrtPlanner::TryReachGoalFromNew(std::size_t count) {
 std::optional<std::size_t> RrtPlanner::ConnectToGoal(std::size_t x) {
   Configuration shot = samplers_[0].SampleSpace(rng_, trees_[0].Configurations());
   shot.robot = GoalFor(trees_[0].At(x)).robot;
+  // Greedy: the connection goes on only while each step gets the robot closer to the goal.
+  // A blocked step that adds nodes beside the block (a slide along the robot's axes, a
+  // push's sidestep) and one back would otherwise repeat up to kMaxConnectSteps times
+  // from every new node: in a search that cannot succeed, a bend-channel level made 280
+  // nodes and 1,000 motion checks per iteration so (issue 20).
+  double closest = space_.RobotDistance(trees_[0].At(x), shot);
   for (int step = 0; step < kMaxConnectSteps; ++step) {
     if (AtNodeLimit()) return std::nullopt;
     const ExtendResult r = extender_.Extend(trees_[0], x, shot);
@@ -139,6 +145,9 @@ std::optional<std::size_t> RrtPlanner::ConnectToGoal(std::size_t x) {
     NoteNewNodes(0, static_cast<std::size_t>(r.added));
     if (const auto g = TryReachGoalFromNew(static_cast<std::size_t>(r.added))) return g;
     x = r.last;
+    const double d = space_.RobotDistance(trees_[0].At(x), shot);
+    if (!(d < closest)) return std::nullopt;
+    closest = d;
   }
   return std::nullopt;
 }

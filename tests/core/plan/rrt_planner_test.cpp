@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 
 #include "collision/make_checker.h"
 #include "core/plan/planner.h"
+#include "tests/core/channel_scene.h"
 #include "tests/core/planner_test_scenes.h"
 
 namespace nudge {
@@ -221,6 +223,33 @@ TEST(RrtPlannerTest, StopsByIterationsNodesInterruptAndCancel) {
     EXPECT_EQ(out.status, PlanStatus::kInterrupted);
     EXPECT_EQ(out.counters.iterations, 40u);
   }
+}
+
+// A search that cannot succeed (the bend channel with pin-b's play below its minimal 0.75,
+// tests/core/channel_scene.h), at the planner's defaults: goal-connect ends at its first
+// step that gets the robot no closer to the goal, so the tree grows by a few nodes an
+// iteration. Before, a slide beside the block and a step back repeated up to 256 times
+// from every new node: 280 nodes and 1,000 motion checks an iteration.
+TEST(RrtPlannerTest, GoalConnectInAFailingSearchStopsWhereItGetsNoCloser) {
+  Scene scene = testing::BendChannelScene();
+  for (Part& p : scene.parts)
+    if (p.name == "pin-b") p.play = 0.7;
+  PlannerOptions o;
+  o.seed = 1;
+  o.resolution = DefaultResolution(scene);
+  o.range = DefaultRange(scene);
+  const auto checker = collision::MakeBulletChecker(scene);
+  constexpr std::uint64_t kIterations = 300;
+  const StopCondition stop(0.0, kIterations);
+  const PlanResult r = Plan(scene, o, *checker, stop);
+  ASSERT_EQ(r.status, PlanStatus::kTimeout);
+  EXPECT_EQ(r.counters.iterations, kIterations);
+  std::printf("  failing bend channel: %llu nodes, %llu motion checks in %llu iterations\n",
+              static_cast<unsigned long long>(r.counters.nodes),
+              static_cast<unsigned long long>(r.counters.motion_checks),
+              static_cast<unsigned long long>(r.counters.iterations));
+  EXPECT_LE(r.counters.nodes, 20 * kIterations);
+  EXPECT_LE(r.counters.motion_checks, 60 * kIterations);
 }
 
 }  // namespace

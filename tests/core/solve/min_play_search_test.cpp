@@ -162,16 +162,14 @@ INSTANTIATE_TEST_SUITE_P(Models, MinPlayBundled,
 // converged bracket as wide as it says.
 TEST(MinPlaySearch, BendChannelPerPartAnswersAndBrackets) {
   const Scene scene = testing::BendChannelScene();
-  MinPlaySettings settings = Settings(12000);
+  // At the planner's defaults, the axis slides (slide_when_blocked) on: 1,000 iterations a
+  // trial (about 1 s of CPU in all). Without the slides 8,000 found no path for pin-a and
+  // 12,000 took 12 s; with them, before goal-connect stopped at its first step that got no
+  // closer, 2,000 took 31 s (a failing level grew 280 nodes an iteration).
+  MinPlaySettings settings = Settings(1000);
   const auto checker = collision::MakeBulletChecker(scene);
   const auto analyser = collision::MakePenetrationAnalyser(scene, *checker);
-  // Without the axis slides (slide_when_blocked, issue 20): with them each of the
-  // bisection's failing levels, which run the whole iteration budget, costs several times
-  // more per iteration (2,000 iterations with the slides: 31 s; 12,000 without: 12 s, the
-  // answers within 0.3 % either way; 8,000 without found no path for pin-a).
-  PlannerOptions options = Options(scene, false);
-  options.slide_when_blocked = false;
-  const MinPlayResult r = SearchMinimalPlay(scene, options, Bullet(), settings, analyser.get());
+  const MinPlayResult r = SearchMinimalPlay(scene, Options(scene, false), Bullet(), settings, analyser.get());
   ASSERT_EQ(r.parts.size(), testing::kBendChannelTruth.size());
   for (std::size_t q = 0; q < r.parts.size(); ++q) {
     const PlaySearch& s = r.parts[q];
