@@ -33,9 +33,8 @@ struct Witness {
   std::vector<double> plays;
   Path path;
   std::string source;  ///< "planner", "local_optimisation" or "necessity_test"
-  /// Per part: the path is the local optimum of an objective that part binds (its
-  /// weighted displacement is the objective's value), so optimising it for that part alone
-  /// again would find no more.
+  /// Per part: the path is the local optimum of that part's own objective (its
+  /// displacement alone), so optimising it for that part again would find no more.
   std::vector<char> local_optimum;
 };
 
@@ -102,7 +101,11 @@ class Searcher {
       w.path.push_back(std::move(full));
     }
     w.source = source;
-    if (!optimised_for.empty()) {
+    // Only an objective of one part is that part's own: the common objective also holds
+    // every other part to its scaled play, so a part's search optimises a common optimum
+    // again (rotate-slot: the common optimum needed 1.055 of the tab, the tab alone 1.007).
+    const auto weighted = std::count_if(optimised_for.begin(), optimised_for.end(), [](double v) { return v > 0.0; });
+    if (weighted == 1) {
       const double j = PlayObjective(w.path, optimised_for);
       for (std::size_t q = 0; q < plays.size(); ++q)
         w.local_optimum[q] = optimised_for[q] > 0.0 && optimised_for[q] * Displacement(w.path, q) >= j * (1.0 - 1e-9);
@@ -468,8 +471,9 @@ class Searcher {
       std::vector<std::pair<std::vector<double>, Path>> starts;  // a copy: the pool grows below
       const Witness* best = BestWitness(q);
       if (best != nullptr && best->local_optimum[q]) {
-        // Already the local optimum of an objective q binds (the common search's, when q
-        // is the part that sets its scale): the bisection probes just below it.
+        // Already the local optimum of q's own objective (an earlier optimisation for q
+        // alone, or the common search's with q its only active part): the bisection
+        // probes just below it.
         b.probe_below = true;
       } else if (best != nullptr) {
         starts.emplace_back(best->plays, best->path);
@@ -479,6 +483,10 @@ class Searcher {
         double time_s = 0.0;
         std::optional<LocalOptimiserResult> local = Optimise(s, scene, path, weights, time_s);
         s.local_time_s += time_s;
+        // Improved or not, hi is now a local optimum of this part's objective: the
+        // bisection probes just below it first (key-turn's tab: bisecting from the middle
+        // cost a failed level of 12 s before the probe).
+        if (time_s > 0.0) b.probe_below = true;
         if (!local) continue;
         AddWitness(plays, local->path, "local_optimisation", weights);
         if (local->objective_after < *b.hi) {
@@ -509,7 +517,11 @@ class Searcher {
         s.necessity = needed;
         return false;
       }
-      if (last.successes > 0 && TestFixed(s, q)) {
+      // Not while the local optimisation's answer waits for its probe just below: that
+      // level's failure is a verdict too (above) and closes the bracket, where level 0
+      // would cost the whole trial budget for the verdict alone (rotate-slot's tab: two
+      // trials of 10 s at level 0 ran the run out of time, the probe below took 5 s).
+      if (last.successes > 0 && !b.probe_below && TestFixed(s, q)) {
         if (!s.necessity->needed) {
           b.hi = 0.0;
           return true;

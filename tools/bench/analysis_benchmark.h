@@ -6,7 +6,8 @@
 //   Reported: medians over the runs of the planning time (search + post-processing), the
 //   post-pass time, configurations analysed, time per configuration, and the pass's share
 //   of the planning time, against the target (share <= 10 %).
-// - min-play: SearchMinimalPlay (core/solve/min_play_search.h) with --precision (default 0.05),
+// - min-play: SearchMinimalPlay (core/solve/min_play_search.h) with --precision (default 0.02, as
+//   `nudge min-play`),
 //   --trials (default 3), the adaptive per-trial budget, seeds DeriveSeed(seed, 1000 + r),
 //   --min-play-runs times per scene: median, min and max wall-clock time, the common
 //   scale and per-part minimal plays found (first run) next to the hand-derived truth of
@@ -34,7 +35,7 @@ struct AnalysisBenchOptions {
   std::vector<std::string> scenes;
   int runs = 5;                 ///< post-pass runs per scene
   int min_play_runs = 3;        ///< min-play runs per scene (0: skip min-play)
-  double precision = 0.05;
+  double precision = 0.02;     ///< `nudge min-play`'s default
   int trials = 3;
   double min_play_time_limit_s = 30.0;  ///< per min-play run (`nudge min-play`'s default)
   std::uint64_t seed = 1;
