@@ -29,7 +29,8 @@ struct SearchTuning {
   /// One tree: after every extend that added nodes, and once from the start, the last node
   /// is extended greedily towards a goal-region shot (the goal's robot pose, offsets drawn
   /// by the obstacle sampler, one draw per connection): extend steps, each from the node the
-  /// previous one added, until one adds nothing or the goal is reached. Why: a goal-biased
+  /// previous one added, until one adds nothing, ends no closer to the goal than the
+  /// closest step before it, or the goal is reached. Why: a goal-biased
   /// shot always picks the node nearest the goal, which in a narrow entrance is often one
   /// the entrance blocks (turned, but nearer), so the aligned nodes behind it never get
   /// their turn; connecting every new node gives each one its goal attempt.
