@@ -207,16 +207,17 @@ PostProcessResult ExpectRotateSlotOutcome(std::uint64_t seed,
 
 TEST(PlannerTest, RotateSlotTurnsThePlateInTheSlotAndMovesOnlyTheTab) { ExpectRotateSlotOutcome(1); }
 
-// Issue 4: with seed 14 (also 8 and 9) the search's path passes so close to the clip that
+// Issue 4: with seed 8 (14 and 9 before goal-connect stopped at a step that gets no closer,
+// issue 20) the search's path passes so close to the clip that
 // minimisation alone left it moved (0.57 mm towards +z, along the robot's travel);
 // the post-processing's zeroing (core/path/displacement_zeroing.h) moves the robot off it, so
 // that it does not move at all, and the tab keeps what it needs (at least its minimal play
 // 1.0 within two resolutions). The search is issue 4's, without the narrow-passage shots
-// (narrow_sampler off) and the axis slides (slide_when_blocked off): with either, seed 14
+// (narrow_sampler off) and the axis slides (slide_when_blocked off): with either, seed 8
 // grows another tree and its path does not come near the clip, which would leave the
 // zeroing nothing to do here.
 TEST(PlannerTest, RotateSlotLeavesTheClipInPlaceWhereThePathPassesCloseToIt) {
-  for (const std::uint64_t seed : {14u}) {
+  for (const std::uint64_t seed : {8u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const PostProcessResult post = ExpectRotateSlotOutcome(seed, NarrowSampler::kOff, /*slide=*/false);
     ASSERT_FALSE(post.path.empty());
