@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/plan/planner_variants.h"
 #include "core/study/study_trial.h"
@@ -18,6 +20,22 @@ std::string NoSpace(std::string s) {
 }
 
 std::string Real(double v) { return FormatSignificant(v, 17); }
+
+/// The experiment properties: a removal goal's region (the grammar's exp_property takes
+/// BOOLEAN, INTEGER and REAL values only, so the region is its numbers); none for a pose goal.
+std::vector<std::string> ExperimentProperties(const StudySpec& spec) {
+  if (!spec.removal) return {};
+  const StudyRemovalGoal& r = *spec.removal;
+  std::vector<std::string> props = {"goal_region BOOLEAN = 1", "goal_any_direction BOOLEAN = " +
+                                                                   std::string(r.direction ? "0" : "1")};
+  if (r.direction) {
+    props.push_back("goal_direction_x REAL = " + Real((*r.direction)[0]));
+    props.push_back("goal_direction_y REAL = " + Real((*r.direction)[1]));
+    props.push_back("goal_direction_z REAL = " + Real((*r.direction)[2]));
+  }
+  props.push_back("goal_margin REAL = " + Real(r.margin));
+  return props;
+}
 
 }  // namespace
 
@@ -54,7 +72,9 @@ std::string OmplLogText(const StudySpec& spec, const std::vector<StudyTrialRecor
   std::ostringstream out;
   out << "nudge version " << NoSpace(spec.nudge_version) << "\n";
   out << "Experiment " << NoSpace("nudge_study_" + spec.scene_name) << "\n";
-  out << "0 experiment properties\n";
+  const std::vector<std::string> experiment = ExperimentProperties(spec);
+  out << experiment.size() << " experiment properties\n";
+  for (const std::string& p : experiment) out << p << "\n";
   out << "Running on " << NoSpace(info.host) << "\n";
   out << "Starting at " << NoSpace(info.date) << "\n";
   out << "<<<|\n";

@@ -16,6 +16,11 @@
 //   REAL, solution segments INTEGER, solved BOOLEAN, time REAL (the search), total time
 //   REAL.
 // Values absent for a run (no solution) are empty fields; booleans are 0 or 1.
+// The experiment properties (the grammar's `exp_property`: `name TYPE = value`, TYPE one of
+// BOOLEAN, INTEGER, REAL, so no text): none for a pose goal; for a removal goal its region,
+// goal_region BOOLEAN = 1, goal_any_direction BOOLEAN (1: `remove: {}`), goal_direction_x,
+// _y, _z REAL (with a direction) and goal_margin REAL (the resolved margin, scene units).
+// ompl_benchmark_statistics.py stores them as columns of its experiments table.
 
 #include <string>
 #include <vector>

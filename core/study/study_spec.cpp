@@ -3,6 +3,8 @@
 #include <map>
 
 #include "core/util/input_error.h"
+#include "core/scene/removal_goal.h"
+#include "core/scene/scene.h"
 #include "core/scene/planner_option_fields.h"
 #include "core/scene/planner_options_json.h"
 
@@ -32,7 +34,13 @@ json Arguments(const StudySpec& s) {
 json SceneJson(const StudySpec& s) {
   json parts = json::array();
   for (const StudyPart& p : s.parts) parts.push_back({{"name", p.name}, {"play", p.play}});
-  return {{"name", s.scene_name}, {"units", s.units}, {"parts", parts}};
+  json scene = {{"name", s.scene_name}, {"units", s.units}, {"parts", parts}};
+  if (s.removal) {
+    json removal = {{"margin", s.removal->margin}};
+    if (s.removal->direction) removal["direction"] = *s.removal->direction;
+    scene["removal"] = removal;
+  }
+  return scene;
 }
 
 /// The option a key of "arguments" comes from.
@@ -84,6 +92,15 @@ void Compare(const json& a, const json& b, const std::string& prefix, std::vecto
 
 }  // namespace
 
+std::optional<StudyRemovalGoal> StudyRemovalOf(const Scene& scene) {
+  if (!scene.removal) return std::nullopt;
+  const RemovalRegion region = RemovalRegion::FromScene(scene);
+  StudyRemovalGoal goal;
+  goal.margin = region.Margin();
+  if (const auto& d = region.Direction()) goal.direction = std::array<double, 3>{d->x(), d->y(), d->z()};
+  return goal;
+}
+
 json ToJson(const StudySpec& s) {
   json j;
   j["format"] = "nudge-study 1";
@@ -116,6 +133,13 @@ StudySpec StudySpecFromJson(const json& j, const std::string& file) {
     s.units = scene.at("units").get<std::string>();
     for (const json& p : scene.at("parts"))
       s.parts.push_back({p.at("name").get<std::string>(), p.at("play").get<double>()});
+    if (scene.contains("removal")) {  // absent in study.json files of pose goals
+      const json& r = scene.at("removal");
+      StudyRemovalGoal removal;
+      removal.margin = r.at("margin").get<double>();
+      if (r.contains("direction")) removal.direction = r.at("direction").get<std::array<double, 3>>();
+      s.removal = removal;
+    }
     if (j.contains("run")) {
       const json& r = j.at("run");
       s.nudge_version = r.value("nudge_version", std::string());

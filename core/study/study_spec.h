@@ -17,6 +17,8 @@
 // "scene.parts" keeps the plays of the scene file for reference.
 
 #include <optional>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,13 @@ namespace nudge {
 struct StudyPart {
   std::string name;
   double play = 0.0;  ///< the scene's own play
+};
+
+/// A removal goal's region as the study's scene resolved it (core/scene/removal_goal.h):
+/// recorded in study.json's scene and in the OMPL log's experiment properties.
+struct StudyRemovalGoal {
+  std::optional<std::array<double, 3>> direction;  ///< none: `remove: {}` (clear on any axis)
+  double margin = 0.0;                             ///< scene units, the default resolved
 };
 
 struct StudySpec {
@@ -46,11 +55,18 @@ struct StudySpec {
   std::string scene_name;
   std::string units = "units";
   std::vector<StudyPart> parts;  ///< active parts, offset order
+  std::optional<StudyRemovalGoal> removal;  ///< the scene's goal is a region; none: a pose
 
   std::string nudge_version;
   int jobs = 1;
   std::string ompl_log;
 };
+
+struct Scene;
+
+/// The scene's removal region (its direction and margin, the default resolved); none for a
+/// pose goal.
+std::optional<StudyRemovalGoal> StudyRemovalOf(const Scene& scene);
 
 nlohmann::json ToJson(const StudySpec& spec);
 /// Throws InputError naming `file` and the key for a study.json that is not one.

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <set>
+#include <string>
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
@@ -24,6 +26,22 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+/// Fills the triangle counts of `m`: every body as placed, and each distinct mesh (its
+/// files and CAD product selectors) once.
+void CountTriangles(const Scene& scene, AssemblyMeasurement& m) {
+  std::set<std::string> seen;
+  const auto count = [&](const Body& body) {
+    const std::size_t n = body.mesh.TriangleCount();
+    m.triangles += n;
+    std::string key;
+    for (const std::filesystem::path& f : body.mesh_files) key += f.string() + "\n";
+    for (const CadMeshSource& c : body.cad_sources) key += c.product.value_or("") + "\n";
+    if (seen.insert(key).second) m.unique_triangles += n;
+  };
+  count(scene.robot);
+  for (const Part& p : scene.parts) count(p);
+}
+
 /// The child's work; fills `m` (peak and total are the parent's).
 void Run(const std::filesystem::path& file, bool plan, double time_limit_s, std::uint64_t seed,
          AssemblyMeasurement& m) {
@@ -31,6 +49,7 @@ void Run(const std::filesystem::path& file, bool plan, double time_limit_s, std:
   const Scene scene = LoadScene(file);
   m.load_s = Since(t);
   m.active_parts = static_cast<int>(scene.ActivePartIndices().size());
+  CountTriangles(scene, m);
   t = Clock::now();
   const std::unique_ptr<CollisionChecker> checker = collision::MakeChecker(scene, collision::Backend::kBullet);
   m.build_s = Since(t);

@@ -30,6 +30,8 @@ struct AssemblyMeasurement {
   int decomposed = 0;      ///< plan only: bodies the depth pass decomposed
   std::size_t decomposed_triangles = 0;
   int active_parts = 0;
+  std::size_t triangles = 0;         ///< the robot's and every part's, as placed (as loaded)
+  std::size_t unique_triangles = 0;  ///< of the distinct meshes (file and product selector)
 };
 
 /// Loads and checks `scene` in a forked child; with `plan`, plans it too (time limit

@@ -13,6 +13,7 @@
 
 #include "tools/bench/assembly_measurement.h"
 #include "tools/bench/benchmark_assembly.h"
+#include "tools/bench/benchmark_assembly_step.h"
 #include "tools/bench/load_measurement.h"
 #include "tools/bench/run_statistics.h"
 
@@ -42,8 +43,17 @@ const char* Verdict(bool pass) { return pass ? "PASS" : "FAIL"; }
 
 int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path& dir) {
   const auto began = std::chrono::steady_clock::now();
-  const WrittenAssembly written = WriteAssemblyMeshes(GearboxLayout(o.assembly_triangles, o.assembly_parts),
-                                                     o.assembly_dir.empty() ? dir / "assembly" : std::filesystem::path(o.assembly_dir));
+  const std::filesystem::path folder = o.assembly_dir.empty() ? dir / "assembly" : std::filesystem::path(o.assembly_dir);
+  WrittenAssembly written;
+  WrittenStepAssembly step;
+  if (o.step) {
+    step = WriteAssemblyStep(GearboxLayout(o.assembly_triangles, o.assembly_parts), folder, o.step_angular_deg);
+    written.scene = step.scene;
+    written.parts = step.parts;
+    written.files = step.products;
+  } else {
+    written = WriteAssemblyMeshes(GearboxLayout(o.assembly_triangles, o.assembly_parts), folder);
+  }
   const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   std::vector<double> load, build, check, check_peak, plan, search, post, depth, plan_peak, decomposed, solved;
   int active = 0;
@@ -68,12 +78,23 @@ int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path&
     solved.push_back(p.solved);
     active = p.active_parts;
     decomposed_triangles = p.decomposed_triangles;
+    if (o.step) {  // OCCT's tessellation: the count is the loaded one
+      written.triangles = c.triangles;
+      written.unique_triangles = c.unique_triangles;
+    }
   }
+  if (o.step)
+    std::printf("The same layout as one STEP file (tools/bench/benchmark_assembly_step.h): %zu products, %.1f MB,\n"
+                "written through OCCT in %.1f s; `nudge import` %.1f s; tessellation angle %.3g deg (OCCT's\n"
+                "count below, as loaded).\n",
+                step.products, static_cast<double>(std::filesystem::file_size(step.step)) / 1e6, step.write_s,
+                step.import_s, o.step_angular_deg);
   const auto all = static_cast<double>(written.triangles), unique = static_cast<double>(written.unique_triangles);
   std::printf("A generated gearbox-like assembly (tools/bench/benchmark_assembly.h): %zu parts, %zu triangles as\n"
-              "placed, %zu in %zu distinct binary STL files (written in %.1f s); %d active parts. Medians of %d\n"
+              "placed, %zu in %zu distinct %s (written in %.1f s); %d active parts. Medians of %d\n"
               "runs, each stage sequence in a fresh child process.\n\n",
-              written.parts, written.triangles, written.unique_triangles, written.files, write_s, active, o.runs);
+              written.parts, written.triangles, written.unique_triangles, written.files,
+              o.step ? "STEP products" : "binary STL files", write_s, active, o.runs);
   std::printf("| figure | value | target |\n| --- | ---: | --- |\n");
   std::printf("| load (LoadScene: YAML, assimp, cleanup) | %.2f s | |\n", Median(load));
   std::printf("| collision trees (Bullet checker) | %.2f s | |\n", Median(build));
@@ -159,6 +180,11 @@ void LoadCommand::Register(CLI::App& app) {
       ->check(CLI::Range(static_cast<std::size_t>(180), static_cast<std::size_t>(100000)));
   command_->add_option("--time-limit", options_.time_limit_s, "Seconds for the assembly's plan")->check(CLI::PositiveNumber);
   command_->add_option("--seed", options_.seed, "Seed of the assembly's plan (run r uses seed + r)");
+  command_->add_flag("--step", options_.step,
+                     "With --assembly: write it as STEP through OCCT, `nudge import` it, measure the same");
+  command_->add_option("--step-angular-deg", options_.step_angular_deg,
+                       "The STEP variant's tessellation angle of every product (degrees)")
+      ->check(CLI::Range(0.1, 45.0));
   command_->add_option("--assembly-dir", options_.assembly_dir,
                        "Write the assembly (scene.yaml, meshes/) into this folder and keep it");
 }

@@ -15,6 +15,9 @@
 // in bytes per triangle of the assembly as placed and of its distinct meshes, against
 // issue 21's targets (load and check 20 s, 250 bytes per triangle, plan 60 s, depth
 // pass 10 s).
+// With --assembly --step: the same layout as STEP (one file, written through OCCT) and
+// imported with `nudge import`, the figures the same, the triangle count OCCT's
+// tessellation (--step-angular-deg) as loaded, and the write and import times first.
 //
 // Wiring (tools/bench/main.cpp): construct a LoadCommand, call Register(app) beside the
 // other commands, and `if (load.Chosen()) return load.Run();` after parsing.
@@ -39,6 +42,12 @@ struct LoadBenchOptions {
   std::uint64_t seed = 1;
   /// Where the assembly is written and kept; empty: a scratch folder, removed afterwards.
   std::string assembly_dir;
+  /// With `assembly`: the same layout written as one STEP file through OCCT and brought in
+  /// with `nudge import` (tools/bench/benchmark_assembly_step.h), then measured the same way.
+  bool step = false;
+  /// The STEP variant's tessellation angle (degrees) of every product: about 5 million
+  /// triangles as loaded at the default size (OCCT's count, measured and printed).
+  double step_angular_deg = 2.0;
 };
 
 int RunLoadBenchmark(const LoadBenchOptions& options);

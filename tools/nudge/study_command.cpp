@@ -128,6 +128,7 @@ int StudyCommand::RunStudyCommand() const {
   spec.collision = collision::ToString(planner_.Backend());
   spec.scene_name = scene.name;
   spec.units = UnitsName(scene.units);
+  spec.removal = StudyRemovalOf(scene);
   for (const std::size_t i : scene.ActivePartIndices()) spec.parts.push_back({scene.parts[i].name, scene.parts[i].play});
   spec.nudge_version = NUDGE_VERSION;
   spec.jobs = jobs_;

@@ -15,6 +15,8 @@
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESCAFControl_Writer.hxx>
 #include <IGESControl_Controller.hxx>
@@ -50,6 +52,11 @@ gp_Pnt Point(const Eigen::Vector3d& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
 TopoDS_Shape Make(const Primitive& primitive) {
   if (const Box* box = std::get_if<Box>(&primitive))
     return BRepPrimAPI_MakeBox(Point(box->min), Point(box->max)).Shape();
+  if (const Sphere* s = std::get_if<Sphere>(&primitive)) return BRepPrimAPI_MakeSphere(Point(s->centre), s->radius).Shape();
+  if (const Torus* t = std::get_if<Torus>(&primitive)) {
+    const gp_Ax2 axis(Point(t->centre), gp_Dir(t->axis.x(), t->axis.y(), t->axis.z()));
+    return BRepPrimAPI_MakeTorus(axis, t->major, t->minor).Shape();
+  }
   const Cylinder& c = std::get<Cylinder>(primitive);
   const gp_Ax2 axis(Point(c.base), gp_Dir(c.axis.x(), c.axis.y(), c.axis.z()));
   return BRepPrimAPI_MakeCylinder(axis, c.radius, c.length).Shape();

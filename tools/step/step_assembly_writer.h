@@ -1,7 +1,8 @@
 #pragma once
 // Writes a STEP assembly (AP214, with product names and colours) through OpenCASCADE's
 // XDE writer (STEPCAFControl_Writer): each product a solid built from boxes and cylinders
-// (unions of the added ones minus the cut ones), each instance one rigid placement of a
+// (and spheres and tori, for the benchmark assembly of tools/bench/benchmark_assembly_step.h;
+// unions of the added ones minus the cut ones), each instance one rigid placement of a
 // product. The project's own generator of CAD input: the bundled gearbox
 // (tools/bench/gearbox_model.h) and the STEP reader's tests write their files with it.
 //
@@ -34,7 +35,22 @@ struct Cylinder {
   double length = 0.0;
 };
 
-using Primitive = std::variant<Box, Cylinder>;
+/// A solid sphere about `centre`.
+struct Sphere {
+  Eigen::Vector3d centre;
+  double radius = 0.0;
+};
+
+/// A solid torus about the axis through `centre` along `axis` (unit): the tube of radius
+/// `minor` around the circle of radius `major`.
+struct Torus {
+  Eigen::Vector3d centre;
+  Eigen::Vector3d axis;
+  double major = 0.0;
+  double minor = 0.0;
+};
+
+using Primitive = std::variant<Box, Cylinder, Sphere, Torus>;
 
 struct ProductSpec {
   std::string name;

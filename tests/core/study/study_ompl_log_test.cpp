@@ -5,7 +5,9 @@
 // says a reader assumes (k planners, n properties, m runs with n fields each).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -15,6 +17,7 @@
 
 #include "core/study/study_grid.h"
 #include "core/study/study_ompl_log.h"
+#include "core/study/study_spec.h"
 
 namespace nudge {
 namespace {
@@ -278,6 +281,35 @@ TEST(StudyOmplLog, CheckerRejectsBrokenLogs) {
   EXPECT_FALSE(CheckOmplLog(mutate("; \n.", ";\n.")).ok);
   EXPECT_FALSE(CheckOmplLog(mutate("|>>>", "")).ok);
   EXPECT_FALSE(CheckOmplLog(good.substr(0, good.size() - 1)).ok);
+}
+
+TEST(StudyOmplLog, RemovalGoalIsExperimentProperties) {
+  // A pose goal: no experiment property; a removal goal: its region as typed numbers (the
+  // grammar allows BOOLEAN, INTEGER and REAL only), in the documented production.
+  StudySpec spec = TinySpec();
+  const std::vector<StudyTrialRecord> trials = {Trial(3.0, "configured", 0, true)};
+  EXPECT_NE(OmplLogText(spec, trials, {}).find("\n0 experiment properties\nRunning on"), std::string::npos);
+  spec.removal = StudyRemovalGoal{std::array<double, 3>{0.0, 0.0, 1.0}, 0.75};
+  const std::string log = OmplLogText(spec, trials, {});
+  ASSERT_TRUE(CheckOmplLog(log).ok) << CheckOmplLog(log).error << "\n" << log;
+  EXPECT_NE(log.find("\n6 experiment properties\ngoal_region BOOLEAN = 1\ngoal_any_direction BOOLEAN = 0\n"
+                     "goal_direction_x REAL = 0\ngoal_direction_y REAL = 0\ngoal_direction_z REAL = 1\n"
+                     "goal_margin REAL = 0.75\nRunning on"),
+            std::string::npos)
+      << log;
+  spec.removal = StudyRemovalGoal{std::nullopt, 2.5};
+  const std::string any = OmplLogText(spec, trials, {});
+  ASSERT_TRUE(CheckOmplLog(any).ok) << CheckOmplLog(any).error;
+  EXPECT_NE(any.find("\n3 experiment properties\ngoal_region BOOLEAN = 1\ngoal_any_direction BOOLEAN = 1\n"
+                     "goal_margin REAL = 2.5\nRunning on"),
+            std::string::npos)
+      << any;
+  // study.json keeps the region (and files without it still read).
+  const StudySpec back = StudySpecFromJson(ToJson(spec), "study.json");
+  ASSERT_TRUE(back.removal.has_value());
+  EXPECT_FALSE(back.removal->direction.has_value());
+  EXPECT_EQ(back.removal->margin, 2.5);
+  EXPECT_FALSE(StudySpecFromJson(ToJson(TinySpec()), "study.json").removal.has_value());
 }
 
 TEST(StudyOmplLog, StatusCodes) {
