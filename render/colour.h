@@ -34,6 +34,7 @@ struct Palette {
   static constexpr Colour kRobotGhost{0.15, 0.38, 0.90, 0.22};
   static constexpr Colour kArrow{0.80, 0.05, 0.10, 1.0};
   static constexpr Colour kTrace{0.05, 0.15, 0.45, 1.0};
+  static constexpr Colour kRegion{0.10, 0.55, 0.25, 1.0};  ///< a removal goal's region
   static constexpr Colour kText{0.08, 0.08, 0.10, 1.0};
 };
 

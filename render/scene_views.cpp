@@ -9,6 +9,7 @@
 #include "core/space/interpolation.h"
 #include "core/util/number_format.h"
 #include "core/util/demand.h"
+#include "render/removal_region_outline.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -281,6 +282,15 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
     v.overlay.keep_clear_W.push_back({rs.arrows.back().from, rs.arrows.back().to});
     any_arrow = true;
   }
+  const RegionOutline region = RemovalRegionOutline(scene, 0.002 * diag, 0.08 * diag);
+  for (const Polyline& line : region.lines) {
+    Append(framed, line.points);
+    rs.polylines.push_back(line);
+  }
+  for (const Arrow& arrow : region.arrows) {
+    Append(framed, {arrow.from, arrow.to});
+    rs.arrows.push_back(arrow);
+  }
   v.framed_points_W = framed;
   rs.camera = Frame(framed, -options.overview_from, options, rs.WorldBounds());
 
@@ -309,6 +319,7 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
                                                        "than the move, see the labels)"
                                                      : "");
   v.overlay.legend = Legend(scene, false, any_arrow, path.size() >= 2, true);
+  if (!region.lines.empty()) v.overlay.legend.push_back({Palette::kRegion, region.legend, true});
   v.overlay.units = UnitsText(scene.units);
   v.overlay.axes = true;
   return v;
@@ -609,6 +620,15 @@ PictureView ConfigurationView(const Scene& scene, const Configuration& configura
   for (const Arrow& a : rs.arrows) {
     Append(framed, {a.from, a.to});
     v.overlay.keep_clear_W.push_back({a.from, a.to});
+  }
+  const RegionOutline region = RemovalRegionOutline(scene, 0.002 * diag, 0.08 * diag);
+  for (const Polyline& line : region.lines) {
+    Append(framed, line.points);
+    rs.polylines.push_back(line);
+  }
+  for (const Arrow& arrow : region.arrows) {
+    Append(framed, {arrow.from, arrow.to});
+    rs.arrows.push_back(arrow);
   }
   v.framed_points_W = framed;
   rs.camera = Frame(framed, -options.overview_from, options, rs.WorldBounds());

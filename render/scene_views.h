@@ -43,6 +43,8 @@ struct ViewOptions {
 /// for each part that moved an arrow along its displacement at its largest. Labels name
 /// every part (moved ones with their displacement) and the robot. An empty path shows the
 /// robot at start and goal.
+/// A removal goal's region is outlined in green (render/removal_region_outline.h), with a
+/// legend entry saying what the outline is.
 PictureView OverviewView(const Scene& scene, const Path& path, const std::vector<PartDisplacement>& parts,
                          const ViewOptions& options = {});
 

@@ -188,13 +188,14 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
   std::atomic<int> winner{-1};
   std::vector<SearchOutcome> outcomes(threads);
   SearchTuning tuning{options.translate_when_blocked, options.goal_connect, options.push_away, {},
-                      options.slide_when_blocked};
+                      options.slide_when_blocked, {}};
   if (options.push_away)
     for (const std::size_t part : scene.ActivePartIndices()) {
       const Aabb box = scene.parts[part].WorldBounds();
       tuning.push_centres.push_back(box.Empty() ? scene.parts[part].pose.position
                                                 : Eigen::Vector3d(0.5 * (box.min + box.max)));
     }
+  for (const std::size_t part : scene.ActivePartIndices()) tuning.part_boxes.push_back(scene.parts[part].WorldBounds());
   // A thread in a long motion check when another one wins ends it too (each checker's
   // stop gains `done`; the caller's checker gets its own stop back afterwards).
   const StopSignal callers_stop = checker.Stop();

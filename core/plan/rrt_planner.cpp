@@ -55,6 +55,15 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
     samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
   }
   distance_to_goal_ = space_.RobotDistance(start_, goal_);
+  SetPartReach(tuning);
+}
+
+void RrtPlanner::SetPartReach(const SearchTuning& tuning) {
+  if (tuning.part_boxes.size() != space_.PartCount() || space_.PartCount() == 0) return;
+  // An extend moves the reference point at most range_ per step from its node; any robot
+  // point lies within the robot's bounding radius of it.
+  const double reach = space_.RobotRadius() + range_;
+  for (StateSampler& sampler : samplers_) sampler.SetPartReach(PartReach(tuning.part_boxes, space_.Plays(), reach));
 }
 
 bool RrtPlanner::AtNodeLimit() const { return options_.max_nodes && NodeCount() >= *options_.max_nodes; }

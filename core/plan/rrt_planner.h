@@ -105,6 +105,8 @@ class RrtPlanner {
   /// Joins start-tree node s and goal-tree node g if the segment s -> g is free.
   bool Join(std::size_t s, std::size_t g);
   void NoteNewNodes(std::size_t tree, std::size_t count);
+  /// Gives each tree's sampler the far parts' reach (tuning.part_boxes, core/plan/part_reach.h).
+  void SetPartReach(const SearchTuning& tuning);
   std::uint64_t NodeCount() const;
   /// options.max_nodes reached: greedy connections stop there too, not only the iterations.
   bool AtNodeLimit() const;

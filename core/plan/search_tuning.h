@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "core/geometry/triangle_mesh.h"
+
 namespace nudge {
 
 struct SearchTuning {
@@ -82,9 +84,13 @@ struct SearchTuning {
   /// motion along that axis is free to the next bend. The same decomposition of a motion into
   /// per-DOF moves is the paper's (section III.D) for the obstacles.
   bool slide_when_blocked = true;
+  /// The world box at rest of each active part, in offset order: with one entry per active
+  /// part, parts the tree cannot reach yet keep offset zero in the shots
+  /// (core/plan/part_reach.h; Plan() fills it). Not a switch: it loses no path (see there).
+  std::vector<Aabb> part_boxes;
 
   /// All off: the paper's search.
-  static SearchTuning Paper() { return SearchTuning{false, false, false, {}, false}; }
+  static SearchTuning Paper() { return SearchTuning{false, false, false, {}, false, {}}; }
 };
 
 }  // namespace nudge

@@ -98,7 +98,8 @@ Configuration StateSampler::Sample(Rng& rng, std::span<const Configuration> tree
 }
 
 Configuration StateSampler::SampleSpace(Rng& rng, std::span<const Configuration> tree) {
-  if (!UsesTree()) return SampleWhole(rng, /*configured_rotation=*/true);
+  reach_.Update(tree);
+  if (!UsesTree()) return SampleWhole(rng, /*configured_rotation=*/true, /*only_awake=*/true);
   const NeighbourhoodBox box = Neighbourhood(tree);
   Configuration q;
   const bool robot_local = robot_sampler_ == RobotSampler::kNeighbourhood;
@@ -106,9 +107,10 @@ Configuration StateSampler::SampleSpace(Rng& rng, std::span<const Configuration>
   const Eigen::Vector3d& hi = robot_local ? box.position_max : space_.BoundsMax();
   for (int a = 0; a < 3; ++a) q.robot.position[a] = rng.Uniform(lo[a], hi[a]);
   q.robot.rotation = rotations_.Sample(rng);
-  q.offsets.resize(space_.PartCount());
+  q.offsets.assign(space_.PartCount(), Eigen::Vector3d::Zero());
   for (std::size_t i = 0; i < q.offsets.size(); ++i) {
     const double play = space_.Play(i);
+    if (!reach_.Awake(i)) continue;  // asleep: offset zero, no draw
     if (obstacle_sampler_ == ObstacleSampler::kUniform) {
       q.offsets[i] = rng.UniformInBall(play);
       continue;
@@ -132,15 +134,16 @@ Configuration StateSampler::SampleSpace(Rng& rng, std::span<const Configuration>
   return q;
 }
 
-Configuration StateSampler::SampleUniform(Rng& rng) const { return SampleWhole(rng, false); }
+Configuration StateSampler::SampleUniform(Rng& rng) const { return SampleWhole(rng, false, false); }
 
-Configuration StateSampler::SampleWhole(Rng& rng, bool configured_rotation) const {
+Configuration StateSampler::SampleWhole(Rng& rng, bool configured_rotation, bool only_awake) const {
   Configuration q;
   for (int a = 0; a < 3; ++a)
     q.robot.position[a] = rng.Uniform(space_.BoundsMin()[a], space_.BoundsMax()[a]);
   q.robot.rotation = configured_rotation ? rotations_.Sample(rng) : rng.UniformRotation();
-  q.offsets.resize(space_.PartCount());
-  for (std::size_t i = 0; i < q.offsets.size(); ++i) q.offsets[i] = rng.UniformInBall(space_.Play(i));
+  q.offsets.assign(space_.PartCount(), Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < q.offsets.size(); ++i)
+    if (!only_awake || reach_.Awake(i)) q.offsets[i] = rng.UniformInBall(space_.Play(i));
   return q;
 }
 

@@ -25,9 +25,14 @@
 // the draws (fixed, for reproducibility): one Uniform01 for the goal bias, then the robot
 // position (x, y, z), the rotation (AlignedRotationSampler::Sample's draws), then each
 // offset in order. SampleUniform() draws the rotation uniformly whatever the setting.
+//
+// Far parts (SetPartReach, core/plan/part_reach.h): an active part the tree cannot touch
+// yet keeps offset zero in Sample and SampleSpace and draws nothing (its place in the order
+// is skipped); without SetPartReach every part is drawn. SampleUniform draws every part.
 
 #include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -36,6 +41,7 @@
 #include "core/space/configuration.h"
 #include "core/scene/planner_options.h"
 #include "core/util/rng.h"
+#include "core/plan/part_reach.h"
 #include "core/plan/rotation_sampler.h"
 
 namespace nudge {
@@ -78,12 +84,18 @@ class StateSampler {
 
   const ConfigSpace& Space() const { return space_; }
 
+  /// Holds the offsets of parts `reach` says are asleep at zero (see the header); the
+  /// sampler updates it with the tree given to Sample / SampleSpace.
+  void SetPartReach(PartReach reach) { reach_ = std::move(reach); }
+  const PartReach& Reach() const { return reach_; }
+
  private:
   void UpdateTreeBox(std::span<const Configuration> tree);
   bool UsesTree() const;
   /// Position uniform in the bounds, rotation from the rotation sampler (configured_rotation)
   /// or uniform, each offset uniform in its ball: the draws in the order the header gives.
-  Configuration SampleWhole(Rng& rng, bool configured_rotation) const;
+  /// With only_awake, parts reach_ holds asleep keep offset zero and draw nothing.
+  Configuration SampleWhole(Rng& rng, bool configured_rotation, bool only_awake) const;
 
   ConfigSpace space_;
   double goal_bias_;
@@ -91,6 +103,7 @@ class StateSampler {
   ObstacleSampler obstacle_sampler_;
   NeighbourhoodSettings neighbourhood_;
   AlignedRotationSampler rotations_;
+  PartReach reach_;
 
   // Box spanned by the first seen_ nodes of the tree.
   std::size_t seen_ = 0;

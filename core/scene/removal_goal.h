@@ -65,6 +65,11 @@ class RemovalRegion {
   std::optional<Pose> Sample(Rng& rng, const Eigen::Quaterniond& rotation) const;
 
   double Margin() const { return margin_; }
+  /// The union of the parts' boxes at rest (what the region is clear of).
+  const Aabb& AssemblyBox() const { return assembly_box_; }
+  /// With a direction d: the least d.x of the robot's box in the region (the parts' highest
+  /// d.x plus the margin), the plane the pictures draw as the region's boundary.
+  double BoundaryAlong() const { return assembly_extent_ + margin_; }
   const std::optional<Eigen::Vector3d>& Direction() const { return direction_; }
 
  private:

@@ -427,11 +427,14 @@ StepAssembly Deserialise(const std::string& bytes) {
   return a;
 }
 
-/// Generous, as for assimp: only a stuck reader hits it (OCCT tessellates as it reads).
-double ReadTimeLimit(const std::filesystem::path& file) {
+/// Generous, as for assimp: only a stuck reader hits it (OCCT tessellates as it reads). A
+/// finer angle than the default makes about (default / angle)^2 as many triangles on curved
+/// faces, and the tessellation takes as much longer: the limit grows with it.
+double ReadTimeLimit(const std::filesystem::path& file, const StepTessellation& tessellation) {
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
-  return 60.0 + 4.0 * (ec ? 0.0 : static_cast<double>(bytes) / 1e6);
+  const double finer = tessellation.angular_deg ? StepTessellation::kDefaultAngularDeg / *tessellation.angular_deg : 1.0;
+  return (60.0 + 4.0 * (ec ? 0.0 : static_cast<double>(bytes) / 1e6)) * std::max(1.0, finer * finer);
 }
 
 void CheckReadable(const std::filesystem::path& file) {
@@ -470,7 +473,7 @@ const StepAssembly& ReadStepAssembly(const std::filesystem::path& file, Units un
     read = ReadHere(file, units, tessellation);
   } else {
     const IsolatedOutcome outcome =
-        RunIsolated([&] { return Serialise(ReadHere(file, units, tessellation)); }, ReadTimeLimit(file));
+        RunIsolated([&] { return Serialise(ReadHere(file, units, tessellation)); }, ReadTimeLimit(file, tessellation));
     if (outcome.status != IsolatedOutcome::Status::kFinished) {
       const char* what = outcome.status == IsolatedOutcome::Status::kCrashed ? "crashed reading"
                                                                              : "did not finish reading";

@@ -431,5 +431,27 @@ TEST(PlannerTest, RemovalGoalsAreReachedAsARegion) {
   }
 }
 
+// A start already in the removal region is the answer itself: solved before the first
+// shot, a zero-length path of the start alone (no search, no part moved).
+TEST(PlannerTest, StartInsideTheRemovalRegionIsAZeroLengthPath) {
+  for (const std::optional<Eigen::Vector3d>& direction :
+       {std::optional<Eigen::Vector3d>(Eigen::Vector3d::UnitZ()), std::optional<Eigen::Vector3d>()}) {
+    SCOPED_TRACE(direction ? "along +z" : "any direction");
+    Scene scene = removal_testing::CupScene(direction);
+    scene.robot.start = planner_testing::At(0, 0, 5);  // box z in [4, 6]: 2 above the lid's top
+    const RemovalRegion region = RemovalRegion::FromScene(scene);
+    ASSERT_TRUE(region.Contains(scene.robot.start));
+    const auto checker = collision::MakeBulletChecker(scene);
+    PlannerOptions options;
+    options.seed = 1;
+    const PlanResult result = PlanWith(scene, options, *checker, 100);
+    ASSERT_EQ(result.status, PlanStatus::kSolved);
+    EXPECT_EQ(result.counters.iterations, 0u);
+    ASSERT_EQ(result.path.size(), 1u);
+    EXPECT_EQ(result.path.front().robot.position, scene.robot.start.position);
+    EXPECT_EQ(MaxDisplacement(result.path, 0), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace nudge
