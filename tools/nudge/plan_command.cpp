@@ -155,7 +155,9 @@ void PrintSummary(const PlanReport& r, const fs::path& dir, std::ostream& out) {
           << "; run `nudge min-play` for the least play)\n";
     }
     if (r.parts.empty()) out << "  (no active parts)\n";
-    if (r.removal && r.removal->reached)
+    if (r.removal && r.removal->reached && r.path.size() == 1)
+      out << "  the start is in the removal region already: a zero-length path, nothing to move\n";
+    else if (r.removal && r.removal->reached)
       out << "  the robot came out at " << FormatPose(*r.removal->reached) << " (removal goal)\n";
   }
   if (r.penetration) {
