@@ -52,8 +52,8 @@ TEST(RemovalRegionOutline, AnyDirectionIsTheGrownBox) {
   Aabb drawn;
   for (const Polyline& line : outline.lines)
     for (const Eigen::Vector3d& p : line.points) drawn.Extend(p);
-  EXPECT_TRUE(drawn.min.isApprox(Eigen::Vector3d(-5, -5, -5).array() - kMargin));
-  EXPECT_TRUE(drawn.max.isApprox(Eigen::Vector3d(30, 5, 5).array() + kMargin));
+  EXPECT_TRUE(drawn.min.isApprox(Eigen::Vector3d(-5 - kMargin, -5 - kMargin, -5 - kMargin)));
+  EXPECT_TRUE(drawn.max.isApprox(Eigen::Vector3d(30 + kMargin, 5 + kMargin, 5 + kMargin)));
   EXPECT_TRUE(outline.arrows.empty());
 }
 
