@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/mesh_closure.h"
+#include "core/geometry/vertex_weld.h"
 
 namespace nudge::collision {
 namespace {
@@ -281,17 +282,11 @@ bool PieceContains(const ConvexPolytope& piece, const Vector3d& p, double tolera
 
 ConvexDecomposition DecomposeConvex(const TriangleMesh& mesh, const DecompositionOptions& options) {
   ConvexDecomposition out;
-  // Weld by exact position.
-  std::map<std::array<double, 3>, std::uint32_t> index_of;
+  // Weld by exact position (a hash: core/geometry/vertex_weld.h).
+  options.stop.ThrowIfStopped();
   std::vector<Vector3d> vertices;
-  std::vector<std::uint32_t> remap(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if ((i & 0xffff) == 0) options.stop.ThrowIfStopped();
-    const Vector3d& v = mesh.vertices[i];
-    const auto [it, inserted] = index_of.try_emplace({v.x(), v.y(), v.z()}, static_cast<std::uint32_t>(vertices.size()));
-    if (inserted) vertices.push_back(v);
-    remap[i] = it->second;
-  }
+  std::vector<std::uint32_t> remap;
+  WeldByPosition(mesh.vertices, remap, &vertices);
   // Components are the shells (core/geometry/mesh_closure.h), so that solids touching along a face
   // (each holding one copy of it) are decomposed apart; each keeps one copy of a triangle
   // repeated within it (a solid written with both windings of every face).

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <map>
+#include <unordered_map>
 #include <numeric>
-#include <set>
 #include <utility>
 
 #include <Eigen/Eigenvalues>
+
+#include "core/geometry/vertex_weld.h"
 
 namespace nudge::collision {
 namespace {
@@ -62,17 +63,11 @@ bool RayMeetsBox(const TreeNode& box, const Eigen::Vector3d& p, const Eigen::Vec
 }  // namespace
 
 MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes, const StopSignal& stop) {
-  // Weld vertices by exact position.
-  std::map<std::array<double, 3>, std::uint32_t> index_of;
-  std::vector<std::uint32_t> weld(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if ((i & 0xffff) == 0) stop.ThrowIfStopped();
-    const auto& v = mesh.vertices[i];
-    const auto [it, inserted] = index_of.emplace(std::array<double, 3>{v.x(), v.y(), v.z()},
-                                                 static_cast<std::uint32_t>(vertices_.size()));
-    if (inserted) vertices_.push_back(v);
-    weld[i] = it->second;
-  }
+  // Weld vertices by exact position (a hash: core/geometry/vertex_weld.h).
+  stop.ThrowIfStopped();
+  std::vector<std::uint32_t> weld;
+  WeldByPosition(mesh.vertices, weld, &vertices_);
+  stop.ThrowIfStopped();
   // Shells over every copy (the reversed copies too), on the welded vertices.
   TriangleMesh soup;
   soup.vertices = vertices_;
@@ -81,7 +76,15 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes, const StopSign
   closure_ = AnalyseClosure(soup, stop);
   // Drop zero-area triangles and repeats (either winding); the kept one collects the
   // closed shells of all its copies.
-  std::map<std::array<std::uint32_t, 3>, std::uint32_t> kept;
+  struct KeyHash {
+    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
+      std::uint64_t h = (static_cast<std::uint64_t>(k[0]) << 32 | k[1]) * 0x9E3779B97F4A7C15ULL;
+      h ^= (h >> 29) ^ (static_cast<std::uint64_t>(k[2]) * 0xBF58476D1CE4E5B9ULL);
+      return static_cast<std::size_t>(h ^ (h >> 32));
+    }
+  };
+  std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, KeyHash> kept;
+  kept.reserve(soup.triangles.size());
   for (std::size_t i = 0; i < soup.triangles.size(); ++i) {
     if ((i & 0xffff) == 0) stop.ThrowIfStopped();
     const std::array<std::uint32_t, 3>& w = soup.triangles[i];
@@ -127,9 +130,14 @@ MeshTree::MeshTree(const TriangleMesh& mesh, bool oriented_boxes, const StopSign
     parent[a] = c;
     parent[b] = c;
   }
-  std::set<std::uint32_t> roots;
-  for (const auto& t : triangles_)
-    if (roots.insert(Find(parent, t[0])).second) representatives_.push_back(t[0]);
+  std::vector<bool> root_seen(vertices_.size(), false);
+  for (const auto& t : triangles_) {
+    const std::uint32_t root = Find(parent, t[0]);
+    if (!root_seen[root]) {
+      root_seen[root] = true;
+      representatives_.push_back(t[0]);
+    }
+  }
 
   stop.ThrowIfStopped();
   BuildTree(stop);
@@ -337,26 +345,64 @@ void MeshTree::BuildTree(const StopSignal& stop) {
   solid_shells_ = std::move(shells);
 }
 
+namespace {
+
+/// The count, mean and scatter matrix (sum of (p - mean)(p - mean)^T) of a set of points:
+/// a node's from its children's in O(1) (Chan, Golub and LeVeque's pairwise update, stable
+/// where the points lie far from the origin), instead of from every corner of its subtree.
+struct Moments {
+  double count = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+};
+
+Moments Merged(const Moments& a, const Moments& b) {
+  Moments m;
+  m.count = a.count + b.count;
+  const Eigen::Vector3d d = b.mean - a.mean;
+  m.mean = a.mean + d * (b.count / m.count);
+  m.scatter = a.scatter + b.scatter + d * d.transpose() * (a.count * b.count / m.count);
+  return m;
+}
+
+}  // namespace
+
 void MeshTree::FitOrientedBoxes(const StopSignal& stop) {
-  // Subtree of node i: nodes [i, end[i]) in depth-first order.
+  // Subtree of node i: nodes [i, end[i]) in depth-first order; children follow their node,
+  // so a pass from the last node up meets both children before their parent.
   const std::size_t n = nodes_.size();
   std::vector<std::size_t> end(n);
-  for (std::size_t i = n; i-- > 0;)
-    end[i] = nodes_[i].Leaf() ? i + 1 : end[static_cast<std::size_t>(nodes_[i].second_child)];
+  std::vector<Moments> moments(n);
+  for (std::size_t i = n; i-- > 0;) {
+    if ((i & 1023) == 0) stop.ThrowIfStopped();
+    const TreeNode& node = nodes_[i];
+    if (node.Leaf()) {
+      end[i] = i + 1;
+      Moments& m = moments[i];
+      for (std::int32_t t = node.triangle; t < node.triangle + node.count; ++t)
+        for (int k = 0; k < 3; ++k) m.mean += Corner(static_cast<std::size_t>(t), k);
+      m.count = 3.0 * node.count;
+      m.mean /= m.count;
+      for (std::int32_t t = node.triangle; t < node.triangle + node.count; ++t)
+        for (int k = 0; k < 3; ++k) {
+          const Eigen::Vector3d d = Corner(static_cast<std::size_t>(t), k) - m.mean;
+          m.scatter += d * d.transpose();
+        }
+    } else {
+      const auto second = static_cast<std::size_t>(node.second_child);
+      end[i] = end[second];
+      moments[i] = Merged(moments[i + 1], moments[second]);
+    }
+  }
   const double pad = 1e-13 * scale_;
-  std::vector<const Eigen::Vector3d*> points;
   for (std::size_t i = 0; i < n; ++i) {
     if ((i & 1023) == 0) stop.ThrowIfStopped();  // a node costs its subtree's corners
     TreeNode& node = nodes_[i];
-    points.clear();
-    for (std::size_t j = i; j < end[i]; ++j)
-      if (nodes_[j].Leaf())
-        for (std::int32_t t = nodes_[j].triangle; t < nodes_[j].triangle + nodes_[j].count; ++t)
-          for (int k = 0; k < 3; ++k) points.push_back(&Corner(static_cast<std::size_t>(t), k));
     Eigen::Matrix3d axes;
     if (node.Leaf() && node.count == 1) {
       // The triangle's own frame: longest edge, in-plane normal to it, triangle normal.
-      const Eigen::Vector3d e[3] = {*points[1] - *points[0], *points[2] - *points[1], *points[0] - *points[2]};
+      const auto t = static_cast<std::size_t>(node.triangle);
+      const Eigen::Vector3d e[3] = {Corner(t, 1) - Corner(t, 0), Corner(t, 2) - Corner(t, 1), Corner(t, 0) - Corner(t, 2)};
       int longest = 0;
       for (int k = 1; k < 3; ++k)
         if (e[k].squaredNorm() > e[longest].squaredNorm()) longest = k;
@@ -366,23 +412,25 @@ void MeshTree::FitOrientedBoxes(const StopSignal& stop) {
       axes.col(1) = z.cross(x).normalized();
       axes.col(2) = z;
     } else {
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const auto* p : points) mean += *p;
-      mean /= static_cast<double>(points.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const auto* p : points) cov += (*p - mean) * (*p - mean).transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(moments[i].scatter);
       axes = solver.eigenvectors();
       if (!axes.allFinite()) continue;
       axes.col(2) = axes.col(0).cross(axes.col(1)).normalized();  // right-handed, orthonormal
       axes.col(1) = axes.col(2).cross(axes.col(0)).normalized();
       axes.col(0).normalize();
     }
+    // The box holds every corner of the subtree exactly: each is projected.
+    const Eigen::Matrix3d to_box = axes.transpose();
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-    for (const auto* p : points) {
-      const Eigen::Vector3d q = axes.transpose() * *p;
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
+    for (std::size_t j = i; j < end[i]; ++j) {
+      const TreeNode& leaf = nodes_[j];
+      if (!leaf.Leaf()) continue;
+      for (std::int32_t t = leaf.triangle; t < leaf.triangle + leaf.count; ++t)
+        for (int k = 0; k < 3; ++k) {
+          const Eigen::Vector3d q = to_box * Corner(static_cast<std::size_t>(t), k);
+          lo = lo.cwiseMin(q);
+          hi = hi.cwiseMax(q);
+        }
     }
     const Eigen::Vector3d half = (0.5 * (hi - lo)).array() + pad;
     const Eigen::Vector3d aligned_half = node.box_half.array() + pad;  // still the aligned box

@@ -66,7 +66,7 @@ target_link_libraries(nudge_core INTERFACE ${stage_libraries})
 if(NUDGE_FUZZ_COVERAGE_FLAGS)
   set(nudge_reader_sources scene/scene_file.cpp scene/scene.cpp scene/scene_loader.cpp
       scene/yaml_guards.cpp scene/ompl_cfg.cpp scene/mesh_loader.cpp scene/mesh_file_checks.cpp
-      scene/mesh_cleanup.cpp scene/mesh_serialisation.cpp scene/input_ranges.cpp
+      scene/mesh_cleanup.cpp scene/binary_stl.cpp scene/mesh_serialisation.cpp scene/input_ranges.cpp
       geometry/mesh_closure.cpp geometry/triangle_mesh.cpp geometry/pose.cpp util/units.cpp
       util/input_error.cpp util/input_file.cpp util/isolated_call.cpp scene/planner_options.cpp)
   list(TRANSFORM nudge_reader_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -12,20 +12,16 @@
 
 #include <Eigen/Geometry>
 
+#include "core/geometry/vertex_weld.h"
+
 namespace nudge {
 namespace {
 
 using Tri = std::array<std::uint32_t, 3>;
 
-std::vector<std::uint32_t> WeldByPosition(const TriangleMesh& mesh) {
-  std::map<std::array<double, 3>, std::uint32_t> first;
-  std::vector<std::uint32_t> weld(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const auto& v = mesh.vertices[i];
-    const auto [it, inserted] = first.emplace(std::array<double, 3>{v.x(), v.y(), v.z()},
-                                              static_cast<std::uint32_t>(i));
-    weld[i] = it->second;
-  }
+std::vector<std::uint32_t> FirstAtPosition(const TriangleMesh& mesh) {
+  std::vector<std::uint32_t> weld;
+  WeldByPosition(mesh.vertices, weld);  // core/geometry/vertex_weld.h: a hash, not a map
   return weld;
 }
 
@@ -126,7 +122,7 @@ MeshClosure AnalyseClosure(const TriangleMesh& mesh, const StopSignal& stop) {
   const std::size_t n = mesh.triangles.size() + mesh.reversed_copies.size();
   out.shell_of.assign(n, kNoShell);
   if (n == 0) return out;
-  const std::vector<std::uint32_t> weld = WeldByPosition(mesh);
+  const std::vector<std::uint32_t> weld = FirstAtPosition(mesh);
   std::vector<Tri> tris(n), keys(n);
   stop.ThrowIfStopped();
   for (std::size_t i = 0; i < n; ++i) {

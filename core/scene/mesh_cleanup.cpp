@@ -1,13 +1,13 @@
 #include "core/scene/mesh_cleanup.h"
 
 #include <algorithm>
-#include <bit>
 #include <optional>
 #include <string>
 #include <utility>
 
 #include <Eigen/Geometry>
 
+#include "core/geometry/vertex_weld.h"
 #include "core/util/input_error.h"
 
 namespace nudge {
@@ -16,21 +16,9 @@ namespace {
 constexpr double kDegenerateRelativeArea = 1e-12;
 constexpr std::uint32_t kUnassigned = IndexTable::kUnassigned;
 
-std::uint64_t Mix(std::uint64_t h) {  // splitmix64 finaliser
-  h ^= h >> 30;
-  h *= 0xbf58476d1ce4e5b9ULL;
-  h ^= h >> 27;
-  h *= 0x94d049bb133111ebULL;
-  h ^= h >> 31;
-  return h;
-}
+std::uint64_t Mix(std::uint64_t h) { return MixBits(h); }
 
-std::uint64_t HashPoint(const Eigen::Vector3d& p) {
-  // Adding +0.0 turns -0.0 into +0.0, so coordinates that compare equal hash equal.
-  return Mix(std::bit_cast<std::uint64_t>(p.x() + 0.0) ^
-             Mix(std::bit_cast<std::uint64_t>(p.y() + 0.0) ^
-                 Mix(std::bit_cast<std::uint64_t>(p.z() + 0.0))));
-}
+std::uint64_t HashPoint(const Eigen::Vector3d& p) { return PositionHash(p); }
 
 /// Sorted corner indices of a triangle, for duplicate detection.
 struct TriangleKey {

@@ -22,6 +22,10 @@
 // an InputError naming the file. Without isolation (the fuzz targets) they read here. The
 // answer crosses the pipe as core/scene/mesh_serialisation.h writes it.
 //
+// A plain binary STL (core/scene/binary_stl.h) is read here without assimp and without a
+// child: the same corners reach the same cleaner (LoadPlainBinaryStl), and a test compares
+// the two readers' meshes and counts.
+//
 // The cleanup of the triangles read (merging, degenerate triangles, duplicates) is
 // core/scene/mesh_cleanup.h; each vertex of a mesh instance is transformed once, when a
 // triangle first uses it.
@@ -35,6 +39,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -51,6 +56,7 @@
 
 #include "core/util/input_error.h"
 #include "core/util/isolated_call.h"
+#include "core/scene/binary_stl.h"
 #include "core/scene/mesh_cleanup.h"
 #include "core/scene/mesh_file_checks.h"
 #include "core/scene/mesh_serialisation.h"
@@ -281,6 +287,19 @@ Eigen::Vector3d Transformed(const Eigen::Matrix4d& transform, const aiVector3D& 
   return out;
 }
 
+/// The kept triangles into `out`; an InputError when none is left.
+void Finish(MeshCleaner&& cleaner, const std::filesystem::path& file, LoadedMesh& out) {
+  MeshLoadStats& stats = out.stats;
+  stats.triangles_kept = cleaner.TriangleCount();
+  if (stats.triangles_kept == 0) {
+    Fail(file, "mesh holds no triangle (" + std::to_string(stats.faces_in_file) +
+                   " faces read: " + std::to_string(stats.triangles_read) + " triangles, " +
+                   std::to_string(stats.non_triangle_primitives) + " points or lines, " +
+                   std::to_string(stats.degenerate_dropped) + " degenerate triangles)");
+  }
+  out.mesh = std::move(cleaner).Finish();
+}
+
 LoadedMesh LoadHere(const std::filesystem::path& file) {
   LoadedMesh out;
   MeshLoadStats& stats = out.stats;
@@ -325,15 +344,32 @@ LoadedMesh LoadHere(const std::filesystem::path& file) {
   // Done with assimp's copy (vertices, normals, faces: about 120 bytes a triangle for an
   // STL) before the kept vertices are copied out below, so the two never coexist.
   importer.FreeScene();
+  Finish(std::move(cleaner), file, out);
+  return out;
+}
 
-  stats.triangles_kept = cleaner.TriangleCount();
-  if (stats.triangles_kept == 0) {
-    Fail(file, "mesh holds no triangle (" + std::to_string(stats.faces_in_file) +
-                   " faces read: " + std::to_string(stats.triangles_read) + " triangles, " +
-                   std::to_string(stats.non_triangle_primitives) + " points or lines, " +
-                   std::to_string(stats.degenerate_dropped) + " degenerate triangles)");
-  }
-  out.mesh = std::move(cleaner).Finish();
+/// A plain binary STL (core/scene/binary_stl.h) read as assimp reads it, without assimp:
+/// the same corners in the same order reach the same cleaner, each through the identity
+/// transform assimp's STL node carries (x + 0.0: Transformed adds the zero translation
+/// last, which turns -0 into +0 and leaves every other value as it is). Empty when the
+/// file is not one.
+std::optional<LoadedMesh> LoadPlainBinaryStl(const std::filesystem::path& file) {
+  const std::uint32_t n = PlainBinaryStlCount(file);
+  if (n == 0) return std::nullopt;
+  std::optional<LoadedMesh> out(std::in_place);
+  MeshLoadStats& stats = out->stats;
+  MeshCleaner cleaner(file, 3 * static_cast<std::size_t>(n));
+  const bool read = ReadPlainBinaryStl(file, [&](const std::array<float, 9>& c) {
+    ++stats.faces_in_file;
+    ++stats.triangles_read;
+    std::array<std::uint32_t, 3> t;
+    for (int k = 0; k < 3; ++k)
+      t[k] = cleaner.AddVertex(Eigen::Vector3d(static_cast<double>(c[3 * k]) + 0.0, static_cast<double>(c[3 * k + 1]) + 0.0,
+                                               static_cast<double>(c[3 * k + 2]) + 0.0));
+    cleaner.AddTriangle(t, stats);
+  });
+  if (!read) return std::nullopt;
+  Finish(std::move(cleaner), file, *out);
   return out;
 }
 
@@ -381,6 +417,11 @@ std::string ReadIsolated(const std::filesystem::path& file,
 }  // namespace
 
 LoadedMesh LoadMeshFile(const std::filesystem::path& file) {
+  if (std::optional<LoadedMesh> plain = LoadPlainBinaryStl(file)) return std::move(*plain);
+  return LoadMeshFileThroughAssimp(file);
+}
+
+LoadedMesh LoadMeshFileThroughAssimp(const std::filesystem::path& file) {
   if (!ParserIsolationEnabled()) return LoadHere(file);
   return DeserialiseMesh(ReadIsolated(file, [&] { return SerialiseMesh(LoadHere(file)); }));
 }

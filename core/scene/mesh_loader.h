@@ -61,7 +61,13 @@ struct LoadedMesh {
 
 /// Reads one mesh file. Throws InputError naming the file when it cannot be read (or
 /// crashes the reader), holds no triangle after cleaning, or has a non-finite coordinate.
+/// A plain binary STL (core/scene/binary_stl.h) is read without assimp, to the same mesh
+/// and counts.
 LoadedMesh LoadMeshFile(const std::filesystem::path& file);
+
+/// LoadMeshFile always through assimp (the reference the plain binary STL reader is
+/// tested against).
+LoadedMesh LoadMeshFileThroughAssimp(const std::filesystem::path& file);
 
 /// The robot reference point of OMPL.app's convention: the mean of all vertices of the
 /// file as assimp imports it with aiProcess_GenNormals | Triangulate |

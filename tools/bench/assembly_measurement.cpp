@@ -24,16 +24,30 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+double Seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); }
+
+/// CPU seconds of this process and of its children that have ended (the isolated readers).
+double CpuSeconds() {
+  struct rusage self {}, children {};
+  getrusage(RUSAGE_SELF, &self);
+  getrusage(RUSAGE_CHILDREN, &children);
+  return Seconds(self.ru_utime) + Seconds(self.ru_stime) + Seconds(children.ru_utime) + Seconds(children.ru_stime);
+}
+
 /// The child's work; fills `m` (peak and total are the parent's).
 void Run(const std::filesystem::path& file, bool plan, double time_limit_s, std::uint64_t seed,
          AssemblyMeasurement& m) {
   auto t = Clock::now();
+  double cpu = CpuSeconds();
   const Scene scene = LoadScene(file);
   m.load_s = Since(t);
+  m.load_cpu_s = CpuSeconds() - cpu;
   m.active_parts = static_cast<int>(scene.ActivePartIndices().size());
   t = Clock::now();
+  cpu = CpuSeconds();
   const std::unique_ptr<CollisionChecker> checker = collision::MakeChecker(scene, collision::Backend::kBullet);
   m.build_s = Since(t);
+  m.build_cpu_s = CpuSeconds() - cpu;
   PlannerOptions options = scene.planner;
   options.seed = seed;
   options.time_limit_s = time_limit_s;
@@ -62,7 +76,9 @@ void Run(const std::filesystem::path& file, bool plan, double time_limit_s, std:
       return analyser.get();
     };
     const StopCondition stop(options.time_limit_s, std::nullopt);
+    cpu = CpuSeconds();
     const PlanStages stages = SolveAndAnalyse(scene, options, *checker, stop, solve);
+    m.plan_cpu_s = CpuSeconds() - cpu;
     m.search_s = stages.search.counters.time_s;
     if (stages.postprocess) m.post_s = stages.postprocess->time_s;
     if (stages.penetration) m.depth_s = stages.penetration->time_s;
@@ -105,6 +121,7 @@ AssemblyMeasurement MeasureAssembly(const std::filesystem::path& scene, bool pla
   if (wait4(pid, &status, 0, &usage) != pid || !read_all || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return m;
   got.total_s = Since(began);
   got.peak_rss_kb = usage.ru_maxrss;
+  got.total_cpu_s = Seconds(usage.ru_utime) + Seconds(usage.ru_stime);  // its waited children too
   return got;
 }
 

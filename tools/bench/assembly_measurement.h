@@ -26,6 +26,12 @@ struct AssemblyMeasurement {
   double post_s = 0.0;     ///< plan only: post-processing (the zeroing may decompose bodies)
   double depth_s = 0.0;    ///< plan only: the depth pass
   double total_s = 0.0;    ///< the child, fork to exit
+  /// CPU seconds (user + system, the child's readers included): what a loaded machine
+  /// does not inflate as it inflates the wall-clock figures above.
+  double load_cpu_s = 0.0;
+  double build_cpu_s = 0.0;
+  double plan_cpu_s = 0.0;  ///< plan only: SolveAndAnalyse (search, post-processing, depth pass)
+  double total_cpu_s = 0.0;
   int solved = 0;          ///< plan only: 1 when the reported status is solved
   int decomposed = 0;      ///< plan only: bodies the depth pass decomposed
   std::size_t decomposed_triangles = 0;

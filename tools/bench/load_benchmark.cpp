@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -46,6 +47,7 @@ int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path&
                                                      o.assembly_dir.empty() ? dir / "assembly" : std::filesystem::path(o.assembly_dir));
   const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   std::vector<double> load, build, check, check_peak, plan, search, post, depth, plan_peak, decomposed, solved;
+  std::vector<double> load_cpu, build_cpu, check_cpu, solve_cpu, plan_cpu;
   int active = 0;
   std::size_t decomposed_triangles = 0;
   for (int r = 0; r < o.runs; ++r) {
@@ -65,11 +67,19 @@ int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path&
     depth.push_back(p.depth_s);
     plan_peak.push_back(static_cast<double>(p.peak_rss_kb) * 1024.0);
     decomposed.push_back(p.decomposed);
+    load_cpu.push_back(c.load_cpu_s);
+    build_cpu.push_back(c.build_cpu_s);
+    check_cpu.push_back(c.total_cpu_s);
+    solve_cpu.push_back(p.plan_cpu_s);
+    plan_cpu.push_back(p.total_cpu_s);
     solved.push_back(p.solved);
     active = p.active_parts;
     decomposed_triangles = p.decomposed_triangles;
   }
   const auto all = static_cast<double>(written.triangles), unique = static_cast<double>(written.unique_triangles);
+  double load_average[1] = {-1.0};
+  getloadavg(load_average, 1);
+  std::printf("Load average at the end (1 minute): %.1f on %ld cores.\n", load_average[0], sysconf(_SC_NPROCESSORS_ONLN));
   std::printf("A generated gearbox-like assembly (tools/bench/benchmark_assembly.h): %zu parts, %zu triangles as\n"
               "placed, %zu in %zu distinct binary STL files (written in %.1f s); %d active parts. Medians of %d\n"
               "runs, each stage sequence in a fresh child process.\n\n",
@@ -87,6 +97,10 @@ int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path&
               Verdict(Median(plan) <= 60.0));
   std::printf("| search | %.2f s | |\n| post-processing | %.2f s | |\n", Median(search), Median(post));
   std::printf("| penetration-depth pass | %.2f s | <= 10 s: %s |\n", Median(depth), Verdict(Median(depth) <= 10.0));
+  std::printf("| CPU (user + system): load, trees, load and check in all | %.2f, %.2f, %.2f s | |\n", Median(load_cpu),
+              Median(build_cpu), Median(check_cpu));
+  std::printf("| CPU: search, post-processing and depth pass; plan in all | %.2f; %.2f s | |\n", Median(solve_cpu),
+              Median(plan_cpu));
   std::printf("| bodies decomposed (robot and active parts) | %.0f of %d (%zu triangles) | near the path only |\n",
               Median(decomposed), active + 1, decomposed_triangles);
   std::printf("| peak RSS, plan | %.0f MiB (%.0f bytes per triangle) | <= 250: %s |\n", Median(plan_peak) / 1048576.0,
