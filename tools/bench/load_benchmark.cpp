@@ -85,7 +85,7 @@ int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path&
               "runs, each stage sequence in a fresh child process.\n\n",
               written.parts, written.triangles, written.unique_triangles, written.files, write_s, active, o.runs);
   std::printf("| figure | value | target |\n| --- | ---: | --- |\n");
-  std::printf("| load (LoadScene: YAML, assimp, cleanup) | %.2f s | |\n", Median(load));
+  std::printf("| load (LoadScene: YAML, mesh readers, cleanup) | %.2f s | |\n", Median(load));
   std::printf("| collision trees (Bullet checker) | %.2f s | |\n", Median(build));
   std::printf("| load and check, in all | %.2f s | <= 20 s: %s |\n", Median(check), Verdict(Median(check) <= 20.0));
   std::printf("| peak RSS, load and check | %.0f MiB | |\n", Median(check_peak) / 1048576.0);

@@ -52,8 +52,8 @@ fs::path Write(const std::string& name, const std::vector<Facet>& facets, std::s
   return file;
 }
 
-/// A closed tetrahedron, a repeat of one face with either winding, a degenerate facet, and
-/// corners at -0 (the reader must give +0 where assimp's path does).
+/// A closed tetrahedron, a repeat of one face with either winding, two degenerate facets,
+/// and corners at -0 (the reader must give +0 where assimp's path does).
 std::vector<Facet> Tricky() {
   const float z = -0.0f;
   std::vector<Facet> f = {
@@ -89,11 +89,15 @@ TEST(BinaryStl, GivesWhatAssimpGives) {
   EXPECT_EQ(PlainBinaryStlCount(file), 8u);
   const LoadedMesh plain = LoadMeshFile(file), reference = LoadMeshFileThroughAssimp(file);
   ExpectSame(plain, reference);
-  // What the facets hold: 8 read, the degenerate one dropped, the reversed repeat merged.
+  // What the facets hold: 8 read; the collinear one and the sliver reaching 1e30 (its
+  // cross product, about 6e30, is below 1e-12 of its longest edge squared, 1e60) dropped as
+  // degenerate; the reversed repeat of face 4 merged, the same-winding repeat of face 1
+  // dropped; the tetrahedron's 4 faces kept.
   EXPECT_EQ(plain.stats.triangles_read, 8u);
-  EXPECT_EQ(plain.stats.degenerate_dropped, 1u);
+  EXPECT_EQ(plain.stats.degenerate_dropped, 2u);
   EXPECT_EQ(plain.stats.opposite_duplicates_merged, 1u);
-  EXPECT_EQ(plain.stats.triangles_kept, 6u);
+  EXPECT_EQ(plain.stats.exact_duplicates_dropped, 1u);
+  EXPECT_EQ(plain.stats.triangles_kept, 4u);
   EXPECT_FALSE(std::signbit(plain.mesh.vertices[0].x()));  // -0 read as +0, as assimp's path
 }
 
