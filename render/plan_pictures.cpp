@@ -61,8 +61,11 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
                                                  const PlanPictureOptions& options) {
   PictureSession session(renderer, dir, options);
   const std::string u = UnitsName(scene.units);
-  if (session.MayDraw()) session.Overview(scene, report.path, report.parts);
-  if (report.diagnosis && report.path.empty() && session.MayDraw()) {
+  // A failed search's close-up first: it is what the designer needs, and the time left for
+  // the pictures may hold only one.
+  const bool failed_with_diagnosis = report.diagnosis && report.path.empty();
+  if (!failed_with_diagnosis && session.MayDraw()) session.Overview(scene, report.path, report.parts);
+  if (failed_with_diagnosis && session.MayDraw()) {
     const FailureDiagnosis& d = *report.diagnosis;
     std::string way;
     for (const DiagnosedContact& c : d.contacts) way += (way.empty() ? "" : ", ") + c.name;
@@ -74,6 +77,7 @@ std::vector<ReportPagePicture> WritePlanPictures(Renderer& renderer, const Scene
                  "Where the search came closest to the goal, close up: the robot there, the parts in its way there "
                  "(the active ones at their offsets there) and the direction to the goal. " +
                      DescribeDiagnosis(d, scene.units)[1]);
+    if (session.MayDraw()) session.Overview(scene, report.path, report.parts);
   }
   const std::map<std::size_t, std::string> fragment = PartFileFragments(scene);
   const auto fragment_of = [&](std::size_t part_index, const std::string& name) {

@@ -329,23 +329,23 @@ TEST(PlanCommand, IterationLimitIsExitOneWithATimeoutReport) {
 // path.glb, says so in report.json and the summary, and leaves neither the previous run's
 // glb nor a temporary behind. Driven by the stop (the search ends at the deadline), not
 // timed.
-TEST(PlanCommand, TheTimeLimitLeavesNoPathGlb) {
+// A search that the time limit ends leaves a tenth of the limit to the report: the failure's
+// diagnosis with its close-up (closest.png) and path.glb are written, within the limit.
+// (An interrupted run writes no path.glb: tests/tools/signal_test.cpp.)
+TEST(PlanCommand, ATimedOutSearchLeavesTimeForItsDiagnosisAndPathGlb) {
   const fs::path dir = FreshScratch("limit_glb");
-  const std::string base = "plan " + BundledScene("slot-tab") + " --active tab:0 --no-pictures -o " + (dir / "out").string();
-  const Outcome first = RunNudge(base + " --max-iterations 20", dir);
-  ASSERT_EQ(first.exit_code, 1) << first.out << first.err;
-  ASSERT_TRUE(fs::exists(dir / "out" / "path.glb"));
-  const Outcome run = RunNudge(base + " --time-limit 0.5", dir);
+  const double limit = 2.0 * nudge::test::TestTimeFactor();
+  const Outcome run = RunNudge("plan " + BundledScene("slot-tab") + " --active tab:0 -o " + (dir / "out").string() +
+                                   " --time-limit " + std::to_string(limit),
+                               dir);
   EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
   const json report = ReadReport(dir / "out");
   EXPECT_EQ(report["status"], "timeout");
-  EXPECT_TRUE(report["path_glb"].is_null());
-  // On a loaded machine the limit may even end the reading of the scene.
-  const std::string why = report["path_glb_missing"].is_string() ? report["path_glb_missing"].get<std::string>() : "";
-  EXPECT_TRUE(why == "the time limit ran out before it was written" || why == "the scene was not read") << why;
-  EXPECT_FALSE(fs::exists(dir / "out" / "path.glb")) << "the previous run's path.glb was left";
-  EXPECT_NE(run.out.find("no path.glb: " + why), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("--format glb"), std::string::npos) << run.out;
+  EXPECT_TRUE(report.contains("diagnosis")) << report.dump();
+  EXPECT_TRUE(report["path_glb_missing"].is_null() || !report.contains("path_glb_missing")) << report.dump();
+  EXPECT_TRUE(fs::exists(dir / "out" / "path.glb"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "closest.png")) << run.out;
+  EXPECT_LE(report["time_s"].get<double>(), 0.9 * limit + 0.05) << "the search did not leave the report its time";
   for (const auto& e : fs::directory_iterator(dir / "out"))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "temporary left: " << e.path();
   fs::remove_all(dir);

@@ -63,6 +63,14 @@ void StatusIsInterrupted(const json& report, const std::string&) {
   EXPECT_EQ(report.value("status", std::string()), "interrupted");
 }
 
+/// An interrupted plan writes no path.glb and says why (docs/report-format.md).
+void PlanIsInterrupted(const json& report, const std::string& out) {
+  StatusIsInterrupted(report, out);
+  EXPECT_TRUE(report["path_glb"].is_null()) << report.dump();
+  EXPECT_EQ(report.value("path_glb_missing", std::string()), "the run was interrupted before it was written");
+  EXPECT_NE(out.find("no path.glb: the run was interrupted"), std::string::npos) << out;
+}
+
 std::vector<LongRun> LongRuns() {
   const std::string scene = BundledScene("slot-tab");
   return {
@@ -70,7 +78,7 @@ std::vector<LongRun> LongRuns() {
       {"plan", "plan",
        {scene, "--active", "tab:0", "--time-limit", "600", "-o", "{out}"},
        "report.json",
-       StatusIsInterrupted},
+       PlanIsInterrupted},
       // 50 trials per level down to a millionth of the play: minutes of bisection.
       {"min-play", "min-play",
        {scene, "--trials", "50", "--precision", "0.000001", "-o", "{out}"},
