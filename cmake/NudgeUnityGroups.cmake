@@ -6,18 +6,18 @@ set(NUDGE_UNITY_GROUPS_nudge_util
   "core/util/stop_signal.cpp|core/util/units.cpp|core/util/work_budget.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_geometry
-  "core/geometry/mesh_closure.cpp|core/geometry/pose.cpp|core/geometry/triangle_mesh.cpp"
+  "core/geometry/mesh_closure.cpp|core/geometry/pose.cpp|core/geometry/triangle_mesh.cpp|core/geometry/vertex_weld.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_scene
-  "core/scene/input_ranges.cpp|core/scene/mesh_cleanup.cpp|core/scene/mesh_serialisation.cpp|core/scene/occt_module.cpp|core/scene/ompl_cfg.cpp|core/scene/planner_option_fields.cpp|core/scene/planner_options.cpp|core/scene/planner_options_json.cpp"
-  "core/scene/mesh_file_checks.cpp|core/scene/removal_goal.cpp|core/scene/scene.cpp|core/scene/scene_file.cpp|core/scene/scene_loader.cpp|core/scene/yaml_guards.cpp"
+  "core/scene/binary_stl.cpp|core/scene/input_ranges.cpp|core/scene/mesh_cleanup.cpp|core/scene/mesh_serialisation.cpp|core/scene/occt_module.cpp|core/scene/ompl_cfg.cpp|core/scene/planner_option_fields.cpp|core/scene/planner_options.cpp"
+  "core/scene/mesh_file_checks.cpp|core/scene/planner_options_json.cpp|core/scene/removal_goal.cpp|core/scene/scene.cpp|core/scene/scene_file.cpp|core/scene/scene_loader.cpp|core/scene/yaml_guards.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_space
   "core/space/collision_checker.cpp|core/space/config_space.cpp|core/space/depth_query.cpp|core/space/interpolation.cpp|core/space/plan_result.cpp|core/space/stop_condition.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_plan
-  "core/plan/extend.cpp|core/plan/narrow_passage_sampler.cpp|core/plan/nearest_neighbors.cpp|core/plan/planner.cpp|core/plan/planner_variants.cpp|core/plan/play_clearance.cpp|core/plan/rotation_sampler.cpp|core/plan/rrt_planner.cpp"
-  "core/plan/search_tree.cpp|core/plan/state_sampler.cpp"
+  "core/plan/extend.cpp|core/plan/narrow_passage_sampler.cpp|core/plan/nearest_neighbors.cpp|core/plan/part_reach.cpp|core/plan/planner.cpp|core/plan/planner_variants.cpp|core/plan/play_clearance.cpp|core/plan/rotation_sampler.cpp"
+  "core/plan/rrt_planner.cpp|core/plan/search_tree.cpp|core/plan/state_sampler.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_path
   "core/path/displacement_minimiser.cpp|core/path/displacement_zeroing.cpp|core/path/ompl_path.cpp|core/path/path_csv.cpp|core/path/path_length.cpp|core/path/path_position.cpp|core/path/path_postprocess.cpp|core/path/path_repair.cpp"
@@ -42,8 +42,8 @@ set(NUDGE_UNITY_GROUPS_nudge_collision
 )
 set(NUDGE_UNITY_GROUPS_nudge_render
   "render/cairo_canvas.cpp|render/camera.cpp|render/chart.cpp|render/gl_api.cpp|render/gl_scene_drawer.cpp|render/gltf_export.cpp|render/image.cpp|render/make_renderer.cpp"
-  "render/mesh_clustering.cpp|render/osmesa_library.cpp|render/osmesa_renderer.cpp|render/overlay.cpp|render/picture_view.cpp|render/plan_pictures.cpp|render/png.cpp|render/render_scene.cpp"
-  "render/renderer.cpp|render/scene_views.cpp|render/tessellation.cpp"
+  "render/mesh_clustering.cpp|render/min_play_pictures.cpp|render/osmesa_library.cpp|render/osmesa_renderer.cpp|render/overlay.cpp|render/picture_session.cpp|render/picture_view.cpp|render/plan_pictures.cpp"
+  "render/png.cpp|render/removal_region_outline.cpp|render/render_scene.cpp|render/renderer.cpp|render/scene_views.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge
   "tools/nudge/check_command.cpp|tools/nudge/cli_help.cpp|tools/nudge/export_command.cpp|tools/nudge/import_command.cpp|tools/nudge/interrupt.cpp|tools/nudge/main.cpp|tools/nudge/min_play_command.cpp|tools/nudge/min_play_progress.cpp"
@@ -51,19 +51,20 @@ set(NUDGE_UNITY_GROUPS_nudge
 )
 set(NUDGE_UNITY_GROUPS_nudge_bench
   "tools/bench/analysis_benchmark.cpp|tools/bench/assembly_measurement.cpp|tools/bench/benchmark_assembly.cpp|tools/bench/collision_command.cpp|tools/bench/decoy_benchmark.cpp|tools/bench/load_benchmark.cpp|tools/bench/load_measurement.cpp|tools/bench/main.cpp"
-  "tools/bench/gearbox_model.cpp|tools/bench/ompl_benchmark.cpp|tools/bench/ompl_rrt_connect.cpp|tools/bench/plan_benchmark.cpp|tools/bench/pose_sets.cpp|tools/bench/primitive_meshes.cpp|tools/bench/render_benchmark.cpp|tools/bench/study_benchmark.cpp"
-  "tools/bench/suspects_assembly.cpp|tools/bench/suspects_benchmark.cpp"
+  "tools/bench/benchmark_assembly_step.cpp|tools/bench/gearbox_model.cpp|tools/bench/ompl_benchmark.cpp|tools/bench/ompl_rrt_connect.cpp|tools/bench/plan_benchmark.cpp|tools/bench/pose_sets.cpp|tools/bench/primitive_meshes.cpp|tools/bench/study_benchmark.cpp"
+  "tools/bench/render_benchmark.cpp|tools/bench/suspects_assembly.cpp|tools/bench/suspects_benchmark.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_core_tests
   "tests/core/analysis/failure_diagnosis_test.cpp|tests/core/analysis/least_displacement_test.cpp|tests/core/analysis/local_optimiser_test.cpp|tests/core/analysis/motion_limits_test.cpp|tests/core/analysis/part_displacement_test.cpp|tests/core/analysis/plan_report_test.cpp|tests/core/analysis/run_turn_test.cpp|tests/core/analysis/size_mismatch_test.cpp"
-  "tests/core/geometry/mesh_closure_test.cpp|tests/core/geometry/pose_test.cpp|tests/core/path/displacement_minimiser_test.cpp|tests/core/path/ompl_path_test.cpp|tests/core/path/path_csv_test.cpp|tests/core/path/path_length_test.cpp|tests/core/path/path_position_test.cpp|tests/core/path/path_repair_test.cpp"
-  "tests/core/geometry/triangle_mesh_test.cpp|tests/core/path/displacement_zeroing_test.cpp|tests/core/path/path_timing_test.cpp|tests/core/path/path_travel_test.cpp|tests/core/path/path_verifier_test.cpp|tests/core/path/region_trim_test.cpp|tests/core/plan/narrow_passage_sampler_test.cpp|tests/core/plan/nearest_neighbors_test.cpp"
-  "tests/core/path/path_postprocess_test.cpp|tests/core/plan/planner_variants_test.cpp|tests/core/plan/play_clearance_test.cpp|tests/core/plan/rotation_sampler_test.cpp|tests/core/plan/rrt_planner_test.cpp|tests/core/plan/state_sampler_test.cpp|tests/core/report/output_folder_test.cpp|tests/core/scene/input_ranges_test.cpp"
-  "tests/core/path/path_shortcut_test.cpp|tests/core/report/report_folder_test.cpp|tests/core/report/report_html_test.cpp|tests/core/report/report_viewer_test.cpp|tests/core/scene/mesh_cleanup_test.cpp|tests/core/scene/mesh_file_checks_test.cpp|tests/core/scene/mesh_serialisation_test.cpp|tests/core/scene/removal_goal_test.cpp"
-  "tests/core/plan/extend_test.cpp|tests/core/scene/mesh_loader_test.cpp|tests/core/scene/planner_option_fields_test.cpp|tests/core/scene/planner_options_json_test.cpp|tests/core/scene/step_reader_test.cpp|tests/core/solve/decoys_end_unmoved_test.cpp|tests/core/solve/min_play_search_test.cpp|tests/core/plan/planner_test.cpp"
-  "tests/core/scene/ompl_cfg_test.cpp|tests/core/scene/scene_file_test.cpp|tests/core/scene/scene_test.cpp|tests/core/solve/solve_and_analyse_test.cpp|tests/core/space/collision_checker_test.cpp|tests/core/space/config_space_test.cpp|tests/core/study/study_aggregate_test.cpp|tests/core/study/study_grid_test.cpp"
-  "tests/core/scene/scene_loader_test.cpp|tests/core/space/interpolation_test.cpp|tests/core/study/study_journal_test.cpp|tests/core/study/study_ompl_log_test.cpp|tests/core/util/atomic_file_test.cpp|tests/core/util/demand_test.cpp|tests/core/util/input_file_test.cpp|tests/core/util/isolated_call_test.cpp"
-  "tests/core/study/study_session_test.cpp|tests/core/util/number_format_test.cpp|tests/core/util/rng_test.cpp|tests/core/util/stop_signal_test.cpp|tests/core/util/units_test.cpp"
+  "tests/core/geometry/mesh_closure_test.cpp|tests/core/geometry/pose_test.cpp|tests/core/geometry/vertex_weld_test.cpp|tests/core/path/displacement_minimiser_test.cpp|tests/core/path/ompl_path_test.cpp|tests/core/path/path_csv_test.cpp|tests/core/path/path_length_test.cpp|tests/core/path/path_position_test.cpp"
+  "tests/core/geometry/triangle_mesh_test.cpp|tests/core/path/displacement_zeroing_test.cpp|tests/core/path/path_repair_test.cpp|tests/core/path/path_timing_test.cpp|tests/core/path/path_travel_test.cpp|tests/core/path/region_trim_test.cpp|tests/core/plan/narrow_passage_sampler_test.cpp|tests/core/plan/nearest_neighbors_test.cpp"
+  "tests/core/path/path_postprocess_test.cpp|tests/core/path/path_verifier_test.cpp|tests/core/plan/part_reach_test.cpp|tests/core/plan/planner_variants_test.cpp|tests/core/plan/play_clearance_test.cpp|tests/core/plan/rotation_sampler_test.cpp|tests/core/plan/rrt_planner_test.cpp|tests/core/scene/input_ranges_test.cpp"
+  "tests/core/path/path_shortcut_test.cpp|tests/core/plan/state_sampler_test.cpp|tests/core/report/output_folder_test.cpp|tests/core/report/report_html_test.cpp|tests/core/report/report_viewer_test.cpp|tests/core/scene/binary_stl_test.cpp|tests/core/scene/mesh_cleanup_test.cpp"
+  "tests/core/plan/extend_test.cpp|tests/core/report/report_folder_test.cpp|tests/core/scene/mesh_file_checks_test.cpp|tests/core/scene/mesh_serialisation_test.cpp|tests/core/scene/planner_option_fields_test.cpp|tests/core/scene/planner_options_json_test.cpp|tests/core/plan/planner_test.cpp"
+  "tests/core/scene/removal_goal_test.cpp|tests/core/scene/scene_file_test.cpp"
+  "tests/core/scene/mesh_loader_test.cpp|tests/core/scene/scene_test.cpp|tests/core/scene/step_reader_test.cpp|tests/core/solve/decoys_end_unmoved_test.cpp|tests/core/solve/min_play_search_test.cpp|tests/core/solve/solve_and_analyse_test.cpp|tests/core/space/collision_checker_test.cpp|tests/core/space/config_space_test.cpp"
+  "tests/core/scene/ompl_cfg_test.cpp|tests/core/scene/scene_loader_test.cpp|tests/core/space/interpolation_test.cpp|tests/core/study/study_aggregate_test.cpp|tests/core/study/study_grid_test.cpp|tests/core/study/study_journal_test.cpp|tests/core/util/atomic_file_test.cpp|tests/core/util/demand_test.cpp"
+  "tests/core/study/study_ompl_log_test.cpp|tests/core/study/study_session_test.cpp|tests/core/util/input_file_test.cpp|tests/core/util/isolated_call_test.cpp|tests/core/util/number_format_test.cpp|tests/core/util/rng_test.cpp|tests/core/util/stop_signal_test.cpp|tests/core/util/units_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision_tests
   "tests/collision/bullet_precision_test.cpp|tests/collision/bullet_traps_test.cpp|tests/collision/convex_decomposition_test.cpp|tests/collision/depth_post_pass_test.cpp|tests/collision/differential_test.cpp|tests/collision/lazy_decomposition_test.cpp|tests/collision/make_checker_test.cpp|tests/collision/mesh_tree_test.cpp"
@@ -76,6 +77,6 @@ set(NUDGE_UNITY_GROUPS_nudge_tools_tests
   "tests/tools/motion_limits_command_test.cpp|tests/tools/primitive_meshes_test.cpp|tests/tools/signal_test.cpp|tests/tools/study_command_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_render_tests
-  "tests/render/camera_test.cpp|tests/render/chart_test.cpp|tests/render/gltf_export_test.cpp|tests/render/mesh_clustering_test.cpp|tests/render/osmesa_library_test.cpp|tests/render/overlay_test.cpp|tests/render/plan_pictures_test.cpp|tests/render/png_test.cpp"
-  "tests/render/renderer_test.cpp|tests/render/scene_views_test.cpp"
+  "tests/render/camera_test.cpp|tests/render/chart_test.cpp|tests/render/gltf_export_test.cpp|tests/render/mesh_clustering_test.cpp|tests/render/min_play_pictures_test.cpp|tests/render/osmesa_library_test.cpp|tests/render/overlay_test.cpp|tests/render/png_test.cpp"
+  "tests/render/plan_pictures_test.cpp|tests/render/removal_region_outline_test.cpp|tests/render/renderer_test.cpp|tests/render/scene_views_test.cpp"
 )
