@@ -70,10 +70,11 @@ TEST(Limits, TimeLimitIsHonouredWithinFivePercent) {
   std::printf("--time-limit 1: search %.3f s, total %.3f s (allowed %.3f s)\n", search_s, total_s,
               allowed);
   // The limit counts from the command's start (reading the scene and building the
-  // checker come out of it), so the command's total, not the search, reaches it. The
+  // checker come out of it), and the search stops a tenth of it earlier, leaving that to
+  // the report (tools/nudge/plan_command.cpp), so the command's total reaches 0.9 s. The
   // deadline and total_time_s come from different clock readings (a sanitized CI run
-  // reported 0.999987 s for the 1 s limit), so "not before the limit" allows 1 ms.
-  EXPECT_GE(total_s, 1.0 - 1e-3) << "stopped before the limit";
+  // reported 0.999987 s for a 1 s deadline), so "not before" allows 1 ms.
+  EXPECT_GE(total_s, 0.9 - 1e-3) << "stopped before the search's share of the limit";
   EXPECT_LE(search_s, allowed);
   EXPECT_LE(total_s, allowed);
   fs::remove_all(dir);
