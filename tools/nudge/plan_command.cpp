@@ -304,7 +304,8 @@ int PlanCommand::Run() const {
     PlanReport report = MakePlanReport(scene, options, collision::ToString(backend), PlanStages{stopped});
     return Finish(report, *folder, dir, scene, began, run_stop, /*pictures_wanted=*/false);
   }
-  // The search ends a tenth of the limit (at most 3 s) before it: what a designer needs after
+  // The search and its post-processing end a tenth of the limit (at most 3 s) before it (the
+  // depth pass keeps the whole limit): what a designer needs after
   // a failed search, its diagnosis with the close-up of where it came closest, and path.glb,
   // or the pictures of a path found late, are made in that time, never after the limit.
   const double report_reserve_s = options.time_limit_s > 0.0 ? std::min(0.1 * options.time_limit_s, 3.0) : 0.0;
