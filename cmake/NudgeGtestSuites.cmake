@@ -16,9 +16,14 @@
 # every test skips (GTEST_SKIP, e.g. the OMPL.app problems where ../shared is absent) exits
 # with 77 (tests/support/test_main.cpp) and is reported as skipped; one with some tests
 # skipped passes, and its output says which.
+#
+# NUDGE_SWEEP_SUITES (set before calling, suites separated by '|') names the suites that
+# sweep every bundled scene end to end; their tests get the ctest label `sweep`, which the
+# sanitized suite leaves to the Release suite (tools/sanitize, docs/ci.md).
 
 if(CMAKE_SCRIPT_MODE_FILE)
-  # Script mode: -DEXECUTABLE= -DOUTPUT= -DWORKING_DIRECTORY= -DTIMEOUT=
+  cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
+  # Script mode: -DEXECUTABLE= -DOUTPUT= -DWORKING_DIRECTORY= -DTIMEOUT= -DSWEEP_SUITES=
   execute_process(COMMAND "${EXECUTABLE}" --gtest_list_tests
                   WORKING_DIRECTORY "${WORKING_DIRECTORY}"
                   TIMEOUT ${TIMEOUT}
@@ -41,7 +46,7 @@ if(CMAKE_SCRIPT_MODE_FILE)
       string(APPEND script
         "add_test([==[${name}]==] [==[${EXECUTABLE}]==] [==[--gtest_filter=${filter}]==])\n"
         "set_tests_properties([==[${name}]==] PROPERTIES WORKING_DIRECTORY [==[${WORKING_DIRECTORY}]==]"
-        " SKIP_RETURN_CODE 77)\n")
+        " SKIP_RETURN_CODE 77${labels})\n")
       set(filter "")
       set(count 0)
       math(EXPR chunk "${chunk} + 1")
@@ -52,6 +57,11 @@ if(CMAKE_SCRIPT_MODE_FILE)
       # A suite: in column 0, ending with '.', maybe followed by "  # TypeParam = ...".
       flush_chunk()
       set(suite "${CMAKE_MATCH_1}")
+      set(labels "")
+      string(REPLACE "|" ";" sweeps "${SWEEP_SUITES}")
+      if(suite IN_LIST sweeps)
+        set(labels " LABELS sweep")
+      endif()
       set(chunk 1)
       set(count 0)
     elseif(line MATCHES "^  ([^ ]+)( .*)?$" AND NOT suite STREQUAL "")
@@ -79,6 +89,7 @@ function(nudge_discover_test_suites target)
   add_custom_command(TARGET ${target} POST_BUILD
     COMMAND "${CMAKE_COMMAND}" -DEXECUTABLE=$<TARGET_FILE:${target}> -DOUTPUT=${list_file}
             -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -DTIMEOUT=60
+            "-DSWEEP_SUITES=${NUDGE_SWEEP_SUITES}"
             -P "${CMAKE_CURRENT_FUNCTION_LIST_FILE}"
     VERBATIM)
   file(WRITE "${include_file}"

@@ -1,5 +1,9 @@
 # Tests mirror the tree: tests/core/plan/x_test.cpp tests core/plan/x.cpp, and so on.
 include(${PROJECT_SOURCE_DIR}/cmake/NudgeGtestSuites.cmake)
+# The suites that plan or min-play every bundled scene through `nudge` (label `sweep`): the
+# Release suite runs them; the sanitized suite leaves them out (about 90 s of its CPU), since
+# each scene's own tests reach the same code (tools/sanitize, docs/ci.md).
+set(NUDGE_SWEEP_SUITES "Models/PlanBundledScene|Models/MinPlayBundled")
 
 # Where the read-only OMPL.app problems live; tests that need them skip with a message
 # when the folder is absent.
@@ -86,19 +90,19 @@ if(Python3_Interpreter_FOUND AND TARGET nudge)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_browser_test.py
                    $<TARGET_FILE:nudge> ${PROJECT_SOURCE_DIR}/models/slot-tab/scene.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/viewer_browser_test)
-  set_tests_properties(report_viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  set_tests_properties(report_viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS browser)
   # The same for `nudge min-play`'s page: its witness's pictures and 3D view.
   add_test(NAME min_play_viewer_in_browser
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer_browser_test.py
                    $<TARGET_FILE:nudge> ${PROJECT_SOURCE_DIR}/models/slot-tab/scene.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/min_play_viewer_browser_test min-play)
-  set_tests_properties(min_play_viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  set_tests_properties(min_play_viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS browser)
   # path.glb against the glTF 2.0 specification's rules (Debian packages no validator).
   add_test(NAME path_glb_structure
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/glb_structure.py
                    $<TARGET_FILE:nudge> ${PROJECT_SOURCE_DIR}/models/slot-tab/scene.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/glb_structure_test)
-  set_tests_properties(path_glb_structure PROPERTIES TIMEOUT 120)
+  set_tests_properties(path_glb_structure PROPERTIES TIMEOUT 120 LABELS browser)
 endif()
 
 # Fuzz targets: their corpora replay as ordinary tests in every build; the libFuzzer
