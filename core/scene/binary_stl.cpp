@@ -9,6 +9,8 @@
 #include <system_error>
 #include <vector>
 
+#include "core/util/isolated_call.h"
+
 namespace nudge {
 namespace {
 
@@ -46,6 +48,9 @@ bool ReadPlainBinaryStl(const std::filesystem::path& file,
   std::vector<char> chunk(kChunkFacets * kFacet);
   std::array<float, 9> corners{};
   for (std::uint32_t done = 0; done < n;) {
+    // In this process, not a child that RunIsolated would kill: the loading's stop (the
+    // command's deadline, Ctrl-C) is asked once a chunk, as RunIsolated asks it.
+    IsolationStop::Current().ThrowIfStopped();
     const std::size_t facets = std::min<std::size_t>(kChunkFacets, n - done);
     if (!in.read(chunk.data(), static_cast<std::streamsize>(facets * kFacet))) return false;
     for (std::size_t f = 0; f < facets; ++f) {

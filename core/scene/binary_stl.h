@@ -26,7 +26,8 @@ std::uint32_t PlainBinaryStlCount(const std::filesystem::path& file);
 /// Calls `triangle` with the nine corner coordinates of every facet in file order (about
 /// 200 KB of the file in memory at a time). False when the file is not a plain binary STL,
 /// cannot be read to its end, or holds a non-finite coordinate: the caller then discards
-/// what it was given.
+/// what it was given. Throws StopRequested once the thread's IsolationStop is reached
+/// (asked once a chunk; core/util/isolated_call.h).
 bool ReadPlainBinaryStl(const std::filesystem::path& file,
                         const std::function<void(const std::array<float, 9>&)>& triangle);
 

@@ -228,5 +228,6 @@ void SetIsolationTimeScale(double scale) { g_time_scale.store(scale); }
 
 IsolationStop::IsolationStop(const StopSignal& stop) : previous_(g_stop) { g_stop = stop; }
 IsolationStop::~IsolationStop() { g_stop = previous_; }
+const StopSignal& IsolationStop::Current() { return g_stop; }
 
 }  // namespace nudge

@@ -63,6 +63,10 @@ class IsolationStop {
   IsolationStop(const IsolationStop&) = delete;
   IsolationStop& operator=(const IsolationStop&) = delete;
 
+  /// The stop of the innermost one living on this thread (none: a signal that never stops),
+  /// for a reader that works in this process instead of a child (core/scene/binary_stl.h).
+  static const StopSignal& Current();
+
  private:
   StopSignal previous_;
 };

@@ -5,6 +5,7 @@
 #include "core/scene/binary_stl.h"
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -19,6 +20,8 @@
 
 #include "core/scene/mesh_loader.h"
 #include "core/util/input_error.h"
+#include "core/util/isolated_call.h"
+#include "core/util/stop_signal.h"
 
 namespace nudge {
 namespace {
@@ -111,6 +114,20 @@ TEST(BinaryStl, ManyChunksGiveWhatAssimpGives) {
   const fs::path file = Write("strip.STL", strip);
   EXPECT_EQ(PlainBinaryStlCount(file), 9000u);
   ExpectSame(LoadMeshFile(file), LoadMeshFileThroughAssimp(file));
+}
+
+// Read in this process, not in a killable child: the loading's stop (the command's deadline
+// or Ctrl-C, given through IsolationStop as for every isolated reader) ends the read.
+TEST(BinaryStl, AReachedStopEndsTheRead) {
+  const fs::path file = Write("stopped.stl", Tricky());
+  std::atomic<bool> interrupt{true};
+  const IsolationStop stop(StopSignal(&interrupt, std::nullopt));
+  std::size_t given = 0;
+  EXPECT_THROW(ReadPlainBinaryStl(file, [&](const Facet&) { ++given; }), StopRequested);
+  EXPECT_EQ(given, 0u);
+  interrupt = false;
+  EXPECT_TRUE(ReadPlainBinaryStl(file, [&](const Facet&) { ++given; }));
+  EXPECT_EQ(given, 8u);
 }
 
 TEST(BinaryStl, LeavesEveryOtherFileToAssimp) {
