@@ -30,6 +30,23 @@ void Append(std::vector<Eigen::Vector3d>& to, const std::vector<Eigen::Vector3d>
   to.insert(to.end(), from.begin(), from.end());
 }
 
+/// A removal goal's region (render/removal_region_outline.h) drawn into `rs` and framed,
+/// and returned (for the legend); nothing for a goal pose. `diag`: the scene's diagonal,
+/// which sizes its lines.
+RegionOutline AddRemovalRegion(const Scene& scene, double diag, RenderScene& rs,
+                               std::vector<Eigen::Vector3d>& framed) {
+  const RegionOutline region = RemovalRegionOutline(scene, 0.002 * diag, 0.08 * diag);
+  for (const Polyline& line : region.lines) {
+    Append(framed, line.points);
+    rs.polylines.push_back(line);
+  }
+  for (const Arrow& arrow : region.arrows) {
+    Append(framed, {arrow.from, arrow.to});
+    rs.arrows.push_back(arrow);
+  }
+  return region;
+}
+
 std::string UnitsText(Units units) { return UnitsName(units); }
 
 // A point of the body near the centre of its world box: where its label points.
@@ -282,15 +299,7 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
     v.overlay.keep_clear_W.push_back({rs.arrows.back().from, rs.arrows.back().to});
     any_arrow = true;
   }
-  const RegionOutline region = RemovalRegionOutline(scene, 0.002 * diag, 0.08 * diag);
-  for (const Polyline& line : region.lines) {
-    Append(framed, line.points);
-    rs.polylines.push_back(line);
-  }
-  for (const Arrow& arrow : region.arrows) {
-    Append(framed, {arrow.from, arrow.to});
-    rs.arrows.push_back(arrow);
-  }
+  const RegionOutline region = AddRemovalRegion(scene, diag, rs, framed);
   v.framed_points_W = framed;
   rs.camera = Frame(framed, -options.overview_from, options, rs.WorldBounds());
 
@@ -724,15 +733,7 @@ PictureView ConfigurationView(const Scene& scene, const Configuration& configura
     Append(framed, {a.from, a.to});
     v.overlay.keep_clear_W.push_back({a.from, a.to});
   }
-  const RegionOutline region = RemovalRegionOutline(scene, 0.002 * diag, 0.08 * diag);
-  for (const Polyline& line : region.lines) {
-    Append(framed, line.points);
-    rs.polylines.push_back(line);
-  }
-  for (const Arrow& arrow : region.arrows) {
-    Append(framed, {arrow.from, arrow.to});
-    rs.arrows.push_back(arrow);
-  }
+  AddRemovalRegion(scene, diag, rs, framed);
   v.framed_points_W = framed;
   rs.camera = Frame(framed, -options.overview_from, options, rs.WorldBounds());
 
