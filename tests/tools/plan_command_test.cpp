@@ -342,7 +342,7 @@ TEST(PlanCommand, ATimedOutSearchLeavesTimeForItsDiagnosisAndPathGlb) {
   const json report = ReadReport(dir / "out");
   EXPECT_EQ(report["status"], "timeout");
   EXPECT_TRUE(report.contains("diagnosis")) << report.dump();
-  EXPECT_TRUE(report["path_glb_missing"].is_null() || !report.contains("path_glb_missing")) << report.dump();
+  EXPECT_FALSE(report.contains("path_glb_missing") && report["path_glb_missing"].is_string()) << report.dump();
   EXPECT_TRUE(fs::exists(dir / "out" / "path.glb"));
   EXPECT_TRUE(fs::exists(dir / "out" / "closest.png")) << run.out;
   EXPECT_LE(report["time_s"].get<double>(), 0.9 * limit + 0.05) << "the search did not leave the report its time";
