@@ -24,6 +24,7 @@
 #include "core/scene/scene_loader.h"
 #include "core/space/stop_condition.h"
 #include "tools/bench/bundled_scenes.h"
+#include "tools/bench/cpu_clock_alarm.h"
 #include "tools/bench/ompl_rrt_connect.h"
 #include "tools/bench/run_statistics.h"
 
@@ -74,16 +75,19 @@ struct Run {
 struct PlannerRuns {
   std::string name;
   std::vector<Run> runs;
+  bool cpu_clock = false;  ///< the limit and the times are CPU seconds (--clock cpu)
 
+  /// The run's time on the table's clock.
+  double Measured(const Run& r) const { return cpu_clock ? r.cpu_s : r.time_s; }
   /// A failure counts as the time limit.
   std::vector<double> Times(double limit) const {
     std::vector<double> t;
-    for (const Run& r : runs) t.push_back(r.solved ? r.time_s : limit);
+    for (const Run& r : runs) t.push_back(r.solved ? Measured(r) : limit);
     return t;
   }
   RunStats Stats(double limit) const {
     std::vector<RunTime> t;
-    for (const Run& r : runs) t.push_back({r.solved ? r.time_s : limit, r.solved});
+    for (const Run& r : runs) t.push_back({r.solved ? Measured(r) : limit, r.solved});
     return Summarise(t);
   }
   double MedianChecks() const {
@@ -99,7 +103,7 @@ struct PlannerRuns {
   double UsPerCheck() const {
     double t = 0, c = 0;
     for (const Run& r : runs) {
-      t += r.time_s;
+      t += Measured(r);
       c += static_cast<double>(r.checks);
     }
     return c > 0 ? 1e6 * t / c : 0.0;
@@ -187,8 +191,10 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
   const bool equal = table == Table::kEqual;
   const char* title = equal ? "equal checking density" : "each planner at its own defaults";
   const std::uint64_t seed_base = equal ? 0 : 100;
-  std::printf("## %s: %d runs per planner, time limit %.1f s per run, seeds DeriveSeed(%llu, %llu + run)\n\n", title,
-              runs, options.time_limit_s, static_cast<unsigned long long>(options.seed),
+  const bool cpu_clock = options.clock == "cpu";
+  std::printf("## %s: %d runs per planner, time limit %.1f s %s per run, seeds DeriveSeed(%llu, %llu + run)\n\n",
+              title, runs, options.time_limit_s, cpu_clock ? "of CPU" : "(wall clock)",
+              static_cast<unsigned long long>(options.seed),
               static_cast<unsigned long long>(seed_base));
   std::printf("| Problem | R (robot radius) | nudge res | OMPL R^3 fraction (segment) | OMPL SO(3) fraction (segment, "
               "= angle/2) | OMPL range | nudge range |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n");
@@ -219,13 +225,15 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
 
     SceneResult sr;
     sr.name = scene.name;
-    sr.planners = {{"OMPL RRTConnect+FCL", {}}};
-    for (const auto& [name, o] : nudges) sr.planners.push_back({name, {}});
+    sr.planners = {{"OMPL RRTConnect+FCL", {}, cpu_clock}};
+    for (const auto& [name, o] : nudges) sr.planners.push_back({name, {}, cpu_clock});
     for (int run = 0; run < runs; ++run) {
       const std::uint64_t seed = DeriveSeed(options.seed, seed_base + static_cast<std::uint64_t>(run));
       {
+        std::optional<CpuClockAlarm> alarm;
+        if (cpu_clock) alarm.emplace(options.time_limit_s);
         const double cpu0 = ProcessCpuSeconds();
-        const OmplRunResult o = ompl.Solve(seed, options.time_limit_s);
+        const OmplRunResult o = ompl.Solve(seed, options.time_limit_s, alarm ? &alarm->Flag() : nullptr);
         if (o.invalid_endpoint)
           std::fprintf(stderr, "  %s: OMPL's start or goal (offsets 0) is not valid: counted as a failure\n",
                        scene.name.c_str());
@@ -250,7 +258,10 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
         po.resolution = base.resolution;
         if (equal && !po.range) po.range = base.range;
         po.seed = seed;
-        const StopCondition stop(options.time_limit_s, std::nullopt);
+        std::optional<CpuClockAlarm> alarm;
+        if (cpu_clock) alarm.emplace(options.time_limit_s);
+        const StopCondition stop = alarm ? StopCondition(StopSignal(&alarm->Flag(), std::nullopt), std::nullopt)
+                                         : StopCondition(options.time_limit_s, std::nullopt);
         const double cpu0 = ProcessCpuSeconds();
         const PlanResult res = Plan(scene, po, *checker, stop);
         Run r;
@@ -312,8 +323,9 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
     results.push_back(std::move(sr));
   }
 
-  std::printf("\nTimes in s: success count, median (min-max) over all runs, a failure counted as the time limit "
-              "(\">=\": the median is a failure's).\n\n| Problem |");
+  std::printf("\nTimes in s%s: success count, median (min-max) over all runs, a failure counted as the time limit "
+              "(\">=\": the median is a failure's).\n\n| Problem |",
+              cpu_clock ? " of CPU" : " (wall clock)");
   for (const PlannerRuns& p : results.empty() ? std::vector<PlannerRuns>{} : results.front().planners)
     std::printf(" %s |", p.name.c_str());
   std::printf(" median(OMPL) / median(nudge) | target (>= 1) |\n| --- |");
@@ -422,6 +434,7 @@ int RunOmplBenchmark(const OmplBenchOptions& options) {
   report["benchmark"] = "ompl";
   report["seed"] = options.seed;
   report["time_limit_s"] = options.time_limit_s;
+  report["clock"] = options.clock;
   report["nudge_planner"] = PlannerOptionsJson(nudge);
   report["tables"] = nlohmann::json::array();
   std::printf("OMPL comparison, nudge planner options: %s\n\n", PlannerOptionsJson(nudge).dump().c_str());
@@ -459,6 +472,10 @@ void OmplCommand::Register(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command_->add_option("--time-limit", options_.time_limit_s, "Time limit of each run, s (default 60)")
       ->check(CLI::PositiveNumber);
+  command_->add_option("--clock", options_.clock,
+                       "What the time limit and the times count: wall (default) or cpu, the planning thread's "
+                       "CPU time, the same work per run on a loaded machine")
+      ->check(CLI::IsMember({"wall", "cpu"}));
   command_->add_option("--seed", options_.seed,
                        "Benchmark seed; run i uses DeriveSeed(seed, i) (equal), DeriveSeed(seed, 100 + i) (defaults)");
   command_->add_option("--resolution", resolution_,

@@ -60,6 +60,7 @@ struct OmplBenchOptions {
   int runs = 5;                       ///< runs of the equal-density table
   int defaults_runs = 3;              ///< runs of the own-defaults table
   double time_limit_s = 60.0;
+  std::string clock = "wall";         ///< wall | cpu: what the limit and the times count
   std::uint64_t seed = 1;
   std::optional<double> resolution;  ///< unset: DefaultResolution of each scene
   std::optional<double> ompl_range;  ///< unset: OMPL's default range

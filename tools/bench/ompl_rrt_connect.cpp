@@ -294,7 +294,7 @@ bool OmplRrtConnect::IsValid(const Pose& robot, const std::vector<Eigen::Vector3
   return valid;
 }
 
-OmplRunResult OmplRrtConnect::Solve(std::uint64_t seed, double time_limit_s) {
+OmplRunResult OmplRrtConnect::Solve(std::uint64_t seed, double time_limit_s, const std::atomic<bool>* stop) {
   Impl& m = *impl_;
   std::uint_fast32_t seed32 = static_cast<std::uint_fast32_t>((seed ^ (seed >> 32)) & 0xffffffffu);
   if (seed32 == 0) seed32 = 1;
@@ -341,7 +341,10 @@ OmplRunResult OmplRrtConnect::Solve(std::uint64_t seed, double time_limit_s) {
 
   const auto t0 = std::chrono::steady_clock::now();
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(time_limit_s));
+  const ob::PlannerStatus status =
+      stop != nullptr
+          ? planner->solve(ob::PlannerTerminationCondition([stop] { return stop->load(std::memory_order_relaxed); }))
+          : planner->solve(ob::timedPlannerTerminationCondition(time_limit_s));
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   out.validity_checks = m.validity_checks;

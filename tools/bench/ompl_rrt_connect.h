@@ -46,6 +46,7 @@
 // - sampling: the SE(3) component as above, each offset uniform in its box (the ball
 //   constraint rejects the corners), each component from its own seeded RNG.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -90,8 +91,10 @@ class OmplRrtConnect {
   /// (one per active part), counted in no run: cross-checks the two planners' checkers.
   bool IsValid(const Pose& robot, const std::vector<Eigen::Vector3d>& offsets) const;
 
-  /// One run from scene.robot.start to scene.robot.goal with a fresh planner.
-  OmplRunResult Solve(std::uint64_t seed, double time_limit_s);
+  /// One run from scene.robot.start to scene.robot.goal with a fresh planner, ended by
+  /// time_limit_s of wall-clock time, or, when `stop` is given, when it is raised instead
+  /// (a CpuClockAlarm's flag: tools/bench/cpu_clock_alarm.h).
+  OmplRunResult Solve(std::uint64_t seed, double time_limit_s, const std::atomic<bool>* stop = nullptr);
   const OmplResolution& Resolution() const { return resolution_; }
 
  private:
