@@ -109,9 +109,13 @@ std::vector<LegendEntry> Legend(const Scene& scene, bool ghosts, bool arrows, bo
   legend.push_back({Palette::kRobot, "robot (" + scene.robot.name + ")"});
   if (robot_ghosts) legend.push_back({Palette::kRobotGhost, "robot along the path"});
   if (trace) legend.push_back({Palette::kTrace, "path of the robot's reference point", true});
-  legend.push_back({Palette::kActive, ghosts ? "active part, displaced" : "active part"});
-  if (ghosts) legend.push_back({Palette::kActiveGhost, "active part, original pose"});
-  legend.push_back({Palette::kPassive, "passive part"});
+  // A colour the picture does not use is not listed: a scene without active parts (a rigid
+  // OMPL.app problem) has no "active part" entry.
+  const bool any_active = !scene.ActivePartIndices().empty();
+  const bool any_passive = scene.ActivePartIndices().size() < scene.parts.size();
+  if (any_active) legend.push_back({Palette::kActive, ghosts ? "active part, displaced" : "active part"});
+  if (any_active && ghosts) legend.push_back({Palette::kActiveGhost, "active part, original pose"});
+  if (any_passive) legend.push_back({Palette::kPassive, "passive part"});
   if (arrows) legend.push_back({Palette::kArrow, "displacement", true});
   return legend;
 }

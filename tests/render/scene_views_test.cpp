@@ -1,6 +1,8 @@
 #include "render/scene_views.h"
 
 #include <map>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -198,6 +200,24 @@ TEST(OverviewView, NumbersItsPosesFromTheStart) {
   EXPECT_EQ(numbers, (std::vector<std::string>{"pose 2", "pose 3", "pose 4 goal"}));
   EXPECT_EQ(view.overlay.labels[0].detail, "robot, start (pose 1)");
   EXPECT_NE(view.overlay.subtitle.find("4 poses numbered from the start"), std::string::npos) << view.overlay.subtitle;
+}
+
+// The legend lists the colours the picture uses: a scene with no active part (a rigid
+// OMPL.app problem) has no "active part" entry, one with no passive part no "passive part".
+TEST(OverviewView, LegendListsOnlyTheRolesTheSceneHas) {
+  const auto texts = [](const Scene& scene) {
+    std::set<std::string> out;
+    for (const LegendEntry& e : OverviewView(scene, {}, {}).overlay.legend) out.insert(e.text);
+    return out;
+  };
+  Scene rigid = test::ThreeBoxes();
+  rigid.parts[0].play = 0;
+  EXPECT_EQ(texts(rigid).count("active part"), 0u);
+  EXPECT_EQ(texts(rigid).count("passive part"), 1u);
+  Scene all_active = test::ThreeBoxes();
+  all_active.parts[1].play = 2;
+  EXPECT_EQ(texts(all_active).count("active part"), 1u);
+  EXPECT_EQ(texts(all_active).count("passive part"), 0u);
 }
 
 // closest.png (issue 22): a close-up of the robot and of the parts in its way, not the
