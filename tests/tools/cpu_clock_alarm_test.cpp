@@ -21,6 +21,7 @@ TEST(CpuClockAlarm, SleepingUsesNoneOfTheLimit) {
   const CpuClockAlarm alarm(0.05);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // four times the limit, on the wall clock
   EXPECT_FALSE(alarm.Raised());
+  EXPECT_LT(alarm.Used(), 0.05);
 }
 
 TEST(CpuClockAlarm, RaisedOnceTheThreadHasWorkedTheLimit) {
@@ -32,6 +33,8 @@ TEST(CpuClockAlarm, RaisedOnceTheThreadHasWorkedTheLimit) {
     for (int i = 0; i < 1000; ++i) sink = sink + 1.0;
   ASSERT_TRUE(alarm.Raised()) << "not raised after 60 s of wall clock";
   EXPECT_GE(ThreadCpuSeconds() - start, 0.05);
+  EXPECT_GE(alarm.Used(), 0.05);
+  EXPECT_LE(alarm.Used(), ThreadCpuSeconds() - start);
   EXPECT_TRUE(alarm.Flag().load());
 }
 

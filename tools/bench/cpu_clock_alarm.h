@@ -4,8 +4,8 @@
 // a wall-clock limit of 60 s gives a run however many seconds of CPU the machine happened to
 // leave it, and which planner loses most depends on when it ran. A limit on the planning
 // thread's own CPU time gives each run the same work, whatever the load. A watcher thread
-// reads the planning thread's CPU clock every millisecond and raises Flag() when the limit
-// is used up: nudge's planner takes the flag as its StopSignal's interrupt, OMPL's as a
+// reads the planning thread's CPU clock every kPoll and raises Flag() when the limit is
+// used up (the watcher's own CPU, about 0.3 % of the wall-clock time, is not in Used()): nudge's planner takes the flag as its StopSignal's interrupt, OMPL's as a
 // termination condition. Both planners plan on the calling thread (nudge with threads = 1,
 // its default; OMPL's RRTConnect always).
 
@@ -25,14 +25,14 @@ class CpuClockAlarm {
   /// limit_s more seconds.
   explicit CpuClockAlarm(double limit_s) {
     pthread_getcpuclockid(pthread_self(), &clock_);
-    const double start = Seconds(clock_);
-    watcher_ = std::jthread([this, start, limit_s](std::stop_token stop) {
+    start_ = Seconds(clock_);
+    watcher_ = std::jthread([this, limit_s](std::stop_token stop) {
       while (!stop.stop_requested()) {
-        if (Seconds(clock_) - start >= limit_s) {
+        if (Used() >= limit_s) {
           flag_.store(true, std::memory_order_relaxed);
           return;
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::this_thread::sleep_for(kPoll);
       }
     });
   }
@@ -42,6 +42,10 @@ class CpuClockAlarm {
   /// Raised when the limit is used up; never lowered.
   const std::atomic<bool>& Flag() const { return flag_; }
   bool Raised() const { return flag_.load(std::memory_order_relaxed); }
+  /// CPU seconds the thread that made this alarm has used since.
+  double Used() const { return Seconds(clock_) - start_; }
+
+  static constexpr std::chrono::milliseconds kPoll{5};
 
  private:
   static double Seconds(clockid_t clock) {
@@ -51,6 +55,7 @@ class CpuClockAlarm {
   }
 
   clockid_t clock_{};
+  double start_ = 0.0;
   std::atomic<bool> flag_{false};
   std::jthread watcher_;  // last: it reads the members above, and joins first
 };

@@ -65,7 +65,7 @@ struct Run {
   std::uint64_t seed = 0;
   bool solved = false;
   double time_s = 0;
-  double cpu_s = 0;                ///< process CPU time of the run
+  double cpu_s = 0;                ///< CPU time of the run: the process's; with --clock cpu, the planning thread's
   std::uint64_t checks = 0;        ///< state validity checks (OMPL) / collision checks (nudge)
   std::uint64_t motion_checks = 0;
   std::size_t path_states = 0;
@@ -238,7 +238,7 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
           std::fprintf(stderr, "  %s: OMPL's start or goal (offsets 0) is not valid: counted as a failure\n",
                        scene.name.c_str());
         Run r;
-        r.cpu_s = ProcessCpuSeconds() - cpu0;
+        r.cpu_s = alarm ? alarm->Used() : ProcessCpuSeconds() - cpu0;
         r.seed = seed;
         r.solved = o.solved;
         r.time_s = o.time_s;
@@ -265,7 +265,7 @@ void RunTable(Table table, const std::vector<OmplProblem>& problems, const OmplB
         const double cpu0 = ProcessCpuSeconds();
         const PlanResult res = Plan(scene, po, *checker, stop);
         Run r;
-        r.cpu_s = ProcessCpuSeconds() - cpu0;
+        r.cpu_s = alarm ? alarm->Used() : ProcessCpuSeconds() - cpu0;
         r.seed = seed;
         r.solved = res.status == PlanStatus::kSolved;
         r.time_s = res.counters.time_s;
