@@ -196,6 +196,12 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
                                                 : Eigen::Vector3d(0.5 * (box.min + box.max)));
     }
   for (const std::size_t part : scene.ActivePartIndices()) tuning.part_boxes.push_back(scene.parts[part].WorldBounds());
+  if (options.retraction) {
+    const Aabb box = scene.robot.mesh.Bounds();
+    tuning.retraction = true;
+    if (!box.Empty()) tuning.robot_centre = 0.5 * (box.min + box.max);
+    tuning.robot_centre_radius = scene.robot.mesh.RadiusAbout(tuning.robot_centre);
+  }
   // A thread in a long motion check when another one wins ends it too (each checker's
   // stop gains `done`; the caller's checker gets its own stop back afterwards).
   const StopSignal callers_stop = checker.Stop();

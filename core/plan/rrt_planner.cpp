@@ -56,6 +56,8 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
   }
   distance_to_goal_ = space_.RobotDistance(start_, goal_);
   SetPartReach(tuning);
+  if (tuning.retraction && tuning.robot_centre_radius > 0.0)
+    retraction_.emplace(space_, tuning.robot_centre, tuning.robot_centre_radius);
 }
 
 void RrtPlanner::SetPartReach(const SearchTuning& tuning) {
@@ -205,7 +207,8 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop,
     out.status = status;
     out.counters.iterations = iterations;
     out.counters.nodes = NodeCount();
-    out.counters.collision_checks = extender_.Counters().collision_checks + narrow_checks_;
+    out.counters.collision_checks =
+        extender_.Counters().collision_checks + narrow_checks_ + retraction_checks_;
     out.counters.motion_checks = extender_.Counters().motion_checks;
     out.counters.time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
@@ -243,8 +246,17 @@ SearchOutcome RrtPlanner::Run(const StopCondition& stop,
 
     const Configuration shot = Shoot(a);
     const std::size_t near = trees_[a].Nearest(shot).index;
-    const ExtendResult r = extender_.Extend(trees_[a], near, shot);
+    ExtendResult r = extender_.Extend(trees_[a], near, shot);
     NoteNewNodes(a, static_cast<std::size_t>(r.added));
+    // PlannerOptions::retraction: stopped short of the shot, walk on along the boundary.
+    if (retraction_ && !SameRobotPose(trees_[a].At(r.last), shot)) {
+      std::size_t last = r.last;
+      if (const int walked = retraction_->Walk(extender_, trees_[a], r.last, shot, rng_, retraction_checks_, last)) {
+        NoteNewNodes(a, static_cast<std::size_t>(walked));
+        r.added += walked;
+        r.last = last;
+      }
+    }
 
     if (!options_.bidirectional) {
       std::optional<std::size_t> g = TryReachGoalFromNew(static_cast<std::size_t>(r.added));

@@ -4,8 +4,10 @@
 // an RRT whose iteration is Shoot (core/plan/state_sampler.h), Pick (nearest node under the
 // weighted metric, core/plan/nearest_neighbors.h) and Extend (core/plan/extend.h), or with
 // PlannerOptions::bidirectional a tree from the start and one from the goal grown in turn
-// (RRT-Connect style). One thread, one seeded Rng, one checker; core/plan/planner.h runs
-// several of these for --threads and prepares the start and goal.
+// (RRT-Connect style). With PlannerOptions::retraction an extend that stops short of its
+// shot is followed by a walk along the free boundary towards it (core/plan/retraction.h;
+// SearchTuning carries the robot's centre). One thread, one seeded Rng, one checker;
+// core/plan/planner.h runs several of these for --threads and prepares the start and goal.
 //
 // Contract: a path found runs from `start` to `goal` as given (the robot at its goal pose,
 // the parts at the goal's offsets), every segment of it checked by CheckMotion in path
@@ -32,6 +34,7 @@
 #include "core/space/configuration.h"
 #include "core/plan/extend.h"
 #include "core/plan/narrow_passage_sampler.h"
+#include "core/plan/retraction.h"
 #include "core/space/plan_result.h"
 #include "core/scene/planner_options.h"
 #include "core/scene/removal_goal.h"
@@ -122,6 +125,8 @@ class RrtPlanner {
   std::vector<StateSampler> samplers_;  ///< one per tree (the neighbourhood box is per tree)
   NarrowPassageSampler narrow_;         ///< PlannerOptions::narrow_sampler
   std::uint64_t narrow_checks_ = 0;     ///< collision queries of the narrow-passage tests
+  std::optional<Retraction> retraction_;  ///< SearchTuning::retraction (core/plan/retraction.h)
+  std::uint64_t retraction_checks_ = 0;   ///< collision queries of the retraction's candidates
   double distance_to_goal_ = 0.0;
   std::size_t closest_node_ = 0;  ///< start-tree node at distance_to_goal_
   const RemovalRegion* region_ = nullptr;

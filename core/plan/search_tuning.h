@@ -89,6 +89,12 @@ struct SearchTuning {
   /// part, parts the tree cannot reach yet keep offset zero in the shots
   /// (core/plan/part_reach.h; Plan() fills it). Not a switch: it loses no path (see there).
   std::vector<Aabb> part_boxes;
+  /// PlannerOptions::retraction (core/plan/retraction.h): the centre of the robot's mesh box in
+  /// its own frame and the robot's radius about it (Plan() fills both); the walk runs only
+  /// with retraction on and a radius > 0.
+  bool retraction = false;
+  Eigen::Vector3d robot_centre = Eigen::Vector3d::Zero();
+  double robot_centre_radius = 0.0;
 
   /// All off: the paper's search.
   static SearchTuning Paper() { return SearchTuning{false, false, false, {}, false, {}}; }

@@ -27,7 +27,7 @@ constexpr RealRange kTimeLimit{.least = 0.0, .most = ranges::kMaxTimeLimitS, .po
                                .zero_means_none = true, .unit_words = " of seconds"};
 constexpr RealRange kStepLength{.least = 0.0, .most = ranges::kMaxStepLength, .positive = true};
 
-constexpr std::size_t kFieldCount = 20;
+constexpr std::size_t kFieldCount = 21;
 
 // Function-local statics: ready whenever first asked for, static initialisers included.
 const std::array<PlannerOptionField, kFieldCount>& Fields() {
@@ -101,6 +101,10 @@ const std::array<PlannerOptionField, kFieldCount>& Fields() {
      "Manhattan extends: when a passive part still stops the robot, go on along the robot's own "
      "axes, one at a time (default on; beyond the paper)",
      &P::slide_when_blocked, {}, {}, true},
+    {"retraction", "--retraction", "",
+     "An extend that a contact stops walks on along the free boundary towards its shot, turning "
+     "the robot about its centre (default off; beyond the paper)",
+     &P::retraction, {}, {}, true},
   }};
   return fields;
 }

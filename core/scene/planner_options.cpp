@@ -60,6 +60,7 @@ PlannerOptions PlannerOptions::NaiveAugmentedRrt() {
   o.push_away = false;
   o.narrow_sampler = NarrowSampler::kOff;
   o.slide_when_blocked = false;
+  o.retraction = false;
   return o;
 }
 

@@ -64,6 +64,10 @@ struct PlannerOptions {
   /// part still stops goes on along the robot's own axes, one at a time. Off in the paper's
   /// planner.
   bool slide_when_blocked = true;
+  /// Beyond the paper (core/plan/retraction.h has the why): an extend that a contact stops
+  /// walks on along the free boundary towards its shot, turning the robot about its centre.
+  /// Off by default and in the paper's planner.
+  bool retraction = false;
 
   /// The paper's naive augmented RRT: every enhancement off.
   static PlannerOptions NaiveAugmentedRrt();

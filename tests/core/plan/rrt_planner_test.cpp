@@ -123,6 +123,30 @@ TEST(RrtPlannerTest, EveryVariantCrossesTheGateWithAValidPath) {
       }
 }
 
+// PlannerOptions::retraction (core/plan/retraction.h) in one tree and in both: the walks'
+// edges are part of valid paths (every segment free in path order, the goal tree's run
+// backwards), and the walk is really wired in (the search differs from the one without it).
+TEST(RrtPlannerTest, RetractionWalksGiveValidPathsInOneTreeAndInBoth) {
+  const Scene scene = GateScene();
+  for (const bool bidirectional : {false, true}) {
+    SCOPED_TRACE(bidirectional ? "bidirectional" : "one tree");
+    PlannerOptions o = Variant(ExtendKind::kManhattanWithRobot, bidirectional);
+    Search plain(scene, o);
+    const SearchOutcome without = plain.Run(7);
+    o.retraction = true;
+    Search s(scene, o);
+    const Aabb box = scene.robot.mesh.Bounds();
+    s.tuning.retraction = true;
+    s.tuning.robot_centre = 0.5 * (box.min + box.max);
+    s.tuning.robot_centre_radius = scene.robot.mesh.RadiusAbout(s.tuning.robot_centre);
+    const SearchOutcome out = s.Run(7);
+    ASSERT_EQ(out.status, PlanStatus::kSolved);
+    ExpectValidPath(out.path, scene, s.space, *s.checker, s.resolution);
+    EXPECT_TRUE(SameConfiguration(out.path.back(), s.space.AtRest(scene.robot.goal)));
+    EXPECT_NE(out.counters.collision_checks, without.counters.collision_checks);
+  }
+}
+
 TEST(RrtPlannerTest, TheNaiveAugmentedRrtCrossesTheGate) {
   const Scene scene = GateScene();
   Search s(scene, PlannerOptions::NaiveAugmentedRrt());
