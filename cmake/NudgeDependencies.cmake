@@ -26,8 +26,8 @@ endif()
 # link dependencies (TBB's, FreeImage's, Tcl's development files), which none of these need.
 find_path(NUDGE_OCCT_INCLUDE_DIR Standard_Version.hxx PATH_SUFFIXES opencascade REQUIRED)
 set(nudge_occt_read_libraries TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase
-    TKMesh TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
-set(nudge_occt_write_libraries TKPrim TKBO TKBool TKShHealing)
+    TKMesh TKShHealing TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
+set(nudge_occt_write_libraries TKPrim TKBO TKBool)
 foreach(library IN LISTS nudge_occt_read_libraries nudge_occt_write_libraries)
   find_library(NUDGE_OCCT_${library} ${library} REQUIRED)
 endforeach()

@@ -17,18 +17,44 @@
 // both faces' triangulations), so the triangles of a solid close up once the reader
 // merges coincident nodes. Face orientation REVERSED swaps two corners, so the mesh keeps
 // outward normals.
+//
+// Speed (measured on the benchmark assembly of tools/bench/benchmark_assembly_step.h, 167
+// products, 3.27 M triangles at 4 degrees; perf puts nearly all of a STEP load in BRepMesh):
+// - BRepMesh's Delabella triangulator (IMeshTools_MeshAlgoType_Delabella, OCCT >= 7.5) in
+//   place of its default Delaunay: the same edge nodes and the same interior nodes (so the
+//   same triangle count and the same closure), triangulated 3.7x faster (51.7 -> 14.0 s of
+//   CPU). Its triangles differ from the default's; they are as valid.
+// - Closed faces are cut into pieces before meshing (ShapeUpgrade_ShapeDivideClosed, on a
+//   copy: the file's shape is untouched). BRepMesh classifies every interior node against
+//   its face's whole boundary, so one face's cost grows faster than its node count, and a
+//   torus or sphere is a single face: cut into kClosedFacePieces along each closed
+//   direction, a torus costs 1.8 microseconds of CPU per triangle instead of 4.7. The
+//   pieces share their cut edges' nodes as any two faces do, so the solid still closes.
+//   At one angle the pieces get somewhat more triangles than the whole face did (its
+//   grid is laid per piece): the counts are OCCT's and are reported as loaded.
+// - Products are meshed at the same time, one per thread: BRepMesh's own parallel mode
+//   runs a shape's faces in parallel, and a primitive solid has one to three faces. Each
+//   product is one job on its own shape (no face is shared between products; when one is,
+//   they are meshed one after another), and its triangulation is read back in tree order,
+//   so the result does not depend on the threads.
 
 #include "core/scene/occt_reading.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <unordered_set>
 #include <utility>
+#include <vector>
 
 #include <BRepBndLib.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <IMeshTools_Parameters.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <IFSelect_ReturnStatus.hxx>
@@ -40,6 +66,7 @@
 #include <Quantity_Color.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
+#include <ShapeUpgrade_ShapeDivideClosed.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_SequenceOfAsciiString.hxx>
 #include <TCollection_AsciiString.hxx>
@@ -63,6 +90,10 @@
 
 namespace nudge {
 namespace {
+
+/// Each closed face (a full turn of a cylinder, cone, sphere or torus) is meshed as this
+/// many pieces along each direction in which it closes (see the top).
+constexpr int kClosedFacePieces = 8;
 
 /// What is wrong with the file: ends the read, its message goes back as the result's error.
 struct FileFault {
@@ -90,6 +121,7 @@ class TreeReader {
     if (roots.Length() == 0) Fail("the CAD file holds no shape (no product to read)");
     for (Standard_Integer i = 1; i <= roots.Length(); ++i) Visit(roots.Value(i), gp_Trsf(), 0);
     if (out_.instances.empty()) Fail("the CAD file holds no product with a shape");
+    TessellateAll();
   }
 
  private:
@@ -150,22 +182,63 @@ class TreeReader {
       colour.Values(r, g, b, Quantity_TOC_sRGB);
       product.colour = std::array<double, 3>{r, g, b};
     }
-    Tessellate(shape, product);
-    return out_.products.size() - 1;
-  }
-
-  void Tessellate(const TopoDS_Shape& shape, OcctProduct& product) const {
     Bnd_Box box;
     BRepBndLib::Add(shape, box);
     if (box.IsVoid()) Fail("the product \"" + product.name + "\" has no extent");
-    const double diagonal_mm = std::sqrt(box.SquareExtent());
-    const double to_scene = request_.to_scene;
-    product.linear = request_.linear.value_or(request_.linear_fraction * diagonal_mm * to_scene);
+    product.linear = request_.linear.value_or(request_.linear_fraction * std::sqrt(box.SquareExtent()) * request_.to_scene);
     product.angular_deg = request_.angular_deg;
-    BRepMesh_IncrementalMesh mesher(shape, product.linear / to_scene, Standard_False,
-                                    product.angular_deg * std::numbers::pi / 180.0, Standard_False);
-    if (!mesher.IsDone()) Fail("OCCT could not tessellate the product \"" + product.name + "\"");
+    shapes_of_.push_back(shape);
+    return out_.products.size() - 1;
+  }
 
+  /// Meshes every product (several at a time, see the top), then reads the triangulations
+  /// back in product order.
+  void TessellateAll() {
+    std::vector<char> done(shapes_of_.size(), 0);
+    meshed_.assign(shapes_of_.size(), TopoDS_Shape());
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t k; (k = next++) < shapes_of_.size();) {
+        try {
+          ShapeUpgrade_ShapeDivideClosed divide(shapes_of_[k]);
+          divide.SetNbSplitPoints(kClosedFacePieces - 1);
+          meshed_[k] = divide.Perform() ? divide.Result() : shapes_of_[k];
+          IMeshTools_Parameters p;
+          p.MeshAlgo = IMeshTools_MeshAlgoType_Delabella;
+          p.Deflection = out_.products[k].linear / request_.to_scene;
+          p.Angle = out_.products[k].angular_deg * std::numbers::pi / 180.0;
+          BRepMesh_IncrementalMesh mesher(meshed_[k], p);
+          done[k] = mesher.IsDone() ? 1 : 0;
+        } catch (const Standard_Failure&) {
+          done[k] = 0;
+        }
+      }
+    };
+    const std::size_t threads = FacesShared() ? 1 : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1,
+                                                                          std::min<std::size_t>(8, shapes_of_.size()));
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    for (std::size_t k = 0; k < shapes_of_.size(); ++k) {
+      if (!done[k]) Fail("OCCT could not tessellate the product \"" + out_.products[k].name + "\"");
+      Triangles(meshed_[k], out_.products[k]);
+    }
+  }
+
+  /// Whether two products share a face (then meshing them at once would race on it).
+  bool FacesShared() const {
+    std::unordered_set<const void*> seen;
+    for (const TopoDS_Shape& shape : shapes_of_) {
+      std::unordered_set<const void*> own;
+      for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) own.insert(e.Current().TShape().get());
+      for (const void* face : own)
+        if (!seen.insert(face).second) return true;
+    }
+    return false;
+  }
+
+  static void Triangles(const TopoDS_Shape& shape, OcctProduct& product) {
     for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) {
       const TopoDS_Face& face = TopoDS::Face(e.Current());
       TopLoc_Location location;
@@ -195,6 +268,8 @@ class TreeReader {
   Handle(XCAFDoc_ColorTool) colours_;
   OcctReadResult& out_;
   std::map<std::string, std::size_t> product_index_;  // by label entry ("0:1:1:3")
+  std::vector<TopoDS_Shape> shapes_of_;                // by product, in its own frame
+  std::vector<TopoDS_Shape> meshed_;                   // the same, closed faces cut (see the top)
 };
 
 std::string FileLengthUnit(STEPControl_Reader& reader) {
