@@ -5,10 +5,21 @@
 // document's unit is mm and `write.step.unit` the file's, so the writer scales every length
 // (OCCT writes the unit into the file's representation contexts). The header's time stamp
 // and names are replaced after the transfer: OCCT writes the clock time there otherwise.
+//
+// Colours: OCCT 7.6's writer keeps one presentation (a MECHANICAL_DESIGN_GEOMETRIC_
+// PRESENTATION_REPRESENTATION with its styled items and colours) per coloured product in
+// a map keyed by shape, and appends them to the model in that map's order, which follows
+// memory addresses: the same assembly gave differently ordered files from run to run. So
+// after the transfer the presentations, each with the entities added after it, are put in
+// the order of the representation context they style (a number fixed by the product tree,
+// which the writer transfers in order), before the file is written.
 
 #include "tools/step/step_assembly_writer.h"
 
+#include <algorithm>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <APIHeaderSection_MakeHeader.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
@@ -29,6 +40,12 @@
 #include <STEPControl_Controller.hxx>
 #include <STEPControl_StepModelType.hxx>
 #include <STEPControl_Writer.hxx>
+#include <Interface_Protocol.hxx>
+#include <StepData_StepModel.hxx>
+#include <StepRepr_HArray1OfRepresentationItem.hxx>
+#include <StepRepr_RepresentationContext.hxx>
+#include <StepVisual_MechanicalDesignGeometricPresentationRepresentation.hxx>
+#include <StepVisual_StyledItem.hxx>
 #include <Standard_Failure.hxx>
 #include <TCollection_HAsciiString.hxx>
 #include <TDataStd_Name.hxx>
@@ -95,6 +112,43 @@ const char* UnitName(StepUnit unit) {
   return "MM";
 }
 
+/// Puts the colour presentations at the model's end in a fixed order (see the top): the
+/// model is rebuilt with everything before the first presentation as it was, then each
+/// presentation in that order added with what it refers to, as the writer adds them. That
+/// must give back every entity (the presentations were the model's tail).
+void OrderPresentations(const Handle(StepData_StepModel)& model) {
+  using Presentation = StepVisual_MechanicalDesignGeometricPresentationRepresentation;
+  const Standard_Integer n = model->NbEntities();
+  std::vector<Standard_Integer> at;
+  for (Standard_Integer i = 1; i <= n; ++i)
+    if (model->Value(i)->IsKind(STANDARD_TYPE(Presentation))) at.push_back(i);
+  if (at.size() < 2) return;
+  // By the context styled, then by the first item styled: both in the product tree's part.
+  std::vector<std::pair<std::pair<Standard_Integer, Standard_Integer>, Handle(Presentation)>> sorted;
+  for (const Standard_Integer i : at) {
+    const Handle(Presentation) p = Handle(Presentation)::DownCast(model->Value(i));
+    Standard_Integer item = 0;
+    if (p->NbItems() > 0)
+      if (const Handle(StepVisual_StyledItem) styled = Handle(StepVisual_StyledItem)::DownCast(p->Items()->Value(1));
+          !styled.IsNull())
+        item = model->Number(styled->Item());
+    const Standard_Integer context = model->Number(p->ContextOfItems());
+    if (context >= at.front() || item >= at.front())
+      throw std::runtime_error("OCCT's colour presentations style entities after them: cannot order them");
+    sorted.emplace_back(std::make_pair(context, item), p);
+  }
+  std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Handle(Standard_Transient)> before;
+  for (Standard_Integer i = 1; i < at.front(); ++i) before.push_back(model->Value(i));
+  const Handle(Interface_Protocol) protocol = model->Protocol();
+  if (protocol.IsNull()) throw std::runtime_error("OCCT's STEP model has no protocol: cannot order its colours");
+  model->ClearEntities();
+  for (const Handle(Standard_Transient)& entity : before) model->AddEntity(entity);
+  for (const auto& [key, p] : sorted) model->AddWithRefs(p, protocol);
+  if (model->NbEntities() != n)
+    throw std::runtime_error("reordering OCCT's colour presentations changed the entity count");
+}
+
 /// The XCAF document of `assembly`, in mm.
 Handle(TDocStd_Document) BuildDocument(const AssemblySpec& assembly) {
     Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
@@ -142,6 +196,7 @@ void WriteStepAssembly(const AssemblySpec& assembly, const std::filesystem::path
     writer.SetColorMode(Standard_True);
     if (!writer.Transfer(doc, STEPControl_AsIs))
       throw std::runtime_error("OCCT could not transfer the assembly to STEP");
+    OrderPresentations(writer.ChangeWriter().Model());
     APIHeaderSection_MakeHeader header(writer.ChangeWriter().Model());
     header.SetName(new TCollection_HAsciiString(file.filename().string().c_str()));
     header.SetTimeStamp(new TCollection_HAsciiString("2026-01-01T00:00:00"));
