@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
+
+#include <Eigen/Core>
 
 #include "render/image.h"
 
@@ -37,5 +40,13 @@ struct Palette {
   static constexpr Colour kRegion{0.10, 0.55, 0.25, 1.0};  ///< a removal goal's region
   static constexpr Colour kText{0.08, 0.08, 0.10, 1.0};
 };
+
+/// A passive part's colour: its own (the scene's `color`, which `nudge import` takes from
+/// the CAD file) at the passive role's opacity `alpha`, else the passive role colour. The
+/// robot and active parts always keep their role colours: the role is what a picture says.
+inline Colour PassiveColour(const std::optional<Eigen::Vector3d>& own, double alpha = Palette::kPassive.a) {
+  if (!own) return Palette::kPassive.WithAlpha(alpha);
+  return {own->x(), own->y(), own->z(), alpha};
+}
 
 }  // namespace nudge::render

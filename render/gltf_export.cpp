@@ -1,9 +1,11 @@
 #include "render/gltf_export.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <type_traits>
 #include <sstream>
 #include <utility>
@@ -163,6 +165,15 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
     if (made < 0) made = builder.Material(name, colour);
     return made;
   };
+  // A passive part with a colour of its own (the scene's `color`) gets a material of that
+  // colour, one per distinct colour.
+  std::map<std::array<double, 3>, int> own_material;
+  const auto passive_material_of = [&](const Part& p) {
+    if (!p.color) return material_of(passive_material, "passive part", Palette::kPassive);
+    const auto [it, made] = own_material.try_emplace({p.color->x(), p.color->y(), p.color->z()}, -1);
+    if (made) it->second = builder.Material("passive part, own colour", PassiveColour(p.color));
+    return it->second;
+  };
   tinygltf::Model& model = builder.Model();
   tinygltf::Node root;
   root.name = "world (z up)";
@@ -191,7 +202,7 @@ std::string PathGlb(const Scene& scene, const Path& path, ObstacleInterpolation 
       node.mesh = builder.Mesh(body.name, shown.mesh,
                                is_robot         ? material_of(robot_material, "robot", Palette::kRobot)
                                : part->Active() ? material_of(active_material, "active part", Palette::kActive)
-                                                : material_of(passive_material, "passive part", Palette::kPassive));
+                                                : passive_material_of(*part));
     tinygltf::Value::Object extras;
     extras["nudge_role"] = tinygltf::Value(std::string(is_robot ? "robot" : part->Active() ? "active" : "passive"));
     if (part != nullptr) extras["play"] = tinygltf::Value(part->play);

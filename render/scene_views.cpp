@@ -111,7 +111,9 @@ std::vector<LegendEntry> Legend(const Scene& scene, bool ghosts, bool arrows, bo
   if (trace) legend.push_back({Palette::kTrace, "path of the robot's reference point", true});
   legend.push_back({Palette::kActive, ghosts ? "active part, displaced" : "active part"});
   if (ghosts) legend.push_back({Palette::kActiveGhost, "active part, original pose"});
-  legend.push_back({Palette::kPassive, "passive part"});
+  const bool own_colours = std::any_of(scene.parts.begin(), scene.parts.end(),
+                                      [](const Part& p) { return !p.Active() && p.color; });
+  legend.push_back({Palette::kPassive, own_colours ? "passive part (in its own colour if it has one)" : "passive part"});
   if (arrows) legend.push_back({Palette::kArrow, "displacement", true});
   return legend;
 }
@@ -272,7 +274,7 @@ PictureView OverviewView(const Scene& scene, const Path& path, const std::vector
   std::vector<Eigen::Vector3d> framed;
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     const Part& part = scene.parts[i];
-    AddObject(rs, meshes.parts[i], part.pose, part.Active() ? Palette::kActive : Palette::kPassive, options.shading);
+    AddObject(rs, meshes.parts[i], part.pose, part.Active() ? Palette::kActive : PassiveColour(part.color), options.shading);
     Append(framed, Corners(part.WorldBounds()));
   }
   std::vector<Pose> poses = PosesAlong(path, std::max(options.robot_poses, 2));
@@ -629,7 +631,8 @@ PictureView ClosestView(const Scene& scene, const Configuration& closest, const 
     const Pose pose = pose_of(i);
     if (!Intersects(WorldBounds(p.mesh, pose), section)) continue;
     if (!p.Active()) {
-      AddObject(rs, meshes.parts[i], pose, in_contact(i) ? Palette::kPassive : kPassiveContext, options.shading);
+      AddObject(rs, meshes.parts[i], pose, PassiveColour(p.color, in_contact(i) ? Palette::kPassive.a : kPassiveContext.a),
+                options.shading);
       continue;
     }
     AddObject(rs, meshes.parts[i], pose, in_contact(i) ? Palette::kActive : kOtherActive, options.shading);
@@ -710,7 +713,7 @@ PictureView ConfigurationView(const Scene& scene, const Configuration& configura
     Append(framed, Corners(p.WorldBounds()));
     const int q = ActiveOrdinal(scene, i);
     if (q < 0) {
-      AddObject(rs, meshes.parts[i], p.pose, Palette::kPassive, options.shading);
+      AddObject(rs, meshes.parts[i], p.pose, PassiveColour(p.color), options.shading);
       continue;
     }
     const Eigen::Vector3d& d = configuration.offsets[q];

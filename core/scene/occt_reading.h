@@ -48,6 +48,9 @@ struct OcctInstance {
   std::size_t product = 0;
   std::array<double, 4> rotation_wxyz{1.0, 0.0, 0.0, 0.0};
   std::array<double, 3> translation_mm{};
+  /// The colour set on the instance (an assembly component), which XDE puts over its
+  /// product's; the innermost component's when several are.
+  std::optional<std::array<double, 3>> colour;
 };
 
 struct OcctReadResult {

@@ -41,6 +41,9 @@ struct Robot : Body {
 struct Part : Body {
   Pose pose;          ///< X_WP at its original (undisplaced) position
   double play = 0.0;  ///< > 0: active, may translate anywhere in a ball of this radius
+  /// The scene's `color` (sRGB in [0, 1]; `nudge import` writes the CAD file's): how the
+  /// pictures draw the part when it is passive. Unset: the passive role colour.
+  std::optional<Eigen::Vector3d> color;
   bool Active() const { return play > 0.0; }
   /// World-frame box of the part at its original pose.
   Aabb WorldBounds() const;

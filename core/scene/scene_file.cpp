@@ -48,7 +48,7 @@ using KeyList = std::span<const std::string_view>;
 constexpr std::array<std::string_view, 8> kSceneKeys = {"format", "name",   "units",   "robot",
                                                         "parts",  "bounds", "planner", "suspects"};
 constexpr std::array<std::string_view, 5> kRobotKeys = {"name", "mesh", "scale", "start", "goal"};
-constexpr std::array<std::string_view, 5> kPartKeys = {"name", "mesh", "scale", "pose", "play"};
+constexpr std::array<std::string_view, 6> kPartKeys = {"name", "mesh", "scale", "pose", "play", "color"};
 constexpr std::array<std::string_view, 2> kPoseKeys = {"position", "rotation"};
 constexpr std::array<std::string_view, 3> kRotationKeys = {"quaternion", "rpy_deg", "axis_angle"};
 constexpr std::array<std::string_view, 2> kAxisAngleKeys = {"axis", "angle_deg"};
@@ -786,6 +786,12 @@ Scene SceneReader::Read(const std::string& file_text) {
       out.play = ReadNumberWhere(*play, "a non-negative number", [](double v) { return v >= 0.0; });
       lengths_.emplace_back(*play, out.play);
       note(*play);
+    }
+    if (const auto color = part.Get("color")) {
+      const Eigen::Vector3d rgb = ReadVector3(*color, "[r, g, b]");
+      if (!(rgb.minCoeff() >= 0.0 && rgb.maxCoeff() <= 1.0))
+        FailExpected(*color, "[r, g, b], each between 0 and 1 (sRGB)");
+      out.color = rgb;
     }
     play_given.push_back(part.Get("play").has_value());
     part_specs.push_back(std::move(spec));

@@ -131,6 +131,7 @@ StepAssembly ReadHere(const std::filesystem::path& file, Units units,
     instance.placement.rotation = Eigen::Quaterniond(w, x, y, z).normalized();
     const auto& [tx, ty, tz] = i.translation_mm;
     instance.placement.position = Eigen::Vector3d(tx, ty, tz) * request.to_scene;
+    instance.colour = i.colour ? i.colour : out.products[i.product].colour;
   }
   NameInstances(out);
   return out;
@@ -198,6 +199,8 @@ std::string Serialise(const StepAssembly& a) {
     for (double v : {x.position.x(), x.position.y(), x.position.z(), x.rotation.w(), x.rotation.x(),
                      x.rotation.y(), x.rotation.z()})
       PutDouble(out, v);
+    PutSize(out, i.colour ? 1 : 0);
+    for (double c : i.colour.value_or(std::array<double, 3>{})) PutDouble(out, c);
   }
   return out;
 }
@@ -226,6 +229,10 @@ StepAssembly Deserialise(const std::string& bytes) {
     for (double& x : v) x = in.Double();
     i.placement.position = Eigen::Vector3d(v[0], v[1], v[2]);
     i.placement.rotation = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+    const bool has_colour = in.Size() != 0;
+    std::array<double, 3> c{};
+    for (double& x : c) x = in.Double();
+    if (has_colour) i.colour = c;
   }
   if (!in.Done()) throw std::runtime_error("step reader: answer longer than expected");
   return a;

@@ -18,7 +18,12 @@
 //   is not STEP or IGES, is truncated, or holds no product.
 // - Tessellation: linear deflection and angle per product; unset, the linear deflection is
 //   kDefaultLinearFraction of the product's bounding-box diagonal and the angle
-//   kDefaultAngularDeg. The values used are returned per product, for the report.
+//   kDefaultAngularDeg. The values used are returned per product, for the report. The
+//   mesher is BRepMesh's Delabella triangulator, each closed face (a full turn of a
+//   cylinder, sphere or torus) cut into 8 pieces per closed direction first, and products
+//   meshed on every core (core/scene/occt/occt_reading.cpp says why: speed).
+// - Colours: an instance's is its assembly component's, else its product's, else its
+//   product's first coloured solid's (XDE surface colour, else generic), sRGB.
 // - Names: a product's name is its STEP PRODUCT name (IGES: its entity label); a product
 //   with no name gets "product-N" (1-based, in tree order). Instance names are their
 //   product's name, numbered "-1", "-2", ... in tree order when a product is placed more
@@ -67,6 +72,8 @@ struct StepInstance {
   std::string name;             ///< unique: the product's name, numbered when repeated
   std::size_t product = 0;      ///< index into StepAssembly::products
   Pose placement;               ///< X_W(product), scene units
+  /// The instance's colour: its own (set on the assembly component), else its product's.
+  std::optional<std::array<double, 3>> colour;
 };
 
 struct StepAssembly {

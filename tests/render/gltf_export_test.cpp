@@ -80,6 +80,19 @@ TEST(GltfExport, NodesRolesAndColours) {
   EXPECT_TRUE(stats.simplified.empty());
 }
 
+TEST(GltfExport, APassivePartWithItsOwnColourIsDrawnInItAndAnActiveOneInItsRole) {
+  Scene scene = test::ThreeBoxes();
+  for (Part& p : scene.parts) p.color = Eigen::Vector3d(0.2, 0.5, 0.32);
+  const tinygltf::Model model = LoadGlb(PathGlb(scene, TurningPath(), ObstacleInterpolation::kTeleport, {}, nullptr));
+  const auto colour_of = [&](const char* name) {
+    const tinygltf::Mesh& mesh = model.meshes.at(model.nodes.at(NodeNamed(model, name)).mesh);
+    return model.materials.at(mesh.primitives[0].material).pbrMetallicRoughness.baseColorFactor;
+  };
+  EXPECT_EQ(colour_of("passive"), (std::vector<double>{0.2, 0.5, 0.32, Palette::kPassive.a}));
+  const Colour active = Palette::kActive;
+  EXPECT_EQ(colour_of("active"), (std::vector<double>{active.r, active.g, active.b, active.a}));
+}
+
 TEST(GltfExport, TheAnimationPlaysThePath) {
   const Scene scene = test::ThreeBoxes();
   const Path path = TurningPath();

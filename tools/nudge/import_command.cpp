@@ -103,8 +103,8 @@ std::string SceneYaml(const StepAssembly& a, const std::filesystem::path& step_i
     const auto digits = [](double v, int n) { return FormatSignificant(v, n); };
     out << "#   " << i.name << ", " << p.name << ", " << digits(size.x(), 6) << " x " << digits(size.y(), 6) << " x "
         << digits(size.z(), 6) << ", " << p.mesh.stats.triangles_kept << " triangles";
-    if (p.colour)
-      out << ", colour " << digits((*p.colour)[0], 3) << " " << digits((*p.colour)[1], 3) << " " << digits((*p.colour)[2], 3);
+    if (i.colour)
+      out << ", colour " << digits((*i.colour)[0], 3) << " " << digits((*i.colour)[1], 3) << " " << digits((*i.colour)[2], 3);
     out << "\n";
   }
   out << "# assembly box: " << List(assembly.min) << " to " << List(assembly.max) << "\n"
@@ -127,6 +127,9 @@ std::string SceneYaml(const StepAssembly& a, const std::filesystem::path& step_i
         << "    pose:\n"
         << PoseYaml(i.placement, "      ");
     if (!frame[k]) out << "    play: " << Num(play) << "\n";
+    if (i.colour)  // four digits: a 255-level colour is exact to 1/510
+      out << "    color: [" << FormatSignificant((*i.colour)[0], 4) << ", " << FormatSignificant((*i.colour)[1], 4) << ", "
+          << FormatSignificant((*i.colour)[2], 4) << "]\n";
   }
   return out.str();
 }

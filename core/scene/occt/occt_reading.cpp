@@ -119,13 +119,23 @@ class TreeReader {
     TDF_LabelSequence roots;
     shapes_->GetFreeShapes(roots);
     if (roots.Length() == 0) Fail("the CAD file holds no shape (no product to read)");
-    for (Standard_Integer i = 1; i <= roots.Length(); ++i) Visit(roots.Value(i), gp_Trsf(), 0);
+    for (Standard_Integer i = 1; i <= roots.Length(); ++i) Visit(roots.Value(i), gp_Trsf(), 0, std::nullopt);
     if (out_.instances.empty()) Fail("the CAD file holds no product with a shape");
     TessellateAll();
   }
 
  private:
-  void Visit(const TDF_Label& label, const gp_Trsf& X_WL, int depth) {
+  /// The surface colour XDE gives `label` (a surface colour, else a generic one).
+  std::optional<std::array<double, 3>> ColourOf(const TDF_Label& label) const {
+    Quantity_Color colour;
+    if (!colours_->GetColor(label, XCAFDoc_ColorSurf, colour) && !colours_->GetColor(label, XCAFDoc_ColorGen, colour))
+      return std::nullopt;
+    Standard_Real r = 0, g = 0, b = 0;
+    colour.Values(r, g, b, Quantity_TOC_sRGB);
+    return std::array<double, 3>{r, g, b};
+  }
+
+  void Visit(const TDF_Label& label, const gp_Trsf& X_WL, int depth, std::optional<std::array<double, 3>> colour) {
     if (depth > 64) Fail("the product tree is deeper than 64 levels (a cycle?)");
     if (XCAFDoc_ShapeTool::IsAssembly(label)) {
       TDF_LabelSequence components;
@@ -140,7 +150,8 @@ class TreeReader {
                "\" refers to no product");
         gp_Trsf X_WC = X_WL;
         X_WC.Multiply(XCAFDoc_ShapeTool::GetLocation(component).Transformation());
-        Visit(referred, X_WC, depth + 1);
+        const auto own = ColourOf(component);
+        Visit(referred, X_WC, depth + 1, own ? own : colour);
       }
       return;
     }
@@ -153,7 +164,7 @@ class TreeReader {
            "\" is placed with a scale or a mirror; nudge's poses are rigid motions");
     const gp_Quaternion q = X_WP.GetRotation();
     const gp_XYZ t = X_WP.TranslationPart();
-    out_.instances.push_back({product, {q.W(), q.X(), q.Y(), q.Z()}, {t.X(), t.Y(), t.Z()}});
+    out_.instances.push_back({product, {q.W(), q.X(), q.Y(), q.Z()}, {t.X(), t.Y(), t.Z()}, colour});
   }
 
   std::size_t Product(const TDF_Label& label) {
@@ -174,13 +185,13 @@ class TreeReader {
            (faces ? " (only surfaces, which enclose no volume)" : " (it is empty)") +
            ": nudge needs closed solids");
     }
-    Quantity_Color colour;
-    if (colours_->GetColor(label, XCAFDoc_ColorSurf, colour) ||
-        colours_->GetColor(label, XCAFDoc_ColorGen, colour) ||
-        colours_->GetColor(shape, XCAFDoc_ColorSurf, colour)) {
-      Standard_Real r = 0, g = 0, b = 0;
-      colour.Values(r, g, b, Quantity_TOC_sRGB);
-      product.colour = std::array<double, 3>{r, g, b};
+    // The product's colour; else the first of its solids that has one (a sub-shape label).
+    product.colour = ColourOf(label);
+    if (!product.colour) {
+      TDF_LabelSequence subs;
+      XCAFDoc_ShapeTool::GetSubShapes(label, subs);
+      for (Standard_Integer i = 1; i <= subs.Length() && !product.colour; ++i)
+        if (XCAFDoc_ShapeTool::GetShape(subs.Value(i)).ShapeType() == TopAbs_SOLID) product.colour = ColourOf(subs.Value(i));
     }
     Bnd_Box box;
     BRepBndLib::Add(shape, box);

@@ -128,7 +128,7 @@ struct BadScene {
 std::ostream& operator<<(std::ostream& os, const BadScene& c) { return os << c.name; }
 
 const std::string kAllowedTop = "(allowed: format, name, units, robot, parts, bounds, planner, suspects)";
-const std::string kAllowedPart = "(allowed: name, mesh, scale, pose, play)";
+const std::string kAllowedPart = "(allowed: name, mesh, scale, pose, play, color)";
 
 std::vector<BadScene> BadScenes() {
   return {
@@ -434,6 +434,18 @@ parts:
     mesh: tab.stl
     play: -2
 )", 9, "parts[1].play", "must be a non-negative number, got \"-2\""},
+
+      {"color_out_of_range", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl, color: [0.5, 1.5, 0]}]
+)", 4, "parts[0].color", "must be [r, g, b], each between 0 and 1 (sRGB)", true},
+
+      {"color_not_three_numbers", R"(format: 1
+units: mm
+robot: {mesh: peg.stl, start: {}, goal: {}}
+parts: [{name: frame, mesh: frame.stl, color: red}]
+)", 4, "parts[0].color", "[r, g, b]", true},
 
       {"play_not_a_number", R"(format: 1
 units: mm
@@ -904,6 +916,7 @@ parts:
     mesh: )" + tab_file.string() + R"(
     scale: 2
     play: 1.5
+    color: [0.2, 0.4, 1]
   - name: bare
     mesh: [frame.stl]
     pose: {}
@@ -976,6 +989,9 @@ planner:
   EXPECT_TRUE(tab.mesh.Bounds().max.isApprox(Eigen::Vector3d(2, 4, 6)));
   EXPECT_EQ(tab.play, 1.5);
   EXPECT_TRUE(tab.Active());
+  ASSERT_TRUE(tab.color.has_value());
+  EXPECT_EQ(*tab.color, Eigen::Vector3d(0.2, 0.4, 1));
+  EXPECT_FALSE(frame.color.has_value());
   EXPECT_EQ(tab.pose.position, Eigen::Vector3d::Zero());
   ExpectRotation(tab.pose.rotation, Eigen::Matrix3d::Identity());
 
