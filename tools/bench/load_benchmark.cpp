@@ -106,6 +106,9 @@ int RunAssemblyBenchmark(const LoadBenchOptions& o, const std::filesystem::path&
               written.parts, written.triangles, written.unique_triangles, written.files,
               o.step ? "STEP products" : "binary STL files", write_s, active, o.runs);
   std::printf("| figure | value | target |\n| --- | ---: | --- |\n");
+  if (o.step)  // the angle decides the count: it must be the size asked for, as loaded
+    std::printf("| triangles as placed, OCCT's tessellation | %zu | >= %zu: %s |\n", written.triangles,
+                o.assembly_triangles, Verdict(written.triangles >= o.assembly_triangles));
   std::printf("| load (LoadScene: YAML, mesh readers, cleanup) | %.2f s | |\n", Median(load));
   std::printf("| collision trees (Bullet checker) | %.2f s | |\n", Median(build));
   std::printf("| load and check, in all | %.2f s | <= 20 s: %s |\n", Median(check), Verdict(Median(check) <= 20.0));

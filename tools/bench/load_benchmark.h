@@ -45,9 +45,10 @@ struct LoadBenchOptions {
   /// With `assembly`: the same layout written as one STEP file through OCCT and brought in
   /// with `nudge import` (tools/bench/benchmark_assembly_step.h), then measured the same way.
   bool step = false;
-  /// The STEP variant's tessellation angle (degrees) of every product: about 5 million
-  /// triangles as loaded at the default size (OCCT's count, measured and printed).
-  double step_angular_deg = 2.0;
+  /// The STEP variant's tessellation angle (degrees) of every product. At the default size
+  /// 3.75 degrees gives OCCT 7.6 5,571,470 distinct triangles (measured; the tori are most
+  /// of them, the boxes stay at 12): the count as loaded is printed against the size asked.
+  double step_angular_deg = 3.75;
 };
 
 int RunLoadBenchmark(const LoadBenchOptions& options);
