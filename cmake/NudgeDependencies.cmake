@@ -27,7 +27,7 @@ endif()
 find_path(NUDGE_OCCT_INCLUDE_DIR Standard_Version.hxx PATH_SUFFIXES opencascade REQUIRED)
 set(nudge_occt_read_libraries TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKCAF TKSTEP TKIGES TKXSBase
     TKMesh TKShHealing TKTopAlgo TKBRep TKGeomBase TKG3d TKMath TKernel)
-set(nudge_occt_write_libraries TKPrim TKBO TKBool)
+set(nudge_occt_write_libraries TKPrim TKBO TKBool TKSTEPAttr TKSTEPBase)
 foreach(library IN LISTS nudge_occt_read_libraries nudge_occt_write_libraries)
   find_library(NUDGE_OCCT_${library} ${library} REQUIRED)
 endforeach()
