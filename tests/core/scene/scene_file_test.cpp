@@ -511,7 +511,7 @@ units: mm
 robot: {mesh: peg.stl, start: {}, goal: {}}
 parts:
   - frame.stl
-)", 5, "parts[0]", "must be a map with keys name, mesh, scale, pose, play, got \"frame.stl\""},
+)", 5, "parts[0]", "must be a map with keys name, mesh, scale, pose, play, color, got \"frame.stl\""},
 
       {"missing_part_name", R"(format: 1
 units: mm
