@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,9 @@ using test::RunNudgeArgs;
 fs::path GearboxDir() { return ModelsDir() / "gearbox"; }
 fs::path GearboxStep() { return GearboxDir() / "gearbox.step"; }
 
+// The committed file was written by another process (`nudge-bench gearbox-step`), at other
+// memory addresses: OCCT's writer orders the colours by address unless tools/step fixes
+// the order, so this also tests that two runs give the same bytes with colours.
 TEST(GearboxModel, GeneratorWritesTheCommittedStepFileByteForByte) {
   const fs::path dir = FreshScratch("gearbox_generator");
   step::WriteStepAssembly(bench::GearboxAssembly(), dir / "gearbox.step");
@@ -63,6 +67,22 @@ TEST(GearboxModel, ImportWritesTheCommittedScene) {
 const Scene& GearboxScene() {
   static const Scene scene = LoadSceneFile(GearboxDir() / "scene.yaml");
   return scene;
+}
+
+TEST(GearboxModel, EveryPartHasItsProductsColourFromTheStepFile) {
+  const Scene& scene = GearboxScene();
+  // tools/bench/gearbox_model.cpp's colours, read back through XDE and written by import.
+  const std::map<std::string, Eigen::Vector3d> expected = {{"housing", {0.30, 0.45, 0.36}},
+                                                          {"shaft", {0.78, 0.79, 0.82}},
+                                                          {"bearing", {0.80, 0.62, 0.25}},
+                                                          {"screw-1", {0.22, 0.22, 0.25}},
+                                                          {"screw-5", {0.22, 0.22, 0.25}}};
+  ASSERT_EQ(scene.parts.size(), 8u);
+  for (const Part& part : scene.parts) {
+    ASSERT_TRUE(part.color.has_value()) << part.name;
+    const auto it = expected.find(part.name);
+    if (it != expected.end()) EXPECT_LT((*part.color - it->second).norm(), 1e-3) << part.name;
+  }
 }
 
 Configuration At(const Eigen::Vector3d& robot, const std::string& part, const Eigen::Vector3d& offset) {

@@ -1,5 +1,6 @@
 #include "tools/bench/gearbox_model.h"
 
+#include <array>
 #include <cmath>
 #include <exception>
 #include <iostream>
@@ -17,6 +18,13 @@ using V = Eigen::Vector3d;
 const V kUp(0, 0, 1);
 const V kPlusX(1, 0, 0);
 
+using Rgb = std::array<double, 3>;
+const Rgb kHousingGreen{0.30, 0.45, 0.36};  // painted cast iron
+const Rgb kSteel{0.78, 0.79, 0.82};
+const Rgb kBrass{0.80, 0.62, 0.25};
+const Rgb kCoverAluminium{0.76, 0.77, 0.79};
+const Rgb kBlackOxide{0.22, 0.22, 0.25};
+
 Pose At(const V& position, const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity()) {
   Pose pose;
   pose.position = position;
@@ -27,14 +35,13 @@ Pose At(const V& position, const Eigen::Quaterniond& rotation = Eigen::Quaternio
 }  // namespace
 
 step::AssemblySpec GearboxAssembly() {
-  // No colours: OCCT 7.6's STEP writer orders their styled items differently from run to run,
-  // and the bundled file must come out the same each time (the reader's colours are tested on
-  // files of their own).
+  // Colours as a CAD system would give them (sRGB), one per product; tools/step writes them
+  // in a fixed order, so the file is the same each time (GearboxModel tests it).
   step::AssemblySpec a;
   a.name = "gearbox";
   // 0: the housing, a 100 x 100 x 80 block: the pocket [-31, 31]^2 x [40, 80] open at the top,
   // the bearing's bore below it, the shaft's hole below that, the screws' holes.
-  step::ProductSpec housing{"housing", {Box{V(-50, -50, 0), V(50, 50, 80)}}, {}};
+  step::ProductSpec housing{"housing", {Box{V(-50, -50, 0), V(50, 50, 80)}}, {}, kHousingGreen};
   housing.cut.push_back(Box{V(-31, -31, 40), V(31, 31, 81)});
   housing.cut.push_back(Cylinder{V(0, 0, 20), kUp, 16.0, 21.0});
   housing.cut.push_back(Cylinder{V(0, 0, 4), kUp, 8.0, 17.0});
@@ -43,15 +50,15 @@ step::AssemblySpec GearboxAssembly() {
     for (double y : {-40.5, 40.5}) housing.cut.push_back(Cylinder{V(x, y, 57), kUp, 3.25, 24.0});
   a.products.push_back(housing);
   // 1: the shaft, standing in the bearing, its top 5 mm below the cover.
-  a.products.push_back({"shaft", {Cylinder{V(0, 0, 5), kUp, 7.5, 40.0}}, {}});
+  a.products.push_back({"shaft", {Cylinder{V(0, 0, 5), kUp, 7.5, 40.0}}, {}, kSteel});
   // 2: the bearing, a ring in its bore around the shaft.
   a.products.push_back(
-      {"bearing", {Cylinder{V(0, 0, 22), kUp, 15.5, 16.0}}, {Cylinder{V(0, 0, 21), kUp, 8.0, 18.0}}});
+      {"bearing", {Cylinder{V(0, 0, 22), kUp, 15.5, 16.0}}, {Cylinder{V(0, 0, 21), kUp, 8.0, 18.0}}, kBrass});
   // 3: the cover, a 60 x 60 x 20 plug, its frame at its centre.
-  a.products.push_back({"cover", {Box{V(-30, -30, -10), V(30, 30, 10)}}, {}});
+  a.products.push_back({"cover", {Box{V(-30, -30, -10), V(30, 30, 10)}}, {}, kCoverAluminium});
   // 4: the screw: an M6-like shank 22 long along its z from its tip at the origin, a head 4 long.
   a.products.push_back(
-      {"screw", {Cylinder{V(0, 0, 0), kUp, 3.0, 22.0}, Cylinder{V(0, 0, 22), kUp, 5.0, 4.0}}, {}});
+      {"screw", {Cylinder{V(0, 0, 0), kUp, 3.0, 22.0}, Cylinder{V(0, 0, 22), kUp, 5.0, 4.0}}, {}, kBlackOxide});
 
   a.instances.push_back({0, At(V::Zero())});
   a.instances.push_back({1, At(V::Zero())});
