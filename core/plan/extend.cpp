@@ -122,7 +122,7 @@ void Extender::Push(SearchTree& tree, const Configuration& aim,
 
 ContactSet Extender::Slide(SearchTree& tree, const Configuration& aim, ExtendResult& result,
                            Configuration& axis_aim) {
-  const Eigen::Matrix3d axes = tree.At(result.last).robot.rotation.toRotationMatrix();
+  const Eigen::Matrix3d axes = (tree.At(result.last).robot.rotation * slide_frame_).toRotationMatrix();
   const Eigen::Vector3d local =
       axes.transpose() * (aim.robot.position - tree.At(result.last).robot.position);
   std::array<int, 3> order{0, 1, 2};

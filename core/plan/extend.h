@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/space/collision_checker.h"
 #include "core/space/config_space.h"
@@ -79,6 +80,11 @@ class Extender {
   /// it is farther (ConfigSpace::Distance).
   void Steer(const Configuration& from, const Configuration& towards, Configuration& out) const;
 
+  /// The axes SearchTuning::slide_when_blocked slides along, as a rotation of the robot's
+  /// frame: the identity (the frame's own axes) unless set; the planner sets the inverse of
+  /// SearchTuning::shape_alignment, the robot's shape axes (core/plan/shape_alignment.h).
+  void SetSlideFrame(const Eigen::Quaterniond& frame) { slide_frame_ = frame.normalized(); }
+
   const ExtendCounters& Counters() const { return counters_; }
   const ConfigSpace& Space() const { return space_; }
   CollisionChecker& Checker() { return checker_; }
@@ -129,6 +135,7 @@ class Extender {
   double resolution_;
   ObstacleInterpolation mode_;
   ExtendCounters counters_;
+  Eigen::Quaterniond slide_frame_ = Eigen::Quaterniond::Identity();
   // Scratch buffers, reused across calls (their offset vectors keep their capacity).
   Configuration merged_, target_, held_, pushed_, axis_aim_;
 };

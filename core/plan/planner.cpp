@@ -18,6 +18,7 @@
 #include "core/util/demand.h"
 #include "core/util/rng.h"
 #include "core/plan/rrt_planner.h"
+#include "core/plan/shape_alignment.h"
 
 namespace nudge {
 namespace {
@@ -196,6 +197,8 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
                                                 : Eigen::Vector3d(0.5 * (box.min + box.max)));
     }
   for (const std::size_t part : scene.ActivePartIndices()) tuning.part_boxes.push_back(scene.parts[part].WorldBounds());
+  if (options.shape_aligned_rotations && options.rotation_sampler == RotationSampler::kAligned)
+    tuning.shape_alignment = ShapeAlignment(scene.robot.mesh);
   // A thread in a long motion check when another one wins ends it too (each checker's
   // stop gains `done`; the caller's checker gets its own stop back afterwards).
   const StopSignal callers_stop = checker.Stop();

@@ -9,9 +9,11 @@
 // to the tree search as this struct. (The rotation sampler, the other enhancement beyond
 // the paper, belongs to the Shoot step: core/plan/rotation_sampler.h.)
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/geometry/triangle_mesh.h"
 
@@ -89,6 +91,11 @@ struct SearchTuning {
   /// part, parts the tree cannot reach yet keep offset zero in the shots
   /// (core/plan/part_reach.h; Plan() fills it). Not a switch: it loses no path (see there).
   std::vector<Aabb> part_boxes;
+  /// PlannerOptions::shape_aligned_rotations: the robot frame's rotation S that lines its
+  /// shape's axes up with the frame's (core/plan/shape_alignment.h); the planner adds the
+  /// start's and goal's rotations times S to the aligned rotations. nullopt: none (option
+  /// off, the uniform rotation sampler, or a shape aligned with its frame). Plan() fills it.
+  std::optional<Eigen::Quaterniond> shape_alignment;
 
   /// All off: the paper's search.
   static SearchTuning Paper() { return SearchTuning{false, false, false, {}, false, {}}; }

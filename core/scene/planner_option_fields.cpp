@@ -27,7 +27,7 @@ constexpr RealRange kTimeLimit{.least = 0.0, .most = ranges::kMaxTimeLimitS, .po
                                .zero_means_none = true, .unit_words = " of seconds"};
 constexpr RealRange kStepLength{.least = 0.0, .most = ranges::kMaxStepLength, .positive = true};
 
-constexpr std::size_t kFieldCount = 20;
+constexpr std::size_t kFieldCount = 21;
 
 // Function-local statics: ready whenever first asked for, static initialisers included.
 const std::array<PlannerOptionField, kFieldCount>& Fields() {
@@ -101,6 +101,10 @@ const std::array<PlannerOptionField, kFieldCount>& Fields() {
      "Manhattan extends: when a passive part still stops the robot, go on along the robot's own "
      "axes, one at a time (default on; beyond the paper)",
      &P::slide_when_blocked, {}, {}, true},
+    {"shape_aligned_rotations", "--shape-aligned-rotations", "",
+     "Aligned rotation sampler: also the quarter turns of the robot's shape axes (its mesh's "
+     "principal axes) where they differ from its frame's (default on; beyond the paper)",
+     &P::shape_aligned_rotations, {}, {}, true},
   }};
   return fields;
 }

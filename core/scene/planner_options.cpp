@@ -60,6 +60,7 @@ PlannerOptions PlannerOptions::NaiveAugmentedRrt() {
   o.push_away = false;
   o.narrow_sampler = NarrowSampler::kOff;
   o.slide_when_blocked = false;
+  o.shape_aligned_rotations = false;
   return o;
 }
 

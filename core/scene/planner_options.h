@@ -64,6 +64,10 @@ struct PlannerOptions {
   /// part still stops goes on along the robot's own axes, one at a time. Off in the paper's
   /// planner.
   bool slide_when_blocked = true;
+  /// Beyond the paper (core/plan/shape_alignment.h has the why): with the aligned rotation
+  /// sampler, the quarter turns of the robot's shape axes (its mesh's principal axes) are
+  /// aligned rotations too, when they differ from its frame's. Off in the paper's planner.
+  bool shape_aligned_rotations = true;
 
   /// The paper's naive augmented RRT: every enhancement off.
   static PlannerOptions NaiveAugmentedRrt();
