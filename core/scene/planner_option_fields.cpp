@@ -103,7 +103,7 @@ const std::array<PlannerOptionField, kFieldCount>& Fields() {
      &P::slide_when_blocked, {}, {}, true},
     {"shape_aligned_rotations", "--shape-aligned-rotations", "",
      "Aligned rotation sampler: also the quarter turns of the robot's shape axes (its mesh's "
-     "principal axes) where they differ from its frame's (default on; beyond the paper)",
+     "principal axes) where they differ from its frame's (default off; beyond the paper)",
      &P::shape_aligned_rotations, {}, {}, true},
   }};
   return fields;

@@ -66,8 +66,9 @@ struct PlannerOptions {
   bool slide_when_blocked = true;
   /// Beyond the paper (core/plan/shape_alignment.h has the why): with the aligned rotation
   /// sampler, the quarter turns of the robot's shape axes (its mesh's principal axes) are
-  /// aligned rotations too, when they differ from its frame's. Off in the paper's planner.
-  bool shape_aligned_rotations = true;
+  /// aligned rotations too, when they differ from its frame's, and the axis slides follow
+  /// them. Off by default until measured on every rigid problem (docs/planning.md).
+  bool shape_aligned_rotations = false;
 
   /// The paper's naive augmented RRT: every enhancement off.
   static PlannerOptions NaiveAugmentedRrt();

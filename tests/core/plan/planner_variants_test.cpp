@@ -49,6 +49,7 @@ TEST(PlannerVariants, EachAddsOneEnhancement) {
   EXPECT_EQ(full.push_away, defaults.push_away);
   EXPECT_EQ(full.narrow_sampler, defaults.narrow_sampler);
   EXPECT_EQ(full.slide_when_blocked, defaults.slide_when_blocked);
+  EXPECT_EQ(full.shape_aligned_rotations, defaults.shape_aligned_rotations);
   EXPECT_EQ(full.bidirectional, defaults.bidirectional);
   EXPECT_TRUE(FindPlannerVariant("bidirectional")->bidirectional);
   EXPECT_EQ(FindPlannerVariant("bidirectional")->threads, 1);

@@ -35,6 +35,7 @@ PlannerOptions EverySettingChanged() {
   o.push_away = !o.push_away;
   o.narrow_sampler = o.narrow_sampler == NarrowSampler::kGaussian ? NarrowSampler::kOff : NarrowSampler::kGaussian;
   o.slide_when_blocked = !o.slide_when_blocked;
+  o.shape_aligned_rotations = !o.shape_aligned_rotations;
   return o;
 }
 
