@@ -311,13 +311,14 @@ TEST(ExtendTest, ABlockedMotionSlidesAlongTheRobotsAxesWhenTuned) {
 // Extender::SetSlideFrame (the shape-aligned axes, core/plan/shape_alignment.h): the same
 // channel and shot, the slide frame turned 45 deg about z. The slides now go along
 // (1, 1, 0) / sqrt 2 and (-1, 1, 0) / sqrt 2: the first (the larger share, 6.2) is stopped
-// by the wall the cube touches already; the second moves it +x and -y together, so every
-// node the slides add lies on a diagonal from the stopped node, none at x = 10.
+// towards the wall the cube nearly touches, the second moves it +x and -y together: every
+// node the slides add lies on a diagonal from its parent, none at x = 10 (the bounds are
+// wide in y, so that the slide's aim is not clamped off the diagonal).
 TEST(ExtendTest, TheAxisSlidesFollowTheSlideFrame) {
   std::vector<Part> parts;
   parts.push_back(BoxPart("wall+", {12, 1, 2}, {5, 2.2, 0}));
   parts.push_back(BoxPart("wall-", {12, 1, 2}, {5, -2.2, 0}));
-  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), std::move(parts), {-2, -1, -1}, {12, 1, 1}));
+  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), std::move(parts), {-2, -5, -1}, {12, 5, 1}));
   const Configuration shot = Robot(f.space, 10, 1);
   Extender extender(f.space, *f.checker, ExtendKind::kManhattanWithRobot, kRange, kResolution,
                     /*translate_when_blocked=*/true, {}, /*slide_when_blocked=*/true);
@@ -328,7 +329,7 @@ TEST(ExtendTest, TheAxisSlidesFollowTheSlideFrame) {
   const Eigen::Vector3d stopped = tree.At(1).robot.position;
   EXPECT_NEAR(stopped.y(), 0.2, 0.002);
   for (std::size_t i = 2; i < tree.Size(); ++i) {
-    const Eigen::Vector3d d = tree.At(i).robot.position - stopped;
+    const Eigen::Vector3d d = tree.At(i).robot.position - tree.At(tree.Parent(i)).robot.position;
     EXPECT_NEAR(std::abs(d.x()), std::abs(d.y()), 1e-9) << "node " << i;
     EXPECT_GT(d.norm(), 0.0);
     EXPECT_LT(tree.At(i).robot.position.x(), 9.0);
