@@ -9,9 +9,11 @@
 // to the tree search as this struct. (The rotation sampler, the other enhancement beyond
 // the paper, belongs to the Shoot step: core/plan/rotation_sampler.h.)
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/geometry/triangle_mesh.h"
 
@@ -95,6 +97,11 @@ struct SearchTuning {
   bool retraction = false;
   Eigen::Vector3d robot_centre = Eigen::Vector3d::Zero();
   double robot_centre_radius = 0.0;
+  /// PlannerOptions::shape_aligned_rotations: the robot frame's rotation S that lines its
+  /// shape's axes up with the frame's (core/plan/shape_alignment.h); the planner adds the
+  /// start's and goal's rotations times S to the aligned rotations. nullopt: none (option
+  /// off, the uniform rotation sampler, or a shape aligned with its frame). Plan() fills it.
+  std::optional<Eigen::Quaterniond> shape_alignment;
 
   /// All off: the paper's search.
   static SearchTuning Paper() { return SearchTuning{false, false, false, {}, false, {}}; }

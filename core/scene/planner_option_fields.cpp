@@ -27,7 +27,7 @@ constexpr RealRange kTimeLimit{.least = 0.0, .most = ranges::kMaxTimeLimitS, .po
                                .zero_means_none = true, .unit_words = " of seconds"};
 constexpr RealRange kStepLength{.least = 0.0, .most = ranges::kMaxStepLength, .positive = true};
 
-constexpr std::size_t kFieldCount = 21;
+constexpr std::size_t kFieldCount = 22;
 
 // Function-local statics: ready whenever first asked for, static initialisers included.
 const std::array<PlannerOptionField, kFieldCount>& Fields() {
@@ -105,6 +105,10 @@ const std::array<PlannerOptionField, kFieldCount>& Fields() {
      "An extend that a contact stops walks on along the free boundary towards its shot, turning "
      "the robot about its centre (default off; beyond the paper)",
      &P::retraction, {}, {}, true},
+    {"shape_aligned_rotations", "--shape-aligned-rotations", "",
+     "Aligned rotation sampler: also the quarter turns of the robot's shape axes (its mesh's "
+     "principal axes) where they differ from its frame's (default off; beyond the paper)",
+     &P::shape_aligned_rotations, {}, {}, true},
   }};
   return fields;
 }

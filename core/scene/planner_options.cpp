@@ -61,6 +61,7 @@ PlannerOptions PlannerOptions::NaiveAugmentedRrt() {
   o.narrow_sampler = NarrowSampler::kOff;
   o.slide_when_blocked = false;
   o.retraction = false;
+  o.shape_aligned_rotations = false;
   return o;
 }
 

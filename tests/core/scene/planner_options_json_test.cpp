@@ -36,6 +36,7 @@ PlannerOptions EverySettingChanged() {
   o.narrow_sampler = o.narrow_sampler == NarrowSampler::kGaussian ? NarrowSampler::kOff : NarrowSampler::kGaussian;
   o.slide_when_blocked = !o.slide_when_blocked;
   o.retraction = !o.retraction;
+  o.shape_aligned_rotations = !o.shape_aligned_rotations;
   return o;
 }
 
