@@ -48,10 +48,11 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
   const PlannerOptions sampler_options = SamplerOptions(options);
   // The aligned rotation sampler's references (core/plan/rotation_sampler.h).
   std::vector<Eigen::Quaterniond> references{start_.robot.rotation, goal_.robot.rotation};
-  if (tuning.shape_alignment) extender_.SetSlideFrame(tuning.shape_alignment->inverse());
-  if (tuning.shape_alignment)  // core/plan/shape_alignment.h
+  if (tuning.shape_alignment) {  // core/plan/shape_alignment.h
+    extender_.SetSlideFrame(tuning.shape_alignment->inverse());
     for (const Eigen::Quaterniond& r : {start_.robot.rotation, goal_.robot.rotation})
       references.push_back((r * *tuning.shape_alignment).normalized());
+  }
   trees_.emplace_back(space_, TreeDirection::kForward, start_);
   samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
   if (options.bidirectional) {
