@@ -101,7 +101,7 @@ struct SearchTuning {
   /// shape's axes up with the frame's (core/plan/shape_alignment.h); the planner adds the
   /// start's and goal's rotations times S to the aligned rotations. nullopt: none (option
   /// off, the uniform rotation sampler, or a shape aligned with its frame). Plan() fills it.
-  std::optional<Eigen::Quaterniond> shape_alignment;
+  std::optional<Eigen::Quaterniond> shape_alignment{};
 
   /// All off: the paper's search.
   static SearchTuning Paper() { return SearchTuning{false, false, false, {}, false, {}}; }

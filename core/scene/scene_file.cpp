@@ -140,8 +140,8 @@ NumberText ParseNumber(std::string_view text, double& out) {
 struct MeshRef {
   Item item;
   std::filesystem::path resolved;
-  std::optional<std::string> product;  ///< a CAD file's selector
-  StepTessellation tessellation;       ///< a CAD file's tessellation
+  std::optional<std::string> product{};  ///< a CAD file's selector
+  StepTessellation tessellation{};     ///< a CAD file's tessellation
 };
 
 struct BodySpec {

@@ -54,7 +54,9 @@ std::size_t CheckSubtree(const MeshTree& tree, std::size_t i, int depth, int& ma
     if (!below.Leaf()) continue;
     for (int k = 0; k < 3 * below.count; ++k) {
       const Eigen::Vector3d p = tree.Corner(static_cast<std::size_t>(below.triangle + k / 3), k % 3);
-      if (i == 0) EXPECT_TRUE(((p - tree.RootCentre()).cwiseAbs().array() <= tree.RootHalf().array()).all());
+      if (i == 0) {
+        EXPECT_TRUE(((p - tree.RootCentre()).cwiseAbs().array() <= tree.RootHalf().array()).all());
+      }
       const Eigen::Vector3d q = node.axes.transpose() * (p - node.box_centre);
       EXPECT_TRUE((q.cwiseAbs().array() <= node.box_half.array()).all()) << "node " << i;
     }

@@ -81,7 +81,9 @@ TEST(GearboxModel, EveryPartHasItsProductsColourFromTheStepFile) {
   for (const Part& part : scene.parts) {
     ASSERT_TRUE(part.color.has_value()) << part.name;
     const auto it = expected.find(part.name);
-    if (it != expected.end()) EXPECT_LT((*part.color - it->second).norm(), 1e-3) << part.name;
+    if (it != expected.end()) {
+      EXPECT_LT((*part.color - it->second).norm(), 1e-3) << part.name;
+    }
   }
 }
 

@@ -56,7 +56,7 @@ struct ProductSpec {
   std::string name;
   std::vector<Primitive> add;  ///< fused into one solid (must overlap or touch)
   std::vector<Primitive> cut;  ///< then removed from it
-  std::optional<std::array<double, 3>> colour;  ///< sRGB in [0, 1]
+  std::optional<std::array<double, 3>> colour{};  ///< sRGB in [0, 1]
 };
 
 struct InstanceSpec {
