@@ -15,6 +15,7 @@
 
 #include "core/space/config_space.h"
 #include "core/plan/play_clearance.h"
+#include "core/plan/retraction.h"
 #include "core/util/demand.h"
 #include "core/util/rng.h"
 #include "core/plan/rrt_planner.h"
@@ -197,12 +198,7 @@ PlanResult Plan(const Scene& scene, const PlannerOptions& options, CollisionChec
                                                 : Eigen::Vector3d(0.5 * (box.min + box.max)));
     }
   for (const std::size_t part : scene.ActivePartIndices()) tuning.part_boxes.push_back(scene.parts[part].WorldBounds());
-  if (options.retraction) {
-    const Aabb box = scene.robot.mesh.Bounds();
-    tuning.retraction = true;
-    if (!box.Empty()) tuning.robot_centre = 0.5 * (box.min + box.max);
-    tuning.robot_centre_radius = scene.robot.mesh.RadiusAbout(tuning.robot_centre);
-  }
+  if (options.retraction) TuneRetraction(tuning, scene.robot.mesh);
   if (options.shape_aligned_rotations && options.rotation_sampler == RotationSampler::kAligned)
     tuning.shape_alignment = ShapeAlignment(scene.robot.mesh);
   // A thread in a long motion check when another one wins ends it too (each checker's

@@ -11,6 +11,13 @@
 
 namespace nudge {
 
+void TuneRetraction(SearchTuning& tuning, const TriangleMesh& robot) {
+  const Aabb box = robot.Bounds();
+  tuning.retraction = true;
+  tuning.robot_centre = box.Empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.5 * (box.min + box.max));
+  tuning.robot_centre_radius = robot.RadiusAbout(tuning.robot_centre);
+}
+
 Retraction::Retraction(const ConfigSpace& space, const Eigen::Vector3d& robot_centre,
                        double centre_radius)
     : space_(space), centre_(robot_centre), radius_(centre_radius) {

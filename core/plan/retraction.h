@@ -33,13 +33,19 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/geometry/triangle_mesh.h"
 #include "core/plan/extend.h"
 #include "core/plan/search_tree.h"
+#include "core/plan/search_tuning.h"
 #include "core/space/config_space.h"
 #include "core/space/configuration.h"
 #include "core/util/rng.h"
 
 namespace nudge {
+
+/// Turns the walk on in `tuning` for a robot of mesh `robot` (its frame): the centre of the
+/// mesh's box (the origin for an empty mesh) and the robot's radius about it.
+void TuneRetraction(SearchTuning& tuning, const TriangleMesh& robot);
 
 class Retraction {
  public:

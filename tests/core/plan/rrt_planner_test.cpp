@@ -10,6 +10,7 @@
 
 #include "collision/make_checker.h"
 #include "core/plan/planner.h"
+#include "core/plan/retraction.h"
 #include "tests/core/channel_scene.h"
 #include "tests/core/planner_test_scenes.h"
 
@@ -135,10 +136,7 @@ TEST(RrtPlannerTest, RetractionWalksGiveValidPathsInOneTreeAndInBoth) {
     const SearchOutcome without = plain.Run(7);
     o.retraction = true;
     Search s(scene, o);
-    const Aabb box = scene.robot.mesh.Bounds();
-    s.tuning.retraction = true;
-    s.tuning.robot_centre = 0.5 * (box.min + box.max);
-    s.tuning.robot_centre_radius = scene.robot.mesh.RadiusAbout(s.tuning.robot_centre);
+    TuneRetraction(s.tuning, scene.robot.mesh);
     const SearchOutcome out = s.Run(7);
     ASSERT_EQ(out.status, PlanStatus::kSolved);
     ExpectValidPath(out.path, scene, s.space, *s.checker, s.resolution);
