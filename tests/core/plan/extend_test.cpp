@@ -243,15 +243,20 @@ TEST(ExtendTest, AnEdgeToTheLastFreePoseOfAMotionIsNotCheckedTwice) {
   EXPECT_TRUE(again.free);
 }
 
+/// The passive walls of the blocked-motion tests' channel, at |y| >= 1.2 along x in [-1, 11].
+std::vector<Part> ChannelWalls() {
+  std::vector<Part> parts;
+  parts.push_back(BoxPart("wall+", {12, 1, 2}, {5, 2.2, 0}));
+  parts.push_back(BoxPart("wall-", {12, 1, 2}, {5, -2.2, 0}));
+  return parts;
+}
+
 // SearchTuning::translate_when_blocked: the cube in a channel between passive walls at
 // |y| >= 1.2 (its half width is 1), shot at x = 10 turned 45 deg about z. The full motion
 // turns it while it moves and stops when a corner reaches a wall (cos a + sin a = 1.2 at
 // about a = 11.5 deg); then the translation alone, rotation held, slides it to x = 10.
 TEST(ExtendTest, ABlockedRobotMotionIsFollowedByItsTranslationWhenTuned) {
-  std::vector<Part> parts;
-  parts.push_back(BoxPart("wall+", {12, 1, 2}, {5, 2.2, 0}));
-  parts.push_back(BoxPart("wall-", {12, 1, 2}, {5, -2.2, 0}));
-  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), std::move(parts), {-2, -0.1, -1}, {12, 0.1, 1}));
+  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), ChannelWalls(), {-2, -0.1, -1}, {12, 0.1, 1}));
   Configuration shot = Robot(f.space, 10);
   shot.robot.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ()));
   for (const bool tuned : {false, true}) {
@@ -280,10 +285,7 @@ TEST(ExtendTest, ABlockedRobotMotionIsFollowedByItsTranslationWhenTuned) {
 // Slid along the robot's axes, largest share first: x to 10 (free, y held), then y (at the
 // wall at once).
 TEST(ExtendTest, ABlockedMotionSlidesAlongTheRobotsAxesWhenTuned) {
-  std::vector<Part> parts;
-  parts.push_back(BoxPart("wall+", {12, 1, 2}, {5, 2.2, 0}));
-  parts.push_back(BoxPart("wall-", {12, 1, 2}, {5, -2.2, 0}));
-  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), std::move(parts), {-2, -1, -1}, {12, 1, 1}));
+  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), ChannelWalls(), {-2, -1, -1}, {12, 1, 1}));
   const Configuration shot = Robot(f.space, 10, 1);
   for (const bool tuned : {false, true}) {
     SCOPED_TRACE(tuned ? "tuned" : "without the slide");
@@ -315,10 +317,7 @@ TEST(ExtendTest, ABlockedMotionSlidesAlongTheRobotsAxesWhenTuned) {
 // node the slides add lies on a diagonal from its parent, none at x = 10 (the bounds are
 // wide in y, so that the slide's aim is not clamped off the diagonal).
 TEST(ExtendTest, TheAxisSlidesFollowTheSlideFrame) {
-  std::vector<Part> parts;
-  parts.push_back(BoxPart("wall+", {12, 1, 2}, {5, 2.2, 0}));
-  parts.push_back(BoxPart("wall-", {12, 1, 2}, {5, -2.2, 0}));
-  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), std::move(parts), {-2, -5, -1}, {12, 5, 1}));
+  Fixture f(CubeScene(At(0, 0, 0), At(10, 0, 0), ChannelWalls(), {-2, -5, -1}, {12, 5, 1}));
   const Configuration shot = Robot(f.space, 10, 1);
   Extender extender(f.space, *f.checker, ExtendKind::kManhattanWithRobot, kRange, kResolution,
                     /*translate_when_blocked=*/true, {}, /*slide_when_blocked=*/true);
