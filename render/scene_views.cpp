@@ -111,8 +111,8 @@ std::vector<LegendEntry> Legend(const Scene& scene, bool ghosts, bool arrows, bo
   if (trace) legend.push_back({Palette::kTrace, "path of the robot's reference point", true});
   // A colour the picture does not use is not listed: a scene without active parts (a rigid
   // OMPL.app problem) has no "active part" entry.
-  const bool any_active = !scene.ActivePartIndices().empty();
-  const bool any_passive = scene.ActivePartIndices().size() < scene.parts.size();
+  const std::size_t active = scene.ActivePartIndices().size();
+  const bool any_active = active > 0, any_passive = active < scene.parts.size();
   if (any_active) legend.push_back({Palette::kActive, ghosts ? "active part, displaced" : "active part"});
   if (any_active && ghosts) legend.push_back({Palette::kActiveGhost, "active part, original pose"});
   const bool own_colours = std::any_of(scene.parts.begin(), scene.parts.end(),
