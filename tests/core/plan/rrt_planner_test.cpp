@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "collision/make_checker.h"
+#include "core/plan/path_guide.h"
 #include "core/plan/planner.h"
 #include "core/plan/retraction.h"
 #include "tests/core/channel_scene.h"
@@ -263,6 +264,37 @@ TEST(RrtPlannerTest, StopsByIterationsNodesInterruptAndCancel) {
     });
     EXPECT_EQ(out.status, PlanStatus::kInterrupted);
     EXPECT_EQ(out.counters.iterations, 40u);
+  }
+}
+
+// RrtPlanner::SetGuide: before the first shot the tree grows along the guide's points while
+// each edge is free, one short motion per point, and looks at the stop every 64 points (a
+// motion of a few poses never polls the checker's). Free space, a guide of 800 points away
+// from a goal out of reach (one tree, no goal connect): without a stop the tree takes every
+// point; stopped at 10 nodes it ends at the first look, 64 points in. PlannerOptions::
+// max_iterations = 0 ends both searches after the guide, before the first shot.
+TEST(RrtPlannerTest, GrowingAlongAGuideEndsAtTheStop) {
+  const Scene scene = CubeScene(At(0, 0, 0), At(10, 0, 0), {}, {-12, -12, -12}, {12, 12, 12});
+  PlannerOptions o;
+  o.bidirectional = false;
+  o.range = 1.0;
+  o.max_iterations = 0;  // the search ends after the guide (PlannerOptions' limit, not the stop's)
+  Search s(scene, o);
+  s.tuning.goal_connect = false;
+  const Configuration start = s.space.AtRest(scene.robot.start);
+  const Configuration away = s.space.AtRest(At(0, -8, 0));
+  const PathGuide guide(s.space, {start, away}, /*position_sigma=*/0.01, /*angle_sigma=*/0.01);
+  ASSERT_GE(guide.PointCount(), 800u);
+  for (const bool stopped : {false, true}) {
+    SCOPED_TRACE(stopped ? "stopped at 10 nodes" : "no stop");
+    s.planner = std::make_unique<RrtPlanner>(s.space, o, *s.checker, start, s.space.AtRest(scene.robot.goal),
+                                             s.range, s.resolution, 1, s.tuning);
+    s.planner->SetGuide(&guide, 0.5);
+    const StopCondition stop(0.0, std::nullopt, stopped ? std::optional<std::uint64_t>(10) : std::nullopt);
+    const SearchOutcome out = s.planner->Run(stop);
+    ASSERT_EQ(out.status, stopped ? PlanStatus::kNodeLimit : PlanStatus::kTimeout);
+    EXPECT_EQ(out.counters.iterations, 0u);
+    EXPECT_EQ(s.planner->Trees()[0].Size(), stopped ? 64u : guide.PointCount());
   }
 }
 
