@@ -17,6 +17,7 @@
 
 #include "core/space/interpolation.h"
 #include "core/util/rng.h"
+#include "tests/support/sanitized_build.h"
 
 namespace nudge {
 namespace {
@@ -278,6 +279,9 @@ enum class Data { kUniform, kRrt, kRrtApprox, kCluster };
 // asks), checks the first `checked` of them against brute force and times that too.
 void LargeCase(const ConfigSpace& space, Data data, std::size_t n, std::size_t timed,
                std::size_t checked, const char* label) {
+  // A tenth of the nodes in the sanitized build (tests/support/sanitized_build.h): the same
+  // merges of the logarithmic method, down to fewer levels, at a tenth of the cost.
+  n = static_cast<std::size_t>(test::SampleCount(static_cast<int>(n)));
   Rng rng(10);
   double start = CpuSeconds();
   const std::vector<Configuration> nodes = data == Data::kUniform     ? Uniform(space, rng, n)
