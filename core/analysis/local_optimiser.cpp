@@ -223,27 +223,24 @@ class Optimiser {
     std::vector<Vector3d> translations;
     if (escape.norm() > 0.5) translations.push_back(-escape);
     if (offset_direction.norm() > 0.5) translations.push_back(-offset_direction);
-    for (int k = 0; k < 3; ++k) {
-      translations.push_back(Vector3d::Unit(k));
-      translations.push_back(-Vector3d::Unit(k));
-    }
+    // The axes of the world and of the robot at the run's first configuration (one rigid
+    // move for the whole run): core/path/push_candidates.h, AxisDirections.
+    const std::vector<Vector3d> axes = AxisDirections(path[lo].robot.rotation);
+    translations.insert(translations.end(), axes.begin(), axes.end());
     const double radius = std::max(space_.RobotRadius(), 1e-12);
     const Path original = path;
     for (const double factor : {1.0, 2.0, 0.5}) {
       if (stop_.Stopped()) break;
       const double length = factor * saved;
-      for (std::size_t m = 0; m < translations.size() + 6; ++m) {
+      for (std::size_t m = 0; m < translations.size() + axes.size(); ++m) {
         for (std::size_t j = lo; j <= hi; ++j) {
           Configuration& c = path[j];
           c = original[j];
           if (m < translations.size()) {
             c.robot.position += length * translations[m];
           } else {
-            const std::size_t axis = (m - translations.size()) / 2;
-            const double sign = (m - translations.size()) % 2 == 0 ? 1.0 : -1.0;
-            c.robot.rotation =
-                (Eigen::AngleAxisd(sign * length / radius, Vector3d::Unit(static_cast<int>(axis))) *
-                 c.robot.rotation).normalized();
+            const Vector3d& w = axes[m - translations.size()];
+            c.robot.rotation = (Eigen::AngleAxisd(length / radius, w) * c.robot.rotation).normalized();
           }
         }
         bool inside = true;

@@ -327,15 +327,12 @@ class Zeroer {
     }
     const double radius = space_.RobotRadius();
     if (!chosen && options_.rotations && radius > 0.0) {
-      for (int axis = 0; axis < 3; ++axis)
-        for (const double sign : {1.0, -1.0}) {
-          const Vector3d w = sign * Vector3d::Unit(axis);
-          consider([&](double s) {
-            Pose p = c.robot;
-            p.rotation = (Eigen::AngleAxisd(s / radius, w) * c.robot.rotation).normalized();
-            return p;
-          }, true);
-        }
+      for (const Vector3d& w : AxisDirections(c.robot.rotation))
+        consider([&](double s) {
+          Pose p = c.robot;
+          p.rotation = (Eigen::AngleAxisd(s / radius, w) * c.robot.rotation).normalized();
+          return p;
+        }, true);
     }
     if (chosen) {
       ++pushes_;

@@ -14,6 +14,25 @@ std::size_t SlotOfPart(const ConfigSpace& space, std::size_t part) {
   return *slot;
 }
 
+std::vector<Vector3d> AxisDirections(const Eigen::Quaterniond& robot_rotation) {
+  const Eigen::Matrix3d own = robot_rotation.normalized().toRotationMatrix();
+  std::vector<Vector3d> out;
+  const auto add = [&out](const Vector3d& u) {
+    for (const Vector3d& w : out)
+      if ((u - w).norm() < 1e-9) return;
+    out.push_back(u);
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    add(Vector3d::Unit(axis));
+    add(-Vector3d::Unit(axis));
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    add(own.col(axis));
+    add(-own.col(axis));
+  }
+  return out;
+}
+
 std::vector<Vector3d> PushCandidates(const ConfigSpace& space, const Path& path, std::size_t i,
                                      const Configuration& contact, const ContactSet& contacts,
                                      const std::vector<Vector3d>& leading, PenetrationDepthAnalyser* analyser) {
@@ -38,10 +57,7 @@ std::vector<Vector3d> PushCandidates(const ConfigSpace& space, const Path& path,
       const Vector3d e = analyser->Depth(shifted, part, DepthDetail::kBracket).escape_direction;
       if (e.norm() > 0.5) add(e);
     }
-  for (int axis = 0; axis < 3; ++axis) {
-    add(Vector3d::Unit(axis));
-    add(-Vector3d::Unit(axis));
-  }
+  for (const Vector3d& u : AxisDirections(contact.robot.rotation)) add(u);
   return out;
 }
 

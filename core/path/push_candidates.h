@@ -9,13 +9,19 @@
 //   3. per part touched, with a depth analyser: its escape direction at the contact, the
 //      robot shifted by -offset (the same relative placement at the part's original pose,
 //      where the analyser measures);
-//   4. the six axis directions.
+//   4. the axis directions (AxisDirections at the contact's robot rotation).
 // Zero and non-finite vectors are skipped; the rest are normalised.
+//
+// The axis directions are the world's six and the robot's own six at its pose (the columns
+// of its rotation, +-): an assembly need not be modelled along the world axes, and a robot
+// moving in a channel or a slot is mostly aligned with it, so its own axes run along the
+// walls where the world's run across them. For a robot at the identity the two sets are one.
 
 #include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/space/collision_checker.h"
 #include "core/space/config_space.h"
@@ -31,6 +37,11 @@ std::size_t SlotOfPart(const ConfigSpace& space, std::size_t part);
 /// The candidates of a push at `contact` (on segment i of `path`, or path[i] itself)
 /// touching the active parts `contacts.active` (see the header comment). `analyser` may
 /// be null.
+/// +-x, +-y, +-z of the world, then the robot's own +-x, +-y, +-z at `robot_rotation`
+/// (those within 1e-9 of one before left out), unit vectors in the world frame: the
+/// directions of axis pushes, and the axes of rotation pushes.
+std::vector<Eigen::Vector3d> AxisDirections(const Eigen::Quaterniond& robot_rotation);
+
 std::vector<Eigen::Vector3d> PushCandidates(const ConfigSpace& space, const Path& path, std::size_t i,
                                             const Configuration& contact, const ContactSet& contacts,
                                             const std::vector<Eigen::Vector3d>& leading,

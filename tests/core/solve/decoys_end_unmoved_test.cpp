@@ -4,15 +4,22 @@
 // (tests/core/channel_scene.h) the search tilts the robot in the narrow legs; before the
 // upright second attempt of the zeroing, seeds 4 and 8 left decoy-c moved (0.24 and 0.13 mm)
 // and seed 9 left it 0.012 mm off (below the resolution, so never tried).
+// The bundled channel-bends and decoys-16 are also planned with the whole world turned off
+// the axes: the zeroing's axis pushes were along the world's axes only, and there (session
+// 18, seeds 1-20) channel-bends left a decoy moved in 14 runs and decoys-16 in 19; with the
+// robot's own axes among the pushes, 0 and 7.
 
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 
 #include "collision/depth_post_pass.h"
 #include "collision/make_checker.h"
 #include "core/plan/planner.h"
+#include "core/geometry/pose.h"
 #include "core/scene/scene_file.h"
 #include "core/solve/solve_and_analyse.h"
 #include "tests/core/channel_scene.h"
@@ -62,6 +69,31 @@ void ExpectDecoysUnmoved(const Scene& scene, std::uint64_t seed, const std::vect
   }
 }
 
+std::vector<Truth> ReadmeTruth(const std::string& name) {
+  std::vector<Truth> truth;
+  for (const auto& e : planner_testing::ReadExpectedOutcome(planner_testing::ModelsDir() / name / "README.md"))
+    truth.push_back({e.name, e.must_move, e.minimal_play});
+  return truth;
+}
+
+/// `s` with the whole world moved by X: every part's pose, the robot's start and goal, and
+/// the bounds, which become the box of the moved box (larger: a scene closed around its
+/// robot, whose only way out is the one its README derives, keeps its truth).
+Scene Turned(Scene s, const Pose& X) {
+  for (Part& p : s.parts) p.pose = X * p.pose;
+  s.robot.start = X * s.robot.start;
+  s.robot.goal = X * s.robot.goal;
+  Eigen::AlignedBox3d box;
+  for (int corner = 0; corner < 8; ++corner)
+    box.extend(X * Eigen::Vector3d(corner & 1 ? s.bounds.max.x() : s.bounds.min.x(),
+                                   corner & 2 ? s.bounds.max.y() : s.bounds.min.y(),
+                                   corner & 4 ? s.bounds.max.z() : s.bounds.min.z()));
+  s.bounds.min = box.min();
+  s.bounds.max = box.max();
+  s.name += " turned";
+  return s;
+}
+
 TEST(DecoysEndUnmoved, BendChannel) {
   const Scene scene = testing::BendChannelScene();
   std::vector<Truth> truth;
@@ -71,10 +103,18 @@ TEST(DecoysEndUnmoved, BendChannel) {
 
 TEST(DecoysEndUnmoved, Fig1Screws) {
   const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "fig1-screws" / "scene.yaml");
-  std::vector<Truth> truth;
-  for (const auto& e : planner_testing::ReadExpectedOutcome(planner_testing::ModelsDir() / "fig1-screws" / "README.md"))
-    truth.push_back({e.name, e.must_move, e.minimal_play});
-  for (const std::uint64_t seed : {1, 2, 3}) ExpectDecoysUnmoved(scene, seed, truth);
+  for (const std::uint64_t seed : {1, 2, 3}) ExpectDecoysUnmoved(scene, seed, ReadmeTruth("fig1-screws"));
+}
+
+// Both scenes closed round the block: every path leaves by the channel (their READMEs).
+TEST(DecoysEndUnmoved, ChannelsTurnedOffTheWorldAxes) {
+  Pose X;
+  X.rotation = RotationFromRpyDeg(23, -37, 51);
+  X.position = Eigen::Vector3d(7, -3, 11);
+  for (const std::string name : {"channel-bends", "decoys-16"}) {
+    const Scene scene = Turned(LoadSceneFile(planner_testing::ModelsDir() / name / "scene.yaml"), X);
+    for (const std::uint64_t seed : {1, 2}) ExpectDecoysUnmoved(scene, seed, ReadmeTruth(name));
+  }
 }
 
 }  // namespace
