@@ -1,5 +1,7 @@
 #include "core/plan/rotation_sampler.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -68,18 +70,22 @@ AlignedRotationSampler::AlignedRotationSampler(RotationSampler kind,
   if (kind_ == RotationSampler::kUniform) return;
   NUDGE_DEMAND(!references.empty(),
                "AlignedRotationSampler: the aligned sampler needs at least one reference rotation");
+  const auto add = [this](Eigen::Quaterniond q) {
+    q.normalize();
+    q = Canonical(q);
+    bool seen = false;
+    for (const Eigen::Quaterniond& a : aligned_) seen = seen || SameRotation(a, q);
+    if (!seen) aligned_.push_back(q);
+  };
   for (const Eigen::Quaterniond& r : references) {
     NUDGE_DEMAND(std::abs(r.norm() - 1.0) <= 1e-9,
                  "AlignedRotationSampler: a reference rotation is not a unit quaternion");
-    for (const Eigen::Quaterniond& c : CubeRotations()) {
-      Eigen::Quaterniond q = c * r;
-      q.normalize();
-      q = Canonical(q);
-      bool seen = false;
-      for (const Eigen::Quaterniond& a : aligned_) seen = seen || SameRotation(a, q);
-      if (!seen) aligned_.push_back(q);
-    }
+    for (const Eigen::Quaterniond& c : CubeRotations()) add(c * r);
   }
+  // Then the quarter turns about the robot's own axes at the first references: nothing new
+  // for a reference that is a cube rotation (the identity included).
+  for (std::size_t i = 0; i < std::min(settings.own_axes_references, references.size()); ++i)
+    for (const Eigen::Quaterniond& c : CubeRotations()) add(references[i] * c);
 }
 
 Eigen::Quaterniond AlignedRotationSampler::Sample(Rng& rng) const {

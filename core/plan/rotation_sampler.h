@@ -12,8 +12,13 @@
 //
 // The assembly-aligned set: C R for R in the references (the robot's start and goal
 // rotations, core/plan/rrt_planner.h passes them) and C one of the 24 rotations of the cube
-// about the world axes (CubeRotations()), without repeats (q and -q are one rotation). Why
-// CAD assemblies call for it: docs/algorithms.md, "Assembly-aligned rotations".
+// about the world axes (CubeRotations()), then R C for the first
+// AlignedRotationSettings::own_axes_references of them (the planner: the start and the goal),
+// without repeats (q and -q are one rotation). C R turns the robot about the world's axes,
+// R C about its own: an assembly modelled along the world axes wants the first, one placed
+// at any angle in the world, with the robot mounted along its features, the second; for a
+// reference that is a cube rotation (the identity) they are one set. Why CAD assemblies call
+// for it: docs/algorithms.md, "Assembly-aligned rotations".
 //
 // Contract: the mixture is deterministic in the Rng's stream: draws in a fixed order (see
 // Sample()); each aligned rotation is drawn with probability >= aligned_fraction / 48, and
@@ -21,6 +26,7 @@
 // value: copy it per tree or thread; the Rng is the caller's.
 
 #include <array>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -39,6 +45,9 @@ struct AlignedRotationSettings {
   double exact_fraction = 0.5;
   /// Radius of the ball the perturbation's rotation vector is drawn from, degrees (> 0).
   double max_perturbation_deg = 3.0;
+  /// The first this many references also give R C (the quarter turns about the robot's own
+  /// axes at R), after every C R: see the header comment.
+  std::size_t own_axes_references = 0;
 };
 
 class AlignedRotationSampler {

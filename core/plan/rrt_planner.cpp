@@ -55,11 +55,14 @@ RrtPlanner::RrtPlanner(const ConfigSpace& space, const PlannerOptions& options,
     for (const Eigen::Quaterniond& r : {start_.robot.rotation, goal_.robot.rotation})
       references.push_back((r * *tuning.shape_alignment).normalized());
   }
+  // The start's and the goal's rotations (references 0 and 1) are also turned about the
+  // robot's own axes: an assembly at any angle in the world.
+  constexpr std::size_t kOwnAxesReferences = 2;
   trees_.emplace_back(space_, TreeDirection::kForward, start_);
-  samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
+  samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references, kOwnAxesReferences);
   if (bidirectional_) {
     trees_.emplace_back(space_, TreeDirection::kBackward, goal_);
-    samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references);
+    samplers_.emplace_back(space_, sampler_options, NeighbourhoodSettings{}, references, kOwnAxesReferences);
   }
   distance_to_goal_ = space_.RobotDistance(start_, goal_);
   SetPartReach(tuning);

@@ -24,7 +24,8 @@ const Eigen::Quaterniond kIdentity = Eigen::Quaterniond::Identity();
 
 StateSampler::StateSampler(const ConfigSpace& space, const PlannerOptions& options,
                            NeighbourhoodSettings neighbourhood,
-                           std::span<const Eigen::Quaterniond> reference_rotations)
+                           std::span<const Eigen::Quaterniond> reference_rotations,
+                           std::size_t own_axes_references)
     : space_(space),
       goal_bias_(options.goal_bias),
       robot_sampler_(options.robot_sampler),
@@ -32,7 +33,8 @@ StateSampler::StateSampler(const ConfigSpace& space, const PlannerOptions& optio
       neighbourhood_(neighbourhood),
       rotations_(options.rotation_sampler,
                  reference_rotations.empty() ? std::span<const Eigen::Quaterniond>(&kIdentity, 1)
-                                             : reference_rotations) {
+                                             : reference_rotations,
+                 AlignedRotationSettings{.own_axes_references = own_axes_references}) {
   NUDGE_DEMAND(goal_bias_ >= 0.0 && goal_bias_ <= 1.0,
                "StateSampler: goal_bias must be in [0, 1], got " + std::to_string(goal_bias_));
   NUDGE_DEMAND(neighbourhood_.enlarge >= 0.0 && neighbourhood_.min_margin > 0.0 &&

@@ -63,10 +63,12 @@ class StateSampler {
   /// Uses options.goal_bias (in [0, 1]), robot_sampler, rotation_sampler and
   /// obstacle_sampler; aborts on a goal bias outside [0, 1] or invalid neighbourhood
   /// settings. `reference_rotations` are the aligned sampler's references (unit
-  /// quaternions; empty: the identity).
+  /// quaternions; empty: the identity), the first `own_axes_references` of them also turned
+  /// about the robot's own axes (AlignedRotationSettings::own_axes_references).
   StateSampler(const ConfigSpace& space, const PlannerOptions& options,
                NeighbourhoodSettings neighbourhood = {},
-               std::span<const Eigen::Quaterniond> reference_rotations = {});
+               std::span<const Eigen::Quaterniond> reference_rotations = {},
+               std::size_t own_axes_references = 0);
 
   /// A shot: `goal` (returned as given) with probability goal_bias, else SampleSpace().
   Configuration Sample(Rng& rng, std::span<const Configuration> tree, const Configuration& goal);

@@ -74,6 +74,29 @@ TEST(RotationSamplerTest, TheAlignedSetHasOneRotationPerCubeRotationAndDistinctR
   EXPECT_EQ(AlignedRotationSampler(RotationSampler::kUniform, {}).AlignedSet().size(), 0u);
 }
 
+// AlignedRotationSettings::own_axes_references: the first references also give R C, the
+// quarter turns about the robot's own axes (an assembly at an angle in the world, the robot
+// mounted along it), after every C R; nothing new for a cube rotation.
+TEST(RotationSamplerTest, OwnAxesReferencesAddTheTurnsAboutTheRobotsAxes) {
+  const std::vector<Eigen::Quaterniond> eighth{AboutZ(45), Eigen::Quaterniond::Identity()};
+  const Eigen::Quaterniond own_x =
+      AboutZ(45) * Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()));
+  const AlignedRotationSampler world_only(RotationSampler::kAligned, eighth);
+  ASSERT_EQ(world_only.AlignedSet().size(), 48u);
+  EXPECT_GT(AngleToSet(own_x, world_only.AlignedSet()), 0.1);
+  const AlignedRotationSampler own(RotationSampler::kAligned, eighth, AlignedRotationSettings{.own_axes_references = 1});
+  EXPECT_EQ(own.AlignedSet().size(), 64u) << "Rz(45) C adds the 16 of its 24 that are neither C nor C Rz(45)";
+  EXPECT_LT(AngleToSet(own_x, own.AlignedSet()), 1e-9);
+  for (std::size_t i = 0; i < world_only.AlignedSet().size(); ++i)
+    EXPECT_LT(AngleToSet(world_only.AlignedSet()[i], own.AlignedSet()), 1e-12) << "C R kept, first";
+  // The identity's own turns are the world's.
+  const std::vector<Eigen::Quaterniond> identity{Eigen::Quaterniond::Identity()};
+  EXPECT_EQ(AlignedRotationSampler(RotationSampler::kAligned, identity, AlignedRotationSettings{.own_axes_references = 1})
+                .AlignedSet()
+                .size(),
+            24u);
+}
+
 TEST(RotationSamplerTest, SmallRotationHasTheDocumentedAxisAndAngle) {
   for (const Eigen::Vector3d& v : {Eigen::Vector3d(0.01, -0.02, 0.03), Eigen::Vector3d(0, 0, 0.05),
                                    Eigen::Vector3d(-0.4, 0.1, 0.2)}) {
