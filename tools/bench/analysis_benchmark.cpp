@@ -22,6 +22,7 @@
 #include "tools/bench/bundled_scenes.h"
 #include "tools/bench/expected_outcome.h"
 #include "tools/bench/run_statistics.h"
+#include "tools/bench/turn_option.h"
 
 namespace nudge::bench {
 namespace {
@@ -48,7 +49,7 @@ int RunAnalysisBenchmark(const AnalysisBenchOptions& o) {
   std::vector<Scene> scenes;
   for (const std::string& f : files) {
     try {
-      scenes.push_back(LoadScene(f));
+      scenes.push_back(TurnedScene(LoadScene(f), o.turn));
     } catch (const InputError& e) {
       std::cerr << "nudge-bench analysis: " << e.what() << "\n";
       return 2;
@@ -214,6 +215,7 @@ void AnalysisCommand::Register(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command_->add_option("--seed", options_.seed, "Run seed");
   command_->add_flag("--quiet", options_.quiet, "No per-run lines on stderr");
+  AddTurnOption(command_, options_.turn);
 }
 
 }  // namespace nudge::bench

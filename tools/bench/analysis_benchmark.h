@@ -40,6 +40,7 @@ struct AnalysisBenchOptions {
   double min_play_time_limit_s = 30.0;  ///< per min-play run (`nudge min-play`'s default)
   std::uint64_t seed = 1;
   bool quiet = false;
+  std::vector<double> turn;  ///< --turn: roll, pitch, yaw in degrees (tools/bench/turn_option.h), or none
 };
 
 int RunAnalysisBenchmark(const AnalysisBenchOptions& options);

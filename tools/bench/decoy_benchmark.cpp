@@ -16,6 +16,7 @@
 #include "tools/bench/bundled_scenes.h"
 #include "tools/bench/expected_outcome.h"
 #include "tools/bench/run_statistics.h"
+#include "tools/bench/turn_option.h"
 
 namespace nudge::bench {
 
@@ -28,7 +29,7 @@ int RunDecoyBenchmark(const DecoyBenchOptions& o) {
   for (const std::string& file : files) {
     Scene scene;
     try {
-      scene = LoadScene(file);
+      scene = TurnedScene(LoadScene(file), o.turn);
     } catch (const InputError& e) {
       std::cerr << "nudge-bench decoys: " << e.what() << "\n";
       return 2;
@@ -80,6 +81,7 @@ void DecoyCommand::Register(CLI::App& app) {
   command_->add_option("scenes", options_.scenes, "Scene files (default: every bundled scene)");
   command_->add_option("--seeds", options_.seeds, "Seeds 1 .. N per scene")->check(CLI::Range(1, 10000));
   command_->add_flag("--quiet", options_.quiet, "No per-run lines on stderr");
+  AddTurnOption(command_, options_.turn);
 }
 
 }  // namespace nudge::bench

@@ -22,6 +22,7 @@ struct DecoyBenchOptions {
   std::vector<std::string> scenes;
   int seeds = 20;  ///< seeds 1 .. seeds
   bool quiet = false;
+  std::vector<double> turn;  ///< --turn: roll, pitch, yaw in degrees (tools/bench/turn_option.h), or none
 };
 
 int RunDecoyBenchmark(const DecoyBenchOptions& options);

@@ -12,8 +12,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 #include <gtest/gtest.h>
 
 #include "collision/depth_post_pass.h"
@@ -21,6 +19,7 @@
 #include "core/plan/planner.h"
 #include "core/geometry/pose.h"
 #include "core/scene/scene_file.h"
+#include "core/scene/scene_motion.h"
 #include "core/solve/solve_and_analyse.h"
 #include "tests/core/channel_scene.h"
 #include "tests/core/planner_test_scenes.h"
@@ -76,24 +75,6 @@ std::vector<Truth> ReadmeTruth(const std::string& name) {
   return truth;
 }
 
-/// `s` with the whole world moved by X: every part's pose, the robot's start and goal, and
-/// the bounds, which become the box of the moved box (larger: a scene closed around its
-/// robot, whose only way out is the one its README derives, keeps its truth).
-Scene Turned(Scene s, const Pose& X) {
-  for (Part& p : s.parts) p.pose = X * p.pose;
-  s.robot.start = X * s.robot.start;
-  s.robot.goal = X * s.robot.goal;
-  Eigen::AlignedBox3d box;
-  for (int corner = 0; corner < 8; ++corner)
-    box.extend(X * Eigen::Vector3d(corner & 1 ? s.bounds.max.x() : s.bounds.min.x(),
-                                   corner & 2 ? s.bounds.max.y() : s.bounds.min.y(),
-                                   corner & 4 ? s.bounds.max.z() : s.bounds.min.z()));
-  s.bounds.min = box.min();
-  s.bounds.max = box.max();
-  s.name += " turned";
-  return s;
-}
-
 TEST(DecoysEndUnmoved, BendChannel) {
   const Scene scene = testing::BendChannelScene();
   std::vector<Truth> truth;
@@ -106,13 +87,14 @@ TEST(DecoysEndUnmoved, Fig1Screws) {
   for (const std::uint64_t seed : {1, 2, 3}) ExpectDecoysUnmoved(scene, seed, ReadmeTruth("fig1-screws"));
 }
 
-// Both scenes closed round the block: every path leaves by the channel (their READMEs).
+// Both scenes closed round the block: every path leaves by the channel (their READMEs), so
+// the larger bounds of the moved scene (core/scene/scene_motion.h) keep their answers.
 TEST(DecoysEndUnmoved, ChannelsTurnedOffTheWorldAxes) {
   Pose X;
   X.rotation = RotationFromRpyDeg(23, -37, 51);
   X.position = Eigen::Vector3d(7, -3, 11);
   for (const std::string name : {"channel-bends", "decoys-16"}) {
-    const Scene scene = Turned(LoadSceneFile(planner_testing::ModelsDir() / name / "scene.yaml"), X);
+    const Scene scene = MovedScene(LoadSceneFile(planner_testing::ModelsDir() / name / "scene.yaml"), X);
     for (const std::uint64_t seed : {1, 2}) ExpectDecoysUnmoved(scene, seed, ReadmeTruth(name));
   }
 }
