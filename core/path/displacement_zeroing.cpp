@@ -315,9 +315,20 @@ class Zeroer {
     if (preferred_ && !along_travel(*preferred_))
       consider(translate(*preferred_), false);
     Vector3d chosen_direction = chosen ? *preferred_ : Vector3d::Zero();
+    // Off a corner, a candidate's part along the travel is taken out: it would clear a
+    // contact at a part's end by moving the robot back along its way, which only moves the
+    // contact further on (and, kept as the preferred direction, carries every later push
+    // back too); what is left moves the robot across its way.
+    const Vector3d across_of = !corner ? (travel.norm() > 0.5 ? travel : step) : Vector3d::Zero();
+    const auto across = [&](const Vector3d& u) -> Vector3d {
+      if (across_of.norm() < 0.5) return u;
+      const Vector3d v = u - u.dot(across_of) * across_of;
+      return v.norm() > 0.5 ? Vector3d(v.normalized()) : u;
+    };
     if (!chosen) {
-      for (const Vector3d& u : build_candidates()) {
-        if (along_travel(u)) continue;
+      for (const Vector3d& candidate : build_candidates()) {
+        if (along_travel(candidate)) continue;
+        const Vector3d u = across(candidate);
         const bool before = chosen.has_value();
         const double best_before = best;
         consider(translate(u), false);
