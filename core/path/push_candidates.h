@@ -34,14 +34,14 @@ namespace nudge {
 /// not one of the space's active parts (a contact set and a space of different scenes).
 std::size_t SlotOfPart(const ConfigSpace& space, std::size_t part);
 
-/// The candidates of a push at `contact` (on segment i of `path`, or path[i] itself)
-/// touching the active parts `contacts.active` (see the header comment). `analyser` may
-/// be null.
 /// +-x, +-y, +-z of the world, then the robot's own +-x, +-y, +-z at `robot_rotation`
 /// (those within 1e-9 of one before left out), unit vectors in the world frame: the
 /// directions of axis pushes, and the axes of rotation pushes.
 std::vector<Eigen::Vector3d> AxisDirections(const Eigen::Quaterniond& robot_rotation);
 
+/// The candidates of a push at `contact` (on segment i of `path`, or path[i] itself)
+/// touching the active parts `contacts.active` (see the header comment). `analyser` may
+/// be null.
 std::vector<Eigen::Vector3d> PushCandidates(const ConfigSpace& space, const Path& path, std::size_t i,
                                             const Configuration& contact, const ContactSet& contacts,
                                             const std::vector<Eigen::Vector3d>& leading,

@@ -1,7 +1,6 @@
 #include "core/plan/rotation_sampler.h"
 
 #include <algorithm>
-
 #include <cmath>
 #include <numbers>
 

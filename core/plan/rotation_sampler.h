@@ -21,9 +21,10 @@
 // for it: docs/algorithms.md, "Assembly-aligned rotations".
 //
 // Contract: the mixture is deterministic in the Rng's stream: draws in a fixed order (see
-// Sample()); each aligned rotation is drawn with probability >= aligned_fraction / 48, and
-// the uniform share keeps the sampler dense in SO(3). An AlignedRotationSampler is a plain
-// value: copy it per tree or thread; the Rng is the caller's.
+// Sample()); each aligned rotation is drawn with probability >= aligned_fraction / (the
+// set's size), and the uniform share keeps the sampler dense in SO(3). An
+// AlignedRotationSampler is a plain value: copy it per tree or thread; the Rng is the
+// caller's.
 
 #include <array>
 #include <cstddef>
