@@ -50,13 +50,30 @@ std::vector<Vector3d> PushCandidates(const ConfigSpace& space, const Path& path,
     add(contact.offsets[slot]);
     for (std::size_t j = i > 0 ? i - 1 : 0; j <= i + 2 && j < path.size(); ++j) add(path[j].offsets[slot]);
   }
-  if (analyser != nullptr)
-    for (const std::size_t part : contacts.active) {
+  // Each touched part's own way out: its offset there (the way the path moves it), else the
+  // caller's first leading direction (the zeroing's hint: the part's removed offset), else
+  // its escape direction (a local measure: at a part's end it can point along the travel).
+  Vector3d together = Vector3d::Zero();
+  for (const std::size_t part : contacts.active) {
+    const std::size_t slot = SlotOfPart(space, part);
+    Vector3d escape = Vector3d::Zero();
+    if (analyser != nullptr) {
       Configuration shifted = contact;
-      shifted.robot.position -= contact.offsets[SlotOfPart(space, part)];
+      shifted.robot.position -= contact.offsets[slot];
       const Vector3d e = analyser->Depth(shifted, part, DepthDetail::kBracket).escape_direction;
-      if (e.norm() > 0.5) add(e);
+      if (e.norm() > 0.5) {
+        add(e);
+        escape = e;
+      }
     }
+    Vector3d way = contact.offsets[slot];
+    if (!(way.norm() > 0.0) && !leading.empty()) way = leading.front();
+    if (!(way.norm() > 0.0)) way = escape;
+    if (way.allFinite() && way.norm() > 0.0) together += way.normalized();
+  }
+  // Two parts or more touched (a stud on either wall of a channel): the sum of their ways
+  // out, for the push that clears them all at once where no one direction above does.
+  if (contacts.active.size() >= 2) add(together);
   for (const Vector3d& u : AxisDirections(contact.robot.rotation)) add(u);
   return out;
 }

@@ -9,6 +9,9 @@
 //   3. per part touched, with a depth analyser: its escape direction at the contact, the
 //      robot shifted by -offset (the same relative placement at the part's original pose,
 //      where the analyser measures);
+//   3b. with two parts or more touched, the sum of their ways out (each part's offset at
+//      the contact, else the first leading direction, else its escape direction, as unit
+//      vectors): a robot between two parts clears both only by a push across both;
 //   4. the axis directions (AxisDirections at the contact's robot rotation).
 // Zero and non-finite vectors are skipped; the rest are normalised.
 //

@@ -87,6 +87,15 @@ TEST(DecoysEndUnmoved, Fig1Screws) {
   for (const std::uint64_t seed : {1, 2, 3}) ExpectDecoysUnmoved(scene, seed, ReadmeTruth("fig1-screws"));
 }
 
+// decoys-16 seed 16: stud-15 (needed, on leg D's -x wall) and stud-16 (a decoy on its +y
+// wall, at the same height) both touch the robot where the zeroing of stud-16 inserts a
+// configuration; no one candidate direction cleared both, so stud-16 was left at 0.305 mm.
+// The sum of the two parts' ways out clears them at once (core/path/push_candidates.h, 3b).
+TEST(DecoysEndUnmoved, Decoys16BetweenTwoStuds) {
+  const Scene scene = LoadSceneFile(planner_testing::ModelsDir() / "decoys-16" / "scene.yaml");
+  ExpectDecoysUnmoved(scene, 16, ReadmeTruth("decoys-16"));
+}
+
 // Both scenes closed round the block: every path leaves by the channel (their READMEs), so
 // the larger bounds of the moved scene (core/scene/scene_motion.h) keep their answers.
 TEST(DecoysEndUnmoved, ChannelsTurnedOffTheWorldAxes) {
