@@ -7,8 +7,9 @@
 //
 // How: vertices welded by exact position; the triangles (reversed copies left out) oriented
 // consistently across every edge that two of them share, each edge-connected group wound
-// so that its signed volume (about the mesh's box centre) is positive (outward normals for a closed shell, and for a
-// nearly closed one such as a tube with open ends); each vertex moved by `distance` against
+// so that its signed volume (about the mesh's box centre) is positive (outward normals for
+// a closed shell, and for a nearly closed one such as a tube with open ends); each vertex
+// moved by `distance` against
 // the mean of its triangles' unit normals weighted by their angles at it (a box's corner
 // moves along its diagonal, however its faces are cut into triangles). The result is a guide, never
 // the geometry a path is verified on: where a feature is thinner than 2 d it turns inside

@@ -13,10 +13,6 @@
 
 namespace nudge {
 
-std::vector<double> RelaxationErosions(const TriangleMesh& robot_mesh) {
-  return RelaxationErosions(TwiceVolumeOverArea(robot_mesh));
-}
-
 std::vector<double> RelaxationErosions(double twice_volume_over_area) {
   std::vector<double> out;
   const double d0 = kFirstErosionShare * twice_volume_over_area;

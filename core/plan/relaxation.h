@@ -49,7 +49,6 @@ inline constexpr double kGuideShare = 0.5;
 /// closes was not found again by the guided search, docs/planning.md); empty for a robot
 /// mesh without volume. `twice_volume_over_area`: the robot mesh's (core/geometry/mesh_erosion.h).
 std::vector<double> RelaxationErosions(double twice_volume_over_area);
-std::vector<double> RelaxationErosions(const TriangleMesh& robot_mesh);
 
 /// What the relaxed searches leave for the real one.
 struct RelaxedGuide {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "collision/make_checker.h"
+#include "core/geometry/mesh_erosion.h"
 #include "core/plan/planner.h"
 #include "core/plan/search_tree.h"
 #include "tests/core/planner_test_scenes.h"
@@ -34,12 +35,12 @@ Scene HoleScene() {
 }
 
 TEST(Relaxation, ErosionsStepDownFromAQuarterOfTwiceVolumeOverArea) {
-  const std::vector<double> e = RelaxationErosions(CubeScene(At(0, 0, 0), At(1, 0, 0), {}, {-5, -5, -5}, {5, 5, 5}).robot.mesh);
+  const std::vector<double> e = RelaxationErosions(TwiceVolumeOverArea(CubeScene(At(0, 0, 0), At(1, 0, 0), {}, {-5, -5, -5}, {5, 5, 5}).robot.mesh));
   ASSERT_EQ(e.size(), static_cast<std::size_t>(kRelaxationLevels));
   const double d0 = kFirstErosionShare * 2.0 / 3.0;  // the cube [-1, 1]^3: 2 V / A = 2 / 3
   for (int k = 0; k < kRelaxationLevels; ++k)
     EXPECT_NEAR(e[k], d0 * (kRelaxationLevels - k) / kRelaxationLevels, 1e-12) << k;
-  EXPECT_TRUE(RelaxationErosions(TriangleMesh{}).empty());
+  EXPECT_TRUE(RelaxationErosions(TwiceVolumeOverArea(TriangleMesh{})).empty());
 }
 
 TEST(Relaxation, EveryRelaxedSearchSolvesTheHoleAndLeavesAGuideFromStartToGoal) {

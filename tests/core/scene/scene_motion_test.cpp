@@ -56,8 +56,10 @@ TEST(MovedScene, APoseTouchesAPartExactlyWhenTheMovedPoseTouchesItInTheMovedScen
   }
   EXPECT_GT(touching, 40);  // both answers are exercised
   EXPECT_GT(free, 40);
-  EXPECT_TRUE(X.position.isApprox((X * scene.robot.start).position));
+  EXPECT_TRUE(moved.robot.start.position.isApprox(X * scene.robot.start.position));
+  EXPECT_TRUE(moved.robot.start.rotation.isApprox(X.rotation * scene.robot.start.rotation));
   EXPECT_TRUE(moved.robot.goal.position.isApprox(X * scene.robot.goal.position));
+  EXPECT_TRUE(moved.parts[0].pose.rotation.isApprox(X.rotation * scene.parts[0].pose.rotation));
   EXPECT_EQ(moved.name, "boxes moved");
 }
 
