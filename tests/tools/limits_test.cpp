@@ -116,15 +116,17 @@ TEST(Limits, TimeLimitEndsALongMotionCheck) {
   fs::remove_all(dir);
 }
 
-// Reading 300 parts, each mesh parsed in a child process (10 ms to 80 ms a part, so 3 s
-// to 24 s): the limit counts from the command's start and ends the reading; the report
-// says where it stopped. (Few parts, so that the one step not polled, yaml-cpp parsing
-// the scene's text, about 0.2 ms a part, and unwinding its nodes stay short.)
+// Reading 1,000 parts, each mesh parsed in a child process (1.3 ms a part on a machine with
+// cheap forks, 10 ms to 80 ms on others, so 1.3 s to 80 s), under a limit of half a second:
+// the limit counts from the command's start and ends the reading; the report says where it
+// stopped. (Not more parts, so that the one step not polled, yaml-cpp parsing the scene's
+// text, about 0.2 ms a part, and unwinding its nodes stay short. With 300 parts and a limit
+// of 1 s the reading ended in 0.4 s on a machine with cheap forks, and the test failed.)
 TEST(Limits, TimeLimitEndsTheLoadingOfAScene) {
   const fs::path dir = FreshScratch("limit_loading");
-  const json report = RunWithinLimit({"plan", nudge::test::ManyPartsScene(dir, 300).string(), "--time-limit", "1",
-                                      "--no-pictures", "-o", (dir / "out").string()},
-                                     1.0, 1, dir / "out" / "report.json", dir);
+  const json report = RunWithinLimit({"plan", nudge::test::ManyPartsScene(dir, 1000).string(), "--time-limit",
+                                      "0.5", "--no-pictures", "-o", (dir / "out").string()},
+                                     0.5, 1, dir / "out" / "report.json", dir);
   EXPECT_EQ(report.value("status", std::string()), "timeout");
   EXPECT_NE(report.value("message", std::string()).find("reading the scene"), std::string::npos) << report.dump();
   fs::remove_all(dir);
