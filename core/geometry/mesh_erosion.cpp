@@ -96,11 +96,13 @@ OrientedMesh Orient(const TriangleMesh& mesh) {
   return o;
 }
 
+double TwiceVolumeOverAreaOf(const OrientedMesh& o) { return o.area > 0.0 ? 2.0 * o.volume / o.area : 0.0; }
+
 }  // namespace
 
-MeshEroder::MeshEroder(const TriangleMesh& mesh) : mesh_(&mesh) {
+MeshEroder::MeshEroder(const TriangleMesh& mesh) : mesh_(mesh) {
   const OrientedMesh o = Orient(mesh);
-  twice_volume_over_area_ = o.area > 0.0 ? 2.0 * o.volume / o.area : 0.0;
+  twice_volume_over_area_ = TwiceVolumeOverAreaOf(o);
   std::vector<Eigen::Vector3d> normals(o.points.size(), Eigen::Vector3d::Zero());
   // Each triangle's unit normal weighted by its angle at the vertex (Thuermer and Wuethrich,
   // 1998): how a face is cut into triangles does not change the vertex normal.
@@ -125,7 +127,7 @@ MeshEroder::MeshEroder(const TriangleMesh& mesh) : mesh_(&mesh) {
 
 TriangleMesh MeshEroder::Eroded(double distance) const {
   NUDGE_DEMAND(distance >= 0.0 && std::isfinite(distance), "MeshEroder::Eroded: distance must be finite and >= 0");
-  TriangleMesh out = *mesh_;
+  TriangleMesh out = mesh_;
   if (distance == 0.0) return out;
   for (std::size_t i = 0; i < out.vertices.size(); ++i) out.vertices[i] += distance * inward_[i];
   return out;
@@ -137,6 +139,6 @@ TriangleMesh ErodeMesh(const TriangleMesh& mesh, double distance) {
   return MeshEroder(mesh).Eroded(distance);
 }
 
-double TwiceVolumeOverArea(const TriangleMesh& mesh) { return MeshEroder(mesh).TwiceVolumeOverArea(); }
+double TwiceVolumeOverArea(const TriangleMesh& mesh) { return TwiceVolumeOverAreaOf(Orient(mesh)); }
 
 }  // namespace nudge

@@ -25,7 +25,8 @@
 namespace nudge {
 
 /// A mesh's inward vertex directions and 2 V / A, computed once for erosions by several
-/// distances (the relaxation's rungs, core/plan/relaxation.h).
+/// distances (the relaxation's rungs, core/plan/relaxation.h). It keeps its own copy of the
+/// mesh, so the caller's may go.
 class MeshEroder {
  public:
   explicit MeshEroder(const TriangleMesh& mesh);
@@ -35,7 +36,7 @@ class MeshEroder {
   double TwiceVolumeOverArea() const { return twice_volume_over_area_; }
 
  private:
-  const TriangleMesh* mesh_;
+  TriangleMesh mesh_;
   std::vector<Eigen::Vector3d> inward_;  ///< per vertex of the mesh: unit, or zero
   double twice_volume_over_area_ = 0.0;
 };

@@ -4,7 +4,9 @@
 #include "core/geometry/mesh_erosion.h"
 
 #include <cmath>
+#include <memory>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +66,23 @@ TEST(MeshErosion, DuplicatedVerticesMoveTogetherAndZeroKeepsTheMesh) {
   for (std::size_t i = 0; i < soup.vertices.size(); ++i)
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(eroded.vertices[i][k], moved * soup.vertices[i][k], 1e-12) << i;
   EXPECT_EQ(ErodeMesh(soup, 0.0).vertices, soup.vertices);
+}
+
+// One eroder, several distances, after the mesh it was made from is gone (it keeps a copy:
+// the sanitized build would report a read of the freed mesh).
+TEST(MeshErosion, AnEroderOutlivesItsMeshAndErodesByEachDistance) {
+  auto box = std::make_unique<TriangleMesh>(Box({-1, -1, -1}, {1, 1, 1}));
+  const std::vector<Eigen::Vector3d> corners = box->vertices;
+  const MeshEroder eroder(*box);
+  box.reset();
+  EXPECT_NEAR(eroder.TwiceVolumeOverArea(), 2.0 / 3.0, 1e-12);
+  for (const double d : {0.0, 0.15, 0.6}) {
+    const TriangleMesh eroded = eroder.Eroded(d);
+    ASSERT_EQ(eroded.vertices.size(), corners.size());
+    const double moved = 1.0 - d / std::sqrt(3.0);
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(eroded.vertices[i][k], moved * corners[i][k], 1e-12) << d << " " << i;
+  }
 }
 
 }  // namespace
