@@ -124,11 +124,10 @@ TEST(GearboxModel, WitnessPathIsFreeAndTheLockingScrewBindsAtTheStatedOffset) {
 TEST(GearboxModel, ImportThenPlanMovesOnlyTheLockingScrew) {
   const fs::path dir = FreshScratch("gearbox_plan");
   const fs::path scene = dir / "gb" / "scene.yaml";
-  ASSERT_EQ(RunNudgeArgs({"import", GearboxStep().string(), "-o", (dir / "gb").string(), "--robot", "cover",
-                          "--frame", "housing"},
-                         dir)
-                .exit_code,
-            0);
+  // --frame before the assembly: it takes one instance, and the file stays the assembly.
+  const test::RunResult imported = RunNudgeArgs(
+      {"import", "--frame", "housing", GearboxStep().string(), "-o", (dir / "gb").string(), "--robot", "cover"}, dir);
+  ASSERT_EQ(imported.exit_code, 0) << imported.Describe() << imported.out << imported.err;
   const test::RunResult run = RunNudgeArgs(
       {"plan", scene.string(), "-o", (dir / "plan").string(), "--no-pictures", "--max-iterations", "2000"}, dir);
   ASSERT_TRUE(run.exited && run.exit_code == 0) << run.Describe() << run.out << run.err;

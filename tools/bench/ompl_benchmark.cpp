@@ -461,7 +461,8 @@ void OmplCommand::Register(CLI::App& app) {
                        "Problems by name, comma-separated: OMPL.app's (default: alpha-1.5, alpha-1.2, alpha-1.1, "
                        "alpha-1.0, Twistycool, Twistycooler, bugtrap, Home, Apartment, cubicles) or the bundled "
                        "active-obstacle scenes (channel-bends, decoys-16, bugtrap-flap, key-turn, rotate-slot)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->allow_extra_args(false);  // one comma-separated value per --option: a scene file after it stays a scene
   command_->add_option("--tables", options_.tables,
                        "equal (same checking density), defaults (each planner's own) or both (default)");
   command_->add_option("--omplapp-dir", options_.omplapp_dir, "Folder of the OMPL.app problems");

@@ -123,7 +123,8 @@ void SuspectsCommand::Register(CLI::App& app) {
   command_ = app.add_subcommand("suspects", "What every part a suspect costs: plan time with far suspects, min-play "
                                             "on 200 parts of which 2 are needed");
   command_->add_option("--far", options_.far, "Far-part counts to plan with (the first is the baseline)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->allow_extra_args(false);  // one comma-separated value per --far, as --problems
   command_->add_option("--seeds", options_.seeds, "Seeds 1 .. N per count")->check(CLI::Range(1, 1000));
   command_->add_option("--min-play-far", options_.min_play_far,
                        "Far parts of the min-play run (default 198: 200 parts); -1 skips it");

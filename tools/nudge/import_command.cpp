@@ -159,7 +159,11 @@ void ImportCommand::Register(CLI::App& app) {
   command_->add_option("assembly", assembly_, "The STEP (.step, .stp) or IGES (.igs, .iges) file")->required();
   command_->add_option("-o,--out", out_dir_, "The folder to write scene.yaml into (created)")->required();
   command_->add_option("--robot", robot_, "The instance to move out (default: the first one not in --frame)");
-  command_->add_option("--frame", frame_, "Instances that never move (passive parts)");
+  command_->add_option("--frame", frame_, "Instances that never move (passive parts; repeatable)")
+      ->type_name("INSTANCE")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
   command_->add_option("--play", play_, "The play of every other part (default: a tenth of the robot's size)")
       ->check(CLI::PositiveNumber);
   command_->add_option("--units", units_, "The scene's units (the file's are converted)")
