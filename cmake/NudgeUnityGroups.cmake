@@ -6,18 +6,18 @@ set(NUDGE_UNITY_GROUPS_nudge_util
   "core/util/stop_signal.cpp|core/util/units.cpp|core/util/work_budget.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_geometry
-  "core/geometry/mesh_closure.cpp|core/geometry/pose.cpp|core/geometry/triangle_mesh.cpp|core/geometry/vertex_weld.cpp"
+  "core/geometry/mesh_closure.cpp|core/geometry/mesh_erosion.cpp|core/geometry/pose.cpp|core/geometry/triangle_mesh.cpp|core/geometry/vertex_weld.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_scene
   "core/scene/binary_stl.cpp|core/scene/input_ranges.cpp|core/scene/mesh_cleanup.cpp|core/scene/mesh_serialisation.cpp|core/scene/occt_module.cpp|core/scene/ompl_cfg.cpp|core/scene/planner_option_fields.cpp|core/scene/planner_options.cpp"
-  "core/scene/mesh_file_checks.cpp|core/scene/planner_options_json.cpp|core/scene/removal_goal.cpp|core/scene/scene.cpp|core/scene/scene_file.cpp|core/scene/scene_loader.cpp|core/scene/yaml_guards.cpp"
+  "core/scene/mesh_file_checks.cpp|core/scene/planner_options_json.cpp|core/scene/removal_goal.cpp|core/scene/scene.cpp|core/scene/scene_file.cpp|core/scene/scene_loader.cpp|core/scene/scene_motion.cpp|core/scene/yaml_guards.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_space
   "core/space/collision_checker.cpp|core/space/config_space.cpp|core/space/depth_query.cpp|core/space/interpolation.cpp|core/space/plan_result.cpp|core/space/stop_condition.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_plan
-  "core/plan/extend.cpp|core/plan/narrow_passage_sampler.cpp|core/plan/nearest_neighbors.cpp|core/plan/part_reach.cpp|core/plan/planner.cpp|core/plan/planner_variants.cpp|core/plan/play_clearance.cpp|core/plan/rotation_sampler.cpp"
-  "core/plan/rrt_planner.cpp|core/plan/search_tree.cpp|core/plan/state_sampler.cpp"
+  "core/plan/extend.cpp|core/plan/narrow_passage_sampler.cpp|core/plan/nearest_neighbors.cpp|core/plan/part_reach.cpp|core/plan/path_guide.cpp|core/plan/planner.cpp|core/plan/planner_variants.cpp|core/plan/play_clearance.cpp"
+  "core/plan/relaxation.cpp|core/plan/retraction.cpp|core/plan/rotation_sampler.cpp|core/plan/rrt_planner.cpp|core/plan/search_tree.cpp|core/plan/shape_alignment.cpp|core/plan/state_sampler.cpp|core/plan/tree_balance.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_path
   "core/path/displacement_minimiser.cpp|core/path/displacement_zeroing.cpp|core/path/ompl_path.cpp|core/path/path_csv.cpp|core/path/path_length.cpp|core/path/path_position.cpp|core/path/path_postprocess.cpp|core/path/path_repair.cpp"
@@ -56,25 +56,26 @@ set(NUDGE_UNITY_GROUPS_nudge_bench
 )
 set(NUDGE_UNITY_GROUPS_nudge_core_tests
   "tests/core/analysis/failure_diagnosis_test.cpp|tests/core/analysis/least_displacement_test.cpp|tests/core/analysis/local_optimiser_test.cpp|tests/core/analysis/motion_limits_test.cpp|tests/core/analysis/part_displacement_test.cpp|tests/core/analysis/plan_report_test.cpp|tests/core/analysis/run_turn_test.cpp|tests/core/analysis/size_mismatch_test.cpp"
-  "tests/core/geometry/mesh_closure_test.cpp|tests/core/geometry/pose_test.cpp|tests/core/geometry/vertex_weld_test.cpp|tests/core/path/displacement_minimiser_test.cpp|tests/core/path/ompl_path_test.cpp|tests/core/path/path_csv_test.cpp|tests/core/path/path_length_test.cpp|tests/core/path/path_position_test.cpp"
-  "tests/core/geometry/triangle_mesh_test.cpp|tests/core/path/displacement_zeroing_test.cpp|tests/core/path/path_repair_test.cpp|tests/core/path/path_timing_test.cpp|tests/core/path/path_travel_test.cpp|tests/core/path/region_trim_test.cpp|tests/core/plan/narrow_passage_sampler_test.cpp|tests/core/plan/nearest_neighbors_test.cpp"
-  "tests/core/path/path_postprocess_test.cpp|tests/core/path/path_verifier_test.cpp|tests/core/plan/part_reach_test.cpp|tests/core/plan/planner_variants_test.cpp|tests/core/plan/play_clearance_test.cpp|tests/core/plan/rotation_sampler_test.cpp|tests/core/plan/rrt_planner_test.cpp|tests/core/scene/input_ranges_test.cpp"
-  "tests/core/path/path_shortcut_test.cpp|tests/core/plan/state_sampler_test.cpp|tests/core/report/output_folder_test.cpp|tests/core/report/report_html_test.cpp|tests/core/report/report_viewer_test.cpp|tests/core/scene/binary_stl_test.cpp|tests/core/scene/mesh_cleanup_test.cpp"
-  "tests/core/plan/extend_test.cpp|tests/core/report/report_folder_test.cpp|tests/core/scene/mesh_file_checks_test.cpp|tests/core/scene/mesh_serialisation_test.cpp|tests/core/scene/planner_option_fields_test.cpp|tests/core/scene/planner_options_json_test.cpp|tests/core/plan/planner_test.cpp"
-  "tests/core/scene/removal_goal_test.cpp|tests/core/scene/scene_file_test.cpp"
-  "tests/core/scene/mesh_loader_test.cpp|tests/core/scene/scene_test.cpp|tests/core/scene/step_reader_test.cpp|tests/core/solve/decoys_end_unmoved_test.cpp|tests/core/solve/min_play_search_test.cpp|tests/core/solve/solve_and_analyse_test.cpp|tests/core/space/collision_checker_test.cpp|tests/core/space/config_space_test.cpp"
-  "tests/core/scene/ompl_cfg_test.cpp|tests/core/scene/scene_loader_test.cpp|tests/core/space/interpolation_test.cpp|tests/core/study/study_aggregate_test.cpp|tests/core/study/study_grid_test.cpp|tests/core/study/study_journal_test.cpp|tests/core/util/atomic_file_test.cpp|tests/core/util/demand_test.cpp"
-  "tests/core/study/study_ompl_log_test.cpp|tests/core/study/study_session_test.cpp|tests/core/util/input_file_test.cpp|tests/core/util/isolated_call_test.cpp|tests/core/util/number_format_test.cpp|tests/core/util/rng_test.cpp|tests/core/util/stop_signal_test.cpp|tests/core/util/units_test.cpp"
+  "tests/core/geometry/mesh_closure_test.cpp|tests/core/geometry/mesh_erosion_test.cpp|tests/core/geometry/pose_test.cpp|tests/core/geometry/vertex_weld_test.cpp|tests/core/path/displacement_minimiser_test.cpp|tests/core/path/ompl_path_test.cpp|tests/core/path/path_csv_test.cpp|tests/core/path/path_length_test.cpp"
+  "tests/core/geometry/triangle_mesh_test.cpp|tests/core/path/displacement_zeroing_test.cpp|tests/core/path/path_position_test.cpp|tests/core/path/path_repair_test.cpp|tests/core/path/path_timing_test.cpp|tests/core/path/path_travel_test.cpp|tests/core/path/region_trim_test.cpp|tests/core/plan/narrow_passage_sampler_test.cpp"
+  "tests/core/path/path_postprocess_test.cpp|tests/core/path/path_verifier_test.cpp|tests/core/plan/nearest_neighbors_test.cpp|tests/core/plan/part_reach_test.cpp|tests/core/plan/path_guide_test.cpp|tests/core/plan/planner_variants_test.cpp|tests/core/plan/play_clearance_test.cpp"
+  "tests/core/path/path_shortcut_test.cpp|tests/core/plan/retraction_test.cpp|tests/core/plan/rotation_sampler_test.cpp|tests/core/plan/rrt_planner_test.cpp|tests/core/plan/shape_alignment_test.cpp|tests/core/plan/state_sampler_test.cpp|tests/core/plan/tree_balance_test.cpp"
+  "tests/core/plan/extend_test.cpp|tests/core/report/output_folder_test.cpp|tests/core/report/report_html_test.cpp|tests/core/report/report_viewer_test.cpp|tests/core/scene/binary_stl_test.cpp|tests/core/scene/mesh_cleanup_test.cpp"
+  "tests/core/scene/input_ranges_test.cpp|tests/core/scene/mesh_loader_test.cpp|tests/core/plan/planner_test.cpp|tests/core/plan/relaxation_test.cpp"
+  "tests/core/report/report_folder_test.cpp|tests/core/scene/mesh_file_checks_test.cpp|tests/core/scene/mesh_serialisation_test.cpp|tests/core/scene/planner_option_fields_test.cpp|tests/core/scene/planner_options_json_test.cpp|tests/core/scene/removal_goal_test.cpp|tests/core/scene/scene_file_test.cpp|tests/core/scene/scene_motion_test.cpp"
+  "tests/core/scene/ompl_cfg_test.cpp|tests/core/scene/scene_loader_test.cpp|tests/core/scene/step_reader_test.cpp|tests/core/solve/decoys_end_unmoved_test.cpp|tests/core/solve/min_play_search_test.cpp|tests/core/solve/solve_and_analyse_test.cpp|tests/core/space/collision_checker_test.cpp|tests/core/space/config_space_test.cpp"
+  "tests/core/scene/scene_test.cpp|tests/core/space/interpolation_test.cpp|tests/core/study/study_aggregate_test.cpp|tests/core/study/study_grid_test.cpp|tests/core/study/study_journal_test.cpp|tests/core/util/atomic_file_test.cpp|tests/core/util/demand_test.cpp|tests/core/util/input_file_test.cpp"
+  "tests/core/study/study_ompl_log_test.cpp|tests/core/study/study_session_test.cpp|tests/core/util/isolated_call_test.cpp|tests/core/util/number_format_test.cpp|tests/core/util/rng_test.cpp|tests/core/util/stop_signal_test.cpp|tests/core/util/units_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_collision_tests
   "tests/collision/bullet_precision_test.cpp|tests/collision/bullet_traps_test.cpp|tests/collision/convex_decomposition_test.cpp|tests/collision/depth_post_pass_test.cpp|tests/collision/differential_test.cpp|tests/collision/lazy_decomposition_test.cpp|tests/collision/make_checker_test.cpp|tests/collision/mesh_tree_test.cpp"
   "tests/collision/penetration_depth_test.cpp|tests/collision/shared_trees_test.cpp|tests/collision/stop_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_tools_tests
-  "tests/tools/bad_input_test.cpp|tests/tools/bench_run_statistics_test.cpp|tests/tools/check_shells_test.cpp|tests/tools/cli_test.cpp|tests/tools/depth_pass_signal_test.cpp|tests/tools/determinism_test.cpp|tests/tools/export_command_test.cpp|tests/tools/gearbox_model_test.cpp"
-  "tests/tools/honest_words_test.cpp|tests/tools/judged_report_test.cpp|tests/tools/limits_test.cpp|tests/tools/min_play_command_test.cpp|tests/tools/models_test.cpp|tests/tools/output_folder_test.cpp|tests/tools/special_input_test.cpp"
-  "tests/tools/plan_command_test.cpp|tests/tools/planner_flags_test.cpp"
-  "tests/tools/motion_limits_command_test.cpp|tests/tools/primitive_meshes_test.cpp|tests/tools/signal_test.cpp|tests/tools/study_command_test.cpp"
+  "tests/tools/bad_input_test.cpp|tests/tools/bench_run_statistics_test.cpp|tests/tools/check_shells_test.cpp|tests/tools/cli_test.cpp|tests/tools/cpu_clock_alarm_test.cpp|tests/tools/depth_pass_signal_test.cpp|tests/tools/determinism_test.cpp|tests/tools/export_command_test.cpp"
+  "tests/tools/gearbox_model_test.cpp|tests/tools/honest_words_test.cpp|tests/tools/judged_report_test.cpp|tests/tools/limits_test.cpp|tests/tools/min_play_command_test.cpp|tests/tools/output_folder_test.cpp|tests/tools/special_input_test.cpp"
+  "tests/tools/models_test.cpp|tests/tools/plan_command_test.cpp"
+  "tests/tools/motion_limits_command_test.cpp|tests/tools/planner_flags_test.cpp|tests/tools/primitive_meshes_test.cpp|tests/tools/signal_test.cpp"
 )
 set(NUDGE_UNITY_GROUPS_nudge_render_tests
   "tests/render/camera_test.cpp|tests/render/chart_test.cpp|tests/render/gltf_export_test.cpp|tests/render/mesh_clustering_test.cpp|tests/render/min_play_pictures_test.cpp|tests/render/osmesa_library_test.cpp|tests/render/overlay_test.cpp|tests/render/png_test.cpp"
