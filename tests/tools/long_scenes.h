@@ -9,8 +9,8 @@
 //   CheckMotion ends it in time;
 // - ManyPartsScene: hundreds or thousands of small passive parts (a mesh file each, the
 //   same box: a file named by several parts is read once, core/scene/scene_file.cpp;
-//   each is parsed in its own child process: 10 ms to 80 ms a part), so reading the scene
-//   alone takes tens of seconds.
+//   each is parsed in its own child process: 1.3 ms a part on a machine with cheap forks,
+//   10 ms to 80 ms on others), so reading the scene alone takes seconds to tens of seconds.
 // Header-only: every tests/tools/*_test.cpp links into one executable.
 
 #include <array>
