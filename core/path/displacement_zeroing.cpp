@@ -421,7 +421,12 @@ class Zeroer {
     const Vector3d hint = teleport_ ? removed_[i + 1] : Vector3d((1.0 - t) * removed_[i] + t * removed_[i + 1]);
     Configuration base = space_.Interpolate(base_[i], base_[i + 1], t);
     streak_ = inserted_ > 0 && i == last_inserted_ ? streak_ + 1 : 0;
-    std::optional<Pose> pose = ShiftLike(c, base.robot, i + 1, contacts);
+    // A contact again on the segment just before the pose the last insertion placed: that
+    // pose's shift, copied with the margin on top, would only grow by the margin per
+    // insertion at the same place (a turned decoys-16 ran out of pushes so, 0.12 to 0.56 mm
+    // over about 100 insertions), so the segment's start leads, then a push.
+    const bool behind = inserted_ > 0 && i + 1 == last_inserted_;
+    std::optional<Pose> pose = behind ? std::nullopt : ShiftLike(c, base.robot, i + 1, contacts);
     if (!pose) pose = ShiftLike(c, base.robot, i, contacts);
     if (!pose) pose = PushPose(c, nullptr, contacts, i, hint, Margin(streak_));
     if (!pose) return false;
