@@ -9,12 +9,12 @@
 // consistently across every edge that two of them share, each edge-connected group wound
 // so that its signed volume (about the mesh's box centre) is positive (outward normals for
 // a closed shell, and for a nearly closed one such as a tube with open ends); each vertex
-// moved by `distance` against
-// the mean of its triangles' unit normals weighted by their angles at it (a box's corner
-// moves along its diagonal, however its faces are cut into triangles). The result is a guide, never
-// the geometry a path is verified on: where a feature is thinner than 2 d it turns inside
-// out, and at a sharp edge the offset is not exact; a sheet (no volume) is moved to one
-// side. Triangles, their order and the reversed copies are kept as they are.
+// moved by `distance` against the mean of its triangles' unit normals weighted by their
+// angles at it (a box's corner moves along its diagonal, however its faces are cut into
+// triangles). The result is a guide, never the geometry a path is verified on: where a
+// feature is thinner than 2 d it turns inside out, and at a sharp edge the offset is not
+// exact; a sheet (no volume) is moved to one side. Triangles, their order and the reversed
+// copies are kept as they are.
 
 #include <vector>
 

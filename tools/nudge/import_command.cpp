@@ -15,6 +15,7 @@
 #include "core/util/number_format.h"
 #include "core/util/units.h"
 #include "tools/nudge/exit_codes.h"
+#include "tools/nudge/repeatable_option.h"
 
 namespace nudge::cli {
 namespace {
@@ -159,11 +160,8 @@ void ImportCommand::Register(CLI::App& app) {
   command_->add_option("assembly", assembly_, "The STEP (.step, .stp) or IGES (.igs, .iges) file")->required();
   command_->add_option("-o,--out", out_dir_, "The folder to write scene.yaml into (created)")->required();
   command_->add_option("--robot", robot_, "The instance to move out (default: the first one not in --frame)");
-  command_->add_option("--frame", frame_, "Instances that never move (passive parts; repeatable)")
-      ->type_name("INSTANCE")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->take_all();
+  cli::OneValuePerUse(command_->add_option("--frame", frame_, "Instances that never move (passive parts; repeatable)"),
+                      "INSTANCE");
   command_->add_option("--play", play_, "The play of every other part (default: a tenth of the robot's size)")
       ->check(CLI::PositiveNumber);
   command_->add_option("--units", units_, "The scene's units (the file's are converted)")

@@ -1,6 +1,7 @@
 #include "tools/nudge/scene_options.h"
 
 #include "core/scene/scene_loader.h"
+#include "tools/nudge/repeatable_option.h"
 
 #include <optional>
 
@@ -9,13 +10,10 @@ namespace nudge::cli {
 void SceneOptions::AddTo(CLI::App& command) {
   command.add_option("SCENE", scene_file, "Scene file: YAML scene or OMPL.app .cfg problem")
       ->required();
-  command.add_option("--active", active,
-                     "Mark a part active with a play (NAME:PLAY, scene units; repeatable; "
-                     "PLAY 0 makes it passive)")
-      ->type_name("NAME:PLAY")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->take_all();
+  cli::OneValuePerUse(command.add_option("--active", active,
+                                         "Mark a part active with a play (NAME:PLAY, scene units; repeatable; "
+                                         "PLAY 0 makes it passive)"),
+                      "NAME:PLAY");
   AddSuspectsOption(command, suspects);
 }
 

@@ -13,6 +13,7 @@
 #include "core/study/study_trial.h"
 #include "tools/nudge/exit_codes.h"
 #include "tools/nudge/interrupt.h"
+#include "tools/nudge/repeatable_option.h"
 #include "tools/nudge/scene_options.h"
 #include "tools/nudge/study_charts.h"
 
@@ -45,11 +46,9 @@ void StudyCommand::Register(CLI::App& app) {
       "Run trials for every play level, planner variant and run index; write DIR/trials.jsonl, "
       "summary.csv, summary.json, table.md (the paper's Table I) and charts. Resumable, shardable");
   command_->add_option("SCENE", scene_file_, "Scene file: YAML scene or OMPL.app .cfg problem");
-  command_->add_option("--active", active_, "Mark a part active with a play (NAME:PLAY; repeatable)")
-      ->type_name("NAME:PLAY")
-      ->expected(1)
-      ->allow_extra_args(false)
-      ->take_all();
+  cli::OneValuePerUse(
+      command_->add_option("--active", active_, "Mark a part active with a play (NAME:PLAY; repeatable)"),
+      "NAME:PLAY");
   AddSuspectsOption(*command_, suspects_);
   command_->add_option("--plays", plays_,
                        "Play levels, comma-separated, scene units: each sets every active part's play")

@@ -109,10 +109,9 @@ TEST(DecoysEndUnmoved, ChannelsTurnedOffTheWorldAxes) {
   ExpectDecoysUnmoved(scene("channel-bends"), 1, ReadmeTruth("channel-bends"));
   ExpectDecoysUnmoved(scene("decoys-16"), 1, ReadmeTruth("decoys-16"));
   // decoys-16 seed 5 left stud-13 at 0.24 mm while a push could move the robot back along its
-  // way: on seed 4 a push that cleared a stud's end
-  // mostly so became the attempt's preferred direction, and the pushes after it crept along
-  // leg C, inserting configurations, until the attempt gave up. Pushes now go across the
-  // travel only.
+  // way: on seed 4 a push that cleared a stud's end mostly so became the attempt's preferred
+  // direction, and the pushes after it crept along leg C, inserting configurations, until the
+  // attempt gave up. Pushes now go across the travel only.
   ExpectDecoysUnmoved(scene("decoys-16"), 5, ReadmeTruth("decoys-16"));
   // Seed 4 left stud-13 at 0.69 mm: a contact recurring just before the pose an insertion had
   // placed copied that pose's shift and grew it by the margin each time, until the attempt
